@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.20)
+project(fastrt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FASTRT_NATIVE "Tune for the building machine (-march=native) when the compiler supports it" ON)
+option(FASTRT_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# ---- dependencies: each one says which Debian package provides it when missing ----
+function(fastrt_require found_var what package)
+  if(NOT ${found_var})
+    message(FATAL_ERROR "fastrt: ${what} not found. On Debian: apt-get install ${package} "
+                        "(or run scripts/setup.sh, which installs every dependency).")
+  endif()
+endfunction()
+
+find_package(embree 3 QUIET)
+fastrt_require(embree_FOUND "Embree 3" libembree-dev)
+find_package(TBB QUIET)
+fastrt_require(TBB_FOUND "oneTBB" libtbb-dev)
+find_package(glm QUIET)
+fastrt_require(glm_FOUND "GLM" libglm-dev)
+find_package(nlohmann_json 3 QUIET)
+fastrt_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)
+find_package(PNG QUIET)
+fastrt_require(PNG_FOUND "libpng" libpng-dev)
+find_package(CLI11 QUIET)
+fastrt_require(CLI11_FOUND "CLI11" libcli11-dev)
+find_package(tinyobjloader QUIET)
+fastrt_require(tinyobjloader_FOUND "tinyobjloader" libtinyobjloader-dev)
+find_package(OpenEXR 3 QUIET)
+fastrt_require(OpenEXR_FOUND "OpenEXR" libopenexr-dev)
+if(FASTRT_BUILD_TESTS)
+  find_package(GTest QUIET)
+  fastrt_require(GTest_FOUND "GoogleTest" libgtest-dev)
+endif()
+
+# ---- flags on interface targets ----
+add_library(fastrt_warnings INTERFACE)
+target_compile_options(fastrt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+add_library(fastrt_opt INTERFACE)
+include(CheckCXXCompilerFlag)
+if(FASTRT_NATIVE)
+  check_cxx_compiler_flag(-march=native FASTRT_HAS_MARCH_NATIVE)
+  if(FASTRT_HAS_MARCH_NATIVE)
+    target_compile_options(fastrt_opt INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-march=native>)
+  endif()
+endif()
+
+# ---- the bundled default scene, compiled into the program ----
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default.json FASTRT_DEFAULT_SCENE_JSON)
+configure_file(src/common/default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scenes/default.json)
+
+# ---- libraries ----
+file(GLOB FASTRT_COMMON_SOURCES CONFIGURE_DEPENDS src/common/*.cpp)
+add_library(fastrt_common STATIC ${FASTRT_COMMON_SOURCES}
+            ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.cpp)
+target_include_directories(fastrt_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fastrt_common
+  PUBLIC glm::glm embree
+  PRIVATE fastrt_warnings fastrt_opt nlohmann_json::nlohmann_json PNG::PNG
+          tinyobjloader::tinyobjloader OpenEXR::OpenEXR)
+
+file(GLOB FASTRT_WORKER_SOURCES CONFIGURE_DEPENDS src/worker/*.cpp)
+add_library(fastrt_worker STATIC ${FASTRT_WORKER_SOURCES})
+target_link_libraries(fastrt_worker PUBLIC fastrt_common TBB::tbb PRIVATE fastrt_warnings fastrt_opt)
+
+# ---- programs ----
+add_executable(fastrt apps/fastrt_main.cpp apps/cli_options.cpp)
+target_link_libraries(fastrt PRIVATE fastrt_worker CLI11::CLI11 nlohmann_json::nlohmann_json
+                                     fastrt_warnings fastrt_opt)
+
+# ---- tests ----
+if(FASTRT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,24 @@
+// A linear-RGB float image, row-major, row 0 at the top.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "common/math.h"
+
+namespace fastrt {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<Vec3> pixels;  // width * height, index y * width + x
+
+    Image() = default;
+    Image(int w, int h, Vec3 fill = Vec3(0.0f))
+        : width(w), height(h), pixels(static_cast<std::size_t>(w) * h, fill) {}
+
+    Vec3& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
+    const Vec3& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
+};
+
+}  // namespace fastrt
