@@ -74,7 +74,7 @@ add_library(fastrt_worker STATIC ${FASTRT_WORKER_SOURCES})
 target_link_libraries(fastrt_worker PUBLIC fastrt_common TBB::tbb PRIVATE fastrt_warnings fastrt_opt)
 
 # ---- programs ----
-add_executable(fastrt apps/fastrt_main.cpp apps/cli_options.cpp)
+add_executable(fastrt apps/fastrt_main.cpp apps/cli_options.cpp apps/progress_bar.cpp apps/run_report.cpp)
 target_link_libraries(fastrt PRIVATE fastrt_worker CLI11::CLI11 nlohmann_json::nlohmann_json
                                      fastrt_warnings fastrt_opt)
 

@@ -1,6 +1,8 @@
 // Vector types used across fastrt. Geometry is single precision because Embree is.
 #pragma once
 
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 namespace fastrt {
@@ -16,7 +18,7 @@ constexpr float kPi = 3.14159265358979323846f;
 inline float max_component(Vec3 v) { return glm::max(v.x, glm::max(v.y, v.z)); }
 
 inline bool all_finite(Vec3 v) {
-    return glm::all(glm::isfinite(v)) ? true : false;
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
 }  // namespace fastrt

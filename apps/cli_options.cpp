@@ -1,0 +1,89 @@
+#include "cli_options.h"
+
+#include <sched.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+namespace fastrt {
+namespace {
+
+// Same limits as the scene loader, so an override cannot ask for more than a scene could.
+constexpr int kMaxImageSide = 65536;
+constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 28;
+
+}  // namespace
+
+void add_cli_options(CLI::App& app, CliOptions& o) {
+    app.add_option("scene", o.scene_path, "Scene file (.json); omitted: the bundled default scene");
+    app.add_option("-o,--output", o.output, "Output PNG (8-bit sRGB); default <scene>.png");
+    app.add_option("--exr", o.exr_path, "Also write the linear float image as OpenEXR");
+    app.add_option("--stats", o.stats_path, "Write a JSON report: times, rays by kind, threads");
+    app.add_option("--heatmap", o.heatmap_path, "Write the image with refined pixels in red");
+    app.add_option("--width", o.width, "Override the scene's image width")->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--height", o.height, "Override the scene's image height")->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--threads", o.threads, "Render threads (1 = serial); default: all usable cores")
+        ->check(CLI::Range(1, 4096));
+    app.add_option("--tile-rows", o.tile_rows, "Rows per tile; default: the whole image")
+        ->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--sampling", o.sampling, "naive (both adaptive parts off) or adaptive (both on)")
+        ->check(CLI::IsMember({"naive", "adaptive"}));
+    app.add_option("--adaptive-aa", o.adaptive_aa, "Corner-grid anti-aliasing with refinement")
+        ->check(CLI::IsMember({"on", "off"}));
+    app.add_option("--adaptive-shadows", o.adaptive_shadows,
+                   "4 corner shadow rays per area light before sampling it")
+        ->check(CLI::IsMember({"on", "off"}));
+    app.add_option("--spp", o.spp, "Jittered samples per refined (or naive) pixel")
+        ->check(CLI::Range(1, 1024));
+    app.add_option("--shadow-samples", o.shadow_samples, "Random points per sampled area light")
+        ->check(CLI::Range(1, 1024));
+    app.add_option("--aa-threshold", o.aa_threshold,
+                   "Corner contrast (sRGB-encoded, per channel) above which a pixel is refined")
+        ->check(CLI::Range(0.0f, 1.0f));
+    app.add_option("--max-depth", o.max_depth, "Reflection/refraction bounces")->check(CLI::Range(0, 64));
+    app.add_option("--seed", o.seed, "Seed of the counter-based random numbers");
+    app.add_flag("-v,--verbose", o.verbose, "Print the scene plan and settings");
+    app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
+}
+
+RenderSettings effective_settings(const RenderSettings& scene_settings, const CliOptions& o) {
+    RenderSettings s = scene_settings;
+    if (!o.sampling.empty()) s.adaptive_aa = s.adaptive_shadows = (o.sampling == "adaptive");
+    if (!o.adaptive_aa.empty()) s.adaptive_aa = (o.adaptive_aa == "on");
+    if (!o.adaptive_shadows.empty()) s.adaptive_shadows = (o.adaptive_shadows == "on");
+    if (o.spp) s.aa_samples = *o.spp;
+    if (o.shadow_samples) s.shadow_samples = *o.shadow_samples;
+    if (o.aa_threshold) s.aa_threshold = *o.aa_threshold;
+    if (o.max_depth) s.max_depth = *o.max_depth;
+    if (o.seed) s.seed = *o.seed;
+    return s;
+}
+
+void apply_image_size(Scene& scene, const CliOptions& o) {
+    if (o.width > 0) scene.width = o.width;
+    if (o.height > 0) scene.height = o.height;
+    const std::int64_t pixels = std::int64_t{scene.width} * scene.height;
+    if (pixels > kMaxImagePixels) {
+        throw std::invalid_argument("image of " + std::to_string(scene.width) + "x" +
+                                    std::to_string(scene.height) + " pixels is too large (limit " +
+                                    std::to_string(kMaxImagePixels) + " pixels)");
+    }
+}
+
+std::string output_png_path(const CliOptions& o) {
+    if (!o.output.empty()) return o.output;
+    if (o.scene_path.empty()) return "default.png";
+    return std::filesystem::path(o.scene_path).stem().string() + ".png";
+}
+
+int resolve_thread_count(const CliOptions& o) {
+    if (o.threads > 0) return o.threads;
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw > 0 ? static_cast<int>(hw) : 1;
+}
+
+}  // namespace fastrt

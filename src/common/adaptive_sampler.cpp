@@ -1,0 +1,55 @@
+#include "common/adaptive_sampler.h"
+
+#include "common/image_io.h"
+#include "common/stratified.h"
+
+namespace fastrt {
+namespace {
+// Dimensions of the image-plane jitter; path dimensions use the depth field, so no overlap.
+constexpr std::uint64_t kPixelJitterX = 0xfff0;
+constexpr std::uint64_t kPixelJitterY = 0xfff1;
+}  // namespace
+
+AdaptiveSampler::AdaptiveSampler(const Integrator& integrator, const CameraModel& camera,
+                                 const RenderSettings& settings, int image_width)
+    : integrator_(integrator), camera_(camera), settings_(settings), width_(image_width) {}
+
+Vec3 AdaptiveSampler::corner(int cx, int cy, RayStats& stats) const {
+    const PathKey key{SampleDomain::PixelCorner,
+                      static_cast<std::uint64_t>(cy) * (static_cast<std::uint64_t>(width_) + 1) +
+                          static_cast<std::uint64_t>(cx),
+                      0};
+    ++stats.corner;
+    return integrator_.radiance(
+        camera_.generate(static_cast<float>(cx), static_cast<float>(cy)), key, stats);
+}
+
+Vec3 AdaptiveSampler::jittered(int px, int py, bool refinement, RayStats& stats) const {
+    const int n = settings_.aa_samples;
+    const std::uint64_t pixel =
+        static_cast<std::uint64_t>(py) * static_cast<std::uint64_t>(width_) +
+        static_cast<std::uint64_t>(px);
+    Vec3 sum(0.0f);
+    for (int s = 0; s < n; ++s) {
+        const PathKey key{SampleDomain::PixelSample, pixel, static_cast<std::uint32_t>(s)};
+        const Vec2 o = stratified_sample(s, n, random_float(settings_.seed, key, kPixelJitterX),
+                                         random_float(settings_.seed, key, kPixelJitterY));
+        const Ray ray =
+            camera_.generate(static_cast<float>(px) + o.x, static_cast<float>(py) + o.y);
+        sum += integrator_.radiance(ray, key, stats);
+    }
+    (refinement ? stats.refinement : stats.camera) += static_cast<std::uint64_t>(n);
+    return sum / static_cast<float>(n);
+}
+
+Vec3 AdaptiveSampler::contrast_value(Vec3 linear) {
+    return Vec3(linear_to_srgb(linear.x), linear_to_srgb(linear.y), linear_to_srgb(linear.z));
+}
+
+bool AdaptiveSampler::needs_refinement(const std::array<Vec3, 4>& c, float threshold) {
+    const Vec3 lo = glm::min(glm::min(c[0], c[1]), glm::min(c[2], c[3]));
+    const Vec3 hi = glm::max(glm::max(c[0], c[1]), glm::max(c[2], c[3]));
+    return max_component(hi - lo) > threshold;
+}
+
+}  // namespace fastrt

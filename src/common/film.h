@@ -1,0 +1,30 @@
+// The whole image being assembled from tiles, plus which pixels were refined.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/image.h"
+#include "common/tile.h"
+
+namespace fastrt {
+
+class Film {
+public:
+    Film(int width, int height);
+
+    // Copies a finished tile into place; tiles may arrive in any order.
+    void add_tile(const TileResult& result);
+
+    const Image& image() const { return image_; }
+    const std::vector<std::uint8_t>& refined() const { return refined_; }
+
+    // The paper's Figure 1: the image with refined pixels painted red.
+    Image refinement_heatmap() const;
+
+private:
+    Image image_;
+    std::vector<std::uint8_t> refined_;
+};
+
+}  // namespace fastrt

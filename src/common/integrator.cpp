@@ -1,0 +1,199 @@
+#include "common/integrator.h"
+
+#include <cmath>
+#include <limits>
+
+#include "common/light_sampling.h"
+#include "common/stratified.h"
+
+namespace fastrt {
+namespace {
+
+// Paths whose remaining weight is below this cannot change an 8-bit pixel; they stop early
+// (this bounds facing mirrors even when max_depth is huge).
+constexpr float kMinPathWeight = 1.0f / 1024.0f;
+// A shadow ray stops just short of the light point so the light's own surface never blocks.
+constexpr float kShadowRayShortening = 1.0f - 1e-4f;
+
+// Blinn-Phong response to unit light direction `l` (without the light's colour).
+Vec3 blinn_phong(const Material& mat, Vec3 n, Vec3 to_viewer, Vec3 l) {
+    const float cos_l = glm::dot(n, l);
+    if (cos_l <= 0.0f) return Vec3(0.0f);
+    Vec3 f = mat.diffuse * cos_l;
+    if (mat.specular != Vec3(0.0f)) {
+        const Vec3 h = l + to_viewer;
+        const float h_len = glm::length(h);
+        if (h_len > 0.0f) {
+            const float cos_h = glm::max(0.0f, glm::dot(n, h / h_len));
+            f += mat.specular * std::pow(cos_h, mat.shininess);
+        }
+    }
+    return f;
+}
+
+// Unpolarised Fresnel reflectance of a dielectric boundary; 1 under total internal reflection.
+// `eta` is n_incident / n_transmitted; `cos_i` > 0.
+float fresnel_dielectric(float cos_i, float eta, float& cos_t) {
+    const float sin2_t = eta * eta * glm::max(0.0f, 1.0f - cos_i * cos_i);
+    if (sin2_t >= 1.0f) {
+        cos_t = 0.0f;
+        return 1.0f;
+    }
+    cos_t = std::sqrt(1.0f - sin2_t);
+    const float rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+    const float rp = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+    return 0.5f * (rs * rs + rp * rp);
+}
+
+std::uint64_t child_vertex(std::uint64_t vertex, std::uint64_t branch) {
+    return mix64(vertex * 2 + 1 + branch);
+}
+
+}  // namespace
+
+Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& plan,
+                       const RenderSettings& settings)
+    : scene_(scene), accel_(accel), plan_(plan), settings_(settings) {}
+
+Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats) const {
+    return trace(ray, 0, 1.0f, 0, key, stats);
+}
+
+Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
+                       const PathKey& key, RayStats& stats) const {
+    Hit hit;
+    if (!accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit)) {
+        return scene_.background;
+    }
+    ++stats.shading_points;
+    const Material& mat = scene_.materials[hit.material];
+
+    // Both sides of every surface shade alike: orient the frame towards the viewer.
+    const bool front = glm::dot(hit.geometric_normal, ray.dir) < 0.0f;
+    SurfacePoint sp;
+    sp.position = hit.position;
+    sp.geometric_normal = front ? hit.geometric_normal : -hit.geometric_normal;
+    sp.normal = front ? hit.shading_normal : -hit.shading_normal;
+    sp.to_viewer = -ray.dir;
+
+    Vec3 color(0.0f);
+    if (mat.transmit < 1.0f) {
+        const Vec3 local = scene_.ambient * mat.diffuse + direct_light(sp, mat, vertex, key, stats);
+        color += (1.0f - mat.transmit) * local;
+    }
+    if (depth >= plan_.max_depth || (mat.reflect <= 0.0f && mat.transmit <= 0.0f)) return color;
+
+    // Fresnel split for dielectrics; front faces enter the medium.
+    float fresnel = 0.0f;
+    float cos_t = 0.0f;
+    const float cos_i = glm::dot(sp.to_viewer, sp.geometric_normal);
+    const float eta = front ? 1.0f / mat.ior : mat.ior;
+    if (mat.transmit > 0.0f) fresnel = fresnel_dielectric(cos_i, eta, cos_t);
+    const float kr = mat.reflect + mat.transmit * fresnel;
+    const float kt = mat.transmit * (1.0f - fresnel);
+
+    if (kr > 0.0f && path_weight * kr >= kMinPathWeight) {
+        const Vec3 dir = glm::normalize(glm::reflect(ray.dir, sp.geometric_normal));
+        const Ray r{offset_ray_origin(sp.position, sp.geometric_normal), dir};
+        ++stats.secondary;
+        color += kr * trace(r, depth + 1, path_weight * kr, child_vertex(vertex, 0), key, stats);
+    }
+    if (kt > 0.0f && path_weight * kt >= kMinPathWeight) {
+        const Vec3 dir =
+            glm::normalize(eta * ray.dir + (eta * cos_i - cos_t) * sp.geometric_normal);
+        const Ray r{offset_ray_origin(sp.position, -sp.geometric_normal), dir};
+        ++stats.secondary;
+        color += kt * trace(r, depth + 1, path_weight * kt, child_vertex(vertex, 1), key, stats);
+    }
+    return color;
+}
+
+bool Integrator::visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const {
+    const Vec3 to_target = target - sp.position;
+    const float dist = glm::length(to_target);
+    if (!(dist > 0.0f)) return true;
+    const Vec3 dir = to_target / dist;
+    // Leave from the side of the surface the light is on.
+    const Vec3 side = glm::dot(dir, sp.geometric_normal) >= 0.0f ? sp.geometric_normal
+                                                                 : -sp.geometric_normal;
+    const Ray ray{offset_ray_origin(sp.position, side), dir};
+    ++stats.shadow;
+    return !accel_.occluded(ray, dist * kShadowRayShortening);
+}
+
+Vec3 Integrator::direct_light(const SurfacePoint& sp, const Material& mat, std::uint64_t vertex,
+                              const PathKey& key, RayStats& stats) const {
+    Vec3 sum(0.0f);
+    for (std::uint32_t i = 0; i < scene_.lights.size(); ++i) {
+        const Light& light = scene_.lights[i];
+        if (is_area_light(light)) {
+            sum += area_light(light, i, sp, mat, vertex, key, stats);
+            continue;
+        }
+        if (light.type == LightType::Directional) {
+            const Vec3 l = -light.direction;
+            if (glm::dot(sp.normal, l) <= 0.0f) continue;
+            const Ray ray{offset_ray_origin(sp.position, sp.geometric_normal), l};
+            ++stats.shadow;
+            if (accel_.occluded(ray, std::numeric_limits<float>::infinity())) continue;
+            sum += light.color * blinn_phong(mat, sp.normal, sp.to_viewer, l);
+            continue;
+        }
+        // Point light (or a sphere light of radius 0).
+        const Vec3 to_light = light.position - sp.position;
+        const float dist = glm::length(to_light);
+        if (!(dist > 0.0f)) continue;
+        const Vec3 l = to_light / dist;
+        if (glm::dot(sp.normal, l) <= 0.0f) continue;
+        if (!visible(sp, light.position, stats)) continue;
+        sum += light.color * blinn_phong(mat, sp.normal, sp.to_viewer, l);
+    }
+    return sum;
+}
+
+Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,
+                            const Material& mat, std::uint64_t vertex, const PathKey& key,
+                            RayStats& stats) const {
+    const int n = settings_.shadow_samples;
+    const std::uint64_t vertex_bits = mix64(vertex) & ~0xffffffffffffull;
+    auto sample_point = [&](int k) {
+        const std::uint64_t d = vertex_bits ^ make_dimension(0, light_index, k, 0);
+        const float u1 = random_float(settings_.seed, key, d);
+        const float u2 = random_float(settings_.seed, key, d + 1);
+        return sample_light_point(light, sp.position, stratified_sample(k, n, u1, u2));
+    };
+    auto response = [&](Vec3 q) {
+        const Vec3 d = q - sp.position;
+        const float len = glm::length(d);
+        return len > 0.0f ? blinn_phong(mat, sp.normal, sp.to_viewer, d / len) : Vec3(0.0f);
+    };
+
+    if (plan_.adaptive_shadows) {
+        const std::array<Vec3, 4> corners = light_corners(light, sp.position);
+        bool any_in_front = false;
+        for (const Vec3& c : corners) any_in_front |= glm::dot(sp.normal, c - sp.position) > 0.0f;
+        // A parallelogram or disk wholly behind the surface cannot light it.
+        if (!any_in_front) return Vec3(0.0f);
+        int seen = 0;
+        for (const Vec3& c : corners) seen += visible(sp, c, stats) ? 1 : 0;
+        if (seen == 0) return Vec3(0.0f);
+        if (seen == 4) {
+            // Fully lit: average the response over the light without tracing any ray, so
+            // highlights stay smooth (the paper's Figure 3 artifact comes from corner shading).
+            Vec3 sum(0.0f);
+            for (int k = 0; k < n; ++k) sum += response(sample_point(k));
+            return light.color * sum / static_cast<float>(n);
+        }
+        // Mixed: the corner rays only decided that sampling is needed; they are not counted.
+    }
+    Vec3 sum(0.0f);
+    for (int k = 0; k < n; ++k) {
+        const Vec3 q = sample_point(k);
+        const Vec3 f = response(q);
+        if (f == Vec3(0.0f)) continue;  // behind the surface: no ray needed
+        if (visible(sp, q, stats)) sum += f;
+    }
+    return light.color * sum / static_cast<float>(n);
+}
+
+}  // namespace fastrt

@@ -1,0 +1,49 @@
+// Whitted-style radiance: direct light from every light with shadow rays (adaptive or sampled
+// soft shadows for area lights), mirror reflection and Fresnel-weighted refraction up to the
+// plan's depth, plus an ambient term. Pure: no threads, no global state.
+#pragma once
+
+#include <cstdint>
+
+#include "common/accel.h"
+#include "common/random.h"
+#include "common/ray_stats.h"
+#include "common/render_settings.h"
+#include "common/scene.h"
+#include "common/scene_plan.h"
+
+namespace fastrt {
+
+class Integrator {
+public:
+    Integrator(const Scene& scene, const Accel& accel, const ScenePlan& plan,
+               const RenderSettings& settings);
+
+    // Radiance arriving along a primary ray. `key` seeds every random decision on the path.
+    Vec3 radiance(const Ray& ray, const PathKey& key, RayStats& stats) const;
+
+private:
+    // Shading frame at a hit, oriented towards the viewer.
+    struct SurfacePoint {
+        Vec3 position;
+        Vec3 normal;            // shading normal, facing the incoming ray's origin
+        Vec3 geometric_normal;  // geometric normal, same side as `normal`
+        Vec3 to_viewer;
+    };
+
+    Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
+               const PathKey& key, RayStats& stats) const;
+    Vec3 direct_light(const SurfacePoint& sp, const Material& mat, std::uint64_t vertex,
+                      const PathKey& key, RayStats& stats) const;
+    Vec3 area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,
+                    const Material& mat, std::uint64_t vertex, const PathKey& key,
+                    RayStats& stats) const;
+    bool visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const;
+
+    const Scene& scene_;
+    const Accel& accel_;
+    const ScenePlan& plan_;
+    RenderSettings settings_;
+};
+
+}  // namespace fastrt

@@ -1,0 +1,61 @@
+#include "common/light_sampling.h"
+
+#include <cmath>
+
+namespace fastrt {
+namespace {
+
+// Unit vectors u, v with (u, v, w) orthonormal; robust for any unit w (Duff et al. 2017).
+void orthonormal_basis(Vec3 w, Vec3& u, Vec3& v) {
+    const float sign = std::copysign(1.0f, w.z);
+    const float a = -1.0f / (sign + w.z);
+    const float b = w.x * w.y * a;
+    u = Vec3(1.0f + sign * w.x * w.x * a, sign * b, -sign * w.x);
+    v = Vec3(b, sign + w.y * w.y * a, -w.y);
+}
+
+// Direction from p to the sphere light's centre, or an arbitrary axis when p is the centre.
+Vec3 facing_axis(const Light& light, Vec3 p) {
+    const Vec3 d = light.position - p;
+    const float len = glm::length(d);
+    return len > 0.0f ? d / len : Vec3(0.0f, 0.0f, 1.0f);
+}
+
+// Maps [0,1)^2 onto the unit disk keeping neighbouring strata neighbours (Shirley-Chiu).
+Vec2 concentric_disk(Vec2 u) {
+    const Vec2 o = 2.0f * u - Vec2(1.0f);
+    if (o.x == 0.0f && o.y == 0.0f) return Vec2(0.0f);
+    float r, theta;
+    if (std::fabs(o.x) > std::fabs(o.y)) {
+        r = o.x;
+        theta = (kPi / 4.0f) * (o.y / o.x);
+    } else {
+        r = o.y;
+        theta = (kPi / 2.0f) - (kPi / 4.0f) * (o.x / o.y);
+    }
+    return r * Vec2(std::cos(theta), std::sin(theta));
+}
+
+}  // namespace
+
+std::array<Vec3, 4> light_corners(const Light& light, Vec3 p) {
+    if (light.type == LightType::Rect) {
+        return {light.corner, light.corner + light.edge_u, light.corner + light.edge_v,
+                light.corner + light.edge_u + light.edge_v};
+    }
+    Vec3 u, v;
+    orthonormal_basis(facing_axis(light, p), u, v);
+    const float r = light.radius;
+    return {light.position + r * u, light.position - r * u, light.position + r * v,
+            light.position - r * v};
+}
+
+Vec3 sample_light_point(const Light& light, Vec3 p, Vec2 u) {
+    if (light.type == LightType::Rect) return light.corner + u.x * light.edge_u + u.y * light.edge_v;
+    Vec3 a, b;
+    orthonormal_basis(facing_axis(light, p), a, b);
+    const Vec2 d = concentric_disk(u) * light.radius;
+    return light.position + d.x * a + d.y * b;
+}
+
+}  // namespace fastrt

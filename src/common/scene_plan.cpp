@@ -1,0 +1,65 @@
+#include "common/scene_plan.h"
+
+#include <sstream>
+
+namespace fastrt {
+
+bool is_area_light(const Light& light) {
+    return light.type == LightType::Rect || (light.type == LightType::Sphere && light.radius > 0.0f);
+}
+
+ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
+    ScenePlan plan;
+    for (const Light& light : scene.lights) {
+        if (is_area_light(light)) {
+            ++plan.area_lights;
+        } else {
+            ++plan.point_lights;
+        }
+    }
+    plan.soft_shadows = plan.area_lights > 0;
+
+    // Only materials that some object uses can spawn secondary rays.
+    std::vector<bool> used(scene.materials.size(), false);
+    for (const Sphere& s : scene.spheres) used[s.material] = true;
+    for (const Plane& p : scene.planes) used[p.material] = true;
+    for (const Mesh& m : scene.meshes) used[m.material] = true;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const Material& m = scene.materials[i];
+        if (used[i] && (m.reflect > 0.0f || m.transmit > 0.0f)) plan.secondary_rays = true;
+    }
+    plan.max_depth = plan.secondary_rays ? settings.max_depth : 0;
+    plan.embree = !scene.spheres.empty() || !scene.meshes.empty();
+    plan.analytic_planes = static_cast<int>(scene.planes.size());
+    plan.adaptive_aa = settings.adaptive_aa;
+    plan.adaptive_shadows = settings.adaptive_shadows && plan.soft_shadows;
+    return plan;
+}
+
+std::string ScenePlan::describe() const {
+    std::ostringstream out;
+    out << "plan: primary rays: "
+        << (adaptive_aa ? "adaptive (pixel-corner grid, refinement over threshold)"
+                        : "jittered samples in every pixel")
+        << "\n";
+    out << "plan: lights: " << point_lights << " point/directional (1 shadow ray each), "
+        << area_lights << " area\n";
+    if (soft_shadows) {
+        out << "plan: soft shadows: "
+            << (adaptive_shadows ? "adaptive (4 corner rays, sampled when mixed)"
+                                 : "sampled at every shading point")
+            << "\n";
+    } else {
+        out << "plan: soft shadows: off (no area lights)\n";
+    }
+    if (secondary_rays) {
+        out << "plan: secondary rays: on, max depth " << max_depth << "\n";
+    } else {
+        out << "plan: secondary rays: off (no reflective or transparent material)\n";
+    }
+    out << "plan: acceleration: " << (embree ? "Embree BVH" : "none (no spheres or meshes)")
+        << ", " << analytic_planes << " analytic plane(s)";
+    return out.str();
+}
+
+}  // namespace fastrt

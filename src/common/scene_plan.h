@@ -1,0 +1,32 @@
+// What a scene needs, decided once at load (design invariant 4): stages a scene does not use
+// are never run, and --verbose prints the decisions.
+#pragma once
+
+#include <string>
+
+#include "common/render_settings.h"
+#include "common/scene.h"
+
+namespace fastrt {
+
+struct ScenePlan {
+    int point_lights = 0;        // point and directional lights, and sphere lights of radius 0
+    int area_lights = 0;         // rect lights and sphere lights with radius > 0
+    bool soft_shadows = false;   // any area light: soft-shadow sampling exists
+    bool secondary_rays = false;  // any reflective or transparent material
+    int max_depth = 0;           // bounces that can matter: 0 without secondary rays
+    bool embree = false;         // spheres or meshes present: an Embree scene is built
+    int analytic_planes = 0;     // infinite planes, intersected outside Embree
+    bool adaptive_aa = false;
+    bool adaptive_shadows = false;  // only meaningful when soft_shadows
+
+    // One line per decision, for --verbose.
+    std::string describe() const;
+};
+
+ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings);
+
+// True where a light is sampled as an area (rect, or sphere with radius > 0).
+bool is_area_light(const Light& light);
+
+}  // namespace fastrt

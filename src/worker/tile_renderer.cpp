@@ -1,0 +1,100 @@
+#include "worker/tile_renderer.h"
+
+#include <array>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+
+namespace fastrt {
+namespace {
+
+// Runs body(row) for rows [0, rows) with one row per task, so threads pull rows dynamically
+// and an expensive row never holds back the others. Per-thread stats are summed at the end.
+template <typename Body>
+RayStats for_each_row(int rows, const Body& body) {
+    tbb::combinable<RayStats> stats;
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, rows, 1),
+        [&](const tbb::blocked_range<int>& r) {
+            RayStats& local = stats.local();
+            for (int row = r.begin(); row != r.end(); ++row) body(row, local);
+        },
+        tbb::simple_partitioner());
+    RayStats total;
+    stats.combine_each([&](const RayStats& s) { total += s; });
+    return total;
+}
+
+}  // namespace
+
+TileRenderer::TileRenderer(const RenderContext& context, int threads)
+    : context_(context), threads_(threads < 1 ? 1 : threads), arena_(threads_) {}
+
+TileResult TileRenderer::render(const Tile& tile, const ProgressFn& progress) {
+    TileResult out;
+    out.tile = tile;
+    out.pixels.assign(tile.pixel_count(), Vec3(0.0f));
+    out.refined.assign(tile.pixel_count(), 0);
+    arena_.execute([&] {
+        if (context_.settings().adaptive_aa) {
+            render_adaptive(tile, out, progress);
+        } else {
+            render_jittered(tile, out, progress);
+        }
+    });
+    return out;
+}
+
+void TileRenderer::render_jittered(const Tile& tile, TileResult& out, const ProgressFn& progress) {
+    const AdaptiveSampler& sampler = context_.sampler();
+    out.stats += for_each_row(tile.height, [&](int row, RayStats& stats) {
+        const std::size_t base = static_cast<std::size_t>(row) * tile.width;
+        for (int x = 0; x < tile.width; ++x) {
+            out.pixels[base + x] = sampler.jittered(tile.x0 + x, tile.y0 + row, false, stats);
+        }
+        if (progress) progress(static_cast<std::uint64_t>(tile.width));
+    });
+}
+
+void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const ProgressFn& progress) {
+    const AdaptiveSampler& sampler = context_.sampler();
+    const float threshold = context_.settings().aa_threshold;
+    // The tile's share of the image's corner grid: (W+1)(R+1) rays. Border corners are traced
+    // again by the neighbouring tile and give the same bits (keyed by image coordinates).
+    const int cw = tile.width + 1;
+    const int ch = tile.height + 1;
+    std::vector<Vec3> corners(static_cast<std::size_t>(cw) * ch);
+    std::vector<Vec3> contrast(corners.size());
+    out.stats += for_each_row(ch, [&](int row, RayStats& stats) {
+        for (int x = 0; x < cw; ++x) {
+            const std::size_t i = static_cast<std::size_t>(row) * cw + x;
+            corners[i] = sampler.corner(tile.x0 + x, tile.y0 + row, stats);
+            contrast[i] = AdaptiveSampler::contrast_value(corners[i]);
+        }
+    });
+
+    out.stats += for_each_row(tile.height, [&](int row, RayStats& stats) {
+        for (int x = 0; x < tile.width; ++x) {
+            const std::size_t c00 = static_cast<std::size_t>(row) * cw + x;
+            const std::size_t c10 = c00 + 1;
+            const std::size_t c01 = c00 + cw;
+            const std::size_t c11 = c01 + 1;
+            const std::size_t p = static_cast<std::size_t>(row) * tile.width + x;
+            const std::array<Vec3, 4> c{contrast[c00], contrast[c10], contrast[c01],
+                                        contrast[c11]};
+            if (AdaptiveSampler::needs_refinement(c, threshold)) {
+                out.pixels[p] = sampler.jittered(tile.x0 + x, tile.y0 + row, true, stats);
+                out.refined[p] = 1;
+                ++stats.refined_pixels;
+            } else {
+                out.pixels[p] = 0.25f * (corners[c00] + corners[c10] + corners[c01] + corners[c11]);
+            }
+        }
+        if (progress) progress(static_cast<std::uint64_t>(tile.width));
+    });
+}
+
+}  // namespace fastrt

@@ -1,0 +1,37 @@
+// Renders one tile with local threads that pull work dynamically (TBB work stealing over
+// rows). The colours come from AdaptiveSampler; this class only decides what runs where, so
+// any thread count gives the same bits.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include <tbb/task_arena.h>
+
+#include "common/render_context.h"
+#include "common/tile.h"
+
+namespace fastrt {
+
+class TileRenderer {
+public:
+    // `threads` >= 1; the arena is built once and reused for every tile.
+    TileRenderer(const RenderContext& context, int threads);
+
+    // Called from render threads with the number of pixels just finished; must be thread-safe.
+    using ProgressFn = std::function<void(std::uint64_t pixels_done)>;
+
+    TileResult render(const Tile& tile, const ProgressFn& progress = {});
+
+    int threads() const { return threads_; }
+
+private:
+    void render_adaptive(const Tile& tile, TileResult& out, const ProgressFn& progress);
+    void render_jittered(const Tile& tile, TileResult& out, const ProgressFn& progress);
+
+    const RenderContext& context_;
+    int threads_;
+    tbb::task_arena arena_;
+};
+
+}  // namespace fastrt

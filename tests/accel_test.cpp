@@ -1,0 +1,139 @@
+#include "common/accel.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace fastrt {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+Scene scene_with_sphere(Vec3 c, float r) {
+    Scene s;
+    s.materials.resize(1);
+    s.spheres.push_back(Sphere{c, r, 0});
+    return s;
+}
+
+TEST(Accel, SphereFromOutsideHitsNearSide) {
+    const Scene s = scene_with_sphere(Vec3(0, 0, 5), 1.0f);
+    const Accel accel(s);
+    Hit hit;
+    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, kInf, hit));
+    EXPECT_NEAR(hit.t, 4.0f, 1e-5f);
+    EXPECT_NEAR(hit.position.z, 4.0f, 1e-5f);
+    EXPECT_NEAR(hit.geometric_normal.z, -1.0f, 1e-6f);
+}
+
+TEST(Accel, SphereFromInsideHitsFarSide) {
+    const Scene s = scene_with_sphere(Vec3(0, 0, 0), 2.0f);
+    const Accel accel(s);
+    Hit hit;
+    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(1, 0, 0)}, kInf, hit));
+    EXPECT_NEAR(hit.t, 2.0f, 1e-5f);
+    EXPECT_NEAR(hit.geometric_normal.x, 1.0f, 1e-6f);  // outward, whichever side we came from
+}
+
+TEST(Accel, SphereMissAndTangent) {
+    const Scene s = scene_with_sphere(Vec3(0, 0, 5), 1.0f);
+    const Accel accel(s);
+    Hit hit;
+    EXPECT_FALSE(accel.intersect(Ray{Vec3(0, 1.01f, 0), Vec3(0, 0, 1)}, kInf, hit));
+    // A ray that grazes the silhouette: either outcome is legal, but a hit must lie on it.
+    if (accel.intersect(Ray{Vec3(0, 1.0f, 0), Vec3(0, 0, 1)}, kInf, hit)) {
+        EXPECT_NEAR(glm::length(hit.position - Vec3(0, 0, 5)), 1.0f, 1e-4f);
+        EXPECT_NEAR(hit.position.z, 5.0f, 1e-2f);
+    }
+    EXPECT_FALSE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, -1)}, kInf, hit));  // behind
+}
+
+TEST(Accel, RespectsTMax) {
+    const Scene s = scene_with_sphere(Vec3(0, 0, 5), 1.0f);
+    const Accel accel(s);
+    Hit hit;
+    EXPECT_FALSE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, 3.9f, hit));
+    EXPECT_FALSE(accel.occluded(Ray{Vec3(0), Vec3(0, 0, 1)}, 3.9f));
+    EXPECT_TRUE(accel.occluded(Ray{Vec3(0), Vec3(0, 0, 1)}, 4.1f));
+}
+
+TEST(Accel, TriangleHitInsideAndMissOutside) {
+    Scene s;
+    s.materials.resize(1);
+    Mesh m;
+    m.positions = {Vec3(-1, -1, 3), Vec3(1, -1, 3), Vec3(0, 1, 3)};
+    m.triangles = {UVec3(0, 1, 2)};
+    s.meshes.push_back(m);
+    const Accel accel(s);
+    Hit hit;
+    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, kInf, hit));
+    EXPECT_NEAR(hit.t, 3.0f, 1e-5f);
+    EXPECT_NEAR(hit.position.z, 3.0f, 1e-6f);
+    EXPECT_NEAR(std::fabs(hit.geometric_normal.z), 1.0f, 1e-6f);
+    // Back side hits too (no culling).
+    ASSERT_TRUE(accel.intersect(Ray{Vec3(0, 0, 6), Vec3(0, 0, -1)}, kInf, hit));
+    EXPECT_NEAR(hit.t, 3.0f, 1e-5f);
+    EXPECT_FALSE(accel.intersect(Ray{Vec3(2, 0, 0), Vec3(0, 0, 1)}, kInf, hit));
+    // Parallel to the triangle's plane: no hit.
+    EXPECT_FALSE(accel.intersect(Ray{Vec3(-5, 0, 3), Vec3(1, 0, 0)}, kInf, hit));
+}
+
+TEST(Accel, SmoothNormalsAreInterpolated) {
+    Scene s;
+    s.materials.resize(1);
+    Mesh m;
+    m.positions = {Vec3(-1, -1, 3), Vec3(1, -1, 3), Vec3(0, 1, 3)};
+    m.triangles = {UVec3(0, 1, 2)};
+    const Vec3 tilted = glm::normalize(Vec3(1, 0, -1));
+    m.normals = {tilted, tilted, tilted};
+    s.meshes.push_back(m);
+    const Accel accel(s);
+    Hit hit;
+    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, kInf, hit));
+    // The shading normal stays on the geometric normal's side, whichever way that faces.
+    EXPECT_GT(glm::dot(hit.shading_normal, hit.geometric_normal), 0.0f);
+    EXPECT_NEAR(std::fabs(hit.shading_normal.x), tilted.x, 1e-5f);
+}
+
+TEST(Accel, PlaneBothSidesAndParallel) {
+    Scene s;
+    s.materials.resize(1);
+    s.planes.push_back(Plane{Vec3(0, -1, 0), Vec3(0, 1, 0), 0});
+    const Accel accel(s);
+    EXPECT_FALSE(accel.has_embree_scene());  // planes alone need no BVH
+    Hit hit;
+    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), glm::normalize(Vec3(0, -1, 1))}, kInf, hit));
+    EXPECT_NEAR(hit.position.y, -1.0f, 1e-6f);
+    EXPECT_NEAR(hit.t, std::sqrt(2.0f), 1e-5f);
+    ASSERT_TRUE(accel.intersect(Ray{Vec3(0, -3, 0), Vec3(0, 1, 0)}, kInf, hit));  // from below
+    EXPECT_NEAR(hit.t, 2.0f, 1e-6f);
+    EXPECT_FALSE(accel.intersect(Ray{Vec3(0), Vec3(1, 0, 0)}, kInf, hit));  // parallel
+    EXPECT_FALSE(accel.intersect(Ray{Vec3(0), Vec3(0, 1, 0)}, kInf, hit));  // away
+    EXPECT_TRUE(accel.occluded(Ray{Vec3(0), Vec3(0, -1, 0)}, 2.0f));
+    EXPECT_FALSE(accel.occluded(Ray{Vec3(0), Vec3(0, -1, 0)}, 0.5f));
+}
+
+TEST(Accel, NearestOfPlaneAndSphereWins) {
+    Scene s = scene_with_sphere(Vec3(0, 0, 5), 1.0f);
+    s.planes.push_back(Plane{Vec3(0, 0, 2), Vec3(0, 0, 1), 0});
+    const Accel accel(s);
+    Hit hit;
+    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, kInf, hit));
+    EXPECT_NEAR(hit.t, 2.0f, 1e-6f);
+}
+
+TEST(RayOffset, MovesAlongNormalByScaleOfPosition) {
+    const Vec3 n(0, 1, 0);
+    for (float mag : {0.0f, 1e-3f, 1.0f, 1e3f, 1e5f}) {
+        const Vec3 p(mag, mag, -mag);
+        const Vec3 q = offset_ray_origin(p, n);
+        EXPECT_GT(q.y, p.y) << mag;
+        EXPECT_EQ(q.x, p.x);
+        EXPECT_EQ(q.z, p.z);
+        // A few hundred ULPs of |p|, or a tiny absolute step near the origin.
+        EXPECT_LT(q.y - p.y, std::max(1e-4f, mag * 1e-4f)) << mag;
+    }
+}
+
+}  // namespace
+}  // namespace fastrt

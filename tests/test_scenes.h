@@ -1,0 +1,46 @@
+// Small scenes built in code, so renderer tests do not depend on the loader.
+#pragma once
+
+#include "common/scene.h"
+
+namespace fastrt::testing {
+
+inline Material make_material(const char* name, Vec3 diffuse, float reflect = 0.0f,
+                              float transmit = 0.0f) {
+    Material m;
+    m.name = name;
+    m.diffuse = diffuse;
+    m.reflect = reflect;
+    m.transmit = transmit;
+    return m;
+}
+
+// A plane under a sphere and a triangle mesh, lit by one area light; small image.
+inline Scene make_soft_shadow_scene(int width = 48, int height = 36) {
+    Scene s;
+    s.width = width;
+    s.height = height;
+    s.camera.position = Vec3(0.0f, 2.0f, -6.0f);
+    s.camera.look_at = Vec3(0.0f, 0.6f, 0.0f);
+    s.camera.fov_deg = 45.0f;
+    s.background = Vec3(0.1f, 0.1f, 0.2f);
+    s.materials = {make_material("default", Vec3(0.8f)),
+                   make_material("red", Vec3(0.8f, 0.2f, 0.1f))};
+    s.materials[1].specular = Vec3(0.3f);
+    Light rect;
+    rect.type = LightType::Rect;
+    rect.corner = Vec3(-1.0f, 4.0f, -1.0f);
+    rect.edge_u = Vec3(2.0f, 0.0f, 0.0f);
+    rect.edge_v = Vec3(0.0f, 0.0f, 2.0f);
+    rect.color = Vec3(0.9f);
+    s.lights.push_back(rect);
+    s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
+    s.spheres.push_back(Sphere{Vec3(-0.6f, 1.0f, 0.0f), 0.8f, 1});
+    Mesh tri;
+    tri.positions = {Vec3(0.6f, 0.3f, -0.5f), Vec3(1.8f, 0.3f, -0.5f), Vec3(1.2f, 1.6f, 0.0f)};
+    tri.triangles = {UVec3(0, 1, 2)};
+    s.meshes.push_back(tri);
+    return s;
+}
+
+}  // namespace fastrt::testing
