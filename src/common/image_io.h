@@ -1,0 +1,71 @@
+// Reading and writing images: 8-bit sRGB PNG and 32-bit float linear OpenEXR.
+//
+// Conventions: an Image holds linear RGB floats (see common/image.h). PNG files hold
+// sRGB-encoded 8-bit values; EXR files hold the linear floats unchanged (channels R, G, B,
+// 32-bit FLOAT, ZIP compression).
+//
+// Writes are atomic at the file level: the data goes to "<path>.tmp-<pid>" in the same folder,
+// is flushed to disk, and is then renamed onto <path>. A crash never leaves a partial image under
+// the final name; on failure the temporary file is removed. Consequences of the rename: a
+// symlink at <path> is replaced by a regular file (not written through), and a device, FIFO or
+// socket at <path> (/dev/null, /dev/stdout) is refused. Two threads of one process must not write
+// the same path at the same time (they would share the temporary name).
+//
+// Every failure throws ImageIoError with a one-line message that starts with the file name, e.g.
+// "out/x.png: cannot write (Permission denied)".
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "common/image.h"
+
+namespace fastrt {
+
+class ImageIoError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// Exact sRGB transfer functions (IEC 61966-2-1). linear_to_srgb clamps its input to [0, 1]
+// first and maps NaN to 0; srgb_to_linear applies the curve as is (meant for [0, 1]).
+float linear_to_srgb(float linear);
+float srgb_to_linear(float srgb);
+
+// Clamp to [0, 1], sRGB-encode, round to the nearest of 0..255. Non-finite values (NaN and
+// +-infinity) give 0, so one bad pixel shows up black instead of crashing or saturating.
+std::uint8_t to_srgb8(float linear);
+
+// 8-bit sRGB RGB PNG (with an sRGB chunk). Non-finite values are written as 0.
+void write_png(const Image& image, const std::string& path);
+
+// Linear float RGB OpenEXR: channels R, G, B as 32-bit FLOAT, bit-exact.
+void write_exr(const Image& image, const std::string& path);
+
+// Dispatch on the extension, case-insensitive: ".png" or ".exr". Any other extension throws
+// "<path>: unknown image format (expected .png or .exr)".
+void write_image(const Image& image, const std::string& path);
+
+// True when write_image / read_image understand the extension of path (.png or .exr, any case).
+bool is_supported_image_path(const std::string& path);
+
+// Call before a long render so that a bad output path fails in the first second. Throws
+// ImageIoError if path is empty, names a directory or a device/FIFO/socket, if its folder does not
+// exist or is not a folder, or if a probe file cannot be created in that folder (the probe is
+// "<path>.probe-<pid>", removed at once). Never creates, opens or truncates path itself. Does not
+// look at the extension: see is_supported_image_path.
+void check_output_writable(const std::string& path);
+
+// Any PNG (grey, palette, 16-bit, with alpha...) converted by libpng to 8-bit sRGB RGB and
+// decoded to linear floats. Alpha is composited onto black.
+Image read_png(const std::string& path);
+
+// The R, G and B channels of an OpenEXR file as floats (half and uint channels converted);
+// channels that are missing read as 0. The data window becomes the image; its origin is dropped.
+Image read_exr(const std::string& path);
+
+// Dispatch on the extension like write_image.
+Image read_image(const std::string& path);
+
+}  // namespace fastrt
