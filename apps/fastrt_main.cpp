@@ -1,7 +1,9 @@
 // fastrt: render a scene on this machine's cores (no MPI).
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -42,6 +44,12 @@ void write_text_atomically(const std::string& path, const std::string& text) {
     }
 }
 
+void require_extension(const std::string& path, const char* ext) {
+    std::string got = std::filesystem::path(path).extension().string();
+    for (char& c : got) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (got != ext) throw ImageIoError(path + ": unsupported output format (expected " + ext + ")");
+}
+
 int run(const CliOptions& opt) {
     const auto t_start = std::chrono::steady_clock::now();
     Scene scene = opt.scene_path.empty() ? load_default_scene() : load_scene_file(opt.scene_path);
@@ -50,6 +58,9 @@ int run(const CliOptions& opt) {
 
     // Refuse unwritable outputs before spending time on the render.
     const std::string png_path = output_png_path(opt);
+    require_extension(png_path, ".png");
+    if (!opt.heatmap_path.empty()) require_extension(opt.heatmap_path, ".png");
+    if (!opt.exr_path.empty()) require_extension(opt.exr_path, ".exr");
     check_output_writable(png_path);
     for (const std::string* p : {&opt.exr_path, &opt.stats_path, &opt.heatmap_path}) {
         if (!p->empty()) check_output_writable(*p);

@@ -1,0 +1,169 @@
+// The fastrt program as a user runs it: outputs, overrides, exit codes and error lines.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "common/image_io.h"
+
+namespace fastrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+    int exit_code = -1;
+    std::string output;  // stdout and stderr together
+};
+
+CliResult run_fastrt(const std::string& args) {
+    const std::string cmd = std::string(FASTRT_BINARY) + " " + args + " 2>&1";
+    CliResult r;
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (pipe == nullptr) return r;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+    const int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("fastrt_cli_" + std::to_string(::getpid()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    std::string write(const std::string& name, const std::string& text) const {
+        std::ofstream(path(name)) << text;
+        return path(name);
+    }
+    fs::path dir_;
+};
+
+int line_count(const std::string& s) {
+    int lines = 0;
+    for (char c : s) lines += c == '\n';
+    return lines;
+}
+
+TEST_F(Cli, DefaultSceneRendersAndSaysWhereItWrote) {
+    const std::string out = path("d.png");
+    const CliResult r = run_fastrt("--width 64 --height 48 -o " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("wrote " + out), std::string::npos) << r.output;
+    const Image img = read_png(out);
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 48);
+}
+
+TEST_F(Cli, ThreadCountAndTileRowsDoNotChangeTheBits) {
+    const std::string a = path("a.exr"), b = path("b.exr"), c = path("c.exr");
+    const std::string common = "--width 80 --height 60 -q -o " + path("x.png");
+    ASSERT_EQ(run_fastrt(common + " --threads 1 --exr " + a).exit_code, 0);
+    ASSERT_EQ(run_fastrt(common + " --threads 2 --exr " + b).exit_code, 0);
+    ASSERT_EQ(run_fastrt(common + " --threads 2 --tile-rows 7 --exr " + c).exit_code, 0);
+    const Image ia = read_exr(a), ib = read_exr(b), ic = read_exr(c);
+    ASSERT_EQ(ia.pixels.size(), ib.pixels.size());
+    EXPECT_EQ(std::memcmp(ia.pixels.data(), ib.pixels.data(), ia.pixels.size() * sizeof(Vec3)), 0);
+    EXPECT_EQ(std::memcmp(ia.pixels.data(), ic.pixels.data(), ia.pixels.size() * sizeof(Vec3)), 0);
+}
+
+TEST_F(Cli, StatsReportRaysByKindAndNaiveCountsMatch) {
+    const std::string stats = path("s.json");
+    const CliResult r = run_fastrt("--width 40 --height 30 -q --sampling naive --spp 4 --threads 2 "
+                                   "--stats " + stats + " -o " + path("n.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(r.output.empty()) << "--quiet printed: " << r.output;
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["rays"]["camera"].get<long>(), 40 * 30 * 4);
+    EXPECT_EQ(j["rays"]["corner"].get<long>(), 0);
+    EXPECT_GT(j["rays"]["shadow"].get<long>(), 0);
+    EXPECT_EQ(j["threads"].get<int>(), 2);
+    EXPECT_FALSE(j["settings"]["adaptive_aa"].get<bool>());
+    EXPECT_GT(j["wall_seconds"].get<double>(), 0.0);
+}
+
+TEST_F(Cli, AdaptiveAaOnlyRowIsOneCommand) {
+    const std::string stats = path("s.json");
+    ASSERT_EQ(run_fastrt("--width 40 --height 30 -q --sampling naive --adaptive-aa on --stats " +
+                         stats + " -o " + path("n.png"))
+                  .exit_code,
+              0);
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_TRUE(j["settings"]["adaptive_aa"].get<bool>());
+    EXPECT_FALSE(j["settings"]["adaptive_shadows"].get<bool>());
+    EXPECT_EQ(j["rays"]["corner"].get<long>(), 41 * 31);
+}
+
+TEST_F(Cli, HeatmapAndExrAreWritten) {
+    const std::string heat = path("h.png"), exr = path("f.exr");
+    ASSERT_EQ(run_fastrt("--width 32 --height 24 -q --heatmap " + heat + " --exr " + exr +
+                         " -o " + path("i.png"))
+                  .exit_code,
+              0);
+    EXPECT_EQ(read_png(heat).width, 32);
+    EXPECT_EQ(read_exr(exr).height, 24);
+}
+
+TEST_F(Cli, BadSceneIsOneLineExitTwoAndNoOutput) {
+    const std::string scene =
+        write("bad.json", "{\n  \"objects\": [\n    {\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": -1}\n  ]\n}\n");
+    const std::string out = path("never.png");
+    const CliResult r = run_fastrt(scene + " -o " + out);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.output, scene + ": objects[0].radius: must be > 0, got -1\n");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, SyntaxErrorNamesLineAndColumn) {
+    const std::string scene = write("syntax.json", "{\n  \"image\": {\"width\": 10,}\n}\n");
+    const CliResult r = run_fastrt(scene + " -o " + path("never.png"));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.output.rfind(scene + ":2:", 0), 0u) << r.output;
+    EXPECT_EQ(line_count(r.output), 1) << r.output;
+    EXPECT_FALSE(fs::exists(path("never.png")));
+}
+
+TEST_F(Cli, MissingSceneFileIsBadInput) {
+    const CliResult r = run_fastrt(path("nope.json") + " -o " + path("never.png"));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(line_count(r.output), 1) << r.output;
+    EXPECT_NE(r.output.find("nope.json"), std::string::npos);
+}
+
+TEST_F(Cli, UnwritableOutputIsReportedBeforeRendering) {
+    // A full-size render would take seconds; the error must come first and fast.
+    const CliResult r = run_fastrt("-o " + path("no/such/folder/out.png"));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(line_count(r.output), 1) << r.output;
+    EXPECT_NE(r.output.find("no/such/folder/out.png"), std::string::npos) << r.output;
+    const CliResult s = run_fastrt("-q -o " + path("ok.png") + " --stats " + path("x/y.json"));
+    EXPECT_EQ(s.exit_code, 2);
+    EXPECT_FALSE(fs::exists(path("ok.png")));
+}
+
+TEST_F(Cli, OutOfRangeOptionsAreRejected) {
+    EXPECT_EQ(run_fastrt("--spp 0").exit_code, 2);
+    EXPECT_EQ(run_fastrt("--sampling sometimes").exit_code, 2);
+    EXPECT_EQ(run_fastrt("--width 0").exit_code, 2);
+    EXPECT_EQ(run_fastrt("--width 65536 --height 65536 -o " + path("big.png")).exit_code, 2);
+    EXPECT_FALSE(fs::exists(path("big.png")));
+}
+
+}  // namespace
+}  // namespace fastrt
