@@ -169,19 +169,28 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
     };
 
     if (plan_.adaptive_shadows) {
-        const std::array<Vec3, 4> corners = light_corners(light, sp.position);
-        bool any_in_front = false;
-        for (const Vec3& c : corners) any_in_front |= glm::dot(sp.normal, c - sp.position) > 0.0f;
-        // A parallelogram or disk wholly behind the surface cannot light it.
-        if (!any_in_front) return Vec3(0.0f);
+        // Corners behind the surface carry no light whatever their visibility, so only the
+        // corners in front vote; a light wholly behind the surface cannot light it. (Else the
+        // surface itself would "block" those corners and every point where the light crosses
+        // the horizon would look like a penumbra.)
+        int in_front = 0;
         int seen = 0;
-        for (const Vec3& c : corners) seen += visible(sp, c, stats) ? 1 : 0;
+        for (const Vec3& c : light_corners(light, sp.position)) {
+            if (glm::dot(sp.geometric_normal, c - sp.position) <= 0.0f) continue;
+            ++in_front;
+            seen += visible(sp, c, stats) ? 1 : 0;
+        }
         if (seen == 0) return Vec3(0.0f);
-        if (seen == 4) {
-            // Fully lit: average the response over the light without tracing any ray, so
-            // highlights stay smooth (the paper's Figure 3 artifact comes from corner shading).
+        if (seen == in_front) {
+            // Fully lit: average the response over the centres of the light's strata without
+            // tracing any ray. Fixed points keep lit areas free of noise (noise would make
+            // neighbouring corners differ and trigger needless refinement); n points instead
+            // of the 4 corners keep highlights from breaking into rings (the paper's Fig. 3).
             Vec3 sum(0.0f);
-            for (int k = 0; k < n; ++k) sum += response(sample_point(k));
+            for (int k = 0; k < n; ++k) {
+                sum += response(
+                    sample_light_point(light, sp.position, stratified_sample(k, n, 0.5f, 0.5f)));
+            }
             return light.color * sum / static_cast<float>(n);
         }
         // Mixed: the corner rays only decided that sampling is needed; they are not counted.
