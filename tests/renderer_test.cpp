@@ -265,6 +265,42 @@ TEST(Renderer, ImageIsFiniteAndNonNegative) {
     }
 }
 
+// With only ambient light, a clear sphere of index 1 bends nothing and reflects nothing
+// (Fresnel is 0 at matched indices), so it must be invisible.
+TEST(Renderer, IndexMatchedGlassIsInvisible) {
+    Scene without = make_soft_shadow_scene(40, 30);
+    without.lights.clear();
+    without.meshes.clear();
+    without.spheres.clear();
+    without.ambient = Vec3(0.7f);
+    Scene with = without;
+    with.materials.push_back(make_material("clear", Vec3(0.5f), 0.0f, 1.0f));
+    with.materials.back().ior = 1.0f;
+    with.spheres.push_back(Sphere{Vec3(0.0f, 1.0f, 0.0f), 0.9f, 2});
+    const Render a = render(without, RenderSettings{}, 2, 30);
+    const Render b = render(with, RenderSettings{}, 2, 30);
+    EXPECT_GT(b.stats.secondary, 0u);
+    EXPECT_LT(compare_linear(b.image, a.image).rmse, 1e-3);
+}
+
+// A glass sphere with total internal reflection and a deep mirror pair: finite, and bounded.
+TEST(Renderer, GlassAndFacingMirrorsStayFiniteAndBounded) {
+    Scene s = make_soft_shadow_scene(32, 24);
+    s.materials.push_back(make_material("glass", Vec3(0.1f), 0.0f, 1.0f));
+    s.materials.back().ior = 2.4f;
+    s.materials.push_back(make_material("mirror", Vec3(0.0f), 1.0f));
+    s.spheres[0].material = 2;
+    s.planes.push_back(Plane{Vec3(0, 0, 3), Vec3(0, 0, 1), 3});
+    s.planes.push_back(Plane{Vec3(0, 0, -8), Vec3(0, 0, 1), 3});
+    RenderSettings deep;
+    deep.max_depth = 64;
+    const Render r = render(s, deep, 2, 24);
+    for (const Vec3& p : r.image.pixels) ASSERT_TRUE(all_finite(p));
+    // Perfect mirrors never lose weight, so the depth bound must stop each path at 64.
+    EXPECT_LE(r.stats.secondary, 64u * 2u * r.stats.primary() * 4u);
+    EXPECT_GT(r.stats.secondary, r.stats.primary());
+}
+
 TEST(CameraModel, CentreRayLooksAtTargetAndEdgesAreSymmetric) {
     Camera cam;
     cam.position = Vec3(1, 2, 3);
