@@ -43,6 +43,13 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
         ->check(CLI::Range(0.0f, 1.0f));
     app.add_option("--max-depth", o.max_depth, "Reflection/refraction bounces")->check(CLI::Range(0, 64));
     app.add_option("--seed", o.seed, "Seed of the counter-based random numbers");
+    app.add_option("--checkpoint", o.checkpoint_path,
+                   "Append every finished tile to this file, so an interrupted render can resume");
+    app.add_flag("--resume", o.resume,
+                 "Render only the tiles the --checkpoint file lacks (a missing file starts afresh)");
+    app.add_option("--preview-every", o.preview_every_seconds,
+                   "Rewrite <output>.preview.png with the tiles done so far every SECONDS")
+        ->check(CLI::NonNegativeNumber);
     app.add_flag("-v,--verbose", o.verbose, "Print the scene plan and settings");
     app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
 }
@@ -77,13 +84,25 @@ std::string output_png_path(const CliOptions& o) {
     return std::filesystem::path(o.scene_path).stem().string() + ".png";
 }
 
-int resolve_thread_count(const CliOptions& o) {
-    if (o.threads > 0) return o.threads;
+int affinity_cpu_count() {
     cpu_set_t set;
     CPU_ZERO(&set);
     if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
     const unsigned hw = std::thread::hardware_concurrency();
     return hw > 0 ? static_cast<int>(hw) : 1;
+}
+
+int resolve_thread_count(const CliOptions& o) {
+    return o.threads > 0 ? o.threads : affinity_cpu_count();
+}
+
+std::string preview_png_path(const CliOptions& o) {
+    std::string out = output_png_path(o);
+    const std::string ext = ".png";
+    if (out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0) {
+        out.resize(out.size() - ext.size());
+    }
+    return out + ".preview.png";
 }
 
 }  // namespace fastrt

@@ -26,6 +26,11 @@ struct CliOptions {
     bool verbose = false;
     bool quiet = false;
 
+    // Resumable rendering (design invariant 6).
+    std::string checkpoint_path;       // append each finished tile here
+    bool resume = false;               // render only the tiles the checkpoint lacks
+    double preview_every_seconds = 0;  // rewrite <output>.preview.png this often (0: never)
+
     // Sampling overrides; unset means "as the scene says".
     std::string sampling;  // "naive" | "adaptive"
     std::string adaptive_aa;       // "on" | "off"
@@ -52,5 +57,11 @@ std::string output_png_path(const CliOptions& options);
 
 // Threads to use: --threads, else the CPUs in this process's affinity mask.
 int resolve_thread_count(const CliOptions& options);
+
+// CPUs in this process's affinity mask (what the OS lets it run on).
+int affinity_cpu_count();
+
+// Where previews go: the output PNG's name with ".preview.png" for ".png".
+std::string preview_png_path(const CliOptions& options);
 
 }  // namespace fastrt

@@ -1,0 +1,45 @@
+// What fastrt and fastrt-mpi share around the render itself: loading and checking the job
+// before any pixel is traced, and writing the results after.
+#pragma once
+
+#include <string>
+
+#include "cli_options.h"
+#include "common/film.h"
+#include "common/scene.h"
+#include "master/frame_job.h"
+#include "run_report.h"
+
+namespace fastrt {
+
+// Exit codes of both programs.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;      // internal error
+inline constexpr int kExitBadInput = 2;     // scene, options, output paths, checkpoint
+inline constexpr int kExitInterrupted = 3;  // signal: checkpoint flushed, resumable
+
+struct PreparedRender {
+    Scene scene;  // validated; size overrides applied; `settings` are the effective settings
+    std::string scene_name;
+    std::string png_path;
+};
+
+// Loads the scene (or the default), applies the command line, and checks every output path
+// (image, float image, stats, heat map, checkpoint) before rendering. Throws SceneError,
+// ImageIoError or std::invalid_argument with a one-line message.
+PreparedRender prepare_render(const CliOptions& options);
+
+// The FrameJob options the command line asks for; `tile_rows` is the default band height
+// when --tile-rows is not given.
+FrameJobOptions frame_job_options(const CliOptions& options, int default_tile_rows);
+
+// PNG, then the optional EXR and heat map.
+void write_images(const CliOptions& options, const PreparedRender& job, const Film& film);
+
+// Writes text to `path` through a temporary file and a rename.
+void write_text_file(const std::string& path, const std::string& text);
+
+// Prints `what` of an exception as the one error line and returns the exit code for it.
+int report_error(const char* program, const std::exception& e);
+
+}  // namespace fastrt

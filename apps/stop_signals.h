@@ -1,0 +1,15 @@
+// SIGTERM, SIGINT and SIGUSR1 (what SLURM sends before a time limit) ask for a clean stop:
+// the handler only records the signal; the render loops check it between tiles.
+#pragma once
+
+namespace fastrt {
+
+void install_stop_signal_handlers();
+
+// The signal that asked for a stop, or 0.
+int stop_signal();
+
+// "SIGTERM" etc.
+const char* signal_name(int signal);
+
+}  // namespace fastrt

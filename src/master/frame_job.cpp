@@ -1,0 +1,84 @@
+#include "master/frame_job.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "common/image_io.h"
+
+namespace fastrt {
+namespace {
+
+std::vector<Tile> resume_from(const std::string& path, std::uint64_t fingerprint, int width,
+                              int height, const std::string& build_id, int tile_rows, Film& film,
+                              std::vector<Tile>& done, std::uint64_t& valid_bytes) {
+    const CheckpointContents contents = read_checkpoint(path);
+    check_checkpoint_matches(contents, path, fingerprint, width, height, build_id);
+    for (const TileResult& r : contents.tiles) {
+        film.add_tile(r);
+        done.push_back(r.tile);
+    }
+    valid_bytes = contents.valid_bytes;
+    return tiles_for_missing_rows(width, height, tile_rows, done);
+}
+
+}  // namespace
+
+FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string build_id,
+                   FrameJobOptions options)
+    : options_(std::move(options)),
+      film_(width, height),
+      progress_(static_cast<std::uint64_t>(width) * height, "pixels", options_.progress) {
+    const bool have_file =
+        !options_.checkpoint_path.empty() && std::filesystem::exists(options_.checkpoint_path);
+    if (options_.resume && have_file) {
+        std::vector<Tile> done;
+        std::uint64_t valid_bytes = 0;
+        todo_ = resume_from(options_.checkpoint_path, fingerprint, width, height, build_id,
+                            options_.tile_rows, film_, done, valid_bytes);
+        resumed_tiles_ = done.size();
+        checkpoint_.emplace(CheckpointWriter::resume(options_.checkpoint_path, valid_bytes));
+        std::uint64_t resumed_pixels = 0;
+        for (const Tile& t : done) resumed_pixels += t.pixel_count();
+        progress_.advance(resumed_pixels);
+        return;
+    }
+    todo_ = make_row_tiles(width, height, options_.tile_rows);
+    if (!options_.checkpoint_path.empty()) {
+        checkpoint_.emplace(CheckpointWriter::create(options_.checkpoint_path, fingerprint, width,
+                                                     height, build_id));
+    }
+}
+
+void FrameJob::accept(const TileResult& result) {
+    film_.add_tile(result);
+    rays_ += result.stats;
+    ++done_tiles_;
+    if (checkpoint_) checkpoint_->append(result);
+    progress_.advance(result.tile.pixel_count(), result.stats.total());
+    if (options_.preview_every_seconds > 0.0 && !options_.preview_path.empty()) {
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - last_preview_).count() >=
+            options_.preview_every_seconds) {
+            last_preview_ = now;
+            write_preview();
+        }
+    }
+}
+
+void FrameJob::write_preview() {
+    if (options_.preview_path.empty()) return;
+    try {
+        write_png(film_.image(), options_.preview_path);
+    } catch (const ImageIoError& e) {
+        // A preview is a convenience: report it and keep rendering.
+        std::fprintf(stderr, "\nfastrt: warning: %s\n", e.what());
+    }
+}
+
+void FrameJob::flush_for_interruption() {
+    progress_.finish();
+    if (checkpoint_) checkpoint_->sync();
+    write_preview();
+}
+
+}  // namespace fastrt

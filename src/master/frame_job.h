@@ -1,0 +1,68 @@
+// One frame being assembled on the master: the film, the checkpoint it appends to, the
+// preview it rewrites, the progress it shows. Knows nothing of MPI or threads: the MPI master
+// loop and the single-process loop both feed it finished tiles.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/checkpoint.h"
+#include "common/film.h"
+#include "common/tile.h"
+#include "master/progress_bar.h"
+
+namespace fastrt {
+
+struct FrameJobOptions {
+    int tile_rows = 16;               // band height of the tiles still to render
+    std::string checkpoint_path;      // empty: no checkpoint
+    bool resume = false;              // continue checkpoint_path (a missing file starts afresh)
+    std::string preview_path;         // where previews go (empty: none)
+    double preview_every_seconds = 0.0;  // 0: only on interruption
+    bool progress = true;             // progress bar on stderr (when it is a terminal)
+};
+
+class FrameJob {
+public:
+    // Reads and checks the checkpoint when resuming; throws CheckpointError on a mismatch.
+    FrameJob(int width, int height, std::uint64_t fingerprint, std::string build_id,
+             FrameJobOptions options);
+
+    // The tiles still to render: all of them, or the rows a resumed checkpoint lacks.
+    const std::vector<Tile>& todo() const { return todo_; }
+    std::size_t resumed_tiles() const { return resumed_tiles_; }
+
+    // Stores a finished tile (the first copy of it): film, checkpoint, progress, and the
+    // preview when one is due.
+    void accept(const TileResult& result);
+
+    // Makes the checkpoint durable and writes the preview of what is done (on interruption).
+    void flush_for_interruption();
+
+    // Closes the progress bar line.
+    void finish_progress() { progress_.finish(); }
+
+    const Film& film() const { return film_; }
+    const RayStats& rays() const { return rays_; }  // of the tiles rendered in this run
+    std::size_t done_tiles() const { return done_tiles_; }
+    const FrameJobOptions& options() const { return options_; }
+
+private:
+    void write_preview();
+
+    FrameJobOptions options_;
+    Film film_;
+    std::vector<Tile> todo_;
+    std::size_t resumed_tiles_ = 0;
+    std::size_t done_tiles_ = 0;
+    RayStats rays_;
+    std::optional<CheckpointWriter> checkpoint_;
+    ProgressBar progress_;
+    std::chrono::steady_clock::time_point last_preview_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace fastrt
