@@ -13,4 +13,39 @@ std::vector<Tile> make_row_tiles(int width, int height, int rows) {
     return tiles;
 }
 
+std::vector<std::uint8_t> rows_covered(int height, const std::vector<Tile>& tiles) {
+    std::vector<std::uint8_t> covered(static_cast<std::size_t>(std::max(0, height)), 0);
+    for (const Tile& t : tiles) {
+        const int begin = std::max(0, t.y0);
+        const int end = static_cast<int>(
+            std::min<long long>(height, static_cast<long long>(t.y0) + std::max(0, t.height)));
+        for (int y = begin; y < end; ++y) covered[static_cast<std::size_t>(y)] = 1;
+    }
+    return covered;
+}
+
+std::vector<Tile> tiles_for_missing_rows(int width, int height, int rows,
+                                         const std::vector<Tile>& done) {
+    std::vector<Tile> full_width;
+    for (const Tile& t : done) {
+        if (t.x0 <= 0 && static_cast<long long>(t.x0) + t.width >= width) full_width.push_back(t);
+    }
+    const std::vector<std::uint8_t> covered = rows_covered(height, full_width);
+    const int band = std::max(1, rows);
+    std::vector<Tile> tiles;
+    int y = 0;
+    while (y < height) {
+        if (covered[static_cast<std::size_t>(y)]) {
+            ++y;
+            continue;
+        }
+        // A run of missing rows, cut into bands.
+        int end = y;
+        while (end < height && !covered[static_cast<std::size_t>(end)] && end - y < band) ++end;
+        tiles.push_back(Tile{0, y, width, end - y});
+        y = end;
+    }
+    return tiles;
+}
+
 }  // namespace fastrt

@@ -23,6 +23,17 @@ struct Tile {
 // Scanline bands of `rows` rows covering a width x height image, top to bottom.
 std::vector<Tile> make_row_tiles(int width, int height, int rows);
 
+// One byte per image row, 1 where some tile covers that row (tiles are clipped to the image).
+std::vector<std::uint8_t> rows_covered(int height, const std::vector<Tile>& tiles);
+
+// Scanline bands of at most `rows` rows covering exactly the rows that no tile of `done` covers,
+// top to bottom: what a resumed render still has to do. `done` comes from a checkpoint and may
+// use another band height; only tiles spanning the full width count as covering their rows, so
+// a stray partial tile is rendered again rather than leaving a hole. With nothing done this is
+// make_row_tiles(width, height, rows).
+std::vector<Tile> tiles_for_missing_rows(int width, int height, int rows,
+                                         const std::vector<Tile>& done);
+
 // What rendering a tile produces: linear RGB pixels and a refinement mask, both row-major
 // within the tile.
 struct TileResult {

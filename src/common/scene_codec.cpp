@@ -1,0 +1,389 @@
+#include "common/scene_codec.h"
+
+#include <cstring>
+#include <limits>
+
+#include "common/hash.h"
+
+namespace fastrt {
+
+// Tripwires: a field added to one of these structs must be added to the codec (and so to the
+// fingerprint), or a resumed render could silently mix images made with different settings.
+// The sizes are those of the x86-64 and AArch64 ABIs.
+static_assert(sizeof(RenderSettings) == 32, "RenderSettings changed: update scene_codec.cpp");
+static_assert(sizeof(Camera) == 40, "Camera changed: update scene_codec.cpp");
+static_assert(sizeof(Light) == 80, "Light changed: update scene_codec.cpp");
+static_assert(sizeof(Sphere) == 20, "Sphere changed: update scene_codec.cpp");
+static_assert(sizeof(Plane) == 28, "Plane changed: update scene_codec.cpp");
+
+namespace {
+
+constexpr char kMagic[4] = {'F', 'R', 'T', 'S'};
+
+// Smallest encoded size of each element, for the count checks in decode_scene.
+constexpr std::size_t kVec3Bytes = 12;
+constexpr std::size_t kMaterialMinBytes = 4 + 2 * kVec3Bytes + 4 * 4;
+constexpr std::size_t kLightBytes = 1 + 6 * kVec3Bytes + 4;
+constexpr std::size_t kSphereBytes = kVec3Bytes + 4 + 4;
+constexpr std::size_t kPlaneBytes = 2 * kVec3Bytes + 4;
+constexpr std::size_t kMeshMinBytes = 3 * 4 + 4;
+
+void write_settings(ByteWriter& w, const RenderSettings& s) {
+    w.boolean(s.adaptive_aa);
+    w.boolean(s.adaptive_shadows);
+    w.i32(s.aa_samples);
+    w.f32(s.aa_threshold);
+    w.i32(s.shadow_samples);
+    w.i32(s.max_depth);
+    w.u64(s.seed);
+}
+
+RenderSettings read_settings(ByteReader& r) {
+    RenderSettings s;
+    s.adaptive_aa = r.boolean();
+    s.adaptive_shadows = r.boolean();
+    s.aa_samples = r.i32();
+    s.aa_threshold = r.f32();
+    s.shadow_samples = r.i32();
+    s.max_depth = r.i32();
+    s.seed = r.u64();
+    return s;
+}
+
+std::uint32_t read_material_index(ByteReader& r, std::size_t material_count) {
+    const std::uint32_t m = r.u32();
+    if (m >= material_count) {
+        r.fail("material index " + std::to_string(m) + " out of range (" +
+               std::to_string(material_count) + " materials)");
+    }
+    return m;
+}
+
+}  // namespace
+
+// ---- ByteWriter ----
+
+void ByteWriter::u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+
+void ByteWriter::u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+
+void ByteWriter::f32(float v) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &v, sizeof bits);  // the IEEE bits, never a printed decimal
+    u32(bits);
+}
+
+void ByteWriter::vec3(Vec3 v) {
+    f32(v.x);
+    f32(v.y);
+    f32(v.z);
+}
+
+void ByteWriter::uvec3(UVec3 v) {
+    u32(v.x);
+    u32(v.y);
+    u32(v.z);
+}
+
+void ByteWriter::string(std::string_view s) {
+    count(s.size(), "string length");
+    raw(s.data(), s.size());
+}
+
+void ByteWriter::count(std::size_t n, const char* what) {
+    if (n > std::numeric_limits<std::uint32_t>::max()) {
+        throw SceneCodecError(std::string("scene codec: ") + what + " " + std::to_string(n) +
+                              " does not fit the format's 32-bit count");
+    }
+    u32(static_cast<std::uint32_t>(n));
+}
+
+void ByteWriter::raw(const void* data, std::size_t size) {
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    bytes_.insert(bytes_.end(), p, p + size);
+}
+
+// ---- ByteReader ----
+
+void ByteReader::fail(const std::string& what) const {
+    std::string msg = "scene data: " + what + " at byte " + std::to_string(offset_) + " of " +
+                      std::to_string(size_);
+    if (!context_.empty()) msg += " (in " + context_ + ")";
+    throw SceneCodecError(msg);
+}
+
+const std::uint8_t* ByteReader::take(std::size_t n) {
+    if (n > remaining()) {
+        fail("truncated: need " + std::to_string(n) + " bytes, " + std::to_string(remaining()) +
+             " left");
+    }
+    const std::uint8_t* p = data_ + offset_;
+    offset_ += n;
+    return p;
+}
+
+std::uint8_t ByteReader::u8() {
+    return *take(1);
+}
+
+std::uint32_t ByteReader::u32() {
+    const std::uint8_t* p = take(4);
+    std::uint32_t v = 0;
+    for (int i = 3; i >= 0; --i) v = (v << 8) | p[i];
+    return v;
+}
+
+std::uint64_t ByteReader::u64() {
+    const std::uint8_t* p = take(8);
+    std::uint64_t v = 0;
+    for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
+    return v;
+}
+
+float ByteReader::f32() {
+    const std::uint32_t bits = u32();
+    float v;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+}
+
+Vec3 ByteReader::vec3() {
+    const float x = f32();
+    const float y = f32();
+    const float z = f32();
+    return Vec3(x, y, z);
+}
+
+UVec3 ByteReader::uvec3() {
+    const std::uint32_t x = u32();
+    const std::uint32_t y = u32();
+    const std::uint32_t z = u32();
+    return UVec3(x, y, z);
+}
+
+bool ByteReader::boolean() {
+    const std::uint8_t b = u8();
+    if (b > 1) {
+        --offset_;
+        fail("invalid boolean byte " + std::to_string(b));
+    }
+    return b == 1;
+}
+
+std::string ByteReader::string() {
+    const std::size_t n = count(1);
+    const std::uint8_t* p = take(n);
+    return std::string(reinterpret_cast<const char*>(p), n);
+}
+
+std::size_t ByteReader::count(std::size_t min_element_bytes) {
+    const std::size_t n = u32();
+    const std::size_t left = remaining();
+    if (n > left / min_element_bytes) {
+        offset_ -= 4;  // report the place of the count itself
+        fail("count " + std::to_string(n) + " is larger than the " + std::to_string(left) +
+             " remaining bytes can hold");
+    }
+    return n;
+}
+
+const std::uint8_t* ByteReader::raw(std::size_t n) {
+    return take(n);
+}
+
+// ---- the scene ----
+
+std::vector<std::uint8_t> encode_scene(const Scene& scene) {
+    ByteWriter w;
+    w.raw(kMagic, sizeof kMagic);
+    w.u32(kSceneCodecVersion);
+
+    w.i32(scene.width);
+    w.i32(scene.height);
+    w.vec3(scene.camera.position);
+    w.vec3(scene.camera.look_at);
+    w.vec3(scene.camera.up);
+    w.f32(scene.camera.fov_deg);
+    w.vec3(scene.background);
+    w.vec3(scene.ambient);
+    write_settings(w, scene.settings);
+
+    w.count(scene.materials.size(), "material count");
+    for (const Material& m : scene.materials) {
+        w.string(m.name);
+        w.vec3(m.diffuse);
+        w.vec3(m.specular);
+        w.f32(m.shininess);
+        w.f32(m.reflect);
+        w.f32(m.transmit);
+        w.f32(m.ior);
+    }
+
+    w.count(scene.lights.size(), "light count");
+    for (const Light& l : scene.lights) {
+        w.u8(static_cast<std::uint8_t>(l.type));
+        w.vec3(l.color);
+        w.vec3(l.position);
+        w.vec3(l.direction);
+        w.vec3(l.corner);
+        w.vec3(l.edge_u);
+        w.vec3(l.edge_v);
+        w.f32(l.radius);
+    }
+
+    w.count(scene.spheres.size(), "sphere count");
+    for (const Sphere& s : scene.spheres) {
+        w.vec3(s.center);
+        w.f32(s.radius);
+        w.u32(s.material);
+    }
+
+    w.count(scene.planes.size(), "plane count");
+    for (const Plane& p : scene.planes) {
+        w.vec3(p.point);
+        w.vec3(p.normal);
+        w.u32(p.material);
+    }
+
+    w.count(scene.meshes.size(), "mesh count");
+    for (const Mesh& m : scene.meshes) {
+        w.count(m.positions.size(), "mesh position count");
+        for (const Vec3& v : m.positions) w.vec3(v);
+        w.count(m.triangles.size(), "mesh triangle count");
+        for (const UVec3& t : m.triangles) w.uvec3(t);
+        w.count(m.normals.size(), "mesh normal count");
+        for (const Vec3& n : m.normals) w.vec3(n);
+        w.u32(m.material);
+    }
+    return w.take();
+}
+
+Scene decode_scene(const std::uint8_t* data, std::size_t size) {
+    ByteReader r(data, size);
+    r.set_context("header");
+    if (std::memcmp(r.raw(sizeof kMagic), kMagic, sizeof kMagic) != 0) {
+        throw SceneCodecError("scene data: bad magic (not an encoded fastrt scene)");
+    }
+    const std::uint32_t version = r.u32();
+    if (version != kSceneCodecVersion) {
+        throw SceneCodecError("scene data: format version " + std::to_string(version) +
+                              ", this build reads version " + std::to_string(kSceneCodecVersion) +
+                              " (all ranks must run the same build)");
+    }
+
+    Scene scene;
+    r.set_context("image, camera and settings");
+    scene.width = r.i32();
+    scene.height = r.i32();
+    if (scene.width <= 0 || scene.height <= 0) {
+        r.fail("invalid image size " + std::to_string(scene.width) + "x" +
+               std::to_string(scene.height));
+    }
+    scene.camera.position = r.vec3();
+    scene.camera.look_at = r.vec3();
+    scene.camera.up = r.vec3();
+    scene.camera.fov_deg = r.f32();
+    scene.background = r.vec3();
+    scene.ambient = r.vec3();
+    scene.settings = read_settings(r);
+
+    r.set_context("materials");
+    scene.materials.resize(r.count(kMaterialMinBytes));
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        r.set_context("materials[" + std::to_string(i) + "]");
+        Material& m = scene.materials[i];
+        m.name = r.string();
+        m.diffuse = r.vec3();
+        m.specular = r.vec3();
+        m.shininess = r.f32();
+        m.reflect = r.f32();
+        m.transmit = r.f32();
+        m.ior = r.f32();
+    }
+    const std::size_t material_count = scene.materials.size();
+
+    r.set_context("lights");
+    scene.lights.resize(r.count(kLightBytes));
+    for (Light& l : scene.lights) {
+        const std::uint8_t type = r.u8();
+        if (type > static_cast<std::uint8_t>(LightType::Sphere)) {
+            r.fail("invalid light type " + std::to_string(type));
+        }
+        l.type = static_cast<LightType>(type);
+        l.color = r.vec3();
+        l.position = r.vec3();
+        l.direction = r.vec3();
+        l.corner = r.vec3();
+        l.edge_u = r.vec3();
+        l.edge_v = r.vec3();
+        l.radius = r.f32();
+    }
+
+    r.set_context("spheres");
+    scene.spheres.resize(r.count(kSphereBytes));
+    for (Sphere& s : scene.spheres) {
+        s.center = r.vec3();
+        s.radius = r.f32();
+        s.material = read_material_index(r, material_count);
+    }
+
+    r.set_context("planes");
+    scene.planes.resize(r.count(kPlaneBytes));
+    for (Plane& p : scene.planes) {
+        p.point = r.vec3();
+        p.normal = r.vec3();
+        p.material = read_material_index(r, material_count);
+    }
+
+    r.set_context("meshes");
+    scene.meshes.resize(r.count(kMeshMinBytes));
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+        r.set_context("meshes[" + std::to_string(i) + "]");
+        Mesh& m = scene.meshes[i];
+        m.positions.resize(r.count(kVec3Bytes));
+        for (Vec3& v : m.positions) v = r.vec3();
+        m.triangles.resize(r.count(kVec3Bytes));
+        for (UVec3& t : m.triangles) {
+            t = r.uvec3();
+            if (t.x >= m.positions.size() || t.y >= m.positions.size() ||
+                t.z >= m.positions.size()) {
+                r.fail("triangle index out of range (" + std::to_string(m.positions.size()) +
+                       " positions)");
+            }
+        }
+        const std::size_t normal_count = r.count(kVec3Bytes);
+        if (normal_count != 0 && normal_count != m.positions.size()) {
+            r.fail(std::to_string(normal_count) + " normals for " +
+                   std::to_string(m.positions.size()) + " positions");
+        }
+        m.normals.resize(normal_count);
+        for (Vec3& n : m.normals) n = r.vec3();
+        m.material = read_material_index(r, material_count);
+    }
+
+    r.set_context("");
+    if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " trailing bytes");
+    return scene;
+}
+
+std::uint64_t render_fingerprint(const Scene& scene, const RenderSettings& effective_settings,
+                                 std::string_view build_id) {
+    // Hashed in two parts so a large mesh is not copied once more: the scene's bytes, then the
+    // rest keyed by that hash.
+    const std::vector<std::uint8_t> scene_bytes = encode_scene(scene);
+    const std::uint64_t scene_hash =
+        hash_bytes(scene_bytes.data(), scene_bytes.size(), 0x4652545346503031ull);  // "FRTSFP01"
+
+    ByteWriter w;
+    write_settings(w, effective_settings);
+    w.i32(scene.width);
+    w.i32(scene.height);
+    w.string(build_id);
+    return hash_bytes(w.bytes().data(), w.size(), scene_hash);
+}
+
+}  // namespace fastrt

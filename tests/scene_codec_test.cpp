@@ -1,0 +1,430 @@
+// The scene codec that carries the validated scene to workers: a bit-exact round trip of every
+// field, clean errors (never a crash) for truncated or corrupt bytes, the render fingerprint,
+// and hash_bytes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/hash.h"
+#include "common/scene_codec.h"
+
+namespace fastrt {
+namespace {
+
+std::uint32_t bits(float f) {
+    std::uint32_t b;
+    std::memcpy(&b, &f, sizeof b);
+    return b;
+}
+
+float from_bits(std::uint32_t b) {
+    float f;
+    std::memcpy(&f, &b, sizeof f);
+    return f;
+}
+
+// Floats compared by their bits, so -0.0, denormals and NaN payloads must survive too.
+#define EXPECT_FLOAT_BITS(a, b) EXPECT_EQ(bits(a), bits(b))
+#define EXPECT_VEC3_BITS(a, b)           \
+    do {                                 \
+        EXPECT_FLOAT_BITS((a).x, (b).x); \
+        EXPECT_FLOAT_BITS((a).y, (b).y); \
+        EXPECT_FLOAT_BITS((a).z, (b).z); \
+    } while (0)
+
+// Every field set to a value unlike its default, every light type, a mesh with normals and one
+// without, and floats whose bits a printed decimal would lose.
+Scene make_rich_scene() {
+    Scene s;
+    s.width = 321;
+    s.height = 123;
+    s.camera.position = Vec3(1.25f, -2.5f, 0.1f);
+    s.camera.look_at = Vec3(0.3f, 0.7f, -0.0f);
+    s.camera.up = Vec3(0.0f, 0.0f, 1.0f);
+    s.camera.fov_deg = 37.123456f;
+    s.background = Vec3(-0.0f, std::numeric_limits<float>::denorm_min(), 1e-30f);
+    s.ambient = Vec3(0.05f, 0.06f, 0.07f);
+    s.settings.adaptive_aa = false;
+    s.settings.adaptive_shadows = false;
+    s.settings.aa_samples = 25;
+    s.settings.aa_threshold = 0.0123f;
+    s.settings.shadow_samples = 16;
+    s.settings.max_depth = 7;
+    s.settings.seed = 0x123456789abcdef0ull;
+
+    Material grey;
+    grey.name = "default";
+    Material glass;
+    glass.name = "glass \xc3\xa9";  // UTF-8 passes through as bytes
+    glass.diffuse = Vec3(0.1f, 0.2f, 0.3f);
+    glass.specular = Vec3(0.4f, 0.5f, 0.6f);
+    glass.shininess = 123.0f;
+    glass.reflect = 0.1f;
+    glass.transmit = 0.9f;
+    glass.ior = 1.33f;
+    Material unnamed;
+    unnamed.name = "";
+    unnamed.diffuse = Vec3(0.9f, 0.0f, 0.4f);
+    s.materials = {grey, glass, unnamed};
+
+    Light point;
+    point.type = LightType::Point;
+    point.position = Vec3(4.0f, 8.0f, -4.0f);
+    point.color = Vec3(1.0f, 0.9f, 0.8f);
+    point.radius = from_bits(0x7fc01234u);  // unused field with a NaN payload
+    Light directional;
+    directional.type = LightType::Directional;
+    directional.direction = Vec3(0.0f, -0.8f, 0.6f);
+    directional.color = Vec3(0.2f);
+    Light rect;
+    rect.type = LightType::Rect;
+    rect.corner = Vec3(-1.0f, 5.0f, -1.0f);
+    rect.edge_u = Vec3(2.0f, 0.0f, 0.1f);
+    rect.edge_v = Vec3(0.0f, 0.1f, 2.0f);
+    rect.color = Vec3(3.0f, 2.0f, 1.0f);
+    Light sphere;
+    sphere.type = LightType::Sphere;
+    sphere.position = Vec3(3.0f, 5.0f, 0.5f);
+    sphere.radius = 0.5f;
+    sphere.color = Vec3(0.7f);
+    s.lights = {point, directional, rect, sphere};
+
+    s.spheres = {Sphere{Vec3(0.0f, 1.0f, 2.0f), 1.0f, 1}, Sphere{Vec3(-2.0f), 0.25f, 2}};
+    s.planes = {Plane{Vec3(0.0f, -1.0f, 0.0f), Vec3(0.0f, 1.0f, 0.0f), 0}};
+
+    Mesh smooth;
+    smooth.positions = {Vec3(0.0f), Vec3(1.0f, 0.0f, 0.0f), Vec3(0.0f, 1.0f, 0.0f),
+                        Vec3(1.0f, 1.0f, 0.1f)};
+    smooth.triangles = {UVec3(0, 1, 2), UVec3(1, 3, 2)};
+    smooth.normals = {Vec3(0.0f, 0.0f, 1.0f), Vec3(0.0f, 0.6f, 0.8f), Vec3(0.6f, 0.0f, 0.8f),
+                      Vec3(0.0f, 0.0f, -1.0f)};
+    smooth.material = 2;
+    Mesh flat;
+    flat.positions = {Vec3(5.0f, 0.0f, 0.0f), Vec3(6.0f, 0.0f, 0.0f), Vec3(5.0f, 1.0f, 0.0f)};
+    flat.triangles = {UVec3(2, 1, 0)};
+    flat.material = 1;
+    s.meshes = {smooth, flat};
+    return s;
+}
+
+void expect_same_scene(const Scene& a, const Scene& b) {
+    EXPECT_EQ(a.width, b.width);
+    EXPECT_EQ(a.height, b.height);
+    EXPECT_VEC3_BITS(a.camera.position, b.camera.position);
+    EXPECT_VEC3_BITS(a.camera.look_at, b.camera.look_at);
+    EXPECT_VEC3_BITS(a.camera.up, b.camera.up);
+    EXPECT_FLOAT_BITS(a.camera.fov_deg, b.camera.fov_deg);
+    EXPECT_VEC3_BITS(a.background, b.background);
+    EXPECT_VEC3_BITS(a.ambient, b.ambient);
+
+    EXPECT_EQ(a.settings.adaptive_aa, b.settings.adaptive_aa);
+    EXPECT_EQ(a.settings.adaptive_shadows, b.settings.adaptive_shadows);
+    EXPECT_EQ(a.settings.aa_samples, b.settings.aa_samples);
+    EXPECT_FLOAT_BITS(a.settings.aa_threshold, b.settings.aa_threshold);
+    EXPECT_EQ(a.settings.shadow_samples, b.settings.shadow_samples);
+    EXPECT_EQ(a.settings.max_depth, b.settings.max_depth);
+    EXPECT_EQ(a.settings.seed, b.settings.seed);
+
+    ASSERT_EQ(a.materials.size(), b.materials.size());
+    for (std::size_t i = 0; i < a.materials.size(); ++i) {
+        SCOPED_TRACE("material " + std::to_string(i));
+        const Material& x = a.materials[i];
+        const Material& y = b.materials[i];
+        EXPECT_EQ(x.name, y.name);
+        EXPECT_VEC3_BITS(x.diffuse, y.diffuse);
+        EXPECT_VEC3_BITS(x.specular, y.specular);
+        EXPECT_FLOAT_BITS(x.shininess, y.shininess);
+        EXPECT_FLOAT_BITS(x.reflect, y.reflect);
+        EXPECT_FLOAT_BITS(x.transmit, y.transmit);
+        EXPECT_FLOAT_BITS(x.ior, y.ior);
+    }
+
+    ASSERT_EQ(a.lights.size(), b.lights.size());
+    for (std::size_t i = 0; i < a.lights.size(); ++i) {
+        SCOPED_TRACE("light " + std::to_string(i));
+        const Light& x = a.lights[i];
+        const Light& y = b.lights[i];
+        EXPECT_EQ(x.type, y.type);
+        EXPECT_VEC3_BITS(x.color, y.color);
+        EXPECT_VEC3_BITS(x.position, y.position);
+        EXPECT_VEC3_BITS(x.direction, y.direction);
+        EXPECT_VEC3_BITS(x.corner, y.corner);
+        EXPECT_VEC3_BITS(x.edge_u, y.edge_u);
+        EXPECT_VEC3_BITS(x.edge_v, y.edge_v);
+        EXPECT_FLOAT_BITS(x.radius, y.radius);
+    }
+
+    ASSERT_EQ(a.spheres.size(), b.spheres.size());
+    for (std::size_t i = 0; i < a.spheres.size(); ++i) {
+        EXPECT_VEC3_BITS(a.spheres[i].center, b.spheres[i].center);
+        EXPECT_FLOAT_BITS(a.spheres[i].radius, b.spheres[i].radius);
+        EXPECT_EQ(a.spheres[i].material, b.spheres[i].material);
+    }
+
+    ASSERT_EQ(a.planes.size(), b.planes.size());
+    for (std::size_t i = 0; i < a.planes.size(); ++i) {
+        EXPECT_VEC3_BITS(a.planes[i].point, b.planes[i].point);
+        EXPECT_VEC3_BITS(a.planes[i].normal, b.planes[i].normal);
+        EXPECT_EQ(a.planes[i].material, b.planes[i].material);
+    }
+
+    ASSERT_EQ(a.meshes.size(), b.meshes.size());
+    for (std::size_t i = 0; i < a.meshes.size(); ++i) {
+        SCOPED_TRACE("mesh " + std::to_string(i));
+        const Mesh& x = a.meshes[i];
+        const Mesh& y = b.meshes[i];
+        ASSERT_EQ(x.positions.size(), y.positions.size());
+        for (std::size_t k = 0; k < x.positions.size(); ++k) {
+            EXPECT_VEC3_BITS(x.positions[k], y.positions[k]);
+        }
+        ASSERT_EQ(x.triangles.size(), y.triangles.size());
+        for (std::size_t k = 0; k < x.triangles.size(); ++k) {
+            EXPECT_EQ(x.triangles[k], y.triangles[k]);
+        }
+        ASSERT_EQ(x.normals.size(), y.normals.size());
+        for (std::size_t k = 0; k < x.normals.size(); ++k) {
+            EXPECT_VEC3_BITS(x.normals[k], y.normals[k]);
+        }
+        EXPECT_EQ(x.material, y.material);
+    }
+}
+
+std::string decode_error(const std::vector<std::uint8_t>& bytes) {
+    try {
+        decode_scene(bytes);
+    } catch (const SceneCodecError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+// Byte offset of the material count: magic, version, size, camera, background, ambient, settings.
+constexpr std::size_t kMaterialCountOffset = 4 + 4 + 8 + 40 + 12 + 12 + 26;
+
+void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));
+}
+
+// ---- round trip ----
+
+TEST(SceneCodec, RoundTripIsBitExact) {
+    const Scene s = make_rich_scene();
+    const std::vector<std::uint8_t> bytes = encode_scene(s);
+    ASSERT_GE(bytes.size(), 8u);
+    EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 4), "FRTS");
+    EXPECT_EQ(bytes[4], kSceneCodecVersion);  // little-endian u32
+    const Scene back = decode_scene(bytes);
+    expect_same_scene(s, back);
+    EXPECT_EQ(encode_scene(back), bytes);
+}
+
+TEST(SceneCodec, RoundTripOfDefaultAndEmptyScenes) {
+    const Scene s;
+    expect_same_scene(s, decode_scene(encode_scene(s)));
+    Scene one;
+    one.materials.resize(1);
+    one.meshes.resize(1);  // an empty mesh is legal data
+    expect_same_scene(one, decode_scene(encode_scene(one)));
+}
+
+// ---- corrupt input ----
+
+TEST(SceneCodec, EveryTruncationThrows) {
+    const std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+        EXPECT_THROW(decode_scene(bytes.data(), n), SceneCodecError) << "prefix of " << n;
+    }
+    EXPECT_THROW(decode_scene(nullptr, 0), SceneCodecError);
+}
+
+TEST(SceneCodec, TruncationMessageNamesThePlace) {
+    // Cut inside the last field, the second mesh's material index.
+    std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
+    bytes.resize(bytes.size() - 2);
+    const std::string size = std::to_string(bytes.size());
+    EXPECT_EQ(decode_error(bytes), "scene data: truncated: need 4 bytes, 2 left at byte " +
+                                       std::to_string(bytes.size() - 2) + " of " + size +
+                                       " (in meshes[1])");
+}
+
+TEST(SceneCodec, AbsurdCountThrowsWithoutAllocating) {
+    std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
+    put_u32(bytes, kMaterialCountOffset, 0xffffffffu);
+    EXPECT_EQ(decode_error(bytes), "scene data: count 4294967295 is larger than the " +
+                                       std::to_string(bytes.size() - kMaterialCountOffset - 4) +
+                                       " remaining bytes can hold at byte 106 of " +
+                                       std::to_string(bytes.size()) + " (in materials)");
+}
+
+TEST(SceneCodec, EveryCorruptWordThrowsOrDecodes) {
+    // Overwriting any 4 bytes with a huge value hits counts, lengths, indices and floats alike:
+    // each decode must throw SceneCodecError or succeed, never crash or allocate wildly.
+    const std::vector<std::uint8_t> good = encode_scene(make_rich_scene());
+    for (std::size_t off = 0; off + 4 <= good.size(); ++off) {
+        for (std::uint32_t v : {0xffffffffu, 0x7fffffffu, 0x00010000u}) {
+            std::vector<std::uint8_t> bytes = good;
+            put_u32(bytes, off, v);
+            try {
+                decode_scene(bytes);
+            } catch (const SceneCodecError&) {
+            }
+        }
+    }
+}
+
+TEST(SceneCodec, BadMagicVersionAndTrailingBytes) {
+    std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
+    std::vector<std::uint8_t> magic = bytes;
+    magic[0] = 'X';
+    EXPECT_EQ(decode_error(magic), "scene data: bad magic (not an encoded fastrt scene)");
+    std::vector<std::uint8_t> version = bytes;
+    put_u32(version, 4, 99);
+    EXPECT_EQ(decode_error(version),
+              "scene data: format version 99, this build reads version 1 (all ranks must run "
+              "the same build)");
+    bytes.push_back(0);
+    EXPECT_EQ(decode_error(bytes), "scene data: 1 trailing bytes at byte " +
+                                       std::to_string(bytes.size() - 1) + " of " +
+                                       std::to_string(bytes.size()));
+}
+
+TEST(SceneCodec, OutOfRangeIndicesThrow) {
+    Scene s = make_rich_scene();
+    s.spheres[1].material = 3;
+    EXPECT_NE(decode_error(encode_scene(s)).find("material index 3 out of range (3 materials)"),
+              std::string::npos);
+
+    s = make_rich_scene();
+    s.meshes[1].material = 7;
+    EXPECT_NE(decode_error(encode_scene(s)).find("material index 7 out of range"),
+              std::string::npos);
+
+    s = make_rich_scene();
+    s.meshes[0].triangles[1].y = 4;  // 4 positions
+    EXPECT_NE(decode_error(encode_scene(s)).find("triangle index out of range (4 positions)"),
+              std::string::npos);
+    EXPECT_NE(decode_error(encode_scene(s)).find("(in meshes[0])"), std::string::npos);
+
+    s = make_rich_scene();
+    s.meshes[1].normals.resize(2);
+    EXPECT_NE(decode_error(encode_scene(s)).find("2 normals for 3 positions"), std::string::npos);
+}
+
+TEST(SceneCodec, InvalidEnumAndBoolThrow) {
+    const Scene s = make_rich_scene();
+    std::vector<std::uint8_t> bytes = encode_scene(s);
+    std::vector<std::uint8_t> flag = bytes;
+    flag[kMaterialCountOffset - 26] = 2;  // adaptive_aa
+    EXPECT_NE(decode_error(flag).find("invalid boolean byte 2"), std::string::npos);
+
+    // The first light's type byte follows the light count, after the materials.
+    Scene no_materials = s;
+    no_materials.materials.clear();
+    no_materials.spheres.clear();
+    no_materials.planes.clear();
+    no_materials.meshes.clear();
+    bytes = encode_scene(no_materials);
+    bytes[kMaterialCountOffset + 4 + 4] = 9;
+    EXPECT_NE(decode_error(bytes).find("invalid light type 9"), std::string::npos);
+}
+
+// ---- fingerprint ----
+
+TEST(SceneCodec, FingerprintIsStable) {
+    const Scene s = make_rich_scene();
+    const std::uint64_t a = render_fingerprint(s, s.settings, "build-1");
+    EXPECT_EQ(a, render_fingerprint(s, s.settings, "build-1"));
+    EXPECT_EQ(a, render_fingerprint(decode_scene(encode_scene(s)), s.settings, "build-1"));
+}
+
+TEST(SceneCodec, FingerprintChangesWithEverythingThatDecidesTheBits) {
+    const Scene base = make_rich_scene();
+    const RenderSettings bs = base.settings;
+    std::set<std::uint64_t> seen;
+    auto add = [&](const Scene& s, const RenderSettings& r, const char* build, const char* what) {
+        EXPECT_TRUE(seen.insert(render_fingerprint(s, r, build)).second) << what;
+    };
+    add(base, bs, "b", "base");
+    add(base, bs, "c", "build id");
+    add(base, bs, "", "empty build id");
+
+    RenderSettings r = bs;
+    r.adaptive_aa = !r.adaptive_aa;
+    add(base, r, "b", "adaptive_aa");
+    r = bs;
+    r.adaptive_shadows = !r.adaptive_shadows;
+    add(base, r, "b", "adaptive_shadows");
+    r = bs;
+    r.aa_samples += 1;
+    add(base, r, "b", "aa_samples");
+    r = bs;
+    r.aa_threshold = std::nextafter(r.aa_threshold, 1.0f);
+    add(base, r, "b", "aa_threshold");
+    r = bs;
+    r.shadow_samples += 1;
+    add(base, r, "b", "shadow_samples");
+    r = bs;
+    r.max_depth += 1;
+    add(base, r, "b", "max_depth");
+    r = bs;
+    r.seed ^= 1;
+    add(base, r, "b", "seed");
+
+    Scene s = base;
+    s.width += 1;
+    add(s, bs, "b", "width");
+    s = base;
+    s.height += 1;
+    add(s, bs, "b", "height");
+    s = base;
+    s.materials[1].diffuse.g = std::nextafter(s.materials[1].diffuse.g, 1.0f);
+    add(s, bs, "b", "material colour");
+    s = base;
+    s.settings.seed += 1;  // the scene's own settings block counts, even when overridden
+    add(s, bs, "b", "scene settings block");
+    s = base;
+    s.meshes[0].normals.clear();
+    add(s, bs, "b", "mesh normals");
+}
+
+// ---- hash_bytes ----
+
+TEST(SceneCodec, HashBytesIsPinned) {
+    // Checkpoints store these hashes, so the algorithm is part of the file format.
+    EXPECT_EQ(hash_bytes("", 0), 0xb068ed15f3f3988aull) << std::hex << hash_bytes("", 0);
+    EXPECT_EQ(hash_bytes("fastrt", 6), 0xa192136de4a16cf8ull)
+        << std::hex << hash_bytes("fastrt", 6);
+}
+
+TEST(SceneCodec, HashBytesSeesEveryBitLengthAndSeed) {
+    std::vector<std::uint8_t> data(100);
+    for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>(i * 7);
+    std::set<std::uint64_t> seen;
+    for (std::size_t n = 0; n <= data.size(); ++n) {
+        EXPECT_TRUE(seen.insert(hash_bytes(data.data(), n)).second) << "length " << n;
+    }
+    const std::uint64_t h = hash_bytes(data.data(), data.size());
+    for (std::size_t bit = 0; bit < data.size() * 8; ++bit) {
+        std::vector<std::uint8_t> flipped = data;
+        flipped[bit / 8] ^= static_cast<std::uint8_t>(1u << (bit % 8));
+        const std::uint64_t f = hash_bytes(flipped.data(), flipped.size());
+        EXPECT_TRUE(seen.insert(f).second) << "bit " << bit;
+        // Avalanche: about half of the 64 output bits change; far from 0 or 64.
+        const int changed = __builtin_popcountll(f ^ h);
+        EXPECT_GT(changed, 12) << "bit " << bit;
+        EXPECT_LT(changed, 52) << "bit " << bit;
+    }
+    EXPECT_NE(hash_bytes(data.data(), data.size(), 1), h);
+    // Trailing zeros change the hash (the length is hashed).
+    const std::uint8_t zeros[9] = {};
+    EXPECT_NE(hash_bytes(zeros, 8), hash_bytes(zeros, 9));
+}
+
+}  // namespace
+}  // namespace fastrt
