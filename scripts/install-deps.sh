@@ -6,6 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libtbb-dev libglm-dev nlohmann-json3-dev libpng-dev libcli11-dev
   libtinyobjloader-dev libopenexr-dev libgtest-dev
+  openmpi-bin libopenmpi-dev python3
 )
 
 missing=()

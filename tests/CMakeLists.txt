@@ -9,3 +9,18 @@ target_compile_definitions(fastrt_tests PRIVATE
   FASTRT_BINARY="$<TARGET_FILE:fastrt>")
 add_dependencies(fastrt_tests fastrt)
 gtest_discover_tests(fastrt_tests DISCOVERY_TIMEOUT 60)
+
+# fastrt-mpi through real mpirun (skipped in builds without MPI).
+if(TARGET fastrt-mpi)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  if(Python3_Interpreter_FOUND)
+    foreach(case bits bad_scene sigterm_resume kill_worker_resume kill_master_resume
+                 foreign_checkpoint)
+      add_test(NAME mpi.${case}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_integration.py
+                       --build ${PROJECT_BINARY_DIR} ${case})
+      # These start several ranks each: run them one at a time.
+      set_tests_properties(mpi.${case} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+    endforeach()
+  endif()
+endif()

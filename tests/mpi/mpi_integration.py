@@ -1,0 +1,213 @@
+#!/usr/bin/env python3
+"""fastrt-mpi through a real mpirun: bits, bad input, kill -9, signals, resume.
+
+Run by ctest, one case per test:  mpi_integration.py --build DIR CASE
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_btl_tcp_if_include="lo", OMPI_MCA_oob_tcp_if_include="lo")
+# A render that lasts a few seconds, so a test can interrupt it midway.
+SLOW = ["--width", "400", "--height", "300", "--sampling", "naive", "--spp", "16",
+        "--shadow-samples", "16", "--threads", "1", "--tile-rows", "4", "-q"]
+
+
+class Fail(Exception):
+    pass
+
+
+def check(cond, what):
+    if not cond:
+        raise Fail(what)
+
+
+def mpirun(np):
+    return ["mpirun", "--oversubscribe", "--bind-to", "none", "-np", str(np)]
+
+
+def run(cmd, timeout=120, **kw):
+    return subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=timeout, **kw)
+
+
+def same_file(a, b):
+    with open(a, "rb") as fa, open(b, "rb") as fb:
+        return fa.read() == fb.read()
+
+
+def reference(build, work, args, name="ref"):
+    exr = os.path.join(work, name + ".exr")
+    r = run([os.path.join(build, "fastrt")] + args + ["-o", os.path.join(work, name + ".png"),
+                                                      "--exr", exr])
+    check(r.returncode == 0, f"fastrt failed: {r.stderr}")
+    return exr
+
+
+def case_bits(build, work):
+    """-np 1..4 (4 oversubscribed), several thread counts and tile heights: fastrt's bits."""
+    base = ["--width", "96", "--height", "72", "-q"]
+    ref = reference(build, work, base)
+    mpi = os.path.join(build, "fastrt-mpi")
+    for np, extra in [(1, []), (2, ["--threads", "1"]), (2, ["--tile-rows", "5"]),
+                      (3, ["--threads", "1", "--tile-rows", "1"]), (4, ["--threads", "2"])]:
+        exr = os.path.join(work, f"np{np}.exr")
+        r = run(mpirun(np) + [mpi] + base + extra + ["-o", os.path.join(work, "m.png"), "--exr", exr])
+        check(r.returncode == 0, f"np {np} {extra}: exit {r.returncode}: {r.stderr}")
+        check(same_file(exr, ref), f"np {np} {extra}: image differs from fastrt's")
+    # Naive sampling too (other code paths, same invariant).
+    ref_n = reference(build, work, base + ["--sampling", "naive"], "refn")
+    exr = os.path.join(work, "naive3.exr")
+    r = run(mpirun(3) + [mpi] + base + ["--sampling", "naive", "--threads", "1", "-o",
+                                        os.path.join(work, "n.png"), "--exr", exr])
+    check(r.returncode == 0 and same_file(exr, ref_n), f"naive np 3 differs: {r.stderr}")
+
+
+def case_bad_scene(build, work):
+    """A bad scene: the same one line as fastrt, exit 2 from every rank, quickly, no output."""
+    scene = os.path.join(work, "bad.json")
+    with open(scene, "w") as f:
+        f.write('{"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": -1}]}\n')
+    out = os.path.join(work, "never.png")
+    single = run([os.path.join(build, "fastrt"), scene, "-o", out])
+    t0 = time.time()
+    r = run(mpirun(3) + [os.path.join(build, "fastrt-mpi"), scene, "-o", out], timeout=60)
+    check(time.time() - t0 < 30, "bad scene took too long")
+    check(r.returncode == 2, f"exit {r.returncode}, expected 2: {r.stderr}")
+    check(single.stderr.strip() in r.stderr, f"message differs: {r.stderr!r} vs {single.stderr!r}")
+    check(not os.path.exists(out), "an output file was written")
+    r = run(mpirun(2) + [os.path.join(build, "fastrt-mpi"), "--spp", "0"], timeout=60)
+    check(r.returncode == 2, f"bad option: exit {r.returncode}")
+
+
+def wait_for_tiles(ck, min_bytes, proc, timeout=60):
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        if os.path.exists(ck) and os.path.getsize(ck) >= min_bytes:
+            return
+        check(proc.poll() is None, "render ended before it could be interrupted")
+        time.sleep(0.05)
+    raise Fail("checkpoint did not grow")
+
+
+def rank_pids(mpirun_pid):
+    """{rank: pid} of the processes mpirun started."""
+    out = {}
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/environ", "rb") as f:
+                env = f.read().split(b"\0")
+            with open(f"/proc/{pid}/stat") as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+        except OSError:
+            continue
+        if ppid != mpirun_pid:
+            continue
+        for e in env:
+            if e.startswith(b"OMPI_COMM_WORLD_RANK="):
+                out[int(e.split(b"=")[1])] = int(pid)
+    return out
+
+
+def interrupted_then_resumed(build, work, how):
+    ref = reference(build, work, SLOW)
+    ck = os.path.join(work, "ck.bin")
+    png = os.path.join(work, "out.png")
+    exr = os.path.join(work, "out.exr")
+    mpi = os.path.join(build, "fastrt-mpi")
+    cmd = [mpi] + SLOW + ["--checkpoint", ck, "-o", png, "--exr", exr]
+    proc = subprocess.Popen(mpirun(3) + cmd, env=ENV, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    wait_for_tiles(ck, 200_000, proc)  # a few tiles of 400x4 pixels (~21 KB each)
+    if how == "sigterm":
+        proc.send_signal(signal.SIGTERM)
+    else:
+        ranks = {}
+        for _ in range(100):
+            ranks = rank_pids(proc.pid)
+            if len(ranks) == 3:
+                break
+            time.sleep(0.05)
+        victim = {"kill_worker": 2, "kill_master": 0}[how]
+        check(victim in ranks, f"rank {victim} not found among {ranks}")
+        os.kill(ranks[victim], signal.SIGKILL)
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        raise Fail(f"{how}: the job hung instead of ending")
+    check(proc.returncode != 0, f"{how}: exit code 0 after interruption")
+    if how == "sigterm":
+        check("--resume" in err, f"no resume hint in: {err!r}")
+        check(os.path.exists(os.path.join(work, "out.preview.png")), "no preview written")
+    check(not os.path.exists(exr), f"{how}: final image written by an interrupted job")
+    size_before = os.path.getsize(ck)
+    # Resume with another rank count and thread count: same bits as an uninterrupted render.
+    r = run(mpirun(2) + [mpi] + [a for a in SLOW if a not in ("--threads", "1")] +
+            ["--threads", "2", "--checkpoint", ck, "--resume", "-o", png, "--exr", exr,
+             "--stats", os.path.join(work, "s.json")])
+    check(r.returncode == 0, f"resume failed: {r.stderr}")
+    check(same_file(exr, ref), f"{how}: resumed image differs from an uninterrupted render")
+    import json
+    with open(os.path.join(work, "s.json")) as f:
+        stats = json.load(f)
+    check(stats["tiles_resumed"] > 0, "nothing was taken from the checkpoint")
+    check(os.path.getsize(ck) >= size_before, "checkpoint shrank")
+
+
+def case_sigterm_resume(build, work):
+    interrupted_then_resumed(build, work, "sigterm")
+
+
+def case_kill_worker_resume(build, work):
+    interrupted_then_resumed(build, work, "kill_worker")
+
+
+def case_kill_master_resume(build, work):
+    interrupted_then_resumed(build, work, "kill_master")
+
+
+def case_foreign_checkpoint(build, work):
+    """A checkpoint made for other settings is refused with one clear line."""
+    mpi = os.path.join(build, "fastrt-mpi")
+    ck = os.path.join(work, "ck.bin")
+    base = ["--width", "64", "--height", "48", "-q", "-o", os.path.join(work, "a.png")]
+    r = run(mpirun(2) + [mpi] + base + ["--checkpoint", ck])
+    check(r.returncode == 0, f"first render failed: {r.stderr}")
+    r = run(mpirun(2) + [mpi] + base + ["--spp", "4", "--checkpoint", ck, "--resume"])
+    check(r.returncode == 2, f"exit {r.returncode}, expected 2")
+    # fastrt-mpi's own output is one line, first; mpirun's banner about the exit code follows.
+    ours = [l for l in r.stderr.splitlines() if l.startswith(ck)]
+    check(len(ours) == 1 and r.stderr.startswith(ours[0]) and "another scene" in ours[0],
+          f"unexpected message: {r.stderr!r}")
+    # The same settings resume fine (and find nothing left to do).
+    r = run(mpirun(2) + [mpi] + base + ["--checkpoint", ck, "--resume"])
+    check(r.returncode == 0, f"matching resume failed: {r.stderr}")
+
+
+CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--build", required=True)
+    ap.add_argument("case", choices=sorted(CASES))
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory(prefix="fastrt_mpi_") as work:
+        try:
+            CASES[a.case](os.path.abspath(a.build), work)
+        except Fail as e:
+            print(f"FAIL {a.case}: {e}", file=sys.stderr)
+            return 1
+    print(f"ok {a.case}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
