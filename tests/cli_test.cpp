@@ -107,7 +107,10 @@ TEST_F(Cli, AdaptiveAaOnlyRowIsOneCommand) {
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_TRUE(j["settings"]["adaptive_aa"].get<bool>());
     EXPECT_FALSE(j["settings"]["adaptive_shadows"].get<bool>());
-    EXPECT_EQ(j["rays"]["corner"].get<long>(), 41 * 31);
+    // Each band of tile_rows rows traces its own (41 x (rows + 1)) corner grid.
+    const long rows = j["tile_rows"].get<long>();
+    const long bands = (30 + rows - 1) / rows;
+    EXPECT_EQ(j["rays"]["corner"].get<long>(), 41 * (30 + bands));
 }
 
 TEST_F(Cli, HeatmapAndExrAreWritten) {
