@@ -222,6 +222,8 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
     const double setup_seconds = seconds_since(t_start);
 
     MasterOutcome outcome;
+    const double cpu_at_frame_start = cpu_seconds();
+    double frame_cpu_seconds = 0.0;
     if (info.size == 1) {
         const RenderContext context(job.scene, job.scene.settings);
         TileRenderer renderer(context, threads);
@@ -232,7 +234,10 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         if (outcome.complete) write_images(opt, job, frame->film());
     } else {
         outcome = run_master_loop(MPI_COMM_WORLD, info.size - 1, *frame, SchedulerOptions{},
-                                  interrupted, [&](double) { write_images(opt, job, frame->film()); });
+                                  interrupted, [&](double) {
+                                      frame_cpu_seconds = cpu_seconds() - cpu_at_frame_start;
+                                      write_images(opt, job, frame->film());
+                                  });
     }
     if (!outcome.complete) {
         frame->flush_for_interruption();
@@ -257,7 +262,9 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         nlohmann::ordered_json j = to_json(report);
         j["ranks"] = info.size;
         j["setup_seconds"] = setup_seconds;
+        // Rank 0's CPU: in all, and while the workers rendered (what it could steal from them).
         j["master_cpu_seconds"] = cpu_seconds();
+        j["master_cpu_seconds_during_frame"] = frame_cpu_seconds;
         j["tiles"] = frame->done_tiles() + frame->resumed_tiles();
         j["tiles_resumed"] = frame->resumed_tiles();
         add_worker_report(j, outcome, hellos);

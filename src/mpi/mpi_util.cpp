@@ -6,9 +6,10 @@ namespace fastrt::mpi {
 namespace {
 
 // First probes come back quickly (a reply is often already on its way), later ones back off
-// to 1 ms so an idle rank costs about 1% of a core.
+// to 2 ms so an idle rank costs about 1% of a core. Workers hold two tiles, so the added
+// latency is hidden behind the tile they are rendering.
 void backoff_sleep(int attempt) {
-    const long ns = attempt < 20 ? 50'000L : 1'000'000L;
+    const long ns = attempt < 10 ? 100'000L : 2'000'000L;
     const timespec ts{0, ns};
     nanosleep(&ts, nullptr);
 }
