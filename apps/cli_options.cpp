@@ -25,7 +25,10 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
     app.add_option("--height", o.height, "Override the scene's image height")->check(CLI::Range(1, kMaxImageSide));
     app.add_option("--threads", o.threads, "Render threads (1 = serial); default: all usable cores")
         ->check(CLI::Range(1, 4096));
-    app.add_option("--tile-rows", o.tile_rows, "Rows per tile; default: the whole image")
+    app.add_option("--tile-rows", o.tile_rows,
+                   "Rows per tile (default: chosen from the image and the workers)")
+        ->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--tile-cols", o.tile_cols, "Columns per tile (default: full-width bands)")
         ->check(CLI::Range(1, kMaxImageSide));
     app.add_option("--sampling", o.sampling, "naive (both adaptive parts off) or adaptive (both on)")
         ->check(CLI::IsMember({"naive", "adaptive"}));

@@ -22,7 +22,8 @@ struct CliOptions {
     int width = 0;           // 0: the scene's
     int height = 0;
     int threads = 0;         // 0: every core this process may run on
-    int tile_rows = 0;       // 0: the whole image as one tile
+    int tile_rows = 0;       // 0: the default tile geometry (master/tile_scheduler.h)
+    int tile_cols = 0;       // 0: full-width bands (when --tile-rows is given)
     bool verbose = false;
     bool quiet = false;
 

@@ -41,7 +41,7 @@ int run(const CliOptions& opt) {
     const std::uint64_t fingerprint =
         render_fingerprint(job.scene, job.scene.settings, build_id());
     FrameJob frame(width, height, fingerprint, std::string(build_id()),
-                   frame_job_options(opt, default_tile_rows(width, height, 1)));
+                   frame_job_options(opt, default_tile_shape(width, height, 1)));
     const RenderContext context(job.scene, job.scene.settings);
     const double load_seconds = seconds_since(t_start);
     if (opt.verbose && !opt.quiet) print_plan(job, context, threads);
@@ -74,6 +74,7 @@ int run(const CliOptions& opt) {
     report.height = height;
     report.threads = threads;
     report.tile_rows = frame.options().tile_rows;
+    report.tile_cols = frame.options().tile_cols;
     report.load_seconds = load_seconds;
     report.render_seconds = render_seconds;
     report.settings = job.scene.settings;

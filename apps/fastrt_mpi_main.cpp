@@ -200,8 +200,8 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         const int workers = info.size - 1;
         frame = std::make_unique<FrameJob>(
             job.scene.width, job.scene.height, fingerprint, std::string(build_id()),
-            frame_job_options(opt, default_tile_rows(job.scene.width, job.scene.height,
-                                                     std::max(1, workers))));
+            frame_job_options(opt, default_tile_shape(job.scene.width, job.scene.height,
+                                                      std::max(1, workers))));
         scene_bytes = encode_scene(job.scene);
         start.scene_bytes = scene_bytes.size();
     } catch (const std::exception& e) {
@@ -254,6 +254,7 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         report.height = job.scene.height;
         report.threads = info.size == 1 ? threads : static_cast<int>(hellos.back().threads);
         report.tile_rows = frame->options().tile_rows;
+        report.tile_cols = frame->options().tile_cols;
         report.load_seconds = setup_seconds;
         report.render_seconds = outcome.frame_seconds;
         report.settings = job.scene.settings;

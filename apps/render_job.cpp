@@ -46,9 +46,15 @@ PreparedRender prepare_render(const CliOptions& opt) {
     return job;
 }
 
-FrameJobOptions frame_job_options(const CliOptions& opt, int default_tile_rows) {
+FrameJobOptions frame_job_options(const CliOptions& opt, const TileShape& default_shape) {
     FrameJobOptions f;
-    f.tile_rows = opt.tile_rows > 0 ? opt.tile_rows : default_tile_rows;
+    if (opt.tile_rows > 0 || opt.tile_cols > 0) {
+        f.tile_rows = opt.tile_rows > 0 ? opt.tile_rows : default_shape.rows;
+        f.tile_cols = opt.tile_cols;
+    } else {
+        f.tile_rows = default_shape.rows;
+        f.tile_cols = default_shape.cols;
+    }
     f.checkpoint_path = opt.checkpoint_path;
     f.resume = opt.resume;
     f.preview_path = preview_png_path(opt);

@@ -8,6 +8,7 @@
 #include "common/film.h"
 #include "common/scene.h"
 #include "master/frame_job.h"
+#include "master/tile_scheduler.h"
 #include "run_report.h"
 
 namespace fastrt {
@@ -29,9 +30,9 @@ struct PreparedRender {
 // ImageIoError or std::invalid_argument with a one-line message.
 PreparedRender prepare_render(const CliOptions& options);
 
-// The FrameJob options the command line asks for; `tile_rows` is the default band height
-// when --tile-rows is not given.
-FrameJobOptions frame_job_options(const CliOptions& options, int default_tile_rows);
+// The FrameJob options the command line asks for. `default_shape` is the tile geometry when
+// neither --tile-rows nor --tile-cols is given; --tile-rows alone means full-width bands.
+FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& default_shape);
 
 // PNG, then the optional EXR and heat map.
 void write_images(const CliOptions& options, const PreparedRender& job, const Film& film);

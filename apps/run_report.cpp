@@ -9,6 +9,7 @@ nlohmann::ordered_json to_json(const RunReport& r) {
     j["height"] = r.height;
     j["threads"] = r.threads;
     j["tile_rows"] = r.tile_rows;
+    j["tile_cols"] = r.tile_cols;
     j["load_seconds"] = r.load_seconds;
     j["render_seconds"] = r.render_seconds;
     j["wall_seconds"] = r.wall_seconds;

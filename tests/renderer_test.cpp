@@ -68,6 +68,26 @@ TEST(Renderer, BitIdenticalForAnyThreadCountAndTileSize) {
     }
 }
 
+TEST(Renderer, TwoDimensionalTilesGiveTheSameBits) {
+    const Scene scene = make_soft_shadow_scene();
+    const Render ref = render(scene, RenderSettings{}, 1, scene.height);
+    const RenderContext context(scene, RenderSettings{});
+    TileRenderer renderer(context, 2);
+    Film film(scene.width, scene.height);
+    RayStats stats;
+    for (const Tile& tile : make_tiles(scene.width, scene.height, 7, 10)) {
+        const TileResult r = renderer.render(tile);
+        stats += r.stats;
+        film.add_tile(r);
+    }
+    EXPECT_TRUE(bit_identical(ref.image, film.image()));
+    std::uint64_t corners = 0;
+    for (const Tile& t : make_tiles(scene.width, scene.height, 7, 10)) {
+        corners += std::uint64_t(t.width + 1) * (t.height + 1);
+    }
+    EXPECT_EQ(stats.corner, corners);
+}
+
 TEST(Renderer, SeedChangesNoiseButNotMean) {
     const Scene scene = make_soft_shadow_scene();
     RenderSettings a = naive(4, 4);

@@ -115,18 +115,6 @@ double tile_cost(const Tile& t, const RowCosts& rows, int width, double corner_f
     return band * t.width / width + corner_fraction * pixel * (t.width + t.height + 1);
 }
 
-std::vector<Tile> make_tiles(int width, int height, int rows, int cols) {
-    std::vector<Tile> bands = make_row_tiles(width, height, rows);
-    if (cols <= 0 || cols >= width) return bands;
-    std::vector<Tile> tiles;
-    for (const Tile& b : bands) {
-        for (int x = 0; x < width; x += cols) {
-            tiles.push_back(Tile{x, b.y0, std::min(cols, width - x), b.height});
-        }
-    }
-    return tiles;
-}
-
 struct SimResult {
     int tile_rows = 0;
     std::size_t tiles = 0;
@@ -344,9 +332,17 @@ void print_sweep(SimOptions o, const RowCosts& rows) {
         for (int r : row_counts) {
             std::printf(" %.3f |", simulate_dynamic(o, rows, std::min(r, o.height)).efficiency);
         }
-        const SimResult d =
-            simulate_dynamic(o, rows, default_tile_rows(o.width, o.height, ranks - 1));
-        std::printf(" %.3f (%d) | %.3f |\n", d.efficiency, d.tile_rows,
+        const TileShape shape = default_tile_shape(o.width, o.height, ranks - 1);
+        SimOptions od = o;
+        od.tile_cols = shape.cols;
+        const SimResult d = simulate_dynamic(od, rows, shape.rows);
+        char geometry[32];
+        if (shape.cols > 0) {
+            std::snprintf(geometry, sizeof geometry, "%dx%d", shape.cols, shape.rows);
+        } else {
+            std::snprintf(geometry, sizeof geometry, "%d", shape.rows);
+        }
+        std::printf(" %.3f (%s) | %.3f |\n", d.efficiency, geometry,
                     simulate_static(o, rows).efficiency);
     }
 }

@@ -48,4 +48,42 @@ std::vector<Tile> tiles_for_missing_rows(int width, int height, int rows,
     return tiles;
 }
 
+std::vector<Tile> make_tiles(int width, int height, int rows, int cols) {
+    std::vector<Tile> bands = make_row_tiles(width, height, rows);
+    if (cols <= 0 || cols >= width) return bands;
+    std::vector<Tile> tiles;
+    for (const Tile& b : bands) {
+        for (int x = 0; x < width; x += cols) {
+            tiles.push_back(Tile{x, b.y0, std::min(cols, width - x), b.height});
+        }
+    }
+    return tiles;
+}
+
+std::vector<Tile> tiles_for_missing(int width, int height, int rows, int cols,
+                                    const std::vector<Tile>& done) {
+    if (cols <= 0 || cols >= width) return tiles_for_missing_rows(width, height, rows, done);
+    std::vector<std::uint8_t> covered(static_cast<std::size_t>(width) * height, 0);
+    for (const Tile& t : done) {
+        const int x1 = std::min(width, t.x0 + t.width);
+        const int y1 = std::min(height, t.y0 + t.height);
+        for (int y = std::max(0, t.y0); y < y1; ++y) {
+            for (int x = std::max(0, t.x0); x < x1; ++x) {
+                covered[static_cast<std::size_t>(y) * width + x] = 1;
+            }
+        }
+    }
+    std::vector<Tile> todo;
+    for (const Tile& t : make_tiles(width, height, rows, cols)) {
+        bool whole = true;
+        for (int y = t.y0; y < t.y0 + t.height && whole; ++y) {
+            for (int x = t.x0; x < t.x0 + t.width && whole; ++x) {
+                whole = covered[static_cast<std::size_t>(y) * width + x] != 0;
+            }
+        }
+        if (!whole) todo.push_back(t);
+    }
+    return todo;
+}
+
 }  // namespace fastrt

@@ -23,6 +23,16 @@ struct Tile {
 // Scanline bands of `rows` rows covering a width x height image, top to bottom.
 std::vector<Tile> make_row_tiles(int width, int height, int rows);
 
+// Bands of `rows` rows cut into tiles `cols` pixels wide (cols <= 0 or >= width: full-width
+// bands), row-major from the top left.
+std::vector<Tile> make_tiles(int width, int height, int rows, int cols);
+
+// The tiles of the rows x cols grid that `done` does not wholly cover (for full-width bands,
+// the exact missing rows, as tiles_for_missing_rows). A grid tile that is partly covered is
+// rendered again whole: its pixels come out with the same bits.
+std::vector<Tile> tiles_for_missing(int width, int height, int rows, int cols,
+                                    const std::vector<Tile>& done);
+
 // One byte per image row, 1 where some tile covers that row (tiles are clipped to the image).
 std::vector<std::uint8_t> rows_covered(int height, const std::vector<Tile>& tiles);
 

@@ -9,8 +9,8 @@ namespace fastrt {
 namespace {
 
 std::vector<Tile> resume_from(const std::string& path, std::uint64_t fingerprint, int width,
-                              int height, const std::string& build_id, int tile_rows, Film& film,
-                              std::vector<Tile>& done, std::uint64_t& valid_bytes) {
+                              int height, const std::string& build_id, const FrameJobOptions& o,
+                              Film& film, std::vector<Tile>& done, std::uint64_t& valid_bytes) {
     const CheckpointContents contents = read_checkpoint(path);
     check_checkpoint_matches(contents, path, fingerprint, width, height, build_id);
     for (const TileResult& r : contents.tiles) {
@@ -18,7 +18,7 @@ std::vector<Tile> resume_from(const std::string& path, std::uint64_t fingerprint
         done.push_back(r.tile);
     }
     valid_bytes = contents.valid_bytes;
-    return tiles_for_missing_rows(width, height, tile_rows, done);
+    return tiles_for_missing(width, height, o.tile_rows, o.tile_cols, done);
 }
 
 }  // namespace
@@ -34,7 +34,7 @@ FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string
         std::vector<Tile> done;
         std::uint64_t valid_bytes = 0;
         todo_ = resume_from(options_.checkpoint_path, fingerprint, width, height, build_id,
-                            options_.tile_rows, film_, done, valid_bytes);
+                            options_, film_, done, valid_bytes);
         resumed_tiles_ = done.size();
         checkpoint_.emplace(CheckpointWriter::resume(options_.checkpoint_path, valid_bytes));
         std::uint64_t resumed_pixels = 0;
@@ -42,7 +42,7 @@ FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string
         progress_.advance(resumed_pixels);
         return;
     }
-    todo_ = make_row_tiles(width, height, options_.tile_rows);
+    todo_ = make_tiles(width, height, options_.tile_rows, options_.tile_cols);
     if (!options_.checkpoint_path.empty()) {
         checkpoint_.emplace(CheckpointWriter::create(options_.checkpoint_path, fingerprint, width,
                                                      height, build_id));

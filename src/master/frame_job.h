@@ -18,7 +18,8 @@
 namespace fastrt {
 
 struct FrameJobOptions {
-    int tile_rows = 16;               // band height of the tiles still to render
+    int tile_rows = 16;               // height of the tiles still to render
+    int tile_cols = 0;                // their width (0: full-width bands)
     std::string checkpoint_path;      // empty: no checkpoint
     bool resume = false;              // continue checkpoint_path (a missing file starts afresh)
     std::string preview_path;         // where previews go (empty: none)

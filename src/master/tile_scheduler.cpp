@@ -148,4 +148,24 @@ int default_tile_rows(int /*width*/, int height, int workers) {
     return static_cast<int>(std::min<long long>(rows, height));
 }
 
+TileShape default_tile_shape(int width, int height, int workers) {
+    constexpr int kMinBandRows = 8;
+    constexpr int kTileRows = 16;
+    constexpr int kMinTileCols = 64;
+    constexpr long long kTilesPerWorker = 8;
+    const int band_rows = default_tile_rows(width, height, workers);
+    if (band_rows >= kMinBandRows || band_rows >= height || width <= kMinTileCols) {
+        return TileShape{band_rows, 0};
+    }
+    const int rows = std::min(kTileRows, height);
+    const long long bands = (height + rows - 1) / rows;
+    const long long wanted = kTilesPerWorker * std::max(1, workers);
+    const long long cols =
+        std::clamp<long long>(static_cast<long long>(width) * bands / wanted, kMinTileCols, width);
+    if (cols >= width) return TileShape{band_rows, 0};
+    // Even widths across the band: no sliver tile at the right edge.
+    const long long per_band = (width + cols - 1) / cols;
+    return TileShape{rows, static_cast<int>((width + per_band - 1) / per_band)};
+}
+
 }  // namespace fastrt

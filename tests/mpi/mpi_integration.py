@@ -54,7 +54,8 @@ def case_bits(build, work):
     ref = reference(build, work, base)
     mpi = os.path.join(build, "fastrt-mpi")
     for np, extra in [(1, []), (2, ["--threads", "1"]), (2, ["--tile-rows", "5"]),
-                      (3, ["--threads", "1", "--tile-rows", "1"]), (4, ["--threads", "2"])]:
+                      (3, ["--threads", "1", "--tile-rows", "1"]), (4, ["--threads", "2"]),
+                      (3, ["--threads", "1", "--tile-rows", "7", "--tile-cols", "20"])]:
         exr = os.path.join(work, f"np{np}.exr")
         r = run(mpirun(np) + [mpi] + base + extra + ["-o", os.path.join(work, "m.png"), "--exr", exr])
         check(r.returncode == 0, f"np {np} {extra}: exit {r.returncode}: {r.stderr}")
@@ -149,7 +150,9 @@ def interrupted_then_resumed(build, work, how):
     check(not os.path.exists(exr), f"{how}: final image written by an interrupted job")
     size_before = os.path.getsize(ck)
     # Resume with another rank count and thread count: same bits as an uninterrupted render.
-    r = run(mpirun(2) + [mpi] + [a for a in SLOW if a not in ("--threads", "1")] +
+    # After SIGTERM, also another tile geometry (2-D tiles over the bands done so far).
+    geometry = ["--tile-cols", "64"] if how == "sigterm" else []
+    r = run(mpirun(2) + [mpi] + [a for a in SLOW if a not in ("--threads", "1")] + geometry +
             ["--threads", "2", "--checkpoint", ck, "--resume", "-o", png, "--exr", exr,
              "--stats", os.path.join(work, "s.json")])
     check(r.returncode == 0, f"resume failed: {r.stderr}")
