@@ -126,8 +126,9 @@ def interrupted_then_resumed(build, work, how):
     proc = subprocess.Popen(mpirun(3) + cmd, env=ENV, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
     wait_for_tiles(ck, 200_000, proc)  # a few tiles of 400x4 pixels (~21 KB each)
-    if how == "sigterm":
-        proc.send_signal(signal.SIGTERM)
+    if how in ("sigterm", "sigusr1"):
+        # mpirun forwards SIGUSR1 (SLURM's time-limit warning) to every rank.
+        proc.send_signal(signal.SIGTERM if how == "sigterm" else signal.SIGUSR1)
     else:
         ranks = {}
         for _ in range(100):
@@ -144,7 +145,7 @@ def interrupted_then_resumed(build, work, how):
         proc.kill()
         raise Fail(f"{how}: the job hung instead of ending")
     check(proc.returncode != 0, f"{how}: exit code 0 after interruption")
-    if how == "sigterm":
+    if how in ("sigterm", "sigusr1"):
         check("--resume" in err, f"no resume hint in: {err!r}")
         check(os.path.exists(os.path.join(work, "out.preview.png")), "no preview written")
     check(not os.path.exists(exr), f"{how}: final image written by an interrupted job")
@@ -166,6 +167,22 @@ def interrupted_then_resumed(build, work, how):
 
 def case_sigterm_resume(build, work):
     interrupted_then_resumed(build, work, "sigterm")
+
+
+def case_sigusr1_resume(build, work):
+    interrupted_then_resumed(build, work, "sigusr1")
+
+
+def case_binding_warning(build, work):
+    """mpirun binds each rank to one core when np <= 2: a rank with more threads says so."""
+    mpi = os.path.join(build, "fastrt-mpi")
+    base = ["--width", "32", "--height", "24", "--threads", "2", "-o", os.path.join(work, "w.png")]
+    r = run(["mpirun", "--bind-to", "core", "-np", "2", mpi] + base)
+    check(r.returncode == 0, f"exit {r.returncode}: {r.stderr}")
+    warnings = [l for l in r.stderr.splitlines() if "warning" in l]
+    check(len(warnings) == 1 and "--bind-to none" in warnings[0], f"no single warning: {r.stderr!r}")
+    r = run(mpirun(2) + [mpi] + base)
+    check("warning" not in r.stderr, f"warning without binding: {r.stderr!r}")
 
 
 def case_kill_worker_resume(build, work):
