@@ -21,8 +21,10 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
     app.add_option("--exr", o.exr_path, "Also write the linear float image as OpenEXR");
     app.add_option("--stats", o.stats_path, "Write a JSON report: times, rays by kind, threads");
     app.add_option("--heatmap", o.heatmap_path, "Write the image with refined pixels in red");
-    app.add_option("--width", o.width, "Override the scene's image width")->check(CLI::Range(1, kMaxImageSide));
-    app.add_option("--height", o.height, "Override the scene's image height")->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--width", o.width, "Override the scene's image width")
+        ->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--height", o.height, "Override the scene's image height")
+        ->check(CLI::Range(1, kMaxImageSide));
     app.add_option("--threads", o.threads, "Render threads (1 = serial); default: all usable cores")
         ->check(CLI::Range(1, 4096));
     app.add_option("--tile-rows", o.tile_rows,
@@ -30,7 +32,8 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
         ->check(CLI::Range(1, kMaxImageSide));
     app.add_option("--tile-cols", o.tile_cols, "Columns per tile (default: full-width bands)")
         ->check(CLI::Range(1, kMaxImageSide));
-    app.add_option("--sampling", o.sampling, "naive (both adaptive parts off) or adaptive (both on)")
+    app.add_option("--sampling", o.sampling,
+                   "naive (both adaptive parts off) or adaptive (both on)")
         ->check(CLI::IsMember({"naive", "adaptive"}));
     app.add_option("--adaptive-aa", o.adaptive_aa, "Corner-grid anti-aliasing with refinement")
         ->check(CLI::IsMember({"on", "off"}));
@@ -44,12 +47,14 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
     app.add_option("--aa-threshold", o.aa_threshold,
                    "Corner contrast (sRGB-encoded, per channel) above which a pixel is refined")
         ->check(CLI::Range(0.0f, 1.0f));
-    app.add_option("--max-depth", o.max_depth, "Reflection/refraction bounces")->check(CLI::Range(0, 64));
+    app.add_option("--max-depth", o.max_depth, "Reflection/refraction bounces")
+        ->check(CLI::Range(0, 64));
     app.add_option("--seed", o.seed, "Seed of the counter-based random numbers");
     app.add_option("--checkpoint", o.checkpoint_path,
                    "Append every finished tile to this file, so an interrupted render can resume");
-    app.add_flag("--resume", o.resume,
-                 "Render only the tiles the --checkpoint file lacks (a missing file starts afresh)");
+    app.add_flag(
+        "--resume", o.resume,
+        "Render only the tiles the --checkpoint file lacks (a missing file starts afresh)");
     app.add_option("--preview-every", o.preview_every_seconds,
                    "Rewrite <output>.preview.png with the tiles done so far every SECONDS")
         ->check(CLI::NonNegativeNumber);

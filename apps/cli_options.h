@@ -14,16 +14,16 @@
 namespace fastrt {
 
 struct CliOptions {
-    std::string scene_path;  // empty: the bundled default scene
-    std::string output;      // PNG; empty: <scene stem>.png in the current folder
-    std::string exr_path;    // linear float image, optional
-    std::string stats_path;  // JSON run report, optional
+    std::string scene_path;    // empty: the bundled default scene
+    std::string output;        // PNG; empty: <scene stem>.png in the current folder
+    std::string exr_path;      // linear float image, optional
+    std::string stats_path;    // JSON run report, optional
     std::string heatmap_path;  // refined pixels in red (the paper's Figure 1), optional
-    int width = 0;           // 0: the scene's
+    int width = 0;             // 0: the scene's
     int height = 0;
-    int threads = 0;         // 0: every core this process may run on
-    int tile_rows = 0;       // 0: the default tile geometry (master/tile_scheduler.h)
-    int tile_cols = 0;       // 0: full-width bands (when --tile-rows is given)
+    int threads = 0;    // 0: every core this process may run on
+    int tile_rows = 0;  // 0: the default tile geometry (master/tile_scheduler.h)
+    int tile_cols = 0;  // 0: full-width bands (when --tile-rows is given)
     bool verbose = false;
     bool quiet = false;
 
@@ -33,7 +33,7 @@ struct CliOptions {
     double preview_every_seconds = 0;  // rewrite <output>.preview.png this often (0: never)
 
     // Sampling overrides; unset means "as the scene says".
-    std::string sampling;  // "naive" | "adaptive"
+    std::string sampling;          // "naive" | "adaptive"
     std::string adaptive_aa;       // "on" | "off"
     std::string adaptive_shadows;  // "on" | "off"
     std::optional<int> spp;

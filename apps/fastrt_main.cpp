@@ -38,8 +38,7 @@ int run(const CliOptions& opt) {
     const int threads = resolve_thread_count(opt);
     const int width = job.scene.width;
     const int height = job.scene.height;
-    const std::uint64_t fingerprint =
-        render_fingerprint(job.scene, job.scene.settings, build_id());
+    const std::uint64_t fingerprint = render_fingerprint(job.scene, job.scene.settings, build_id());
     FrameJob frame(width, height, fingerprint, std::string(build_id()),
                    frame_job_options(opt, default_tile_shape(width, height, 1)));
     const RenderContext context(job.scene, job.scene.settings);
@@ -54,8 +53,7 @@ int run(const CliOptions& opt) {
     const double render_seconds = seconds_since(t_render);
     if (!complete) {
         frame.flush_for_interruption();
-        std::fprintf(stderr,
-                     "fastrt: stopped by %s after %zu of %zu tiles; preview in %s%s\n",
+        std::fprintf(stderr, "fastrt: stopped by %s after %zu of %zu tiles; preview in %s%s\n",
                      signal_name(stop_signal()), frame.done_tiles() + frame.resumed_tiles(),
                      frame.todo().size() + frame.resumed_tiles(),
                      frame.options().preview_path.c_str(),

@@ -39,7 +39,9 @@ double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-bool interrupted() { return stop_signal() != 0; }
+bool interrupted() {
+    return stop_signal() != 0;
+}
 
 struct RankInfo {
     int rank = 0;
@@ -139,8 +141,8 @@ double cpu_seconds() {
 }
 
 void print_interrupted(const CliOptions& opt, const FrameJob& frame) {
-    std::fprintf(stderr, "%s: stopped by %s after %zu of %zu tiles; preview in %s; %s\n",
-                 kProgram, signal_name(stop_signal()), frame.done_tiles() + frame.resumed_tiles(),
+    std::fprintf(stderr, "%s: stopped by %s after %zu of %zu tiles; preview in %s; %s\n", kProgram,
+                 signal_name(stop_signal()), frame.done_tiles() + frame.resumed_tiles(),
                  frame.todo().size() + frame.resumed_tiles(), frame.options().preview_path.c_str(),
                  opt.checkpoint_path.empty()
                      ? "nothing is kept (use --checkpoint FILE to make renders resumable)"
@@ -200,8 +202,8 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         const int workers = info.size - 1;
         frame = std::make_unique<FrameJob>(
             job.scene.width, job.scene.height, fingerprint, std::string(build_id()),
-            frame_job_options(opt, default_tile_shape(job.scene.width, job.scene.height,
-                                                      std::max(1, workers))));
+            frame_job_options(
+                opt, default_tile_shape(job.scene.width, job.scene.height, std::max(1, workers))));
         scene_bytes = encode_scene(job.scene);
         start.scene_bytes = scene_bytes.size();
     } catch (const std::exception& e) {
@@ -209,12 +211,12 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
     }
     FASTRT_MPI_CALL(MPI_Bcast(&start, sizeof start, MPI_BYTE, 0, MPI_COMM_WORLD));
     if (start.status != protocol::kStartOk) return start.status;
-    FASTRT_MPI_CALL(MPI_Bcast(scene_bytes.data(), static_cast<int>(scene_bytes.size()), MPI_BYTE,
-                              0, MPI_COMM_WORLD));
+    FASTRT_MPI_CALL(MPI_Bcast(scene_bytes.data(), static_cast<int>(scene_bytes.size()), MPI_BYTE, 0,
+                              MPI_COMM_WORLD));
     if (opt.verbose && !opt.quiet) {
         std::fprintf(stderr, "%s: %s, %dx%d, %d rank(s), %zu tiles of %d rows to render%s\n",
-                     kProgram, job.scene_name.c_str(), job.scene.width, job.scene.height,
-                     info.size, frame->todo().size(), frame->options().tile_rows,
+                     kProgram, job.scene_name.c_str(), job.scene.width, job.scene.height, info.size,
+                     frame->todo().size(), frame->options().tile_rows,
                      frame->resumed_tiles() > 0 ? " (resumed)" : "");
         std::fprintf(stderr, "%s\n",
                      make_scene_plan(job.scene, job.scene.settings).describe().c_str());

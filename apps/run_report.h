@@ -17,10 +17,10 @@ struct RunReport {
     int height = 0;
     int threads = 0;
     int tile_rows = 0;
-    int tile_cols = 0;  // 0: full-width bands
-    double load_seconds = 0.0;   // parse, validate and build the acceleration structure
+    int tile_cols = 0;          // 0: full-width bands
+    double load_seconds = 0.0;  // parse, validate and build the acceleration structure
     double render_seconds = 0.0;
-    double wall_seconds = 0.0;   // whole program up to writing the outputs
+    double wall_seconds = 0.0;  // whole program up to writing the outputs
     RenderSettings settings;
     RayStats rays;
 };

@@ -22,14 +22,20 @@ void install_stop_signal_handlers() {
     for (int s : {SIGTERM, SIGINT, SIGUSR1}) sigaction(s, &action, nullptr);
 }
 
-int stop_signal() { return g_stop_signal; }
+int stop_signal() {
+    return g_stop_signal;
+}
 
 const char* signal_name(int signal) {
     switch (signal) {
-        case SIGTERM: return "SIGTERM";
-        case SIGINT: return "SIGINT";
-        case SIGUSR1: return "SIGUSR1";
-        default: return "a signal";
+        case SIGTERM:
+            return "SIGTERM";
+        case SIGINT:
+            return "SIGINT";
+        case SIGUSR1:
+            return "SIGUSR1";
+        default:
+            return "a signal";
     }
 }
 

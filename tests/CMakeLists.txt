@@ -24,3 +24,15 @@ if(TARGET fastrt-mpi)
     endforeach()
   endif()
 endif()
+
+# The sources stay clang-format clean (.clang-format at the top).
+find_program(FASTRT_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(FASTRT_CLANG_FORMAT)
+  file(GLOB_RECURSE FASTRT_FORMATTED_SOURCES CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/src/*.h ${PROJECT_SOURCE_DIR}/src/*.cpp
+       ${PROJECT_SOURCE_DIR}/apps/*.h ${PROJECT_SOURCE_DIR}/apps/*.cpp
+       ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp
+       ${PROJECT_SOURCE_DIR}/tools/*.cpp)
+  add_test(NAME clang_format
+           COMMAND ${FASTRT_CLANG_FORMAT} --dry-run --Werror ${FASTRT_FORMATTED_SOURCES})
+endif()

@@ -36,7 +36,7 @@ CliResult run_fastrt(const std::string& args) {
 }
 
 class Cli : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
                ("fastrt_cli_" + std::to_string(::getpid()) + "_" +
@@ -83,8 +83,10 @@ TEST_F(Cli, ThreadCountAndTileRowsDoNotChangeTheBits) {
 
 TEST_F(Cli, StatsReportRaysByKindAndNaiveCountsMatch) {
     const std::string stats = path("s.json");
-    const CliResult r = run_fastrt("--width 40 --height 30 -q --sampling naive --spp 4 --threads 2 "
-                                   "--stats " + stats + " -o " + path("n.png"));
+    const CliResult r = run_fastrt(
+        "--width 40 --height 30 -q --sampling naive --spp 4 --threads 2 "
+        "--stats " +
+        stats + " -o " + path("n.png"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_TRUE(r.output.empty()) << "--quiet printed: " << r.output;
     std::ifstream in(stats);
@@ -115,8 +117,8 @@ TEST_F(Cli, AdaptiveAaOnlyRowIsOneCommand) {
 
 TEST_F(Cli, HeatmapAndExrAreWritten) {
     const std::string heat = path("h.png"), exr = path("f.exr");
-    ASSERT_EQ(run_fastrt("--width 32 --height 24 -q --heatmap " + heat + " --exr " + exr +
-                         " -o " + path("i.png"))
+    ASSERT_EQ(run_fastrt("--width 32 --height 24 -q --heatmap " + heat + " --exr " + exr + " -o " +
+                         path("i.png"))
                   .exit_code,
               0);
     EXPECT_EQ(read_png(heat).width, 32);
@@ -124,8 +126,9 @@ TEST_F(Cli, HeatmapAndExrAreWritten) {
 }
 
 TEST_F(Cli, BadSceneIsOneLineExitTwoAndNoOutput) {
-    const std::string scene =
-        write("bad.json", "{\n  \"objects\": [\n    {\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": -1}\n  ]\n}\n");
+    const std::string scene = write("bad.json",
+                                    "{\n  \"objects\": [\n    {\"type\": \"sphere\", \"center\": "
+                                    "[0, 0, 0], \"radius\": -1}\n  ]\n}\n");
     const std::string out = path("never.png");
     const CliResult r = run_fastrt(scene + " -o " + out);
     EXPECT_EQ(r.exit_code, 2);

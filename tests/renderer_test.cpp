@@ -150,8 +150,7 @@ Scene plane_only_scene(int w, int h) {
     s.camera.look_at = Vec3(0, 0, 0);
     s.camera.up = Vec3(0, 0, 1);
     s.camera.fov_deg = 40.0f;
-    s.materials = {make_material("default", Vec3(0.7f)),
-                   make_material("mirror", Vec3(0.1f), 0.9f)};
+    s.materials = {make_material("default", Vec3(0.7f)), make_material("mirror", Vec3(0.1f), 0.9f)};
     s.planes.push_back(Plane{Vec3(0), Vec3(0, 1, 0), 0});
     return s;
 }

@@ -12,17 +12,22 @@ std::vector<int> coverage(int w, int h, const std::vector<Tile>& tiles) {
     std::vector<int> count(static_cast<std::size_t>(w) * h, 0);
     for (const Tile& t : tiles) {
         for (int y = t.y0; y < t.y0 + t.height; ++y) {
-            for (int x = t.x0; x < t.x0 + t.width; ++x) ++count[static_cast<std::size_t>(y) * w + x];
+            for (int x = t.x0; x < t.x0 + t.width; ++x)
+                ++count[static_cast<std::size_t>(y) * w + x];
         }
     }
     return count;
 }
 
 TEST(TileGeometry, GridsCoverEveryPixelOnce) {
-    for (auto [w, h, rows, cols] : {std::array<int, 4>{37, 23, 5, 8}, {37, 23, 1, 1},
-                                    {37, 23, 30, 40}, {1, 1, 3, 3}, {64, 10, 4, 0}}) {
+    for (auto [w, h, rows, cols] : {std::array<int, 4>{37, 23, 5, 8},
+                                    {37, 23, 1, 1},
+                                    {37, 23, 30, 40},
+                                    {1, 1, 3, 3},
+                                    {64, 10, 4, 0}}) {
         const std::vector<Tile> tiles = make_tiles(w, h, rows, cols);
-        for (int c : coverage(w, h, tiles)) ASSERT_EQ(c, 1) << w << "x" << h << " " << rows << "x" << cols;
+        for (int c : coverage(w, h, tiles))
+            ASSERT_EQ(c, 1) << w << "x" << h << " " << rows << "x" << cols;
         for (const Tile& t : tiles) {
             EXPECT_LE(t.height, rows);
             if (cols > 0) {

@@ -55,8 +55,8 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
     if (!scene.spheres.empty()) {
         RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                             RTC_FORMAT_FLOAT4, 4 * sizeof(float),
-                                                             scene.spheres.size()));
+                                                              RTC_FORMAT_FLOAT4, 4 * sizeof(float),
+                                                              scene.spheres.size()));
         for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
             const Sphere& s = scene.spheres[i];
             v[4 * i + 0] = s.center.x;
@@ -75,16 +75,16 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
         RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
         // Embree may read 16 bytes at the last vertex: allocate through Embree, which pads.
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                             RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                             mesh.positions.size()));
+                                                              RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                              mesh.positions.size()));
         for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
             v[3 * i + 0] = mesh.positions[i].x;
             v[3 * i + 1] = mesh.positions[i].y;
             v[3 * i + 2] = mesh.positions[i].z;
         }
-        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-            mesh.triangles.size()));
+        auto* idx = static_cast<unsigned*>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(unsigned), mesh.triangles.size()));
         for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
             idx[3 * i + 0] = mesh.triangles[i].x;
             idx[3 * i + 1] = mesh.triangles[i].y;
@@ -126,15 +126,15 @@ void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const
     const float v = rh.hit.v;
     const float w = 1.0f - u - v;
     // Barycentric interpolation is far more accurate than origin + t * dir.
-    hit.position = w * mesh.positions[tri.x] + u * mesh.positions[tri.y] + v * mesh.positions[tri.z];
+    hit.position =
+        w * mesh.positions[tri.x] + u * mesh.positions[tri.y] + v * mesh.positions[tri.z];
     Vec3 ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
     const float ng_len = glm::length(ng);
     ng = ng_len > 0.0f ? ng / ng_len : -ray.dir;
     hit.geometric_normal = ng;
     hit.shading_normal = ng;
     if (!mesh.normals.empty()) {
-        const Vec3 ns =
-            w * mesh.normals[tri.x] + u * mesh.normals[tri.y] + v * mesh.normals[tri.z];
+        const Vec3 ns = w * mesh.normals[tri.x] + u * mesh.normals[tri.y] + v * mesh.normals[tri.z];
         const float ns_len = glm::length(ns);
         if (ns_len > 0.0f) {
             // Keep the interpolated normal on the geometric normal's side.

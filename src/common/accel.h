@@ -13,7 +13,7 @@
 namespace fastrt {
 
 class Accel {
-public:
+  public:
     // Builds an Embree scene only when the scene has spheres or meshes (design invariant 4).
     explicit Accel(const Scene& scene);
     ~Accel();
@@ -28,7 +28,7 @@ public:
 
     bool has_embree_scene() const { return rtc_scene_ != nullptr; }
 
-private:
+  private:
     enum class GeometryKind : std::uint8_t { Spheres, Mesh };
     struct GeometryRef {
         GeometryKind kind;

@@ -20,8 +20,8 @@ Vec3 AdaptiveSampler::corner(int cx, int cy, RayStats& stats) const {
                           static_cast<std::uint64_t>(cx),
                       0};
     ++stats.corner;
-    return integrator_.radiance(
-        camera_.generate(static_cast<float>(cx), static_cast<float>(cy)), key, stats);
+    return integrator_.radiance(camera_.generate(static_cast<float>(cx), static_cast<float>(cy)),
+                                key, stats);
 }
 
 Vec3 AdaptiveSampler::jittered(int px, int py, bool refinement, RayStats& stats) const {

@@ -12,7 +12,7 @@
 namespace fastrt {
 
 class AdaptiveSampler {
-public:
+  public:
     AdaptiveSampler(const Integrator& integrator, const CameraModel& camera,
                     const RenderSettings& settings, int image_width);
 
@@ -30,7 +30,7 @@ public:
     // True when, in some channel, max - min of the 4 corners' contrast values > threshold.
     static bool needs_refinement(const std::array<Vec3, 4>& corner_contrast, float threshold);
 
-private:
+  private:
     const Integrator& integrator_;
     const CameraModel& camera_;
     RenderSettings settings_;

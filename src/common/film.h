@@ -10,7 +10,7 @@
 namespace fastrt {
 
 class Film {
-public:
+  public:
     Film(int width, int height);
 
     // Copies a finished tile into place; tiles may arrive in any order.
@@ -22,7 +22,7 @@ public:
     // The paper's Figure 1: the image with refined pixels painted red.
     Image refinement_heatmap() const;
 
-private:
+  private:
     Image image_;
     std::vector<std::uint8_t> refined_;
 };

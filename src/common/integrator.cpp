@@ -114,8 +114,8 @@ bool Integrator::visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) c
     if (!(dist > 0.0f)) return true;
     const Vec3 dir = to_target / dist;
     // Leave from the side of the surface the light is on.
-    const Vec3 side = glm::dot(dir, sp.geometric_normal) >= 0.0f ? sp.geometric_normal
-                                                                 : -sp.geometric_normal;
+    const Vec3 side =
+        glm::dot(dir, sp.geometric_normal) >= 0.0f ? sp.geometric_normal : -sp.geometric_normal;
     const Ray ray{offset_ray_origin(sp.position, side), dir};
     ++stats.shadow;
     return !accel_.occluded(ray, dist * kShadowRayShortening);

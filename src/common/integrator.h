@@ -15,14 +15,14 @@
 namespace fastrt {
 
 class Integrator {
-public:
+  public:
     Integrator(const Scene& scene, const Accel& accel, const ScenePlan& plan,
                const RenderSettings& settings);
 
     // Radiance arriving along a primary ray. `key` seeds every random decision on the path.
     Vec3 radiance(const Ray& ray, const PathKey& key, RayStats& stats) const;
 
-private:
+  private:
     // Shading frame at a hit, oriented towards the viewer.
     struct SurfacePoint {
         Vec3 position;

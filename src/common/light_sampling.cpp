@@ -51,7 +51,8 @@ std::array<Vec3, 4> light_corners(const Light& light, Vec3 p) {
 }
 
 Vec3 sample_light_point(const Light& light, Vec3 p, Vec2 u) {
-    if (light.type == LightType::Rect) return light.corner + u.x * light.edge_u + u.y * light.edge_v;
+    if (light.type == LightType::Rect)
+        return light.corner + u.x * light.edge_u + u.y * light.edge_v;
     Vec3 a, b;
     orthonormal_basis(facing_axis(light, p), a, b);
     const Vec2 d = concentric_disk(u) * light.radius;

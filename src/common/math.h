@@ -15,7 +15,9 @@ using Mat4 = glm::mat4;
 
 constexpr float kPi = 3.14159265358979323846f;
 
-inline float max_component(Vec3 v) { return glm::max(v.x, glm::max(v.y, v.z)); }
+inline float max_component(Vec3 v) {
+    return glm::max(v.x, glm::max(v.y, v.z));
+}
 
 inline bool all_finite(Vec3 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);

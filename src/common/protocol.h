@@ -31,10 +31,10 @@ inline constexpr std::int32_t kStartOk = 0;
 
 struct HelloMsg {
     std::uint32_t version = kVersion;
-    std::uint32_t threads = 0;         // render threads this rank will use
-    std::uint32_t affinity_cpus = 0;   // CPUs in its affinity mask
-    std::uint32_t node_workers = 0;    // worker ranks on its node
-    std::uint64_t build_hash = 0;      // hash of build_id()
+    std::uint32_t threads = 0;        // render threads this rank will use
+    std::uint32_t affinity_cpus = 0;  // CPUs in its affinity mask
+    std::uint32_t node_workers = 0;   // worker ranks on its node
+    std::uint64_t build_hash = 0;     // hash of build_id()
     char host[64] = {};
 };
 

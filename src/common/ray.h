@@ -17,7 +17,7 @@ struct Ray {
 
 struct Hit {
     float t = std::numeric_limits<float>::infinity();
-    Vec3 position{0.0f};         // on the surface (re-projected, not origin + t * dir)
+    Vec3 position{0.0f};          // on the surface (re-projected, not origin + t * dir)
     Vec3 geometric_normal{0.0f};  // unit, the surface's own orientation
     Vec3 shading_normal{0.0f};    // unit, interpolated where the mesh has normals
     std::uint32_t material = 0;

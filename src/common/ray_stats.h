@@ -6,11 +6,11 @@
 namespace fastrt {
 
 struct RayStats {
-    std::uint64_t camera = 0;      // primary rays of non-adaptive (jittered) pixels
-    std::uint64_t corner = 0;      // primary rays on the shared pixel-corner grid
-    std::uint64_t refinement = 0;  // primary rays of pixels refined after the corner test
-    std::uint64_t shadow = 0;      // occlusion rays towards lights
-    std::uint64_t secondary = 0;   // reflection and refraction rays
+    std::uint64_t camera = 0;          // primary rays of non-adaptive (jittered) pixels
+    std::uint64_t corner = 0;          // primary rays on the shared pixel-corner grid
+    std::uint64_t refinement = 0;      // primary rays of pixels refined after the corner test
+    std::uint64_t shadow = 0;          // occlusion rays towards lights
+    std::uint64_t secondary = 0;       // reflection and refraction rays
     std::uint64_t shading_points = 0;  // surface hits that were shaded
     std::uint64_t refined_pixels = 0;  // pixels whose corners exceeded the threshold
 

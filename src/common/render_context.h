@@ -15,7 +15,7 @@
 namespace fastrt {
 
 class RenderContext {
-public:
+  public:
     // Takes the scene and the effective settings (the scene's own, already overridden by the
     // command line). The scene's image size is the size rendered.
     RenderContext(Scene scene, const RenderSettings& settings);
@@ -27,7 +27,7 @@ public:
     int width() const { return scene_.width; }
     int height() const { return scene_.height; }
 
-private:
+  private:
     Scene scene_;
     RenderSettings settings_;
     ScenePlan plan_;

@@ -7,13 +7,13 @@
 namespace fastrt {
 
 struct RenderSettings {
-    bool adaptive_aa = true;         // corner grid + refinement; off = aa_samples per pixel
-    bool adaptive_shadows = true;    // 4 corner shadow rays first; off = shadow_samples always
-    int aa_samples = 9;              // jittered samples per refined (or naive) pixel
-    float aa_threshold = 0.01f;      // max corner contrast (sRGB-encoded, per channel) unrefined
-    int shadow_samples = 9;          // random points on an area light when sampled
-    int max_depth = 5;               // reflection/refraction bounces after the camera ray
-    std::uint64_t seed = 1;          // keys the counter-based random numbers
+    bool adaptive_aa = true;       // corner grid + refinement; off = aa_samples per pixel
+    bool adaptive_shadows = true;  // 4 corner shadow rays first; off = shadow_samples always
+    int aa_samples = 9;            // jittered samples per refined (or naive) pixel
+    float aa_threshold = 0.01f;    // max corner contrast (sRGB-encoded, per channel) unrefined
+    int shadow_samples = 9;        // random points on an area light when sampled
+    int max_depth = 5;             // reflection/refraction bounces after the camera ray
+    std::uint64_t seed = 1;        // keys the counter-based random numbers
 };
 
 }  // namespace fastrt

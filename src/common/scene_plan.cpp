@@ -5,7 +5,8 @@
 namespace fastrt {
 
 bool is_area_light(const Light& light) {
-    return light.type == LightType::Rect || (light.type == LightType::Sphere && light.radius > 0.0f);
+    return light.type == LightType::Rect ||
+           (light.type == LightType::Sphere && light.radius > 0.0f);
 }
 
 ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
@@ -57,8 +58,8 @@ std::string ScenePlan::describe() const {
     } else {
         out << "plan: secondary rays: off (no reflective or transparent material)\n";
     }
-    out << "plan: acceleration: " << (embree ? "Embree BVH" : "none (no spheres or meshes)")
-        << ", " << analytic_planes << " analytic plane(s)";
+    out << "plan: acceleration: " << (embree ? "Embree BVH" : "none (no spheres or meshes)") << ", "
+        << analytic_planes << " analytic plane(s)";
     return out.str();
 }
 

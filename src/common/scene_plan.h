@@ -10,13 +10,13 @@
 namespace fastrt {
 
 struct ScenePlan {
-    int point_lights = 0;        // point and directional lights, and sphere lights of radius 0
-    int area_lights = 0;         // rect lights and sphere lights with radius > 0
-    bool soft_shadows = false;   // any area light: soft-shadow sampling exists
+    int point_lights = 0;         // point and directional lights, and sphere lights of radius 0
+    int area_lights = 0;          // rect lights and sphere lights with radius > 0
+    bool soft_shadows = false;    // any area light: soft-shadow sampling exists
     bool secondary_rays = false;  // any reflective or transparent material
-    int max_depth = 0;           // bounces that can matter: 0 without secondary rays
-    bool embree = false;         // spheres or meshes present: an Embree scene is built
-    int analytic_planes = 0;     // infinite planes, intersected outside Embree
+    int max_depth = 0;            // bounces that can matter: 0 without secondary rays
+    bool embree = false;          // spheres or meshes present: an Embree scene is built
+    int analytic_planes = 0;      // infinite planes, intersected outside Embree
     bool adaptive_aa = false;
     bool adaptive_shadows = false;  // only meaningful when soft_shadows
 

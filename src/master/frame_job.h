@@ -18,17 +18,17 @@
 namespace fastrt {
 
 struct FrameJobOptions {
-    int tile_rows = 16;               // height of the tiles still to render
-    int tile_cols = 0;                // their width (0: full-width bands)
-    std::string checkpoint_path;      // empty: no checkpoint
-    bool resume = false;              // continue checkpoint_path (a missing file starts afresh)
-    std::string preview_path;         // where previews go (empty: none)
+    int tile_rows = 16;                  // height of the tiles still to render
+    int tile_cols = 0;                   // their width (0: full-width bands)
+    std::string checkpoint_path;         // empty: no checkpoint
+    bool resume = false;                 // continue checkpoint_path (a missing file starts afresh)
+    std::string preview_path;            // where previews go (empty: none)
     double preview_every_seconds = 0.0;  // 0: only on interruption
-    bool progress = true;             // progress bar on stderr (when it is a terminal)
+    bool progress = true;                // progress bar on stderr (when it is a terminal)
 };
 
 class FrameJob {
-public:
+  public:
     // Reads and checks the checkpoint when resuming; throws CheckpointError on a mismatch.
     FrameJob(int width, int height, std::uint64_t fingerprint, std::string build_id,
              FrameJobOptions options);
@@ -52,7 +52,7 @@ public:
     std::size_t done_tiles() const { return done_tiles_; }
     const FrameJobOptions& options() const { return options_; }
 
-private:
+  private:
     void write_preview();
 
     FrameJobOptions options_;

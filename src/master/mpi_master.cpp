@@ -106,8 +106,7 @@ MasterOutcome run_master_loop(MPI_Comm comm, int workers, FrameJob& job,
             for (int v = 0; v < workers; ++v) serve(v);
         } else if (status.MPI_TAG == kStatsTag) {
             protocol::WorkerStatsMsg stats;
-            FASTRT_MPI_CALL(
-                MPI_Mrecv(&stats, sizeof stats, MPI_BYTE, &message, MPI_STATUS_IGNORE));
+            FASTRT_MPI_CALL(MPI_Mrecv(&stats, sizeof stats, MPI_BYTE, &message, MPI_STATUS_IGNORE));
             if (w >= 0 && w < workers && !reported[w]) {
                 out.workers[w] = stats;
                 reported[w] = true;

@@ -15,7 +15,7 @@
 namespace fastrt {
 
 struct MasterOutcome {
-    bool complete = false;  // every tile arrived (false: interrupted)
+    bool complete = false;                          // every tile arrived (false: interrupted)
     std::vector<protocol::WorkerStatsMsg> workers;  // index w is rank w + 1
     std::size_t duplicates_issued = 0;
     std::size_t duplicates_wasted = 0;

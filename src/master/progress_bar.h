@@ -12,7 +12,7 @@
 namespace fastrt {
 
 class ProgressBar {
-public:
+  public:
     ProgressBar(std::uint64_t total, std::string unit, bool enabled);
     ~ProgressBar() { finish(); }
 
@@ -20,7 +20,7 @@ public:
     void advance(std::uint64_t units, std::uint64_t rays = 0);
     void finish();
 
-private:
+  private:
     void draw();
 
     using Clock = std::chrono::steady_clock;

@@ -25,8 +25,8 @@ void check(int err, const char* call, const char* file, int line) {
                    std::string(text, static_cast<std::size_t>(len)));
 }
 
-bool wait_for_message(MPI_Comm comm, int source, int tag, MPI_Message& message,
-                      MPI_Status& status, const std::function<bool()>& interrupted) {
+bool wait_for_message(MPI_Comm comm, int source, int tag, MPI_Message& message, MPI_Status& status,
+                      const std::function<bool()>& interrupted) {
     for (int attempt = 0;; ++attempt) {
         int found = 0;
         FASTRT_MPI_CALL(MPI_Improbe(source, tag, comm, &found, &message, &status));

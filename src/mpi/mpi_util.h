@@ -11,7 +11,7 @@
 namespace fastrt::mpi {
 
 class MpiError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -24,8 +24,8 @@ void check(int err, const char* call, const char* file, int line);
 // blocking calls spin at 100% of a core, so this probes with MPI_Improbe and sleeps between
 // probes (at most ~1 ms of added latency, ~1% CPU while idle). Returns false, without a
 // message, as soon as `interrupted()` is true.
-bool wait_for_message(MPI_Comm comm, int source, int tag, MPI_Message& message,
-                      MPI_Status& status, const std::function<bool()>& interrupted);
+bool wait_for_message(MPI_Comm comm, int source, int tag, MPI_Message& message, MPI_Status& status,
+                      const std::function<bool()>& interrupted);
 
 // Completes `request` the same way (test, then sleep). Returns false when interrupted.
 bool wait_for_request(MPI_Request& request, const std::function<bool()>& interrupted);

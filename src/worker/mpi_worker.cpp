@@ -16,7 +16,9 @@ constexpr int kAssignTag = static_cast<int>(protocol::Tag::Assign);
 constexpr int kResultTag = static_cast<int>(protocol::Tag::Result);
 constexpr int kStatsTag = static_cast<int>(protocol::Tag::Stats);
 
-double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+double seconds(Clock::duration d) {
+    return std::chrono::duration<double>(d).count();
+}
 
 // Header, pixels and refinement mask in one buffer: one message per tile.
 std::vector<std::uint8_t> pack_result(std::int32_t tile_id, const TileResult& r,
@@ -75,8 +77,8 @@ protocol::WorkerStatsMsg run_worker_loop(MPI_Comm comm, TileRenderer& renderer,
             const auto t0 = Clock::now();
             MPI_Message msg;
             MPI_Status status;
-            const bool got = mpi::wait_for_message(comm, kMaster, kAssignTag, msg, status,
-                                                   interrupted);
+            const bool got =
+                mpi::wait_for_message(comm, kMaster, kAssignTag, msg, status, interrupted);
             stats.idle_seconds += seconds(Clock::now() - t0);
             if (!got) break;
             receive(msg);

@@ -83,8 +83,7 @@ void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const Prog
             const std::size_t c01 = c00 + cw;
             const std::size_t c11 = c01 + 1;
             const std::size_t p = static_cast<std::size_t>(row) * tile.width + x;
-            const std::array<Vec3, 4> c{contrast[c00], contrast[c10], contrast[c01],
-                                        contrast[c11]};
+            const std::array<Vec3, 4> c{contrast[c00], contrast[c10], contrast[c01], contrast[c11]};
             if (AdaptiveSampler::needs_refinement(c, threshold)) {
                 out.pixels[p] = sampler.jittered(tile.x0 + x, tile.y0 + row, true, stats);
                 out.refined[p] = 1;

@@ -14,7 +14,7 @@
 namespace fastrt {
 
 class TileRenderer {
-public:
+  public:
     // `threads` >= 1; the arena is built once and reused for every tile.
     TileRenderer(const RenderContext& context, int threads);
 
@@ -25,7 +25,7 @@ public:
 
     int threads() const { return threads_; }
 
-private:
+  private:
     void render_adaptive(const Tile& tile, TileResult& out, const ProgressFn& progress);
     void render_jittered(const Tile& tile, TileResult& out, const ProgressFn& progress);
 
