@@ -1,5 +1,6 @@
 #include "master/frame_job.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -25,9 +26,8 @@ std::vector<Tile> resume_from(const std::string& path, std::uint64_t fingerprint
 
 FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string build_id,
                    FrameJobOptions options)
-    : options_(std::move(options)),
-      film_(width, height),
-      progress_(static_cast<std::uint64_t>(width) * height, "pixels", options_.progress) {
+    : options_(std::move(options)), film_(width, height) {
+    const auto total_pixels = static_cast<std::uint64_t>(width) * height;
     const bool have_file =
         !options_.checkpoint_path.empty() && std::filesystem::exists(options_.checkpoint_path);
     if (options_.resume && have_file) {
@@ -37,12 +37,16 @@ FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string
                             options_, film_, done, valid_bytes);
         resumed_tiles_ = done.size();
         checkpoint_.emplace(CheckpointWriter::resume(options_.checkpoint_path, valid_bytes));
-        std::uint64_t resumed_pixels = 0;
-        for (const Tile& t : done) resumed_pixels += t.pixel_count();
-        progress_.advance(resumed_pixels);
+        std::uint64_t todo_pixels = 0;
+        for (const Tile& t : todo_) todo_pixels += t.pixel_count();
+        progress_ = std::make_unique<ProgressBar>(total_pixels, "pixels", options_.progress,
+                                                  todo_.size() + resumed_tiles_);
+        progress_->advance(total_pixels - std::min(total_pixels, todo_pixels), 0, resumed_tiles_);
         return;
     }
     todo_ = make_tiles(width, height, options_.tile_rows, options_.tile_cols);
+    progress_ =
+        std::make_unique<ProgressBar>(total_pixels, "pixels", options_.progress, todo_.size());
     if (!options_.checkpoint_path.empty()) {
         checkpoint_.emplace(CheckpointWriter::create(options_.checkpoint_path, fingerprint, width,
                                                      height, build_id));
@@ -54,7 +58,7 @@ void FrameJob::accept(const TileResult& result) {
     rays_ += result.stats;
     ++done_tiles_;
     if (checkpoint_) checkpoint_->append(result);
-    progress_.advance(result.tile.pixel_count(), result.stats.total());
+    progress_->advance(result.tile.pixel_count(), result.stats.total(), 1);
     if (options_.preview_every_seconds > 0.0 && !options_.preview_path.empty()) {
         const auto now = std::chrono::steady_clock::now();
         if (std::chrono::duration<double>(now - last_preview_).count() >=
@@ -76,7 +80,7 @@ void FrameJob::write_preview() {
 }
 
 void FrameJob::flush_for_interruption() {
-    progress_.finish();
+    progress_->finish();
     if (checkpoint_) checkpoint_->sync();
     write_preview();
 }

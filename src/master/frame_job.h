@@ -45,7 +45,7 @@ class FrameJob {
     void flush_for_interruption();
 
     // Closes the progress bar line.
-    void finish_progress() { progress_.finish(); }
+    void finish_progress() { progress_->finish(); }
 
     const Film& film() const { return film_; }
     const RayStats& rays() const { return rays_; }  // of the tiles rendered in this run
@@ -62,7 +62,7 @@ class FrameJob {
     std::size_t done_tiles_ = 0;
     RayStats rays_;
     std::optional<CheckpointWriter> checkpoint_;
-    ProgressBar progress_;
+    std::unique_ptr<ProgressBar> progress_;  // made once the tiles to render are known
     std::chrono::steady_clock::time_point last_preview_ = std::chrono::steady_clock::now();
 };
 

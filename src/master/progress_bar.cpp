@@ -7,10 +7,15 @@
 
 namespace fastrt {
 
-ProgressBar::ProgressBar(std::uint64_t total, std::string unit, bool enabled)
-    : total_(total), unit_(std::move(unit)), enabled_(enabled && isatty(STDERR_FILENO) == 1) {}
+ProgressBar::ProgressBar(std::uint64_t total, std::string unit, bool enabled,
+                         std::uint64_t total_tiles)
+    : total_(total),
+      unit_(std::move(unit)),
+      enabled_(enabled && isatty(STDERR_FILENO) == 1),
+      total_tiles_(total_tiles) {}
 
-void ProgressBar::advance(std::uint64_t units, std::uint64_t rays) {
+void ProgressBar::advance(std::uint64_t units, std::uint64_t rays, std::uint64_t tiles) {
+    tiles_.fetch_add(tiles, std::memory_order_relaxed);
     const std::uint64_t done = done_.fetch_add(units, std::memory_order_relaxed) + units;
     rays_.fetch_add(rays, std::memory_order_relaxed);
     if (!enabled_) return;
@@ -33,9 +38,14 @@ void ProgressBar::draw() {
     char bar[kWidth + 1];
     for (int i = 0; i < kWidth; ++i) bar[i] = i < filled ? '#' : '.';
     bar[kWidth] = '\0';
-    std::fprintf(stderr, "\r[%s] %5.1f%%  %llu/%llu %s", bar, 100.0 * fraction,
-                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
-                 unit_.c_str());
+    std::fprintf(stderr, "\r[%s] %5.1f%%", bar, 100.0 * fraction);
+    if (total_tiles_ > 0) {
+        std::fprintf(stderr, "  %llu/%llu tiles", static_cast<unsigned long long>(tiles_.load()),
+                     static_cast<unsigned long long>(total_tiles_));
+    } else {
+        std::fprintf(stderr, "  %llu/%llu %s", static_cast<unsigned long long>(done),
+                     static_cast<unsigned long long>(total_), unit_.c_str());
+    }
     if (mrays > 0.0) std::fprintf(stderr, "  %.2f Mrays/s", mrays);
     std::fprintf(stderr, "  %.1fs elapsed  %.1fs left ", elapsed, left);
     std::fflush(stderr);

@@ -13,11 +13,12 @@ namespace fastrt {
 
 class ProgressBar {
   public:
-    ProgressBar(std::uint64_t total, std::string unit, bool enabled);
+    // `total_tiles` > 0 adds a "tiles done/total" count beside the units.
+    ProgressBar(std::uint64_t total, std::string unit, bool enabled, std::uint64_t total_tiles = 0);
     ~ProgressBar() { finish(); }
 
     // `units` more done (of `total`), having traced `rays` more rays.
-    void advance(std::uint64_t units, std::uint64_t rays = 0);
+    void advance(std::uint64_t units, std::uint64_t rays = 0, std::uint64_t tiles = 0);
     void finish();
 
   private:
@@ -30,6 +31,8 @@ class ProgressBar {
     const Clock::time_point start_ = Clock::now();
     std::atomic<std::uint64_t> done_{0};
     std::atomic<std::uint64_t> rays_{0};
+    const std::uint64_t total_tiles_;
+    std::atomic<std::uint64_t> tiles_{0};
     std::mutex draw_mutex_;
     Clock::time_point last_draw_{};
     bool drawn_ = false;
