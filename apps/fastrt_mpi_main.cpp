@@ -22,6 +22,7 @@
 #include "common/scene_codec.h"
 #include "local_render.h"
 #include "master/mpi_master.h"
+#include "master/rank_check.h"
 #include "mpi/mpi_util.h"
 #include "render_job.h"
 #include "run_report.h"
@@ -96,43 +97,6 @@ protocol::HelloMsg make_hello(int threads, const RankInfo& info) {
     return h;
 }
 
-// On rank 0: refuses ranks of another protocol or build; warns about ranks pinned to fewer
-// CPUs than threads (mpirun binds each rank to one core when np <= 2).
-void check_hellos(const std::vector<protocol::HelloMsg>& hellos, bool quiet) {
-    for (std::size_t r = 1; r < hellos.size(); ++r) {
-        if (hellos[r].version != protocol::kVersion) {
-            throw std::invalid_argument("rank " + std::to_string(r) + " on " + hellos[r].host +
-                                        " speaks protocol " + std::to_string(hellos[r].version) +
-                                        ", rank 0 speaks " + std::to_string(protocol::kVersion));
-        }
-        if (hellos[r].build_hash != hellos[0].build_hash) {
-            throw std::invalid_argument("rank " + std::to_string(r) + " on " + hellos[r].host +
-                                        " runs another build of fastrt-mpi than rank 0 (" +
-                                        std::string(build_id()) +
-                                        "); install one build on every node");
-        }
-    }
-    if (quiet) return;
-    std::string pinned;
-    int count = 0;
-    const std::size_t first = hellos.size() > 1 ? 1 : 0;  // rank 0 renders only when alone
-    for (std::size_t r = first; r < hellos.size(); ++r) {
-        if (hellos[r].affinity_cpus < hellos[r].threads) {
-            if (count++ < 4) {
-                pinned += (pinned.empty() ? "" : ", ") + std::to_string(r) + " (" +
-                          std::to_string(hellos[r].affinity_cpus) + " CPU for " +
-                          std::to_string(hellos[r].threads) + " threads)";
-            }
-        }
-    }
-    if (count > 0) {
-        std::fprintf(stderr,
-                     "%s: warning: %d rank(s) may run on fewer CPUs than threads: %s%s; pass "
-                     "--bind-to none to mpirun (or --cpu-bind=none to srun)\n",
-                     kProgram, count, pinned.c_str(), count > 4 ? ", ..." : "");
-    }
-}
-
 double cpu_seconds() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -195,7 +159,10 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
     PreparedRender job;
     std::unique_ptr<FrameJob> frame;
     try {
-        check_hellos(hellos, opt.quiet);
+        refuse_mismatched_ranks(hellos, build_id());
+        const std::string warning = pinned_ranks_warning(hellos);
+        if (!warning.empty() && !opt.quiet)
+            std::fprintf(stderr, "%s: %s\n", kProgram, warning.c_str());
         job = prepare_render(opt);
         const std::uint64_t fingerprint =
             render_fingerprint(job.scene, job.scene.settings, build_id());

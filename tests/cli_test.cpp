@@ -125,6 +125,34 @@ TEST_F(Cli, HeatmapAndExrAreWritten) {
     EXPECT_EQ(read_exr(exr).height, 24);
 }
 
+TEST_F(Cli, PreviewEveryRewritesThePreviewAsTilesArrive) {
+    const std::string out = path("p.png");
+    ASSERT_EQ(
+        run_fastrt("--width 40 --height 30 --tile-rows 5 --preview-every 0.000001 -q -o " + out)
+            .exit_code,
+        0);
+    const Image preview = read_png(path("p.preview.png"));
+    EXPECT_EQ(preview.width, 40);
+    EXPECT_EQ(preview.height, 30);
+}
+
+TEST_F(Cli, CheckpointResumeOfAFinishedRenderGivesTheSameImage) {
+    const std::string ck = path("ck.bin");
+    const std::string args = "--width 40 --height 30 -q --checkpoint " + ck;
+    ASSERT_EQ(run_fastrt(args + " --exr " + path("a.exr") + " -o " + path("a.png")).exit_code, 0);
+    const CliResult r =
+        run_fastrt(args + " --resume --exr " + path("b.exr") + " -o " + path("b.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Image a = read_exr(path("a.exr")), b = read_exr(path("b.exr"));
+    EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(Vec3)), 0);
+    // Other settings: refused, one line, exit 2.
+    const CliResult other = run_fastrt(args + " --spp 3 --resume -o " + path("c.png"));
+    EXPECT_EQ(other.exit_code, 2);
+    EXPECT_EQ(line_count(other.output), 1) << other.output;
+    EXPECT_EQ(other.output.rfind(ck + ": ", 0), 0u) << other.output;
+    EXPECT_EQ(run_fastrt("--resume -o " + path("d.png")).exit_code, 2);  // needs --checkpoint
+}
+
 TEST_F(Cli, BadSceneIsOneLineExitTwoAndNoOutput) {
     const std::string scene = write("bad.json",
                                     "{\n  \"objects\": [\n    {\"type\": \"sphere\", \"center\": "

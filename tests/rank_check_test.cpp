@@ -1,0 +1,49 @@
+#include "master/rank_check.h"
+
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+namespace fastrt {
+namespace {
+
+protocol::HelloMsg hello(std::uint64_t build, unsigned threads, unsigned cpus) {
+    protocol::HelloMsg h;
+    h.build_hash = build;
+    h.threads = threads;
+    h.affinity_cpus = cpus;
+    std::strcpy(h.host, "node7");
+    return h;
+}
+
+TEST(RankCheck, AnotherBuildIsRefusedNamingTheRank) {
+    const std::vector<protocol::HelloMsg> same{hello(1, 2, 2), hello(1, 2, 2), hello(1, 2, 2)};
+    EXPECT_NO_THROW(refuse_mismatched_ranks(same, "id"));
+    std::vector<protocol::HelloMsg> mixed = same;
+    mixed[2].build_hash = 99;
+    try {
+        refuse_mismatched_ranks(mixed, "fastrt 0.1.0 src:abc");
+        FAIL() << "a mixed build was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(),
+                     "rank 2 on node7 runs another build of fastrt-mpi than rank 0 (fastrt 0.1.0 "
+                     "src:abc); install one build on every node");
+    }
+    std::vector<protocol::HelloMsg> old = same;
+    old[1].version = protocol::kVersion + 1;
+    EXPECT_THROW(refuse_mismatched_ranks(old, "id"), std::invalid_argument);
+}
+
+TEST(RankCheck, PinnedWorkersGetOneWarningThatNamesTheFix) {
+    // Rank 0 renders nothing when there are workers: its own mask does not matter.
+    EXPECT_EQ(pinned_ranks_warning({hello(1, 2, 1), hello(1, 2, 2)}), "");
+    const std::string w = pinned_ranks_warning({hello(1, 2, 2), hello(1, 2, 1), hello(1, 4, 1)});
+    EXPECT_NE(w.find("2 rank(s)"), std::string::npos) << w;
+    EXPECT_NE(w.find("--bind-to none"), std::string::npos) << w;
+    EXPECT_EQ(w.find('\n'), std::string::npos);
+    // Alone, rank 0 renders: its mask matters.
+    EXPECT_NE(pinned_ranks_warning({hello(1, 2, 1)}), "");
+}
+
+}  // namespace
+}  // namespace fastrt
