@@ -78,7 +78,11 @@ int run(const CliOptions& opt) {
     report.settings = job.scene.settings;
     report.rays = frame.rays();
     report.wall_seconds = seconds_since(t_start);
-    if (!opt.stats_path.empty()) write_text_file(opt.stats_path, to_json(report).dump(2) + "\n");
+    if (!opt.stats_path.empty()) {
+        nlohmann::ordered_json j = to_json(report);
+        j["tile_seconds"] = tile_timings_json(frame);
+        write_text_file(opt.stats_path, j.dump(2) + "\n");
+    }
 
     if (!opt.quiet) {
         const RayStats& rays = frame.rays();

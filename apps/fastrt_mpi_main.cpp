@@ -238,6 +238,7 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         j["tiles"] = frame->done_tiles() + frame->resumed_tiles();
         j["tiles_resumed"] = frame->resumed_tiles();
         add_worker_report(j, outcome, hellos);
+        j["tile_seconds"] = tile_timings_json(*frame);
         write_text_file(opt.stats_path, j.dump(2) + "\n");
     }
     return kExitOk;

@@ -1,12 +1,17 @@
 #include "local_render.h"
 
+#include <chrono>
+
 namespace fastrt {
 
 bool render_locally(FrameJob& job, TileRenderer& renderer,
                     const std::function<bool()>& interrupted) {
     for (const Tile& tile : job.todo()) {
         if (interrupted()) return false;
-        job.accept(renderer.render(tile));
+        const auto t0 = std::chrono::steady_clock::now();
+        const TileResult result = renderer.render(tile);
+        job.accept(result,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     return true;
 }

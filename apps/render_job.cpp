@@ -69,6 +69,14 @@ void write_images(const CliOptions& opt, const PreparedRender& job, const Film& 
     if (!opt.heatmap_path.empty()) write_png(film.refinement_heatmap(), opt.heatmap_path);
 }
 
+nlohmann::ordered_json tile_timings_json(const FrameJob& frame) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const FrameJob::TileTiming& t : frame.timings()) {
+        list.push_back({t.tile.x0, t.tile.y0, t.tile.width, t.tile.height, t.seconds});
+    }
+    return list;
+}
+
 void write_text_file(const std::string& path, const std::string& text) {
     const std::string tmp = path + ".tmp-" + std::to_string(getpid());
     {

@@ -37,6 +37,10 @@ FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& de
 // PNG, then the optional EXR and heat map.
 void write_images(const CliOptions& options, const PreparedRender& job, const Film& film);
 
+// The per-tile render seconds of a run, as [[x0, y0, width, height, seconds], ...] (the
+// scheduling simulator's measured cost profile: scripts/bench/row_costs_from_stats.py).
+nlohmann::ordered_json tile_timings_json(const FrameJob& frame);
+
 // Writes text to `path` through a temporary file and a rename.
 void write_text_file(const std::string& path, const std::string& text);
 

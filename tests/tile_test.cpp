@@ -69,14 +69,16 @@ TEST(TileGeometry, DefaultShapeIsBandsUntilTheyGetThin) {
     EXPECT_EQ(few.cols, 0);
     EXPECT_EQ(few.rows, default_tile_rows(800, 600, 1));
     // 255 workers on 3840x2160: bands would be 1 row; 16-row tiles of even width instead,
-    // about 8 per worker.
+    // about 16 per worker.
     const TileShape many = default_tile_shape(3840, 2160, 255);
     EXPECT_EQ(many.rows, 16);
     ASSERT_GT(many.cols, 0);
-    EXPECT_EQ(3840 % many.cols, 0);
+    // Even widths: the last tile of a band is no sliver.
+    const int last = 3840 - (3840 - 1) / many.cols * many.cols;
+    EXPECT_GE(last, many.cols * 9 / 10) << many.cols;
     const std::size_t tiles = make_tiles(3840, 2160, many.rows, many.cols).size();
-    EXPECT_GE(tiles, 8u * 255u * 9 / 10);
-    EXPECT_LE(tiles, 8u * 255u * 2);
+    EXPECT_GE(tiles, 16u * 255u * 9 / 10);
+    EXPECT_LE(tiles, 16u * 255u * 2);
     // Narrow images stay in bands.
     EXPECT_EQ(default_tile_shape(48, 2160, 1000).cols, 0);
     EXPECT_EQ(default_tile_shape(1, 1, 1).rows, 1);

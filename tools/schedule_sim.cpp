@@ -393,6 +393,14 @@ int run(int argc, char** argv) {
                                         " rows");
         }
         o.height = file_height;
+        // A measured profile keeps its shape; --frame-seconds rescales it to a heavier frame.
+        if (o.frame_seconds > 0) {
+            double sum = 0;
+            for (double r : row_seconds) sum += r;
+            if (sum > 0) {
+                for (double& r : row_seconds) r *= o.frame_seconds / sum;
+            }
+        }
     } else {
         if (o.frame_seconds <= 0) o.frame_seconds = 600.0 * o.width * o.height / (3840.0 * 2160.0);
         row_seconds = uneven_profile(o.height, o.frame_seconds);

@@ -53,8 +53,9 @@ FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string
     }
 }
 
-void FrameJob::accept(const TileResult& result) {
+void FrameJob::accept(const TileResult& result, double render_seconds) {
     film_.add_tile(result);
+    timings_.push_back(TileTiming{result.tile, render_seconds});
     rays_ += result.stats;
     ++done_tiles_;
     if (checkpoint_) checkpoint_->append(result);

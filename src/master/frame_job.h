@@ -38,8 +38,15 @@ class FrameJob {
     std::size_t resumed_tiles() const { return resumed_tiles_; }
 
     // Stores a finished tile (the first copy of it): film, checkpoint, progress, and the
-    // preview when one is due.
-    void accept(const TileResult& result);
+    // preview when one is due. `render_seconds` is how long the tile took to render.
+    void accept(const TileResult& result, double render_seconds = 0.0);
+
+    // Each tile rendered in this run and its render seconds, in arrival order (--stats).
+    struct TileTiming {
+        Tile tile;
+        double seconds;
+    };
+    const std::vector<TileTiming>& timings() const { return timings_; }
 
     // Makes the checkpoint durable and writes the preview of what is done (on interruption).
     void flush_for_interruption();
@@ -61,6 +68,7 @@ class FrameJob {
     std::size_t resumed_tiles_ = 0;
     std::size_t done_tiles_ = 0;
     RayStats rays_;
+    std::vector<TileTiming> timings_;
     std::optional<CheckpointWriter> checkpoint_;
     std::unique_ptr<ProgressBar> progress_;  // made once the tiles to render are known
     std::chrono::steady_clock::time_point last_preview_ = std::chrono::steady_clock::now();

@@ -23,7 +23,8 @@ void send_assignment(MPI_Comm comm, int worker, std::int32_t tile_id, const Tile
 
 // Unpacks a Result message; throws MpiError when its size does not match its header (a
 // corrupt or foreign message must not write outside the film).
-TileResult unpack_result(const std::vector<std::uint8_t>& buf, std::int32_t& tile_id) {
+TileResult unpack_result(const std::vector<std::uint8_t>& buf, std::int32_t& tile_id,
+                         double& render_seconds) {
     protocol::ResultHeader header;
     if (buf.size() < sizeof header) throw mpi::MpiError("short result message");
     std::memcpy(&header, buf.data(), sizeof header);
@@ -40,6 +41,7 @@ TileResult unpack_result(const std::vector<std::uint8_t>& buf, std::int32_t& til
     std::memcpy(r.pixels.data(), buf.data() + sizeof header, n * sizeof(Vec3));
     std::memcpy(r.refined.data(), buf.data() + sizeof header + n * sizeof(Vec3), n);
     tile_id = header.tile_id;
+    render_seconds = header.render_seconds;
     return r;
 }
 
@@ -99,8 +101,9 @@ MasterOutcome run_master_loop(MPI_Comm comm, int workers, FrameJob& job,
             FASTRT_MPI_CALL(MPI_Mrecv(buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE,
                                       &message, MPI_STATUS_IGNORE));
             std::int32_t tile_id = -1;
-            const TileResult result = unpack_result(buffer, tile_id);
-            if (scheduler.complete(tile_id, w, now())) job.accept(result);
+            double render_seconds = 0.0;
+            const TileResult result = unpack_result(buffer, tile_id, render_seconds);
+            if (scheduler.complete(tile_id, w, now())) job.accept(result, render_seconds);
             check_frame_done();
             // Any worker may now be idle with something to do (a duplicate, or the stop).
             for (int v = 0; v < workers; ++v) serve(v);

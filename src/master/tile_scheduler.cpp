@@ -152,7 +152,9 @@ TileShape default_tile_shape(int width, int height, int workers) {
     constexpr int kMinBandRows = 8;
     constexpr int kTileRows = 16;
     constexpr int kMinTileCols = 64;
-    constexpr long long kTilesPerWorker = 8;
+    // More tiles per worker than bands get: a tile over the heaviest rows of a measured frame
+    // costs about 4x the mean, and 16 per worker keep the last of them short.
+    constexpr long long kTilesPerWorker = 16;
     const int band_rows = default_tile_rows(width, height, workers);
     if (band_rows >= kMinBandRows || band_rows >= height || width <= kMinTileCols) {
         return TileShape{band_rows, 0};

@@ -119,7 +119,7 @@ struct TileShape {
 };
 
 // The default geometry: full-width bands of default_tile_rows while those can be at least
-// 8 rows tall; with more workers than that allows, 16-row tiles cut to give about 8 tiles per
+// 8 rows tall; with more workers than that allows, 16-row tiles cut to give about 16 tiles per
 // worker (at least 64 pixels wide). Thin bands pay a whole extra corner row each, and a single
 // heavy band can then hold up the frame (docs/scheduling.md).
 TileShape default_tile_shape(int width, int height, int workers);
