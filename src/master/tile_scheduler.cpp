@@ -149,25 +149,24 @@ int default_tile_rows(int /*width*/, int height, int workers) {
 }
 
 TileShape default_tile_shape(int width, int height, int workers) {
-    constexpr int kMinBandRows = 8;
     constexpr int kTileRows = 16;
     constexpr int kMinTileCols = 64;
-    // More tiles per worker than bands get: a tile over the heaviest rows of a measured frame
-    // costs about 4x the mean, and 16 per worker keep the last of them short.
+    // More tiles per worker than the band rule's 8: a tile over the heaviest rows of a measured
+    // frame costs about 4x the mean, and 16 per worker keep the last of them short.
     constexpr long long kTilesPerWorker = 16;
-    const int band_rows = default_tile_rows(width, height, workers);
-    if (band_rows >= kMinBandRows || band_rows >= height || width <= kMinTileCols) {
-        return TileShape{band_rows, 0};
-    }
-    const int rows = std::min(kTileRows, height);
-    const long long bands = (height + rows - 1) / rows;
+    constexpr long long kMinBandRows = 32;
     const long long wanted = kTilesPerWorker * std::max(1, workers);
+    // Bands while 32-row bands would still give 16 tiles per worker (few workers).
+    if (height / wanted >= kMinBandRows || width <= kMinTileCols || height <= kTileRows) {
+        return TileShape{default_tile_rows(width, height, workers), 0};
+    }
+    const long long bands = (height + kTileRows - 1) / kTileRows;
     const long long cols =
         std::clamp<long long>(static_cast<long long>(width) * bands / wanted, kMinTileCols, width);
-    if (cols >= width) return TileShape{band_rows, 0};
-    // Even widths across the band: no sliver tile at the right edge.
+    if (cols >= width) return TileShape{kTileRows, 0};
+    // Nearly equal widths across the band: no sliver tile at the right edge.
     const long long per_band = (width + cols - 1) / cols;
-    return TileShape{rows, static_cast<int>((width + per_band - 1) / per_band)};
+    return TileShape{kTileRows, static_cast<int>((width + per_band - 1) / per_band)};
 }
 
 }  // namespace fastrt

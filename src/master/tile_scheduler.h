@@ -118,8 +118,8 @@ struct TileShape {
     int cols = 0;
 };
 
-// The default geometry: full-width bands of default_tile_rows while those can be at least
-// 8 rows tall; with more workers than that allows, 16-row tiles cut to give about 16 tiles per
+// The default geometry: full-width bands of default_tile_rows while 32-row bands would still
+// give every worker 16 tiles; with more workers, 16-row tiles cut to give about 16 tiles per
 // worker (at least 64 pixels wide). Thin bands pay a whole extra corner row each, and a single
 // heavy band can then hold up the frame (docs/scheduling.md).
 TileShape default_tile_shape(int width, int height, int workers);
