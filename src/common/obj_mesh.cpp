@@ -1,7 +1,10 @@
 #include "common/obj_mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -104,16 +107,46 @@ Mesh mesh_with_normals(const tinyobj::attrib_t& attrib, const std::vector<Corner
     return mesh;
 }
 
+// tinyobjloader reads face indices with atoi, so an index too large for an int
+// (99999999999999999999) silently becomes another one (-1: the last vertex). Refuse those.
+void check_face_index_sizes(const std::string& text) {
+    std::istringstream lines(text);
+    std::string line;
+    for (std::size_t number = 1; std::getline(lines, line); ++number) {
+        const std::size_t start = line.find_first_not_of(" \t");
+        if (start == std::string::npos || line[start] != 'f' || start + 1 >= line.size() ||
+            (line[start + 1] != ' ' && line[start + 1] != '\t')) {
+            continue;
+        }
+        for (std::size_t i = start + 1; i < line.size();) {
+            const std::size_t end = std::min(line.find_first_not_of("0123456789", i), line.size());
+            if (end > i) {
+                const std::string digits = line.substr(i, end - i);
+                const std::string value =
+                    digits.substr(std::min(digits.find_first_not_of('0'), digits.size()));
+                if (value.size() > 10 || (value.size() == 10 && value > "2147483647")) {
+                    throw ObjError("line " + std::to_string(number) + ": index " + digits +
+                                   " is too large");
+                }
+            }
+            i = end + 1;
+        }
+    }
+}
+
 }  // namespace
 
 Mesh read_obj_mesh(std::istream& in) {
+    const std::string text(std::istreambuf_iterator<char>(in), {});
+    check_face_index_sizes(text);
+    std::istringstream text_in(text);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warning;
     std::string error;
     // No material reader: "mtllib" lines are ignored. No vertex colour fallback.
-    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, nullptr, true,
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &text_in, nullptr, true,
                           false)) {
         throw ObjError(first_line(error));
     }

@@ -394,7 +394,14 @@ std::string resolve_path(const std::string& base_dir, const std::string& file) {
 
 Mesh read_mesh_file(const JsonCursor& c, const LoadContext& ctx) {
     const std::string file = c.string();
-    std::ifstream in(resolve_path(ctx.base_dir, file), std::ios::binary);
+    const std::string path = resolve_path(ctx.base_dir, file);
+    // A directory opens and reads as empty; a FIFO or a device can block or never end.
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        c.fail(in_quotes(file) + " is not a regular file");
+    }
+    std::ifstream in(path, std::ios::binary);
     if (!in) c.fail("cannot open " + in_quotes(file));
     try {
         return read_obj_mesh(in);

@@ -1,0 +1,235 @@
+// Every hostile scene file in tests/scenes/bad/, run through the real fastrt program: exit code
+// 2, exactly one line on stderr that is the expected message (beginning with the path as given
+// on the command line), nothing on stdout, no output file, and quickly (docs/robustness-input.md).
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace fastrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadFile {
+    const char* file;     // in tests/scenes/bad/, passed as is with that folder as the cwd
+    const char* message;  // the whole stderr, less its final newline
+};
+
+// clang-format off
+const BadFile kBadFiles[] = {
+    {"bad_sampling_mode.json",
+     "bad_sampling_mode.json: sampling.mode: unknown sampling mode \"adaptiv\"; did you mean \"adaptive\"?"},
+    {"binary_garbage.json",
+     "binary_garbage.json:1:1: syntax error while parsing value - invalid literal; last read: '\211'"},
+    {"camera_position_is_look_at.json",
+     "camera_position_is_look_at.json: camera: position and look_at must differ, both are [1, 2, 3]"},
+    {"camera_up_parallel.json",
+     "camera_up_parallel.json: camera.up: must not be parallel to the view direction"},
+    {"comment_in_json.json",
+     "comment_in_json.json:2:3: syntax error while parsing object key - invalid literal; last read: '{<U+000A>  /'; expected string literal"},
+    {"deep_nesting.json",
+     "deep_nesting.json:1:76: nesting deeper than 64 levels"},
+    {"deep_nesting_100k.json",
+     "deep_nesting_100k.json:1:76: nesting deeper than 64 levels"},
+    {"duplicate_key.json",
+     "duplicate_key.json: camera.fov_deg: duplicate key"},
+    {"empty_file.json",
+     "empty_file.json:1:1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+    {"empty_mesh.json",
+     "empty_mesh.json: objects[0].positions: must not be empty"},
+    {"float_overflow.json",
+     "float_overflow.json: objects[0].radius: too large for single precision, got 1e+39"},
+    {"fractional_integer.json",
+     "fractional_integer.json: sampling.max_depth: expected an integer, got 2.5"},
+    {"huge_integer.json",
+     "huge_integer.json: sampling.seed: too large, got 1.2345678901234568e+29"},
+    {"inf_number.json",
+     "inf_number.json: camera.position[1]: must be finite"},
+    {"infinity_token.json",
+     "infinity_token.json:2:22: syntax error while parsing value - invalid number; expected digit after '-'; last read: '-I'"},
+    {"inline_index_out_of_range.json",
+     "inline_index_out_of_range.json: objects[0].indices[1][2]: index 3 out of range; the mesh has 3 positions"},
+    {"invalid_utf8_string.json",
+     "invalid_utf8_string.json:2:19: syntax error while parsing value - invalid string: ill-formed UTF-8 byte; last read: '\"caf\303('"},
+    {"lone_surrogate.json",
+     "lone_surrogate.json:2:21: syntax error while parsing value - invalid string: surrogate U+D800..U+DBFF must be followed by U+DC00..U+DFFF; last read: '\"\\ud800\"'"},
+    {"material_not_object.json",
+     "material_not_object.json: materials.red: expected an object, got array"},
+    {"mesh_file_is_device.json",
+     "mesh_file_is_device.json: objects[0].file: \"/dev/zero\" is not a regular file"},
+    {"mesh_file_is_directory.json",
+     "mesh_file_is_directory.json: objects[0].file: \".\" is not a regular file"},
+    {"mesh_file_wrong_type.json",
+     "mesh_file_wrong_type.json: objects[0].file: expected a string, got number"},
+    {"million_square_image.json",
+     "million_square_image.json: image.width: too large, got 1000000 (max 65536)"},
+    {"missing_field.json",
+     "missing_field.json: objects[0]: missing required field \"radius\""},
+    {"missing_mesh_file.json",
+     "missing_mesh_file.json: objects[2].file: cannot open \"model.obj\""},
+    {"nan_token.json",
+     "nan_token.json:2:25: syntax error while parsing value - invalid literal; last read: '\"fov_deg\": N'"},
+    {"negative_color.json",
+     "negative_color.json: background[1]: must be >= 0, got -0.5"},
+    {"negative_image_side.json",
+     "negative_image_side.json: image.height: must be >= 1, got -48"},
+    {"negative_radius.json",
+     "negative_radius.json: objects[3].radius: must be > 0, got -1"},
+    {"non_uniform_sphere_scale.json",
+     "non_uniform_sphere_scale.json: objects[0].transform.scale: spheres take a uniform scale only, got [1, 2, 1]"},
+    {"nul_byte.json",
+     "nul_byte.json:1:27: syntax error while parsing object - unexpected end of input; expected '}'"},
+    {"obj_garbage.json",
+     "obj_garbage.json: objects[0].file: \"garbage.obj\": no triangles in the file"},
+    {"obj_huge_index.json",
+     "obj_huge_index.json: objects[0].file: \"huge_index.obj\": line 4: index 99999999999999999999 is too large"},
+    {"obj_index_out_of_range.json",
+     "obj_index_out_of_range.json: objects[0].file: \"bad_index.obj\": triangle 2 refers to vertex 4, but the file has 3 vertices"},
+    {"obj_negative_index.json",
+     "obj_negative_index.json: objects[0].file: \"negative_index.obj\": triangle 2 refers to vertex -1, but the file has 3 vertices"},
+    {"obj_overflow_vertex.json",
+     "obj_overflow_vertex.json: objects[0].file: \"overflow_vertex.obj\": vertex 2 is not finite"},
+    {"obj_two_vertex_face.json",
+     "obj_two_vertex_face.json: objects[0].file: \"two_vertex_face.obj\": no triangles in the file"},
+    {"obj_zero_index.json",
+     "obj_zero_index.json: objects[0].file: \"zero_index.obj\": Failed parse `f' line(e.g. zero value for face index. line 5.)"},
+    {"objects_not_array.json",
+     "objects_not_array.json: objects: expected an array, got object"},
+    {"parallel_rect_edges.json",
+     "parallel_rect_edges.json: lights[0].edge_v: must not be parallel to edge_u"},
+    {"reflect_out_of_range.json",
+     "reflect_out_of_range.json: materials.chrome.reflect: must be in [0, 1], got 1.5"},
+    {"root_not_object.json",
+     "root_not_object.json: expected an object, got array"},
+    {"root_string.json",
+     "root_string.json: expected an object, got string"},
+    {"seed_negative.json",
+     "seed_negative.json: sampling.seed: must be >= 0, got -1"},
+    {"single_quotes.json",
+     "single_quotes.json:2:3: syntax error while parsing object key - invalid literal; last read: '{<U+000A>  ''; expected string literal"},
+    {"syntax_error.json",
+     "syntax_error.json:4:57: syntax error while parsing object key - unexpected '}'; expected string literal"},
+    {"too_large_image.json",
+     "too_large_image.json: image: too large, 30000x20000 = 600000000 pixels (max 268435456)"},
+    {"too_many_samples.json",
+     "too_many_samples.json: sampling.aa_samples: must be in [1, 1024], got 5000"},
+    {"too_wide_image.json",
+     "too_wide_image.json: image.width: too large, got 70000 (max 65536)"},
+    {"trailing_garbage.json",
+     "trailing_garbage.json:2:1: syntax error while parsing value - unexpected '{'; expected end of input"},
+    {"truncated.json",
+     "truncated.json:4:49: syntax error while parsing object key - invalid string: missing closing quote; last read: '\"rad'; expected string literal"},
+    {"truncated_after_value.json",
+     "truncated_after_value.json:2:36: syntax error while parsing object - unexpected end of input; expected '}'"},
+    {"unknown_key.json",
+     "unknown_key.json: objects[0].radus: unknown key; did you mean \"radius\"?"},
+    {"unknown_light_type.json",
+     "unknown_light_type.json: lights[0].type: unknown light type \"spot\" (expected one of: point, directional, rect, sphere)"},
+    {"unknown_material.json",
+     "unknown_material.json: objects[0].material: unknown material \"rde\"; did you mean \"red\"?"},
+    {"unknown_object_type.json",
+     "unknown_object_type.json: objects[0].type: unknown object type \"sphre\"; did you mean \"sphere\"?"},
+    {"unknown_top_level_key.json",
+     "unknown_top_level_key.json: lihgts: unknown key; did you mean \"lights\"?"},
+    {"vec3_string_component.json",
+     "vec3_string_component.json: lights[0].position[1]: expected a number, got string"},
+    {"vec3_two_elements.json",
+     "vec3_two_elements.json: camera.position: expected an array of 3 numbers, got 2 elements"},
+    {"wrong_type.json",
+     "wrong_type.json: camera.fov_deg: expected a number, got string"},
+    {"zero_normal.json",
+     "zero_normal.json: objects[0].normal: must be non-zero, got [0, 0, 0]"},
+    {"zero_pixel_image.json",
+     "zero_pixel_image.json: image.width: must be >= 1, got 0"},
+};
+// clang-format on
+
+const fs::path kBadDir = fs::path(FASTRT_SOURCE_DIR) / "tests" / "scenes" / "bad";
+
+std::string quoted(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Slower builds (sanitizers) scale the time limit: FASTRT_TIME_SCALE=5.
+double time_scale() {
+    const char* scale = std::getenv("FASTRT_TIME_SCALE");
+    return scale != nullptr && std::atof(scale) > 0 ? std::atof(scale) : 1.0;
+}
+
+class BadSceneCli : public ::testing::TestWithParam<BadFile> {
+  protected:
+    void SetUp() override {
+        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        std::replace(name.begin(), name.end(), '/', '_');
+        dir_ =
+            fs::temp_directory_path() / ("fastrt_bad_" + std::to_string(::getpid()) + "_" + name);
+        fs::remove_all(dir_);
+        fs::create_directories(dir_ / "out");
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    fs::path dir_;
+};
+
+TEST_P(BadSceneCli, ExitsWithTheOneLineMessageAndWritesNothing) {
+    const BadFile& bad = GetParam();
+    const std::string cmd =
+        "cd " + quoted(kBadDir.string()) + " && " + quoted(FASTRT_BINARY) + " " + quoted(bad.file) +
+        " -o " + quoted((dir_ / "out" / "o.png").string()) + " >" +
+        quoted((dir_ / "stdout").string()) + " 2>" + quoted((dir_ / "stderr").string());
+    const auto t0 = std::chrono::steady_clock::now();
+    const int status = std::system(cmd.c_str());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    ASSERT_TRUE(WIFEXITED(status)) << bad.file << ": status " << status;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << bad.file;
+    const std::string err = read_file(dir_ / "stderr");
+    EXPECT_EQ(err, std::string(bad.message) + "\n") << bad.file;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_EQ(read_file(dir_ / "stdout"), "") << bad.file;
+    EXPECT_TRUE(fs::is_empty(dir_ / "out")) << bad.file << " left a file in the output folder";
+    EXPECT_LT(seconds, 1.0 * time_scale()) << bad.file;
+}
+
+std::string test_name(const ::testing::TestParamInfo<BadFile>& info) {
+    std::string name = info.param.file;
+    for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    }
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(File, BadSceneCli, ::testing::ValuesIn(kBadFiles), test_name);
+
+// The table names every scene file in the folder (an .obj is reached through a .json), once.
+TEST(BadSceneCliTable, CoversTheFolder) {
+    std::set<std::string> in_folder;
+    for (const auto& entry : fs::directory_iterator(kBadDir)) {
+        if (entry.path().extension() == ".json") in_folder.insert(entry.path().filename().string());
+    }
+    std::set<std::string> in_table;
+    for (const BadFile& bad : kBadFiles) {
+        EXPECT_TRUE(in_table.insert(bad.file).second) << bad.file << " is listed twice";
+    }
+    EXPECT_EQ(in_table, in_folder);
+    EXPECT_GE(in_table.size(), 30u);
+}
+
+}  // namespace
+}  // namespace fastrt
