@@ -11,6 +11,17 @@ endif()
 
 option(FASTRT_NATIVE "Tune for the building machine (-march=native) when the compiler supports it" ON)
 option(FASTRT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FASTRT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
+set(FASTRT_SANITIZE "" CACHE STRING
+    "Sanitizers for every target: address,undefined or thread (scripts/sanitizers.sh)")
+
+if(FASTRT_SANITIZE)
+  # All code we compile, tests included; Embree, TBB and the other system libraries stay
+  # uninstrumented (docs/robustness-input.md).
+  add_compile_options(-fsanitize=${FASTRT_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${FASTRT_SANITIZE})
+endif()
 
 # ---- dependencies: each one says which Debian package provides it when missing ----
 function(fastrt_require found_var what package)
@@ -132,4 +143,7 @@ target_link_libraries(fastrt_schedule_sim PRIVATE fastrt_master CLI11::CLI11 fas
 if(FASTRT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FASTRT_BUILD_TESTS OR FASTRT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
