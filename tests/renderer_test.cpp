@@ -9,40 +9,18 @@
 #include "common/image_metrics.h"
 #include "common/light_sampling.h"
 #include "common/render_context.h"
+#include "test_render.h"
 #include "test_scenes.h"
 #include "worker/tile_renderer.h"
 
 namespace fastrt {
 namespace {
 
+using testing::bit_identical;
 using testing::make_material;
 using testing::make_soft_shadow_scene;
-
-struct Render {
-    Image image;
-    RayStats stats;
-    std::vector<std::uint8_t> refined;
-};
-
-Render render(const Scene& scene, const RenderSettings& settings, int threads, int tile_rows) {
-    const RenderContext context(scene, settings);
-    TileRenderer renderer(context, threads);
-    Film film(scene.width, scene.height);
-    Render out;
-    for (const Tile& tile : make_row_tiles(scene.width, scene.height, tile_rows)) {
-        const TileResult r = renderer.render(tile);
-        out.stats += r.stats;
-        film.add_tile(r);
-    }
-    out.image = film.image();
-    out.refined = film.refined();
-    return out;
-}
-
-bool bit_identical(const Image& a, const Image& b) {
-    return a.width == b.width && a.height == b.height &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(Vec3)) == 0;
-}
+using testing::render;
+using testing::Render;
 
 RenderSettings naive(int spp, int shadow_samples) {
     RenderSettings s;

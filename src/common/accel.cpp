@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/sphere_intersection.h"
+
 namespace fastrt {
 namespace {
 
@@ -40,6 +42,56 @@ float plane_t(const Plane& plane, const Ray& ray) {
     return glm::dot(plane.point - ray.origin, plane.normal) / denom;
 }
 
+// ---- spheres as Embree user geometry, intersected in double precision ----
+
+const std::vector<Sphere>& spheres_of(void* user) {
+    return *static_cast<const std::vector<Sphere>*>(user);
+}
+
+void sphere_bounds(const RTCBoundsFunctionArguments* args) {
+    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
+    // Widen a little so float rounding never cuts off the sphere's extreme points.
+    const float r = s.radius * (1.0f + 1e-6f);
+    RTCBounds* b = args->bounds_o;
+    b->lower_x = std::nextafter(s.center.x - r, -INFINITY);
+    b->lower_y = std::nextafter(s.center.y - r, -INFINITY);
+    b->lower_z = std::nextafter(s.center.z - r, -INFINITY);
+    b->upper_x = std::nextafter(s.center.x + r, INFINITY);
+    b->upper_y = std::nextafter(s.center.y + r, INFINITY);
+    b->upper_z = std::nextafter(s.center.z + r, INFINITY);
+}
+
+double sphere_hit_t(const Sphere& s, RTCRayN* ray, unsigned n) {
+    const glm::dvec3 o(RTCRayN_org_x(ray, n, 0), RTCRayN_org_y(ray, n, 0),
+                       RTCRayN_org_z(ray, n, 0));
+    const glm::dvec3 d(RTCRayN_dir_x(ray, n, 0), RTCRayN_dir_y(ray, n, 0),
+                       RTCRayN_dir_z(ray, n, 0));
+    return intersect_sphere(o, d, glm::dvec3(s.center), s.radius, RTCRayN_tnear(ray, n, 0),
+                            RTCRayN_tfar(ray, n, 0));
+}
+
+// Embree calls these from rtcIntersect1 / rtcOccluded1 only, so N = 1.
+void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+    const double t = sphere_hit_t(s, ray, args->N);
+    if (t < 0.0) return;
+    RTCRayN_tfar(ray, args->N, 0) = static_cast<float>(t);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+    RTCHitN_u(hit, args->N, 0) = 0.0f;
+    RTCHitN_v(hit, args->N, 0) = 0.0f;
+    RTCHitN_primID(hit, args->N, 0) = args->primID;
+    RTCHitN_geomID(hit, args->N, 0) = args->geomID;
+    RTCHitN_instID(hit, args->N, 0, 0) = args->context->instID[0];
+}
+
+void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
+    if (sphere_hit_t(s, args->ray, args->N) >= 0.0) RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
+}
+
 }  // namespace
 
 Accel::Accel(const Scene& scene) : scene_(scene) {
@@ -53,17 +105,14 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
     rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
 
     if (!scene.spheres.empty()) {
-        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                              RTC_FORMAT_FLOAT4, 4 * sizeof(float),
-                                                              scene.spheres.size()));
-        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-            const Sphere& s = scene.spheres[i];
-            v[4 * i + 0] = s.center.x;
-            v[4 * i + 1] = s.center.y;
-            v[4 * i + 2] = s.center.z;
-            v[4 * i + 3] = s.radius;
-        }
+        // User geometry: Embree's own spheres intersect in single precision, which turns a
+        // ground sphere of radius 1e6 into shadow acne (sphere_intersection.h).
+        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(scene.spheres.size()));
+        rtcSetGeometryUserData(geom, const_cast<std::vector<Sphere>*>(&scene.spheres));
+        rtcSetGeometryBoundsFunction(geom, sphere_bounds, nullptr);
+        rtcSetGeometryIntersectFunction(geom, sphere_intersect);
+        rtcSetGeometryOccludedFunction(geom, sphere_occluded);
         rtcCommitGeometry(geom);
         const unsigned id = rtcAttachGeometry(rtc_scene_, geom);
         rtcReleaseGeometry(geom);
@@ -110,13 +159,16 @@ void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const
     hit.t = rh.ray.tfar;
     if (ref.kind == GeometryKind::Spheres) {
         const Sphere& s = scene_.spheres[rh.hit.primID];
-        // Re-project onto the sphere: origin + t * dir drifts off the surface with distance.
-        Vec3 n = ray.origin + hit.t * ray.dir - s.center;
-        const float len = glm::length(n);
-        n = len > 0.0f ? n / len : -ray.dir;
-        hit.position = s.center + s.radius * n;
-        hit.geometric_normal = n;
-        hit.shading_normal = n;
+        // Re-project onto the sphere in double precision: origin + t * dir drifts off the
+        // surface with distance, and for a huge sphere centre + r * n cancels in float.
+        const glm::dvec3 c(s.center);
+        const glm::dvec3 v =
+            glm::dvec3(ray.origin) + double(hit.t) * glm::normalize(glm::dvec3(ray.dir)) - c;
+        const double len = glm::length(v);
+        const glm::dvec3 n = len > 0.0 ? v / len : -glm::dvec3(ray.dir);
+        hit.position = Vec3(c + double(s.radius) * n);
+        hit.geometric_normal = Vec3(n);
+        hit.shading_normal = hit.geometric_normal;
         hit.material = s.material;
         return;
     }

@@ -1,9 +1,36 @@
 #include "common/render_context.h"
 
 namespace fastrt {
+namespace {
+
+// Moves the scene so that the camera sits at the origin. Floats are densest near zero, and
+// every primary ray starts there, so hit points near the camera keep full precision even when
+// the whole scene lies 1e5 units from the world origin. The picture does not change.
+void make_camera_relative(Scene& scene) {
+    const Vec3 eye = scene.camera.position;
+    if (eye == Vec3(0.0f)) return;
+    scene.camera.position = Vec3(0.0f);
+    scene.camera.look_at -= eye;
+    for (Sphere& s : scene.spheres) s.center -= eye;
+    for (Plane& p : scene.planes) {
+        // Keep the stored point near the camera: the plane's point closest to it.
+        const double dist = glm::dot(glm::dvec3(p.point) - glm::dvec3(eye), glm::dvec3(p.normal));
+        p.point = Vec3(dist * glm::dvec3(p.normal));
+    }
+    for (Mesh& m : scene.meshes) {
+        for (Vec3& v : m.positions) v -= eye;
+    }
+    for (Light& l : scene.lights) {
+        l.position -= eye;
+        l.corner -= eye;
+    }
+}
+
+}  // namespace
 
 RenderContext::RenderContext(Scene scene, const RenderSettings& settings)
     : scene_(std::move(scene)), settings_(settings), plan_(make_scene_plan(scene_, settings_)) {
+    make_camera_relative(scene_);
     accel_ = std::make_unique<Accel>(scene_);
     camera_ = std::make_unique<CameraModel>(scene_.camera, scene_.width, scene_.height);
     integrator_ = std::make_unique<Integrator>(scene_, *accel_, plan_, settings_);

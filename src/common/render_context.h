@@ -17,7 +17,8 @@ namespace fastrt {
 class RenderContext {
   public:
     // Takes the scene and the effective settings (the scene's own, already overridden by the
-    // command line). The scene's image size is the size rendered.
+    // command line). The scene's image size is the size rendered. The context keeps the
+    // scene in camera-relative coordinates (the camera at the origin): `scene()` is that copy.
     RenderContext(Scene scene, const RenderSettings& settings);
 
     const Scene& scene() const { return scene_; }

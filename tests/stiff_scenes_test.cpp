@@ -1,0 +1,198 @@
+// The stiff-scene suite (tests/scenes/stiff/, docs/robustness.md): scenes that break naive
+// float arithmetic, each with a measured, automated check.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/image_metrics.h"
+#include "common/scene_loader.h"
+#include "test_render.h"
+
+namespace fastrt {
+namespace {
+
+using testing::render;
+using testing::Render;
+
+const std::string kStiff = std::string(FASTRT_SOURCE_DIR) + "/tests/scenes/stiff/";
+
+float luminance(Vec3 c) {
+    return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
+
+void expect_finite(const Image& img) {
+    for (const Vec3& p : img.pixels) {
+        ASSERT_TRUE(all_finite(p));
+        ASSERT_GE(std::min(p.x, std::min(p.y, p.z)), 0.0f);
+    }
+}
+
+RenderSettings one_sample() {
+    RenderSettings s;
+    s.adaptive_aa = false;
+    s.aa_samples = 1;
+    return s;
+}
+
+// A ground sphere of radius 1e6 against the same ground as an exact plane: wherever the plane
+// render is lit, the sphere render must be lit too. A dark speckle is a lit plane pixel whose
+// sphere twin is much darker (the sphere's top deviates from the plane by < 1e-4 here).
+TEST(StiffScenes, HugeGroundSphereHasNoShadowAcne) {
+    const Scene sphere_ground = load_scene_file(kStiff + "big_ground_sphere.json");
+    Scene plane_ground = sphere_ground;
+    plane_ground.spheres.erase(plane_ground.spheres.begin());
+    plane_ground.planes.push_back(
+        Plane{Vec3(0.0f), Vec3(0, 1, 0), sphere_ground.spheres[0].material});
+    const Render a = render(sphere_ground, one_sample(), 2, 16);
+    const Render b = render(plane_ground, one_sample(), 2, 16);
+    expect_finite(a.image);
+    int lit = 0, speckles = 0;
+    for (std::size_t i = 0; i < a.image.pixels.size(); ++i) {
+        const float want = luminance(b.image.pixels[i]);
+        if (want < 0.3f) continue;  // shadowed, sky or ball: not the lit ground
+        ++lit;
+        if (luminance(a.image.pixels[i]) < 0.5f * want) ++speckles;
+    }
+    EXPECT_GT(lit, 5000);
+    EXPECT_EQ(speckles, 0) << "of " << lit << " lit ground pixels";
+    RecordProperty("lit_pixels", lit);
+    RecordProperty("speckles", speckles);
+}
+
+// r = 1e-5 seen from 5e-5: the disk must have the analytic size and be shaded smoothly.
+TEST(StiffScenes, TinySphereSeenFromCloseIsARoundShadedDisk) {
+    const Scene scene = load_scene_file(kStiff + "tiny_sphere.json");
+    const Render r = render(scene, one_sample(), 2, 16);
+    expect_finite(r.image);
+    int covered = 0;
+    for (const Vec3& p : r.image.pixels) covered += luminance(p) > 0.0f ? 1 : 0;
+    // Silhouette half-angle asin(r/d); image half-height tan(20 deg).
+    const double d = 5e-5, radius = 1e-5;
+    const double disk = std::tan(std::asin(radius / d)) / std::tan(20.0 * M_PI / 180.0) * 64.0;
+    const double expected = M_PI * disk * disk;
+    EXPECT_NEAR(covered, expected, 0.03 * expected);
+    // Lit from the camera's side: brightest in the middle, darker towards the rim.
+    const float centre = luminance(r.image.at(64, 64));
+    EXPECT_GT(centre, 0.8f);
+    EXPECT_GT(centre, luminance(r.image.at(64 + int(disk * 0.9), 64)));
+    // Symmetric: the pixel-corner rays at (64 - k, 64) and (64 + k, 64) mirror each other.
+    const RenderContext context(scene, one_sample());
+    RayStats stats;
+    for (int k = 1; k < 64; ++k) {
+        const float left = luminance(context.sampler().corner(64 - k, 64, stats));
+        const float right = luminance(context.sampler().corner(64 + k, 64, stats));
+        EXPECT_NEAR(left, right, 1e-3f) << k;
+    }
+    RecordProperty("disk_pixels", covered);
+}
+
+// Every coordinate + 1e5: the same picture, to PSNR >= 40 dB (floats at 1e5 have a spacing of
+// 0.0078, so the input itself is only that exact).
+TEST(StiffScenes, SceneFarFromTheOriginRendersLikeTheSceneAtTheOrigin) {
+    Scene near = load_default_scene();
+    near.width = 160;
+    near.height = 120;
+    Scene far = near;
+    const Vec3 t(1e5f);
+    far.camera.position += t;
+    far.camera.look_at += t;
+    for (Sphere& s : far.spheres) s.center += t;
+    for (Plane& p : far.planes) p.point += t;
+    for (Mesh& m : far.meshes) {
+        for (Vec3& v : m.positions) v += t;
+    }
+    for (Light& l : far.lights) {
+        l.position += t;
+        l.corner += t;
+    }
+    const Render a = render(near, RenderSettings{}, 2, 16);
+    const Render b = render(far, RenderSettings{}, 2, 16);
+    expect_finite(b.image);
+    const double psnr = compare_srgb8(b.image, a.image).psnr_db;
+    EXPECT_GE(psnr, 40.0);
+    RecordProperty("psnr_db", std::to_string(psnr));
+}
+
+// Looking along a plane from 1e-3 above it, nothing to cast a shadow: every plane pixel lit.
+TEST(StiffScenes, GrazingViewOfAPlaneIsLitEverywhere) {
+    const Scene scene = load_scene_file(kStiff + "grazing_plane.json");
+    const Render r = render(scene, one_sample(), 2, 16);
+    expect_finite(r.image);
+    const float ambient_only = luminance(scene.ambient * scene.materials[1].diffuse);
+    int plane = 0, dark = 0;
+    for (const Vec3& p : r.image.pixels) {
+        if (luminance(p) == 0.0f) continue;  // sky
+        ++plane;
+        if (luminance(p) <= ambient_only * 1.01f) ++dark;
+    }
+    EXPECT_GT(plane, 1000);
+    EXPECT_EQ(dark, 0) << "of " << plane << " plane pixels";
+    RecordProperty("plane_pixels", plane);
+    RecordProperty("dark_pixels", dark);
+}
+
+// Seen from above, a floor of triangles that share edges must cover its square: no
+// background (magenta) pixel may show through inside it, and the coplanar quad on top must
+// not add noise (both have the same material, so the floor must be one flat colour).
+TEST(StiffScenes, CoplanarTrianglesAreWatertightAndQuiet) {
+    const Scene scene = load_scene_file(kStiff + "coplanar_triangles.json");
+    const Render r = render(scene, one_sample(), 2, 16);
+    expect_finite(r.image);
+    // The floor spans [-2, 2]^2 at distance 10 with a 20-degree field of view: its image is the
+    // central 4 / (2 * 10 * tan 10deg) = 113% of the frame, so it fills every pixel.
+    int holes = 0;
+    float lo = 1e9f, hi = -1e9f;
+    for (const Vec3& p : r.image.pixels) {
+        if (p == scene.background) {
+            ++holes;
+            continue;
+        }
+        lo = std::min(lo, luminance(p));
+        hi = std::max(hi, luminance(p));
+    }
+    EXPECT_EQ(holes, 0);
+    // A point light straight above: shading varies smoothly with n.l, never pixel to pixel.
+    EXPECT_LT(hi - lo, 0.05f);
+    RecordProperty("holes", holes);
+    RecordProperty("luminance_range", std::to_string(hi - lo));
+}
+
+// Degenerate but legal input: zero-area triangles, coincident vertices, a light inside a
+// sphere, the camera inside a sphere, extreme intensities, 1x1 and 1xN images.
+TEST(StiffScenes, DegenerateInputRendersFinite) {
+    Scene s = load_default_scene();
+    s.width = 1;
+    s.height = 1;
+    expect_finite(render(s, RenderSettings{}, 2, 1).image);
+    s.width = 1;
+    s.height = 37;
+    expect_finite(render(s, RenderSettings{}, 2, 4).image);
+    s.width = 53;
+    s.height = 1;
+    expect_finite(render(s, RenderSettings{}, 2, 4).image);
+
+    Scene d = load_default_scene();
+    d.width = 64;
+    d.height = 48;
+    Mesh degenerate;
+    degenerate.positions = {Vec3(0, 1, 0), Vec3(0, 1, 0), Vec3(1, 1, 1), Vec3(2, 2, 2),
+                            Vec3(3, 3, 3)};
+    degenerate.triangles = {UVec3(0, 1, 2), UVec3(2, 3, 4), UVec3(0, 0, 0)};
+    d.meshes.push_back(degenerate);
+    d.lights[0].color = Vec3(1e6f);
+    d.lights[1].color = Vec3(1e-6f);
+    Light inside;
+    inside.position = d.spheres[0].center;  // inside the red sphere
+    d.lights.push_back(inside);
+    expect_finite(render(d, RenderSettings{}, 2, 8).image);
+
+    Scene cam_inside = load_default_scene();
+    cam_inside.width = 32;
+    cam_inside.height = 24;
+    cam_inside.camera.position = cam_inside.spheres[0].center;
+    const Render r = render(cam_inside, RenderSettings{}, 2, 8);
+    expect_finite(r.image);
+}
+
+}  // namespace
+}  // namespace fastrt
