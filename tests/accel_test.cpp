@@ -145,23 +145,25 @@ namespace {
 // The robust formula against exact answers where the textbook one loses every digit.
 TEST(SphereIntersection, AccurateForHugeTinyAndFarSpheres) {
     using glm::dvec3;
-    constexpr double kInf = std::numeric_limits<double>::infinity();
+    constexpr double kFar = std::numeric_limits<double>::infinity();
     // Radius 1e6, centre 1e6 below the origin: a ray straight down from 1e-3 above the top.
+    // Double precision at 1e6 is 1.2e-10, so that is the accuracy; the textbook formula in
+    // float gets |f|^2 - r^2 wrong by about 6e4 here.
     EXPECT_NEAR(
-        intersect_sphere(dvec3(0, 1e-3, 0), dvec3(0, -1, 0), dvec3(0, -1e6, 0), 1e6, 0, kInf), 1e-3,
-        1e-12);
+        intersect_sphere(dvec3(0, 1e-3, 0), dvec3(0, -1, 0), dvec3(0, -1e6, 0), 1e6, 0, kFar), 1e-3,
+        1e-9);
     // Straight up from just above it: no hit (the near root is behind the origin).
-    EXPECT_LT(intersect_sphere(dvec3(0, 1e-6, 0), dvec3(0, 1, 0), dvec3(0, -1e6, 0), 1e6, 0, kInf),
+    EXPECT_LT(intersect_sphere(dvec3(0, 1e-6, 0), dvec3(0, 1, 0), dvec3(0, -1e6, 0), 1e6, 0, kFar),
               0.0);
     // Radius 1e-5 from 5e-5 away.
-    EXPECT_NEAR(intersect_sphere(dvec3(0, 0, -5e-5), dvec3(0, 0, 1), dvec3(0), 1e-5, 0, kInf), 4e-5,
+    EXPECT_NEAR(intersect_sphere(dvec3(0, 0, -5e-5), dvec3(0, 0, 1), dvec3(0), 1e-5, 0, kFar), 4e-5,
                 1e-18);
     // A unit sphere 1e7 away.
-    EXPECT_NEAR(intersect_sphere(dvec3(0), dvec3(0, 0, 1), dvec3(0, 0, 1e7), 1.0, 0, kInf),
+    EXPECT_NEAR(intersect_sphere(dvec3(0), dvec3(0, 0, 1), dvec3(0, 0, 1e7), 1.0, 0, kFar),
                 1e7 - 1.0, 1e-7);
     // From inside: the far side. Missing by a hair: no hit.
-    EXPECT_NEAR(intersect_sphere(dvec3(0), dvec3(1, 0, 0), dvec3(0), 2.0, 0, kInf), 2.0, 1e-15);
-    EXPECT_LT(intersect_sphere(dvec3(0, 1.0 + 1e-9, -5), dvec3(0, 0, 1), dvec3(0), 1.0, 0, kInf),
+    EXPECT_NEAR(intersect_sphere(dvec3(0), dvec3(1, 0, 0), dvec3(0), 2.0, 0, kFar), 2.0, 1e-15);
+    EXPECT_LT(intersect_sphere(dvec3(0, 1.0 + 1e-9, -5), dvec3(0, 0, 1), dvec3(0), 1.0, 0, kFar),
               0.0);
     // t_max is respected.
     EXPECT_LT(intersect_sphere(dvec3(0, 0, -5), dvec3(0, 0, 1), dvec3(0), 1.0, 0, 3.9), 0.0);
