@@ -21,6 +21,9 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
     app.add_option("--exr", o.exr_path, "Also write the linear float image as OpenEXR");
     app.add_option("--stats", o.stats_path, "Write a JSON report: times, rays by kind, threads");
     app.add_option("--heatmap", o.heatmap_path, "Write the image with refined pixels in red");
+    app.add_option("--reference", o.reference_path,
+                   "Report RMSE, relative MSE and PSNR against this image (.exr: linear; "
+                   ".png: 8-bit sRGB)");
     app.add_option("--width", o.width, "Override the scene's image width")
         ->check(CLI::Range(1, kMaxImageSide));
     app.add_option("--height", o.height, "Override the scene's image height")

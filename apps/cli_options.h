@@ -14,12 +14,13 @@
 namespace fastrt {
 
 struct CliOptions {
-    std::string scene_path;    // empty: the bundled default scene
-    std::string output;        // PNG; empty: <scene stem>.png in the current folder
-    std::string exr_path;      // linear float image, optional
-    std::string stats_path;    // JSON run report, optional
-    std::string heatmap_path;  // refined pixels in red (the paper's Figure 1), optional
-    int width = 0;             // 0: the scene's
+    std::string scene_path;      // empty: the bundled default scene
+    std::string output;          // PNG; empty: <scene stem>.png in the current folder
+    std::string exr_path;        // linear float image, optional
+    std::string stats_path;      // JSON run report, optional
+    std::string heatmap_path;    // refined pixels in red (the paper's Figure 1), optional
+    std::string reference_path;  // .exr (compared linear) or .png (compared as 8-bit sRGB)
+    int width = 0;               // 0: the scene's
     int height = 0;
     int threads = 0;    // 0: every core this process may run on
     int tile_rows = 0;  // 0: the default tile geometry (master/tile_scheduler.h)

@@ -1,6 +1,7 @@
 // fastrt: render a scene on this machine's cores (threads only, no MPI).
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "cli_options.h"
 #include "common/build_info.h"
@@ -78,8 +79,11 @@ int run(const CliOptions& opt) {
     report.settings = job.scene.settings;
     report.rays = frame.rays();
     report.wall_seconds = seconds_since(t_start);
+    std::optional<ImageError> error;
+    if (!opt.reference_path.empty()) error = reference_error(job, frame.film().image());
     if (!opt.stats_path.empty()) {
         nlohmann::ordered_json j = to_json(report);
+        if (error) j["error"] = reference_error_json(opt, job, *error);
         j["tile_seconds"] = tile_timings_json(frame);
         write_text_file(opt.stats_path, j.dump(2) + "\n");
     }
@@ -93,6 +97,7 @@ int run(const CliOptions& opt) {
                      static_cast<unsigned long long>(rays.total()),
                      render_seconds > 0.0 ? double(rays.total()) / render_seconds * 1e-6 : 0.0,
                      static_cast<unsigned long long>(rays.refined_pixels));
+        if (error) print_reference_error("fastrt", opt, job, *error, render_seconds, rays.total());
     }
     return kExitOk;
 }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -215,7 +216,15 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         if (info.size > 1) MPI_Abort(MPI_COMM_WORLD, kExitInterrupted);
         return kExitInterrupted;
     }
-    if (!opt.quiet) print_done(job, *frame, outcome.frame_seconds);
+    std::optional<ImageError> error;
+    if (!opt.reference_path.empty()) error = reference_error(job, frame->film().image());
+    if (!opt.quiet) {
+        print_done(job, *frame, outcome.frame_seconds);
+        if (error) {
+            print_reference_error(kProgram, opt, job, *error, outcome.frame_seconds,
+                                  frame->rays().total());
+        }
+    }
     if (!opt.stats_path.empty()) {
         RunReport report;
         report.scene = job.scene_name;
@@ -238,6 +247,7 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         j["tiles"] = frame->done_tiles() + frame->resumed_tiles();
         j["tiles_resumed"] = frame->resumed_tiles();
         add_worker_report(j, outcome, hellos);
+        if (error) j["error"] = reference_error_json(opt, job, *error);
         j["tile_seconds"] = tile_timings_json(*frame);
         write_text_file(opt.stats_path, j.dump(2) + "\n");
     }

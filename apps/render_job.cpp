@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -39,6 +40,18 @@ PreparedRender prepare_render(const CliOptions& opt) {
     if (!opt.heatmap_path.empty()) require_extension(opt.heatmap_path, ".png");
     if (!opt.exr_path.empty()) require_extension(opt.exr_path, ".exr");
     check_output_writable(job.png_path);
+    if (!opt.reference_path.empty()) {
+        job.reference = read_image(opt.reference_path);
+        std::string ext = std::filesystem::path(opt.reference_path).extension().string();
+        for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        job.reference_srgb8 = ext == ".png";
+        if (job.reference.width != job.scene.width || job.reference.height != job.scene.height) {
+            throw ImageIoError(
+                opt.reference_path + ": reference is " + std::to_string(job.reference.width) + "x" +
+                std::to_string(job.reference.height) + ", the render is " +
+                std::to_string(job.scene.width) + "x" + std::to_string(job.scene.height));
+        }
+    }
     for (const std::string* p :
          {&opt.exr_path, &opt.stats_path, &opt.heatmap_path, &opt.checkpoint_path}) {
         if (!p->empty()) check_output_writable(*p);
@@ -61,6 +74,35 @@ FrameJobOptions frame_job_options(const CliOptions& opt, const TileShape& defaul
     f.preview_every_seconds = opt.preview_every_seconds;
     f.progress = !opt.quiet;
     return f;
+}
+
+ImageError reference_error(const PreparedRender& job, const Image& rendered) {
+    return job.reference_srgb8 ? compare_srgb8(rendered, job.reference)
+                               : compare_linear(rendered, job.reference);
+}
+
+nlohmann::ordered_json reference_error_json(const CliOptions& opt, const PreparedRender& job,
+                                            const ImageError& e) {
+    nlohmann::ordered_json j;
+    j["reference"] = opt.reference_path;
+    j["space"] = job.reference_srgb8 ? "srgb8" : "linear";
+    j["rmse"] = e.rmse;
+    j["relative_mse"] = e.relative_mse;
+    if (std::isfinite(e.psnr_db)) {
+        j["psnr_db"] = e.psnr_db;
+    } else {
+        j["psnr_db"] = nullptr;  // identical images
+    }
+    return j;
+}
+
+void print_reference_error(const char* program, const CliOptions& opt, const PreparedRender& job,
+                           const ImageError& e, double seconds, std::uint64_t rays) {
+    std::fprintf(stderr,
+                 "%s: against %s (%s): RMSE %.6g, relative MSE %.6g, PSNR %.2f dB; %.3f s, %llu "
+                 "rays\n",
+                 program, opt.reference_path.c_str(), job.reference_srgb8 ? "8-bit sRGB" : "linear",
+                 e.rmse, e.relative_mse, e.psnr_db, seconds, static_cast<unsigned long long>(rays));
 }
 
 void write_images(const CliOptions& opt, const PreparedRender& job, const Film& film) {

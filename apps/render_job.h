@@ -6,6 +6,7 @@
 
 #include "cli_options.h"
 #include "common/film.h"
+#include "common/image_metrics.h"
 #include "common/scene.h"
 #include "master/frame_job.h"
 #include "master/tile_scheduler.h"
@@ -23,7 +24,22 @@ struct PreparedRender {
     Scene scene;  // validated; size overrides applied; `settings` are the effective settings
     std::string scene_name;
     std::string png_path;
+    Image reference;               // --reference, read and size-checked before rendering
+    bool reference_srgb8 = false;  // a PNG reference: compare as 8-bit sRGB codes
 };
+
+// The render's error against --reference (rmse etc.; call only when a reference was given).
+ImageError reference_error(const PreparedRender& job, const Image& rendered);
+
+// {"reference", "space", "rmse", "relative_mse", "psnr_db"} for --stats; psnr_db is null when
+// the images are identical (infinite PSNR).
+nlohmann::ordered_json reference_error_json(const CliOptions& options, const PreparedRender& job,
+                                            const ImageError& error);
+
+// The last stderr line of a run with --reference.
+void print_reference_error(const char* program, const CliOptions& options,
+                           const PreparedRender& job, const ImageError& error, double seconds,
+                           std::uint64_t rays);
 
 // Loads the scene (or the default), applies the command line, and checks every output path
 // (image, float image, stats, heat map, checkpoint) before rendering. Throws SceneError,

@@ -153,6 +153,39 @@ TEST_F(Cli, CheckpointResumeOfAFinishedRenderGivesTheSameImage) {
     EXPECT_EQ(run_fastrt("--resume -o " + path("d.png")).exit_code, 2);  // needs --checkpoint
 }
 
+TEST_F(Cli, ReferenceReportsTheErrorInStatsAndOnTheLastLine) {
+    const std::string base = "--width 40 --height 30 ";
+    ASSERT_EQ(run_fastrt(base + "-q --exr " + path("ref.exr") + " -o " + path("ref.png")).exit_code,
+              0);
+    // The same render against itself: RMSE 0, PSNR infinite (null in JSON).
+    const CliResult same = run_fastrt(base + "--reference " + path("ref.exr") + " --stats " +
+                                      path("s.json") + " -o " + path("a.png"));
+    ASSERT_EQ(same.exit_code, 0) << same.output;
+    std::ifstream in(path("s.json"));
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["error"]["rmse"].get<double>(), 0.0);
+    EXPECT_TRUE(j["error"]["psnr_db"].is_null());
+    EXPECT_EQ(j["error"]["space"], "linear");
+    const std::string last =
+        same.output.substr(same.output.rfind('\n', same.output.size() - 2) + 1);
+    EXPECT_NE(last.find("RMSE 0"), std::string::npos) << last;
+    // Fewer samples against it: a positive error; against the PNG: in 8-bit sRGB codes.
+    const CliResult fewer =
+        run_fastrt(base + "-q --spp 1 --shadow-samples 1 --reference " + path("ref.png") +
+                   " --stats " + path("t.json") + " -o " + path("b.png"));
+    ASSERT_EQ(fewer.exit_code, 0) << fewer.output;
+    std::ifstream in2(path("t.json"));
+    const nlohmann::json k = nlohmann::json::parse(in2);
+    EXPECT_GT(k["error"]["rmse"].get<double>(), 0.0);
+    EXPECT_EQ(k["error"]["space"], "srgb8");
+    // A reference of another size: one line, exit 2, before rendering.
+    const CliResult other = run_fastrt("--width 41 --height 30 --reference " + path("ref.exr") +
+                                       " -o " + path("c.png"));
+    EXPECT_EQ(other.exit_code, 2);
+    EXPECT_EQ(other.output, path("ref.exr") + ": reference is 40x30, the render is 41x30\n");
+    EXPECT_FALSE(fs::exists(path("c.png")));
+}
+
 TEST_F(Cli, BadSceneIsOneLineExitTwoAndNoOutput) {
     const std::string scene = write("bad.json",
                                     "{\n  \"objects\": [\n    {\"type\": \"sphere\", \"center\": "
