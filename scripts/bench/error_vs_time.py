@@ -1,0 +1,185 @@
+#!/usr/bin/env python3
+"""Error against run time: every sampling mode's RMSE against a converged reference, next to
+its wall time and ray counts; the paper's Table 1 with an error column.
+
+    scripts/bench/error_vs_time.py [--scene FILE] [--size 400x300] [--out build/error_vs_time]
+
+1. Renders a converged reference once (naive, --reference-spp AA and light samples) and keeps
+   it in the output folder with the settings it was made with (reference.json); a later run
+   with other settings or another build renders it again.
+2. Renders each mode (naive; adaptive AA only; adaptive shadows only; both) at each sample
+   count (N AA and N shadow samples), 2 threads, --repeats times, against the reference.
+3. Writes results.csv, results.md (the table), error_vs_time.png (log-log, one curve per mode;
+   gnuplot), and prints equal-error and equal-time comparisons and the Table 1 rows.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+
+MODES = {
+    "naive": ["--sampling", "naive"],
+    "adaptive AA only": ["--sampling", "naive", "--adaptive-aa", "on"],
+    "adaptive shadows only": ["--sampling", "naive", "--adaptive-shadows", "on"],
+    "adaptive (both)": ["--sampling", "adaptive"],
+}
+
+
+def fastrt_run(fastrt, scene, size, args, out_dir, tag):
+    stats = os.path.join(out_dir, f"run-{tag}.json")
+    cmd = [fastrt, "-q", "--width", str(size[0]), "--height", str(size[1]),
+           "-o", os.path.join(out_dir, f"run-{tag}.png"), "--stats", stats] + args
+    if scene:
+        cmd.insert(1, scene)
+    subprocess.run(cmd, check=True)
+    with open(stats) as f:
+        return json.load(f)
+
+
+def build_id(fastrt):
+    # The stats do not carry the build id; the binary's modification time stands in for it.
+    return str(os.path.getmtime(fastrt))
+
+
+def ensure_reference(o, size):
+    ref_exr = os.path.join(o.out, "reference.exr")
+    meta_path = os.path.join(o.out, "reference.json")
+    meta = {"scene": o.scene or "(default scene)", "size": list(size), "spp": o.reference_spp,
+            "shadow_samples": o.reference_spp, "sampling": "naive", "build": build_id(o.fastrt)}
+    if os.path.exists(ref_exr) and os.path.exists(meta_path):
+        with open(meta_path) as f:
+            if json.load(f) == meta:
+                return ref_exr, meta
+    print(f"rendering the reference ({o.reference_spp} AA x {o.reference_spp} light samples)...",
+          file=sys.stderr)
+    args = ["--sampling", "naive", "--spp", str(o.reference_spp), "--shadow-samples",
+            str(o.reference_spp), "--exr", ref_exr]
+    r = fastrt_run(o.fastrt, o.scene, size, args, o.out, "reference")
+    meta["render_seconds"] = r["render_seconds"]
+    with open(meta_path, "w") as f:
+        json.dump(meta, f, indent=1)
+    return ref_exr, meta
+
+
+def loglog_interp(points, x_key, y_key, x):
+    """y at x on the piecewise log-log line through points (sorted by x); None outside."""
+    pts = sorted(points, key=lambda p: p[x_key])
+    for a, b in zip(pts, pts[1:]):
+        if a[x_key] <= x <= b[x_key] and a[x_key] > 0 and b[x_key] > 0:
+            if a[x_key] == b[x_key]:
+                return a[y_key]
+            f = (math.log(x) - math.log(a[x_key])) / (math.log(b[x_key]) - math.log(a[x_key]))
+            return math.exp(math.log(a[y_key]) + f * (math.log(b[y_key]) - math.log(a[y_key])))
+    return None
+
+
+def time_to_reach(points, rmse):
+    """Seconds a mode needs to reach `rmse`, interpolated along its curve (error falls with time)."""
+    pts = sorted(points, key=lambda p: p["seconds"])
+    for a, b in zip(pts, pts[1:]):
+        lo, hi = sorted([a["rmse"], b["rmse"]])
+        if lo <= rmse <= hi and a["rmse"] != b["rmse"]:
+            f = (math.log(rmse) - math.log(a["rmse"])) / (math.log(b["rmse"]) - math.log(a["rmse"]))
+            return math.exp(math.log(a["seconds"]) + f * (math.log(b["seconds"]) - math.log(a["seconds"])))
+    return None
+
+
+def plot(o, rows):
+    gnuplot = shutil.which("gnuplot")
+    if not gnuplot:
+        print("no gnuplot (apt-get install gnuplot-nox): skipping the plot", file=sys.stderr)
+        return None
+    png = os.path.join(o.out, "error_vs_time.png")
+    script = [f"set terminal png size 900,600", f"set output '{png}'", "set logscale xy",
+              "set xlabel 'render seconds (2 threads)'", "set ylabel 'RMSE against the reference (linear)'",
+              "set key top right", "set grid", "plot \\"]
+    parts = []
+    for mode in MODES:
+        data = os.path.join(o.out, f"curve-{mode.replace(' ', '_').replace('(', '').replace(')', '')}.dat")
+        with open(data, "w") as f:
+            for r in sorted((r for r in rows if r["mode"] == mode), key=lambda r: r["seconds"]):
+                f.write(f"{r['seconds']} {r['rmse']} {r['n']}\n")
+        parts.append(f"  '{data}' using 1:2 with linespoints title '{mode}'")
+    script[-1] = "plot " + ", \\\n".join(p.strip() for p in parts)
+    gp = os.path.join(o.out, "plot.gp")
+    with open(gp, "w") as f:
+        f.write("\n".join(script) + "\n")
+    subprocess.run([gnuplot, gp], check=True)
+    return png
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.normpath(os.path.join(here, "..", ".."))
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fastrt", default=os.path.join(root, "build", "fastrt"))
+    ap.add_argument("--scene", default="", help="scene file (default: the bundled default scene)")
+    ap.add_argument("--size", default="400x300")
+    ap.add_argument("--out", default=os.path.join(root, "build", "error_vs_time"))
+    ap.add_argument("--samples", default="1,4,9,16,25", help="N for N AA x N light samples")
+    ap.add_argument("--reference-spp", type=int, default=64)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--repeats", type=int, default=3, help="median of this many timings")
+    o = ap.parse_args()
+    size = tuple(int(v) for v in o.size.lower().split("x"))
+    os.makedirs(o.out, exist_ok=True)
+    ref, meta = ensure_reference(o, size)
+
+    rows = []
+    samples = [int(s) for s in o.samples.split(",")]
+    for n in samples:
+        for mode, margs in MODES.items():
+            args = margs + ["--spp", str(n), "--shadow-samples", str(n), "--threads",
+                            str(o.threads), "--reference", ref]
+            runs = [fastrt_run(o.fastrt, o.scene, size, args, o.out, "sweep") for _ in range(o.repeats)]
+            r = runs[-1]
+            rows.append({"mode": mode, "n": n, "seconds": statistics.median(x["render_seconds"] for x in runs),
+                         "rmse": r["error"]["rmse"], "relative_mse": r["error"]["relative_mse"],
+                         "psnr_db": r["error"]["psnr_db"], "rays": r["rays"]["total"],
+                         "refined_pixels": r["refined_pixels"]})
+            print(f"{mode:>22} N={n:<3} {rows[-1]['seconds']:.3f} s  RMSE {rows[-1]['rmse']:.5f}",
+                  file=sys.stderr)
+
+    with open(os.path.join(o.out, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    lines = [f"Scene {meta['scene']} at {size[0]}x{size[1]}, {o.threads} threads, median of {o.repeats}; "
+             f"reference: naive {o.reference_spp}x{o.reference_spp} ({meta.get('render_seconds', 0):.1f} s).", "",
+             "| mode | N (AA x light) | render s | RMSE | relative MSE | PSNR dB | rays | refined px |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r['mode']} | {r['n']} | {r['seconds']:.3f} | {r['rmse']:.5f} | "
+                     f"{r['relative_mse']:.6f} | {r['psnr_db']:.2f} | {r['rays']:,} | {r['refined_pixels']:,} |")
+
+    by_mode = {m: [r for r in rows if r["mode"] == m] for m in MODES}
+    naive9 = next((r for r in by_mode["naive"] if r["n"] == 9), by_mode["naive"][len(by_mode["naive"]) // 2])
+    adapt9 = next((r for r in by_mode["adaptive (both)"] if r["n"] == 9), None)
+    lines += ["", f"Equal error: seconds each mode needs to reach naive N={naive9['n']}'s RMSE "
+              f"{naive9['rmse']:.5f} (log-log interpolation along its curve):", ""]
+    t_naive = time_to_reach(by_mode["naive"], naive9["rmse"]) or naive9["seconds"]
+    for m in MODES:
+        t = time_to_reach(by_mode[m], naive9["rmse"])
+        lines.append(f"- {m}: " + (f"{t:.3f} s ({t_naive / t:.2f}x faster than naive)" if t else "not reached in the sweep"))
+    if adapt9:
+        lines += ["", f"Equal time: RMSE each mode reaches in {adapt9['seconds']:.3f} s (adaptive N=9's time):", ""]
+        for m in MODES:
+            e = loglog_interp(by_mode[m], "seconds", "rmse", adapt9["seconds"])
+            lines.append(f"- {m}: " + (f"RMSE {e:.5f}" if e else "outside the sweep"))
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(o.out, "results.md"), "w") as f:
+        f.write(text)
+    png = plot(o, rows)
+    print(text)
+    if png:
+        print(f"plot: {png}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
