@@ -10,7 +10,9 @@ its wall time and ray counts; the paper's Table 1 with an error column.
 2. Renders each mode (naive; adaptive AA only; adaptive shadows only; both) at each sample
    count (N AA and N shadow samples), 2 threads, --repeats times, against the reference.
 3. Writes results.csv, results.md (the table), error_vs_time.png (log-log, one curve per mode;
-   gnuplot), and prints equal-error and equal-time comparisons and the Table 1 rows.
+   gnuplot), and prints equal-error and equal-time comparisons.
+4. Renders the paper's Table 1 rows (each one command) with time, rays and error against the
+   reference, beside the paper's own times and speed-ups.
 """
 import argparse
 import csv
@@ -21,6 +23,8 @@ import shutil
 import statistics
 import subprocess
 import sys
+
+REFERENCE_SEED = 7777777
 
 MODES = {
     "naive": ["--sampling", "naive"],
@@ -50,15 +54,18 @@ def ensure_reference(o, size):
     ref_exr = os.path.join(o.out, "reference.exr")
     meta_path = os.path.join(o.out, "reference.json")
     meta = {"scene": o.scene or "(default scene)", "size": list(size), "spp": o.reference_spp,
-            "shadow_samples": o.reference_spp, "sampling": "naive", "build": build_id(o.fastrt)}
+            "shadow_samples": o.reference_spp, "sampling": "naive", "seed": REFERENCE_SEED,
+            "build": build_id(o.fastrt)}
     if os.path.exists(ref_exr) and os.path.exists(meta_path):
         with open(meta_path) as f:
             if json.load(f) == meta:
                 return ref_exr, meta
     print(f"rendering the reference ({o.reference_spp} AA x {o.reference_spp} light samples)...",
           file=sys.stderr)
+    # Its own seed: with the sweep's seed, its samples would be the very samples of the runs
+    # it judges, and their error would look far smaller than it is.
     args = ["--sampling", "naive", "--spp", str(o.reference_spp), "--shadow-samples",
-            str(o.reference_spp), "--exr", ref_exr]
+            str(o.reference_spp), "--seed", str(REFERENCE_SEED), "--exr", ref_exr]
     r = fastrt_run(o.fastrt, o.scene, size, args, o.out, "reference")
     meta["render_seconds"] = r["render_seconds"]
     with open(meta_path, "w") as f:
@@ -111,6 +118,40 @@ def plot(o, rows):
         f.write("\n".join(script) + "\n")
     subprocess.run([gnuplot, gp], check=True)
     return png
+
+
+# The paper's Table 1 (Building a Fast Ray Tracer): render seconds on a dual-core i5 laptop.
+PAPER_TABLE1 = [
+    ("naive, 9AA/9SS, 1 thread", ["--sampling", "naive", "--threads", "1"], 9, 262.859),
+    ("parallel naive, 9AA/9SS", ["--sampling", "naive"], 9, 121.559),
+    ("adaptive AA only, 9AA/9SS", ["--sampling", "naive", "--adaptive-aa", "on", "--threads", "1"], 9, 192.231),
+    ("adaptive soft shadows only, 9AA/9SS",
+     ["--sampling", "naive", "--adaptive-shadows", "on", "--threads", "1"], 9, 88.983),
+    ("both, 9AA/9SS, 1 thread", ["--sampling", "adaptive", "--threads", "1"], 9, 99.001),
+    ("final, 9AA/9SS", ["--sampling", "adaptive"], 9, 24.189),
+    ("final, 16AA/16SS", ["--sampling", "adaptive"], 16, 34.375),
+    ("final, 25AA/25SS", ["--sampling", "adaptive"], 25, 57.680),
+]
+
+
+def table1(o, size, ref):
+    """The paper's Table 1 rows as commands, with time, rays and error; the paper's ratios beside."""
+    rows = []
+    for name, args, n, paper_s in PAPER_TABLE1:
+        a = args + ["--spp", str(n), "--shadow-samples", str(n), "--reference", ref]
+        if "--threads" not in args:
+            a += ["--threads", str(o.threads)]
+        runs = [fastrt_run(o.fastrt, o.scene, size, a, o.out, "table1") for _ in range(o.repeats)]
+        rows.append((name, statistics.median(r["render_seconds"] for r in runs), runs[-1], paper_s))
+    base_s, base_rmse, base_paper = rows[0][1], rows[0][2]["error"]["rmse"], rows[0][3]
+    out = [f"Table 1 ({size[0]}x{size[1]}, median of {o.repeats}; 'all threads' = {o.threads}):", "",
+           "| build | render s | speed-up | rays | RMSE | RMSE / naive's | PSNR dB | paper s | paper speed-up |",
+           "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for name, sec, r, paper_s in rows:
+        e = r["error"]
+        out.append(f"| {name} | {sec:.3f} | {base_s / sec:.2f}x | {r['rays']['total']:,} | {e['rmse']:.5f} | "
+                   f"{e['rmse'] / base_rmse:.2f} | {e['psnr_db']:.2f} | {paper_s:.1f} | {base_paper / paper_s:.2f}x |")
+    return out
 
 
 def main():
@@ -171,6 +212,7 @@ def main():
         for m in MODES:
             e = loglog_interp(by_mode[m], "seconds", "rmse", adapt9["seconds"])
             lines.append(f"- {m}: " + (f"RMSE {e:.5f}" if e else "outside the sweep"))
+    lines += ["", *table1(o, size, ref)]
     text = "\n".join(lines) + "\n"
     with open(os.path.join(o.out, "results.md"), "w") as f:
         f.write(text)
