@@ -53,6 +53,12 @@ if(FASTRT_FUZZ)
   # The header-only glm and nlohmann_json, and tiny_obj_loader.h, come without the .so.
   target_include_directories(fastrt_fuzz_loaders PRIVATE
     $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)
+  # Findings 1 and 2 (docs/robustness-input.md): tinyobjloader overflows an int reading the
+  # exponent of "2e-2147483649" and converting the "vw" joint id 5e10 to int (benign on x86: a
+  # wrapped exponent, an ignored skin weight). That is upstream code, so these two checks are off
+  # for it to let the fuzzer go on past them; our own code keeps every check.
+  set_source_files_properties(tinyobj_impl.cpp PROPERTIES
+    COMPILE_OPTIONS "-fno-sanitize=signed-integer-overflow,float-cast-overflow")
   foreach(target scene_json obj)
     add_executable(fuzz_${target} fuzz_${target}.cpp)
     target_compile_options(fuzz_${target} PRIVATE ${FASTRT_FUZZ_FLAGS} -fsanitize=fuzzer)

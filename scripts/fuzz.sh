@@ -32,12 +32,16 @@ for t in "${targets[@]}"; do
   artifacts="$build/artifacts/$t"
   mkdir -p "$work" "$artifacts" "$build/seeds/$t"
   cp -f "${seeds[@]}" "$build/seeds/$t/"
+  dirs=("$work")
+  [ -d "fuzz/corpus/$t" ] && dirs+=("fuzz/corpus/$t")
+  [ -d "fuzz/regressions/$t" ] && dirs+=("fuzz/regressions/$t")
+  dirs+=("$build/seeds/$t")
   echo "fuzz.sh: $t for ${seconds}s"
   # -max_len bounds the inputs (the 10^5-deep nesting seed is cut, which keeps it hostile);
   # -timeout and -rss_limit_mb turn hangs and memory blow-ups into findings.
   if ! nice "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=16384 -timeout=10 \
          -rss_limit_mb=2048 -print_final_stats=1 -dict="fuzz/$t.dict" \
-         -artifact_prefix="$artifacts/" "$work" "fuzz/corpus/$t" "$build/seeds/$t" \
+         -artifact_prefix="$artifacts/" "${dirs[@]}" \
          2>"$build/fuzz-$t.log"; then
     status=1
   fi
