@@ -47,6 +47,10 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
         ->check(CLI::Range(1, 1024));
     app.add_option("--shadow-samples", o.shadow_samples, "Random points per sampled area light")
         ->check(CLI::Range(1, 1024));
+    app.add_option("--shadow-probes", o.shadow_probes,
+                   "Visibility probes of the adaptive shadow test: 4 (corners), 5 (+ centre), 9 "
+                   "(3x3)")
+        ->check(CLI::IsMember({4, 5, 9}));
     app.add_option("--aa-threshold", o.aa_threshold,
                    "Corner contrast (sRGB-encoded, per channel) above which a pixel is refined")
         ->check(CLI::Range(0.0f, 1.0f));
@@ -72,6 +76,7 @@ RenderSettings effective_settings(const RenderSettings& scene_settings, const Cl
     if (!o.adaptive_shadows.empty()) s.adaptive_shadows = (o.adaptive_shadows == "on");
     if (o.spp) s.aa_samples = *o.spp;
     if (o.shadow_samples) s.shadow_samples = *o.shadow_samples;
+    if (o.shadow_probes) s.shadow_probes = *o.shadow_probes;
     if (o.aa_threshold) s.aa_threshold = *o.aa_threshold;
     if (o.max_depth) s.max_depth = *o.max_depth;
     if (o.seed) s.seed = *o.seed;

@@ -39,6 +39,7 @@ struct CliOptions {
     std::string adaptive_shadows;  // "on" | "off"
     std::optional<int> spp;
     std::optional<int> shadow_samples;
+    std::optional<int> shadow_probes;
     std::optional<float> aa_threshold;
     std::optional<int> max_depth;
     std::optional<std::uint64_t> seed;

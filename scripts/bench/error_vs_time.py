@@ -34,8 +34,13 @@ MODES = {
 }
 
 
+EXTRA_ARGS = []
+
+
 def fastrt_run(fastrt, scene, size, args, out_dir, tag):
     stats = os.path.join(out_dir, f"run-{tag}.json")
+    if tag != "reference":
+        args = args + EXTRA_ARGS
     cmd = [fastrt, "-q", "--width", str(size[0]), "--height", str(size[1]),
            "-o", os.path.join(out_dir, f"run-{tag}.png"), "--stats", stats] + args
     if scene:
@@ -166,7 +171,10 @@ def main():
     ap.add_argument("--reference-spp", type=int, default=64)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=3, help="median of this many timings")
+    ap.add_argument("--fastrt-args", default="",
+                    help="extra fastrt options for every run but the reference, e.g. '--shadow-probes 9'")
     o = ap.parse_args()
+    EXTRA_ARGS.extend(o.fastrt_args.split())
     size = tuple(int(v) for v in o.size.lower().split("x"))
     os.makedirs(o.out, exist_ok=True)
     ref, meta = ensure_reference(o, size)

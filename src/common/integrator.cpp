@@ -175,7 +175,10 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
         // the horizon would look like a penumbra.)
         int in_front = 0;
         int seen = 0;
-        for (const Vec3& c : light_corners(light, sp.position)) {
+        std::array<Vec3, 9> probes;
+        const int probe_count = light_probes(light, sp.position, settings_.shadow_probes, probes);
+        for (int k = 0; k < probe_count; ++k) {
+            const Vec3& c = probes[k];
             if (glm::dot(sp.geometric_normal, c - sp.position) <= 0.0f) continue;
             ++in_front;
             seen += visible(sp, c, stats) ? 1 : 0;

@@ -1,6 +1,7 @@
 #include "common/light_sampling.h"
 
 #include <cmath>
+#include <initializer_list>
 
 namespace fastrt {
 namespace {
@@ -48,6 +49,34 @@ std::array<Vec3, 4> light_corners(const Light& light, Vec3 p) {
     const float r = light.radius;
     return {light.position + r * u, light.position - r * u, light.position + r * v,
             light.position - r * v};
+}
+
+int light_probes(const Light& light, Vec3 p, int count, std::array<Vec3, 9>& out) {
+    if (count == 9) {
+        if (light.type == LightType::Rect) {
+            int k = 0;
+            for (float t : {0.0f, 0.5f, 1.0f}) {
+                for (float s : {0.0f, 0.5f, 1.0f}) {
+                    out[k++] = light.corner + s * light.edge_u + t * light.edge_v;
+                }
+            }
+            return 9;
+        }
+        Vec3 u, v;
+        orthonormal_basis(facing_axis(light, p), u, v);
+        for (int k = 0; k < 8; ++k) {
+            const float a = static_cast<float>(k) * (kPi / 4.0f);
+            out[k] = light.position + light.radius * (std::cos(a) * u + std::sin(a) * v);
+        }
+        out[8] = light.position;
+        return 9;
+    }
+    const std::array<Vec3, 4> c = light_corners(light, p);
+    for (int k = 0; k < 4; ++k) out[k] = c[k];
+    if (count < 5) return 4;
+    out[4] = light.type == LightType::Rect ? light.corner + 0.5f * (light.edge_u + light.edge_v)
+                                           : light.position;
+    return 5;
 }
 
 Vec3 sample_light_point(const Light& light, Vec3 p, Vec2 u) {

@@ -34,6 +34,7 @@ void write_settings(ByteWriter& w, const RenderSettings& s) {
     w.i32(s.aa_samples);
     w.f32(s.aa_threshold);
     w.i32(s.shadow_samples);
+    w.i32(s.shadow_probes);
     w.i32(s.max_depth);
     w.u64(s.seed);
 }
@@ -45,6 +46,10 @@ RenderSettings read_settings(ByteReader& r) {
     s.aa_samples = r.i32();
     s.aa_threshold = r.f32();
     s.shadow_samples = r.i32();
+    s.shadow_probes = r.i32();
+    if (s.shadow_probes != 4 && s.shadow_probes != 5 && s.shadow_probes != 9) {
+        r.fail("shadow probe count " + std::to_string(s.shadow_probes) + " is not 4, 5 or 9");
+    }
     s.max_depth = r.i32();
     s.seed = r.u64();
     return s;

@@ -125,7 +125,7 @@ Camera read_camera(const JsonCursor& c) {
 
 RenderSettings read_sampling(const JsonCursor& c) {
     c.check_keys({"mode", "adaptive_aa", "adaptive_shadows", "aa_samples", "aa_threshold",
-                  "shadow_samples", "max_depth", "seed"});
+                  "shadow_samples", "shadow_probes", "max_depth", "seed"});
     RenderSettings s;
     if (auto m = c.find("mode")) {
         s.adaptive_aa = s.adaptive_shadows =
@@ -136,6 +136,12 @@ RenderSettings read_sampling(const JsonCursor& c) {
     if (auto n = c.find("aa_samples")) s.aa_samples = read_int(*n, 1, kMaxSamples);
     if (auto t = c.find("aa_threshold")) s.aa_threshold = read_float(*t, Bounds::at_least(0));
     if (auto n = c.find("shadow_samples")) s.shadow_samples = read_int(*n, 1, kMaxSamples);
+    if (auto n = c.find("shadow_probes")) {
+        s.shadow_probes = read_int(*n, 4, 9);
+        if (s.shadow_probes != 4 && s.shadow_probes != 5 && s.shadow_probes != 9) {
+            n->fail("must be 4, 5 or 9, got " + std::to_string(s.shadow_probes));
+        }
+    }
     if (auto d = c.find("max_depth")) s.max_depth = read_int(*d, 0, kMaxTraceDepth);
     if (auto seed = c.find("seed")) s.seed = seed->unsigned_integer();
     return s;

@@ -34,6 +34,7 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
     plan.analytic_planes = static_cast<int>(scene.planes.size());
     plan.adaptive_aa = settings.adaptive_aa;
     plan.adaptive_shadows = settings.adaptive_shadows && plan.soft_shadows;
+    plan.shadow_probes = settings.shadow_probes;
     return plan;
 }
 
@@ -47,8 +48,9 @@ std::string ScenePlan::describe() const {
         << area_lights << " area\n";
     if (soft_shadows) {
         out << "plan: soft shadows: "
-            << (adaptive_shadows ? "adaptive (4 corner rays, sampled when mixed)"
-                                 : "sampled at every shading point")
+            << (adaptive_shadows ? "adaptive (" + std::to_string(shadow_probes) +
+                                       " probe rays, sampled when mixed)"
+                                 : std::string("sampled at every shading point"))
             << "\n";
     } else {
         out << "plan: soft shadows: off (no area lights)\n";
