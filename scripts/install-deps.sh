@@ -7,6 +7,7 @@ packages=(
   libembree-dev libtbb-dev libglm-dev nlohmann-json3-dev libpng-dev libcli11-dev
   libtinyobjloader-dev libopenexr-dev libgtest-dev
   openmpi-bin libopenmpi-dev python3
+  slurmctld slurmd slurm-client munge iproute2
   gnuplot-nox
 )
 

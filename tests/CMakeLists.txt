@@ -36,3 +36,29 @@ if(FASTRT_CLANG_FORMAT)
   add_test(NAME clang_format
            COMMAND ${FASTRT_CLANG_FORMAT} --dry-run --Werror ${FASTRT_FORMATTED_SOURCES})
 endif()
+
+# SLURM job scripts (scripts/slurm/) against a real single-node SLURM brought up once by the
+# slurm.start fixture and taken down by slurm.stop (which runs even when a test fails). Each
+# skips (exit 77) with a message where SLURM or munge is missing or the daemons cannot start.
+if(TARGET fastrt-mpi)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  if(Python3_Interpreter_FOUND)
+    set(FASTRT_SLURM_TEST ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_jobs.py)
+    add_test(NAME slurm.start COMMAND ${Python3_EXECUTABLE} ${FASTRT_SLURM_TEST} --build ${PROJECT_BINARY_DIR} start)
+    add_test(NAME slurm.stop COMMAND ${Python3_EXECUTABLE} ${FASTRT_SLURM_TEST} --build ${PROJECT_BINARY_DIR} stop)
+    set_tests_properties(slurm.start PROPERTIES FIXTURES_SETUP fastrt_slurm TIMEOUT 120 RUN_SERIAL TRUE
+                                                SKIP_RETURN_CODE 77)
+    set_tests_properties(slurm.stop PROPERTIES FIXTURES_CLEANUP fastrt_slurm TIMEOUT 120 RUN_SERIAL TRUE
+                                               SKIP_RETURN_CODE 77)
+    foreach(case bits timelimit requeue scancel array)
+      add_test(NAME slurm.${case}
+               COMMAND ${Python3_EXECUTABLE} ${FASTRT_SLURM_TEST} --build ${PROJECT_BINARY_DIR} ${case})
+      set_tests_properties(slurm.${case} PROPERTIES FIXTURES_REQUIRED fastrt_slurm TIMEOUT 300
+                                                    RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+    endforeach()
+    # fastrt-mpi across two "hosts" made of network namespaces, over TCP.
+    add_test(NAME multihost.netns
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/netns_mpi.sh ${PROJECT_BINARY_DIR})
+    set_tests_properties(multihost.netns PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+  endif()
+endif()
