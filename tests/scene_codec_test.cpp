@@ -205,7 +205,7 @@ std::string decode_error(const std::vector<std::uint8_t>& bytes) {
 }
 
 // Byte offset of the material count: magic, version, size, camera, background, ambient, settings.
-constexpr std::size_t kMaterialCountOffset = 4 + 4 + 8 + 40 + 12 + 12 + 26;
+constexpr std::size_t kMaterialCountOffset = 4 + 4 + 8 + 40 + 12 + 12 + 30;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));
