@@ -258,7 +258,7 @@ TEST(SceneCodec, AbsurdCountThrowsWithoutAllocating) {
     put_u32(bytes, kMaterialCountOffset, 0xffffffffu);
     EXPECT_EQ(decode_error(bytes), "scene data: count 4294967295 is larger than the " +
                                        std::to_string(bytes.size() - kMaterialCountOffset - 4) +
-                                       " remaining bytes can hold at byte 106 of " +
+                                       " remaining bytes can hold at byte 110 of " +
                                        std::to_string(bytes.size()) + " (in materials)");
 }
 
@@ -320,7 +320,7 @@ TEST(SceneCodec, InvalidEnumAndBoolThrow) {
     const Scene s = make_rich_scene();
     std::vector<std::uint8_t> bytes = encode_scene(s);
     std::vector<std::uint8_t> flag = bytes;
-    flag[kMaterialCountOffset - 26] = 2;  // adaptive_aa
+    flag[kMaterialCountOffset - 30] = 2;  // adaptive_aa
     EXPECT_NE(decode_error(flag).find("invalid boolean byte 2"), std::string::npos);
 
     // The first light's type byte follows the light count, after the materials.
