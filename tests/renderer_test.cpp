@@ -176,7 +176,7 @@ TEST(Renderer, UnusedMirrorMaterialSpawnsNoSecondaryRays) {
     EXPECT_EQ(r.stats.secondary, r.stats.shading_points);
 }
 
-TEST(Renderer, UnoccludedAreaLightCostsFourCornerRaysAdaptiveAndNRaysNaive) {
+TEST(Renderer, UnoccludedAreaLightCostsOneRayPerProbeAdaptiveAndNRaysNaive) {
     Scene s = plane_only_scene(12, 12);
     Light rect;
     rect.type = LightType::Rect;
@@ -187,7 +187,13 @@ TEST(Renderer, UnoccludedAreaLightCostsFourCornerRaysAdaptiveAndNRaysNaive) {
     RenderSettings adaptive;
     adaptive.shadow_samples = 16;
     const Render ra = render(s, adaptive, 2, 12);
-    EXPECT_EQ(ra.stats.shadow, 4 * ra.stats.shading_points);
+    EXPECT_EQ(ra.stats.shadow, std::uint64_t(adaptive.shadow_probes) * ra.stats.shading_points);
+    for (int probes : {4, 9}) {
+        RenderSettings p = adaptive;
+        p.shadow_probes = probes;
+        const Render rp = render(s, p, 2, 12);
+        EXPECT_EQ(rp.stats.shadow, std::uint64_t(probes) * rp.stats.shading_points);
+    }
     const Render rn = render(s, naive(2, 16), 2, 12);
     EXPECT_EQ(rn.stats.shadow, 16 * rn.stats.shading_points);
     const ScenePlan plan = make_scene_plan(s, adaptive);

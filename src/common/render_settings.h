@@ -12,7 +12,7 @@ struct RenderSettings {
     int aa_samples = 9;            // jittered samples per refined (or naive) pixel
     float aa_threshold = 0.01f;    // max corner contrast (sRGB-encoded, per channel) unrefined
     int shadow_samples = 9;        // random points on an area light when sampled
-    int shadow_probes = 4;         // visibility probes of the adaptive test: 4, 5 or 9
+    int shadow_probes = 5;         // visibility probes of the adaptive test: 4, 5 or 9
     int max_depth = 5;             // reflection/refraction bounces after the camera ray
     std::uint64_t seed = 1;        // keys the counter-based random numbers
 };

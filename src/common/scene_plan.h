@@ -19,7 +19,7 @@ struct ScenePlan {
     int analytic_planes = 0;      // infinite planes, intersected outside Embree
     bool adaptive_aa = false;
     bool adaptive_shadows = false;  // only meaningful when soft_shadows
-    int shadow_probes = 4;          // probe rays of the adaptive shadow test
+    int shadow_probes = 5;          // probe rays of the adaptive shadow test
 
     // One line per decision, for --verbose.
     std::string describe() const;
