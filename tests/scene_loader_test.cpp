@@ -414,3 +414,22 @@ TEST(SceneLoaderHelpers, LineAndColumn) {
 
 }  // namespace
 }  // namespace fastrt
+
+namespace fastrt {
+namespace {
+
+TEST(SceneLoaderSampling, ShadowProbesAreFourFiveOrNine) {
+    EXPECT_EQ(parse_scene_json(R"({"sampling": {"shadow_probes": 9}})", "s.json", "")
+                  .settings.shadow_probes,
+              9);
+    EXPECT_EQ(parse_scene_json("{}", "s.json", "").settings.shadow_probes, 5);
+    try {
+        parse_scene_json(R"({"sampling": {"shadow_probes": 6}})", "scene.json", "");
+        FAIL() << "6 probes accepted";
+    } catch (const SceneError& e) {
+        EXPECT_STREQ(e.what(), "scene.json: sampling.shadow_probes: must be 4, 5 or 9, got 6");
+    }
+}
+
+}  // namespace
+}  // namespace fastrt
