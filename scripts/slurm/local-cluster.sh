@@ -127,6 +127,8 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
+# bf_interval=1: let backfill look every second (a requeued or queued job starts sooner).
+SchedulerParameters=bf_interval=1
 MpiDefault=pmix
 ReturnToService=2
 JobRequeue=1
