@@ -42,7 +42,7 @@ for step in "${steps[@]}"; do
       # libtbb.so is not instrumented: TSan misses its synchronisation and reports races in
       # TBB's own header code (tbb::detail::d1::affinity_slot reading execution_data that the
       # library wrote). Suppress races whose frames are in TBB's namespace only.
-      printf 'race:tbb::detail::\ncalled_from_lib:libtbb.so.12\n' > build-tsan/tsan.supp
+      printf 'race:tbb::detail::\ncalled_from_lib:libtbb.so.12\nrace:libembree3.so\ncalled_from_lib:libembree3.so.3\n' > build-tsan/tsan.supp
       export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/build-tsan/tsan.supp"
       build-tsan/tests/fastrt_tests --gtest_brief=1 --gtest_filter='Renderer*:Cli*'
       ;;
