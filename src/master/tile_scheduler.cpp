@@ -34,9 +34,10 @@ std::optional<int> TileScheduler::next_tile(int worker, double now_seconds) {
     if (!options_.duplicate_stragglers || !held.empty()) return std::nullopt;
     for (const auto& [issued_at, id] : single_copy_) {
         if (state_[id].copy[0].worker == worker) continue;  // never two copies on one worker
-        give(id, worker, now_seconds);
+        const int tile = id;  // give() erases this entry of single_copy_
+        give(tile, worker, now_seconds);
         ++duplicates_issued_;
-        return id;
+        return tile;
     }
     return std::nullopt;
 }

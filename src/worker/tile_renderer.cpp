@@ -1,6 +1,7 @@
 #include "worker/tile_renderer.h"
 
 #include <array>
+#include <atomic>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -13,16 +14,26 @@ namespace {
 
 // Runs body(row) for rows [0, rows) with one row per task, so threads pull rows dynamically
 // and an expensive row never holds back the others. Per-thread stats are summed at the end.
+//
+// `handoff` makes the ordering that TBB already guarantees visible to ThreadSanitizer, which
+// cannot see inside the uninstrumented TBB library: the caller's writes before the loop happen
+// before every task (release here, acquire at each task's start), and every task's writes
+// happen before the caller's reads after it (release at each task's end, acquire after the
+// loop). Two atomic operations per row; no other effect.
 template <typename Body>
-RayStats for_each_row(int rows, const Body& body) {
+RayStats for_each_row(int rows, std::atomic<std::uint64_t>& handoff, const Body& body) {
     tbb::combinable<RayStats> stats;
+    handoff.fetch_add(1, std::memory_order_release);
     tbb::parallel_for(
         tbb::blocked_range<int>(0, rows, 1),
         [&](const tbb::blocked_range<int>& r) {
+            handoff.load(std::memory_order_acquire);
             RayStats& local = stats.local();
             for (int row = r.begin(); row != r.end(); ++row) body(row, local);
+            handoff.fetch_add(1, std::memory_order_release);
         },
         tbb::simple_partitioner());
+    handoff.load(std::memory_order_acquire);
     RayStats total;
     stats.combine_each([&](const RayStats& s) { total += s; });
     return total;
@@ -38,19 +49,21 @@ TileResult TileRenderer::render(const Tile& tile, const ProgressFn& progress) {
     out.tile = tile;
     out.pixels.assign(tile.pixel_count(), Vec3(0.0f));
     out.refined.assign(tile.pixel_count(), 0);
+    std::atomic<std::uint64_t> handoff{0};
     arena_.execute([&] {
         if (context_.settings().adaptive_aa) {
-            render_adaptive(tile, out, progress);
+            render_adaptive(tile, out, progress, handoff);
         } else {
-            render_jittered(tile, out, progress);
+            render_jittered(tile, out, progress, handoff);
         }
     });
     return out;
 }
 
-void TileRenderer::render_jittered(const Tile& tile, TileResult& out, const ProgressFn& progress) {
+void TileRenderer::render_jittered(const Tile& tile, TileResult& out, const ProgressFn& progress,
+                                   std::atomic<std::uint64_t>& handoff) {
     const AdaptiveSampler& sampler = context_.sampler();
-    out.stats += for_each_row(tile.height, [&](int row, RayStats& stats) {
+    out.stats += for_each_row(tile.height, handoff, [&](int row, RayStats& stats) {
         const std::size_t base = static_cast<std::size_t>(row) * tile.width;
         for (int x = 0; x < tile.width; ++x) {
             out.pixels[base + x] = sampler.jittered(tile.x0 + x, tile.y0 + row, false, stats);
@@ -59,7 +72,8 @@ void TileRenderer::render_jittered(const Tile& tile, TileResult& out, const Prog
     });
 }
 
-void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const ProgressFn& progress) {
+void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const ProgressFn& progress,
+                                   std::atomic<std::uint64_t>& handoff) {
     const AdaptiveSampler& sampler = context_.sampler();
     const float threshold = context_.settings().aa_threshold;
     // The tile's share of the image's corner grid: (W+1)(R+1) rays. Border corners are traced
@@ -68,7 +82,7 @@ void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const Prog
     const int ch = tile.height + 1;
     std::vector<Vec3> corners(static_cast<std::size_t>(cw) * ch);
     std::vector<Vec3> contrast(corners.size());
-    out.stats += for_each_row(ch, [&](int row, RayStats& stats) {
+    out.stats += for_each_row(ch, handoff, [&](int row, RayStats& stats) {
         for (int x = 0; x < cw; ++x) {
             const std::size_t i = static_cast<std::size_t>(row) * cw + x;
             corners[i] = sampler.corner(tile.x0 + x, tile.y0 + row, stats);
@@ -76,7 +90,7 @@ void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const Prog
         }
     });
 
-    out.stats += for_each_row(tile.height, [&](int row, RayStats& stats) {
+    out.stats += for_each_row(tile.height, handoff, [&](int row, RayStats& stats) {
         for (int x = 0; x < tile.width; ++x) {
             const std::size_t c00 = static_cast<std::size_t>(row) * cw + x;
             const std::size_t c10 = c00 + 1;

@@ -3,6 +3,7 @@
 // any thread count gives the same bits.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 
@@ -26,8 +27,10 @@ class TileRenderer {
     int threads() const { return threads_; }
 
   private:
-    void render_adaptive(const Tile& tile, TileResult& out, const ProgressFn& progress);
-    void render_jittered(const Tile& tile, TileResult& out, const ProgressFn& progress);
+    void render_adaptive(const Tile& tile, TileResult& out, const ProgressFn& progress,
+                         std::atomic<std::uint64_t>& handoff);
+    void render_jittered(const Tile& tile, TileResult& out, const ProgressFn& progress,
+                         std::atomic<std::uint64_t>& handoff);
 
     const RenderContext& context_;
     int threads_;
