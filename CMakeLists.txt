@@ -17,7 +17,7 @@ set(FASTRT_SANITIZE "" CACHE STRING
 
 if(FASTRT_SANITIZE)
   # All code we compile, tests included; Embree, TBB and the other system libraries stay
-  # uninstrumented (docs/robustness-input.md).
+  # uninstrumented (docs/robustness.md).
   add_compile_options(-fsanitize=${FASTRT_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${FASTRT_SANITIZE})

@@ -1,4 +1,4 @@
-# Fuzzing the scene loaders (docs/robustness-input.md).
+# Fuzzing the scene loaders (docs/robustness.md).
 #
 # Always (with the tests): fastrt_fuzz_replay, an ordinary program that feeds every saved
 # regression case and corpus file to the fuzzed entry points, as ctests fuzz_replay.<target>.
@@ -53,7 +53,7 @@ if(FASTRT_FUZZ)
   # The header-only glm and nlohmann_json, and tiny_obj_loader.h, come without the .so.
   target_include_directories(fastrt_fuzz_loaders PRIVATE
     $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)
-  # Findings 1 and 2 (docs/robustness-input.md): tinyobjloader overflows an int reading the
+  # Findings 1 and 2 (docs/robustness.md): tinyobjloader overflows an int reading the
   # exponent of "2e-2147483649" and converting the "vw" joint id 5e10 to int (benign on x86: a
   # wrapped exponent, an ignored skin weight). That is upstream code, so these two checks are off
   # for it to let the fuzzer go on past them; our own code keeps every check.

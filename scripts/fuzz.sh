@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the scene loaders with libFuzzer for a bounded time (docs/robustness-input.md).
+# Fuzzes the scene loaders with libFuzzer for a bounded time (docs/robustness.md).
 #   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     targets: scene_json obj (default both)
 # Builds the targets with clang++ (-fsanitize=fuzzer,address,undefined) in build-fuzz (or
 # $FASTRT_FUZZ_BUILD_DIR), seeds them from fuzz/corpus, tests/scenes/{good,bad} and scenes/,

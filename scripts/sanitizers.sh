@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The unit tests under sanitizers (docs/robustness-input.md):
+# The unit tests under sanitizers (docs/robustness.md):
 #   asan  build-asan: AddressSanitizer + UndefinedBehaviorSanitizer, every GoogleTest test (the
 #         CLI tests run the sanitized fastrt too) and the fuzz regression replay;
 #   tsan  build-tsan: ThreadSanitizer, the threaded renderer and CLI tests.
@@ -39,11 +39,20 @@ for step in "${steps[@]}"; do
       ;;
     tsan)
       build build-tsan thread fastrt fastrt_tests
-      # libtbb.so is not instrumented: TSan misses its synchronisation and reports races in
-      # TBB's own header code (tbb::detail::d1::affinity_slot reading execution_data that the
-      # library wrote). Suppress races whose frames are in TBB's namespace only.
-      printf 'race:tbb::detail::\ncalled_from_lib:libtbb.so.12\nrace:libembree3.so\ncalled_from_lib:libembree3.so.3\n' > build-tsan/tsan.supp
-      export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/build-tsan/tsan.supp"
+      # libtbb.so and libembree3.so are not instrumented, so TSan misses their synchronisation
+      # and their memory reuse: it reports races inside TBB's header code (top frame TBB's:
+      # race_top), on TBB's stack-reused wait nodes and tree folding, and on the body copies
+      # that TBB keeps in task objects it recycles without TSan seeing a free (start_for). The
+      # last one has every render-thread access under it, so races inside parallel_for bodies
+      # are not checked here: the render code writes only disjoint pixels of its own row, and
+      # bit-identical images for 1, 2 and 3 threads (Renderer and Cli tests) are its check.
+      # What TSan still checks: everything outside TBB task bodies (the progress bar's drawing,
+      # the stats merge, the film, FrameJob, the callers' hand-offs).
+      printf '%s\n' 'race_top:tbb::detail::' 'race_top:oneapi/tbb/' \
+        'race:tbb::detail::d1::node::node' 'race:tbb::detail::d1::wait_node' \
+        'race:tbb::detail::d1::fold_tree' 'race:tbb::detail::d1::start_for' \
+        'called_from_lib:libtbb.so.12' 'called_from_lib:libembree3.so.3' > build-tsan/tsan.supp
+      export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$PWD/build-tsan/tsan.supp"
       build-tsan/tests/fastrt_tests --gtest_brief=1 --gtest_filter='Renderer*:Cli*'
       ;;
     *) echo "sanitizers.sh: unknown step $step (asan, tsan)" >&2; exit 2 ;;

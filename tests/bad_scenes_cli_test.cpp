@@ -1,6 +1,6 @@
 // Every hostile scene file in tests/scenes/bad/, run through the real fastrt program: exit code
 // 2, exactly one line on stderr that is the expected message (beginning with the path as given
-// on the command line), nothing on stdout, no output file, and quickly (docs/robustness-input.md).
+// on the command line), nothing on stdout, no output file, and quickly (docs/robustness.md).
 #include <sys/wait.h>
 
 #include <algorithm>

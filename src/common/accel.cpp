@@ -1,5 +1,6 @@
 #include "common/accel.h"
 
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -48,7 +49,14 @@ const std::vector<Sphere>& spheres_of(void* user) {
     return *static_cast<const std::vector<Sphere>*>(user);
 }
 
+// Embree builds the BVH on its own (TBB) threads, which call sphere_bounds. The scene data they
+// read was written before the build started, and the build is over when rtcCommitScene
+// returns; these release/acquire pairs make both orderings visible to ThreadSanitizer, which
+// cannot see Embree's internal hand-offs. (A few atomic operations per sphere, once per build.)
+std::atomic<unsigned> g_build_handoff{0};
+
 void sphere_bounds(const RTCBoundsFunctionArguments* args) {
+    g_build_handoff.load(std::memory_order_acquire);
     const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
     // Widen a little so float rounding never cuts off the sphere's extreme points.
     const float r = s.radius * (1.0f + 1e-6f);
@@ -59,6 +67,7 @@ void sphere_bounds(const RTCBoundsFunctionArguments* args) {
     b->upper_x = std::nextafter(s.center.x + r, INFINITY);
     b->upper_y = std::nextafter(s.center.y + r, INFINITY);
     b->upper_z = std::nextafter(s.center.z + r, INFINITY);
+    g_build_handoff.fetch_add(1, std::memory_order_release);
 }
 
 double sphere_hit_t(const Sphere& s, RTCRayN* ray, unsigned n) {
@@ -145,7 +154,9 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
         if (geometries_.size() <= id) geometries_.resize(id + 1);
         geometries_[id] = GeometryRef{GeometryKind::Mesh, static_cast<std::uint32_t>(m)};
     }
+    g_build_handoff.fetch_add(1, std::memory_order_release);
     rtcCommitScene(rtc_scene_);
+    g_build_handoff.load(std::memory_order_acquire);
     throw_on_embree_error(device_, "building the scene");
 }
 
