@@ -83,7 +83,7 @@ const BadFile kBadFiles[] = {
     {"negative_image_side.json",
      "negative_image_side.json: image.height: must be >= 1, got -48"},
     {"negative_radius.json",
-     "negative_radius.json: objects[3].radius: must be > 0, got -1"},
+     "negative_radius.json: objects[3].radius: must be >= 0, got -1"},
     {"non_uniform_sphere_scale.json",
      "non_uniform_sphere_scale.json: objects[0].transform.scale: spheres take a uniform scale only, got [1, 2, 1]"},
     {"nul_byte.json",

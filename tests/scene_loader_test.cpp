@@ -262,7 +262,7 @@ TEST(SceneLoaderErrors, MissingRequiredField) {
 }
 
 TEST(SceneLoaderErrors, NegativeRadius) {
-    expect_bad_file("negative_radius.json", ": objects[3].radius: must be > 0, got -1");
+    expect_bad_file("negative_radius.json", ": objects[3].radius: must be >= 0, got -1");
 }
 
 TEST(SceneLoaderErrors, ZeroLengthNormal) {
@@ -367,7 +367,7 @@ TEST(SceneLoaderErrors, Files) {
 TEST(SceneLoaderErrors, InlineSourceName) {
     EXPECT_EQ(
         parse_error(R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": -1}]})"),
-        "scene.json: objects[0].radius: must be > 0, got -1");
+        "scene.json: objects[0].radius: must be >= 0, got -1");
     EXPECT_EQ(parse_error("{\n  \"a\": 1,\n}"),
               "scene.json:3:1: syntax error while parsing object key - unexpected '}'; expected "
               "string literal");

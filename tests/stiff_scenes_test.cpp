@@ -179,6 +179,12 @@ TEST(StiffScenes, DegenerateInputRendersFinite) {
                             Vec3(3, 3, 3)};
     degenerate.triangles = {UVec3(0, 1, 2), UVec3(2, 3, 4), UVec3(0, 0, 0)};
     d.meshes.push_back(degenerate);
+    d.spheres.push_back(Sphere{Vec3(0.5f, 0.5f, -1.0f), 0.0f, 0});  // zero radius
+    Light dot;
+    dot.type = LightType::Sphere;
+    dot.position = Vec3(-2, 3, -2);
+    dot.radius = 0.0f;  // a zero-radius sphere light: a point light
+    d.lights.push_back(dot);
     d.lights[0].color = Vec3(1e6f);
     d.lights[1].color = Vec3(1e-6f);
     Light inside;

@@ -295,7 +295,7 @@ void read_sphere(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     c.check_keys({"type", "center", "radius", "material", "transform"});
     Sphere sphere;
     sphere.center = c.require("center").vec3();
-    sphere.radius = read_float(c.require("radius"), Bounds::greater_than(0));
+    sphere.radius = read_float(c.require("radius"), Bounds::at_least(0));
     sphere.material = read_material_ref(c, *ctx.materials);
     if (auto tc = c.find("transform")) {
         const Transform t = read_transform(*tc);
