@@ -173,8 +173,7 @@ void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const
         // Re-project onto the sphere in double precision: origin + t * dir drifts off the
         // surface with distance, and for a huge sphere centre + r * n cancels in float.
         const glm::dvec3 c(s.center);
-        const glm::dvec3 v =
-            glm::dvec3(ray.origin) + double(hit.t) * glm::normalize(glm::dvec3(ray.dir)) - c;
+        const glm::dvec3 v = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.dir) - c;
         const double len = glm::length(v);
         const glm::dvec3 n = len > 0.0 ? v / len : -glm::dvec3(ray.dir);
         hit.position = Vec3(c + double(s.radius) * n);
