@@ -1,4 +1,4 @@
-// Points on area lights as seen from a shading point: the 4 corners the adaptive shadow test
+// Points on area lights as seen from a shading point: the probes the adaptive shadow test
 // aims at, and uniformly distributed sample points.
 #pragma once
 
