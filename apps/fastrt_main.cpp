@@ -54,15 +54,7 @@ int run(const CliOptions& opt) {
     const double render_seconds = seconds_since(t_render);
     if (!complete) {
         frame.flush_for_interruption();
-        std::fprintf(stderr, "fastrt: stopped by %s after %zu of %zu tiles; preview in %s%s\n",
-                     signal_name(stop_signal()), frame.done_tiles() + frame.resumed_tiles(),
-                     frame.todo().size() + frame.resumed_tiles(),
-                     frame.options().preview_path.c_str(),
-                     opt.checkpoint_path.empty()
-                         ? "; nothing is kept (use --checkpoint FILE to make renders resumable)"
-                         : ("; resume with the same command plus --resume (checkpoint " +
-                            opt.checkpoint_path + ")")
-                               .c_str());
+        print_interrupted("fastrt", opt, frame);
         return kExitInterrupted;
     }
 

@@ -105,17 +105,6 @@ double cpu_seconds() {
            double(u.ru_stime.tv_sec) + 1e-6 * double(u.ru_stime.tv_usec);
 }
 
-void print_interrupted(const CliOptions& opt, const FrameJob& frame) {
-    std::fprintf(stderr, "%s: stopped by %s after %zu of %zu tiles; preview in %s; %s\n", kProgram,
-                 signal_name(stop_signal()), frame.done_tiles() + frame.resumed_tiles(),
-                 frame.todo().size() + frame.resumed_tiles(), frame.options().preview_path.c_str(),
-                 opt.checkpoint_path.empty()
-                     ? "nothing is kept (use --checkpoint FILE to make renders resumable)"
-                     : ("resume with the same command plus --resume (checkpoint " +
-                        opt.checkpoint_path + ")")
-                           .c_str());
-}
-
 void print_done(const PreparedRender& job, const FrameJob& frame, double seconds) {
     const RayStats& rays = frame.rays();
     std::fprintf(stderr,
@@ -211,7 +200,7 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
     }
     if (!outcome.complete) {
         frame->flush_for_interruption();
-        print_interrupted(opt, *frame);
+        print_interrupted(kProgram, opt, *frame);
         std::fflush(stderr);
         if (info.size > 1) MPI_Abort(MPI_COMM_WORLD, kExitInterrupted);
         return kExitInterrupted;

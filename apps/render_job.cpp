@@ -12,6 +12,7 @@
 #include "common/image_io.h"
 #include "common/scene_codec.h"
 #include "common/scene_loader.h"
+#include "stop_signals.h"
 
 namespace fastrt {
 namespace {
@@ -133,6 +134,17 @@ void write_text_file(const std::string& path, const std::string& text) {
         std::remove(tmp.c_str());
         throw ImageIoError(path + ": cannot write");
     }
+}
+
+void print_interrupted(const char* program, const CliOptions& opt, const FrameJob& frame) {
+    const std::string how =
+        opt.checkpoint_path.empty()
+            ? "nothing is kept (use --checkpoint FILE to make renders resumable)"
+            : "resume with the same command plus --resume (checkpoint " + opt.checkpoint_path + ")";
+    std::fprintf(stderr, "%s: stopped by %s after %zu of %zu tiles; preview in %s; %s\n", program,
+                 signal_name(stop_signal()), frame.done_tiles() + frame.resumed_tiles(),
+                 frame.todo().size() + frame.resumed_tiles(), frame.options().preview_path.c_str(),
+                 how.c_str());
 }
 
 int report_error(const char* program, const std::exception& e) {

@@ -60,6 +60,9 @@ nlohmann::ordered_json tile_timings_json(const FrameJob& frame);
 // Writes text to `path` through a temporary file and a rename.
 void write_text_file(const std::string& path, const std::string& text);
 
+// The line after a stop signal: how far the frame got, where the preview is, how to resume.
+void print_interrupted(const char* program, const CliOptions& options, const FrameJob& frame);
+
 // Prints `what` of an exception as the one error line and returns the exit code for it.
 int report_error(const char* program, const std::exception& e);
 
