@@ -35,6 +35,9 @@ void print_plan(const PreparedRender& job, const RenderContext& context, int thr
 
 int run(const CliOptions& opt) {
     const auto t_start = std::chrono::steady_clock::now();
+    // From the start: a stop requested while the scene loads ends the render before its
+    // first tile, with the same message, instead of killing the process.
+    install_stop_signal_handlers();
     PreparedRender job = prepare_render(opt);
     const int threads = resolve_thread_count(opt);
     const int width = job.scene.width;
@@ -46,7 +49,6 @@ int run(const CliOptions& opt) {
     const double load_seconds = seconds_since(t_start);
     if (opt.verbose && !opt.quiet) print_plan(job, context, threads);
 
-    install_stop_signal_handlers();
     const auto t_render = std::chrono::steady_clock::now();
     TileRenderer renderer(context, threads);
     const bool complete = render_locally(frame, renderer, [] { return stop_signal() != 0; });
