@@ -61,24 +61,12 @@ int run(const CliOptions& opt) {
     }
 
     write_images(opt, job, frame.film());
-    RunReport report;
-    report.scene = job.scene_name;
-    report.width = width;
-    report.height = height;
-    report.threads = threads;
-    report.tile_rows = frame.options().tile_rows;
-    report.tile_cols = frame.options().tile_cols;
-    report.load_seconds = load_seconds;
-    report.render_seconds = render_seconds;
-    report.settings = job.scene.settings;
-    report.rays = frame.rays();
-    report.wall_seconds = seconds_since(t_start);
+    const double wall_seconds = seconds_since(t_start);
     std::optional<ImageError> error;
     if (!opt.reference_path.empty()) error = reference_error(job, frame.film().image());
     if (!opt.stats_path.empty()) {
-        nlohmann::ordered_json j = to_json(report);
-        if (error) j["error"] = reference_error_json(opt, job, *error);
-        j["tile_seconds"] = tile_timings_json(frame);
+        const nlohmann::ordered_json j =
+            stats_json(opt, job, frame, threads, load_seconds, render_seconds, wall_seconds, error);
         write_text_file(opt.stats_path, j.dump(2) + "\n");
     }
 
@@ -87,7 +75,7 @@ int run(const CliOptions& opt) {
         std::fprintf(stderr,
                      "fastrt: wrote %s (%dx%d) in %.2f s render, %.2f s total; %llu rays "
                      "(%.2f M rays/s), %llu refined pixels\n",
-                     job.png_path.c_str(), width, height, render_seconds, report.wall_seconds,
+                     job.png_path.c_str(), width, height, render_seconds, wall_seconds,
                      static_cast<unsigned long long>(rays.total()),
                      render_seconds > 0.0 ? double(rays.total()) / render_seconds * 1e-6 : 0.0,
                      static_cast<unsigned long long>(rays.refined_pixels));

@@ -215,19 +215,10 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         }
     }
     if (!opt.stats_path.empty()) {
-        RunReport report;
-        report.scene = job.scene_name;
-        report.width = job.scene.width;
-        report.height = job.scene.height;
-        report.threads = info.size == 1 ? threads : static_cast<int>(hellos.back().threads);
-        report.tile_rows = frame->options().tile_rows;
-        report.tile_cols = frame->options().tile_cols;
-        report.load_seconds = setup_seconds;
-        report.render_seconds = outcome.frame_seconds;
-        report.settings = job.scene.settings;
-        report.rays = frame->rays();
-        report.wall_seconds = seconds_since(t_start);
-        nlohmann::ordered_json j = to_json(report);
+        const int report_threads =
+            info.size == 1 ? threads : static_cast<int>(hellos.back().threads);
+        nlohmann::ordered_json j = stats_json(opt, job, *frame, report_threads, setup_seconds,
+                                              outcome.frame_seconds, seconds_since(t_start), error);
         j["ranks"] = info.size;
         j["setup_seconds"] = setup_seconds;
         // Rank 0's CPU: in all, and while the workers rendered (what it could steal from them).
@@ -236,8 +227,6 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         j["tiles"] = frame->done_tiles() + frame->resumed_tiles();
         j["tiles_resumed"] = frame->resumed_tiles();
         add_worker_report(j, outcome, hellos);
-        if (error) j["error"] = reference_error_json(opt, job, *error);
-        j["tile_seconds"] = tile_timings_json(*frame);
         write_text_file(opt.stats_path, j.dump(2) + "\n");
     }
     return kExitOk;

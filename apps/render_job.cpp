@@ -112,6 +112,28 @@ void write_images(const CliOptions& opt, const PreparedRender& job, const Film& 
     if (!opt.heatmap_path.empty()) write_png(film.refinement_heatmap(), opt.heatmap_path);
 }
 
+nlohmann::ordered_json stats_json(const CliOptions& opt, const PreparedRender& job,
+                                  const FrameJob& frame, int threads, double load_seconds,
+                                  double render_seconds, double wall_seconds,
+                                  const std::optional<ImageError>& error) {
+    RunReport report;
+    report.scene = job.scene_name;
+    report.width = job.scene.width;
+    report.height = job.scene.height;
+    report.threads = threads;
+    report.tile_rows = frame.options().tile_rows;
+    report.tile_cols = frame.options().tile_cols;
+    report.load_seconds = load_seconds;
+    report.render_seconds = render_seconds;
+    report.wall_seconds = wall_seconds;
+    report.settings = job.scene.settings;
+    report.rays = frame.rays();
+    nlohmann::ordered_json j = to_json(report);
+    if (error) j["error"] = reference_error_json(opt, job, *error);
+    j["tile_seconds"] = tile_timings_json(frame);
+    return j;
+}
+
 nlohmann::ordered_json tile_timings_json(const FrameJob& frame) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (const FrameJob::TileTiming& t : frame.timings()) {

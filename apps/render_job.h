@@ -2,6 +2,7 @@
 // before any pixel is traced, and writing the results after.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "cli_options.h"
@@ -52,6 +53,13 @@ FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& de
 
 // PNG, then the optional EXR and heat map.
 void write_images(const CliOptions& options, const PreparedRender& job, const Film& film);
+
+// The --stats report both programs write: the RunReport fields, the error against --reference
+// (when there is one) and the per-tile render seconds. Callers add their own fields.
+nlohmann::ordered_json stats_json(const CliOptions& options, const PreparedRender& job,
+                                  const FrameJob& frame, int threads, double load_seconds,
+                                  double render_seconds, double wall_seconds,
+                                  const std::optional<ImageError>& error);
 
 // The per-tile render seconds of a run, as [[x0, y0, width, height, seconds], ...] (the
 // scheduling simulator's measured cost profile: scripts/bench/row_costs_from_stats.py).
