@@ -109,7 +109,28 @@ Scene make_rich_scene() {
     flat.positions = {Vec3(5.0f, 0.0f, 0.0f), Vec3(6.0f, 0.0f, 0.0f), Vec3(5.0f, 1.0f, 0.0f)};
     flat.triangles = {UVec3(2, 1, 0)};
     flat.material = 1;
+    flat.colors = {Vec3(1.0f, 0.0f, 0.0f), Vec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, 0.0f, 1.0f)};
     s.meshes = {smooth, flat};
+
+    s.camera.projection = Projection::Orthographic;
+    s.camera.use_frustum = true;
+    s.camera.frustum_left = -0.75f;
+    s.camera.frustum_right = 0.5f;
+    s.camera.frustum_bottom = -0.25f;
+    s.camera.frustum_top = 1.5f;
+    s.background_gradient = {BackgroundMode::SkySphere, Vec3(0.0f, 0.0f, 1.0f), 0.9f, -0.2f,
+                             Vec3(0.1f, 0.2f, 0.3f),    Vec3(0.4f, 0.5f, 0.6f)};
+    s.fog = {FogMode::Exp2, true, 1.5f, 40.0f, 0.07f, Vec3(0.5f, 0.6f, 0.7f)};
+    s.ambient_occlusion = {12, Vec3(0.9f, 0.8f, 0.7f), 0.3f, 17.5f};
+    s.settings.hard_shadows = true;
+    s.materials[1].ambient = Vec3(0.01f, 0.02f, 0.03f);
+    s.lights[0].attenuation = Vec3(1.0f, 0.2f, 0.05f);
+    s.lights[0].spot_falloff_start_deg = 20.0f;
+    s.lights[0].spot_falloff_end_deg = 45.0f;
+    s.cylinders = {Cylinder{Vec3(1.0f, 2.0f, 3.0f), Vec3(0.0f, 9.0f, 0.0f), 0.5f, 1}};
+    s.infinite_cylinders = {InfiniteCylinder{Vec3(-1.0f), Vec3(1.0f, 0.0f, 0.0f), 2.0f, 2}};
+    s.rings = {Ring{Vec3(0.5f), Vec3(0.0f, 0.0f, 1.0f), 0.25f, 3.0f, 0},
+               Ring{Vec3(2.0f), Vec3(0.0f, 1.0f, 0.0f), 0.0f, 1.0f, 2}};
     return s;
 }
 
@@ -120,8 +141,31 @@ void expect_same_scene(const Scene& a, const Scene& b) {
     EXPECT_VEC3_BITS(a.camera.look_at, b.camera.look_at);
     EXPECT_VEC3_BITS(a.camera.up, b.camera.up);
     EXPECT_FLOAT_BITS(a.camera.fov_deg, b.camera.fov_deg);
+    EXPECT_EQ(a.camera.projection, b.camera.projection);
+    EXPECT_EQ(a.camera.use_frustum, b.camera.use_frustum);
+    EXPECT_FLOAT_BITS(a.camera.frustum_left, b.camera.frustum_left);
+    EXPECT_FLOAT_BITS(a.camera.frustum_right, b.camera.frustum_right);
+    EXPECT_FLOAT_BITS(a.camera.frustum_bottom, b.camera.frustum_bottom);
+    EXPECT_FLOAT_BITS(a.camera.frustum_top, b.camera.frustum_top);
     EXPECT_VEC3_BITS(a.background, b.background);
+    EXPECT_EQ(a.background_gradient.mode, b.background_gradient.mode);
+    EXPECT_VEC3_BITS(a.background_gradient.up, b.background_gradient.up);
+    EXPECT_FLOAT_BITS(a.background_gradient.top_value, b.background_gradient.top_value);
+    EXPECT_FLOAT_BITS(a.background_gradient.bottom_value, b.background_gradient.bottom_value);
+    EXPECT_VEC3_BITS(a.background_gradient.top_color, b.background_gradient.top_color);
+    EXPECT_VEC3_BITS(a.background_gradient.bottom_color, b.background_gradient.bottom_color);
     EXPECT_VEC3_BITS(a.ambient, b.ambient);
+    EXPECT_EQ(a.fog.mode, b.fog.mode);
+    EXPECT_EQ(a.fog.planar, b.fog.planar);
+    EXPECT_FLOAT_BITS(a.fog.start, b.fog.start);
+    EXPECT_FLOAT_BITS(a.fog.end, b.fog.end);
+    EXPECT_FLOAT_BITS(a.fog.density, b.fog.density);
+    EXPECT_VEC3_BITS(a.fog.color, b.fog.color);
+    EXPECT_EQ(a.ambient_occlusion.samples, b.ambient_occlusion.samples);
+    EXPECT_VEC3_BITS(a.ambient_occlusion.color, b.ambient_occlusion.color);
+    EXPECT_FLOAT_BITS(a.ambient_occlusion.rescale_direct, b.ambient_occlusion.rescale_direct);
+    EXPECT_FLOAT_BITS(a.ambient_occlusion.max_distance, b.ambient_occlusion.max_distance);
+    EXPECT_EQ(a.settings.hard_shadows, b.settings.hard_shadows);
 
     EXPECT_EQ(a.settings.adaptive_aa, b.settings.adaptive_aa);
     EXPECT_EQ(a.settings.adaptive_shadows, b.settings.adaptive_shadows);
@@ -138,6 +182,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
         const Material& y = b.materials[i];
         EXPECT_EQ(x.name, y.name);
         EXPECT_VEC3_BITS(x.diffuse, y.diffuse);
+        EXPECT_VEC3_BITS(x.ambient, y.ambient);
         EXPECT_VEC3_BITS(x.specular, y.specular);
         EXPECT_FLOAT_BITS(x.shininess, y.shininess);
         EXPECT_FLOAT_BITS(x.reflect, y.reflect);
@@ -158,6 +203,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
         EXPECT_VEC3_BITS(x.edge_u, y.edge_u);
         EXPECT_VEC3_BITS(x.edge_v, y.edge_v);
         EXPECT_FLOAT_BITS(x.radius, y.radius);
+        EXPECT_VEC3_BITS(x.attenuation, y.attenuation);
+        EXPECT_FLOAT_BITS(x.spot_falloff_start_deg, y.spot_falloff_start_deg);
+        EXPECT_FLOAT_BITS(x.spot_falloff_end_deg, y.spot_falloff_end_deg);
     }
 
     ASSERT_EQ(a.spheres.size(), b.spheres.size());
@@ -191,7 +239,34 @@ void expect_same_scene(const Scene& a, const Scene& b) {
         for (std::size_t k = 0; k < x.normals.size(); ++k) {
             EXPECT_VEC3_BITS(x.normals[k], y.normals[k]);
         }
+        ASSERT_EQ(x.colors.size(), y.colors.size());
+        for (std::size_t k = 0; k < x.colors.size(); ++k) {
+            EXPECT_VEC3_BITS(x.colors[k], y.colors[k]);
+        }
         EXPECT_EQ(x.material, y.material);
+    }
+
+    ASSERT_EQ(a.cylinders.size(), b.cylinders.size());
+    for (std::size_t i = 0; i < a.cylinders.size(); ++i) {
+        EXPECT_VEC3_BITS(a.cylinders[i].base, b.cylinders[i].base);
+        EXPECT_VEC3_BITS(a.cylinders[i].axis, b.cylinders[i].axis);
+        EXPECT_FLOAT_BITS(a.cylinders[i].radius, b.cylinders[i].radius);
+        EXPECT_EQ(a.cylinders[i].material, b.cylinders[i].material);
+    }
+    ASSERT_EQ(a.infinite_cylinders.size(), b.infinite_cylinders.size());
+    for (std::size_t i = 0; i < a.infinite_cylinders.size(); ++i) {
+        EXPECT_VEC3_BITS(a.infinite_cylinders[i].point, b.infinite_cylinders[i].point);
+        EXPECT_VEC3_BITS(a.infinite_cylinders[i].axis, b.infinite_cylinders[i].axis);
+        EXPECT_FLOAT_BITS(a.infinite_cylinders[i].radius, b.infinite_cylinders[i].radius);
+        EXPECT_EQ(a.infinite_cylinders[i].material, b.infinite_cylinders[i].material);
+    }
+    ASSERT_EQ(a.rings.size(), b.rings.size());
+    for (std::size_t i = 0; i < a.rings.size(); ++i) {
+        EXPECT_VEC3_BITS(a.rings[i].center, b.rings[i].center);
+        EXPECT_VEC3_BITS(a.rings[i].normal, b.rings[i].normal);
+        EXPECT_FLOAT_BITS(a.rings[i].inner, b.rings[i].inner);
+        EXPECT_FLOAT_BITS(a.rings[i].outer, b.rings[i].outer);
+        EXPECT_EQ(a.rings[i].material, b.rings[i].material);
     }
 }
 
@@ -205,7 +280,11 @@ std::string decode_error(const std::vector<std::uint8_t>& bytes) {
 }
 
 // Byte offset of the material count: magic, version, size, camera, background, ambient, settings.
-constexpr std::size_t kMaterialCountOffset = 4 + 4 + 8 + 40 + 12 + 12 + 30;
+// magic, version, size, camera (40 + projection and frustum 18), background (12 + gradient
+// 45), ambient 12, fog 26, ambient occlusion 24, settings 31.
+constexpr std::size_t kSettingsBytes = 31;
+constexpr std::size_t kMaterialCountOffset =
+    4 + 4 + 8 + 58 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));
@@ -244,13 +323,13 @@ TEST(SceneCodec, EveryTruncationThrows) {
 }
 
 TEST(SceneCodec, TruncationMessageNamesThePlace) {
-    // Cut inside the last field, the second mesh's material index.
+    // Cut inside the last field, the second ring's material index.
     std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
     bytes.resize(bytes.size() - 2);
     const std::string size = std::to_string(bytes.size());
     EXPECT_EQ(decode_error(bytes), "scene data: truncated: need 4 bytes, 2 left at byte " +
                                        std::to_string(bytes.size() - 2) + " of " + size +
-                                       " (in meshes[1])");
+                                       " (in rings)");
 }
 
 TEST(SceneCodec, AbsurdCountThrowsWithoutAllocating) {
@@ -258,7 +337,8 @@ TEST(SceneCodec, AbsurdCountThrowsWithoutAllocating) {
     put_u32(bytes, kMaterialCountOffset, 0xffffffffu);
     EXPECT_EQ(decode_error(bytes), "scene data: count 4294967295 is larger than the " +
                                        std::to_string(bytes.size() - kMaterialCountOffset - 4) +
-                                       " remaining bytes can hold at byte 110 of " +
+                                       " remaining bytes can hold at byte " +
+                                       std::to_string(kMaterialCountOffset) + " of " +
                                        std::to_string(bytes.size()) + " (in materials)");
 }
 
@@ -286,7 +366,7 @@ TEST(SceneCodec, BadMagicVersionAndTrailingBytes) {
     std::vector<std::uint8_t> version = bytes;
     put_u32(version, 4, 99);
     EXPECT_EQ(decode_error(version),
-              "scene data: format version 99, this build reads version 1 (all ranks must run "
+              "scene data: format version 99, this build reads version 2 (all ranks must run "
               "the same build)");
     bytes.push_back(0);
     EXPECT_EQ(decode_error(bytes), "scene data: 1 trailing bytes at byte " +
@@ -320,7 +400,7 @@ TEST(SceneCodec, InvalidEnumAndBoolThrow) {
     const Scene s = make_rich_scene();
     std::vector<std::uint8_t> bytes = encode_scene(s);
     std::vector<std::uint8_t> flag = bytes;
-    flag[kMaterialCountOffset - 30] = 2;  // adaptive_aa
+    flag[kMaterialCountOffset - kSettingsBytes] = 2;  // adaptive_aa
     EXPECT_NE(decode_error(flag).find("invalid boolean byte 2"), std::string::npos);
 
     // The first light's type byte follows the light count, after the materials.

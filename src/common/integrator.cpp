@@ -78,7 +78,7 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
 
     Vec3 color(0.0f);
     if (mat.transmit < 1.0f) {
-        const Vec3 local = scene_.ambient * mat.diffuse + direct_light(sp, mat, vertex, key, stats);
+        const Vec3 local = scene_.ambient * mat.ambient + direct_light(sp, mat, vertex, key, stats);
         color += (1.0f - mat.transmit) * local;
     }
     if (depth >= plan_.max_depth || (mat.reflect <= 0.0f && mat.transmit <= 0.0f)) return color;

@@ -21,6 +21,7 @@ struct Hit {
     Vec3 geometric_normal{0.0f};  // unit, the surface's own orientation
     Vec3 shading_normal{0.0f};    // unit, interpolated where the mesh has normals
     std::uint32_t material = 0;
+    Vec3 color{1.0f};  // interpolated vertex colour (multiplies diffuse and ambient), else 1
 };
 
 namespace detail {

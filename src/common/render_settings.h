@@ -9,6 +9,7 @@ namespace fastrt {
 struct RenderSettings {
     bool adaptive_aa = true;       // corner grid + refinement; off = aa_samples per pixel
     bool adaptive_shadows = true;  // probe shadow rays first; off = shadow_samples always
+    bool hard_shadows = false;     // area lights act as points at their centre (Tachyon's look)
     int aa_samples = 9;            // jittered samples per refined (or naive) pixel
     float aa_threshold = 0.01f;    // max corner contrast (sRGB-encoded, per channel) unrefined
     int shadow_samples = 9;        // random points on an area light when sampled

@@ -11,10 +11,17 @@ namespace fastrt {
 // fingerprint), or a resumed render could silently mix images made with different settings.
 // The sizes are those of the x86-64 and AArch64 ABIs.
 static_assert(sizeof(RenderSettings) == 32, "RenderSettings changed: update scene_codec.cpp");
-static_assert(sizeof(Camera) == 40, "Camera changed: update scene_codec.cpp");
-static_assert(sizeof(Light) == 80, "Light changed: update scene_codec.cpp");
+static_assert(sizeof(Camera) == 60, "Camera changed: update scene_codec.cpp");
+static_assert(sizeof(Light) == 100, "Light changed: update scene_codec.cpp");
 static_assert(sizeof(Sphere) == 20, "Sphere changed: update scene_codec.cpp");
 static_assert(sizeof(Plane) == 28, "Plane changed: update scene_codec.cpp");
+static_assert(sizeof(Cylinder) == 32, "Cylinder changed: update scene_codec.cpp");
+static_assert(sizeof(InfiniteCylinder) == 32, "InfiniteCylinder changed: update scene_codec.cpp");
+static_assert(sizeof(Ring) == 36, "Ring changed: update scene_codec.cpp");
+static_assert(sizeof(BackgroundGradient) == 48,
+              "BackgroundGradient changed: update scene_codec.cpp");
+static_assert(sizeof(Fog) == 28, "Fog changed: update scene_codec.cpp");
+static_assert(sizeof(AmbientOcclusion) == 24, "AmbientOcclusion changed: update scene_codec.cpp");
 
 namespace {
 
@@ -22,15 +29,18 @@ constexpr char kMagic[4] = {'F', 'R', 'T', 'S'};
 
 // Smallest encoded size of each element, for the count checks in decode_scene.
 constexpr std::size_t kVec3Bytes = 12;
-constexpr std::size_t kMaterialMinBytes = 4 + 2 * kVec3Bytes + 4 * 4;
-constexpr std::size_t kLightBytes = 1 + 6 * kVec3Bytes + 4;
+constexpr std::size_t kMaterialMinBytes = 4 + 3 * kVec3Bytes + 4 * 4;
+constexpr std::size_t kLightBytes = 1 + 7 * kVec3Bytes + 3 * 4;
+constexpr std::size_t kCylinderBytes = 2 * kVec3Bytes + 4 + 4;
+constexpr std::size_t kRingBytes = 2 * kVec3Bytes + 2 * 4 + 4;
 constexpr std::size_t kSphereBytes = kVec3Bytes + 4 + 4;
 constexpr std::size_t kPlaneBytes = 2 * kVec3Bytes + 4;
-constexpr std::size_t kMeshMinBytes = 3 * 4 + 4;
+constexpr std::size_t kMeshMinBytes = 4 * 4 + 4;
 
 void write_settings(ByteWriter& w, const RenderSettings& s) {
     w.boolean(s.adaptive_aa);
     w.boolean(s.adaptive_shadows);
+    w.boolean(s.hard_shadows);
     w.i32(s.aa_samples);
     w.f32(s.aa_threshold);
     w.i32(s.shadow_samples);
@@ -43,6 +53,7 @@ RenderSettings read_settings(ByteReader& r) {
     RenderSettings s;
     s.adaptive_aa = r.boolean();
     s.adaptive_shadows = r.boolean();
+    s.hard_shadows = r.boolean();
     s.aa_samples = r.i32();
     s.aa_threshold = r.f32();
     s.shadow_samples = r.i32();
@@ -62,6 +73,14 @@ std::uint32_t read_material_index(ByteReader& r, std::size_t material_count) {
                std::to_string(material_count) + " materials)");
     }
     return m;
+}
+
+template <typename Enum>
+Enum read_enum(ByteReader& r, Enum last, const char* what) {
+    const std::uint8_t v = r.u8();
+    if (v > static_cast<std::uint8_t>(last))
+        r.fail(std::string("invalid ") + what + " " + std::to_string(v));
+    return static_cast<Enum>(v);
 }
 
 }  // namespace
@@ -213,14 +232,38 @@ std::vector<std::uint8_t> encode_scene(const Scene& scene) {
     w.vec3(scene.camera.look_at);
     w.vec3(scene.camera.up);
     w.f32(scene.camera.fov_deg);
+    w.u8(static_cast<std::uint8_t>(scene.camera.projection));
+    w.boolean(scene.camera.use_frustum);
+    w.f32(scene.camera.frustum_left);
+    w.f32(scene.camera.frustum_right);
+    w.f32(scene.camera.frustum_bottom);
+    w.f32(scene.camera.frustum_top);
     w.vec3(scene.background);
+    const BackgroundGradient& bg = scene.background_gradient;
+    w.u8(static_cast<std::uint8_t>(bg.mode));
+    w.vec3(bg.up);
+    w.f32(bg.top_value);
+    w.f32(bg.bottom_value);
+    w.vec3(bg.top_color);
+    w.vec3(bg.bottom_color);
     w.vec3(scene.ambient);
+    w.u8(static_cast<std::uint8_t>(scene.fog.mode));
+    w.boolean(scene.fog.planar);
+    w.f32(scene.fog.start);
+    w.f32(scene.fog.end);
+    w.f32(scene.fog.density);
+    w.vec3(scene.fog.color);
+    w.i32(scene.ambient_occlusion.samples);
+    w.vec3(scene.ambient_occlusion.color);
+    w.f32(scene.ambient_occlusion.rescale_direct);
+    w.f32(scene.ambient_occlusion.max_distance);
     write_settings(w, scene.settings);
 
     w.count(scene.materials.size(), "material count");
     for (const Material& m : scene.materials) {
         w.string(m.name);
         w.vec3(m.diffuse);
+        w.vec3(m.ambient);
         w.vec3(m.specular);
         w.f32(m.shininess);
         w.f32(m.reflect);
@@ -238,6 +281,9 @@ std::vector<std::uint8_t> encode_scene(const Scene& scene) {
         w.vec3(l.edge_u);
         w.vec3(l.edge_v);
         w.f32(l.radius);
+        w.vec3(l.attenuation);
+        w.f32(l.spot_falloff_start_deg);
+        w.f32(l.spot_falloff_end_deg);
     }
 
     w.count(scene.spheres.size(), "sphere count");
@@ -262,7 +308,32 @@ std::vector<std::uint8_t> encode_scene(const Scene& scene) {
         for (const UVec3& t : m.triangles) w.uvec3(t);
         w.count(m.normals.size(), "mesh normal count");
         for (const Vec3& n : m.normals) w.vec3(n);
+        w.count(m.colors.size(), "mesh colour count");
+        for (const Vec3& c : m.colors) w.vec3(c);
         w.u32(m.material);
+    }
+
+    w.count(scene.cylinders.size(), "cylinder count");
+    for (const Cylinder& c : scene.cylinders) {
+        w.vec3(c.base);
+        w.vec3(c.axis);
+        w.f32(c.radius);
+        w.u32(c.material);
+    }
+    w.count(scene.infinite_cylinders.size(), "infinite cylinder count");
+    for (const InfiniteCylinder& c : scene.infinite_cylinders) {
+        w.vec3(c.point);
+        w.vec3(c.axis);
+        w.f32(c.radius);
+        w.u32(c.material);
+    }
+    w.count(scene.rings.size(), "ring count");
+    for (const Ring& g : scene.rings) {
+        w.vec3(g.center);
+        w.vec3(g.normal);
+        w.f32(g.inner);
+        w.f32(g.outer);
+        w.u32(g.material);
     }
     return w.take();
 }
@@ -292,8 +363,32 @@ Scene decode_scene(const std::uint8_t* data, std::size_t size) {
     scene.camera.look_at = r.vec3();
     scene.camera.up = r.vec3();
     scene.camera.fov_deg = r.f32();
+    scene.camera.projection = read_enum(r, Projection::Orthographic, "projection");
+    scene.camera.use_frustum = r.boolean();
+    scene.camera.frustum_left = r.f32();
+    scene.camera.frustum_right = r.f32();
+    scene.camera.frustum_bottom = r.f32();
+    scene.camera.frustum_top = r.f32();
     scene.background = r.vec3();
+    BackgroundGradient& bg = scene.background_gradient;
+    bg.mode = read_enum(r, BackgroundMode::SkyOrthoPlane, "background mode");
+    bg.up = r.vec3();
+    bg.top_value = r.f32();
+    bg.bottom_value = r.f32();
+    bg.top_color = r.vec3();
+    bg.bottom_color = r.vec3();
     scene.ambient = r.vec3();
+    scene.fog.mode = read_enum(r, FogMode::Exp2, "fog mode");
+    scene.fog.planar = r.boolean();
+    scene.fog.start = r.f32();
+    scene.fog.end = r.f32();
+    scene.fog.density = r.f32();
+    scene.fog.color = r.vec3();
+    scene.ambient_occlusion.samples = r.i32();
+    if (scene.ambient_occlusion.samples < 0) r.fail("negative ambient occlusion sample count");
+    scene.ambient_occlusion.color = r.vec3();
+    scene.ambient_occlusion.rescale_direct = r.f32();
+    scene.ambient_occlusion.max_distance = r.f32();
     scene.settings = read_settings(r);
 
     r.set_context("materials");
@@ -303,6 +398,7 @@ Scene decode_scene(const std::uint8_t* data, std::size_t size) {
         Material& m = scene.materials[i];
         m.name = r.string();
         m.diffuse = r.vec3();
+        m.ambient = r.vec3();
         m.specular = r.vec3();
         m.shininess = r.f32();
         m.reflect = r.f32();
@@ -326,6 +422,9 @@ Scene decode_scene(const std::uint8_t* data, std::size_t size) {
         l.edge_u = r.vec3();
         l.edge_v = r.vec3();
         l.radius = r.f32();
+        l.attenuation = r.vec3();
+        l.spot_falloff_start_deg = r.f32();
+        l.spot_falloff_end_deg = r.f32();
     }
 
     r.set_context("spheres");
@@ -367,7 +466,40 @@ Scene decode_scene(const std::uint8_t* data, std::size_t size) {
         }
         m.normals.resize(normal_count);
         for (Vec3& n : m.normals) n = r.vec3();
+        const std::size_t color_count = r.count(kVec3Bytes);
+        if (color_count != 0 && color_count != m.positions.size()) {
+            r.fail(std::to_string(color_count) + " colours for " +
+                   std::to_string(m.positions.size()) + " positions");
+        }
+        m.colors.resize(color_count);
+        for (Vec3& c : m.colors) c = r.vec3();
         m.material = read_material_index(r, material_count);
+    }
+
+    r.set_context("cylinders");
+    scene.cylinders.resize(r.count(kCylinderBytes));
+    for (Cylinder& c : scene.cylinders) {
+        c.base = r.vec3();
+        c.axis = r.vec3();
+        c.radius = r.f32();
+        c.material = read_material_index(r, material_count);
+    }
+    r.set_context("infinite cylinders");
+    scene.infinite_cylinders.resize(r.count(kCylinderBytes));
+    for (InfiniteCylinder& c : scene.infinite_cylinders) {
+        c.point = r.vec3();
+        c.axis = r.vec3();
+        c.radius = r.f32();
+        c.material = read_material_index(r, material_count);
+    }
+    r.set_context("rings");
+    scene.rings.resize(r.count(kRingBytes));
+    for (Ring& g : scene.rings) {
+        g.center = r.vec3();
+        g.normal = r.vec3();
+        g.inner = r.f32();
+        g.outer = r.f32();
+        g.material = read_material_index(r, material_count);
     }
 
     r.set_context("");

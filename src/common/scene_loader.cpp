@@ -150,10 +150,12 @@ RenderSettings read_sampling(const JsonCursor& c) {
 // ---- materials ----
 
 Material read_material(const JsonCursor& c, const std::string& name) {
-    c.check_keys({"diffuse", "specular", "shininess", "reflect", "transmit", "ior"});
+    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d);
+    m.ambient = m.diffuse;
+    if (auto a = c.find("ambient")) m.ambient = read_color(*a);
     if (auto s = c.find("specular")) m.specular = read_color_or_grey(*s);
     if (auto s = c.find("shininess")) m.shininess = read_float(*s, Bounds::greater_than(0));
     if (auto r = c.find("reflect")) m.reflect = read_float(*r, Bounds::closed(0, 1));
