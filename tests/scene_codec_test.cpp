@@ -323,13 +323,23 @@ TEST(SceneCodec, EveryTruncationThrows) {
 }
 
 TEST(SceneCodec, TruncationMessageNamesThePlace) {
-    // Cut inside the last field, the second ring's material index.
-    std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
-    bytes.resize(bytes.size() - 2);
-    const std::string size = std::to_string(bytes.size());
+    // Cut inside a variable-size element: the second mesh's material index, which comes just
+    // before the three (empty) counts of cylinders, infinite cylinders and rings.
+    Scene s = make_rich_scene();
+    s.cylinders.clear();
+    s.infinite_cylinders.clear();
+    s.rings.clear();
+    std::vector<std::uint8_t> bytes = encode_scene(s);
+    const std::size_t cut = bytes.size() - 3 * 4 - 2;
+    bytes.resize(cut);
     EXPECT_EQ(decode_error(bytes), "scene data: truncated: need 4 bytes, 2 left at byte " +
-                                       std::to_string(bytes.size() - 2) + " of " + size +
-                                       " (in rings)");
+                                       std::to_string(cut - 2) + " of " + std::to_string(cut) +
+                                       " (in meshes[1])");
+    // A fixed-size list that cannot fit is caught at its count, which names the list.
+    bytes = encode_scene(make_rich_scene());
+    bytes.resize(bytes.size() - 2);
+    EXPECT_NE(decode_error(bytes).find("remaining bytes can hold at byte"), std::string::npos);
+    EXPECT_NE(decode_error(bytes).find("(in rings)"), std::string::npos);
 }
 
 TEST(SceneCodec, AbsurdCountThrowsWithoutAllocating) {
