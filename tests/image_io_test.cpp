@@ -1,4 +1,5 @@
 #include "common/image_io.h"
+#include "common/image_metrics.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -114,6 +115,31 @@ TEST_F(ImageIoTest, PngRoundTripWithinOneCode) {
             }
         }
     }
+}
+
+TEST_F(ImageIoTest, DirectEncodingWritesValueTimes255) {
+    // Tachyon's convention: the clamped value, not the sRGB curve.
+    EXPECT_EQ(to_display8(0.5f, DisplayEncoding::Direct), 128);
+    EXPECT_EQ(to_display8(0.5f, DisplayEncoding::Srgb), 188);
+    EXPECT_EQ(to_display8(2.0f, DisplayEncoding::Direct), 255);
+    EXPECT_EQ(to_display8(-1.0f, DisplayEncoding::Direct), 0);
+    EXPECT_EQ(to_display8(std::numeric_limits<float>::quiet_NaN(), DisplayEncoding::Direct), 0);
+
+    Image image(2, 1);
+    image.at(0, 0) = Vec3(0.25f, 0.5f, 1.0f);
+    image.at(1, 0) = Vec3(0.1f, 0.9f, 0.0f);
+    write_png(image, file("direct.png"), DisplayEncoding::Direct);
+    // Read as sRGB the codes show what was stored; read as Direct they come back as written.
+    const Image codes = read_png(file("direct.png"), DisplayEncoding::Srgb);
+    EXPECT_EQ(to_srgb8(codes.at(0, 0).x), 64);
+    EXPECT_EQ(to_srgb8(codes.at(0, 0).y), 128);
+    const Image back = read_png(file("direct.png"), DisplayEncoding::Direct);
+    for (int x = 0; x < 2; ++x) {
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(back.at(x, 0)[c], image.at(x, 0)[c], 0.5f / 255.0f + 1e-6f);
+        }
+    }
+    EXPECT_EQ(compare_display8(back, image, DisplayEncoding::Direct).rmse, 0.0);
 }
 
 TEST_F(ImageIoTest, PngWritesNonFiniteAsZero) {

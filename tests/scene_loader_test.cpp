@@ -282,7 +282,8 @@ TEST(SceneLoaderErrors, UnknownKeyWithSuggestion) {
 
 TEST(SceneLoaderErrors, UnknownKeyWithoutNearName) {
     EXPECT_EQ(parse_error(R"({"image": {"size": 3}})"),
-              "scene.json: image.size: unknown key (expected one of: width, height)");
+              "scene.json: image.size: unknown key (expected one of: width, height, "
+              "display_encoding)");
 }
 
 TEST(SceneLoaderErrors, UnknownTypes) {

@@ -2,11 +2,17 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "common/math.h"
 
 namespace fastrt {
+
+// How linear values become the 8-bit codes of a PNG (and of the contrast the adaptive sampler
+// measures). Srgb: the sRGB curve (fastrt's default). Direct: the clamped value times 255, as
+// Tachyon writes its images, so a Tachyon scene looks in fastrt as it does in Tachyon.
+enum class DisplayEncoding : std::uint8_t { Srgb, Direct };
 
 struct Image {
     int width = 0;

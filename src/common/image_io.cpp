@@ -160,14 +160,26 @@ std::uint8_t to_srgb8(float linear) {
     return static_cast<std::uint8_t>(code + 0.5f);
 }
 
-void write_png(const Image& image, const std::string& path) {
+float encode_display(float linear, DisplayEncoding encoding) {
+    if (encoding == DisplayEncoding::Srgb) return linear_to_srgb(linear);
+    if (!(linear > 0.0f)) return 0.0f;  // also NaN
+    return linear >= 1.0f ? 1.0f : linear;
+}
+
+std::uint8_t to_display8(float linear, DisplayEncoding encoding) {
+    if (!std::isfinite(linear)) return 0;
+    const float code = encode_display(linear, encoding) * 255.0f;  // in [0, 255]
+    return static_cast<std::uint8_t>(code + 0.5f);
+}
+
+void write_png(const Image& image, const std::string& path, DisplayEncoding encoding) {
     check_image_shape(image, path);
     std::vector<png_byte> rgb(image.pixels.size() * 3);
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
         const Vec3& p = image.pixels[i];
-        rgb[3 * i + 0] = to_srgb8(p.x);
-        rgb[3 * i + 1] = to_srgb8(p.y);
-        rgb[3 * i + 2] = to_srgb8(p.z);
+        rgb[3 * i + 0] = to_display8(p.x, encoding);
+        rgb[3 * i + 1] = to_display8(p.y, encoding);
+        rgb[3 * i + 2] = to_display8(p.z, encoding);
     }
 
     png_image png;
@@ -220,9 +232,9 @@ bool is_supported_image_path(const std::string& path) {
     return ext == ".png" || ext == ".exr";
 }
 
-void write_image(const Image& image, const std::string& path) {
+void write_image(const Image& image, const std::string& path, DisplayEncoding encoding) {
     const std::string ext = lower_extension(path);
-    if (ext == ".png") return write_png(image, path);
+    if (ext == ".png") return write_png(image, path, encoding);
     if (ext == ".exr") return write_exr(image, path);
     fail(path, "unknown image format (expected .png or .exr)");
 }
@@ -254,7 +266,7 @@ void check_output_writable(const std::string& path) {
     std::remove(probe.c_str());
 }
 
-Image read_png(const std::string& path) {
+Image read_png(const std::string& path, DisplayEncoding encoding) {
     check_readable(path);
     png_image png;
     std::memset(&png, 0, sizeof(png));
@@ -281,7 +293,10 @@ Image read_png(const std::string& path) {
         fail(path, "cannot read PNG (" + message + ")");
     }
 
-    const std::array<float, 256>& lut = srgb8_to_linear_table();
+    std::array<float, 256> direct{};
+    for (int i = 0; i < 256; ++i) direct[i] = static_cast<float>(i) / 255.0f;
+    const std::array<float, 256>& lut =
+        encoding == DisplayEncoding::Srgb ? srgb8_to_linear_table() : direct;
     Image image(width, height);
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
         image.pixels[i] = Vec3(lut[rgb[3 * i + 0]], lut[rgb[3 * i + 1]], lut[rgb[3 * i + 2]]);
@@ -322,9 +337,9 @@ Image read_exr(const std::string& path) {
     }
 }
 
-Image read_image(const std::string& path) {
+Image read_image(const std::string& path, DisplayEncoding encoding) {
     const std::string ext = lower_extension(path);
-    if (ext == ".png") return read_png(path);
+    if (ext == ".png") return read_png(path, encoding);
     if (ext == ".exr") return read_exr(path);
     fail(path, "unknown image format (expected .png or .exr)");
 }

@@ -37,15 +37,21 @@ float srgb_to_linear(float srgb);
 // +-infinity) give 0, so one bad pixel shows up black instead of crashing or saturating.
 std::uint8_t to_srgb8(float linear);
 
-// 8-bit sRGB RGB PNG (with an sRGB chunk). Non-finite values are written as 0.
-void write_png(const Image& image, const std::string& path);
+// A linear value as a display value in [0, 1] (clamped; NaN gives 0), and as an 8-bit code.
+float encode_display(float linear, DisplayEncoding encoding);
+std::uint8_t to_display8(float linear, DisplayEncoding encoding);
+
+// 8-bit RGB PNG (with an sRGB chunk): codes from to_display8. Non-finite values are written as 0.
+void write_png(const Image& image, const std::string& path,
+               DisplayEncoding encoding = DisplayEncoding::Srgb);
 
 // Linear float RGB OpenEXR: channels R, G, B as 32-bit FLOAT, bit-exact.
 void write_exr(const Image& image, const std::string& path);
 
 // Dispatch on the extension, case-insensitive: ".png" or ".exr". Any other extension throws
 // "<path>: unknown image format (expected .png or .exr)".
-void write_image(const Image& image, const std::string& path);
+void write_image(const Image& image, const std::string& path,
+                 DisplayEncoding encoding = DisplayEncoding::Srgb);
 
 // True when write_image / read_image understand the extension of path (.png or .exr, any case).
 bool is_supported_image_path(const std::string& path);
@@ -58,14 +64,14 @@ bool is_supported_image_path(const std::string& path);
 void check_output_writable(const std::string& path);
 
 // Any PNG (grey, palette, 16-bit, with alpha...) converted by libpng to 8-bit sRGB RGB and
-// decoded to linear floats. Alpha is composited onto black.
-Image read_png(const std::string& path);
+// decoded to linear floats (the inverse of `encoding`). Alpha is composited onto black.
+Image read_png(const std::string& path, DisplayEncoding encoding = DisplayEncoding::Srgb);
 
 // The R, G and B channels of an OpenEXR file as floats (half and uint channels converted);
 // channels that are missing read as 0. The data window becomes the image; its origin is dropped.
 Image read_exr(const std::string& path);
 
 // Dispatch on the extension like write_image.
-Image read_image(const std::string& path);
+Image read_image(const std::string& path, DisplayEncoding encoding = DisplayEncoding::Srgb);
 
 }  // namespace fastrt

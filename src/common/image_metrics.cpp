@@ -68,11 +68,16 @@ ImageError compare_linear(const Image& test, const Image& reference) {
 }
 
 ImageError compare_srgb8(const Image& test, const Image& reference) {
+    return compare_display8(test, reference, DisplayEncoding::Srgb);
+}
+
+ImageError compare_display8(const Image& test, const Image& reference, DisplayEncoding encoding) {
     check_same_size(test, reference);
     Sums sums;
     for (std::size_t i = 0; i < test.pixels.size(); ++i) {
         for (int c = 0; c < 3; ++c) {
-            sums.add(to_srgb8(test.pixels[i][c]), to_srgb8(reference.pixels[i][c]), 1.0 / 255.0);
+            sums.add(to_display8(test.pixels[i][c], encoding),
+                     to_display8(reference.pixels[i][c], encoding), 1.0 / 255.0);
         }
     }
     return sums.finish(255.0);

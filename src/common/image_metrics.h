@@ -28,6 +28,9 @@ ImageError compare_linear(const Image& test, const Image& reference);
 // its epsilon means the same as in compare_linear. Same size rule as compare_linear.
 ImageError compare_srgb8(const Image& test, const Image& reference);
 
+// The same on the codes of another display encoding (compare_srgb8 is the Srgb case).
+ImageError compare_display8(const Image& test, const Image& reference, DisplayEncoding encoding);
+
 // Mean of Rec. 709 luminance 0.2126 R + 0.7152 G + 0.0722 B over all pixels; 0 for an empty image.
 double mean_luminance(const Image& image);
 
