@@ -135,9 +135,13 @@ else()
                  "building without fastrt-mpi")
 endif()
 
-# ---- tools: the scheduling simulator (docs/scheduling.md) ----
+# ---- tools: the scheduling simulator (docs/scheduling.md), image montage and comparison ----
 add_executable(fastrt_schedule_sim tools/schedule_sim.cpp)
 target_link_libraries(fastrt_schedule_sim PRIVATE fastrt_master CLI11::CLI11 fastrt_warnings fastrt_opt)
+add_executable(fastrt_montage tools/image_montage.cpp)
+target_link_libraries(fastrt_montage PRIVATE fastrt_common CLI11::CLI11 fastrt_warnings fastrt_opt)
+add_executable(fastrt_compare tools/image_compare.cpp)
+target_link_libraries(fastrt_compare PRIVATE fastrt_common CLI11::CLI11 fastrt_warnings fastrt_opt)
 
 # ---- tests ----
 if(FASTRT_BUILD_TESTS)

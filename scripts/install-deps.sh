@@ -9,6 +9,7 @@ packages=(
   openmpi-bin libopenmpi-dev python3
   slurmctld slurmd slurm-client munge iproute2
   gnuplot-nox
+  tachyon-bin-nox tachyon-doc
 )
 
 missing=()
