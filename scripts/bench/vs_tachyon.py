@@ -1,0 +1,249 @@
+#!/usr/bin/env python3
+"""fastrt against tachyon-nox on Tachyon's own scenes, same machine, same threads, one run.
+
+    scripts/bench/vs_tachyon.sh [--scenes balls,teapot] [--size 1024] [--threads 2]
+                                [--repeats 3] [--out build/vs_tachyon]
+
+For each scene (from Debian's tachyon-doc examples):
+  (a) wall time at one sample per pixel: tachyon-nox (its threaded library, -aasamples 0)
+      against fastrt --sampling naive --spp 1 --hard-shadows; the median of --repeats runs,
+      and each program's peak resident memory (the largest over the runs).
+  (b) error against time: each renderer against its *own* converged reference (tachyon-nox
+      -aasamples --tachyon-ref-aa; fastrt naive --fastrt-ref-spp), PSNR on the PNGs' 8-bit
+      codes, for a sweep of sample counts; and the time each needs to reach 35 and 40 dB
+      (interpolated in log time between the two runs around the target).
+Writes results.csv, results.md and error_vs_time.png (gnuplot) to --out and prints the tables.
+fastrt renders with --hard-shadows throughout: Tachyon's lights cast hard shadows.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+SCENE_DIR = "/usr/share/doc/tachyon/examples/scenes"
+THREADED_TACHYON = "/usr/lib/x86_64-linux-gnu/libtachyon-mt-thr.so.0"
+TACHYON_AA = [0, 1, 2, 3, 5, 8, 12, 16, 24]
+FASTRT_ADAPTIVE_SPP = [1, 2, 4, 9, 16]
+FASTRT_NAIVE_SPP = [1, 2, 4, 8, 16]
+TARGETS_DB = [35.0, 40.0]
+
+
+def run_timed(cmd, env=None):
+    """Runs cmd; returns (wall seconds, peak RSS in MiB of that child)."""
+    start = time.perf_counter()
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.perf_counter() - start
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    err = proc.stderr.read().decode(errors="replace")
+    proc.stderr.close()
+    if proc.returncode != 0:
+        sys.exit(f"vs_tachyon: command failed ({proc.returncode}): {' '.join(cmd)}\n{err}")
+    return wall, usage.ru_maxrss / 1024.0
+
+
+class Renderers:
+    def __init__(self, o):
+        self.o = o
+        self.fastrt = os.path.join(o.build, "fastrt")
+        self.compare = os.path.join(o.build, "fastrt_compare")
+        for exe in (self.fastrt, self.compare):
+            if not os.access(exe, os.X_OK):
+                sys.exit(f"vs_tachyon: {exe} not found: build first (scripts/build.sh)")
+        if shutil.which("tachyon-nox") is None or not os.path.exists(THREADED_TACHYON):
+            sys.exit("vs_tachyon: tachyon-nox not installed (apt-get install tachyon-bin-nox)")
+        # Debian's default libtachyon is the MPI flavour with one thread per rank; point the
+        # loader at the threaded one (../shared/CLUSTER-NOTES.md).
+        libdir = os.path.join(o.out, "tachyon-threaded-lib")
+        os.makedirs(libdir, exist_ok=True)
+        link = os.path.join(libdir, "libtachyon.so.0")
+        if not os.path.islink(link):
+            os.symlink(THREADED_TACHYON, link)
+        self.tachyon_env = dict(os.environ, LD_LIBRARY_PATH=libdir)
+
+    def tachyon(self, scene, aa, png):
+        s = str(self.o.size)
+        return run_timed(["tachyon-nox", scene, "-numthreads", str(self.o.threads), "-res", s, s,
+                          "-aasamples", str(aa), "-format", "PNG", "-o", png],
+                         env=self.tachyon_env)
+
+    def fastrt_run(self, scene, args, png):
+        s = str(self.o.size)
+        return run_timed([self.fastrt, scene, "-q", "--threads", str(self.o.threads),
+                          "--width", s, "--height", s, "--hard-shadows", "-o", png] + args)
+
+    def psnr(self, png, reference):
+        out = subprocess.run([self.compare, png, reference], check=True, capture_output=True,
+                             text=True).stdout
+        p = json.loads(out)["psnr_db"]
+        return math.inf if p is None else p
+
+
+def median_run(fn, repeats):
+    runs = [fn() for _ in range(repeats)]
+    return statistics.median(r[0] for r in runs), max(r[1] for r in runs)
+
+
+def time_to_reach(points, target):
+    """Points (seconds, psnr) sorted by time: the interpolated time where PSNR first reaches
+    target, or None."""
+    points = sorted(points)
+    for i, (t, p) in enumerate(points):
+        if p >= target:
+            if i == 0:
+                return t
+            t0, p0 = points[i - 1]
+            if p0 >= p:
+                return t
+            f = (target - p0) / (p - p0)
+            return math.exp(math.log(t0) + f * (math.log(t) - math.log(t0)))
+    return None
+
+
+def ensure_reference(o, r, name, scene, kind):
+    """Cached converged reference of one renderer; remade when its settings change."""
+    png = os.path.join(o.out, f"{name}-{kind}-reference.png")
+    meta = os.path.join(o.out, f"{name}-{kind}-reference.json")
+    settings = {"size": o.size, "tachyon_aa": o.tachyon_ref_aa, "fastrt_spp": o.fastrt_ref_spp,
+                "fastrt_mtime": os.path.getmtime(r.fastrt)}
+    if os.path.exists(png) and os.path.exists(meta):
+        with open(meta) as f:
+            if json.load(f) == settings:
+                return png
+    print(f"  rendering the {kind} reference of {name} ...", flush=True)
+    if kind == "tachyon":
+        r.tachyon(scene, o.tachyon_ref_aa, png)
+    else:
+        r.fastrt_run(scene, ["--sampling", "naive", "--spp", str(o.fastrt_ref_spp), "--seed",
+                             "9191"], png)
+    with open(meta, "w") as f:
+        json.dump(settings, f)
+    return png
+
+
+def bench_scene(o, r, name):
+    scene = os.path.join(SCENE_DIR, f"{name}.dat")
+    if not os.path.exists(scene):
+        sys.exit(f"vs_tachyon: {scene} not found (apt-get install tachyon-doc)")
+    print(f"{name}: one sample per pixel, {o.repeats} runs each ...", flush=True)
+    tmp = os.path.join(o.out, f"{name}-run.png")
+    # Interleave the two programs so drift on this shared machine hits both alike.
+    t_runs, f_runs = [], []
+    for _ in range(o.repeats):
+        t_runs.append(r.tachyon(scene, 0, tmp))
+        f_runs.append(r.fastrt_run(scene, ["--sampling", "naive", "--spp", "1"], tmp))
+    one = {
+        "tachyon_s": statistics.median(x[0] for x in t_runs),
+        "fastrt_s": statistics.median(x[0] for x in f_runs),
+        "tachyon_mib": max(x[1] for x in t_runs),
+        "fastrt_mib": max(x[1] for x in f_runs),
+    }
+
+    t_ref = ensure_reference(o, r, name, scene, "tachyon")
+    f_ref = ensure_reference(o, r, name, scene, "fastrt")
+    rows = []
+    print(f"{name}: error against time ...", flush=True)
+    for aa in TACHYON_AA:
+        png = os.path.join(o.out, f"{name}-tachyon-aa{aa}.png")
+        sec, mib = r.tachyon(scene, aa, png)
+        rows.append({"scene": name, "renderer": "tachyon-nox", "mode": f"aasamples {aa}",
+                     "seconds": sec, "peak_mib": mib, "psnr_db": r.psnr(png, t_ref)})
+    for mode, spps in (("adaptive", FASTRT_ADAPTIVE_SPP), ("naive", FASTRT_NAIVE_SPP)):
+        for spp in spps:
+            png = os.path.join(o.out, f"{name}-fastrt-{mode}{spp}.png")
+            sec, mib = r.fastrt_run(scene, ["--sampling", mode, "--spp", str(spp)], png)
+            rows.append({"scene": name, "renderer": f"fastrt {mode}", "mode": f"spp {spp}",
+                         "seconds": sec, "peak_mib": mib, "psnr_db": r.psnr(png, f_ref)})
+    return one, rows
+
+
+def fmt_time(t):
+    return "not reached" if t is None else f"{t:.3f} s"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--scenes", default="balls,teapot")
+    ap.add_argument("--size", type=int, default=1024)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--tachyon-ref-aa", type=int, default=64)
+    ap.add_argument("--fastrt-ref-spp", type=int, default=64)
+    ap.add_argument("--build", default=os.environ.get("FASTRT_BUILD_DIR", "build"))
+    ap.add_argument("--out", default="build/vs_tachyon")
+    o = ap.parse_args()
+    os.makedirs(o.out, exist_ok=True)
+    r = Renderers(o)
+
+    ones, rows = {}, []
+    for name in o.scenes.split(","):
+        ones[name], scene_rows = bench_scene(o, r, name)
+        rows += scene_rows
+
+    with open(os.path.join(o.out, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+
+    md = [f"Size {o.size}x{o.size}, {o.threads} threads, medians of {o.repeats} interleaved runs; "
+          "fastrt with --hard-shadows.", "",
+          "| scene | tachyon-nox 1 spp | fastrt 1 spp | fastrt / tachyon | peak MiB tachyon | "
+          "peak MiB fastrt |", "|---|---|---|---|---|---|"]
+    for name, one in ones.items():
+        md.append(f"| {name} | {one['tachyon_s']:.3f} s | {one['fastrt_s']:.3f} s | "
+                  f"{one['fastrt_s'] / one['tachyon_s']:.2f}x | {one['tachyon_mib']:.0f} | "
+                  f"{one['fastrt_mib']:.0f} |")
+    md += ["", "Time to reach a PSNR against each renderer's own converged reference "
+           f"(tachyon-nox -aasamples {o.tachyon_ref_aa}; fastrt naive {o.fastrt_ref_spp} spp):",
+           "", "| scene | target | tachyon-nox | fastrt adaptive | fastrt naive | "
+           "adaptive / tachyon |", "|---|---|---|---|---|---|"]
+    for name in ones:
+        for target in TARGETS_DB:
+            t = {}
+            for renderer in ("tachyon-nox", "fastrt adaptive", "fastrt naive"):
+                pts = [(x["seconds"], x["psnr_db"]) for x in rows
+                       if x["scene"] == name and x["renderer"] == renderer]
+                t[renderer] = time_to_reach(pts, target)
+            ratio = (f"{t['fastrt adaptive'] / t['tachyon-nox']:.2f}x"
+                     if t["fastrt adaptive"] and t["tachyon-nox"] else "n/a")
+            md.append(f"| {name} | {target:.0f} dB | {fmt_time(t['tachyon-nox'])} | "
+                      f"{fmt_time(t['fastrt adaptive'])} | {fmt_time(t['fastrt naive'])} | "
+                      f"{ratio} |")
+    md += ["", "| scene | renderer | setting | seconds | PSNR dB |", "|---|---|---|---|---|"]
+    for x in rows:
+        md.append(f"| {x['scene']} | {x['renderer']} | {x['mode']} | {x['seconds']:.3f} | "
+                  f"{x['psnr_db']:.2f} |")
+    text = "\n".join(md) + "\n"
+    with open(os.path.join(o.out, "results.md"), "w") as f:
+        f.write(text)
+    print(text)
+
+    if shutil.which("gnuplot"):
+        plot_path = os.path.join(o.out, "error_vs_time.png")
+        series = []
+        for name in ones:
+            for renderer in ("tachyon-nox", "fastrt adaptive", "fastrt naive"):
+                pts = sorted((x["seconds"], x["psnr_db"]) for x in rows
+                             if x["scene"] == name and x["renderer"] == renderer)
+                path = os.path.join(o.out, f"plot-{name}-{renderer.replace(' ', '_')}.dat")
+                with open(path, "w") as f:
+                    for t, p in pts:
+                        if math.isfinite(p):
+                            f.write(f"{t} {p}\n")
+                series.append(f"'{path}' using 1:2 with linespoints title '{name}: {renderer}'")
+        script = (f"set terminal png size 900,600\nset output '{plot_path}'\n"
+                  "set logscale x\nset xlabel 'wall time (s)'\n"
+                  "set ylabel 'PSNR against own reference (dB)'\nset key bottom right\n"
+                  "set grid\nplot " + ", ".join(series) + "\n")
+        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+        print(f"plot: {plot_path}")
+
+
+if __name__ == "__main__":
+    main()
