@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Renders Tachyon example scenes with tachyon-nox and with fastrt --hard-shadows at the same
+resolution, reports the PSNR of fastrt's image against Tachyon's, and lays the pairs side by
+side in one PNG (Tachyon left, fastrt right).
+
+    scripts/tachyon_compare.py [--scenes balls,teapot,...] [--size N] [--out DIR]
+                               [--montage FILE] [--min-psnr SCENE=DB ...]
+
+--size N renders at NxN instead of each scene's own resolution. With --min-psnr the exit code
+is 1 when a scene falls below its bound (the ctest uses this). Both renderers use one sample
+per pixel (the scenes' ANTIALIASING 0) and the scene's own camera and lights.
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+SCENE_DIR = "/usr/share/doc/tachyon/examples/scenes"
+THREADED_TACHYON = "/usr/lib/x86_64-linux-gnu/libtachyon-mt-thr.so.0"
+DEFAULT_SCENES = "balls,teapot,tetra,dna,lattice,trypsin4pti"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--scenes", default=DEFAULT_SCENES)
+    ap.add_argument("--size", type=int, default=0)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--build", default=os.environ.get("FASTRT_BUILD_DIR", "build"))
+    ap.add_argument("--out", default="build/tachyon_compare")
+    ap.add_argument("--montage", default="")
+    ap.add_argument("--min-psnr", nargs="*", default=[])
+    ap.add_argument("--fastrt-args", default="", help="extra fastrt arguments, space-separated")
+    o = ap.parse_args()
+
+    if shutil.which("tachyon-nox") is None or not os.path.isdir(SCENE_DIR):
+        print("tachyon_compare: tachyon-nox or tachyon-doc not installed: SKIP")
+        return 77
+    os.makedirs(o.out, exist_ok=True)
+    fastrt = os.path.join(o.build, "fastrt")
+    env = dict(os.environ)
+    if os.path.exists(THREADED_TACHYON):
+        libdir = os.path.join(o.out, "tachyon-threaded-lib")
+        os.makedirs(libdir, exist_ok=True)
+        link = os.path.join(libdir, "libtachyon.so.0")
+        if not os.path.islink(link):
+            os.symlink(THREADED_TACHYON, link)
+        env["LD_LIBRARY_PATH"] = libdir
+    bounds = dict(b.split("=") for b in o.min_psnr)
+
+    failures = []
+    pairs = []
+    print(f"{'scene':<14} {'PSNR dB':>8}  size")
+    for name in o.scenes.split(","):
+        scene = os.path.join(SCENE_DIR, f"{name}.dat")
+        t_png = os.path.join(o.out, f"{name}-tachyon.png")
+        f_png = os.path.join(o.out, f"{name}-fastrt.png")
+        stats = os.path.join(o.out, f"{name}-fastrt.json")
+        size = ["-res", str(o.size), str(o.size)] if o.size else []
+        subprocess.run(["tachyon-nox", scene, "-numthreads", str(o.threads), "-aasamples", "0",
+                        "-format", "PNG", "-o", t_png] + size, check=True, env=env,
+                       stdout=subprocess.DEVNULL)
+        fsize = ["--width", str(o.size), "--height", str(o.size)] if o.size else []
+        subprocess.run([fastrt, scene, "-q", "--hard-shadows", "--threads", str(o.threads),
+                        "--reference", t_png, "--stats", stats, "-o", f_png] + fsize +
+                       o.fastrt_args.split(), check=True)
+        with open(stats) as f:
+            report = json.load(f)
+        error = report["error"]
+        psnr = error["psnr_db"] if error["psnr_db"] is not None else float("inf")
+        print(f"{name:<14} {psnr:8.2f}  {report['width']}x{report['height']}")
+        pairs += [t_png, f_png]
+        if name in bounds and psnr < float(bounds[name]):
+            failures.append(f"{name}: PSNR {psnr:.2f} dB below {bounds[name]} dB")
+
+    if o.montage:
+        subprocess.run([os.path.join(o.build, "fastrt_montage"), "-o", o.montage, "--columns",
+                        "4", "--cell-height", "256"] + pairs, check=True)
+        print(f"montage: {o.montage} (pairs: Tachyon left, fastrt right)")
+    for f in failures:
+        print(f"tachyon_compare: FAIL {f}", file=sys.stderr)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
