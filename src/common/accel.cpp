@@ -1,10 +1,14 @@
 #include "common/accel.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "common/cylinder_intersection.h"
+#include "common/ring_intersection.h"
 #include "common/sphere_intersection.h"
 
 namespace fastrt {
@@ -70,22 +74,17 @@ void sphere_bounds(const RTCBoundsFunctionArguments* args) {
     g_build_handoff.fetch_add(1, std::memory_order_release);
 }
 
-double sphere_hit_t(const Sphere& s, RTCRayN* ray, unsigned n) {
-    const glm::dvec3 o(RTCRayN_org_x(ray, n, 0), RTCRayN_org_y(ray, n, 0),
-                       RTCRayN_org_z(ray, n, 0));
-    const glm::dvec3 d(RTCRayN_dir_x(ray, n, 0), RTCRayN_dir_y(ray, n, 0),
-                       RTCRayN_dir_z(ray, n, 0));
-    return intersect_sphere(o, d, glm::dvec3(s.center), s.radius, RTCRayN_tnear(ray, n, 0),
-                            RTCRayN_tfar(ray, n, 0));
+glm::dvec3 ray_org(RTCRayN* ray, unsigned n) {
+    return {RTCRayN_org_x(ray, n, 0), RTCRayN_org_y(ray, n, 0), RTCRayN_org_z(ray, n, 0)};
+}
+glm::dvec3 ray_dir(RTCRayN* ray, unsigned n) {
+    return {RTCRayN_dir_x(ray, n, 0), RTCRayN_dir_y(ray, n, 0), RTCRayN_dir_z(ray, n, 0)};
 }
 
-// Embree calls these from rtcIntersect1 / rtcOccluded1 only, so N = 1.
-void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
-    if (!args->valid[0]) return;
-    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
+// Records a user-geometry hit at `t` (Embree calls the callbacks from rtcIntersect1 /
+// rtcOccluded1 only, so N = 1). fill_embree_hit recomputes position and normal.
+void report_user_hit(const RTCIntersectFunctionNArguments* args, double t) {
     RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
-    const double t = sphere_hit_t(s, ray, args->N);
-    if (t < 0.0) return;
     RTCRayN_tfar(ray, args->N, 0) = static_cast<float>(t);
     RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
     RTCHitN_u(hit, args->N, 0) = 0.0f;
@@ -95,16 +94,152 @@ void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
     RTCHitN_instID(hit, args->N, 0, 0) = args->context->instID[0];
 }
 
+// Rounds a double box outwards to float and widens it by a few ULPs, so that neither the
+// conversion nor float traversal ever cuts off the primitive's extreme points.
+void store_bounds(const glm::dvec3& lo, const glm::dvec3& hi, RTCBounds* b) {
+    constexpr int kUlps = 4;
+    float l[3], h[3];
+    for (int a = 0; a < 3; ++a) {
+        l[a] = static_cast<float>(lo[a]);
+        h[a] = static_cast<float>(hi[a]);
+        for (int i = 0; i < kUlps; ++i) {
+            l[a] = std::nextafter(l[a], -INFINITY);
+            h[a] = std::nextafter(h[a], INFINITY);
+        }
+    }
+    b->lower_x = l[0];
+    b->lower_y = l[1];
+    b->lower_z = l[2];
+    b->upper_x = h[0];
+    b->upper_y = h[1];
+    b->upper_z = h[2];
+}
+
+// Half extent, along each world axis, of a circle of `radius` perpendicular to unit `n`.
+glm::dvec3 circle_extent(const glm::dvec3& n, double radius) {
+    glm::dvec3 e;
+    for (int a = 0; a < 3; ++a) e[a] = radius * std::sqrt(std::max(0.0, 1.0 - n[a] * n[a]));
+    return e * (1.0 + 1e-9);  // the unit normal is unit only to rounding
+}
+
+double sphere_hit_t(const Sphere& s, RTCRayN* ray, unsigned n) {
+    return intersect_sphere(ray_org(ray, n), ray_dir(ray, n), glm::dvec3(s.center), s.radius,
+                            RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
+}
+
+void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
+    const double t = sphere_hit_t(s, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
+    if (t >= 0.0) report_user_hit(args, t);
+}
+
 void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
     if (!args->valid[0]) return;
     const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
     if (sphere_hit_t(s, args->ray, args->N) >= 0.0) RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
 }
 
+// ---- finite open cylinders as Embree user geometry (cylinder_intersection.h) ----
+
+const std::vector<Cylinder>& cylinders_of(void* user) {
+    return *static_cast<const std::vector<Cylinder>*>(user);
+}
+
+// The unit axis and length of a cylinder, in double.
+struct CylinderFrame {
+    glm::dvec3 base, axis;
+    double length;
+};
+CylinderFrame cylinder_frame(const Cylinder& c) {
+    const glm::dvec3 a(c.axis);
+    const double len = glm::length(a);
+    return {glm::dvec3(c.base), len > 0.0 ? a / len : glm::dvec3(0, 1, 0), len};
+}
+
+void cylinder_bounds(const RTCBoundsFunctionArguments* args) {
+    g_build_handoff.load(std::memory_order_acquire);
+    const Cylinder& c = cylinders_of(args->geometryUserPtr)[args->primID];
+    const CylinderFrame f = cylinder_frame(c);
+    // The shell is swept by the circle at the base along the axis: its box is that of the
+    // two end circles.
+    const glm::dvec3 e = circle_extent(f.axis, c.radius);
+    const glm::dvec3 top = f.base + glm::dvec3(c.axis);
+    store_bounds(glm::min(f.base, top) - e, glm::max(f.base, top) + e, args->bounds_o);
+    g_build_handoff.fetch_add(1, std::memory_order_release);
+}
+
+double cylinder_hit_t(const Cylinder& c, RTCRayN* ray, unsigned n) {
+    const CylinderFrame f = cylinder_frame(c);
+    if (!(f.length > 0.0)) return -1.0;
+    return intersect_cylinder(ray_org(ray, n), ray_dir(ray, n), f.base, f.axis, f.length, c.radius,
+                              RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
+}
+
+void cylinder_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Cylinder& c = cylinders_of(args->geometryUserPtr)[args->primID];
+    const double t = cylinder_hit_t(c, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
+    if (t >= 0.0) report_user_hit(args, t);
+}
+
+void cylinder_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Cylinder& c = cylinders_of(args->geometryUserPtr)[args->primID];
+    if (cylinder_hit_t(c, args->ray, args->N) >= 0.0) {
+        RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
+    }
+}
+
+// ---- rings as Embree user geometry (ring_intersection.h) ----
+
+const std::vector<Ring>& rings_of(void* user) {
+    return *static_cast<const std::vector<Ring>*>(user);
+}
+
+void ring_bounds(const RTCBoundsFunctionArguments* args) {
+    g_build_handoff.load(std::memory_order_acquire);
+    const Ring& r = rings_of(args->geometryUserPtr)[args->primID];
+    const glm::dvec3 c(r.center);
+    const glm::dvec3 e = circle_extent(glm::dvec3(r.normal), r.outer);
+    store_bounds(c - e, c + e, args->bounds_o);
+    g_build_handoff.fetch_add(1, std::memory_order_release);
+}
+
+double ring_hit_t(const Ring& r, RTCRayN* ray, unsigned n) {
+    return intersect_ring(ray_org(ray, n), ray_dir(ray, n), glm::dvec3(r.center),
+                          glm::dvec3(r.normal), r.inner, r.outer, RTCRayN_tnear(ray, n, 0),
+                          RTCRayN_tfar(ray, n, 0));
+}
+
+void ring_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Ring& r = rings_of(args->geometryUserPtr)[args->primID];
+    const double t = ring_hit_t(r, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
+    if (t >= 0.0) report_user_hit(args, t);
+}
+
+void ring_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Ring& r = rings_of(args->geometryUserPtr)[args->primID];
+    if (ring_hit_t(r, args->ray, args->N) >= 0.0) RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
+}
+
+// ---- infinite cylinders, analytic like planes ----
+
+double infinite_cylinder_t(const InfiniteCylinder& c, const Ray& ray, float t_max) {
+    return intersect_cylinder(glm::dvec3(ray.origin), glm::dvec3(ray.dir), glm::dvec3(c.point),
+                              glm::dvec3(c.axis), std::numeric_limits<double>::infinity(), c.radius,
+                              0.0, t_max);
+}
+
 }  // namespace
 
 Accel::Accel(const Scene& scene) : scene_(scene) {
-    if (scene.spheres.empty() && scene.meshes.empty()) return;
+    if (scene.spheres.empty() && scene.meshes.empty() && scene.cylinders.empty() &&
+        scene.rings.empty()) {
+        return;
+    }
 
     device_ = rtcNewDevice("verbose=0");
     if (device_ == nullptr) throw std::runtime_error("Embree: cannot create a device");
@@ -113,20 +248,22 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
     rtcSetSceneFlags(rtc_scene_, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
 
+    // User geometry: Embree's own spheres (and its curves) intersect in single precision,
+    // which turns a ground sphere of radius 1e6 into shadow acne (sphere_intersection.h).
     if (!scene.spheres.empty()) {
-        // User geometry: Embree's own spheres intersect in single precision, which turns a
-        // ground sphere of radius 1e6 into shadow acne (sphere_intersection.h).
-        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-        rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(scene.spheres.size()));
-        rtcSetGeometryUserData(geom, const_cast<std::vector<Sphere>*>(&scene.spheres));
-        rtcSetGeometryBoundsFunction(geom, sphere_bounds, nullptr);
-        rtcSetGeometryIntersectFunction(geom, sphere_intersect);
-        rtcSetGeometryOccludedFunction(geom, sphere_occluded);
-        rtcCommitGeometry(geom);
-        const unsigned id = rtcAttachGeometry(rtc_scene_, geom);
-        rtcReleaseGeometry(geom);
-        geometries_.resize(id + 1);
-        geometries_[id] = GeometryRef{GeometryKind::Spheres, 0};
+        add_user_geometry(GeometryKind::Spheres, scene.spheres.size(),
+                          const_cast<std::vector<Sphere>*>(&scene.spheres), sphere_bounds,
+                          sphere_intersect, sphere_occluded);
+    }
+    if (!scene.cylinders.empty()) {
+        add_user_geometry(GeometryKind::Cylinders, scene.cylinders.size(),
+                          const_cast<std::vector<Cylinder>*>(&scene.cylinders), cylinder_bounds,
+                          cylinder_intersect, cylinder_occluded);
+    }
+    if (!scene.rings.empty()) {
+        add_user_geometry(GeometryKind::Rings, scene.rings.size(),
+                          const_cast<std::vector<Ring>*>(&scene.rings), ring_bounds, ring_intersect,
+                          ring_occluded);
     }
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
@@ -160,6 +297,22 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
     throw_on_embree_error(device_, "building the scene");
 }
 
+void Accel::add_user_geometry(GeometryKind kind, std::size_t count, void* data,
+                              RTCBoundsFunction bounds, RTCIntersectFunctionN intersect_fn,
+                              RTCOccludedFunctionN occluded_fn) {
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(count));
+    rtcSetGeometryUserData(geom, data);
+    rtcSetGeometryBoundsFunction(geom, bounds, nullptr);
+    rtcSetGeometryIntersectFunction(geom, intersect_fn);
+    rtcSetGeometryOccludedFunction(geom, occluded_fn);
+    rtcCommitGeometry(geom);
+    const unsigned id = rtcAttachGeometry(rtc_scene_, geom);
+    rtcReleaseGeometry(geom);
+    if (geometries_.size() <= id) geometries_.resize(id + 1);
+    geometries_[id] = GeometryRef{kind, 0};
+}
+
 Accel::~Accel() {
     if (rtc_scene_ != nullptr) rtcReleaseScene(rtc_scene_);
     if (device_ != nullptr) rtcReleaseDevice(device_);
@@ -168,12 +321,33 @@ Accel::~Accel() {
 void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const {
     const GeometryRef ref = geometries_[rh.hit.geomID];
     hit.t = rh.ray.tfar;
+    hit.color = Vec3(1.0f);
+    const glm::dvec3 p = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.dir);
+    if (ref.kind == GeometryKind::Cylinders) {
+        const Cylinder& c = scene_.cylinders[rh.hit.primID];
+        const CylinderFrame f = cylinder_frame(c);
+        const CylinderPoint cp =
+            project_onto_cylinder(p, f.base, f.axis, c.radius, -glm::dvec3(ray.dir));
+        hit.position = Vec3(cp.position);
+        hit.geometric_normal = Vec3(cp.normal);
+        hit.shading_normal = hit.geometric_normal;
+        hit.material = c.material;
+        return;
+    }
+    if (ref.kind == GeometryKind::Rings) {
+        const Ring& r = scene_.rings[rh.hit.primID];
+        hit.position = Vec3(project_onto_ring_plane(p, glm::dvec3(r.center), glm::dvec3(r.normal)));
+        hit.geometric_normal = r.normal;
+        hit.shading_normal = r.normal;
+        hit.material = r.material;
+        return;
+    }
     if (ref.kind == GeometryKind::Spheres) {
         const Sphere& s = scene_.spheres[rh.hit.primID];
         // Re-project onto the sphere in double precision: origin + t * dir drifts off the
         // surface with distance, and for a huge sphere centre + r * n cancels in float.
         const glm::dvec3 c(s.center);
-        const glm::dvec3 v = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.dir) - c;
+        const glm::dvec3 v = p - c;
         const double len = glm::length(v);
         const glm::dvec3 n = len > 0.0 ? v / len : -glm::dvec3(ray.dir);
         hit.position = Vec3(c + double(s.radius) * n);
@@ -202,6 +376,9 @@ void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const
             // Keep the interpolated normal on the geometric normal's side.
             hit.shading_normal = glm::dot(ns, ng) < 0.0f ? -ns / ns_len : ns / ns_len;
         }
+    }
+    if (!mesh.colors.empty()) {
+        hit.color = w * mesh.colors[tri.x] + u * mesh.colors[tri.y] + v * mesh.colors[tri.z];
     }
     hit.material = mesh.material;
 }
@@ -233,7 +410,23 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
             hit.geometric_normal = plane.normal;
             hit.shading_normal = plane.normal;
             hit.material = plane.material;
+            hit.color = Vec3(1.0f);
         }
+    }
+    for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
+        const double t = infinite_cylinder_t(c, ray, best);
+        if (t < 0.0) continue;
+        best = static_cast<float>(t);
+        found = true;
+        hit.t = best;
+        const glm::dvec3 p = glm::dvec3(ray.origin) + t * glm::dvec3(ray.dir);
+        const CylinderPoint cp = project_onto_cylinder(p, glm::dvec3(c.point), glm::dvec3(c.axis),
+                                                       c.radius, -glm::dvec3(ray.dir));
+        hit.position = Vec3(cp.position);
+        hit.geometric_normal = Vec3(cp.normal);
+        hit.shading_normal = hit.geometric_normal;
+        hit.material = c.material;
+        hit.color = Vec3(1.0f);
     }
     return found;
 }
@@ -242,6 +435,9 @@ bool Accel::occluded(const Ray& ray, float t_max) const {
     for (const Plane& plane : scene_.planes) {
         const float t = plane_t(plane, ray);
         if (t > 0.0f && t < t_max) return true;
+    }
+    for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
+        if (infinite_cylinder_t(c, ray, t_max) >= 0.0) return true;
     }
     if (rtc_scene_ == nullptr) return false;
     RTCIntersectContext context;

@@ -1,5 +1,6 @@
-// Ray queries against the scene's geometry: spheres and triangle meshes through Embree,
-// infinite planes analytically (they have no bounding box). Thread-safe after construction.
+// Ray queries against the scene's geometry: spheres, cylinders, rings and triangle meshes
+// through Embree, infinite planes and infinite cylinders analytically (they have no bounding
+// box). Thread-safe after construction.
 #pragma once
 
 #include <cstdint>
@@ -14,7 +15,8 @@ namespace fastrt {
 
 class Accel {
   public:
-    // Builds an Embree scene only when the scene has spheres or meshes (design invariant 4).
+    // Builds an Embree scene only when the scene has spheres, meshes, cylinders or rings
+    // (design invariant 4).
     explicit Accel(const Scene& scene);
     ~Accel();
     Accel(const Accel&) = delete;
@@ -29,12 +31,16 @@ class Accel {
     bool has_embree_scene() const { return rtc_scene_ != nullptr; }
 
   private:
-    enum class GeometryKind : std::uint8_t { Spheres, Mesh };
+    enum class GeometryKind : std::uint8_t { Spheres, Cylinders, Rings, Mesh };
     struct GeometryRef {
         GeometryKind kind;
-        std::uint32_t index;  // mesh index for Mesh; unused for Spheres (primID is the sphere)
+        std::uint32_t index;  // mesh index for Mesh; unused otherwise (primID is the object)
     };
 
+    // One Embree user geometry holding all `count` objects of a kind.
+    void add_user_geometry(GeometryKind kind, std::size_t count, void* data,
+                           RTCBoundsFunction bounds, RTCIntersectFunctionN intersect_fn,
+                           RTCOccludedFunctionN occluded_fn);
     void fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const;
 
     const Scene& scene_;

@@ -1,4 +1,5 @@
-// Turns a point on the image plane into a primary ray.
+// Turns a point on the image plane into a primary ray: perspective (pinhole) or orthographic,
+// over the fov's window or an explicit frustum window (scene.h, Camera).
 #pragma once
 
 #include "common/ray.h"
@@ -16,9 +17,17 @@ class CameraModel {
 
   private:
     Vec3 origin_;
-    Vec3 forward_, right_, up_;  // orthonormal; right_ and up_ pre-scaled to the half extents
+    // Orthonormal. Without a window, right_ and up_ are pre-scaled to the half extents (the
+    // original arithmetic, which images are compared against bit for bit); with one, unit.
+    Vec3 forward_, right_, up_;
     float inv_width_ = 0.0f;
     float inv_height_ = 0.0f;
+    // The image plane as [left, right] x [bottom, top] in right_/up_ units: at distance 1 for
+    // perspective, in world units around the eye for orthographic.
+    bool windowed_ = false;
+    bool orthographic_ = false;
+    float left_ = 0.0f, top_ = 0.0f;       // the window's top-left corner
+    float span_x_ = 0.0f, span_y_ = 0.0f;  // right - left, top - bottom
 };
 
 }  // namespace fastrt

@@ -17,6 +17,14 @@ void make_camera_relative(Scene& scene) {
         const double dist = glm::dot(glm::dvec3(p.point) - glm::dvec3(eye), glm::dvec3(p.normal));
         p.point = Vec3(dist * glm::dvec3(p.normal));
     }
+    for (Cylinder& c : scene.cylinders) c.base -= eye;
+    for (InfiniteCylinder& c : scene.infinite_cylinders) {
+        // As for planes: the axis point closest to the camera.
+        const glm::dvec3 axis(c.axis);
+        const glm::dvec3 f = glm::dvec3(c.point) - glm::dvec3(eye);
+        c.point = Vec3(f - glm::dot(f, axis) * axis);
+    }
+    for (Ring& r : scene.rings) r.center -= eye;
     for (Mesh& m : scene.meshes) {
         for (Vec3& v : m.positions) v -= eye;
     }

@@ -102,14 +102,41 @@ void read_image(const JsonCursor& c, Scene& scene) {
     }
 }
 
+// [left, right, bottom, top] with left < right and bottom < top.
+void read_frustum(const JsonCursor& c, Camera& camera) {
+    const std::vector<JsonCursor> e = c.elements();
+    if (e.size() != 4) {
+        c.fail("expected an array of 4 numbers [left, right, bottom, top], got " +
+               std::to_string(e.size()) + " elements");
+    }
+    camera.use_frustum = true;
+    camera.frustum_left = read_float(e[0]);
+    camera.frustum_right = read_float(e[1]);
+    camera.frustum_bottom = read_float(e[2]);
+    camera.frustum_top = read_float(e[3]);
+    if (!(camera.frustum_left < camera.frustum_right)) {
+        e[1].fail("right must be > left (" + format_number(camera.frustum_left) + "), got " +
+                  format_number(camera.frustum_right));
+    }
+    if (!(camera.frustum_bottom < camera.frustum_top)) {
+        e[3].fail("top must be > bottom (" + format_number(camera.frustum_bottom) + "), got " +
+                  format_number(camera.frustum_top));
+    }
+}
+
 Camera read_camera(const JsonCursor& c) {
-    c.check_keys({"position", "look_at", "up", "fov_deg"});
+    c.check_keys({"position", "look_at", "up", "fov_deg", "projection", "frustum"});
     Camera camera;
     if (auto p = c.find("position")) camera.position = p->vec3();
     if (auto l = c.find("look_at")) camera.look_at = l->vec3();
     const std::optional<JsonCursor> up = c.find("up");
     if (up) camera.up = read_nonzero_vec3(*up);
     if (auto f = c.find("fov_deg")) camera.fov_deg = read_float(*f, Bounds::open(0, 180));
+    if (auto p = c.find("projection")) {
+        camera.projection =
+            static_cast<Projection>(read_enum(*p, "projection", {"perspective", "orthographic"}));
+    }
+    if (auto f = c.find("frustum")) read_frustum(*f, camera);
 
     const Vec3 view = camera.look_at - camera.position;
     if (view == Vec3(0.0f)) {
@@ -320,6 +347,42 @@ void read_plane(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     scene.planes.push_back(plane);
 }
 
+void read_cylinder(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys({"type", "base", "axis", "radius", "material"});
+    Cylinder cylinder;
+    cylinder.base = c.require("base").vec3();
+    cylinder.axis = read_nonzero_vec3(c.require("axis"));
+    cylinder.radius = read_float(c.require("radius"), Bounds::at_least(0));
+    cylinder.material = read_material_ref(c, *ctx.materials);
+    scene.cylinders.push_back(cylinder);
+}
+
+void read_infinite_cylinder(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys({"type", "point", "axis", "radius", "material"});
+    InfiniteCylinder cylinder;
+    cylinder.point = c.require("point").vec3();
+    cylinder.axis = read_direction(c.require("axis"));
+    cylinder.radius = read_float(c.require("radius"), Bounds::at_least(0));
+    cylinder.material = read_material_ref(c, *ctx.materials);
+    scene.infinite_cylinders.push_back(cylinder);
+}
+
+void read_ring(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys({"type", "center", "normal", "inner", "outer", "material"});
+    Ring ring;
+    ring.center = c.require("center").vec3();
+    ring.normal = read_direction(c.require("normal"));
+    if (auto i = c.find("inner")) ring.inner = read_float(*i, Bounds::at_least(0));
+    const JsonCursor outer = c.require("outer");
+    ring.outer = read_float(outer, Bounds::at_least(0));
+    if (ring.outer < ring.inner) {
+        outer.fail("must be >= inner (" + format_number(ring.inner) + "), got " +
+                   format_number(ring.outer));
+    }
+    ring.material = read_material_ref(c, *ctx.materials);
+    scene.rings.push_back(ring);
+}
+
 std::vector<Vec3> read_points(const JsonCursor& c) {
     std::vector<Vec3> points;
     for (const JsonCursor& e : c.elements()) points.push_back(e.vec3());
@@ -391,6 +454,13 @@ Mesh read_inline_mesh(const JsonCursor& c) {
                           std::to_string(mesh.normals.size()));
         }
     }
+    if (auto colors = c.find("colors")) {
+        for (const JsonCursor& col : colors->elements()) mesh.colors.push_back(read_color(col));
+        if (mesh.colors.size() != mesh.positions.size()) {
+            colors->fail("expected " + std::to_string(mesh.positions.size()) +
+                         " colors (one per position), got " + std::to_string(mesh.colors.size()));
+        }
+    }
     return mesh;
 }
 
@@ -419,11 +489,12 @@ Mesh read_mesh_file(const JsonCursor& c, const LoadContext& ctx) {
 }
 
 void read_mesh(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
-    c.check_keys({"type", "file", "positions", "indices", "normals", "material", "transform"});
+    c.check_keys(
+        {"type", "file", "positions", "indices", "normals", "colors", "material", "transform"});
     const std::optional<JsonCursor> file = c.find("file");
     Mesh mesh;
     if (file) {
-        for (const char* key : {"positions", "indices", "normals"}) {
+        for (const char* key : {"positions", "indices", "normals", "colors"}) {
             if (auto inline_data = c.find(key)) {
                 inline_data->fail("not allowed together with \"file\"");
             }
@@ -441,8 +512,11 @@ void read_mesh(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
 void read_object(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     c.expect_object();
     using Reader = void (*)(const JsonCursor&, const LoadContext&, Scene&);
-    static const std::vector<std::string> kTypes = {"sphere", "plane", "triangle", "mesh"};
-    static const Reader kReaders[] = {read_sphere, read_plane, read_triangle, read_mesh};
+    static const std::vector<std::string> kTypes = {
+        "sphere", "plane", "triangle", "mesh", "cylinder", "infinite_cylinder", "ring"};
+    static const Reader kReaders[] = {read_sphere, read_plane,    read_triangle,
+                                      read_mesh,   read_cylinder, read_infinite_cylinder,
+                                      read_ring};
     kReaders[read_enum(c.require("type"), "object type", kTypes)](c, ctx, scene);
 }
 

@@ -25,13 +25,18 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
     for (const Sphere& s : scene.spheres) used[s.material] = true;
     for (const Plane& p : scene.planes) used[p.material] = true;
     for (const Mesh& m : scene.meshes) used[m.material] = true;
+    for (const Cylinder& c : scene.cylinders) used[c.material] = true;
+    for (const InfiniteCylinder& c : scene.infinite_cylinders) used[c.material] = true;
+    for (const Ring& r : scene.rings) used[r.material] = true;
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
         if (used[i] && (m.reflect > 0.0f || m.transmit > 0.0f)) plan.secondary_rays = true;
     }
     plan.max_depth = plan.secondary_rays ? settings.max_depth : 0;
-    plan.embree = !scene.spheres.empty() || !scene.meshes.empty();
+    plan.embree = !scene.spheres.empty() || !scene.meshes.empty() || !scene.cylinders.empty() ||
+                  !scene.rings.empty();
     plan.analytic_planes = static_cast<int>(scene.planes.size());
+    plan.analytic_cylinders = static_cast<int>(scene.infinite_cylinders.size());
     plan.adaptive_aa = settings.adaptive_aa;
     plan.adaptive_shadows = settings.adaptive_shadows && plan.soft_shadows;
     plan.shadow_probes = settings.shadow_probes;
@@ -60,8 +65,10 @@ std::string ScenePlan::describe() const {
     } else {
         out << "plan: secondary rays: off (no reflective or transparent material)\n";
     }
-    out << "plan: acceleration: " << (embree ? "Embree BVH" : "none (no spheres or meshes)") << ", "
-        << analytic_planes << " analytic plane(s)";
+    out << "plan: acceleration: "
+        << (embree ? "Embree BVH" : "none (no spheres, meshes, cylinders or rings)") << ", "
+        << analytic_planes << " analytic plane(s), " << analytic_cylinders
+        << " analytic infinite cylinder(s)";
     return out.str();
 }
 

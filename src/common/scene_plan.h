@@ -15,8 +15,9 @@ struct ScenePlan {
     bool soft_shadows = false;    // any area light: soft-shadow sampling exists
     bool secondary_rays = false;  // any reflective or transparent material
     int max_depth = 0;            // bounces that can matter: 0 without secondary rays
-    bool embree = false;          // spheres or meshes present: an Embree scene is built
+    bool embree = false;          // spheres, meshes, cylinders or rings present: Embree scene built
     int analytic_planes = 0;      // infinite planes, intersected outside Embree
+    int analytic_cylinders = 0;   // infinite cylinders, intersected outside Embree
     bool adaptive_aa = false;
     bool adaptive_shadows = false;  // only meaningful when soft_shadows
     int shadow_probes = 5;          // probe rays of the adaptive shadow test
