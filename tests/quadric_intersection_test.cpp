@@ -62,6 +62,10 @@ TEST(CylinderIntersection, FiniteEndsAreRespected) {
                                    kFar, 1.0, 0.0, kFar),
                 4.0, 1e-15);
     EXPECT_LT(unit_cylinder(dvec3(0, -0.5, -5), dvec3(0, 0, 1)), 0.0);
+    // An infinite cylinder extends below its point too.
+    EXPECT_NEAR(intersect_cylinder(dvec3(0, -1e3, -5), dvec3(0, 0, 1), dvec3(0), dvec3(0, 1, 0),
+                                   kFar, 1.0, 0.0, kFar),
+                4.0, 1e-15);
     // In through the open top: the near crossing (x = -1, y = 2.5) is beyond the end, so the
     // hit is the inside of the far wall (x = 1, y = 0.5).
     EXPECT_NEAR(unit_cylinder(dvec3(-2, 3.5, 0), dvec3(1, -1, 0)), 3.0 * std::sqrt(2.0), 1e-14);

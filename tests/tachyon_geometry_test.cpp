@@ -95,10 +95,13 @@ TEST(AccelInfiniteCylinder, AnalyticWithoutEmbree) {
     const Accel accel(s);
     EXPECT_FALSE(accel.has_embree_scene());
     Hit hit;
-    ASSERT_TRUE(accel.intersect(Ray{Vec3(1e4f, 0, 0), Vec3(0, 0, 1)}, kInf, hit));
-    EXPECT_NEAR(hit.t, 4.0f, 1e-5f);
-    EXPECT_NEAR(hit.geometric_normal.z, -1.0f, 1e-6f);
-    EXPECT_EQ(hit.geometric_normal.x, 0.0f);
+    for (const float x : {1e4f, -1e4f, 0.0f}) {  // on both sides of the axis point
+        ASSERT_TRUE(accel.intersect(Ray{Vec3(x, 0, 0), Vec3(0, 0, 1)}, kInf, hit)) << x;
+        EXPECT_NEAR(hit.t, 4.0f, 1e-5f);
+        EXPECT_NEAR(hit.geometric_normal.z, -1.0f, 1e-6f);
+        EXPECT_EQ(hit.geometric_normal.x, 0.0f);
+        EXPECT_NEAR(hit.position.x, x, 1e-3f);
+    }
     // From inside: the far wall; along the axis: nothing.
     ASSERT_TRUE(accel.intersect(Ray{Vec3(0, 0, 5), Vec3(0, 1, 0)}, kInf, hit));
     EXPECT_NEAR(hit.t, 1.0f, 1e-6f);
@@ -318,7 +321,9 @@ TEST(RenderTachyonShapes, EachShapeAppearsWhereItShould) {
         EXPECT_GT(max_component(at(-2.5f, 1.0f)), 0.0f) << "cylinder";
         EXPECT_GT(max_component(at(2.0f + 1.0f, 1.0f)), 0.0f) << "ring";
         EXPECT_EQ(max_component(at(2.0f, 1.0f)), 0.0f) << "ring hole";
-        EXPECT_GT(max_component(at(0.0f, -3.0f)), 0.0f) << "infinite cylinder";
+        for (const float x : {-3.5f, 0.5f, 3.5f}) {
+            EXPECT_GT(max_component(at(x, -3.0f)), 0.0f) << "infinite cylinder at " << x;
+        }
         EXPECT_EQ(max_component(at(0.0f, 2.0f)), 0.0f) << "empty space";
     }
 }

@@ -17,7 +17,8 @@ namespace fastrt {
 
 // The smallest t in (t_min, t_max) where origin + t dir lies on the cylinder of `radius` about
 // the line through `base` along the unit `axis`, with height (along `axis`, from `base`) in
-// [0, length]; or -1 when none. length = +inf gives an infinite cylinder. A ray parallel to the
+// [0, length]; or -1 when none. length = +inf gives an infinite cylinder (unbounded both ways,
+// negative heights included). A ray parallel to the
 // axis (to within 1e-12 rad) never crosses the shell and misses.
 inline double intersect_cylinder(const glm::dvec3& origin, const glm::dvec3& dir,
                                  const glm::dvec3& base, const glm::dvec3& axis, double length,
@@ -39,13 +40,14 @@ inline double intersect_cylinder(const glm::dvec3& origin, const glm::dvec3& dir
     const double fl = glm::length(fp);
     const double c = (fl - radius) * (fl + radius) * inv_a;
     const double q = b + std::copysign(std::sqrt(disc), b);
+    const bool infinite = std::isinf(length);
     double t0 = q != 0.0 ? c / q : 0.0;
     double t1 = q;
     if (t0 > t1) std::swap(t0, t1);
     for (const double t : {t0, t1}) {
         if (!(t > t_min && t < t_max)) continue;
         const double h = f_h + t * d_h;
-        if (h >= 0.0 && h <= length) return t;
+        if (infinite || (h >= 0.0 && h <= length)) return t;
     }
     return -1.0;
 }
