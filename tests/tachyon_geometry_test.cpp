@@ -24,6 +24,15 @@ Scene empty_scene() {
     return s;
 }
 
+// A small deterministic generator for the randomised tests: [0, 1) and [-1, 1).
+float next_unit(std::uint32_t& state) {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / 16777216.0f;
+}
+float next_unit_signed(std::uint32_t& state) {
+    return 2.0f * next_unit(state) - 1.0f;
+}
+
 TEST(AccelCylinder, HitIsOnTheSurfaceWithARadialNormal) {
     Scene s = empty_scene();
     s.cylinders.push_back(Cylinder{Vec3(0, 0, 5), Vec3(0, 2, 0), 1.0f, 0});
@@ -64,6 +73,42 @@ TEST(AccelCylinder, BoundsKeepTheExtremePoints) {
             const Ray ray{Vec3(p.x, p.y, -3.0), Vec3(0, 0, 1)};
             Hit hit;
             EXPECT_TRUE(accel.intersect(ray, kInf, hit)) << h << " " << side;
+        }
+    }
+}
+
+// A cylinder of radius 1e6 used as ground, and one of radius 1e-4: hits lie on the surface,
+// and shadow rays leaving them (offset as the integrator does) never hit the shell again.
+TEST(AccelCylinder, HugeAndTinyCylindersHaveNoAcne) {
+    struct Case {
+        Cylinder c;
+        Vec3 origin;  // above the top line, looking down at it
+        float scale;  // of the surface near the hit
+    };
+    const Case cases[] = {
+        {Cylinder{Vec3(0, -1e6f, -5e5f), Vec3(0, 0, 1e6f), 1e6f, 0}, Vec3(0.3f, 2, 0.7f), 1.0f},
+        {Cylinder{Vec3(0, -1e-4f, -1e-3f), Vec3(0, 0, 2e-3f), 1e-4f, 0}, Vec3(1e-5f, 2e-4f, 0),
+         1e-4f},
+    };
+    for (const Case& k : cases) {
+        Scene s = empty_scene();
+        s.cylinders.push_back(k.c);
+        const Accel accel(s);
+        std::uint32_t state = 3;
+        for (int i = 0; i < 200; ++i) {
+            const Vec3 target(k.scale * (next_unit_signed(state) * 0.5f), 0.0f,
+                              k.scale * next_unit_signed(state));
+            const Ray ray{k.origin, glm::normalize(target - k.origin)};
+            Hit hit;
+            ASSERT_TRUE(accel.intersect(ray, kInf, hit)) << i;
+            const glm::dvec3 axis_point(0.0, k.c.base.y, hit.position.z);
+            EXPECT_NEAR(glm::length(glm::dvec3(hit.position) - axis_point), k.c.radius,
+                        1e-6 * k.scale + 1e-12 * k.c.radius);
+            const Vec3 from = offset_ray_origin(hit.position, hit.geometric_normal);
+            Vec3 d(next_unit_signed(state), next_unit_signed(state), next_unit_signed(state));
+            if (glm::dot(d, hit.geometric_normal) < 0.0f) d = -d;
+            if (glm::length(d) < 1e-3f) continue;
+            EXPECT_FALSE(accel.occluded(Ray{from, glm::normalize(d)}, kInf)) << i;
         }
     }
 }
@@ -109,12 +154,6 @@ TEST(AccelInfiniteCylinder, AnalyticWithoutEmbree) {
     EXPECT_FALSE(accel.intersect(Ray{Vec3(1e4f, 0, 0), Vec3(0, 0, 1)}, 3.9f, hit));
     EXPECT_FALSE(accel.occluded(Ray{Vec3(1e4f, 0, 0), Vec3(0, 0, 1)}, 3.9f));
     EXPECT_TRUE(accel.occluded(Ray{Vec3(1e4f, 0, 0), Vec3(0, 0, 1)}, 4.1f));
-}
-
-// A small deterministic generator for the agreement test.
-float next_unit(std::uint32_t& state) {
-    state = state * 1664525u + 1013904223u;
-    return static_cast<float>(state >> 8) / 16777216.0f;
 }
 
 TEST(AccelTachyonShapes, OccludedAgreesWithIntersect) {
