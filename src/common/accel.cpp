@@ -227,10 +227,16 @@ void ring_occluded(const RTCOccludedFunctionNArguments* args) {
 
 // ---- infinite cylinders, analytic like planes ----
 
+// The stored axis is unit only to float precision; renormalised in double, the projection onto
+// the perpendicular plane stays exact for points far along the axis.
+glm::dvec3 unit_axis(const InfiniteCylinder& c) {
+    return glm::normalize(glm::dvec3(c.axis));
+}
+
 double infinite_cylinder_t(const InfiniteCylinder& c, const Ray& ray, float t_max) {
     return intersect_cylinder(glm::dvec3(ray.origin), glm::dvec3(ray.dir), glm::dvec3(c.point),
-                              glm::dvec3(c.axis), std::numeric_limits<double>::infinity(), c.radius,
-                              0.0, t_max);
+                              unit_axis(c), std::numeric_limits<double>::infinity(), c.radius, 0.0,
+                              t_max);
 }
 
 }  // namespace
@@ -420,7 +426,7 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
         found = true;
         hit.t = best;
         const glm::dvec3 p = glm::dvec3(ray.origin) + t * glm::dvec3(ray.dir);
-        const CylinderPoint cp = project_onto_cylinder(p, glm::dvec3(c.point), glm::dvec3(c.axis),
+        const CylinderPoint cp = project_onto_cylinder(p, glm::dvec3(c.point), unit_axis(c),
                                                        c.radius, -glm::dvec3(ray.dir));
         hit.position = Vec3(cp.position);
         hit.geometric_normal = Vec3(cp.normal);

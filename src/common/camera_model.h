@@ -1,5 +1,6 @@
 // Turns a point on the image plane into a primary ray: perspective (pinhole) or orthographic,
-// over the fov's window or an explicit frustum window (scene.h, Camera).
+// over the fov's window or an explicit frustum window (scene.h, Camera). An orthographic
+// camera without a frustum shows the window a perspective one would at the look_at distance.
 #pragma once
 
 #include "common/ray.h"

@@ -20,7 +20,7 @@ void make_camera_relative(Scene& scene) {
     for (Cylinder& c : scene.cylinders) c.base -= eye;
     for (InfiniteCylinder& c : scene.infinite_cylinders) {
         // As for planes: the axis point closest to the camera.
-        const glm::dvec3 axis(c.axis);
+        const glm::dvec3 axis = glm::normalize(glm::dvec3(c.axis));
         const glm::dvec3 f = glm::dvec3(c.point) - glm::dvec3(eye);
         c.point = Vec3(f - glm::dot(f, axis) * axis);
     }
