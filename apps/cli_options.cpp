@@ -16,7 +16,10 @@ constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 28;
 }  // namespace
 
 void add_cli_options(CLI::App& app, CliOptions& o) {
-    app.add_option("scene", o.scene_path, "Scene file (.json); omitted: the bundled default scene");
+    app.add_option("scene", o.scene_path,
+                   "Scene file (.json, or Tachyon .dat); omitted: the bundled default scene");
+    app.add_flag("--lenient", o.lenient,
+                 "Tachyon scenes: skip unsupported keywords with a warning instead of failing");
     app.add_option("-o,--output", o.output, "Output PNG (8-bit sRGB); default <scene>.png");
     app.add_option("--exr", o.exr_path, "Also write the linear float image as OpenEXR");
     app.add_option("--stats", o.stats_path, "Write a JSON report: times, rays by kind, threads");

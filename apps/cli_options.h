@@ -26,6 +26,7 @@ struct CliOptions {
     int tile_rows = 0;  // 0: the default tile geometry (master/tile_scheduler.h)
     int tile_cols = 0;  // 0: full-width bands (when --tile-rows is given)
     bool verbose = false;
+    bool lenient = false;  // Tachyon scenes: skip unsupported keywords with a warning
     bool quiet = false;
 
     // Resumable rendering (design invariant 6).

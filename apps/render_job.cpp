@@ -30,7 +30,13 @@ PreparedRender prepare_render(const CliOptions& opt) {
         throw std::invalid_argument("--resume needs --checkpoint FILE");
     }
     PreparedRender job;
-    job.scene = opt.scene_path.empty() ? load_default_scene() : load_scene_file(opt.scene_path);
+    SceneLoadOptions load_options;
+    load_options.lenient = opt.lenient;
+    load_options.warn = [](const std::string& message) {
+        std::fprintf(stderr, "%s\n", message.c_str());
+    };
+    job.scene = opt.scene_path.empty() ? load_default_scene()
+                                       : load_scene_file(opt.scene_path, load_options);
     apply_image_size(job.scene, opt);
     job.scene.settings = effective_settings(job.scene.settings, opt);
     job.scene_name = opt.scene_path.empty() ? "(default scene)" : opt.scene_path;

@@ -19,6 +19,7 @@
 #include "common/default_scene.h"
 #include "common/json_reader.h"
 #include "common/obj_mesh.h"
+#include "common/tachyon_loader.h"
 
 namespace fastrt {
 
@@ -470,11 +471,11 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir) {
     return scene;
 }
 
-bool has_json_extension(const std::string& path) {
+std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-    return ext == ".json";
+    return ext;
 }
 
 std::string read_text_file(const std::string& path) {
@@ -493,9 +494,10 @@ std::string read_text_file(const std::string& path) {
 
 }  // namespace
 
-Scene load_scene_file(const std::string& path) {
-    if (!has_json_extension(path))
-        throw SceneError(path + ": unknown scene format (expected .json)");
+Scene load_scene_file(const std::string& path, const SceneLoadOptions& options) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".dat") return load_scene_tachyon_file(path, options);
+    if (ext != ".json") throw SceneError(path + ": unknown scene format (expected .json or .dat)");
     const std::string text = read_text_file(path);
     return parse_scene_json(text, path, std::filesystem::path(path).parent_path().string());
 }

@@ -3,6 +3,7 @@
 // for values. Library code throws; only main() decides how to exit.
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -16,9 +17,19 @@ class SceneError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Loads a scene file; the format is chosen by extension (.json). Mesh files named inside are
-// resolved relative to the scene file's folder.
-Scene load_scene_file(const std::string& path);
+// How to load a scene file. `lenient` matters to Tachyon files only (docs/tachyon.md): a
+// keyword outside fastrt's subset whose grammar is known is skipped with a warning instead of
+// being an error. Warnings are one line each ("file:line:col: warning: ..."), handed to `warn`
+// (dropped when it is empty); the library never prints.
+struct SceneLoadOptions {
+    bool lenient = false;
+    std::function<void(const std::string&)> warn;
+};
+
+// Loads a scene file; the format is chosen by extension (.json, or .dat for Tachyon's scene
+// language, case-insensitive). Mesh and include files named inside are resolved relative to
+// the scene file's folder.
+Scene load_scene_file(const std::string& path, const SceneLoadOptions& options = {});
 
 // Parses JSON scene text. `source_name` is used in error messages; `base_dir` resolves
 // relative mesh file paths.

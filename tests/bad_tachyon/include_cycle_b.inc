@@ -1,0 +1,2 @@
+# included by include_cycle.dat
+INCLUDE include_cycle.dat

@@ -1,0 +1,170 @@
+// Every bad Tachyon scene in tests/bad_tachyon/, run through the real fastrt program: exit code
+// 2, exactly one line on stderr naming file:line:col, nothing on stdout, no output file. And
+// --lenient: a skippable keyword becomes a warning line and the render goes on.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace fastrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadTachyon {
+    const char* file;     // in tests/bad_tachyon/, passed as is with that folder as the cwd
+    const char* message;  // the whole stderr, less its final newline
+};
+
+// clang-format off
+const BadTachyon kBadTachyon[] = {
+    {"bad_number.dat",
+     "bad_number.dat:4:12: expected a number after CENTER, got 'abc'"},
+    {"camera_unknown_keyword.dat",
+     "camera_unknown_keyword.dat:4:10: unknown keyword 'FOV' in CAMERA"},
+    {"camera_up_parallel.dat",
+     "camera_up_parallel.dat:5:36: CAMERA UPDIR must not be parallel to VIEWDIR"},
+    {"clipgroup.dat",
+     "clipgroup.dat:3:1: unsupported keyword 'START_CLIPGROUP' (clip planes are outside the subset; --lenient skips it and leaves the group's objects unclipped)"},
+    {"directory_include.dat",
+     "directory_include.dat:3:9: INCLUDE '.': is not a regular file"},
+    {"empty.dat",
+     "empty.dat:1:1: unexpected end of file, expected BEGIN_SCENE"},
+    {"fisheye.dat",
+     "fisheye.dat:3:19: unsupported keyword 'FISHEYE' (fisheye projection is outside the subset; --lenient renders it as PERSPECTIVE)"},
+    {"float_overflow.dat",
+     "float_overflow.dat:3:25: number after RAD is too large for single precision, got '1e39'"},
+    {"include_cycle.dat",
+     "include_cycle_b.inc:2:9: include cycle: 'include_cycle.dat' is already being read"},
+    {"include_missing.dat",
+     "include_missing.dat:3:9: INCLUDE 'no_such_file.dat': cannot open (No such file or directory)"},
+    {"inf_number.dat",
+     "inf_number.dat:3:16: expected a finite number after CENTER, got 'inf'"},
+    {"missing_end_scene.dat",
+     "missing_end_scene.dat:4:1: unexpected end of file, expected END_SCENE"},
+    {"nan_number.dat",
+     "nan_number.dat:3:14: expected a finite number after BACKGROUND, got 'nan'"},
+    {"negative_resolution.dat",
+     "negative_resolution.dat:2:12: RESOLUTION must be in [1, 65536], got -64"},
+    {"no_begin_scene.dat",
+     "no_begin_scene.dat:1:1: expected BEGIN_SCENE, got 'RESOLUTION'"},
+    {"opacity_out_of_range.dat",
+     "opacity_out_of_range.dat:3:57: OPACITY must be in [0, 1], got 1.5"},
+    {"scalarvol.dat",
+     "scalarvol.dat:3:1: unsupported keyword 'SCALARVOL' (volume rendering is outside the subset; --lenient skips it)"},
+    {"texfunc_marble.dat",
+     "texfunc_marble.dat:5:11: unsupported TEXFUNC 3 (marble texture; only TEXFUNC 0 is in the subset; --lenient uses the plain COLOR)"},
+    {"truncated.dat",
+     "truncated.dat:3:24: unexpected end of file, expected a number after RAD"},
+    {"unknown_keyword.dat",
+     "unknown_keyword.dat:3:1: unknown keyword 'SPHER'"},
+    {"unknown_texture.dat",
+     "unknown_texture.dat:4:27: unknown texture name 'Red'"},
+    {"vertexarray_bad_index.dat",
+     "vertexarray_bad_index.dat:6:15: TRIMESH index 3 out of range; the array has 3 vertices"},
+    {"zero_length_cylinder.dat",
+     "zero_length_cylinder.dat:3:27: FCYLINDER APEX must differ from BASE"},
+    {"zero_normal_plane.dat",
+     "zero_normal_plane.dat:3:27: PLANE NORMAL must be non-zero"},
+    {"zero_radius.dat",
+     "zero_radius.dat:3:25: SPHERE RAD must be > 0, got 0"},
+};
+// clang-format on
+
+const fs::path kDir = fs::path(FASTRT_SOURCE_DIR) / "tests" / "bad_tachyon";
+
+std::string quoted(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+class BadTachyonCli : public ::testing::TestWithParam<BadTachyon> {
+  protected:
+    void SetUp() override {
+        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        std::replace(name.begin(), name.end(), '/', '_');
+        dir_ = fs::temp_directory_path() /
+               ("fastrt_badtachyon_" + std::to_string(::getpid()) + "_" + name);
+        fs::remove_all(dir_);
+        fs::create_directories(dir_ / "out");
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    int run(const std::string& file, const std::string& extra) {
+        const std::string cmd =
+            "cd " + quoted(kDir.string()) + " && " + quoted(FASTRT_BINARY) + " " + quoted(file) +
+            " " + extra + " -o " + quoted((dir_ / "out" / "o.png").string()) + " >" +
+            quoted((dir_ / "stdout").string()) + " 2>" + quoted((dir_ / "stderr").string());
+        return std::system(cmd.c_str());
+    }
+    fs::path dir_;
+};
+
+TEST_P(BadTachyonCli, ExitsWithTheOneLineMessageAndWritesNothing) {
+    const BadTachyon& bad = GetParam();
+    const int status = run(bad.file, "");
+    ASSERT_TRUE(WIFEXITED(status)) << bad.file;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << bad.file;
+    const std::string err = slurp(dir_ / "stderr");
+    EXPECT_EQ(err, std::string(bad.message) + "\n") << bad.file;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_EQ(slurp(dir_ / "stdout"), "") << bad.file;
+    EXPECT_TRUE(fs::is_empty(dir_ / "out")) << bad.file << " left a file in the output folder";
+}
+
+std::string test_name(const ::testing::TestParamInfo<BadTachyon>& info) {
+    std::string name = info.param.file;
+    for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    }
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(File, BadTachyonCli, ::testing::ValuesIn(kBadTachyon), test_name);
+
+TEST(BadTachyonFolder, EveryDatFileIsListed) {
+    std::set<std::string> listed;
+    for (const BadTachyon& b : kBadTachyon) listed.insert(b.file);
+    for (const auto& entry : fs::directory_iterator(kDir)) {
+        if (entry.path().extension() == ".dat") {
+            EXPECT_EQ(listed.count(entry.path().filename().string()), 1u)
+                << entry.path() << " is not in kBadTachyon";
+        }
+    }
+}
+
+class LenientCli : public BadTachyonCli {};
+
+TEST_F(LenientCli, SkipsAnUnsupportedObjectWithAWarningAndRenders) {
+    const int status = run("scalarvol.dat", "--lenient --quiet");
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(dir_ / "stderr");
+    const std::string err = slurp(dir_ / "stderr");
+    EXPECT_EQ(err.rfind("scalarvol.dat:3:1: warning: unsupported keyword 'SCALARVOL'", 0), 0u)
+        << err;
+    EXPECT_TRUE(fs::exists(dir_ / "out" / "o.png"));
+}
+
+TEST_F(LenientCli, StillRefusesWhatItCannotSkip) {
+    const int status = run("bad_number.dat", "--lenient");
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    EXPECT_TRUE(fs::is_empty(dir_ / "out"));
+}
+
+}  // namespace
+}  // namespace fastrt

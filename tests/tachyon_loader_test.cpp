@@ -1,0 +1,397 @@
+// The Tachyon scene reader (src/common/tachyon_loader.h) on small inline texts: each keyword
+// lands in the expected Scene fields, errors name file:line:col, --lenient skips exactly.
+#include "common/tachyon_loader.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace fastrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kHead = "BEGIN_SCENE\nRESOLUTION 200 100\n";
+const std::string kWhite =
+    "TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 COLOR 1 1 1 TEXFUNC 0\n";
+
+Scene parse(const std::string& body, bool lenient = false,
+            std::vector<std::string>* warnings = nullptr) {
+    SceneLoadOptions options;
+    options.lenient = lenient;
+    if (warnings) options.warn = [warnings](const std::string& w) { warnings->push_back(w); };
+    return parse_scene_tachyon(kHead + body + "END_SCENE\n", "t.dat", "", options);
+}
+
+std::string error_of(const std::string& text, bool lenient = false) {
+    SceneLoadOptions options;
+    options.lenient = lenient;
+    try {
+        parse_scene_tachyon(text, "t.dat", "", options);
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+void expect_vec(Vec3 got, Vec3 want, float eps = 1e-6f) {
+    EXPECT_NEAR(got.x, want.x, eps);
+    EXPECT_NEAR(got.y, want.y, eps);
+    EXPECT_NEAR(got.z, want.z, eps);
+}
+
+TEST(TachyonLoader, ResolutionAndDefaults) {
+    const Scene s = parse("");
+    EXPECT_EQ(s.width, 200);
+    EXPECT_EQ(s.height, 100);
+    ASSERT_EQ(s.materials.size(), 1u);  // Tachyon's default texture
+    expect_vec(s.ambient, Vec3(1.0f));
+    EXPECT_TRUE(s.settings.hard_shadows);
+}
+
+TEST(TachyonLoader, CameraZoomAspectRatioWindow) {
+    const Scene s = parse(
+        "CAMERA ZOOM 2 ASPECTRATIO 1 ANTIALIASING 3 RAYDEPTH 1\n"
+        "  CENTER 1 2 3 VIEWDIR 0 0 2 UPDIR 0 1 0\nEND_CAMERA\n");
+    const Camera& c = s.camera;
+    EXPECT_TRUE(c.use_frustum);
+    EXPECT_EQ(c.projection, Projection::Perspective);
+    // Width (w/h)/aspect/zoom = 1, height 1/zoom = 0.5.
+    EXPECT_FLOAT_EQ(c.frustum_left, -0.5f);
+    EXPECT_FLOAT_EQ(c.frustum_right, 0.5f);
+    EXPECT_FLOAT_EQ(c.frustum_bottom, -0.25f);
+    EXPECT_FLOAT_EQ(c.frustum_top, 0.25f);
+    EXPECT_NEAR(c.fov_deg, 2.0 * std::atan(0.25) * 180.0 / M_PI, 1e-4);
+    expect_vec(c.position, Vec3(1, 2, 3));
+    expect_vec(c.look_at, Vec3(1, 2, 4));
+    EXPECT_EQ(s.settings.aa_samples, 4);
+    EXPECT_EQ(s.settings.max_depth, 0);
+}
+
+TEST(TachyonLoader, AspectRatioNarrowsTheWidth) {
+    const Scene s = parse(
+        "CAMERA ZOOM 1 ASPECTRATIO 2 ANTIALIASING 0 RAYDEPTH 6 CENTER 0 0 0 VIEWDIR 0 0 1 "
+        "UPDIR 0 1 0 END_CAMERA\n");
+    EXPECT_FLOAT_EQ(s.camera.frustum_right, 0.5f);  // (200/100)/2/1 = 1 wide
+    EXPECT_FLOAT_EQ(s.camera.frustum_top, 0.5f);
+    EXPECT_EQ(s.settings.aa_samples, 1);
+    EXPECT_EQ(s.settings.max_depth, 5);
+}
+
+TEST(TachyonLoader, ExplicitFrustumAndOrthographic) {
+    const Scene s = parse(
+        "CAMERA PROJECTION ORTHOGRAPHIC ZOOM 0.5 ASPECTRATIO 1 ANTIALIASING 0 RAYDEPTH 4\n"
+        "CENTER 0 0 -5 VIEWDIR 0 0 1 UPDIR 0 1 0 FRUSTUM -3 2 -1 4 END_CAMERA\n");
+    EXPECT_EQ(s.camera.projection, Projection::Orthographic);
+    EXPECT_FLOAT_EQ(s.camera.frustum_left, -3.0f);
+    EXPECT_FLOAT_EQ(s.camera.frustum_right, 2.0f);
+    EXPECT_FLOAT_EQ(s.camera.frustum_bottom, -1.0f);
+    EXPECT_FLOAT_EQ(s.camera.frustum_top, 4.0f);
+
+    const Scene o = parse(
+        "CAMERA PROJECTION ORTHOGRAPHIC ZOOM 0.25 ASPECTRATIO 1 ANTIALIASING 0 RAYDEPTH 4\n"
+        "CENTER 0 0 -5 VIEWDIR 0 0 1 UPDIR 0 1 0 END_CAMERA\n");
+    EXPECT_FLOAT_EQ(o.camera.frustum_right, 4.0f);  // world units: (2/1)/0.25/2
+    EXPECT_FLOAT_EQ(o.camera.frustum_top, 2.0f);
+}
+
+TEST(TachyonLoader, TextureMapping) {
+    const Scene s = parse(
+        "TEXDEF shiny AMBIENT 0.2 DIFFUSE 0.5 SPECULAR 0.3 OPACITY 0.75\n"
+        "  PHONG PLASTIC 0.6 PHONG_SIZE 40 COLOR 1 0.5 0 TEXFUNC 0\n"
+        "TEXDEF gold AMBIENT 0 DIFFUSE 1 SPECULAR 0 OPACITY 1 PHONG METAL 0.5 PHONG_SIZE 10\n"
+        "  COLOR 1 0.8 0 TEXFUNC 0\n"
+        "TEXALIAS alias shiny\n"
+        "SPHERE CENTER 0 0 0 RAD 1 shiny\n"
+        "SPHERE CENTER 0 0 0 RAD 1 gold\n"
+        "SPHERE CENTER 0 0 0 RAD 1 alias\n");
+    ASSERT_EQ(s.spheres.size(), 3u);
+    const Material& m = s.materials[s.spheres[0].material];
+    expect_vec(m.diffuse, Vec3(0.5f, 0.25f, 0.0f));
+    expect_vec(m.ambient, Vec3(0.2f, 0.1f, 0.0f));
+    EXPECT_FLOAT_EQ(m.reflect, 0.3f);
+    EXPECT_FLOAT_EQ(m.transmit, 0.25f);
+    EXPECT_FLOAT_EQ(m.ior, 1.0f);
+    expect_vec(m.specular, Vec3(0.6f));
+    EXPECT_FLOAT_EQ(m.shininess, 40.0f);
+    const Material& g = s.materials[s.spheres[1].material];
+    expect_vec(g.specular, Vec3(0.5f, 0.4f, 0.0f));  // metal: tinted by COLOR
+    EXPECT_EQ(s.spheres[2].material, s.spheres[0].material);
+}
+
+TEST(TachyonLoader, TexturesAreCaseSensitiveKeywordsAreNot) {
+    const Scene s = parse(
+        "texdef Red ambient 0 diffuse 1 specular 0 opacity 1 color 1 0 0 texfunc 0\n"
+        "Sphere Center 0 0 0 Rad 1 Red\n");
+    ASSERT_EQ(s.spheres.size(), 1u);
+    expect_vec(s.materials[s.spheres[0].material].diffuse, Vec3(1, 0, 0));
+    EXPECT_EQ(error_of(kHead + "SPHERE CENTER 0 0 0 RAD 1 red\nEND_SCENE\n"),
+              "t.dat:3:27: unknown texture name 'red'");
+}
+
+TEST(TachyonLoader, IdenticalInlineTexturesShareOneMaterial) {
+    std::string body;
+    for (int i = 0; i < 1000; ++i) {
+        body += "SPHERE CENTER " + std::to_string(i) + " 0 0 RAD 0.5 " + kWhite;
+    }
+    body +=
+        "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 "
+        "COLOR 1 0 0 TEXFUNC 0\n";
+    const Scene s = parse(body);
+    EXPECT_EQ(s.spheres.size(), 1001u);
+    EXPECT_EQ(s.materials.size(), 2u);  // white is the default texture's value; plus red
+}
+
+TEST(TachyonLoader, TrianglesAreBatchedByMaterialAndKind) {
+    const Scene s =
+        parse("TRI V0 0 0 0 V1 1 0 0 V2 0 1 0 " + kWhite + "TRI V0 0 0 1 V1 1 0 1 V2 0 1 1 " +
+              kWhite + "SPHERE CENTER 0 0 0 RAD 1 " + kWhite + "TRI V0 0 0 2 V1 1 0 2 V2 0 1 2 " +
+              kWhite + "STRI V0 0 0 0 V1 1 0 0 V2 0 1 0 N0 0 0 2 N1 0 0 0 N2 0 0 1 " + kWhite +
+              "VCSTRI V0 0 0 0 V1 1 0 0 V2 0 1 0 N0 0 0 1 N1 0 0 1 N2 0 0 1\n"
+              "  C0 1 0 0 C1 0 1 0 C2 0 0 1\n"
+              "  TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 VCST\n");
+    ASSERT_EQ(s.meshes.size(), 3u);
+    EXPECT_EQ(s.meshes[0].triangles.size(), 3u);  // the sphere between does not split them
+    EXPECT_TRUE(s.meshes[0].normals.empty());
+    const Mesh& smooth = s.meshes[1];
+    ASSERT_EQ(smooth.normals.size(), 3u);
+    expect_vec(smooth.normals[0], Vec3(0, 0, 1));  // normalised
+    expect_vec(smooth.normals[1], Vec3(0, 0, 1));  // zero: the geometric normal
+    const Mesh& colored = s.meshes[2];
+    ASSERT_EQ(colored.colors.size(), 3u);
+    expect_vec(colored.colors[1], Vec3(0, 1, 0));
+    expect_vec(s.materials[colored.material].diffuse, Vec3(0.9f));
+}
+
+TEST(TachyonLoader, VertexArrayTrimeshAndTristrip) {
+    const Scene s = parse(
+        "VERTEXARRAY NUMVERTS 4\n"
+        "COORDS 0 0 0  1 0 0  0 1 0  1 1 0\n"
+        "NORMALS 0 0 1  0 0 1  0 0 1  0 0 1\n"
+        "COLORS 1 0 0  0 1 0  0 0 1  1 1 1\n"
+        "TEXTURE AMBIENT 0.1 DIFFUSE 0.8 SPECULAR 0 OPACITY 1 COLOR 1 1 1 TEXFUNC 0\n"
+        "TRIMESH 2 0 1 2  2 1 3\n"
+        "TRISTRIP 4 0 1 2 3\n"
+        "END_VERTEXARRAY\n");
+    ASSERT_EQ(s.meshes.size(), 1u);
+    const Mesh& m = s.meshes[0];
+    EXPECT_EQ(m.positions.size(), 4u);
+    EXPECT_EQ(m.colors.size(), 4u);
+    ASSERT_EQ(m.triangles.size(), 4u);
+    EXPECT_EQ(m.triangles[1], UVec3(2, 1, 3));
+    EXPECT_EQ(m.triangles[2], UVec3(0, 1, 2));  // strip: v0 v1 v2, then v2 v1 v3
+    EXPECT_EQ(m.triangles[3], UVec3(2, 1, 3));
+    expect_vec(s.materials[m.material].diffuse, Vec3(0.8f));
+}
+
+TEST(TachyonLoader, GeometryObjects) {
+    const Scene s = parse("PLANE CENTER 0 -1 0 NORMAL 0 2 0 " + kWhite +
+                          "RING CENTER 0 0 0 NORMAL 0 0 3 INNER 0.5 OUTER 1 " + kWhite +
+                          "CYLINDER CENTER 0 0 0 AXIS 0 5 0 RAD 0.25 " + kWhite +
+                          "FCYLINDER BASE 0 0 0 APEX 0 2 0 RAD 0.5 " + kWhite +
+                          "POLYCYLINDER POINTS 3 0 0 0 1 0 0 1 1 0 RAD 0.1 " + kWhite +
+                          "BOX MIN 1 1 1 MAX 0 0 0 " + kWhite);
+    ASSERT_EQ(s.planes.size(), 1u);
+    expect_vec(s.planes[0].normal, Vec3(0, 1, 0));
+    ASSERT_EQ(s.rings.size(), 1u);
+    EXPECT_FLOAT_EQ(s.rings[0].inner, 0.5f);
+    expect_vec(s.rings[0].normal, Vec3(0, 0, 1));
+    ASSERT_EQ(s.infinite_cylinders.size(), 1u);
+    expect_vec(s.infinite_cylinders[0].axis, Vec3(0, 1, 0));
+    ASSERT_EQ(s.cylinders.size(), 3u);  // the FCYLINDER and the two polycylinder segments
+    expect_vec(s.cylinders[0].axis, Vec3(0, 2, 0));
+    expect_vec(s.cylinders[2].axis, Vec3(0, 1, 0));
+    EXPECT_EQ(s.spheres.size(), 3u);  // the polycylinder's joints
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.meshes[0].positions.size(), 8u);
+    EXPECT_EQ(s.meshes[0].triangles.size(), 12u);
+}
+
+TEST(TachyonLoader, Lights) {
+    const Scene s = parse(
+        "LIGHT CENTER 1 2 3 RAD 0 COLOR 1 1 1\n"
+        "LIGHT CENTER 0 0 0 RAD 0.5 ATTENUATION CONSTANT 1 LINEAR 0.5 QUADRATIC 0.25 "
+        "COLOR 0.5 0.5 0.5\n"
+        "SPOTLIGHT CENTER 0 3 0 RAD 0.2 DIRECTION 0 -2 0 FALLOFF_START 20 FALLOFF_END 45 "
+        "COLOR 1 0 0\n"
+        "DIRECTIONAL_LIGHT DIRECTION 0 0 -3 COLOR 1 1 1\n");
+    ASSERT_EQ(s.lights.size(), 4u);
+    EXPECT_EQ(s.lights[0].type, LightType::Point);
+    expect_vec(s.lights[0].position, Vec3(1, 2, 3));
+    EXPECT_EQ(s.lights[1].type, LightType::Sphere);
+    EXPECT_FLOAT_EQ(s.lights[1].radius, 0.5f);
+    expect_vec(s.lights[1].attenuation, Vec3(1, 0.5f, 0.25f));
+    EXPECT_TRUE(s.lights[2].is_spot());
+    expect_vec(s.lights[2].direction, Vec3(0, -1, 0));
+    EXPECT_FLOAT_EQ(s.lights[2].spot_falloff_start_deg, 20.0f);
+    EXPECT_FLOAT_EQ(s.lights[2].spot_falloff_end_deg, 45.0f);
+    EXPECT_EQ(s.lights[3].type, LightType::Directional);
+    expect_vec(s.lights[3].direction, Vec3(0, 0, -1));
+}
+
+TEST(TachyonLoader, BackgroundFogShaderMode) {
+    const Scene s = parse(
+        "BACKGROUND 0.1 0.2 0.3\n"
+        "BACKGROUND_GRADIENT SKY_SPHERE UPDIR 0 1 0 TOPVAL 1 BOTTOMVAL -0.5 "
+        "TOPCOLOR 1 1 1 BOTTOMCOLOR 0 0 0.5\n"
+        "SHADER_MODE MEDIUM TRANS_VMD FOG_VMD AMBIENT_OCCLUSION AMBIENT_COLOR 0.5 0.5 0.5 "
+        "RESCALE_DIRECT 0.7 SAMPLES 12 END_SHADER_MODE\n"
+        "FOG EXP2 START 0 END 10 DENSITY 0.3 COLOR 1 1 1\n");
+    expect_vec(s.background, Vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(s.background_gradient.mode, BackgroundMode::SkySphere);
+    EXPECT_FLOAT_EQ(s.background_gradient.bottom_value, -0.5f);
+    expect_vec(s.background_gradient.bottom_color, Vec3(0, 0, 0.5f));
+    EXPECT_EQ(s.fog.mode, FogMode::Exp2);
+    EXPECT_TRUE(s.fog.planar);
+    EXPECT_FLOAT_EQ(s.fog.density, 0.3f);
+    EXPECT_EQ(s.ambient_occlusion.samples, 12);
+    EXPECT_FLOAT_EQ(s.ambient_occlusion.rescale_direct, 0.7f);
+}
+
+TEST(TachyonLoader, CommentsAnywhere) {
+    const Scene s =
+        parse("# a comment\nSPHERE # here too\n CENTER 0 0 0 RAD 1 " + kWhite + "#no space\n");
+    EXPECT_EQ(s.spheres.size(), 1u);
+}
+
+TEST(TachyonLoader, IncludeIsRelativeToTheIncludingFile) {
+    const fs::path dir = fs::temp_directory_path() / ("fastrt_tachyon_" + std::to_string(getpid()));
+    fs::create_directories(dir / "sub");
+    std::ofstream(dir / "main.dat") << kHead << "INCLUDE sub/part.dat\nEND_SCENE\n";
+    std::ofstream(dir / "sub" / "part.dat") << "INCLUDE more.inc\n";
+    std::ofstream(dir / "sub" / "more.inc") << "SPHERE CENTER 0 0 0 RAD 2 " << kWhite;
+    std::ofstream(dir / "cycle.dat") << kHead << "INCLUDE cycle.dat\nEND_SCENE\n";
+    const Scene s = load_scene_file((dir / "main.dat").string());
+    ASSERT_EQ(s.spheres.size(), 1u);
+    EXPECT_FLOAT_EQ(s.spheres[0].radius, 2.0f);
+    try {
+        load_scene_file((dir / "cycle.dat").string());
+        ADD_FAILURE() << "no error";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("cycle.dat:3:9: include cycle"), std::string::npos)
+            << e.what();
+    }
+    fs::remove_all(dir);
+}
+
+TEST(TachyonLoader, ErrorsNameLineAndColumn) {
+    EXPECT_EQ(error_of(kHead + "SPHERE CENTER 0 abc 0"),
+              "t.dat:3:17: expected a number after CENTER, got 'abc'");
+    EXPECT_EQ(error_of(kHead + "FOO\n"), "t.dat:3:1: unknown keyword 'FOO'");
+    EXPECT_EQ(error_of(kHead + "SPHERE CENTER 0 0 0 RAD"),
+              "t.dat:3:24: unexpected end of file, expected a number after RAD");
+    EXPECT_EQ(error_of(kHead), "t.dat:3:1: unexpected end of file, expected END_SCENE");
+}
+
+TEST(TachyonLoader, LenientSkipsExactly) {
+    std::vector<std::string> warnings;
+    const Scene s =
+        parse("SCALARVOL MIN 0 0 0 MAX 1 1 1 DIM 2 2 2 FILE v.raw " + kWhite +
+                  "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 "
+                  "COLOR 1 0 0 TEXFUNC 1 CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n"
+                  "SPHERE CENTER 0 0 0 RAD 0 " +
+                  kWhite,
+              true, &warnings);
+    ASSERT_EQ(warnings.size(), 3u);
+    EXPECT_EQ(warnings[0].rfind("t.dat:3:1: warning: unsupported keyword 'SCALARVOL'", 0), 0u)
+        << warnings[0];
+    EXPECT_EQ(s.spheres.size(), 1u);  // the zero-radius one is skipped
+    expect_vec(s.materials[s.spheres[0].material].diffuse, Vec3(0.9f, 0, 0));
+    EXPECT_NE(error_of(kHead + "SCALARVOL MIN 0 0 0\n"), "(no error)");
+}
+
+// ---- Tachyon's own example scenes (package tachyon-doc) ----
+
+const fs::path kExamples = "/usr/share/doc/tachyon/examples/scenes";
+
+struct Refused {
+    const char* file;
+    const char* keyword;  // must appear in the strict error
+    bool lenient_parses;  // parses with --lenient
+};
+
+// Everything else in the folder must parse as it is.
+const Refused kRefused[] = {
+    {"2balls.dat", "TEXFUNC 7", true},
+    {"clipplanes.dat", "START_CLIPGROUP", true},
+    {"dnadof.dat", "PERSPECTIVE_DOF", true},
+    {"engine.dat", "SCALARVOL", true},
+    {"fisheye.dat", "FISHEYE", true},
+    {"fog.dat", "TEXFUNC 7", true},
+    {"imagedef.dat", "IMAGEDEF", true},
+    {"island.dat", "TEXFUNC 7", true},
+    {"lame.dat", "TEXFUNC 9", true},
+    {"lavablobs.dat", "TEXFUNC 7", true},
+    {"lscapes.dat", "SCAPE", true},
+    {"model2.dat", "TEXFUNC 3", true},
+    {"model3.dat", "SCAPE", true},
+    {"model4.dat", "SCAPE", true},
+    {"model6.dat", "SCAPE", true},
+    {"msti.dat", "TEXFUNC 9", true},
+    {"room.dat", "TEXFUNC 9", true},
+    {"sc98.dat", "TEXFUNC 4", true},
+    {"sc98ao.dat", "TEXFUNC 4", true},
+    {"skull.dat", "SCALARVOL", true},
+    {"space.dat", "TEXFUNC 7", true},
+    {"texfree.dat", "TEXFUNC 7", true},
+    // Its TEXFUNC 7 lacks the image name and CENTER/ROTATE/SCALE that the grammar requires
+    // (Tachyon itself reports syntax errors and goes on), so even --lenient refuses it.
+    {"texture.dat", "TEXFUNC 7", false},
+    {"tpolytest.dat", "TPOLYFILE", true},
+    {"umr.dat", "TEXFUNC 9", true},
+    {"umrfrustum.dat", "TEXFUNC 9", true},
+    {"voltest.dat", "SCALARVOL", true},
+};
+
+const Refused* refused(const std::string& name) {
+    for (const Refused& r : kRefused) {
+        if (name == r.file) return &r;
+    }
+    return nullptr;
+}
+
+TEST(TachyonExamples, EverySupportedSceneParses) {
+    if (!fs::is_directory(kExamples)) GTEST_SKIP() << kExamples << " missing (tachyon-doc)";
+    int parsed = 0;
+    for (const auto& entry : fs::directory_iterator(kExamples)) {
+        if (entry.path().extension() != ".dat") continue;
+        const std::string name = entry.path().filename().string();
+        const Refused* r = refused(name);
+        SCOPED_TRACE(name);
+        if (r == nullptr) {
+            try {
+                const Scene s = load_scene_file(entry.path().string());
+                EXPECT_LT(s.materials.size(), 10000u);
+                ++parsed;
+            } catch (const SceneError& e) {
+                ADD_FAILURE() << e.what();
+            }
+            continue;
+        }
+        try {
+            load_scene_file(entry.path().string());
+            ADD_FAILURE() << "expected a refusal naming " << r->keyword;
+        } catch (const SceneError& e) {
+            EXPECT_NE(std::string(e.what()).find(r->keyword), std::string::npos) << e.what();
+        }
+        if (r->lenient_parses) {
+            SceneLoadOptions lenient;
+            lenient.lenient = true;
+            try {
+                load_scene_file(entry.path().string(), lenient);
+            } catch (const SceneError& e) {
+                ADD_FAILURE() << "with --lenient: " << e.what();
+            }
+        }
+    }
+    EXPECT_GT(parsed, 10);
+}
+
+}  // namespace
+}  // namespace fastrt
