@@ -26,6 +26,12 @@ struct BadTachyon {
 
 // clang-format off
 const BadTachyon kBadTachyon[] = {
+    {"binary_garbage.dat",
+     "binary_garbage.dat:1:1: expected BEGIN_SCENE, got '\\x89PNG'"},
+    {"nul_byte.dat",
+     "nul_byte.dat:3:17: expected a number after CENTER, got '0\\x00'"},
+    {"gradient_equal_values.dat",
+     "gradient_equal_values.dat:3:63: BOTTOMVAL must differ from TOPVAL, both are 1"},
     {"bad_number.dat",
      "bad_number.dat:4:12: expected a number after CENTER, got 'abc'"},
     {"camera_unknown_keyword.dat",

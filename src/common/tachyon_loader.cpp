@@ -96,6 +96,25 @@ Vec3 clean_normal(Vec3 n) {
     return Vec3(glm::dvec3(n) / len);
 }
 
+// A token as messages show it: at most 40 bytes, control and non-ASCII bytes as \xNN, so that
+// a message stays one printable line whatever the file holds.
+std::string shown(std::string_view token) {
+    std::string out;
+    const std::size_t n = std::min<std::size_t>(token.size(), 40);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto c = static_cast<unsigned char>(token[i]);
+        if (c >= 0x20 && c < 0x7f) {
+            out += static_cast<char>(c);
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02X", c);
+            out += buf;
+        }
+    }
+    if (token.size() > n) out += "...";
+    return out;
+}
+
 std::string fmt(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);
@@ -138,13 +157,12 @@ class Parser {
         TachyonToken t = tok.next();
         if (!keyword_is(t.text, "BEGIN_SCENE")) {
             if (t.end()) fail(t.offset, "unexpected end of file, expected BEGIN_SCENE");
-            fail(t.offset, "expected BEGIN_SCENE, got '" + std::string(t.text) + "'");
+            fail(t.offset, "expected BEGIN_SCENE, got '" + shown(t.text) + "'");
         }
         t = tok.next();
         if (!keyword_is(t.text, "RESOLUTION")) {
             if (t.end()) fail(t.offset, "unexpected end of file, expected RESOLUTION");
-            fail(t.offset,
-                 "expected RESOLUTION after BEGIN_SCENE, got '" + std::string(t.text) + "'");
+            fail(t.offset, "expected RESOLUTION after BEGIN_SCENE, got '" + shown(t.text) + "'");
         }
         read_resolution();
         if (!parse_objects(true)) {
@@ -202,7 +220,7 @@ class Parser {
         const TachyonToken t = need(keyword, std::string(" in ") + in);
         if (!keyword_is(t.text, keyword)) {
             fail(t.offset, std::string("expected ") + keyword + " in " + in + ", got '" +
-                               std::string(t.text) + "'");
+                               shown(t.text) + "'");
         }
         return t.offset;
     }
@@ -222,16 +240,15 @@ class Parser {
                 return static_cast<float>(d);  // underflow: as close to zero as floats get
             }
             fail(t.offset, std::string("number after ") + after +
-                               " is too large for single precision, got '" + std::string(t.text) +
-                               "'");
+                               " is too large for single precision, got '" + shown(t.text) + "'");
         }
         if (ec != std::errc() || ptr != last) {
-            fail(t.offset, std::string("expected a number after ") + after + ", got '" +
-                               std::string(t.text) + "'");
+            fail(t.offset,
+                 std::string("expected a number after ") + after + ", got '" + shown(t.text) + "'");
         }
         if (!std::isfinite(v)) {
             fail(t.offset, std::string("expected a finite number after ") + after + ", got '" +
-                               std::string(t.text) + "'");
+                               shown(t.text) + "'");
         }
         return v;
     }
@@ -264,11 +281,11 @@ class Parser {
         auto [ptr, ec] = std::from_chars(first, last, v);
         if (ec != std::errc() || ptr != last) {
             fail(t.offset, std::string("expected an integer after ") + after + ", got '" +
-                               std::string(t.text) + "'");
+                               shown(t.text) + "'");
         }
         if (v < lo || v > hi) {
             fail(t.offset, std::string(after) + " must be in [" + std::to_string(lo) + ", " +
-                               std::to_string(hi) + "], got " + std::string(t.text));
+                               std::to_string(hi) + "], got " + shown(t.text));
         }
         return v;
     }
@@ -351,7 +368,7 @@ class Parser {
                 tex.metal = true;
             } else if (!keyword_is(kind.text, "PLASTIC")) {
                 fail(kind.offset,
-                     "expected PLASTIC or METAL after PHONG, got '" + std::string(kind.text) + "'");
+                     "expected PLASTIC or METAL after PHONG, got '" + shown(kind.text) + "'");
             }
             tex.phong = number_at_least("PHONG", 0.0f);
             expect("PHONG_SIZE", kIn);
@@ -360,13 +377,12 @@ class Parser {
         }
         if (vcst) {
             if (!keyword_is(t.text, "VCST")) {
-                fail(t.offset,
-                     "expected VCST in a VCSTRI's TEXTURE, got '" + std::string(t.text) + "'");
+                fail(t.offset, "expected VCST in a VCSTRI's TEXTURE, got '" + shown(t.text) + "'");
             }
             return tex;
         }
         if (!keyword_is(t.text, "COLOR")) {
-            fail(t.offset, "expected COLOR in TEXTURE, got '" + std::string(t.text) + "'");
+            fail(t.offset, "expected COLOR in TEXTURE, got '" + shown(t.text) + "'");
         }
         tex.color = color("COLOR");
         expect("TEXFUNC", kIn);
@@ -410,9 +426,9 @@ class Parser {
         if (keyword_is(t.text, "TEXTURE")) return texture_body(false);
         const auto it = textures_.find(std::string(t.text));
         if (it != textures_.end()) return it->second;
-        if (!options_.lenient) fail(t.offset, "unknown texture name '" + std::string(t.text) + "'");
+        if (!options_.lenient) fail(t.offset, "unknown texture name '" + shown(t.text) + "'");
         warn(t.offset,
-             "unknown texture name '" + std::string(t.text) + "', using Tachyon's default texture");
+             "unknown texture name '" + shown(t.text) + "', using Tachyon's default texture");
         return Texture{};
     }
 
@@ -487,7 +503,7 @@ class Parser {
                                 "renders it as PERSPECTIVE");
                     scene_.camera.projection = Projection::Perspective;
                 } else {
-                    fail(p.offset, "unknown projection '" + std::string(p.text) +
+                    fail(p.offset, "unknown projection '" + shown(p.text) +
                                        "' (PERSPECTIVE, ORTHOGRAPHIC, PERSPECTIVE_DOF, FISHEYE)");
                 }
             } else if (keyword_is(t.text, "ZOOM")) {
@@ -526,7 +542,7 @@ class Parser {
                 frustum_ = {l, r, b, tp};
                 have_frustum_ = true;
             } else {
-                fail(t.offset, "unknown keyword '" + std::string(t.text) + "' in CAMERA");
+                fail(t.offset, "unknown keyword '" + shown(t.text) + "' in CAMERA");
             }
         }
     }
@@ -555,7 +571,7 @@ class Parser {
         }
         if (!keyword_is(t.text, "COLOR")) {
             fail(t.offset, std::string("expected COLOR or ATTENUATION in ") + in + ", got '" +
-                               std::string(t.text) + "'");
+                               shown(t.text) + "'");
         }
         light.color = color("COLOR");
     }
@@ -611,13 +627,17 @@ class Parser {
         } else {
             fail(t.offset,
                  "expected SKY_SPHERE or SKY_ORTHO_PLANE after BACKGROUND_GRADIENT, got '" +
-                     std::string(t.text) + "'");
+                     shown(t.text) + "'");
         }
         g.up = keyword_vec3("UPDIR", kIn);
+        if (is_zero(g.up)) fail(last_offset_, "BACKGROUND_GRADIENT UPDIR must be non-zero");
         expect("TOPVAL", kIn);
         g.top_value = number("TOPVAL");
         expect("BOTTOMVAL", kIn);
         g.bottom_value = number("BOTTOMVAL");
+        if (g.top_value == g.bottom_value) {
+            fail(last_offset_, "BOTTOMVAL must differ from TOPVAL, both are " + fmt(g.top_value));
+        }
         expect("TOPCOLOR", kIn);
         g.top_color = color("TOPCOLOR");
         expect("BOTTOMCOLOR", kIn);
@@ -639,7 +659,7 @@ class Parser {
             fog.mode = FogMode::None;
         } else {
             fail(t.offset,
-                 "expected LINEAR, EXP, EXP2 or OFF after FOG, got '" + std::string(t.text) + "'");
+                 "expected LINEAR, EXP, EXP2 or OFF after FOG, got '" + shown(t.text) + "'");
         }
         expect("START", kIn);
         fog.start = number("START");
@@ -661,7 +681,7 @@ class Parser {
         if (!keyword_is(q.text, "FULL") && !keyword_is(q.text, "MEDIUM") &&
             !keyword_is(q.text, "LOW") && !keyword_is(q.text, "LOWEST")) {
             fail(q.offset, "expected FULL, MEDIUM, LOW or LOWEST after SHADER_MODE, got '" +
-                               std::string(q.text) + "'");
+                               shown(q.text) + "'");
         }
         while (true) {
             const TachyonToken t = need("END_SHADER_MODE");
@@ -684,7 +704,7 @@ class Parser {
                 expect("SAMPLES", "AMBIENT_OCCLUSION");
                 ao.samples = static_cast<int>(integer("SAMPLES", 0, kMaxSamples));
             } else {
-                fail(t.offset, "unknown keyword '" + std::string(t.text) + "' in " + kIn);
+                fail(t.offset, "unknown keyword '" + shown(t.text) + "' in " + kIn);
             }
         }
     }
@@ -951,7 +971,7 @@ class Parser {
                     }
                 }
             } else {
-                fail(t.offset, "unknown keyword '" + std::string(t.text) + "' in VERTEXARRAY");
+                fail(t.offset, "unknown keyword '" + shown(t.text) + "' in VERTEXARRAY");
             }
         }
         // Normals no triangle fixed stay usable.
@@ -977,10 +997,10 @@ class Parser {
         if (it != textures_.end()) {
             tex = it->second;
         } else if (!options_.lenient) {
-            fail(old.offset, "unknown texture name '" + std::string(old.text) + "'");
+            fail(old.offset, "unknown texture name '" + shown(old.text) + "'");
         } else {
-            warn(old.offset, "unknown texture name '" + std::string(old.text) +
-                                 "', using Tachyon's default texture");
+            warn(old.offset,
+                 "unknown texture name '" + shown(old.text) + "', using Tachyon's default texture");
         }
         textures_[std::string(name.text)] = tex;
     }
@@ -989,14 +1009,14 @@ class Parser {
         const TachyonToken name = need("a file name after INCLUDE");
         fs::path path(std::string(name.text));
         if (path.is_relative() && !base_dir_.empty()) path = fs::path(base_dir_) / path;
-        const std::string shown = path.string();
+        const std::string file = path.string();
         std::error_code ec;
         const fs::path canonical = fs::weakly_canonical(path, ec);
-        const std::string key = ec ? shown : canonical.string();
+        const std::string key = ec ? file : canonical.string();
         for (const std::string& open : include_stack_) {
             if (open == key) {
                 fail(name.offset,
-                     "include cycle: '" + std::string(name.text) + "' is already being read");
+                     "include cycle: '" + shown(name.text) + "' is already being read");
             }
         }
         if (include_stack_.size() >= static_cast<std::size_t>(kMaxIncludeDepth)) {
@@ -1004,14 +1024,14 @@ class Parser {
         }
         std::string text;
         try {
-            text = read_file(shown, "");
+            text = read_file(file, "");
         } catch (const SceneError& e) {
-            fail(name.offset, "INCLUDE '" + std::string(name.text) + "': " + e.what());
+            fail(name.offset, "INCLUDE '" + shown(name.text) + "': " + e.what());
         }
         TachyonTokenizer* const outer = tz_;
         const std::string outer_dir = base_dir_;
         const std::size_t outer_size = text_size_;
-        TachyonTokenizer inner(text, shown);
+        TachyonTokenizer inner(text, file);
         tz_ = &inner;
         text_size_ = text.size();
         base_dir_ = path.parent_path().string();
@@ -1196,6 +1216,9 @@ class Parser {
         }
         cam.position = center_;
         cam.look_at = Vec3(glm::dvec3(center_) + v);
+        if (cam.look_at == cam.position) {
+            fail(view_at, "CAMERA CENTER is too large for single precision to look along VIEWDIR");
+        }
         cam.up = up_;
         if (!have_frustum_) {
             const double px = (double(scene_.width) / scene_.height) / aspect_ / zoom_;
