@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/scene_codec.h"
+
 namespace fastrt {
 namespace {
 
@@ -367,6 +369,9 @@ TEST(TachyonExamples, EverySupportedSceneParses) {
         if (r == nullptr) {
             try {
                 const Scene s = load_scene_file(entry.path().string());
+                // fastrt-mpi broadcasts the encoded scene: it must survive the codec.
+                const std::vector<std::uint8_t> bytes = encode_scene(s);
+                EXPECT_EQ(encode_scene(decode_scene(bytes)), bytes);
                 EXPECT_LT(s.materials.size(), 10000u);
                 ++parsed;
             } catch (const SceneError& e) {
