@@ -6,6 +6,7 @@
 
 #include "common/obj_mesh.h"
 #include "common/scene_loader.h"
+#include "common/tachyon_loader.h"
 
 namespace fastrt::fuzz {
 
@@ -14,6 +15,19 @@ int scene_json(const std::uint8_t* data, std::size_t size) {
     try {
         parse_scene_json(text, "fuzz.json", FASTRT_FUZZ_MESH_DIR);
     } catch (const SceneError&) {
+    }
+    return 0;
+}
+
+int scene_tachyon(const std::uint8_t* data, std::size_t size) {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    for (const bool lenient : {false, true}) {
+        SceneLoadOptions options;
+        options.lenient = lenient;
+        try {
+            parse_scene_tachyon(text, "fuzz.dat", FASTRT_FUZZ_MESH_DIR, options);
+        } catch (const SceneError&) {
+        }
     }
     return 0;
 }

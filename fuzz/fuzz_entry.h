@@ -12,6 +12,10 @@ namespace fastrt::fuzz {
 // parse_scene_json on the bytes; relative mesh files resolve against tests/scenes/good.
 int scene_json(const std::uint8_t* data, std::size_t size);
 
+// parse_scene_tachyon on the bytes, strict and then lenient; INCLUDE resolves against
+// tests/scenes/good.
+int scene_tachyon(const std::uint8_t* data, std::size_t size);
+
 // read_obj_mesh on the bytes, through an istream.
 int obj(const std::uint8_t* data, std::size_t size);
 
