@@ -308,6 +308,28 @@ TEST(TachyonLoader, LenientSkipsExactly) {
     EXPECT_NE(error_of(kHead + "SCALARVOL MIN 0 0 0\n"), "(no error)");
 }
 
+TEST(TachyonLoader, LenientCameraAndClipGroups) {
+    std::vector<std::string> warnings;
+    const Scene s = parse(
+        "CAMERA PROJECTION PERSPECTIVE_DOF FOCALLENGTH 2 APERTURE 0.1 ZOOM 1 ASPECTRATIO 1\n"
+        "  ANTIALIASING 0 RAYDEPTH 4 CENTER 0 0 0 VIEWDIR 0 0 1 UPDIR 0 1 0 END_CAMERA\n"
+        "START_CLIPGROUP NUMPLANES 1 0 0 1 0\nSPHERE CENTER 0 0 5 RAD 1 " +
+            kWhite + "END_CLIPGROUP\n",
+        true, &warnings);
+    EXPECT_EQ(warnings.size(), 2u);
+    EXPECT_EQ(s.camera.projection, Projection::Perspective);
+    EXPECT_EQ(s.spheres.size(), 1u);
+    EXPECT_NE(error_of(kHead + "CAMERA PROJECTION FISHEYE END_CAMERA END_SCENE"), "(no error)");
+}
+
+TEST(TachyonLoader, ExtensionIsCaseInsensitive) {
+    const fs::path file =
+        fs::temp_directory_path() / ("fastrt_tachyon_" + std::to_string(getpid()) + ".DAT");
+    std::ofstream(file) << kHead << "END_SCENE\n";
+    EXPECT_EQ(load_scene_file(file.string()).width, 200);
+    fs::remove(file);
+}
+
 // ---- Tachyon's own example scenes (package tachyon-doc) ----
 
 const fs::path kExamples = "/usr/share/doc/tachyon/examples/scenes";
