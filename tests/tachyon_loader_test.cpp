@@ -308,6 +308,16 @@ TEST(TachyonLoader, LenientSkipsExactly) {
     EXPECT_NE(error_of(kHead + "SCALARVOL MIN 0 0 0\n"), "(no error)");
 }
 
+TEST(TachyonLoader, LenientWarningsAreCapped) {
+    std::vector<std::string> warnings;
+    std::string body;
+    for (int i = 0; i < 100; ++i) body += "SPHERE CENTER 0 0 0 RAD 1 nosuch\n";
+    const Scene s = parse(body, true, &warnings);
+    EXPECT_EQ(s.spheres.size(), 100u);
+    ASSERT_EQ(warnings.size(), 21u);
+    EXPECT_EQ(warnings.back(), "t.dat: warning: 80 more warnings not shown");
+}
+
 TEST(TachyonLoader, LenientCameraAndClipGroups) {
     std::vector<std::string> warnings;
     const Scene s = parse(

@@ -32,6 +32,7 @@ constexpr long long kMaxImagePixels = 1LL << 28;
 constexpr int kMaxSamples = 1024;
 constexpr int kMaxTraceDepth = 64;
 constexpr int kMaxIncludeDepth = 64;
+constexpr long long kMaxWarnings = 20;
 constexpr double kPi = 3.14159265358979323846;
 
 // A Tachyon texture as written (before it becomes a Material).
@@ -169,6 +170,10 @@ class Parser {
             fail(tok.offset(), "unexpected end of file, expected END_SCENE");
         }
         finish();
+        if (warnings_ > kMaxWarnings && options_.warn) {
+            options_.warn(source + ": warning: " + std::to_string(warnings_ - kMaxWarnings) +
+                          " more warnings not shown");
+        }
     }
 
   private:
@@ -178,14 +183,17 @@ class Parser {
         throw SceneError(tz_->where(offset) + ": " + message);
     }
 
-    void warn(std::size_t offset, const std::string& message) const {
-        if (options_.warn) options_.warn(tz_->where(offset) + ": warning: " + message);
+    // At most kMaxWarnings lines (a VMD file can repeat one problem 100 000 times); the rest
+    // are counted and reported in one line at the end.
+    void warn(std::size_t offset, const std::string& message) {
+        if (++warnings_ > kMaxWarnings || !options_.warn) return;
+        options_.warn(tz_->where(offset) + ": warning: " + message);
     }
 
     // A keyword outside the subset whose grammar is known: an error, or with --lenient a
     // warning (the caller then skips exactly its tokens).
     void unsupported(std::size_t offset, std::string_view keyword, const std::string& why,
-                     const char* lenient_does = "skips it") const {
+                     const char* lenient_does = "skips it") {
         std::string upper(keyword);
         for (char& c : upper) {
             if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
@@ -198,7 +206,7 @@ class Parser {
     }
 
     // A degenerate object: an error, or with --lenient a warning and no object (returns false).
-    bool degenerate(std::size_t offset, const std::string& message) const {
+    bool degenerate(std::size_t offset, const std::string& message) {
         if (!options_.lenient) fail(offset, message);
         warn(offset, message + "; skipped");
         return false;
@@ -1246,7 +1254,8 @@ class Parser {
     std::unordered_map<std::uint64_t, std::size_t> batches_;
     std::uint32_t default_material_ = 0;
     std::size_t last_offset_ = 0;
-    bool skipping_ = false;  // reading an unsupported object's texture: no range checks
+    bool skipping_ = false;
+    long long warnings_ = 0;  // reading an unsupported object's texture: no range checks
 
     // CAMERA, defaults as Tachyon's.
     Vec3 center_{0.0f, 0.0f, 0.0f};
