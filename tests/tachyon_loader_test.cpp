@@ -125,6 +125,7 @@ TEST(TachyonLoader, TextureMapping) {
     const Material& g = s.materials[s.spheres[1].material];
     expect_vec(g.specular, Vec3(0.5f, 0.4f, 0.0f));  // metal: tinted by COLOR
     EXPECT_EQ(s.spheres[2].material, s.spheres[0].material);
+    EXPECT_EQ(m.name, "shiny");
 }
 
 TEST(TachyonLoader, TexturesAreCaseSensitiveKeywordsAreNot) {

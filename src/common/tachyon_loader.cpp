@@ -431,16 +431,25 @@ class Parser {
     // "TEXTURE body" or a texture name (case-sensitive).
     Texture texture_ref() {
         const TachyonToken t = need("TEXTURE or a texture name");
+        ref_name_ = {};
         if (keyword_is(t.text, "TEXTURE")) return texture_body(false);
         const auto it = textures_.find(std::string(t.text));
-        if (it != textures_.end()) return it->second;
+        if (it != textures_.end()) {
+            ref_name_ = it->first;  // map keys stay put
+            return it->second;
+        }
         if (!options_.lenient) fail(t.offset, "unknown texture name '" + shown(t.text) + "'");
         warn(t.offset,
              "unknown texture name '" + shown(t.text) + "', using Tachyon's default texture");
         return Texture{};
     }
 
-    std::uint32_t material_ref() { return intern(texture_ref(), false, {}); }
+    // The material of a texture reference; a named texture names the Material (the first name
+    // wins when several textures have the same value).
+    std::uint32_t material_ref() {
+        const Texture tex = texture_ref();
+        return intern(tex, false, ref_name_);
+    }
 
     // ---- meshes ----
 
@@ -1255,7 +1264,8 @@ class Parser {
     std::uint32_t default_material_ = 0;
     std::size_t last_offset_ = 0;
     bool skipping_ = false;
-    long long warnings_ = 0;  // reading an unsupported object's texture: no range checks
+    std::string_view ref_name_;  // the name texture_ref() last looked up, if any
+    long long warnings_ = 0;     // reading an unsupported object's texture: no range checks
 
     // CAMERA, defaults as Tachyon's.
     Vec3 center_{0.0f, 0.0f, 0.0f};
