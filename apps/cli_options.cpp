@@ -43,6 +43,8 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
     app.add_option("--adaptive-shadows", o.adaptive_shadows,
                    "4 corner shadow rays per area light before sampling it")
         ->check(CLI::IsMember({"on", "off"}));
+    app.add_flag("--hard-shadows", o.hard_shadows,
+                 "Area lights act as points at their centres: one shadow ray, no penumbra");
     app.add_option("--spp", o.spp, "Jittered samples per refined (or naive) pixel")
         ->check(CLI::Range(1, 1024));
     app.add_option("--shadow-samples", o.shadow_samples, "Random points per sampled area light")
@@ -74,6 +76,7 @@ RenderSettings effective_settings(const RenderSettings& scene_settings, const Cl
     if (!o.sampling.empty()) s.adaptive_aa = s.adaptive_shadows = (o.sampling == "adaptive");
     if (!o.adaptive_aa.empty()) s.adaptive_aa = (o.adaptive_aa == "on");
     if (!o.adaptive_shadows.empty()) s.adaptive_shadows = (o.adaptive_shadows == "on");
+    if (o.hard_shadows) s.hard_shadows = true;
     if (o.spp) s.aa_samples = *o.spp;
     if (o.shadow_samples) s.shadow_samples = *o.shadow_samples;
     if (o.shadow_probes) s.shadow_probes = *o.shadow_probes;

@@ -31,6 +31,7 @@ struct CliOptions {
     // Resumable rendering (design invariant 6).
     std::string checkpoint_path;       // append each finished tile here
     bool resume = false;               // render only the tiles the checkpoint lacks
+    bool hard_shadows = false;         // --hard-shadows: area lights act as points
     double preview_every_seconds = 0;  // rewrite <output>.preview.png this often (0: never)
 
     // Sampling overrides; unset means "as the scene says".

@@ -29,8 +29,8 @@ void print_plan(const PreparedRender& job, const RenderContext& context, int thr
                  "settings: aa %s (%d spp, threshold %g), shadows %s (%d samples), max depth %d, "
                  "seed %llu\n",
                  s.adaptive_aa ? "adaptive" : "jittered", s.aa_samples, s.aa_threshold,
-                 s.adaptive_shadows ? "adaptive" : "sampled", s.shadow_samples, s.max_depth,
-                 static_cast<unsigned long long>(s.seed));
+                 s.hard_shadows ? "hard" : (s.adaptive_shadows ? "adaptive" : "sampled"),
+                 s.shadow_samples, s.max_depth, static_cast<unsigned long long>(s.seed));
 }
 
 int run(const CliOptions& opt) {

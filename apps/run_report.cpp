@@ -15,6 +15,7 @@ nlohmann::ordered_json to_json(const RunReport& r) {
     j["wall_seconds"] = r.wall_seconds;
     j["settings"] = {{"adaptive_aa", r.settings.adaptive_aa},
                      {"adaptive_shadows", r.settings.adaptive_shadows},
+                     {"hard_shadows", r.settings.hard_shadows},
                      {"aa_samples", r.settings.aa_samples},
                      {"aa_threshold", r.settings.aa_threshold},
                      {"shadow_samples", r.settings.shadow_samples},
@@ -22,7 +23,8 @@ nlohmann::ordered_json to_json(const RunReport& r) {
                      {"seed", r.settings.seed}};
     j["rays"] = {{"camera", r.rays.camera},         {"corner", r.rays.corner},
                  {"refinement", r.rays.refinement}, {"shadow", r.rays.shadow},
-                 {"secondary", r.rays.secondary},   {"total", r.rays.total()}};
+                 {"secondary", r.rays.secondary},   {"ambient_occlusion", r.rays.ambient_occlusion},
+                 {"total", r.rays.total()}};
     j["shading_points"] = r.rays.shading_points;
     j["refined_pixels"] = r.rays.refined_pixels;
     j["rays_per_second"] = r.render_seconds > 0.0 ? double(r.rays.total()) / r.render_seconds : 0.0;

@@ -293,10 +293,10 @@ TEST_F(Checkpoint, CorruptHeaderIsRefused) {
               path_ + ": not a fastrt checkpoint (corrupt header)");
 
     bytes = good;
-    bytes[8] = 2;  // format version
+    bytes[8] = 1;  // format version (1: before RayStats::ambient_occlusion)
     write_file(path_, bytes);
     EXPECT_EQ(error_of([&] { read_checkpoint(path_); }),
-              path_ + ": checkpoint format version 2, this build reads version 1");
+              path_ + ": checkpoint format version 1, this build reads version 2");
 
     bytes = good;
     bytes.resize(8 + 4 + 8 + 4 + 4 + 4 + 1);  // header cut inside the build id

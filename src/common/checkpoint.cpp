@@ -23,7 +23,7 @@ constexpr std::size_t kHeaderFixedBytes = 8 + 4 + 8 + 4 + 4 + 4;
 // A build id is a version string or commit hash; anything longer is a corrupt header.
 constexpr std::uint32_t kMaxBuildIdBytes = 4096;
 // Magic, tile, stats, pixel count.
-constexpr std::size_t kRecordFixedBytes = 4 + 4 * 4 + 7 * 8 + 8;
+constexpr std::size_t kRecordFixedBytes = 4 + 4 * 4 + 8 * 8 + 8;
 constexpr std::size_t kBytesPerPixel = 3 * 4 + 1;  // RGB float32 + refined mask byte
 
 [[noreturn]] void fail_errno(const std::string& path, const std::string& what) {
@@ -63,6 +63,7 @@ void write_stats(ByteWriter& w, const RayStats& s) {
     w.u64(s.refinement);
     w.u64(s.shadow);
     w.u64(s.secondary);
+    w.u64(s.ambient_occlusion);
     w.u64(s.shading_points);
     w.u64(s.refined_pixels);
 }
@@ -74,6 +75,7 @@ RayStats read_stats(ByteReader& r) {
     s.refinement = r.u64();
     s.shadow = r.u64();
     s.secondary = r.u64();
+    s.ambient_occlusion = r.u64();
     s.shading_points = r.u64();
     s.refined_pixels = r.u64();
     return s;

@@ -15,8 +15,10 @@ constexpr float kMinPathWeight = 1.0f / 1024.0f;
 // A shadow ray stops just short of the light point so the light's own surface never blocks.
 constexpr float kShadowRayShortening = 1.0f - 1e-4f;
 
-// Blinn-Phong response to unit light direction `l` (without the light's colour).
-Vec3 blinn_phong(const Material& mat, Vec3 n, Vec3 to_viewer, Vec3 l) {
+// Blinn-Phong response to unit light direction `l` (without the light's colour). Tachyon's
+// default highlight is the same half-vector form (docs/tachyon-shading.md).
+template <typename S>
+Vec3 blinn_phong(const S& mat, Vec3 n, Vec3 to_viewer, Vec3 l) {
     const float cos_l = glm::dot(n, l);
     if (cos_l <= 0.0f) return Vec3(0.0f);
     Vec3 f = mat.diffuse * cos_l;
@@ -29,6 +31,33 @@ Vec3 blinn_phong(const Material& mat, Vec3 n, Vec3 to_viewer, Vec3 l) {
         }
     }
     return f;
+}
+
+// light.color * w * f, written so that w == 1 (no attenuation, no cone) gives today's bits.
+Vec3 scaled(Vec3 color, float w, Vec3 f) {
+    return w == 1.0f ? color * f : (color * w) * f;
+}
+
+// OpenGL/Tachyon fog factor for depth z (1 = no fog); z = infinity (a miss) gives 0.
+float fog_factor(const Fog& fog, float z) {
+    if (!std::isfinite(z)) return 0.0f;
+    float f = 1.0f;
+    switch (fog.mode) {
+        case FogMode::None:
+            return 1.0f;
+        case FogMode::Linear:
+            f = (fog.end - z) / (fog.end - fog.start);
+            break;
+        case FogMode::Exp:
+            f = std::exp(-fog.density * (z - fog.start));
+            break;
+        case FogMode::Exp2: {
+            const float v = fog.density * (z - fog.start);
+            f = std::exp(-v * v);
+            break;
+        }
+    }
+    return glm::clamp(f, 0.0f, 1.0f);
 }
 
 // Unpolarised Fresnel reflectance of a dielectric boundary; 1 under total internal reflection.
@@ -53,20 +82,51 @@ std::uint64_t child_vertex(std::uint64_t vertex, std::uint64_t branch) {
 
 Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& plan,
                        const RenderSettings& settings)
-    : scene_(scene), accel_(accel), plan_(plan), settings_(settings) {}
+    : scene_(scene), accel_(accel), plan_(plan), settings_(settings) {
+    const Vec3 view = scene.camera.look_at - scene.camera.position;
+    const float len = glm::length(view);
+    view_dir_ = len > 0.0f ? view / len : Vec3(0.0f, 0.0f, 1.0f);
+}
 
 Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats) const {
     return trace(ray, 0, 1.0f, 0, key, stats);
+}
+
+Vec3 Integrator::background(const Ray& ray) const {
+    const BackgroundGradient& g = scene_.background_gradient;
+    if (g.mode == BackgroundMode::Solid) return scene_.background;
+    // SkySphere: by direction. SkyOrthoPlane: by the ray's origin (the point on the image
+    // plane for primary rays; the spawn point for secondary ones), as Tachyon's
+    // sky_plane_background_texture does.
+    const float v = glm::dot(g.mode == BackgroundMode::SkySphere ? ray.dir : ray.origin, g.up);
+    const float range = g.top_value - g.bottom_value;
+    float s = range != 0.0f ? (v - g.bottom_value) / range : (v >= g.top_value ? 1.0f : 0.0f);
+    s = glm::clamp(s, 0.0f, 1.0f);
+    return s * g.top_color + (1.0f - s) * g.bottom_color;
+}
+
+Vec3 Integrator::apply_fog(Vec3 color, const Ray& ray, float t) const {
+    const Fog& fog = scene_.fog;
+    const float z = fog.planar && std::isfinite(t) ? t * glm::dot(ray.dir, view_dir_) : t;
+    const float f = fog_factor(fog, z);
+    return f * color + (1.0f - f) * fog.color;
 }
 
 Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
                        const PathKey& key, RayStats& stats) const {
     Hit hit;
     if (!accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit)) {
-        return scene_.background;
+        // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
+        // mode leaves it clear).
+        if (depth == 0 && plan_.fog && !scene_.fog.planar) {
+            return apply_fog(background(ray), ray, hit.t);
+        }
+        return background(ray);
     }
     ++stats.shading_points;
     const Material& mat = scene_.materials[hit.material];
+    // Fog acts on the colour returned along the primary ray only, by its hit distance.
+    auto finish = [&](Vec3 c) { return depth == 0 && plan_.fog ? apply_fog(c, ray, hit.t) : c; };
 
     // Both sides of every surface shade alike: orient the frame towards the viewer.
     const bool front = glm::dot(hit.geometric_normal, ray.dir) < 0.0f;
@@ -78,10 +138,22 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
 
     Vec3 color(0.0f);
     if (mat.transmit < 1.0f) {
-        const Vec3 local = scene_.ambient * mat.ambient + direct_light(sp, mat, vertex, key, stats);
-        color += (1.0f - mat.transmit) * local;
+        // The vertex colour multiplies the diffuse and ambient reflectances (x 1 is exact).
+        const Surface surf{mat.diffuse * hit.color, mat.specular, mat.shininess};
+        Vec3 ambient = scene_.ambient * (mat.ambient * hit.color);
+        Vec3 direct = direct_light(sp, surf, vertex, key, stats);
+        if (plan_.ambient_occlusion) {
+            // Tachyon's shade_ambient_occlusion: the occlusion light is added to the diffuse
+            // lighting (so it is reflected by the diffuse colour) and direct light is rescaled.
+            const AmbientOcclusion& ao = scene_.ambient_occlusion;
+            direct *= ao.rescale_direct;
+            ambient += ao.color * surf.diffuse * ambient_visibility(sp, vertex, key, stats);
+        }
+        color += (1.0f - mat.transmit) * (ambient + direct);
     }
-    if (depth >= plan_.max_depth || (mat.reflect <= 0.0f && mat.transmit <= 0.0f)) return color;
+    if (depth >= plan_.max_depth || (mat.reflect <= 0.0f && mat.transmit <= 0.0f)) {
+        return finish(color);
+    }
 
     // Fresnel split for dielectrics; front faces enter the medium.
     float fresnel = 0.0f;
@@ -105,7 +177,31 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         ++stats.secondary;
         color += kt * trace(r, depth + 1, path_weight * kt, child_vertex(vertex, 1), key, stats);
     }
-    return color;
+    return finish(color);
+}
+
+float Integrator::ambient_visibility(const SurfacePoint& sp, std::uint64_t vertex,
+                                     const PathKey& key, RayStats& stats) const {
+    const AmbientOcclusion& ao = scene_.ambient_occlusion;
+    const int n = ao.samples;
+    // Same vertex bits as the light samples, but axes 2 and 3 (light samples use 0 and 1),
+    // so no AO number ever equals a light-sample number of the same path.
+    const std::uint64_t vertex_bits = mix64(vertex) & ~0xffffffffffffull;
+    int open = 0;
+    for (int k = 0; k < n; ++k) {
+        const std::uint64_t d =
+            vertex_bits ^ make_dimension(0, 0, static_cast<std::uint32_t>(k), 2);
+        const float u1 = random_float(settings_.seed, key, d);
+        const float u2 = random_float(settings_.seed, key, d + 1);
+        const Vec3 dir = cosine_hemisphere(sp.normal, stratified_sample(k, n, u1, u2));
+        // A direction below the geometric surface (possible with interpolated normals) is
+        // blocked by the surface itself.
+        if (glm::dot(dir, sp.geometric_normal) <= 0.0f) continue;
+        const Ray ray{offset_ray_origin(sp.position, sp.geometric_normal), dir};
+        ++stats.ambient_occlusion;
+        if (!accel_.occluded(ray, ao.max_distance)) ++open;
+    }
+    return static_cast<float>(open) / static_cast<float>(n);
 }
 
 bool Integrator::visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const {
@@ -121,13 +217,13 @@ bool Integrator::visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) c
     return !accel_.occluded(ray, dist * kShadowRayShortening);
 }
 
-Vec3 Integrator::direct_light(const SurfacePoint& sp, const Material& mat, std::uint64_t vertex,
+Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
                               const PathKey& key, RayStats& stats) const {
     Vec3 sum(0.0f);
     for (std::uint32_t i = 0; i < scene_.lights.size(); ++i) {
         const Light& light = scene_.lights[i];
-        if (is_area_light(light)) {
-            sum += area_light(light, i, sp, mat, vertex, key, stats);
+        if (is_area_light(light) && !settings_.hard_shadows) {
+            sum += area_light(light, i, sp, surf, vertex, key, stats);
             continue;
         }
         if (light.type == LightType::Directional) {
@@ -136,24 +232,32 @@ Vec3 Integrator::direct_light(const SurfacePoint& sp, const Material& mat, std::
             const Ray ray{offset_ray_origin(sp.position, sp.geometric_normal), l};
             ++stats.shadow;
             if (accel_.occluded(ray, std::numeric_limits<float>::infinity())) continue;
-            sum += light.color * blinn_phong(mat, sp.normal, sp.to_viewer, l);
+            sum += light.color * blinn_phong(surf, sp.normal, sp.to_viewer, l);
             continue;
         }
-        // Point light (or a sphere light of radius 0).
-        const Vec3 to_light = light.position - sp.position;
+        // Point light, a sphere light of radius 0, or (hard_shadows) an area light acting as
+        // a point at its centre.
+        const Vec3 center = light_center(light);
+        const Vec3 to_light = center - sp.position;
         const float dist = glm::length(to_light);
         if (!(dist > 0.0f)) continue;
         const Vec3 l = to_light / dist;
         if (glm::dot(sp.normal, l) <= 0.0f) continue;
-        if (!visible(sp, light.position, stats)) continue;
-        sum += light.color * blinn_phong(mat, sp.normal, sp.to_viewer, l);
+        const float w = spot_factor(light, sp.position) * light_attenuation(light, dist);
+        if (!(w > 0.0f)) continue;  // outside the cone: no shadow ray
+        if (!visible(sp, center, stats)) continue;
+        sum += scaled(light.color, w, blinn_phong(surf, sp.normal, sp.to_viewer, l));
     }
     return sum;
 }
 
 Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,
-                            const Material& mat, std::uint64_t vertex, const PathKey& key,
+                            const Surface& surf, std::uint64_t vertex, const PathKey& key,
                             RayStats& stats) const {
+    // A spotlight's cone is judged from the light's centre: one factor for the whole light.
+    const float spot = spot_factor(light, sp.position);
+    if (!(spot > 0.0f)) return Vec3(0.0f);
+    const bool attenuated = has_attenuation(light);
     const int n = settings_.shadow_samples;
     const std::uint64_t vertex_bits = mix64(vertex) & ~0xffffffffffffull;
     auto sample_point = [&](int k) {
@@ -162,10 +266,13 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
         const float u2 = random_float(settings_.seed, key, d + 1);
         return sample_light_point(light, sp.position, stratified_sample(k, n, u1, u2));
     };
+    // Attenuation is by the distance to each sample point.
     auto response = [&](Vec3 q) {
         const Vec3 d = q - sp.position;
         const float len = glm::length(d);
-        return len > 0.0f ? blinn_phong(mat, sp.normal, sp.to_viewer, d / len) : Vec3(0.0f);
+        if (!(len > 0.0f)) return Vec3(0.0f);
+        const Vec3 f = blinn_phong(surf, sp.normal, sp.to_viewer, d / len);
+        return attenuated ? light_attenuation(light, len) * f : f;
     };
 
     if (plan_.adaptive_shadows) {
@@ -194,7 +301,7 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
                 sum += response(
                     sample_light_point(light, sp.position, stratified_sample(k, n, 0.5f, 0.5f)));
             }
-            return light.color * sum / static_cast<float>(n);
+            return spot * (light.color * sum / static_cast<float>(n));
         }
         // Mixed: the corner rays only decided that sampling is needed; they are not counted.
     }
@@ -205,7 +312,7 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
         if (f == Vec3(0.0f)) continue;  // behind the surface: no ray needed
         if (visible(sp, q, stats)) sum += f;
     }
-    return light.color * sum / static_cast<float>(n);
+    return spot * (light.color * sum / static_cast<float>(n));
 }
 
 }  // namespace fastrt

@@ -1,6 +1,8 @@
 // Whitted-style radiance: direct light from every light with shadow rays (adaptive or sampled
-// soft shadows for area lights), mirror reflection and Fresnel-weighted refraction up to the
-// plan's depth, plus an ambient term. Pure: no threads, no global state.
+// soft shadows for area lights, or one ray to the centre with hard_shadows), with attenuation
+// and spotlight cones, mirror reflection and Fresnel-weighted refraction up to the plan's
+// depth, plus an ambient term (optionally with ambient occlusion), a background gradient for
+// rays that miss, and depth fog on the primary ray. Pure: no threads, no global state.
 #pragma once
 
 #include <cstdint>
@@ -31,19 +33,32 @@ class Integrator {
         Vec3 to_viewer;
     };
 
+    // The reflectances at one hit: the material's, times the hit's vertex colour.
+    struct Surface {
+        Vec3 diffuse;
+        Vec3 specular;
+        float shininess;
+    };
+
     Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
                const PathKey& key, RayStats& stats) const;
-    Vec3 direct_light(const SurfacePoint& sp, const Material& mat, std::uint64_t vertex,
+    Vec3 direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
                       const PathKey& key, RayStats& stats) const;
     Vec3 area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,
-                    const Material& mat, std::uint64_t vertex, const PathKey& key,
+                    const Surface& surf, std::uint64_t vertex, const PathKey& key,
                     RayStats& stats) const;
     bool visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const;
+    // Fraction of the cosine-weighted hemisphere around the shading normal that is open.
+    float ambient_visibility(const SurfacePoint& sp, std::uint64_t vertex, const PathKey& key,
+                             RayStats& stats) const;
+    Vec3 background(const Ray& ray) const;
+    Vec3 apply_fog(Vec3 color, const Ray& ray, float t) const;
 
     const Scene& scene_;
     const Accel& accel_;
     const ScenePlan& plan_;
     RenderSettings settings_;
+    Vec3 view_dir_;  // unit camera view direction (planar fog depth)
 };
 
 }  // namespace fastrt

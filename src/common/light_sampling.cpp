@@ -4,9 +4,7 @@
 #include <initializer_list>
 
 namespace fastrt {
-namespace {
 
-// Unit vectors u, v with (u, v, w) orthonormal; robust for any unit w (Duff et al. 2017).
 void orthonormal_basis(Vec3 w, Vec3& u, Vec3& v) {
     const float sign = std::copysign(1.0f, w.z);
     const float a = -1.0f / (sign + w.z);
@@ -15,6 +13,8 @@ void orthonormal_basis(Vec3 w, Vec3& u, Vec3& v) {
     v = Vec3(b, sign + w.y * w.y * a, -w.y);
 }
 
+namespace {
+
 // Direction from p to the sphere light's centre, or an arbitrary axis when p is the centre.
 Vec3 facing_axis(const Light& light, Vec3 p) {
     const Vec3 d = light.position - p;
@@ -22,7 +22,8 @@ Vec3 facing_axis(const Light& light, Vec3 p) {
     return len > 0.0f ? d / len : Vec3(0.0f, 0.0f, 1.0f);
 }
 
-// Maps [0,1)^2 onto the unit disk keeping neighbouring strata neighbours (Shirley-Chiu).
+}  // namespace
+
 Vec2 concentric_disk(Vec2 u) {
     const Vec2 o = 2.0f * u - Vec2(1.0f);
     if (o.x == 0.0f && o.y == 0.0f) return Vec2(0.0f);
@@ -37,7 +38,43 @@ Vec2 concentric_disk(Vec2 u) {
     return r * Vec2(std::cos(theta), std::sin(theta));
 }
 
-}  // namespace
+Vec3 cosine_hemisphere(Vec3 n, Vec2 u) {
+    const Vec2 d = concentric_disk(u);
+    const float z = std::sqrt(glm::max(0.0f, 1.0f - d.x * d.x - d.y * d.y));
+    Vec3 a, b;
+    orthonormal_basis(n, a, b);
+    return glm::normalize(d.x * a + d.y * b + z * n);
+}
+
+Vec3 light_center(const Light& light) {
+    return light.type == LightType::Rect ? light.corner + 0.5f * (light.edge_u + light.edge_v)
+                                         : light.position;
+}
+
+bool has_attenuation(const Light& light) {
+    return light.type != LightType::Directional && light.attenuation != Vec3(1.0f, 0.0f, 0.0f);
+}
+
+float light_attenuation(const Light& light, float d) {
+    if (!has_attenuation(light)) return 1.0f;
+    const Vec3& k = light.attenuation;
+    const float denom = k.x + (k.y + k.z * d) * d;
+    return denom > 0.0f ? 1.0f / denom : 0.0f;
+}
+
+float spot_factor(const Light& light, Vec3 p) {
+    if (!light.is_spot() || light.type == LightType::Directional) return 1.0f;
+    const Vec3 from_light = p - light.position;
+    const float len = glm::length(from_light);
+    if (!(len > 0.0f)) return 1.0f;
+    const float cos_angle =
+        glm::clamp(glm::dot(glm::normalize(light.direction), from_light / len), -1.0f, 1.0f);
+    const float angle = glm::degrees(std::acos(cos_angle));
+    if (angle <= light.spot_falloff_start_deg) return 1.0f;
+    if (angle >= light.spot_falloff_end_deg) return 0.0f;
+    return 1.0f - (angle - light.spot_falloff_start_deg) /
+                      (light.spot_falloff_end_deg - light.spot_falloff_start_deg);
+}
 
 std::array<Vec3, 4> light_corners(const Light& light, Vec3 p) {
     if (light.type == LightType::Rect) {

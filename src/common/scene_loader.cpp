@@ -124,8 +124,8 @@ Camera read_camera(const JsonCursor& c) {
 }
 
 RenderSettings read_sampling(const JsonCursor& c) {
-    c.check_keys({"mode", "adaptive_aa", "adaptive_shadows", "aa_samples", "aa_threshold",
-                  "shadow_samples", "shadow_probes", "max_depth", "seed"});
+    c.check_keys({"mode", "adaptive_aa", "adaptive_shadows", "hard_shadows", "aa_samples",
+                  "aa_threshold", "shadow_samples", "shadow_probes", "max_depth", "seed"});
     RenderSettings s;
     if (auto m = c.find("mode")) {
         s.adaptive_aa = s.adaptive_shadows =
@@ -133,6 +133,7 @@ RenderSettings read_sampling(const JsonCursor& c) {
     }
     if (auto a = c.find("adaptive_aa")) s.adaptive_aa = a->boolean();
     if (auto a = c.find("adaptive_shadows")) s.adaptive_shadows = a->boolean();
+    if (auto h = c.find("hard_shadows")) s.hard_shadows = h->boolean();
     if (auto n = c.find("aa_samples")) s.aa_samples = read_int(*n, 1, kMaxSamples);
     if (auto t = c.find("aa_threshold")) s.aa_threshold = read_float(*t, Bounds::at_least(0));
     if (auto n = c.find("shadow_samples")) s.shadow_samples = read_int(*n, 1, kMaxSamples);
@@ -197,6 +198,30 @@ std::uint32_t read_material_ref(const JsonCursor& object, const std::vector<Mate
 
 // ---- lights ----
 
+// "attenuation": [constant, linear, quadratic], each >= 0 and not all 0.
+Vec3 read_attenuation(const JsonCursor& c) {
+    const Vec3 k = c.vec3(Bounds::at_least(0));
+    if (k == Vec3(0.0f)) c.fail("must not be all zero (the light would be infinite)");
+    return k;
+}
+
+// "spot": {"falloff_start": deg, "falloff_end": deg}, aimed along the light's "direction".
+void read_spot(const JsonCursor& light_cursor, const JsonCursor& c, Light& light) {
+    c.expect_object();
+    c.check_keys({"falloff_start", "falloff_end"});
+    const JsonCursor end = c.require("falloff_end");
+    light.spot_falloff_end_deg = read_float(end, Bounds::closed(0, 180));
+    light.spot_falloff_start_deg = light.spot_falloff_end_deg;
+    if (auto start = c.find("falloff_start")) {
+        light.spot_falloff_start_deg = read_float(*start, Bounds::closed(0, 180));
+        if (light.spot_falloff_start_deg > light.spot_falloff_end_deg) {
+            start->fail("must be <= falloff_end (" + format_number(light.spot_falloff_end_deg) +
+                        "), got " + format_number(light.spot_falloff_start_deg));
+        }
+    }
+    light.direction = read_direction(light_cursor.require("direction"));
+}
+
 Light read_light(const JsonCursor& c) {
     c.expect_object();
     static const std::vector<std::string> kTypes = {"point", "directional", "rect", "sphere"};
@@ -205,7 +230,8 @@ Light read_light(const JsonCursor& c) {
     light.type = type;
     switch (type) {
         case LightType::Point:
-            c.check_keys({"type", "position", "color", "intensity"});
+            c.check_keys(
+                {"type", "position", "color", "intensity", "attenuation", "spot", "direction"});
             light.position = c.require("position").vec3();
             break;
         case LightType::Directional:
@@ -213,7 +239,8 @@ Light read_light(const JsonCursor& c) {
             light.direction = read_direction(c.require("direction"));
             break;
         case LightType::Rect: {
-            c.check_keys({"type", "corner", "edge_u", "edge_v", "color", "intensity"});
+            c.check_keys(
+                {"type", "corner", "edge_u", "edge_v", "color", "intensity", "attenuation"});
             light.corner = c.require("corner").vec3();
             light.edge_u = read_nonzero_vec3(c.require("edge_u"));
             const JsonCursor edge_v = c.require("edge_v");
@@ -222,14 +249,76 @@ Light read_light(const JsonCursor& c) {
             break;
         }
         case LightType::Sphere:
-            c.check_keys({"type", "center", "radius", "color", "intensity"});
+            c.check_keys({"type", "center", "radius", "color", "intensity", "attenuation", "spot",
+                          "direction"});
             light.position = c.require("center").vec3();
             light.radius = read_float(c.require("radius"), Bounds::at_least(0));
             break;
     }
     if (auto col = c.find("color")) light.color = read_color_or_grey(*col);
     if (auto i = c.find("intensity")) light.color *= read_float(*i, Bounds::at_least(0));
+    if (auto a = c.find("attenuation")) light.attenuation = read_attenuation(*a);
+    if (type == LightType::Point || type == LightType::Sphere) {
+        if (auto spot = c.find("spot")) {
+            read_spot(c, *spot, light);
+        } else if (auto d = c.find("direction")) {
+            d->fail("only a spotlight has a direction; add \"spot\"");
+        }
+    }
     return light;
+}
+
+// ---- fog, background gradient, ambient occlusion ----
+
+Fog read_fog(const JsonCursor& c) {
+    c.expect_object();
+    c.check_keys({"mode", "planar", "start", "end", "density", "color"});
+    Fog fog;
+    fog.mode = static_cast<FogMode>(
+        read_enum(c.require("mode"), "fog mode", {"none", "linear", "exp", "exp2"}));
+    if (auto p = c.find("planar")) fog.planar = p->boolean();
+    if (auto s = c.find("start")) fog.start = read_float(*s, Bounds::at_least(0));
+    if (auto e = c.find("end")) fog.end = read_float(*e, Bounds::at_least(0));
+    if (auto d = c.find("density")) fog.density = read_float(*d, Bounds::at_least(0));
+    if (auto col = c.find("color")) fog.color = read_color(*col);
+    if (fog.mode == FogMode::Linear && !(fog.end > fog.start)) {
+        const auto e = c.find("end");
+        (e ? *e : c)
+            .fail("linear fog needs end > start (" + format_number(fog.start) + "), got " +
+                  format_number(fog.end));
+    }
+    return fog;
+}
+
+BackgroundGradient read_background_gradient(const JsonCursor& c) {
+    c.expect_object();
+    c.check_keys({"mode", "up", "top_value", "bottom_value", "top_color", "bottom_color"});
+    BackgroundGradient g;
+    g.mode = static_cast<BackgroundMode>(
+        read_enum(c.require("mode"), "background mode", {"solid", "sky_sphere", "sky_plane"}));
+    if (auto u = c.find("up")) g.up = read_direction(*u);
+    if (auto t = c.find("top_value")) g.top_value = read_float(*t);
+    if (auto b = c.find("bottom_value")) g.bottom_value = read_float(*b);
+    if (auto t = c.find("top_color")) g.top_color = read_color(*t);
+    if (auto b = c.find("bottom_color")) g.bottom_color = read_color(*b);
+    if (g.top_value == g.bottom_value) {
+        const auto t = c.find("top_value");
+        (t ? *t : c).fail("must differ from bottom_value, both are " + format_number(g.top_value));
+    }
+    return g;
+}
+
+AmbientOcclusion read_ambient_occlusion(const JsonCursor& c) {
+    c.expect_object();
+    c.check_keys({"samples", "color", "rescale_direct", "max_distance"});
+    AmbientOcclusion ao;
+    ao.samples = read_int(c.require("samples"), 0, kMaxSamples);
+    if (auto col = c.find("color")) ao.color = read_color_or_grey(*col);
+    if (auto r = c.find("rescale_direct")) ao.rescale_direct = read_float(*r, Bounds::at_least(0));
+    if (auto m = c.find("max_distance")) {
+        ao.max_distance = read_float(*m, Bounds::greater_than(0));
+    }
+    return ao;
 }
 
 // ---- transforms ----
@@ -450,14 +539,21 @@ void read_object(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
 
 Scene read_scene(const JsonCursor& root, const std::string& base_dir) {
     root.expect_object();
-    root.check_keys({"image", "camera", "background", "ambient", "sampling", "materials", "lights",
-                     "objects", "comment"});
+    root.check_keys({"image", "camera", "background", "background_gradient", "ambient", "fog",
+                     "ambient_occlusion", "sampling", "materials", "lights", "objects", "comment"});
     Scene scene;
     if (auto c = root.find("comment")) c->string();
     if (auto c = root.find("image")) read_image(*c, scene);
     if (auto c = root.find("camera")) scene.camera = read_camera(*c);
     if (auto c = root.find("background")) scene.background = read_color(*c);
     if (auto c = root.find("ambient")) scene.ambient = read_color(*c);
+    if (auto c = root.find("background_gradient")) {
+        scene.background_gradient = read_background_gradient(*c);
+    }
+    if (auto c = root.find("fog")) scene.fog = read_fog(*c);
+    if (auto c = root.find("ambient_occlusion")) {
+        scene.ambient_occlusion = read_ambient_occlusion(*c);
+    }
     if (auto c = root.find("sampling")) scene.settings = read_sampling(*c);
     scene.materials = read_materials(root.find("materials"));
     if (auto c = root.find("lights")) {

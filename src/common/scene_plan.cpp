@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "common/light_sampling.h"
+
 namespace fastrt {
 
 bool is_area_light(const Light& light) {
@@ -18,7 +20,18 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
             ++plan.point_lights;
         }
     }
-    plan.soft_shadows = plan.area_lights > 0;
+    plan.hard_shadows = settings.hard_shadows;
+    plan.soft_shadows = plan.area_lights > 0 && !settings.hard_shadows;
+    for (const Light& light : scene.lights) {
+        if (light.is_spot() && light.type != LightType::Directional &&
+            light.type != LightType::Rect)
+            ++plan.spot_lights;
+        if (has_attenuation(light)) ++plan.attenuated_lights;
+    }
+    plan.ambient_occlusion = scene.ambient_occlusion.enabled();
+    plan.ao_samples = plan.ambient_occlusion ? scene.ambient_occlusion.samples : 0;
+    plan.fog = scene.fog.mode != FogMode::None;
+    plan.background = scene.background_gradient.mode;
 
     // Only materials that some object uses can spawn secondary rays.
     std::vector<bool> used(scene.materials.size(), false);
@@ -52,8 +65,26 @@ std::string ScenePlan::describe() const {
                                        " probe rays, sampled when mixed)"
                                  : std::string("sampled at every shading point"))
             << "\n";
+    } else if (hard_shadows && area_lights > 0) {
+        out << "plan: soft shadows: off (hard_shadows: " << area_lights
+            << " area light(s) act as points at their centres, 1 shadow ray each)\n";
     } else {
         out << "plan: soft shadows: off (no area lights)\n";
+    }
+    if (spot_lights > 0) out << "plan: spotlights: " << spot_lights << "\n";
+    if (attenuated_lights > 0) {
+        out << "plan: distance attenuation: " << attenuated_lights << " light(s)\n";
+    }
+    if (ambient_occlusion) {
+        out << "plan: ambient occlusion: " << ao_samples << " rays per shading point\n";
+    } else {
+        out << "plan: ambient occlusion: off\n";
+    }
+    if (fog) out << "plan: fog: on the primary ray\n";
+    if (background == BackgroundMode::SkySphere) {
+        out << "plan: background: sky-sphere gradient (by ray direction)\n";
+    } else if (background == BackgroundMode::SkyOrthoPlane) {
+        out << "plan: background: sky-plane gradient (by ray origin)\n";
     }
     if (secondary_rays) {
         out << "plan: secondary rays: on, max depth " << max_depth << "\n";

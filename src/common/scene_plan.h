@@ -18,8 +18,15 @@ struct ScenePlan {
     bool embree = false;          // spheres or meshes present: an Embree scene is built
     int analytic_planes = 0;      // infinite planes, intersected outside Embree
     bool adaptive_aa = false;
-    bool adaptive_shadows = false;  // only meaningful when soft_shadows
-    int shadow_probes = 5;          // probe rays of the adaptive shadow test
+    bool adaptive_shadows = false;   // only meaningful when soft_shadows
+    int shadow_probes = 5;           // probe rays of the adaptive shadow test
+    bool hard_shadows = false;       // area lights act as points at their centres
+    int spot_lights = 0;             // point/sphere lights with a cone
+    int attenuated_lights = 0;       // positional lights with attenuation other than (1, 0, 0)
+    bool ambient_occlusion = false;  // AO rays are traced at every shading point
+    int ao_samples = 0;
+    bool fog = false;  // fog on the primary ray
+    BackgroundMode background = BackgroundMode::Solid;
 
     // One line per decision, for --verbose.
     std::string describe() const;
