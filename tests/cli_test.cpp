@@ -81,6 +81,23 @@ TEST_F(Cli, ThreadCountAndTileRowsDoNotChangeTheBits) {
     EXPECT_EQ(std::memcmp(ia.pixels.data(), ic.pixels.data(), ia.pixels.size() * sizeof(Vec3)), 0);
 }
 
+TEST_F(Cli, HardShadowsFlagReachesSettingsStatsAndVerbose) {
+    const std::string stats = path("h.json");
+    const CliResult r = run_fastrt("--width 24 --height 18 --threads 1 -v --hard-shadows --stats " +
+                                   stats + " -o " + path("h.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("shadows hard"), std::string::npos) << r.output;
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_TRUE(j["settings"]["hard_shadows"].get<bool>());
+    EXPECT_EQ(j["rays"]["ambient_occlusion"].get<long>(), 0);
+    const long sum = j["rays"]["camera"].get<long>() + j["rays"]["corner"].get<long>() +
+                     j["rays"]["refinement"].get<long>() + j["rays"]["shadow"].get<long>() +
+                     j["rays"]["secondary"].get<long>() +
+                     j["rays"]["ambient_occlusion"].get<long>();
+    EXPECT_EQ(j["rays"]["total"].get<long>(), sum);
+}
+
 TEST_F(Cli, StatsReportRaysByKindAndNaiveCountsMatch) {
     const std::string stats = path("s.json");
     const CliResult r = run_fastrt(
