@@ -119,7 +119,7 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
         // mode leaves it clear).
         if (depth == 0 && plan_.fog && !scene_.fog.planar) {
-            return apply_fog(background(ray), ray, hit.t);
+            return apply_fog(background(ray), ray, std::numeric_limits<float>::infinity());
         }
         return background(ray);
     }

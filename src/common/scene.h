@@ -34,7 +34,9 @@ struct Camera {
 // Blinn-Phong plus Whitted-style mirror and dielectric terms. Colours are linear RGB.
 // Final colour = (1 - transmit) * local + kr * reflected + kt * refracted, where
 // kr = reflect + transmit * F and kt = transmit * (1 - F), F the Fresnel reflectance.
-// The ambient term is `scene.ambient * ambient` (or ambient occlusion times it, when on).
+// The ambient term is `scene.ambient * ambient`; with ambient occlusion on it gains
+// `ao.color * diffuse * (open fraction)`, as Tachyon adds AO light to its diffuse lighting
+// (docs/tachyon-shading.md).
 struct Material {
     std::string name;
     Vec3 diffuse{0.8f, 0.8f, 0.8f};
@@ -54,7 +56,8 @@ enum class LightType : std::uint8_t { Point, Directional, Rect, Sphere };
 //   Rect:        corner, edge_u, edge_v (a parallelogram corner + s*edge_u + t*edge_v)
 //   Sphere:      position (centre), radius
 // `color` is the light's intensity in linear RGB, divided by the OpenGL/Tachyon attenuation
-// c + l*d + q*d^2 at distance d (default 1, 0, 0: no falloff; ignored for directional lights).
+// c + l*d + q*d^2 at distance d (default 1, 0, 0: no falloff; ignored for directional lights);
+// d is measured to the light's position, or to each sample point of a sampled area light.
 // A point or sphere light with spot_falloff_end_deg < 180 is a spotlight aimed along
 // `direction`: full intensity within spot_falloff_start_deg of it, then linearly down to 0 at
 // spot_falloff_end_deg (Tachyon's SPOTLIGHT).
@@ -129,8 +132,9 @@ struct Mesh {
 
 // What a ray that hits nothing sees. Solid: `scene.background`. The gradients blend
 // bottom_color (at value bottom_value) to top_color (top_value) by a value v along `up`:
-// SkySphere uses v = dot(ray direction, up), SkyOrthoPlane v = dot(point on the image plane,
-// up) as Tachyon's BACKGROUND_GRADIENT does.
+// SkySphere uses v = dot(ray direction, up), SkyOrthoPlane v = dot(ray origin, up) (the point
+// on the image plane for primary rays, the spawn point for secondary ones) as Tachyon's
+// BACKGROUND_GRADIENT does; s = clamp((v - bottom_value) / (top_value - bottom_value), 0, 1).
 enum class BackgroundMode : std::uint8_t { Solid, SkySphere, SkyOrthoPlane };
 struct BackgroundGradient {
     BackgroundMode mode = BackgroundMode::Solid;
@@ -142,9 +146,10 @@ struct BackgroundGradient {
 };
 
 // OpenGL-style depth fog (Tachyon's FOG). The fogged colour is mix(fog color, colour, f) with
-// f = (end - z) / (end - start) (Linear), exp(-density * z) (Exp) or exp(-(density * z)^2)
-// (Exp2), clamped to [0, 1]. z is the hit distance from the eye, or the depth along the view
-// direction when `planar` (VMD's FOG_VMD shader mode).
+// f = (end - z) / (end - start) (Linear), exp(-density * (z - start)) (Exp) or
+// exp(-(density * (z - start))^2) (Exp2) as Tachyon's CPU code, clamped to [0, 1]. z is the
+// primary ray's hit distance from the eye, or the depth along the view direction when `planar`
+// (VMD's FOG_VMD shader mode). A miss is fully fogged unless `planar`, as in Tachyon.
 enum class FogMode : std::uint8_t { None, Linear, Exp, Exp2 };
 struct Fog {
     FogMode mode = FogMode::None;
@@ -155,9 +160,10 @@ struct Fog {
     Vec3 color{1.0f, 1.0f, 1.0f};
 };
 
-// Ambient occlusion (Tachyon's SHADER_MODE AMBIENT_OCCLUSION): with samples > 0 the ambient
-// term's light becomes `color` times the fraction of `samples` cosine-distributed rays (up to
-// max_distance) that escape, and direct lighting is scaled by rescale_direct.
+// Ambient occlusion (Tachyon's SHADER_MODE AMBIENT_OCCLUSION): with samples > 0 the shading
+// adds `color` times the fraction of `samples` cosine-distributed rays (up to max_distance)
+// that escape, reflected by the material's diffuse colour (as Tachyon), and direct lighting is
+// scaled by rescale_direct.
 struct AmbientOcclusion {
     int samples = 0;
     Vec3 color{1.0f, 1.0f, 1.0f};
