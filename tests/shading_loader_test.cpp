@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "common/scene_codec.h"
 #include "common/scene_loader.h"
 #include "common/scene_plan.h"
 
@@ -116,6 +117,13 @@ TEST(ShadingLoader, ErrorsCarryThePath) {
                                        "direction": [0, -1, 0],
                                        "spot": {"falloff_end": 200}}]})"),
               "scene.json: lights[0].spot.falloff_end: must be in [0, 180], got 200");
+}
+
+TEST(ShadingLoader, HardShadowsChangeTheCheckpointFingerprint) {
+    const Scene s = parse(R"({"lights": [{"type": "sphere", "center": [0, 4, 0], "radius": 1}]})");
+    RenderSettings hard = s.settings;
+    hard.hard_shadows = true;
+    EXPECT_NE(render_fingerprint(s, s.settings, "b"), render_fingerprint(s, hard, "b"));
 }
 
 }  // namespace

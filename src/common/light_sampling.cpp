@@ -63,7 +63,8 @@ float light_attenuation(const Light& light, float d) {
 }
 
 float spot_factor(const Light& light, Vec3 p) {
-    if (!light.is_spot() || light.type == LightType::Directional) return 1.0f;
+    if (!light.is_spot() || (light.type != LightType::Point && light.type != LightType::Sphere))
+        return 1.0f;
     const Vec3 from_light = p - light.position;
     const float len = glm::length(from_light);
     if (!(len > 0.0f)) return 1.0f;
