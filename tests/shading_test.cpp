@@ -294,6 +294,24 @@ TEST(Shading, SkyPlaneGradientByRayOriginClamped) {
     expect_vec_near(p.trace_dir(Vec3(0.0f, -5.0f, 0.0f), dir), Vec3(0.0f, 1.0f, 0.0f), 1e-6f);
 }
 
+TEST(Shading, SkyPlaneGradientUsesWorldCoordinatesWhateverTheCamera) {
+    // Rendered through the RenderContext, which moves the camera to the origin: the primary
+    // rays start at the eye, world height 10, half way between bottom 9 and top 11.
+    Scene s;
+    s.width = 8;
+    s.height = 6;
+    s.camera.position = Vec3(3.0f, 10.0f, -5.0f);
+    s.camera.look_at = Vec3(3.0f, 10.0f, 0.0f);
+    s.background_gradient.mode = BackgroundMode::SkyOrthoPlane;
+    s.background_gradient.up = Vec3(0.0f, 1.0f, 0.0f);
+    s.background_gradient.top_value = 11.0f;
+    s.background_gradient.bottom_value = 9.0f;
+    s.background_gradient.top_color = Vec3(1.0f, 0.0f, 0.0f);
+    s.background_gradient.bottom_color = Vec3(0.0f, 0.0f, 1.0f);
+    const Render r = render(s, RenderSettings{}, 1, s.height);
+    for (const Vec3& px : r.image.pixels) expect_vec_near(px, Vec3(0.5f, 0.0f, 0.5f), 1e-5f);
+}
+
 TEST(Shading, GradientIsSeenBySecondaryRaysToo) {
     Scene s = floor_scene(Vec3(0.0f));
     s.materials[0].reflect = 1.0f;

@@ -24,6 +24,14 @@ void make_camera_relative(Scene& scene) {
         l.position -= eye;
         l.corner -= eye;
     }
+    // The sky-plane gradient is a function of world-space ray origins: shift its values by
+    // the eye's offset along `up`, so that dot(origin, up) in camera space compares the same.
+    BackgroundGradient& g = scene.background_gradient;
+    if (g.mode == BackgroundMode::SkyOrthoPlane) {
+        const float shift = glm::dot(eye, g.up);
+        g.top_value -= shift;
+        g.bottom_value -= shift;
+    }
 }
 
 }  // namespace
