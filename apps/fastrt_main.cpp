@@ -44,7 +44,7 @@ int run(const CliOptions& opt) {
     const int height = job.scene.height;
     const std::uint64_t fingerprint = render_fingerprint(job.scene, job.scene.settings, build_id());
     FrameJob frame(width, height, fingerprint, std::string(build_id()),
-                   frame_job_options(opt, job, default_tile_shape(width, height, 1)));
+                   frame_job_options(opt, default_tile_shape(width, height, 1)));
     const RenderContext context(job.scene, job.scene.settings);
     const double load_seconds = seconds_since(t_start);
     if (opt.verbose && !opt.quiet) print_plan(job, context, threads);

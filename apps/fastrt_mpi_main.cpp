@@ -160,8 +160,7 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         frame = std::make_unique<FrameJob>(
             job.scene.width, job.scene.height, fingerprint, std::string(build_id()),
             frame_job_options(
-                opt, job,
-                default_tile_shape(job.scene.width, job.scene.height, std::max(1, workers))));
+                opt, default_tile_shape(job.scene.width, job.scene.height, std::max(1, workers))));
         scene_bytes = encode_scene(job.scene);
         start.scene_bytes = scene_bytes.size();
     } catch (const std::exception& e) {

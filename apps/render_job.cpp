@@ -48,7 +48,7 @@ PreparedRender prepare_render(const CliOptions& opt) {
     if (!opt.exr_path.empty()) require_extension(opt.exr_path, ".exr");
     check_output_writable(job.png_path);
     if (!opt.reference_path.empty()) {
-        job.reference = read_image(opt.reference_path, job.scene.display_encoding);
+        job.reference = read_image(opt.reference_path);
         std::string ext = std::filesystem::path(opt.reference_path).extension().string();
         for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
         job.reference_srgb8 = ext == ".png";
@@ -66,8 +66,7 @@ PreparedRender prepare_render(const CliOptions& opt) {
     return job;
 }
 
-FrameJobOptions frame_job_options(const CliOptions& opt, const PreparedRender& job,
-                                  const TileShape& default_shape) {
+FrameJobOptions frame_job_options(const CliOptions& opt, const TileShape& default_shape) {
     FrameJobOptions f;
     if (opt.tile_rows > 0 || opt.tile_cols > 0) {
         f.tile_rows = opt.tile_rows > 0 ? opt.tile_rows : default_shape.rows;
@@ -79,25 +78,21 @@ FrameJobOptions frame_job_options(const CliOptions& opt, const PreparedRender& j
     f.checkpoint_path = opt.checkpoint_path;
     f.resume = opt.resume;
     f.preview_path = preview_png_path(opt);
-    f.preview_encoding = job.scene.display_encoding;
     f.preview_every_seconds = opt.preview_every_seconds;
     f.progress = !opt.quiet;
     return f;
 }
 
 ImageError reference_error(const PreparedRender& job, const Image& rendered) {
-    return job.reference_srgb8
-               ? compare_display8(rendered, job.reference, job.scene.display_encoding)
-               : compare_linear(rendered, job.reference);
+    return job.reference_srgb8 ? compare_srgb8(rendered, job.reference)
+                               : compare_linear(rendered, job.reference);
 }
 
 nlohmann::ordered_json reference_error_json(const CliOptions& opt, const PreparedRender& job,
                                             const ImageError& e) {
     nlohmann::ordered_json j;
     j["reference"] = opt.reference_path;
-    j["space"] = !job.reference_srgb8                                  ? "linear"
-                 : job.scene.display_encoding == DisplayEncoding::Srgb ? "srgb8"
-                                                                       : "direct8";
+    j["space"] = job.reference_srgb8 ? "srgb8" : "linear";
     j["rmse"] = e.rmse;
     j["relative_mse"] = e.relative_mse;
     if (std::isfinite(e.psnr_db)) {
@@ -113,19 +108,14 @@ void print_reference_error(const char* program, const CliOptions& opt, const Pre
     std::fprintf(stderr,
                  "%s: against %s (%s): RMSE %.6g, relative MSE %.6g, PSNR %.2f dB; %.3f s, %llu "
                  "rays\n",
-                 program, opt.reference_path.c_str(),
-                 !job.reference_srgb8                                  ? "linear"
-                 : job.scene.display_encoding == DisplayEncoding::Srgb ? "8-bit sRGB"
-                                                                       : "8-bit direct",
+                 program, opt.reference_path.c_str(), job.reference_srgb8 ? "8-bit sRGB" : "linear",
                  e.rmse, e.relative_mse, e.psnr_db, seconds, static_cast<unsigned long long>(rays));
 }
 
 void write_images(const CliOptions& opt, const PreparedRender& job, const Film& film) {
-    write_png(film.image(), job.png_path, job.scene.display_encoding);
+    write_png(film.image(), job.png_path);
     if (!opt.exr_path.empty()) write_exr(film.image(), opt.exr_path);
-    if (!opt.heatmap_path.empty()) {
-        write_png(film.refinement_heatmap(), opt.heatmap_path, job.scene.display_encoding);
-    }
+    if (!opt.heatmap_path.empty()) write_png(film.refinement_heatmap(), opt.heatmap_path);
 }
 
 nlohmann::ordered_json stats_json(const CliOptions& opt, const PreparedRender& job,

@@ -49,8 +49,7 @@ PreparedRender prepare_render(const CliOptions& options);
 
 // The FrameJob options the command line asks for. `default_shape` is the tile geometry when
 // neither --tile-rows nor --tile-cols is given; --tile-rows alone means full-width bands.
-FrameJobOptions frame_job_options(const CliOptions& options, const PreparedRender& job,
-                                  const TileShape& default_shape);
+FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& default_shape);
 
 // PNG, then the optional EXR and heat map.
 void write_images(const CliOptions& options, const PreparedRender& job, const Film& film);

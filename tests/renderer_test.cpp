@@ -116,7 +116,6 @@ TEST(Renderer, RefinementThresholdIsPerChannelRangeOfEncodedCorners) {
     // Encoded values clamp: anything brighter than white is white.
     EXPECT_EQ(AdaptiveSampler::contrast_value(Vec3(5.0f)), Vec3(1.0f));
     EXPECT_NEAR(AdaptiveSampler::contrast_value(Vec3(0.5f)).x, 0.7354f, 1e-3f);
-    EXPECT_EQ(AdaptiveSampler::contrast_value(Vec3(0.5f), DisplayEncoding::Direct).x, 0.5f);
 }
 
 // Camera above a plane, looking down: every primary ray hits the plane, whose every point

@@ -123,7 +123,6 @@ Scene make_rich_scene() {
     s.fog = {FogMode::Exp2, true, 1.5f, 40.0f, 0.07f, Vec3(0.5f, 0.6f, 0.7f)};
     s.ambient_occlusion = {12, Vec3(0.9f, 0.8f, 0.7f), 0.3f, 17.5f};
     s.settings.hard_shadows = true;
-    s.display_encoding = DisplayEncoding::Direct;
     s.materials[1].ambient = Vec3(0.01f, 0.02f, 0.03f);
     s.lights[0].attenuation = Vec3(1.0f, 0.2f, 0.05f);
     s.lights[0].spot_falloff_start_deg = 20.0f;
@@ -167,7 +166,6 @@ void expect_same_scene(const Scene& a, const Scene& b) {
     EXPECT_FLOAT_BITS(a.ambient_occlusion.rescale_direct, b.ambient_occlusion.rescale_direct);
     EXPECT_FLOAT_BITS(a.ambient_occlusion.max_distance, b.ambient_occlusion.max_distance);
     EXPECT_EQ(a.settings.hard_shadows, b.settings.hard_shadows);
-    EXPECT_EQ(a.display_encoding, b.display_encoding);
 
     EXPECT_EQ(a.settings.adaptive_aa, b.settings.adaptive_aa);
     EXPECT_EQ(a.settings.adaptive_shadows, b.settings.adaptive_shadows);
@@ -286,7 +284,7 @@ std::string decode_error(const std::vector<std::uint8_t>& bytes) {
 // 45), ambient 12, fog 26, ambient occlusion 24, settings 31.
 constexpr std::size_t kSettingsBytes = 31;
 constexpr std::size_t kMaterialCountOffset =
-    4 + 4 + 8 + 58 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes + 1;
+    4 + 4 + 8 + 58 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));
@@ -412,7 +410,7 @@ TEST(SceneCodec, InvalidEnumAndBoolThrow) {
     const Scene s = make_rich_scene();
     std::vector<std::uint8_t> bytes = encode_scene(s);
     std::vector<std::uint8_t> flag = bytes;
-    flag[kMaterialCountOffset - 1 - kSettingsBytes] = 2;  // adaptive_aa
+    flag[kMaterialCountOffset - kSettingsBytes] = 2;  // adaptive_aa
     EXPECT_NE(decode_error(flag).find("invalid boolean byte 2"), std::string::npos);
 
     // The first light's type byte follows the light count, after the materials.

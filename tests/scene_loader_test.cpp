@@ -282,8 +282,7 @@ TEST(SceneLoaderErrors, UnknownKeyWithSuggestion) {
 
 TEST(SceneLoaderErrors, UnknownKeyWithoutNearName) {
     EXPECT_EQ(parse_error(R"({"image": {"size": 3}})"),
-              "scene.json: image.size: unknown key (expected one of: width, height, "
-              "display_encoding)");
+              "scene.json: image.size: unknown key (expected one of: width, height)");
 }
 
 TEST(SceneLoaderErrors, UnknownTypes) {

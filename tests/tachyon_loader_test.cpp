@@ -55,7 +55,6 @@ TEST(TachyonLoader, ResolutionAndDefaults) {
     ASSERT_EQ(s.materials.size(), 1u);  // Tachyon's default texture
     expect_vec(s.ambient, Vec3(1.0f));
     EXPECT_FALSE(s.settings.hard_shadows);  // soft by default; --hard-shadows for Tachyon's look
-    EXPECT_EQ(s.display_encoding, DisplayEncoding::Direct);
 }
 
 TEST(TachyonLoader, CameraZoomAspectRatioWindow) {

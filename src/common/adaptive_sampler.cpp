@@ -42,9 +42,8 @@ Vec3 AdaptiveSampler::jittered(int px, int py, bool refinement, RayStats& stats)
     return sum / static_cast<float>(n);
 }
 
-Vec3 AdaptiveSampler::contrast_value(Vec3 linear, DisplayEncoding encoding) {
-    return Vec3(encode_display(linear.x, encoding), encode_display(linear.y, encoding),
-                encode_display(linear.z, encoding));
+Vec3 AdaptiveSampler::contrast_value(Vec3 linear) {
+    return Vec3(linear_to_srgb(linear.x), linear_to_srgb(linear.y), linear_to_srgb(linear.z));
 }
 
 bool AdaptiveSampler::needs_refinement(const std::array<Vec3, 4>& c, float threshold) {

@@ -25,7 +25,7 @@ class AdaptiveSampler {
 
     // The value the refinement test compares: clamped to [0,1] and sRGB-encoded per channel,
     // so the threshold is in units of displayed intensity (0.01 ~ 2.5 levels of 8 bits).
-    static Vec3 contrast_value(Vec3 linear, DisplayEncoding encoding = DisplayEncoding::Srgb);
+    static Vec3 contrast_value(Vec3 linear);
 
     // True when, in some channel, max - min of the 4 corners' contrast values > threshold.
     static bool needs_refinement(const std::array<Vec3, 4>& corner_contrast, float threshold);

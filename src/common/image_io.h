@@ -42,6 +42,8 @@ float encode_display(float linear, DisplayEncoding encoding);
 std::uint8_t to_display8(float linear, DisplayEncoding encoding);
 
 // 8-bit RGB PNG (with an sRGB chunk): codes from to_display8. Non-finite values are written as 0.
+// Direct is only for tools that copy 8-bit codes unchanged (fastrt_montage): fastrt's images
+// are always sRGB.
 void write_png(const Image& image, const std::string& path,
                DisplayEncoding encoding = DisplayEncoding::Srgb);
 

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "common/image.h"
 #include "common/math.h"
 #include "common/render_settings.h"
 
@@ -183,8 +182,7 @@ struct Scene {
     Vec3 ambient{0.1f, 0.1f, 0.1f};  // ambient light, multiplied by each material's ambient
     Fog fog;
     AmbientOcclusion ambient_occlusion;
-    RenderSettings settings;  // the scene's "sampling" block; the CLI may override
-    DisplayEncoding display_encoding = DisplayEncoding::Srgb;  // PNG codes and AA contrast
+    RenderSettings settings;          // the scene's "sampling" block; the CLI may override
     std::vector<Material> materials;  // index 0 always exists (the default grey)
     std::vector<Light> lights;
     std::vector<Sphere> spheres;

@@ -258,7 +258,6 @@ std::vector<std::uint8_t> encode_scene(const Scene& scene) {
     w.f32(scene.ambient_occlusion.rescale_direct);
     w.f32(scene.ambient_occlusion.max_distance);
     write_settings(w, scene.settings);
-    w.u8(static_cast<std::uint8_t>(scene.display_encoding));
 
     w.count(scene.materials.size(), "material count");
     for (const Material& m : scene.materials) {
@@ -391,7 +390,6 @@ Scene decode_scene(const std::uint8_t* data, std::size_t size) {
     scene.ambient_occlusion.rescale_direct = r.f32();
     scene.ambient_occlusion.max_distance = r.f32();
     scene.settings = read_settings(r);
-    scene.display_encoding = read_enum(r, DisplayEncoding::Direct, "display encoding");
 
     r.set_context("materials");
     scene.materials.resize(r.count(kMaterialMinBytes));

@@ -92,11 +92,7 @@ int read_image_side(const JsonCursor& c) {
 }
 
 void read_image(const JsonCursor& c, Scene& scene) {
-    c.check_keys({"width", "height", "display_encoding"});
-    if (auto e = c.find("display_encoding")) {
-        scene.display_encoding =
-            static_cast<DisplayEncoding>(read_enum(*e, "display encoding", {"srgb", "direct"}));
-    }
+    c.check_keys({"width", "height"});
     if (auto w = c.find("width")) scene.width = read_image_side(*w);
     if (auto h = c.find("height")) scene.height = read_image_side(*h);
     const std::int64_t pixels = std::int64_t{scene.width} * scene.height;

@@ -146,10 +146,7 @@ class Parser {
         scene_.ambient = Vec3(1.0f);  // Tachyon has no ambient light colour: Ka alone scales it
         scene_.background = Vec3(0.0f);
         scene_.materials.clear();
-        // Tachyon writes its values to 8-bit codes without the sRGB curve; so do we, so a scene
-        // looks as it does in Tachyon. Its sphere lights get our soft shadows (--hard-shadows
-        // gives Tachyon's point-light look).
-        scene_.display_encoding = DisplayEncoding::Direct;
+        // Sphere lights get our soft shadows (--hard-shadows gives Tachyon's point-light look).
         scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
         default_material_ = intern(Texture{}, false, "default");
     }

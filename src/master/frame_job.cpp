@@ -73,7 +73,7 @@ void FrameJob::accept(const TileResult& result, double render_seconds) {
 void FrameJob::write_preview() {
     if (options_.preview_path.empty()) return;
     try {
-        write_png(film_.image(), options_.preview_path, options_.preview_encoding);
+        write_png(film_.image(), options_.preview_path);
     } catch (const ImageIoError& e) {
         // A preview is a convenience: report it and keep rendering.
         std::fprintf(stderr, "\nfastrt: warning: %s\n", e.what());

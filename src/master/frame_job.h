@@ -12,19 +12,17 @@
 
 #include "common/checkpoint.h"
 #include "common/film.h"
-#include "common/image.h"
 #include "common/tile.h"
 #include "master/progress_bar.h"
 
 namespace fastrt {
 
 struct FrameJobOptions {
-    int tile_rows = 16;           // height of the tiles still to render
-    int tile_cols = 0;            // their width (0: full-width bands)
-    std::string checkpoint_path;  // empty: no checkpoint
-    bool resume = false;          // continue checkpoint_path (a missing file starts afresh)
-    std::string preview_path;     // where previews go (empty: none)
-    DisplayEncoding preview_encoding = DisplayEncoding::Srgb;
+    int tile_rows = 16;                  // height of the tiles still to render
+    int tile_cols = 0;                   // their width (0: full-width bands)
+    std::string checkpoint_path;         // empty: no checkpoint
+    bool resume = false;                 // continue checkpoint_path (a missing file starts afresh)
+    std::string preview_path;            // where previews go (empty: none)
     double preview_every_seconds = 0.0;  // 0: only on interruption
     bool progress = true;                // progress bar on stderr (when it is a terminal)
 };

@@ -76,7 +76,6 @@ void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const Prog
                                    std::atomic<std::uint64_t>& handoff) {
     const AdaptiveSampler& sampler = context_.sampler();
     const float threshold = context_.settings().aa_threshold;
-    const DisplayEncoding encoding = context_.scene().display_encoding;
     // The tile's share of the image's corner grid: (W+1)(R+1) rays. Border corners are traced
     // again by the neighbouring tile and give the same bits (keyed by image coordinates).
     const int cw = tile.width + 1;
@@ -87,7 +86,7 @@ void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const Prog
         for (int x = 0; x < cw; ++x) {
             const std::size_t i = static_cast<std::size_t>(row) * cw + x;
             corners[i] = sampler.corner(tile.x0 + x, tile.y0 + row, stats);
-            contrast[i] = AdaptiveSampler::contrast_value(corners[i], encoding);
+            contrast[i] = AdaptiveSampler::contrast_value(corners[i]);
         }
     });
 
