@@ -90,8 +90,21 @@ RenderSettings effective_settings(const RenderSettings& scene_settings, const Cl
 }
 
 void apply_image_size(Scene& scene, const CliOptions& o) {
+    const double old_aspect = static_cast<double>(scene.width) / scene.height;
     if (o.width > 0) scene.width = o.width;
     if (o.height > 0) scene.height = o.height;
+    // Pixels stay square: a frustum window widens or narrows to the new aspect about its
+    // centre, as Tachyon recomputes its window from the resolution (-res). Without a frustum
+    // the camera follows the image aspect already.
+    Camera& cam = scene.camera;
+    const double new_aspect = static_cast<double>(scene.width) / scene.height;
+    if (cam.use_frustum && new_aspect != old_aspect) {
+        const double centre = 0.5 * (double(cam.frustum_left) + cam.frustum_right);
+        const double half =
+            0.5 * (double(cam.frustum_right) - cam.frustum_left) * (new_aspect / old_aspect);
+        cam.frustum_left = static_cast<float>(centre - half);
+        cam.frustum_right = static_cast<float>(centre + half);
+    }
     const std::int64_t pixels = std::int64_t{scene.width} * scene.height;
     if (pixels > kMaxImagePixels) {
         throw std::invalid_argument("image of " + std::to_string(scene.width) + "x" +

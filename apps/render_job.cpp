@@ -32,9 +32,11 @@ PreparedRender prepare_render(const CliOptions& opt) {
     PreparedRender job;
     SceneLoadOptions load_options;
     load_options.lenient = opt.lenient;
-    load_options.warn = [](const std::string& message) {
-        std::fprintf(stderr, "%s\n", message.c_str());
-    };
+    if (!opt.quiet) {
+        load_options.warn = [](const std::string& message) {
+            std::fprintf(stderr, "%s\n", message.c_str());
+        };
+    }
     job.scene = opt.scene_path.empty() ? load_default_scene()
                                        : load_scene_file(opt.scene_path, load_options);
     apply_image_size(job.scene, opt);

@@ -156,12 +156,20 @@ TEST(BadTachyonFolder, EveryDatFileIsListed) {
 class LenientCli : public BadTachyonCli {};
 
 TEST_F(LenientCli, SkipsAnUnsupportedObjectWithAWarningAndRenders) {
-    const int status = run("scalarvol.dat", "--lenient --quiet");
+    const int status = run("scalarvol.dat", "--lenient");
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(dir_ / "stderr");
     const std::string err = slurp(dir_ / "stderr");
     EXPECT_EQ(err.rfind("scalarvol.dat:3:1: warning: unsupported keyword 'SCALARVOL'", 0), 0u)
         << err;
+    EXPECT_TRUE(fs::exists(dir_ / "out" / "o.png"));
+
+    // --quiet prints nothing but errors: the skip still happens, silently.
+    fs::remove(dir_ / "out" / "o.png");
+    const int quiet = run("scalarvol.dat", "--lenient --quiet");
+    ASSERT_TRUE(WIFEXITED(quiet));
+    EXPECT_EQ(WEXITSTATUS(quiet), 0);
+    EXPECT_EQ(slurp(dir_ / "stderr"), "");
     EXPECT_TRUE(fs::exists(dir_ / "out" / "o.png"));
 }
 

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_options.h"
 #include "common/scene_codec.h"
 
 namespace fastrt {
@@ -126,6 +127,24 @@ TEST(TachyonLoader, TextureMapping) {
     expect_vec(g.specular, Vec3(0.5f, 0.4f, 0.0f));  // metal: tinted by COLOR
     EXPECT_EQ(s.spheres[2].material, s.spheres[0].material);
     EXPECT_EQ(m.name, "shiny");
+}
+
+TEST(TachyonLoader, RedefinedTextureKeepsTheFirstDefinitionAsTachyonDoes) {
+    // tachyon-nox renders both spheres red (checked on this scene); lattice.dat relies on it.
+    std::vector<std::string> warnings;
+    const Scene s = parse(
+        "TEXDEF a AMBIENT 0 DIFFUSE 1 SPECULAR 0 OPACITY 1 COLOR 1 0 0 TEXFUNC 0\n"
+        "SPHERE CENTER -1 0 0 RAD 0.5 a\n"
+        "TEXDEF a AMBIENT 0 DIFFUSE 1 SPECULAR 0 OPACITY 1 COLOR 0 0 1 TEXFUNC 0\n"
+        "SPHERE CENTER 1 0 0 RAD 0.5 a\n",
+        false, &warnings);
+    ASSERT_EQ(s.spheres.size(), 2u);
+    EXPECT_EQ(s.spheres[0].material, s.spheres[1].material);
+    expect_vec(s.materials[s.spheres[1].material].diffuse, Vec3(1.0f, 0.0f, 0.0f));
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("t.dat:5:8: warning: texture 'a' is defined again"),
+              std::string::npos)
+        << warnings[0];
 }
 
 TEST(TachyonLoader, TexturesAreCaseSensitiveKeywordsAreNot) {
@@ -429,6 +448,27 @@ TEST(TachyonExamples, EverySupportedSceneParses) {
         }
     }
     EXPECT_GT(parsed, 10);
+}
+
+}  // namespace
+}  // namespace fastrt
+
+namespace fastrt {
+namespace {
+
+TEST(TachyonLoader, ImageSizeOverrideKeepsPixelsSquare) {
+    // Tachyon's -res recomputes the window from the new aspect; --width/--height do the same.
+    Scene s = parse(
+        "CAMERA ZOOM 1 ASPECTRATIO 1 ANTIALIASING 0 RAYDEPTH 4\n"
+        "CENTER 0 0 -5 VIEWDIR 0 0 1 UPDIR 0 1 0 END_CAMERA\n");  // 200x100: window 2 x 1
+    ASSERT_TRUE(s.camera.use_frustum);
+    CliOptions options;
+    options.width = 100;  // now 100x100
+    apply_image_size(s, options);
+    EXPECT_FLOAT_EQ(s.camera.frustum_left, -0.5f);
+    EXPECT_FLOAT_EQ(s.camera.frustum_right, 0.5f);
+    EXPECT_FLOAT_EQ(s.camera.frustum_bottom, -0.5f);
+    EXPECT_FLOAT_EQ(s.camera.frustum_top, 0.5f);
 }
 
 }  // namespace

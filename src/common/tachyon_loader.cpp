@@ -1003,7 +1003,13 @@ class Parser {
     void read_texdef() {
         const TachyonToken name = need("a texture name after TEXDEF");
         Texture tex = texture_body(false);
-        textures_[std::string(name.text)] = tex;
+        // Tachyon keeps the first definition of a name and silently ignores later ones (its
+        // lattice.dat example relies on it: its generator cut names to six characters).
+        if (!textures_.emplace(std::string(name.text), tex).second) {
+            warn(name.offset,
+                 "texture '" + shown(name.text) +
+                     "' is defined again; the first definition is kept, as Tachyon does");
+        }
     }
 
     void read_texalias() {
@@ -1019,7 +1025,11 @@ class Parser {
             warn(old.offset,
                  "unknown texture name '" + shown(old.text) + "', using Tachyon's default texture");
         }
-        textures_[std::string(name.text)] = tex;
+        if (!textures_.emplace(std::string(name.text), tex).second) {
+            warn(name.offset,
+                 "texture '" + shown(name.text) +
+                     "' is defined again; the first definition is kept, as Tachyon does");
+        }
     }
 
     void read_include() {
