@@ -8,7 +8,9 @@ side in one PNG (Tachyon left, fastrt right).
 
 --size N renders at NxN instead of each scene's own resolution. With --min-psnr the exit code
 is 1 when a scene falls below its bound (the ctest uses this). Both renderers use one sample
-per pixel (the scenes' ANTIALIASING 0) and the scene's own camera and lights.
+per pixel by default (--spp; fastrt jitters it, Tachyon does not), with the scene's own camera
+and lights; a larger --spp compares nearly converged images, so the PSNR measures the shading
+rather than where each program happens to sample sub-pixel detail.
 """
 import argparse
 import json
@@ -31,6 +33,9 @@ def main():
     ap.add_argument("--out", default="build/tachyon_compare")
     ap.add_argument("--montage", default="")
     ap.add_argument("--min-psnr", nargs="*", default=[])
+    ap.add_argument("--spp", type=int, default=1,
+                    help="samples per pixel for both: tachyon-nox -aasamples SPP-1, fastrt "
+                         "--sampling naive --spp SPP (1: each program's own 1-sample image)")
     ap.add_argument("--fastrt-args", default="", help="extra fastrt arguments, space-separated")
     o = ap.parse_args()
 
@@ -58,11 +63,13 @@ def main():
         f_png = os.path.join(o.out, f"{name}-fastrt.png")
         stats = os.path.join(o.out, f"{name}-fastrt.json")
         size = ["-res", str(o.size), str(o.size)] if o.size else []
-        subprocess.run(["tachyon-nox", scene, "-numthreads", str(o.threads), "-aasamples", "0",
+        subprocess.run(["tachyon-nox", scene, "-numthreads", str(o.threads), "-aasamples",
+                        str(o.spp - 1),
                         "-format", "PNG", "-o", t_png] + size, check=True, env=env,
                        stdout=subprocess.DEVNULL)
         fsize = ["--width", str(o.size), "--height", str(o.size)] if o.size else []
         subprocess.run([fastrt, scene, "-q", "--hard-shadows", "--threads", str(o.threads),
+                        "--sampling", "naive", "--spp", str(o.spp),
                         "--reference", t_png, "--stats", stats, "-o", f_png] + fsize +
                        o.fastrt_args.split(), check=True)
         with open(stats) as f:

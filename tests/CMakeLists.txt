@@ -27,14 +27,15 @@ endif()
 
 # fastrt against tachyon-nox on Tachyon's own example scenes (Debian tachyon-bin-nox and
 # tachyon-doc; skipped, exit 77, where they are missing): PSNR of our --hard-shadows image
-# against Tachyon's at 256x256, with a floor per scene (docs/tachyon.md has the full-size values).
+# against Tachyon's, both at 256x256 with 16 samples per pixel, with a floor per scene a few dB
+# under what was measured (docs/tachyon.md has the values).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
   add_test(NAME tachyon.compare_with_tachyon_nox
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tachyon_compare.py
                    --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/tachyon_compare
-                   --size 256 --min-psnr balls=30 teapot=30 tetra=30 dna=30 lattice=25
-                   trypsin4pti=30)
+                   --size 256 --spp 16 --min-psnr balls=31 teapot=26 tetra=33 dna=30 lattice=28
+                   trypsin4pti=35)
   set_tests_properties(tachyon.compare_with_tachyon_nox
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 endif()

@@ -118,6 +118,8 @@ Scene make_rich_scene() {
     s.camera.frustum_right = 0.5f;
     s.camera.frustum_bottom = -0.25f;
     s.camera.frustum_top = 1.5f;
+    s.camera.sample_offset_x = -0.5f;
+    s.camera.sample_offset_y = 0.5f;
     s.background_gradient = {BackgroundMode::SkySphere, Vec3(0.0f, 0.0f, 1.0f), 0.9f, -0.2f,
                              Vec3(0.1f, 0.2f, 0.3f),    Vec3(0.4f, 0.5f, 0.6f)};
     s.fog = {FogMode::Exp2, true, 1.5f, 40.0f, 0.07f, Vec3(0.5f, 0.6f, 0.7f)};
@@ -147,6 +149,8 @@ void expect_same_scene(const Scene& a, const Scene& b) {
     EXPECT_FLOAT_BITS(a.camera.frustum_right, b.camera.frustum_right);
     EXPECT_FLOAT_BITS(a.camera.frustum_bottom, b.camera.frustum_bottom);
     EXPECT_FLOAT_BITS(a.camera.frustum_top, b.camera.frustum_top);
+    EXPECT_FLOAT_BITS(a.camera.sample_offset_x, b.camera.sample_offset_x);
+    EXPECT_FLOAT_BITS(a.camera.sample_offset_y, b.camera.sample_offset_y);
     EXPECT_VEC3_BITS(a.background, b.background);
     EXPECT_EQ(a.background_gradient.mode, b.background_gradient.mode);
     EXPECT_VEC3_BITS(a.background_gradient.up, b.background_gradient.up);
@@ -280,11 +284,11 @@ std::string decode_error(const std::vector<std::uint8_t>& bytes) {
 }
 
 // Byte offset of the material count: magic, version, size, camera, background, ambient, settings.
-// magic, version, size, camera (40 + projection and frustum 18), background (12 + gradient
-// 45), ambient 12, fog 26, ambient occlusion 24, settings 31.
+// magic, version, size, camera (40 + projection, frustum and sample offset 26), background (12 +
+// gradient 45), ambient 12, fog 26, ambient occlusion 24, settings 31.
 constexpr std::size_t kSettingsBytes = 31;
 constexpr std::size_t kMaterialCountOffset =
-    4 + 4 + 8 + 58 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
+    4 + 4 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));

@@ -281,6 +281,23 @@ TEST(CameraProjection, FrustumEqualToTheFovWindowGivesTheSameRays) {
     }
 }
 
+TEST(CameraProjection, SampleOffsetShiftsEverySampleByThatManyPixels) {
+    // The Tachyon reader uses (+0.5, -0.5): Tachyon's pixels sit half a pixel right and up.
+    Camera cam = camera_along_z();
+    const CameraModel plain(cam, 64, 48);
+    cam.sample_offset_x = 0.5f;
+    cam.sample_offset_y = -0.5f;
+    const CameraModel shifted(cam, 64, 48);
+    for (const float x : {0.5f, 7.25f, 32.0f}) {
+        for (const float y : {0.5f, 20.5f, 47.5f}) {
+            const Ray a = plain.generate(x + 0.5f, y - 0.5f);
+            const Ray b = shifted.generate(x, y);
+            EXPECT_EQ(a.origin, b.origin);
+            EXPECT_EQ(a.dir, b.dir) << x << " " << y;
+        }
+    }
+}
+
 TEST(CameraProjection, AsymmetricPerspectiveFrustum) {
     Camera cam = camera_along_z();
     cam.use_frustum = true;

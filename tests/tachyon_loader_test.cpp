@@ -65,6 +65,8 @@ TEST(TachyonLoader, CameraZoomAspectRatioWindow) {
     const Camera& c = s.camera;
     EXPECT_TRUE(c.use_frustum);
     EXPECT_EQ(c.projection, Projection::Perspective);
+    EXPECT_EQ(c.sample_offset_x, 0.5f);  // Tachyon's pixel grid, measured against tachyon-nox
+    EXPECT_EQ(c.sample_offset_y, -0.5f);
     // Width (w/h)/aspect/zoom = 1, height 1/zoom = 0.5.
     EXPECT_FLOAT_EQ(c.frustum_left, -0.5f);
     EXPECT_FLOAT_EQ(c.frustum_right, 0.5f);

@@ -6,6 +6,8 @@ namespace fastrt {
 
 CameraModel::CameraModel(const Camera& camera, int image_width, int image_height)
     : origin_(camera.position),
+      offset_x_(camera.sample_offset_x),
+      offset_y_(camera.sample_offset_y),
       inv_width_(1.0f / static_cast<float>(image_width)),
       inv_height_(1.0f / static_cast<float>(image_height)) {
     forward_ = glm::normalize(camera.look_at - camera.position);
@@ -41,6 +43,9 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
 }
 
 Ray CameraModel::generate(float x, float y) const {
+    // Adding a zero offset is exact, so scenes without one keep their bits.
+    x += offset_x_;
+    y += offset_y_;
     if (!windowed_) {
         const float sx = 2.0f * x * inv_width_ - 1.0f;
         const float sy = 1.0f - 2.0f * y * inv_height_;

@@ -21,6 +21,8 @@ class CameraModel {
     // Orthonormal. Without a window, right_ and up_ are pre-scaled to the half extents (the
     // original arithmetic, which images are compared against bit for bit); with one, unit.
     Vec3 forward_, right_, up_;
+    float offset_x_ = 0.0f;  // Camera::sample_offset_x, _y
+    float offset_y_ = 0.0f;
     float inv_width_ = 0.0f;
     float inv_height_ = 0.0f;
     // The image plane as [left, right] x [bottom, top] in right_/up_ units: at distance 1 for

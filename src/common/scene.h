@@ -29,6 +29,11 @@ struct Camera {
     float frustum_right = 1.0f;
     float frustum_bottom = -1.0f;
     float frustum_top = 1.0f;
+    // Added to every image-plane sample position, in pixels (x right, y down). fastrt's pixel
+    // (i, j) covers [i, i+1] x [j, j+1]; Tachyon's sit half a pixel right and up, which its
+    // reader expresses as (+0.5, -0.5).
+    float sample_offset_x = 0.0f;
+    float sample_offset_y = 0.0f;
 };
 
 // Blinn-Phong plus Whitted-style mirror and dielectric terms. Colours are linear RGB.

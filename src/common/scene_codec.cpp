@@ -11,7 +11,7 @@ namespace fastrt {
 // fingerprint), or a resumed render could silently mix images made with different settings.
 // The sizes are those of the x86-64 and AArch64 ABIs.
 static_assert(sizeof(RenderSettings) == 32, "RenderSettings changed: update scene_codec.cpp");
-static_assert(sizeof(Camera) == 60, "Camera changed: update scene_codec.cpp");
+static_assert(sizeof(Camera) == 68, "Camera changed: update scene_codec.cpp");
 static_assert(sizeof(Light) == 100, "Light changed: update scene_codec.cpp");
 static_assert(sizeof(Sphere) == 20, "Sphere changed: update scene_codec.cpp");
 static_assert(sizeof(Plane) == 28, "Plane changed: update scene_codec.cpp");
@@ -238,6 +238,8 @@ std::vector<std::uint8_t> encode_scene(const Scene& scene) {
     w.f32(scene.camera.frustum_right);
     w.f32(scene.camera.frustum_bottom);
     w.f32(scene.camera.frustum_top);
+    w.f32(scene.camera.sample_offset_x);
+    w.f32(scene.camera.sample_offset_y);
     w.vec3(scene.background);
     const BackgroundGradient& bg = scene.background_gradient;
     w.u8(static_cast<std::uint8_t>(bg.mode));
@@ -369,6 +371,8 @@ Scene decode_scene(const std::uint8_t* data, std::size_t size) {
     scene.camera.frustum_right = r.f32();
     scene.camera.frustum_bottom = r.f32();
     scene.camera.frustum_top = r.f32();
+    scene.camera.sample_offset_x = r.f32();
+    scene.camera.sample_offset_y = r.f32();
     scene.background = r.vec3();
     BackgroundGradient& bg = scene.background_gradient;
     bg.mode = read_enum(r, BackgroundMode::SkyOrthoPlane, "background mode");
