@@ -28,9 +28,9 @@ import time
 
 SCENE_DIR = "/usr/share/doc/tachyon/examples/scenes"
 THREADED_TACHYON = "/usr/lib/x86_64-linux-gnu/libtachyon-mt-thr.so.0"
-TACHYON_AA = [0, 1, 2, 3, 5, 8, 12, 16, 24]
-FASTRT_ADAPTIVE_SPP = [1, 2, 4, 9, 16]
-FASTRT_NAIVE_SPP = [1, 2, 4, 8, 16]
+TACHYON_AA = [0, 1, 3, 7, 15, 31, 63]
+FASTRT_ADAPTIVE_SPP = [1, 2, 4, 9, 16, 36, 64]
+FASTRT_NAIVE_SPP = [1, 2, 4, 8, 16, 32, 64]
 TARGETS_DB = [35.0, 40.0]
 
 
@@ -67,9 +67,10 @@ class Renderers:
             os.symlink(THREADED_TACHYON, link)
         self.tachyon_env = dict(os.environ, LD_LIBRARY_PATH=libdir)
 
-    def tachyon(self, scene, aa, png):
+    def tachyon(self, scene, aa, png, threads=None):
         s = str(self.o.size)
-        return run_timed(["tachyon-nox", scene, "-numthreads", str(self.o.threads), "-res", s, s,
+        threads = self.o.threads if threads is None else threads
+        return run_timed(["tachyon-nox", scene, "-numthreads", str(threads), "-res", s, s,
                           "-aasamples", str(aa), "-format", "PNG", "-o", png],
                          env=self.tachyon_env)
 
@@ -111,14 +112,18 @@ def ensure_reference(o, r, name, scene, kind):
     png = os.path.join(o.out, f"{name}-{kind}-reference.png")
     meta = os.path.join(o.out, f"{name}-{kind}-reference.json")
     settings = {"size": o.size, "tachyon_aa": o.tachyon_ref_aa, "fastrt_spp": o.fastrt_ref_spp,
-                "fastrt_mtime": os.path.getmtime(r.fastrt)}
+                "fastrt_mtime": os.path.getmtime(r.fastrt), "tachyon_threads": 1}
     if os.path.exists(png) and os.path.exists(meta):
         with open(meta) as f:
             if json.load(f) == settings:
                 return png
     print(f"  rendering the {kind} reference of {name} ...", flush=True)
     if kind == "tachyon":
-        r.tachyon(scene, o.tachyon_ref_aa, png)
+        # Tachyon's jitter comes from one fixed random stream per thread: with the sweep's
+        # thread count the reference would reuse the sweep's own samples (an image at the
+        # reference's setting compares as identical) and flatter Tachyon's error. One thread
+        # gives another stream.
+        r.tachyon(scene, o.tachyon_ref_aa, png, threads=1)
     else:
         r.fastrt_run(scene, ["--sampling", "naive", "--spp", str(o.fastrt_ref_spp), "--seed",
                              "9191"], png)
@@ -173,8 +178,8 @@ def main():
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--tachyon-ref-aa", type=int, default=64)
-    ap.add_argument("--fastrt-ref-spp", type=int, default=64)
+    ap.add_argument("--tachyon-ref-aa", type=int, default=127)
+    ap.add_argument("--fastrt-ref-spp", type=int, default=128)
     ap.add_argument("--build", default=os.environ.get("FASTRT_BUILD_DIR", "build"))
     ap.add_argument("--out", default="build/vs_tachyon")
     o = ap.parse_args()
@@ -200,7 +205,8 @@ def main():
                   f"{one['fastrt_s'] / one['tachyon_s']:.2f}x | {one['tachyon_mib']:.0f} | "
                   f"{one['fastrt_mib']:.0f} |")
     md += ["", "Time to reach a PSNR against each renderer's own converged reference "
-           f"(tachyon-nox -aasamples {o.tachyon_ref_aa}; fastrt naive {o.fastrt_ref_spp} spp):",
+           f"(tachyon-nox -aasamples {o.tachyon_ref_aa} on 1 thread; fastrt naive {o.fastrt_ref_spp} spp, "
+           "another seed):",
            "", "| scene | target | tachyon-nox | fastrt adaptive | fastrt naive | "
            "adaptive / tachyon |", "|---|---|---|---|---|---|"]
     for name in ones:
