@@ -66,6 +66,34 @@ def case_bits(build, work):
     r = run(mpirun(3) + [mpi] + base + ["--sampling", "naive", "--threads", "1", "-o",
                                         os.path.join(work, "n.png"), "--exr", exr])
     check(r.returncode == 0 and same_file(exr, ref_n), f"naive np 3 differs: {r.stderr}")
+    # A Tachyon scene (loaded on rank 0, broadcast encoded): cylinders, rings, a sphere light's
+    # soft shadows and ambient occlusion, the same bits as fastrt.
+    dat = os.path.join(work, "t.dat")
+    with open(dat, "w") as f:
+        f.write(TACHYON_SCENE)
+    ref_t = reference(build, work, [dat, "-q"], "reft")
+    exr = os.path.join(work, "tachyon3.exr")
+    r = run(mpirun(3) + [mpi, dat, "-q", "--threads", "1", "-o", os.path.join(work, "t.png"),
+                         "--exr", exr])
+    check(r.returncode == 0 and same_file(exr, ref_t), f"Tachyon scene np 3 differs: {r.stderr}")
+
+
+TACHYON_SCENE = """BEGIN_SCENE
+RESOLUTION 64 48
+SHADER_MODE FULL AMBIENT_OCCLUSION AMBIENT_COLOR 0.3 0.3 0.3 RESCALE_DIRECT 0.8 SAMPLES 4
+END_SHADER_MODE
+CAMERA ZOOM 1 ASPECTRATIO 1 ANTIALIASING 3 RAYDEPTH 3
+  CENTER 0 1 -6 VIEWDIR 0 -0.1 1 UPDIR 0 1 0 END_CAMERA
+LIGHT CENTER 2 4 -3 RAD 0.5 COLOR 0.8 0.8 0.8
+TEXDEF red AMBIENT 0.1 DIFFUSE 0.8 SPECULAR 0.2 OPACITY 1 PHONG PLASTIC 0.5 PHONG_SIZE 30
+  COLOR 1 0.2 0.2 TEXFUNC 0
+TEXDEF grey AMBIENT 0.1 DIFFUSE 0.8 SPECULAR 0 OPACITY 1 COLOR 0.8 0.8 0.8 TEXFUNC 0
+SPHERE CENTER 0 0.5 0 RAD 0.7 red
+FCYLINDER BASE 1.2 -0.2 0.5 APEX 1.2 1.5 0.5 RAD 0.2 red
+RING CENTER -1.2 0.3 0 NORMAL 0 0.3 -1 INNER 0.2 OUTER 0.5 red
+PLANE CENTER 0 -0.2 0 NORMAL 0 1 0 grey
+END_SCENE
+"""
 
 
 def case_bad_scene(build, work):
