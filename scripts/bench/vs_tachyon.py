@@ -208,7 +208,7 @@ def main():
            f"(tachyon-nox -aasamples {o.tachyon_ref_aa} on 1 thread; fastrt naive {o.fastrt_ref_spp} spp, "
            "another seed):",
            "", "| scene | target | tachyon-nox | fastrt adaptive | fastrt naive | "
-           "adaptive / tachyon |", "|---|---|---|---|---|---|"]
+           "fastrt's best / tachyon |", "|---|---|---|---|---|---|"]
     for name in ones:
         for target in TARGETS_DB:
             t = {}
@@ -216,8 +216,9 @@ def main():
                 pts = [(x["seconds"], x["psnr_db"]) for x in rows
                        if x["scene"] == name and x["renderer"] == renderer]
                 t[renderer] = time_to_reach(pts, target)
-            ratio = (f"{t['fastrt adaptive'] / t['tachyon-nox']:.2f}x"
-                     if t["fastrt adaptive"] and t["tachyon-nox"] else "n/a")
+            ours = [x for x in (t["fastrt adaptive"], t["fastrt naive"]) if x]
+            ratio = (f"{min(ours) / t['tachyon-nox']:.2f}x" if ours and t["tachyon-nox"]
+                     else "n/a")
             md.append(f"| {name} | {target:.0f} dB | {fmt_time(t['tachyon-nox'])} | "
                       f"{fmt_time(t['fastrt adaptive'])} | {fmt_time(t['fastrt naive'])} | "
                       f"{ratio} |")

@@ -78,23 +78,80 @@ void check_not_special(const std::string& path) {
 
 // Writes bytes to "<path>.tmp-<pid>", flushes them to disk and renames the file onto path.
 // On any failure the temporary file is removed and ImageIoError names path.
-void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
+// Writes through `write` into "<path>.tmp-<pid>", then renames it over path, so a failure
+// never leaves a partial file. `write` returns 0 or an errno value; a non-empty `what` it
+// sets replaces the errno text in the message.
+template <typename WriteFn>
+void write_file_atomically(const std::string& path, WriteFn&& write) {
     check_not_special(path);
     const std::string tmp = path + ".tmp-" + pid_suffix();
     std::FILE* file = std::fopen(tmp.c_str(), "wb");
     if (!file) fail(path, "cannot write (" + errno_text(errno) + ")");
 
-    int err = 0;
+    std::string what;
     errno = 0;
-    if (size > 0 && std::fwrite(data, 1, size, file) != size) err = errno ? errno : EIO;
-    if (!err && std::fflush(file) != 0) err = errno;
-    if (!err && ::fsync(::fileno(file)) != 0 && errno != EINVAL && errno != EROFS) err = errno;
-    if (std::fclose(file) != 0 && !err) err = errno;
-    if (!err && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
-    if (err) {
-        std::remove(tmp.c_str());
-        fail(path, "cannot write (" + errno_text(err) + ")");
+    int err = write(file, what);
+    if (!err && what.empty() && std::fflush(file) != 0) err = errno;
+    if (!err && what.empty() && ::fsync(::fileno(file)) != 0 && errno != EINVAL && errno != EROFS) {
+        err = errno;
     }
+    if (std::fclose(file) != 0 && !err) err = errno;
+    if (!err && what.empty() && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
+    if (err || !what.empty()) {
+        std::remove(tmp.c_str());
+        fail(path, what.empty() ? "cannot write (" + errno_text(err) + ")" : what);
+    }
+}
+
+void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
+    write_file_atomically(path, [&](std::FILE* file, std::string&) {
+        if (size > 0 && std::fwrite(data, 1, size, file) != size) return errno ? errno : EIO;
+        return 0;
+    });
+}
+
+// libpng reports errors by longjmp: the message goes to the caller's string first.
+void png_error_to_string(png_structp png, png_const_charp message) {
+    *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+    png_longjmp(png, 1);
+}
+void png_ignore_warning(png_structp, png_const_charp) {}
+
+// Encodes `image` row by row into `file` (no whole-image buffers: at 4K a full 8-bit copy and
+// an encoded copy would cost 6 bytes a pixel). Returns false with `error` set on failure.
+// Only plain data lives in this frame, since libpng leaves it by longjmp.
+bool encode_png_rows(std::FILE* file, const Image& image, DisplayEncoding encoding, png_byte* row,
+                     std::string& error) {
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, png_error_to_string,
+                                              png_ignore_warning);
+    if (png == nullptr) {
+        error = "cannot encode PNG (out of memory)";
+        return false;
+    }
+    png_infop info = png_create_info_struct(png);
+    if (info == nullptr || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        error = "cannot encode PNG (" + (error.empty() ? std::string("libpng error") : error) + ")";
+        return false;
+    }
+    png_init_io(png, file);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+                 static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_write_info(png, info);
+    for (int y = 0; y < image.height; ++y) {
+        const Vec3* p = &image.pixels[static_cast<std::size_t>(y) * image.width];
+        for (int x = 0; x < image.width; ++x) {
+            row[3 * x + 0] = to_display8(p[x].x, encoding);
+            row[3 * x + 1] = to_display8(p[x].y, encoding);
+            row[3 * x + 2] = to_display8(p[x].z, encoding);
+        }
+        png_write_row(png, row);
+    }
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return true;
 }
 
 // Reading a missing or unreadable file gives the same message for both formats.
@@ -174,30 +231,18 @@ std::uint8_t to_display8(float linear, DisplayEncoding encoding) {
 
 void write_png(const Image& image, const std::string& path, DisplayEncoding encoding) {
     check_image_shape(image, path);
-    std::vector<png_byte> rgb(image.pixels.size() * 3);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-        const Vec3& p = image.pixels[i];
-        rgb[3 * i + 0] = to_display8(p.x, encoding);
-        rgb[3 * i + 1] = to_display8(p.y, encoding);
-        rgb[3 * i + 2] = to_display8(p.z, encoding);
-    }
-
-    png_image png;
-    std::memset(&png, 0, sizeof(png));
-    png.version = PNG_IMAGE_VERSION;
-    png.width = static_cast<png_uint_32>(image.width);
-    png.height = static_cast<png_uint_32>(image.height);
-    png.format = PNG_FORMAT_RGB;
-
-    const png_int_32 stride = static_cast<png_int_32>(3 * image.width);
-    png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(png);
-    std::vector<png_byte> encoded(static_cast<std::size_t>(size));
-    if (!png_image_write_to_memory(&png, encoded.data(), &size, 0, rgb.data(), stride, nullptr)) {
-        const std::string message = png.message;
-        png_image_free(&png);
-        fail(path, "cannot encode PNG (" + message + ")");
-    }
-    write_file_atomically(path, encoded.data(), static_cast<std::size_t>(size));
+    std::vector<png_byte> row(3 * static_cast<std::size_t>(image.width));
+    write_file_atomically(path, [&](std::FILE* file, std::string& what) {
+        errno = 0;
+        if (encode_png_rows(file, image, encoding, row.data(), what)) return 0;
+        // A write error inside libpng shows up as errno; prefer it to libpng's own text.
+        if (errno != 0 && errno != EINVAL) {
+            const int err = errno;
+            what.clear();
+            return err;
+        }
+        return 0;
+    });
 }
 
 void write_exr(const Image& image, const std::string& path) {
