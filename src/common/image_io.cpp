@@ -110,28 +110,32 @@ void write_file_atomically(const std::string& path, const void* data, std::size_
     });
 }
 
-// libpng reports errors by longjmp: the message goes to the caller's string first.
-void png_error_to_string(png_structp png, png_const_charp message) {
-    *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+// libpng reports errors by longjmp: the message is copied into plain storage, and the frame
+// it jumps back to holds no C++ objects that could be clobbered.
+struct PngErrorSink {
+    char message[256];
+};
+
+void png_error_to_sink(png_structp png, png_const_charp message) {
+    auto* sink = static_cast<PngErrorSink*>(png_get_error_ptr(png));
+    std::snprintf(sink->message, sizeof sink->message, "%s", message);
     png_longjmp(png, 1);
 }
 void png_ignore_warning(png_structp, png_const_charp) {}
 
 // Encodes `image` row by row into `file` (no whole-image buffers: at 4K a full 8-bit copy and
-// an encoded copy would cost 6 bytes a pixel). Returns false with `error` set on failure.
-// Only plain data lives in this frame, since libpng leaves it by longjmp.
+// an encoded copy would cost 6 bytes a pixel). Returns false with `sink` filled on failure.
 bool encode_png_rows(std::FILE* file, const Image& image, DisplayEncoding encoding, png_byte* row,
-                     std::string& error) {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, png_error_to_string,
-                                              png_ignore_warning);
+                     PngErrorSink* sink) {
+    png_structp png =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, png_error_to_sink, png_ignore_warning);
     if (png == nullptr) {
-        error = "cannot encode PNG (out of memory)";
+        std::snprintf(sink->message, sizeof sink->message, "out of memory");
         return false;
     }
     png_infop info = png_create_info_struct(png);
     if (info == nullptr || setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
-        error = "cannot encode PNG (" + (error.empty() ? std::string("libpng error") : error) + ")";
         return false;
     }
     png_init_io(png, file);
@@ -233,14 +237,13 @@ void write_png(const Image& image, const std::string& path, DisplayEncoding enco
     check_image_shape(image, path);
     std::vector<png_byte> row(3 * static_cast<std::size_t>(image.width));
     write_file_atomically(path, [&](std::FILE* file, std::string& what) {
+        PngErrorSink sink{};
         errno = 0;
-        if (encode_png_rows(file, image, encoding, row.data(), what)) return 0;
+        if (encode_png_rows(file, image, encoding, row.data(), &sink)) return 0;
         // A write error inside libpng shows up as errno; prefer it to libpng's own text.
-        if (errno != 0 && errno != EINVAL) {
-            const int err = errno;
-            what.clear();
-            return err;
-        }
+        if (errno != 0 && errno != EINVAL) return errno;
+        what = std::string("cannot encode PNG (") +
+               (sink.message[0] != 0 ? sink.message : "libpng error") + ")";
         return 0;
     });
 }
