@@ -519,3 +519,43 @@ TEST(Shading, VertexColourMultipliesDiffuseAndAmbient) {
 
 }  // namespace
 }  // namespace fastrt
+
+namespace fastrt {
+namespace {
+
+// A mirror quad in z = 0 whose interpolated normals lean 20 degrees towards +x, under a sky
+// that is red towards +x and blue towards -x: the reflection follows the shading normal
+// (2 x 20 = 40 degrees off the view axis, sky value sin 40 = 0.64), not the flat face (0).
+TEST(Shading, MirrorReflectsAboutTheShadingNormalOfSmoothMeshes) {
+    Scene s;
+    s.width = 16;
+    s.height = 12;
+    s.ambient = Vec3(0.0f);
+    Material mirror = make_material("mirror", Vec3(0.0f));
+    mirror.ambient = Vec3(0.0f);
+    mirror.reflect = 1.0f;
+    s.materials = {mirror};
+    s.background_gradient = {BackgroundMode::SkySphere, Vec3(1.0f, 0.0f, 0.0f), 1.0f, -1.0f,
+                             Vec3(1.0f, 0.0f, 0.0f),    Vec3(0.0f, 0.0f, 1.0f)};
+    Mesh quad;
+    quad.positions = {Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0)};
+    quad.triangles = {UVec3(0, 1, 2), UVec3(0, 2, 3)};
+    const float a = 20.0f * kPi / 180.0f;
+    quad.normals.assign(4, Vec3(std::sin(a), 0.0f, -std::cos(a)));
+    s.meshes.push_back(quad);
+    Probe p(s);
+    const Vec3 c = p.trace(Vec3(0.0f, 0.1f, -5.0f), Vec3(0.0f, 0.1f, 0.0f));
+    const float v = std::sin(2.0f * a);  // the reflected ray's x component
+    EXPECT_NEAR(c.x, 0.5f * (1.0f + v), 0.02f);
+    EXPECT_NEAR(c.z, 0.5f * (1.0f - v), 0.02f);
+
+    // Flat (no normals): straight back along the view axis, the sky's middle.
+    s.meshes[0].normals.clear();
+    Probe flat(s);
+    const Vec3 f = flat.trace(Vec3(0.0f, 0.1f, -5.0f), Vec3(0.0f, 0.1f, 0.0f));
+    EXPECT_NEAR(f.x, 0.5f, 0.02f);
+    EXPECT_NEAR(f.z, 0.5f, 0.02f);
+}
+
+}  // namespace
+}  // namespace fastrt

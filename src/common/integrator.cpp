@@ -165,7 +165,13 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     const float kt = mat.transmit * (1.0f - fresnel);
 
     if (kr > 0.0f && path_weight * kr >= kMinPathWeight) {
-        const Vec3 dir = glm::normalize(glm::reflect(ray.dir, sp.geometric_normal));
+        // Mirror about the shading normal, so smooth meshes reflect smoothly (as Tachyon's
+        // STRI do); where that would send the ray into the surface, about the geometric one.
+        // Where the two normals agree (spheres, planes, flat meshes) this is the same ray.
+        Vec3 dir = glm::normalize(glm::reflect(ray.dir, sp.normal));
+        if (sp.normal != sp.geometric_normal && glm::dot(dir, sp.geometric_normal) <= 0.0f) {
+            dir = glm::normalize(glm::reflect(ray.dir, sp.geometric_normal));
+        }
         const Ray r{offset_ray_origin(sp.position, sp.geometric_normal), dir};
         ++stats.secondary;
         color += kr * trace(r, depth + 1, path_weight * kr, child_vertex(vertex, 0), key, stats);
