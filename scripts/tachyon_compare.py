@@ -19,8 +19,9 @@ import shutil
 import subprocess
 import sys
 
+from tachyon_threaded import threaded_tachyon_env
+
 SCENE_DIR = "/usr/share/doc/tachyon/examples/scenes"
-THREADED_TACHYON = "/usr/lib/x86_64-linux-gnu/libtachyon-mt-thr.so.0"
 DEFAULT_SCENES = "balls,teapot,tetra,dna,lattice,trypsin4pti"
 
 
@@ -44,14 +45,7 @@ def main():
         return 77
     os.makedirs(o.out, exist_ok=True)
     fastrt = os.path.join(o.build, "fastrt")
-    env = dict(os.environ)
-    if os.path.exists(THREADED_TACHYON):
-        libdir = os.path.join(o.out, "tachyon-threaded-lib")
-        os.makedirs(libdir, exist_ok=True)
-        link = os.path.join(libdir, "libtachyon.so.0")
-        if not os.path.islink(link):
-            os.symlink(THREADED_TACHYON, link)
-        env["LD_LIBRARY_PATH"] = libdir
+    env = threaded_tachyon_env(o.out) or dict(os.environ)
     bounds = dict(b.split("=") for b in o.min_psnr)
 
     failures = []

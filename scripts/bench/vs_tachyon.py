@@ -26,8 +26,10 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from tachyon_threaded import threaded_tachyon_env  # noqa: E402
+
 SCENE_DIR = "/usr/share/doc/tachyon/examples/scenes"
-THREADED_TACHYON = "/usr/lib/x86_64-linux-gnu/libtachyon-mt-thr.so.0"
 TACHYON_AA = [0, 1, 3, 7, 15, 31, 63]
 FASTRT_ADAPTIVE_SPP = [1, 2, 4, 9, 16, 36, 64]
 FASTRT_NAIVE_SPP = [1, 2, 4, 8, 16, 32, 64]
@@ -56,16 +58,10 @@ class Renderers:
         for exe in (self.fastrt, self.compare):
             if not os.access(exe, os.X_OK):
                 sys.exit(f"vs_tachyon: {exe} not found: build first (scripts/build.sh)")
-        if shutil.which("tachyon-nox") is None or not os.path.exists(THREADED_TACHYON):
+        # Debian's default libtachyon runs one thread per rank: use the threaded one.
+        self.tachyon_env = threaded_tachyon_env(o.out)
+        if shutil.which("tachyon-nox") is None or self.tachyon_env is None:
             sys.exit("vs_tachyon: tachyon-nox not installed (apt-get install tachyon-bin-nox)")
-        # Debian's default libtachyon is the MPI flavour with one thread per rank; point the
-        # loader at the threaded one (../shared/CLUSTER-NOTES.md).
-        libdir = os.path.join(o.out, "tachyon-threaded-lib")
-        os.makedirs(libdir, exist_ok=True)
-        link = os.path.join(libdir, "libtachyon.so.0")
-        if not os.path.islink(link):
-            os.symlink(THREADED_TACHYON, link)
-        self.tachyon_env = dict(os.environ, LD_LIBRARY_PATH=libdir)
 
     def tachyon(self, scene, aa, png, threads=None):
         s = str(self.o.size)

@@ -2,8 +2,10 @@
 // reads its fields through JsonCursor (which supplies the path for errors) and fills the Scene.
 #include "common/scene_loader.h"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <cctype>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -648,27 +650,37 @@ std::string lower_extension(const std::string& path) {
     return ext;
 }
 
-std::string read_text_file(const std::string& path) {
+}  // namespace
+
+std::string read_scene_text(const std::string& path, const std::string& error_prefix,
+                            const std::string& what) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        throw SceneError(error_prefix + "is not a regular file");
+    }
     std::FILE* file = std::fopen(path.c_str(), "rb");
-    if (!file) throw SceneError(path + ": cannot open scene file (" + std::strerror(errno) + ")");
+    if (!file) {
+        throw SceneError(error_prefix + "cannot open" + what + " (" + std::strerror(errno) + ")");
+    }
     std::string text;
+    if (st.st_size > 0) text.reserve(static_cast<std::size_t>(st.st_size));
     char buffer[65536];
     std::size_t n;
     while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
     const bool failed = std::ferror(file) != 0;
     const int error = errno;
     std::fclose(file);
-    if (failed) throw SceneError(path + ": cannot read scene file (" + std::strerror(error) + ")");
+    if (failed) {
+        throw SceneError(error_prefix + "cannot read" + what + " (" + std::strerror(error) + ")");
+    }
     return text;
 }
-
-}  // namespace
 
 Scene load_scene_file(const std::string& path, const SceneLoadOptions& options) {
     const std::string ext = lower_extension(path);
     if (ext == ".dat") return load_scene_tachyon_file(path, options);
     if (ext != ".json") throw SceneError(path + ": unknown scene format (expected .json or .dat)");
-    const std::string text = read_text_file(path);
+    const std::string text = read_scene_text(path, path + ": ", " scene file");
     return parse_scene_json(text, path, std::filesystem::path(path).parent_path().string());
 }
 

@@ -31,6 +31,12 @@ struct SceneLoadOptions {
 // the scene file's folder.
 Scene load_scene_file(const std::string& path, const SceneLoadOptions& options = {});
 
+// The whole of a scene (or included) file. Errors are SceneErrors of one line:
+// "<error_prefix>is not a regular file" (a directory, FIFO or device), "<error_prefix>cannot
+// open<what> (reason)" and "<error_prefix>cannot read<what> (reason)".
+std::string read_scene_text(const std::string& path, const std::string& error_prefix,
+                            const std::string& what = "");
+
 // Parses JSON scene text. `source_name` is used in error messages; `base_dir` resolves
 // relative mesh file paths.
 Scene parse_scene_json(std::string_view text, const std::string& source_name,

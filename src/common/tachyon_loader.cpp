@@ -122,24 +122,6 @@ std::string fmt(double v) {
     return buf;
 }
 
-std::string read_file(const std::string& path, const std::string& error_prefix) {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-        throw SceneError(error_prefix + "is not a regular file");
-    std::FILE* file = std::fopen(path.c_str(), "rb");
-    if (!file) throw SceneError(error_prefix + "cannot open (" + std::strerror(errno) + ")");
-    std::string text;
-    if (st.st_size > 0) text.reserve(static_cast<std::size_t>(st.st_size));
-    char buffer[65536];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
-    const bool failed = std::ferror(file) != 0;
-    const int error = errno;
-    std::fclose(file);
-    if (failed) throw SceneError(error_prefix + "cannot read (" + std::strerror(error) + ")");
-    return text;
-}
-
 class Parser {
   public:
     Parser(Scene& scene, const SceneLoadOptions& options) : scene_(scene), options_(options) {
@@ -1051,7 +1033,7 @@ class Parser {
         }
         std::string text;
         try {
-            text = read_file(file, "");
+            text = read_scene_text(file, "");
         } catch (const SceneError& e) {
             fail(name.offset, "INCLUDE '" + shown(name.text) + "': " + e.what());
         }
@@ -1315,7 +1297,7 @@ Scene parse_scene_tachyon(std::string_view text, const std::string& source_name,
 }
 
 Scene load_scene_tachyon_file(const std::string& path, const SceneLoadOptions& options) {
-    const std::string text = read_file(path, path + ": ");
+    const std::string text = read_scene_text(path, path + ": ");
     return parse_scene_tachyon(text, path, fs::path(path).parent_path().string(), options);
 }
 
