@@ -56,6 +56,13 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
                    "Visibility probes of the adaptive shadow test: 4 (corners), 5 (+ centre), 9 "
                    "(3x3)")
         ->check(CLI::IsMember({4, 5, 9}));
+    app.add_option("--corner-sample-factor", o.corner_sample_factor,
+                   "Pixel corners take this many times the area-light and AO samples")
+        ->check(CLI::Range(1, kMaxCornerSampleFactor));
+    app.add_option("--aa-noise-sigmas", o.aa_noise_sigmas,
+                   "Corner differences within this many standard deviations of the corners' "
+                   "sampling noise do not refine (0: plain contrast test)")
+        ->check(CLI::Range(0.0f, kMaxNoiseSigmas));
     app.add_option("--aa-threshold", o.aa_threshold,
                    "Corner contrast (sRGB-encoded, per channel) above which a pixel is refined")
         ->check(CLI::Range(0.0f, 1.0f));
@@ -84,6 +91,8 @@ RenderSettings effective_settings(const RenderSettings& scene_settings, const Cl
     if (o.shadow_samples) s.shadow_samples = *o.shadow_samples;
     if (o.shadow_probes) s.shadow_probes = *o.shadow_probes;
     if (o.aa_threshold) s.aa_threshold = *o.aa_threshold;
+    if (o.corner_sample_factor) s.corner_sample_factor = *o.corner_sample_factor;
+    if (o.aa_noise_sigmas) s.aa_noise_sigmas = *o.aa_noise_sigmas;
     if (o.max_depth) s.max_depth = *o.max_depth;
     if (o.seed) s.seed = *o.seed;
     return s;

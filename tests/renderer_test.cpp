@@ -108,11 +108,12 @@ TEST(Renderer, NaiveTracesSppRaysInEveryPixel) {
 TEST(Renderer, RefinementThresholdIsPerChannelRangeOfEncodedCorners) {
     const Vec3 base(0.5f);
     std::array<Vec3, 4> c{base, base, base, base};
-    EXPECT_FALSE(AdaptiveSampler::needs_refinement(c, 0.01f));
+    const std::array<Vec3, 4> quiet{};
+    EXPECT_FALSE(AdaptiveSampler::needs_refinement(c, quiet, 0.01f, 2.0f));
     c[2].y += 0.011f;
-    EXPECT_TRUE(AdaptiveSampler::needs_refinement(c, 0.01f));
+    EXPECT_TRUE(AdaptiveSampler::needs_refinement(c, quiet, 0.01f, 2.0f));
     c[2].y = base.y + 0.009f;
-    EXPECT_FALSE(AdaptiveSampler::needs_refinement(c, 0.01f));
+    EXPECT_FALSE(AdaptiveSampler::needs_refinement(c, quiet, 0.01f, 2.0f));
     // Encoded values clamp: anything brighter than white is white.
     EXPECT_EQ(AdaptiveSampler::contrast_value(Vec3(5.0f)), Vec3(1.0f));
     EXPECT_NEAR(AdaptiveSampler::contrast_value(Vec3(0.5f)).x, 0.7354f, 1e-3f);

@@ -55,6 +55,9 @@ Scene make_rich_scene() {
     s.settings.aa_samples = 25;
     s.settings.aa_threshold = 0.0123f;
     s.settings.shadow_samples = 16;
+    s.settings.shadow_probes = 9;
+    s.settings.corner_sample_factor = 3;
+    s.settings.aa_noise_sigmas = 1.5f;
     s.settings.max_depth = 7;
     s.settings.seed = 0x123456789abcdef0ull;
 
@@ -176,6 +179,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.settings.aa_samples, b.settings.aa_samples);
     EXPECT_FLOAT_BITS(a.settings.aa_threshold, b.settings.aa_threshold);
     EXPECT_EQ(a.settings.shadow_samples, b.settings.shadow_samples);
+    EXPECT_EQ(a.settings.shadow_probes, b.settings.shadow_probes);
+    EXPECT_EQ(a.settings.corner_sample_factor, b.settings.corner_sample_factor);
+    EXPECT_FLOAT_BITS(a.settings.aa_noise_sigmas, b.settings.aa_noise_sigmas);
     EXPECT_EQ(a.settings.max_depth, b.settings.max_depth);
     EXPECT_EQ(a.settings.seed, b.settings.seed);
 
@@ -285,8 +291,8 @@ std::string decode_error(const std::vector<std::uint8_t>& bytes) {
 
 // Byte offset of the material count: magic, version, size, camera, background, ambient, settings.
 // magic, version, size, camera (40 + projection, frustum and sample offset 26), background (12 +
-// gradient 45), ambient 12, fog 26, ambient occlusion 24, settings 31.
-constexpr std::size_t kSettingsBytes = 31;
+// gradient 45), ambient 12, fog 26, ambient occlusion 24, settings 39.
+constexpr std::size_t kSettingsBytes = 39;
 constexpr std::size_t kMaterialCountOffset =
     4 + 4 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
 
@@ -380,12 +386,22 @@ TEST(SceneCodec, BadMagicVersionAndTrailingBytes) {
     std::vector<std::uint8_t> version = bytes;
     put_u32(version, 4, 99);
     EXPECT_EQ(decode_error(version),
-              "scene data: format version 99, this build reads version 2 (all ranks must run "
+              "scene data: format version 99, this build reads version 3 (all ranks must run "
               "the same build)");
     bytes.push_back(0);
     EXPECT_EQ(decode_error(bytes), "scene data: 1 trailing bytes at byte " +
                                        std::to_string(bytes.size() - 1) + " of " +
                                        std::to_string(bytes.size()));
+}
+
+TEST(SceneCodec, OutOfRangeSettingsThrow) {
+    Scene s = make_rich_scene();
+    s.settings.corner_sample_factor = 0;
+    EXPECT_NE(decode_error(encode_scene(s)).find("corner sample factor 0 is outside [1, 16]"),
+              std::string::npos);
+    s = make_rich_scene();
+    s.settings.aa_noise_sigmas = -1.0f;
+    EXPECT_NE(decode_error(encode_scene(s)).find("noise allowance"), std::string::npos);
 }
 
 TEST(SceneCodec, OutOfRangeIndicesThrow) {
@@ -463,6 +479,15 @@ TEST(SceneCodec, FingerprintChangesWithEverythingThatDecidesTheBits) {
     r = bs;
     r.shadow_samples += 1;
     add(base, r, "b", "shadow_samples");
+    r = bs;
+    r.shadow_probes = r.shadow_probes == 4 ? 5 : 4;
+    add(base, r, "b", "shadow_probes");
+    r = bs;
+    r.corner_sample_factor += 1;
+    add(base, r, "b", "corner_sample_factor");
+    r = bs;
+    r.aa_noise_sigmas = std::nextafter(r.aa_noise_sigmas, 16.0f);
+    add(base, r, "b", "aa_noise_sigmas");
     r = bs;
     r.max_depth += 1;
     add(base, r, "b", "max_depth");

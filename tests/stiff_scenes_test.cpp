@@ -79,8 +79,8 @@ TEST(StiffScenes, TinySphereSeenFromCloseIsARoundShadedDisk) {
     const RenderContext context(scene, one_sample());
     RayStats stats;
     for (int k = 1; k < 64; ++k) {
-        const float left = luminance(context.sampler().corner(64 - k, 64, stats));
-        const float right = luminance(context.sampler().corner(64 + k, 64, stats));
+        const float left = luminance(context.sampler().corner(64 - k, 64, stats).radiance);
+        const float right = luminance(context.sampler().corner(64 + k, 64, stats).radiance);
         EXPECT_NEAR(left, right, 1e-3f) << k;
     }
     RecordProperty("disk_pixels", covered);

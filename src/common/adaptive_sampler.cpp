@@ -14,14 +14,19 @@ AdaptiveSampler::AdaptiveSampler(const Integrator& integrator, const CameraModel
                                  const RenderSettings& settings, int image_width)
     : integrator_(integrator), camera_(camera), settings_(settings), width_(image_width) {}
 
-Vec3 AdaptiveSampler::corner(int cx, int cy, RayStats& stats) const {
+AdaptiveSampler::Corner AdaptiveSampler::corner(int cx, int cy, RayStats& stats) const {
     const PathKey key{SampleDomain::PixelCorner,
                       static_cast<std::uint64_t>(cy) * (static_cast<std::uint64_t>(width_) + 1) +
                           static_cast<std::uint64_t>(cx),
                       0};
     ++stats.corner;
-    return integrator_.radiance(camera_.generate(static_cast<float>(cx), static_cast<float>(cy)),
-                                key, stats);
+    Vec3 variance(0.0f);
+    const Ray ray = camera_.generate(static_cast<float>(cx), static_cast<float>(cy));
+    Corner c;
+    c.radiance = integrator_.radiance(ray, key, stats, &variance);
+    c.contrast = contrast_value(c.radiance);
+    c.noise = contrast_noise(c.radiance, variance);
+    return c;
 }
 
 Vec3 AdaptiveSampler::jittered(int px, int py, bool refinement, RayStats& stats) const {
@@ -51,10 +56,22 @@ Vec3 AdaptiveSampler::contrast_value(Vec3 linear) {
     return Vec3(linear_to_srgb(linear.x), linear_to_srgb(linear.y), linear_to_srgb(linear.z));
 }
 
-bool AdaptiveSampler::needs_refinement(const std::array<Vec3, 4>& c, float threshold) {
+Vec3 AdaptiveSampler::contrast_noise(Vec3 linear, Vec3 variance) {
+    if (variance == Vec3(0.0f)) return Vec3(0.0f);
+    // Half the contrast span of +-1 standard deviation: the encoding's slope, without its
+    // blow-up at 0.
+    const Vec3 sd = glm::sqrt(variance);
+    return 0.5f * (contrast_value(linear + sd) - contrast_value(glm::max(Vec3(0.0f), linear - sd)));
+}
+
+bool AdaptiveSampler::needs_refinement(const std::array<Vec3, 4>& c,
+                                       const std::array<Vec3, 4>& noise, float threshold,
+                                       float noise_sigmas) {
     const Vec3 lo = glm::min(glm::min(c[0], c[1]), glm::min(c[2], c[3]));
     const Vec3 hi = glm::max(glm::max(c[0], c[1]), glm::max(c[2], c[3]));
-    return max_component(hi - lo) > threshold;
+    const Vec3 n = glm::max(glm::max(noise[0], noise[1]), glm::max(noise[2], noise[3]));
+    const Vec3 over = hi - lo - (Vec3(threshold) + noise_sigmas * n);
+    return max_component(over) > 0.0f;
 }
 
 }  // namespace fastrt

@@ -16,8 +16,14 @@ class AdaptiveSampler {
     AdaptiveSampler(const Integrator& integrator, const CameraModel& camera,
                     const RenderSettings& settings, int image_width);
 
-    // Radiance through the image-plane corner (cx, cy), cx in [0, width], cy in [0, height].
-    Vec3 corner(int cx, int cy, RayStats& stats) const;
+    // Radiance through the image-plane corner (cx, cy), cx in [0, width], cy in [0, height],
+    // and the standard deviation of its sampling noise in contrast units (contrast_noise).
+    struct Corner {
+        Vec3 radiance;
+        Vec3 contrast;
+        Vec3 noise;
+    };
+    Corner corner(int cx, int cy, RayStats& stats) const;
 
     // Mean of `aa_samples` jittered stratified samples inside pixel (px, py). Counted as
     // refinement rays when `refinement`, else as camera rays.
@@ -27,8 +33,15 @@ class AdaptiveSampler {
     // so the threshold is in units of displayed intensity (0.01 ~ 2.5 levels of 8 bits).
     static Vec3 contrast_value(Vec3 linear);
 
-    // True when, in some channel, max - min of the 4 corners' contrast values > threshold.
-    static bool needs_refinement(const std::array<Vec3, 4>& corner_contrast, float threshold);
+    // One standard deviation of sampling noise around `linear`, in contrast units per channel.
+    static Vec3 contrast_noise(Vec3 linear, Vec3 variance);
+
+    // True when, in some channel, max - min of the 4 corners' contrast values exceeds
+    // threshold + noise_sigmas x the largest of the corners' noise in that channel: a
+    // difference their own sampling noise explains is not detail that refinement would find.
+    static bool needs_refinement(const std::array<Vec3, 4>& corner_contrast,
+                                 const std::array<Vec3, 4>& corner_noise, float threshold,
+                                 float noise_sigmas);
 
   private:
     const Integrator& integrator_;

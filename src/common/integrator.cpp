@@ -88,8 +88,14 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
     view_dir_ = len > 0.0f ? view / len : Vec3(0.0f, 0.0f, 1.0f);
 }
 
-Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats) const {
-    return trace(ray, 0, 1.0f, 0, key, stats);
+Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats,
+                          Vec3* variance) const {
+    return trace(ray, 0, 1.0f, 0, key, stats, variance);
+}
+
+int Integrator::sample_count(int samples, const PathKey& key) const {
+    return key.domain == SampleDomain::PixelCorner ? samples * settings_.corner_sample_factor
+                                                   : samples;
 }
 
 Vec3 Integrator::background(const Ray& ray) const {
@@ -105,15 +111,19 @@ Vec3 Integrator::background(const Ray& ray) const {
     return s * g.top_color + (1.0f - s) * g.bottom_color;
 }
 
-Vec3 Integrator::apply_fog(Vec3 color, const Ray& ray, float t) const {
+float Integrator::fog_weight(const Ray& ray, float t) const {
     const Fog& fog = scene_.fog;
     const float z = fog.planar && std::isfinite(t) ? t * glm::dot(ray.dir, view_dir_) : t;
-    const float f = fog_factor(fog, z);
-    return f * color + (1.0f - f) * fog.color;
+    return fog_factor(fog, z);
+}
+
+Vec3 Integrator::apply_fog(Vec3 color, const Ray& ray, float t) const {
+    const float f = fog_weight(ray, t);
+    return f * color + (1.0f - f) * scene_.fog.color;
 }
 
 Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
-                       const PathKey& key, RayStats& stats) const {
+                       const PathKey& key, RayStats& stats, Vec3* variance) const {
     Hit hit;
     if (!accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit)) {
         // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
@@ -125,8 +135,18 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     }
     ++stats.shading_points;
     const Material& mat = scene_.materials[hit.material];
+    // Variance of this point's sampled estimates (area lights, AO) and of its children's.
+    Vec3 var(0.0f);
+    Vec3* const var_out = variance ? &var : nullptr;
     // Fog acts on the colour returned along the primary ray only, by its hit distance.
-    auto finish = [&](Vec3 c) { return depth == 0 && plan_.fog ? apply_fog(c, ray, hit.t) : c; };
+    auto finish = [&](Vec3 c) {
+        const bool fogged = depth == 0 && plan_.fog;
+        if (variance) {
+            const float f = fogged ? fog_weight(ray, hit.t) : 1.0f;
+            *variance += (f * f) * var;
+        }
+        return fogged ? apply_fog(c, ray, hit.t) : c;
+    };
 
     // Both sides of every surface shade alike: orient the frame towards the viewer.
     const bool front = glm::dot(hit.geometric_normal, ray.dir) < 0.0f;
@@ -141,15 +161,23 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         // The vertex colour multiplies the diffuse and ambient reflectances (x 1 is exact).
         const Surface surf{mat.diffuse * hit.color, mat.specular, mat.shininess};
         Vec3 ambient = scene_.ambient * (mat.ambient * hit.color);
-        Vec3 direct = direct_light(sp, surf, vertex, key, stats);
+        Vec3 direct_var(0.0f);
+        Vec3 direct = direct_light(sp, surf, vertex, key, stats, var_out ? &direct_var : nullptr);
         if (plan_.ambient_occlusion) {
             // Tachyon's shade_ambient_occlusion: the occlusion light is added to the diffuse
             // lighting (so it is reflected by the diffuse colour) and direct light is rescaled.
             const AmbientOcclusion& ao = scene_.ambient_occlusion;
             direct *= ao.rescale_direct;
-            ambient += ao.color * surf.diffuse * ambient_visibility(sp, vertex, key, stats);
+            direct_var *= ao.rescale_direct * ao.rescale_direct;
+            float open_var = 0.0f;
+            const Vec3 ao_light = ao.color * surf.diffuse;
+            ambient += ao_light *
+                       ambient_visibility(sp, vertex, key, stats, var_out ? &open_var : nullptr);
+            direct_var += (ao_light * ao_light) * open_var;
         }
-        color += (1.0f - mat.transmit) * (ambient + direct);
+        const float kd = 1.0f - mat.transmit;
+        color += kd * (ambient + direct);
+        var += (kd * kd) * direct_var;
     }
     if (depth >= plan_.max_depth || (mat.reflect <= 0.0f && mat.transmit <= 0.0f)) {
         return finish(color);
@@ -174,22 +202,28 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         }
         const Ray r{offset_ray_origin(sp.position, sp.geometric_normal), dir};
         ++stats.secondary;
-        color += kr * trace(r, depth + 1, path_weight * kr, child_vertex(vertex, 0), key, stats);
+        Vec3 child_var(0.0f);
+        color += kr * trace(r, depth + 1, path_weight * kr, child_vertex(vertex, 0), key, stats,
+                            var_out ? &child_var : nullptr);
+        var += (kr * kr) * child_var;
     }
     if (kt > 0.0f && path_weight * kt >= kMinPathWeight) {
         const Vec3 dir =
             glm::normalize(eta * ray.dir + (eta * cos_i - cos_t) * sp.geometric_normal);
         const Ray r{offset_ray_origin(sp.position, -sp.geometric_normal), dir};
         ++stats.secondary;
-        color += kt * trace(r, depth + 1, path_weight * kt, child_vertex(vertex, 1), key, stats);
+        Vec3 child_var(0.0f);
+        color += kt * trace(r, depth + 1, path_weight * kt, child_vertex(vertex, 1), key, stats,
+                            var_out ? &child_var : nullptr);
+        var += (kt * kt) * child_var;
     }
     return finish(color);
 }
 
 float Integrator::ambient_visibility(const SurfacePoint& sp, std::uint64_t vertex,
-                                     const PathKey& key, RayStats& stats) const {
+                                     const PathKey& key, RayStats& stats, float* variance) const {
     const AmbientOcclusion& ao = scene_.ambient_occlusion;
-    const int n = ao.samples;
+    const int n = sample_count(ao.samples, key);
     // Same vertex bits as the light samples, but axes 2 and 3 (light samples use 0 and 1),
     // so no AO number ever equals a light-sample number of the same path.
     const std::uint64_t vertex_bits = mix64(vertex) & ~0xffffffffffffull;
@@ -207,7 +241,15 @@ float Integrator::ambient_visibility(const SurfacePoint& sp, std::uint64_t verte
         ++stats.ambient_occlusion;
         if (!accel_.occluded(ray, ao.max_distance)) ++open;
     }
-    return static_cast<float>(open) / static_cast<float>(n);
+    const float fn = static_cast<float>(n);
+    if (variance && n > 1) {
+        // Variance of the mean of n 0/1 terms (an overestimate for stratified directions),
+        // with the estimate pulled half a sample towards the middle so that all-open or
+        // all-blocked samples do not claim certainty.
+        const float p = (static_cast<float>(open) + 0.5f) / (fn + 1.0f);
+        *variance = p * (1.0f - p) / fn;
+    }
+    return static_cast<float>(open) / fn;
 }
 
 bool Integrator::visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const {
@@ -224,12 +266,12 @@ bool Integrator::visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) c
 }
 
 Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
-                              const PathKey& key, RayStats& stats) const {
+                              const PathKey& key, RayStats& stats, Vec3* variance) const {
     Vec3 sum(0.0f);
     for (std::uint32_t i = 0; i < scene_.lights.size(); ++i) {
         const Light& light = scene_.lights[i];
         if (is_area_light(light) && !settings_.hard_shadows) {
-            sum += area_light(light, i, sp, surf, vertex, key, stats);
+            sum += area_light(light, i, sp, surf, vertex, key, stats, variance);
             continue;
         }
         if (light.type == LightType::Directional) {
@@ -259,12 +301,12 @@ Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::
 
 Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,
                             const Surface& surf, std::uint64_t vertex, const PathKey& key,
-                            RayStats& stats) const {
+                            RayStats& stats, Vec3* variance) const {
     // A spotlight's cone is judged from the light's centre: one factor for the whole light.
     const float spot = spot_factor(light, sp.position);
     if (!(spot > 0.0f)) return Vec3(0.0f);
     const bool attenuated = has_attenuation(light);
-    const int n = settings_.shadow_samples;
+    const int n = sample_count(settings_.shadow_samples, key);
     const std::uint64_t vertex_bits = mix64(vertex) & ~0xffffffffffffull;
     auto sample_point = [&](int k) {
         const std::uint64_t d = vertex_bits ^ make_dimension(0, light_index, k, 0);
@@ -302,21 +344,44 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
             // tracing any ray. Fixed points keep lit areas free of noise (noise would make
             // neighbouring corners differ and trigger needless refinement); n points instead
             // of the 4 corners keep highlights from breaking into rings (the paper's Fig. 3).
+            const int m = settings_.shadow_samples;
             Vec3 sum(0.0f);
-            for (int k = 0; k < n; ++k) {
+            for (int k = 0; k < m; ++k) {
                 sum += response(
-                    sample_light_point(light, sp.position, stratified_sample(k, n, 0.5f, 0.5f)));
+                    sample_light_point(light, sp.position, stratified_sample(k, m, 0.5f, 0.5f)));
             }
-            return spot * (light.color * sum / static_cast<float>(n));
+            return spot * (light.color * sum / static_cast<float>(m));
         }
         // Mixed: the corner rays only decided that sampling is needed; they are not counted.
     }
     Vec3 sum(0.0f);
+    Vec3 sum_sq(0.0f);
+    Vec3 sum_unoccluded(0.0f);
+    int lit = 0;
     for (int k = 0; k < n; ++k) {
         const Vec3 q = sample_point(k);
         const Vec3 f = response(q);
         if (f == Vec3(0.0f)) continue;  // behind the surface: no ray needed
-        if (visible(sp, q, stats)) sum += f;
+        sum_unoccluded += f;
+        if (visible(sp, q, stats)) {
+            sum += f;
+            sum_sq += f * f;
+            ++lit;
+        }
+    }
+    if (variance && n > 1) {
+        // Variance of the mean of the n terms (an overestimate for stratified samples). A
+        // sampled light whose samples all agree (all blocked, say, where the probes saw some
+        // light) still has uncertain visibility: the visible fraction's variance, with the
+        // estimate pulled half a sample towards the middle, is the floor.
+        const float fn = static_cast<float>(n);
+        const Vec3 mean = sum / fn;
+        const Vec3 s2 = glm::max(Vec3(0.0f), (sum_sq - fn * mean * mean) / (fn - 1.0f));
+        const float p = (static_cast<float>(lit) + 0.5f) / (fn + 1.0f);
+        const Vec3 f_mean = sum_unoccluded / fn;
+        const Vec3 floor = (p * (1.0f - p)) * (f_mean * f_mean);
+        const Vec3 scale = spot * light.color;
+        *variance += scale * scale * glm::max(s2, floor) / fn;
     }
     return spot * (light.color * sum / static_cast<float>(n));
 }

@@ -22,7 +22,10 @@ class Integrator {
                const RenderSettings& settings);
 
     // Radiance arriving along a primary ray. `key` seeds every random decision on the path.
-    Vec3 radiance(const Ray& ray, const PathKey& key, RayStats& stats) const;
+    // With `variance`, also adds the estimated variance (per channel) of the result's sampled
+    // parts: area-light samples and AO directions, through reflections and refractions.
+    Vec3 radiance(const Ray& ray, const PathKey& key, RayStats& stats,
+                  Vec3* variance = nullptr) const;
 
   private:
     // Shading frame at a hit, oriented towards the viewer.
@@ -41,17 +44,20 @@ class Integrator {
     };
 
     Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
-               const PathKey& key, RayStats& stats) const;
+               const PathKey& key, RayStats& stats, Vec3* variance) const;
     Vec3 direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
-                      const PathKey& key, RayStats& stats) const;
+                      const PathKey& key, RayStats& stats, Vec3* variance) const;
     Vec3 area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,
-                    const Surface& surf, std::uint64_t vertex, const PathKey& key,
-                    RayStats& stats) const;
+                    const Surface& surf, std::uint64_t vertex, const PathKey& key, RayStats& stats,
+                    Vec3* variance) const;
+    // Pixel corners take corner_sample_factor times the samples of other paths.
+    int sample_count(int samples, const PathKey& key) const;
     bool visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const;
     // Fraction of the cosine-weighted hemisphere around the shading normal that is open.
     float ambient_visibility(const SurfacePoint& sp, std::uint64_t vertex, const PathKey& key,
-                             RayStats& stats) const;
+                             RayStats& stats, float* variance) const;
     Vec3 background(const Ray& ray) const;
+    float fog_weight(const Ray& ray, float t) const;  // 1 = no fog
     Vec3 apply_fog(Vec3 color, const Ray& ray, float t) const;
 
     const Scene& scene_;

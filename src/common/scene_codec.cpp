@@ -10,7 +10,7 @@ namespace fastrt {
 // Tripwires: a field added to one of these structs must be added to the codec (and so to the
 // fingerprint), or a resumed render could silently mix images made with different settings.
 // The sizes are those of the x86-64 and AArch64 ABIs.
-static_assert(sizeof(RenderSettings) == 32, "RenderSettings changed: update scene_codec.cpp");
+static_assert(sizeof(RenderSettings) == 40, "RenderSettings changed: update scene_codec.cpp");
 static_assert(sizeof(Camera) == 68, "Camera changed: update scene_codec.cpp");
 static_assert(sizeof(Light) == 100, "Light changed: update scene_codec.cpp");
 static_assert(sizeof(Sphere) == 20, "Sphere changed: update scene_codec.cpp");
@@ -45,6 +45,8 @@ void write_settings(ByteWriter& w, const RenderSettings& s) {
     w.f32(s.aa_threshold);
     w.i32(s.shadow_samples);
     w.i32(s.shadow_probes);
+    w.i32(s.corner_sample_factor);
+    w.f32(s.aa_noise_sigmas);
     w.i32(s.max_depth);
     w.u64(s.seed);
 }
@@ -60,6 +62,16 @@ RenderSettings read_settings(ByteReader& r) {
     s.shadow_probes = r.i32();
     if (s.shadow_probes != 4 && s.shadow_probes != 5 && s.shadow_probes != 9) {
         r.fail("shadow probe count " + std::to_string(s.shadow_probes) + " is not 4, 5 or 9");
+    }
+    s.corner_sample_factor = r.i32();
+    if (s.corner_sample_factor < 1 || s.corner_sample_factor > kMaxCornerSampleFactor) {
+        r.fail("corner sample factor " + std::to_string(s.corner_sample_factor) +
+               " is outside [1, " + std::to_string(kMaxCornerSampleFactor) + "]");
+    }
+    s.aa_noise_sigmas = r.f32();
+    if (!(s.aa_noise_sigmas >= 0.0f && s.aa_noise_sigmas <= kMaxNoiseSigmas)) {
+        r.fail("noise allowance " + std::to_string(s.aa_noise_sigmas) + " is outside [0, " +
+               std::to_string(kMaxNoiseSigmas) + "]");
     }
     s.max_depth = r.i32();
     s.seed = r.u64();

@@ -155,7 +155,8 @@ Camera read_camera(const JsonCursor& c) {
 
 RenderSettings read_sampling(const JsonCursor& c) {
     c.check_keys({"mode", "adaptive_aa", "adaptive_shadows", "hard_shadows", "aa_samples",
-                  "aa_threshold", "shadow_samples", "shadow_probes", "max_depth", "seed"});
+                  "aa_threshold", "shadow_samples", "shadow_probes", "corner_sample_factor",
+                  "aa_noise_sigmas", "max_depth", "seed"});
     RenderSettings s;
     if (auto m = c.find("mode")) {
         s.adaptive_aa = s.adaptive_shadows =
@@ -172,6 +173,12 @@ RenderSettings read_sampling(const JsonCursor& c) {
         if (s.shadow_probes != 4 && s.shadow_probes != 5 && s.shadow_probes != 9) {
             n->fail("must be 4, 5 or 9, got " + std::to_string(s.shadow_probes));
         }
+    }
+    if (auto f = c.find("corner_sample_factor")) {
+        s.corner_sample_factor = read_int(*f, 1, kMaxCornerSampleFactor);
+    }
+    if (auto k = c.find("aa_noise_sigmas")) {
+        s.aa_noise_sigmas = read_float(*k, Bounds::closed(0, kMaxNoiseSigmas));
     }
     if (auto d = c.find("max_depth")) s.max_depth = read_int(*d, 0, kMaxTraceDepth);
     if (auto seed = c.find("seed")) s.seed = seed->unsigned_integer();

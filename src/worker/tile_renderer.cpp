@@ -80,30 +80,31 @@ void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const Prog
     // again by the neighbouring tile and give the same bits (keyed by image coordinates).
     const int cw = tile.width + 1;
     const int ch = tile.height + 1;
-    std::vector<Vec3> corners(static_cast<std::size_t>(cw) * ch);
-    std::vector<Vec3> contrast(corners.size());
+    std::vector<AdaptiveSampler::Corner> corners(static_cast<std::size_t>(cw) * ch);
     out.stats += for_each_row(ch, handoff, [&](int row, RayStats& stats) {
         for (int x = 0; x < cw; ++x) {
-            const std::size_t i = static_cast<std::size_t>(row) * cw + x;
-            corners[i] = sampler.corner(tile.x0 + x, tile.y0 + row, stats);
-            contrast[i] = AdaptiveSampler::contrast_value(corners[i]);
+            corners[static_cast<std::size_t>(row) * cw + x] =
+                sampler.corner(tile.x0 + x, tile.y0 + row, stats);
         }
     });
 
+    const float noise_sigmas = context_.settings().aa_noise_sigmas;
     out.stats += for_each_row(tile.height, handoff, [&](int row, RayStats& stats) {
         for (int x = 0; x < tile.width; ++x) {
-            const std::size_t c00 = static_cast<std::size_t>(row) * cw + x;
-            const std::size_t c10 = c00 + 1;
-            const std::size_t c01 = c00 + cw;
-            const std::size_t c11 = c01 + 1;
+            const std::size_t i = static_cast<std::size_t>(row) * cw + x;
+            const AdaptiveSampler::Corner* q[4] = {&corners[i], &corners[i + 1], &corners[i + cw],
+                                                   &corners[i + cw + 1]};
             const std::size_t p = static_cast<std::size_t>(row) * tile.width + x;
-            const std::array<Vec3, 4> c{contrast[c00], contrast[c10], contrast[c01], contrast[c11]};
-            if (AdaptiveSampler::needs_refinement(c, threshold)) {
+            const std::array<Vec3, 4> contrast{q[0]->contrast, q[1]->contrast, q[2]->contrast,
+                                               q[3]->contrast};
+            const std::array<Vec3, 4> noise{q[0]->noise, q[1]->noise, q[2]->noise, q[3]->noise};
+            if (AdaptiveSampler::needs_refinement(contrast, noise, threshold, noise_sigmas)) {
                 out.pixels[p] = sampler.jittered(tile.x0 + x, tile.y0 + row, true, stats);
                 out.refined[p] = 1;
                 ++stats.refined_pixels;
             } else {
-                out.pixels[p] = 0.25f * (corners[c00] + corners[c10] + corners[c01] + corners[c11]);
+                out.pixels[p] =
+                    0.25f * (q[0]->radiance + q[1]->radiance + q[2]->radiance + q[3]->radiance);
             }
         }
         if (progress) progress(static_cast<std::uint64_t>(tile.width));
