@@ -31,6 +31,9 @@ MODES = {
     "adaptive AA only": ["--sampling", "naive", "--adaptive-aa", "on"],
     "adaptive shadows only": ["--sampling", "naive", "--adaptive-shadows", "on"],
     "adaptive (both)": ["--sampling", "adaptive"],
+    # The paper's plain corner-contrast test, before the noise-aware one (docs/sampling.md).
+    "adaptive, plain test": ["--sampling", "adaptive", "--corner-sample-factor", "1",
+                             "--aa-noise-sigmas", "0"],
 }
 
 
@@ -134,6 +137,8 @@ PAPER_TABLE1 = [
      ["--sampling", "naive", "--adaptive-shadows", "on", "--threads", "1"], 9, 88.983),
     ("both, 9AA/9SS, 1 thread", ["--sampling", "adaptive", "--threads", "1"], 9, 99.001),
     ("final, 9AA/9SS", ["--sampling", "adaptive"], 9, 24.189),
+    ("final with the paper's plain test, 9AA/9SS",
+     ["--sampling", "adaptive", "--corner-sample-factor", "1", "--aa-noise-sigmas", "0"], 9, 24.189),
     ("final, 16AA/16SS", ["--sampling", "adaptive"], 16, 34.375),
     ("final, 25AA/25SS", ["--sampling", "adaptive"], 25, 57.680),
 ]
@@ -156,6 +161,9 @@ def table1(o, size, ref):
         e = r["error"]
         out.append(f"| {name} | {sec:.3f} | {base_s / sec:.2f}x | {r['rays']['total']:,} | {e['rmse']:.5f} | "
                    f"{e['rmse'] / base_rmse:.2f} | {e['psnr_db']:.2f} | {paper_s:.1f} | {base_paper / paper_s:.2f}x |")
+    final = next(row for row in rows if row[0] == "final, 9AA/9SS")
+    out += ["", f"Target (issue 4): final 9AA/9SS at least 10x faster than naive on 1 thread, with RMSE at "
+            f"most 1.1x naive's: {base_s / final[1]:.2f}x, RMSE {final[2]['error']['rmse'] / base_rmse:.2f}x."]
     return out
 
 
@@ -215,6 +223,10 @@ def main():
     for m in MODES:
         t = time_to_reach(by_mode[m], naive9["rmse"])
         lines.append(f"- {m}: " + (f"{t:.3f} s ({t_naive / t:.2f}x faster than naive)" if t else "not reached in the sweep"))
+    t_adaptive = time_to_reach(by_mode["adaptive (both)"], naive9["rmse"])
+    if t_adaptive:
+        lines += ["", f"Target (issue 4): at equal RMSE, adaptive needs at most a third of naive's time on "
+                  f"{o.threads} threads: {t_adaptive / t_naive:.3f} of it ({t_naive / t_adaptive:.2f}x faster)."]
     if adapt9:
         lines += ["", f"Equal time: RMSE each mode reaches in {adapt9['seconds']:.3f} s (adaptive N=9's time):", ""]
         for m in MODES:

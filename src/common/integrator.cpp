@@ -15,6 +15,16 @@ constexpr float kMinPathWeight = 1.0f / 1024.0f;
 // A shadow ray stops just short of the light point so the light's own surface never blocks.
 constexpr float kShadowRayShortening = 1.0f - 1e-4f;
 
+// Highlights below 2^-16 of the specular colour (a twentieth of an 8-bit level even at black)
+// are left out: most light directions miss a highlight, and pow is the costliest part of the
+// shading.
+constexpr float kHighlightFloorLog2 = -16.0f;
+
+// cos_h below which cos_h^shininess < 2^kHighlightFloorLog2.
+float highlight_cutoff(float shininess) {
+    return shininess > 0.0f ? std::exp2(kHighlightFloorLog2 / shininess) : 0.0f;
+}
+
 // Blinn-Phong response to unit light direction `l` (without the light's colour). Tachyon's
 // default highlight is the same half-vector form (docs/tachyon-shading.md).
 template <typename S>
@@ -26,8 +36,8 @@ Vec3 blinn_phong(const S& mat, Vec3 n, Vec3 to_viewer, Vec3 l) {
         const Vec3 h = l + to_viewer;
         const float h_len = glm::length(h);
         if (h_len > 0.0f) {
-            const float cos_h = glm::max(0.0f, glm::dot(n, h / h_len));
-            f += mat.specular * std::pow(cos_h, mat.shininess);
+            const float cos_h = glm::dot(n, h) / h_len;
+            if (cos_h > mat.cos_h_cutoff) f += mat.specular * std::pow(cos_h, mat.shininess);
         }
     }
     return f;
@@ -86,6 +96,10 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
     const Vec3 view = scene.camera.look_at - scene.camera.position;
     const float len = glm::length(view);
     view_dir_ = len > 0.0f ? view / len : Vec3(0.0f, 0.0f, 1.0f);
+    highlight_cutoff_.reserve(scene.materials.size());
+    for (const Material& m : scene.materials) {
+        highlight_cutoff_.push_back(highlight_cutoff(m.shininess));
+    }
 }
 
 Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats,
@@ -159,7 +173,8 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     Vec3 color(0.0f);
     if (mat.transmit < 1.0f) {
         // The vertex colour multiplies the diffuse and ambient reflectances (x 1 is exact).
-        const Surface surf{mat.diffuse * hit.color, mat.specular, mat.shininess};
+        const Surface surf{mat.diffuse * hit.color, mat.specular, mat.shininess,
+                           highlight_cutoff_[hit.material]};
         Vec3 ambient = scene_.ambient * (mat.ambient * hit.color);
         Vec3 direct_var(0.0f);
         Vec3 direct = direct_light(sp, surf, vertex, key, stats, var_out ? &direct_var : nullptr);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "common/accel.h"
 #include "common/random.h"
@@ -41,6 +42,7 @@ class Integrator {
         Vec3 diffuse;
         Vec3 specular;
         float shininess;
+        float cos_h_cutoff;  // no highlight where cos(n, h) is at or below this
     };
 
     Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
@@ -64,7 +66,8 @@ class Integrator {
     const Accel& accel_;
     const ScenePlan& plan_;
     RenderSettings settings_;
-    Vec3 view_dir_;  // unit camera view direction (planar fog depth)
+    Vec3 view_dir_;                        // unit camera view direction (planar fog depth)
+    std::vector<float> highlight_cutoff_;  // per material: highlight_cutoff(shininess)
 };
 
 }  // namespace fastrt
