@@ -23,6 +23,9 @@ ROWS = [
      ["--sampling", "naive", "--adaptive-shadows", "on", "--threads", "1"]),
     ("both adaptive, 1 thread", ["--sampling", "adaptive", "--threads", "1"]),
     ("both adaptive, 2 threads (final)", ["--sampling", "adaptive", "--threads", "2"]),
+    ("final with the paper's plain test, 2 threads",
+     ["--sampling", "adaptive", "--corner-sample-factor", "1", "--aa-noise-sigmas", "0",
+      "--threads", "2"]),
 ]
 
 

@@ -2,7 +2,8 @@
 """Error against run time: every sampling mode's RMSE against a converged reference, next to
 its wall time and ray counts; the paper's Table 1 with an error column.
 
-    scripts/bench/error_vs_time.py [--scene FILE] [--size 400x300] [--out build/error_vs_time]
+    scripts/bench/error_vs_time.py [--scene FILE] [--size 400x300] [--table-size scene]
+                                   [--out build/error_vs_time]
 
 1. Renders a converged reference once (naive, --reference-spp AA and light samples) and keeps
    it in the output folder with the settings it was made with (reference.json); a later run
@@ -11,8 +12,9 @@ its wall time and ray counts; the paper's Table 1 with an error column.
    count (N AA and N shadow samples), 2 threads, --repeats times, against the reference.
 3. Writes results.csv, results.md (the table), error_vs_time.png (log-log, one curve per mode;
    gnuplot), and prints equal-error and equal-time comparisons.
-4. Renders the paper's Table 1 rows (each one command) with time, rays and error against the
-   reference, beside the paper's own times and speed-ups.
+4. Renders the paper's Table 1 rows (each one command) with time, rays and error against a
+   reference of their own size (--table-size; default the scene's own, 800x600 for the default
+   scene), beside the paper's own times and speed-ups.
 """
 import argparse
 import csv
@@ -32,7 +34,7 @@ MODES = {
     "adaptive shadows only": ["--sampling", "naive", "--adaptive-shadows", "on"],
     "adaptive (both)": ["--sampling", "adaptive"],
     # The paper's plain corner-contrast test, before the noise-aware one (docs/sampling.md).
-    "adaptive, plain test": ["--sampling", "adaptive", "--corner-sample-factor", "1",
+    "adaptive, plain test (before)": ["--sampling", "adaptive", "--corner-sample-factor", "1",
                              "--aa-noise-sigmas", "0"],
 }
 
@@ -44,7 +46,8 @@ def fastrt_run(fastrt, scene, size, args, out_dir, tag):
     stats = os.path.join(out_dir, f"run-{tag}.json")
     if tag != "reference":
         args = args + EXTRA_ARGS
-    cmd = [fastrt, "-q", "--width", str(size[0]), "--height", str(size[1]),
+    # size None: the scene's own.
+    cmd = [fastrt, "-q"] + (["--width", str(size[0]), "--height", str(size[1])] if size else []) + [
            "-o", os.path.join(out_dir, f"run-{tag}.png"), "--stats", stats] + args
     if scene:
         cmd.insert(1, scene)
@@ -59,16 +62,19 @@ def build_id(fastrt):
 
 
 def ensure_reference(o, size):
-    ref_exr = os.path.join(o.out, "reference.exr")
-    meta_path = os.path.join(o.out, "reference.json")
-    meta = {"scene": o.scene or "(default scene)", "size": list(size), "spp": o.reference_spp,
+    tag = f"{size[0]}x{size[1]}" if size else "scene-size"
+    ref_exr = os.path.join(o.out, f"reference-{tag}.exr")
+    meta_path = os.path.join(o.out, f"reference-{tag}.json")
+    meta = {"scene": o.scene or "(default scene)", "size": list(size) if size else "scene's own",
+            "spp": o.reference_spp,
             "shadow_samples": o.reference_spp, "sampling": "naive", "seed": REFERENCE_SEED,
             "build": build_id(o.fastrt)}
     if os.path.exists(ref_exr) and os.path.exists(meta_path):
         with open(meta_path) as f:
-            if json.load(f) == meta:
-                return ref_exr, meta
-    print(f"rendering the reference ({o.reference_spp} AA x {o.reference_spp} light samples)...",
+            stored = json.load(f)
+        if {k: stored.get(k) for k in meta} == meta:
+            return ref_exr, stored
+    print(f"rendering the {tag} reference ({o.reference_spp} AA x {o.reference_spp} light samples)...",
           file=sys.stderr)
     # Its own seed: with the sweep's seed, its samples would be the very samples of the runs
     # it judges, and their error would look far smaller than it is.
@@ -76,6 +82,7 @@ def ensure_reference(o, size):
             str(o.reference_spp), "--seed", str(REFERENCE_SEED), "--exr", ref_exr]
     r = fastrt_run(o.fastrt, o.scene, size, args, o.out, "reference")
     meta["render_seconds"] = r["render_seconds"]
+    meta["rendered_size"] = [r["width"], r["height"]]
     with open(meta_path, "w") as f:
         json.dump(meta, f, indent=1)
     return ref_exr, meta
@@ -144,7 +151,7 @@ PAPER_TABLE1 = [
 ]
 
 
-def table1(o, size, ref):
+def table1(o, size, ref, meta):
     """The paper's Table 1 rows as commands, with time, rays and error; the paper's ratios beside."""
     rows = []
     for name, args, n, paper_s in PAPER_TABLE1:
@@ -154,7 +161,9 @@ def table1(o, size, ref):
         runs = [fastrt_run(o.fastrt, o.scene, size, a, o.out, "table1") for _ in range(o.repeats)]
         rows.append((name, statistics.median(r["render_seconds"] for r in runs), runs[-1], paper_s))
     base_s, base_rmse, base_paper = rows[0][1], rows[0][2]["error"]["rmse"], rows[0][3]
-    out = [f"Table 1 ({size[0]}x{size[1]}, median of {o.repeats}; 'all threads' = {o.threads}):", "",
+    w, h = meta["rendered_size"]
+    out = [f"Table 1 ({w}x{h}, median of {o.repeats}; 'all threads' = {o.threads}; reference naive "
+           f"{o.reference_spp}x{o.reference_spp}, {meta['render_seconds']:.1f} s):", "",
            "| build | render s | speed-up | rays | RMSE | RMSE / naive's | PSNR dB | paper s | paper speed-up |",
            "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name, sec, r, paper_s in rows:
@@ -173,7 +182,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fastrt", default=os.path.join(root, "build", "fastrt"))
     ap.add_argument("--scene", default="", help="scene file (default: the bundled default scene)")
-    ap.add_argument("--size", default="400x300")
+    ap.add_argument("--size", default="400x300", help="image size of the sweep")
+    ap.add_argument("--table-size", default="scene",
+                    help="image size of the Table 1 rows: WxH, or 'scene' for the scene's own")
     ap.add_argument("--out", default=os.path.join(root, "build", "error_vs_time"))
     ap.add_argument("--samples", default="1,4,9,16,25", help="N for N AA x N light samples")
     ap.add_argument("--reference-spp", type=int, default=64)
@@ -232,7 +243,9 @@ def main():
         for m in MODES:
             e = loglog_interp(by_mode[m], "seconds", "rmse", adapt9["seconds"])
             lines.append(f"- {m}: " + (f"RMSE {e:.5f}" if e else "outside the sweep"))
-    lines += ["", *table1(o, size, ref)]
+    table_size = None if o.table_size == "scene" else tuple(int(v) for v in o.table_size.lower().split("x"))
+    table_ref, table_meta = (ref, meta) if table_size == size else ensure_reference(o, table_size)
+    lines += ["", *table1(o, table_size, table_ref, table_meta)]
     text = "\n".join(lines) + "\n"
     with open(os.path.join(o.out, "results.md"), "w") as f:
         f.write(text)
