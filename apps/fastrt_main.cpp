@@ -43,8 +43,13 @@ int run(const CliOptions& opt) {
     const int width = job.scene.width;
     const int height = job.scene.height;
     const std::uint64_t fingerprint = render_fingerprint(job.scene, job.scene.settings, build_id());
+    // The PNG alone is encoded as the bands finish; anything else that needs the whole image
+    // (EXR, reference, heat map, previews, checkpoints) keeps the film.
+    std::optional<StreamedPng> stream;
+    if (can_stream_png(opt)) stream.emplace(job.png_path, width, height);
     FrameJob frame(width, height, fingerprint, std::string(build_id()),
-                   frame_job_options(opt, default_tile_shape(width, height, 1)));
+                   frame_job_options(opt, default_tile_shape(width, height, 1)),
+                   stream ? &*stream : nullptr);
     const RenderContext context(job.scene, job.scene.settings);
     const double load_seconds = seconds_since(t_start);
     if (opt.verbose && !opt.quiet) print_plan(job, context, threads);
@@ -56,11 +61,16 @@ int run(const CliOptions& opt) {
     const double render_seconds = seconds_since(t_render);
     if (!complete) {
         frame.flush_for_interruption();
+        if (stream) stream->finish_as_preview(frame.options().preview_path);
         print_interrupted("fastrt", opt, frame);
         return kExitInterrupted;
     }
 
-    write_images(opt, job, frame.film());
+    if (stream) {
+        stream->finish();
+    } else {
+        write_images(opt, job, frame.film());
+    }
     const double wall_seconds = seconds_since(t_start);
     std::optional<ImageError> error;
     if (!opt.reference_path.empty()) error = reference_error(job, frame.film().image());

@@ -157,6 +157,8 @@ int run_master(const CliOptions& opt, const RankInfo& info, int threads,
         const std::uint64_t fingerprint =
             render_fingerprint(job.scene, job.scene.settings, build_id());
         const int workers = info.size - 1;
+        // Always with a film, never a StreamedPng: the workers' tiles arrive in any order, so
+        // rows could not be encoded as they come without holding most of the image anyway.
         frame = std::make_unique<FrameJob>(
             job.scene.width, job.scene.height, fingerprint, std::string(build_id()),
             frame_job_options(

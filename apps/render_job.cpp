@@ -120,6 +120,25 @@ void write_images(const CliOptions& opt, const PreparedRender& job, const Film& 
     if (!opt.heatmap_path.empty()) write_png(film.refinement_heatmap(), opt.heatmap_path);
 }
 
+bool can_stream_png(const CliOptions& opt) {
+    return opt.exr_path.empty() && opt.reference_path.empty() && opt.heatmap_path.empty() &&
+           opt.preview_every_seconds <= 0.0 && opt.checkpoint_path.empty() && !opt.resume;
+}
+
+StreamedPng::StreamedPng(const std::string& path, int width, int height)
+    : writer_(path, width, height),
+      rows_(width, height, [this](const Vec3* row) { writer_.write_row(row); }) {}
+
+void StreamedPng::finish_as_preview(const std::string& preview_path) {
+    try {
+        rows_.flush_partial();
+        writer_.finish_as(preview_path);
+    } catch (const ImageIoError& e) {
+        std::fprintf(stderr, "\nfastrt: warning: %s\n", e.what());
+        writer_.abandon();
+    }
+}
+
 nlohmann::ordered_json stats_json(const CliOptions& opt, const PreparedRender& job,
                                   const FrameJob& frame, int threads, double load_seconds,
                                   double render_seconds, double wall_seconds,

@@ -7,7 +7,9 @@
 
 #include "cli_options.h"
 #include "common/film.h"
+#include "common/image_io.h"
 #include "common/image_metrics.h"
+#include "common/row_assembler.h"
 #include "common/scene.h"
 #include "master/frame_job.h"
 #include "master/tile_scheduler.h"
@@ -53,6 +55,35 @@ FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& de
 
 // PNG, then the optional EXR and heat map.
 void write_images(const CliOptions& options, const PreparedRender& job, const Film& film);
+
+// True when the PNG is the run's only use of the whole image, so that fastrt can encode it as
+// the rows arrive (StreamedPng) instead of holding the film to the end: no --exr, --reference,
+// --heatmap, --preview-every, --checkpoint or --resume (--stats needs only counters). fastrt-mpi
+// always keeps the film: its tiles arrive in any order.
+bool can_stream_png(const CliOptions& options);
+
+// fastrt's PNG written while the frame renders: finished tiles go through a RowAssembler into
+// a PngStreamWriter, so only the band being assembled is held, not the 13-byte-a-pixel film.
+// The bytes are those write_images writes from the film. Until finish(), the output path is
+// untouched; destroyed unfinished (an error), it leaves no file behind.
+class StreamedPng : public TileSink {
+  public:
+    StreamedPng(const std::string& path, int width, int height);
+
+    void add_tile(const TileResult& result) override { rows_.add_tile(result); }
+
+    // After the last tile: the PNG is complete and renamed onto its path.
+    void finish() { writer_.finish(); }
+
+    // An interrupted render: the rows done so far, black below, become the preview at
+    // `preview_path` (the image the film path's preview shows); the output path stays
+    // untouched. A failure is a warning on stderr, as for the film path's preview.
+    void finish_as_preview(const std::string& preview_path);
+
+  private:
+    PngStreamWriter writer_;
+    RowAssembler rows_;
+};
 
 // The --stats report both programs write: the RunReport fields, the error against --reference
 // (when there is one) and the per-tile render seconds. Callers add their own fields.

@@ -1,11 +1,18 @@
 // The fastrt program as a user runs it: outputs, overrides, exit codes and error lines.
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -22,8 +29,9 @@ struct CliResult {
     std::string output;  // stdout and stderr together
 };
 
-CliResult run_fastrt(const std::string& args) {
-    const std::string cmd = std::string(FASTRT_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line; `prefix` goes before the program (shell settings such as ulimit).
+CliResult run_fastrt(const std::string& args, const std::string& prefix = "") {
+    const std::string cmd = prefix + std::string(FASTRT_BINARY) + " " + args + " 2>&1";
     CliResult r;
     FILE* pipe = popen(cmd.c_str(), "r");
     if (pipe == nullptr) return r;
@@ -239,6 +247,97 @@ TEST_F(Cli, UnwritableOutputIsReportedBeforeRendering) {
     const CliResult s = run_fastrt("-q -o " + path("ok.png") + " --stats " + path("x/y.json"));
     EXPECT_EQ(s.exit_code, 2);
     EXPECT_FALSE(fs::exists(path("ok.png")));
+}
+
+std::string file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Names in the folder other than `keep`: leftovers such as "<out>.tmp-<pid>".
+std::vector<std::string> others(const fs::path& dir, const std::vector<std::string>& keep) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (std::find(keep.begin(), keep.end(), name) == keep.end()) names.push_back(name);
+    }
+    return names;
+}
+
+// A run that needs only the PNG streams it (no film); --exr keeps the film. Both must write the
+// same file, with full-width bands and with narrow tiles that wait for their band.
+TEST_F(Cli, StreamedPngIsTheFilmPathsPng) {
+    const std::string common = "--width 61 --height 37 --spp 4 -q ";
+    ASSERT_EQ(
+        run_fastrt(common + "-o " + path("film.png") + " --exr " + path("film.exr")).exit_code, 0);
+    ASSERT_EQ(run_fastrt(common + "-o " + path("stream.png")).exit_code, 0);
+    ASSERT_EQ(
+        run_fastrt(common + "--stats " + path("s.json") + " -o " + path("stats.png")).exit_code, 0);
+    ASSERT_EQ(run_fastrt(common + "--tile-rows 5 --tile-cols 7 -o " + path("narrow.png")).exit_code,
+              0);
+    ASSERT_EQ(run_fastrt(common + "--tile-rows 1 --tile-cols 60 --threads 1 -o " + path("thin.png"))
+                  .exit_code,
+              0);
+    const std::string film = file_bytes(path("film.png"));
+    ASSERT_GT(film.size(), 100u);
+    for (const char* name : {"stream.png", "stats.png", "narrow.png", "thin.png"}) {
+        EXPECT_EQ(file_bytes(path(name)), film) << name;
+    }
+    EXPECT_TRUE(others(dir_, {"film.png", "film.exr", "stream.png", "s.json", "stats.png",
+                              "narrow.png", "thin.png"})
+                    .empty());
+}
+
+// A write that fails halfway through the image (a file size limit standing in for a full disk;
+// SIGXFSZ ignored so that the write fails instead of killing fastrt) is an error that names the
+// file and leaves neither the output nor a temporary file behind, streamed or not.
+TEST_F(Cli, WriteFailureLeavesNoOutput) {
+    const std::string out = path("big.png");
+    for (const std::string& extra :
+         {std::string(), std::string("--tile-cols 50 "), "--exr " + path("x.exr") + " "}) {
+        SCOPED_TRACE(extra);
+        const CliResult r = run_fastrt("--width 400 --height 300 -q " + extra + "-o " + out,
+                                       "trap '' XFSZ; ulimit -f 16; ");  // 16 KiB
+        EXPECT_EQ(r.exit_code, 2) << r.output;
+        EXPECT_NE(r.output.find(out + ": cannot write (File too large)"), std::string::npos)
+            << r.output;
+        EXPECT_TRUE(others(dir_, {}).empty());
+    }
+}
+
+// SIGTERM in the middle of a streamed render: exit 3, no output and no temporary file, and the
+// preview (the rows done, black below) as the film path writes one.
+TEST_F(Cli, InterruptedStreamedRenderLeavesNoOutput) {
+    const std::string out = path("out.png");
+    const std::string log = path("log.txt");
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        if (std::freopen(log.c_str(), "w", stderr) == nullptr) ::_exit(127);
+        ::execl(FASTRT_BINARY, FASTRT_BINARY, "--width", "400", "--height", "300", "--spp", "64",
+                "--threads", "1", "-o", out.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    // The streamed PNG's temporary file exists from the start of the render.
+    const std::string tmp = out + ".tmp-" + std::to_string(pid);
+    for (int i = 0; i < 2000 && !fs::exists(tmp); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_TRUE(fs::exists(tmp));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a few bands
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    const std::string text = file_bytes(log);
+    EXPECT_EQ(WEXITSTATUS(status), 3) << text;
+    EXPECT_NE(text.find("stopped by SIGTERM"), std::string::npos) << text;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_TRUE(others(dir_, {"out.preview.png", "log.txt"}).empty());
+    const Image preview = read_png(path("out.preview.png"));
+    EXPECT_EQ(preview.width, 400);
+    EXPECT_EQ(preview.height, 300);
+    EXPECT_EQ(preview.at(200, 299), Vec3(0.0f));  // not rendered yet: black
 }
 
 TEST_F(Cli, OutOfRangeOptionsAreRejected) {

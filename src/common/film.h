@@ -1,4 +1,7 @@
-// The whole image being assembled from tiles, plus which pixels were refined.
+// The whole image being assembled from tiles, plus which pixels were refined: 13 bytes a
+// pixel, held until the end. fastrt streams its PNG instead when nothing else needs the whole
+// image (apps/render_job.h, can_stream_png); fastrt-mpi always keeps the film, since its tiles
+// arrive in any order.
 #pragma once
 
 #include <cstdint>
@@ -6,15 +9,16 @@
 
 #include "common/image.h"
 #include "common/tile.h"
+#include "common/tile_sink.h"
 
 namespace fastrt {
 
-class Film {
+class Film : public TileSink {
   public:
     Film(int width, int height);
 
     // Copies a finished tile into place; tiles may arrive in any order.
-    void add_tile(const TileResult& result);
+    void add_tile(const TileResult& result) override;
 
     const Image& image() const { return image_; }
     const std::vector<std::uint8_t>& refined() const { return refined_; }

@@ -18,6 +18,7 @@
 #include <exception>
 #include <filesystem>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace fastrt {
@@ -76,38 +77,33 @@ void check_not_special(const std::string& path) {
     }
 }
 
+// Flushes `file` to disk and closes it; returns 0 or the first errno. (EINVAL and EROFS from
+// fsync mean a file system that cannot sync: the data is as durable as it can be.)
+int flush_and_close(std::FILE* file) {
+    int err = 0;
+    if (std::fflush(file) != 0) err = errno;
+    if (!err && ::fsync(::fileno(file)) != 0 && errno != EINVAL && errno != EROFS) err = errno;
+    if (std::fclose(file) != 0 && !err) err = errno;
+    return err;
+}
+
 // Writes bytes to "<path>.tmp-<pid>", flushes them to disk and renames the file onto path.
 // On any failure the temporary file is removed and ImageIoError names path.
-// Writes through `write` into "<path>.tmp-<pid>", then renames it over path, so a failure
-// never leaves a partial file. `write` returns 0 or an errno value; a non-empty `what` it
-// sets replaces the errno text in the message.
-template <typename WriteFn>
-void write_file_atomically(const std::string& path, WriteFn&& write) {
+void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
     check_not_special(path);
     const std::string tmp = path + ".tmp-" + pid_suffix();
     std::FILE* file = std::fopen(tmp.c_str(), "wb");
     if (!file) fail(path, "cannot write (" + errno_text(errno) + ")");
-
-    std::string what;
     errno = 0;
-    int err = write(file, what);
-    if (!err && what.empty() && std::fflush(file) != 0) err = errno;
-    if (!err && what.empty() && ::fsync(::fileno(file)) != 0 && errno != EINVAL && errno != EROFS) {
-        err = errno;
-    }
-    if (std::fclose(file) != 0 && !err) err = errno;
-    if (!err && what.empty() && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
-    if (err || !what.empty()) {
+    int err = 0;
+    if (size > 0 && std::fwrite(data, 1, size, file) != size) err = errno ? errno : EIO;
+    const int close_err = flush_and_close(file);
+    if (!err) err = close_err;
+    if (!err && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
+    if (err) {
         std::remove(tmp.c_str());
-        fail(path, what.empty() ? "cannot write (" + errno_text(err) + ")" : what);
+        fail(path, "cannot write (" + errno_text(err) + ")");
     }
-}
-
-void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
-    write_file_atomically(path, [&](std::FILE* file, std::string&) {
-        if (size > 0 && std::fwrite(data, 1, size, file) != size) return errno ? errno : EIO;
-        return 0;
-    });
 }
 
 // libpng reports errors by longjmp: the message is copied into plain storage, and the frame
@@ -123,38 +119,46 @@ void png_error_to_sink(png_structp png, png_const_charp message) {
 }
 void png_ignore_warning(png_structp, png_const_charp) {}
 
-// Encodes `image` row by row into `file` (no whole-image buffers: at 4K a full 8-bit copy and
-// an encoded copy would cost 6 bytes a pixel). Returns false with `sink` filled on failure.
-bool encode_png_rows(std::FILE* file, const Image& image, DisplayEncoding encoding, png_byte* row,
-                     PngErrorSink* sink) {
-    png_structp png =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, png_error_to_sink, png_ignore_warning);
-    if (png == nullptr) {
-        std::snprintf(sink->message, sizeof sink->message, "out of memory");
-        return false;
+int png_filter_flags(PngFilters filters) {
+    switch (filters) {
+        case PngFilters::None:
+            return PNG_FILTER_NONE;
+        case PngFilters::Sub:
+            return PNG_FILTER_SUB;
+        case PngFilters::Up:
+            return PNG_FILTER_UP;
+        case PngFilters::Paeth:
+            return PNG_FILTER_PAETH;
+        case PngFilters::All:
+            break;
     }
-    png_infop info = png_create_info_struct(png);
-    if (info == nullptr || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        return false;
-    }
+    return PNG_ALL_FILTERS;
+}
+
+// Each libpng call that can fail gets its own setjmp, in a frame that holds no C++ objects.
+bool png_begin_checked(png_structp png, png_infop info, std::FILE* file, int width, int height,
+                       const PngOptions* options) {
+    if (setjmp(png_jmpbuf(png))) return false;
     png_init_io(png, file);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-                 static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
     png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_set_compression_level(png, options->compression_level);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, png_filter_flags(options->filters));
     png_write_info(png, info);
-    for (int y = 0; y < image.height; ++y) {
-        const Vec3* p = &image.pixels[static_cast<std::size_t>(y) * image.width];
-        for (int x = 0; x < image.width; ++x) {
-            row[3 * x + 0] = to_display8(p[x].x, encoding);
-            row[3 * x + 1] = to_display8(p[x].y, encoding);
-            row[3 * x + 2] = to_display8(p[x].z, encoding);
-        }
-        png_write_row(png, row);
-    }
+    return true;
+}
+
+bool png_write_row_checked(png_structp png, png_bytep row) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_write_row(png, row);
+    return true;
+}
+
+bool png_write_end_checked(png_structp png) {
+    if (setjmp(png_jmpbuf(png))) return false;
     png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
     return true;
 }
 
@@ -233,19 +237,136 @@ std::uint8_t to_display8(float linear, DisplayEncoding encoding) {
     return static_cast<std::uint8_t>(code + 0.5f);
 }
 
-void write_png(const Image& image, const std::string& path, DisplayEncoding encoding) {
-    check_image_shape(image, path);
-    std::vector<png_byte> row(3 * static_cast<std::size_t>(image.width));
-    write_file_atomically(path, [&](std::FILE* file, std::string& what) {
-        PngErrorSink sink{};
+// libpng's state of one PngStreamWriter. The error sink's address is handed to libpng, so
+// this lives on the heap and never moves.
+struct PngStreamWriter::Png {
+    PngErrorSink sink{};
+    std::FILE* file = nullptr;
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    std::vector<png_byte> row;  // one row of 8-bit codes
+};
+
+PngStreamWriter::PngStreamWriter(const std::string& path, int width, int height,
+                                 DisplayEncoding encoding, PngOptions options)
+    : path_(path),
+      tmp_(path + ".tmp-" + pid_suffix()),
+      width_(width),
+      height_(height),
+      encoding_(encoding) {
+    if (width <= 0 || height <= 0) {
+        fail(path, "cannot write an empty image (" + std::to_string(width) + "x" +
+                       std::to_string(height) + ")");
+    }
+    if (options.compression_level < 0 || options.compression_level > 9) {
+        fail(path, "PNG compression level " + std::to_string(options.compression_level) +
+                       " is not in 0..9");
+    }
+    check_not_special(path);
+    png_ = new Png;
+    png_->row.resize(3 * static_cast<std::size_t>(width));
+    png_->file = std::fopen(tmp_.c_str(), "wb");
+    if (!png_->file) {
+        const int err = errno;
+        delete png_;
+        png_ = nullptr;
+        fail(path, "cannot write (" + errno_text(err) + ")");
+    }
+    png_->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &png_->sink, png_error_to_sink,
+                                        png_ignore_warning);
+    if (png_->png != nullptr) png_->info = png_create_info_struct(png_->png);
+    if (png_->info == nullptr) {
         errno = 0;
-        if (encode_png_rows(file, image, encoding, row.data(), &sink)) return 0;
-        // A write error inside libpng shows up as errno; prefer it to libpng's own text.
-        if (errno != 0 && errno != EINVAL) return errno;
-        what = std::string("cannot encode PNG (") +
-               (sink.message[0] != 0 ? sink.message : "libpng error") + ")";
-        return 0;
-    });
+        std::snprintf(png_->sink.message, sizeof png_->sink.message, "out of memory");
+        fail_and_close();
+    }
+    errno = 0;
+    if (!png_begin_checked(png_->png, png_->info, png_->file, width, height, &options)) {
+        fail_and_close();
+    }
+}
+
+PngStreamWriter::~PngStreamWriter() {
+    abandon();
+}
+
+void PngStreamWriter::write_row(const Vec3* pixels) {
+    if (png_ == nullptr || rows_written_ >= height_) {
+        throw std::logic_error(path_ + ": PngStreamWriter::write_row after the last row");
+    }
+    png_byte* row = png_->row.data();
+    for (int x = 0; x < width_; ++x) {
+        row[3 * x + 0] = to_display8(pixels[x].x, encoding_);
+        row[3 * x + 1] = to_display8(pixels[x].y, encoding_);
+        row[3 * x + 2] = to_display8(pixels[x].z, encoding_);
+    }
+    errno = 0;
+    if (!png_write_row_checked(png_->png, row)) fail_and_close();
+    ++rows_written_;
+}
+
+void PngStreamWriter::finish() {
+    finish_as(path_);
+}
+
+void PngStreamWriter::finish_as(const std::string& target) {
+    if (png_ == nullptr || rows_written_ != height_) {
+        throw std::logic_error(path_ + ": PngStreamWriter::finish after " +
+                               std::to_string(rows_written_) + " of " + std::to_string(height_) +
+                               " rows");
+    }
+    errno = 0;
+    if (!png_write_end_checked(png_->png)) fail_and_close();
+    png_destroy_write_struct(&png_->png, &png_->info);
+    std::FILE* file = std::exchange(png_->file, nullptr);
+    delete std::exchange(png_, nullptr);
+
+    // As write_file_atomically: flush, make durable, close, rename; on failure remove.
+    int err = flush_and_close(file);
+    if (!err && target != path_) {
+        try {
+            check_not_special(target);
+        } catch (const ImageIoError&) {
+            std::remove(tmp_.c_str());
+            throw;
+        }
+    }
+    if (!err && std::rename(tmp_.c_str(), target.c_str()) != 0) err = errno;
+    if (err) {
+        std::remove(tmp_.c_str());
+        fail(target, "cannot write (" + errno_text(err) + ")");
+    }
+}
+
+void PngStreamWriter::abandon() noexcept {
+    if (png_ == nullptr) return;
+    if (png_->png != nullptr) png_destroy_write_struct(&png_->png, &png_->info);
+    if (png_->file != nullptr) std::fclose(png_->file);
+    std::remove(tmp_.c_str());
+    delete png_;
+    png_ = nullptr;
+}
+
+void PngStreamWriter::fail_and_close() {
+    // A write error inside libpng shows up as errno; prefer it to libpng's own text.
+    const int err = errno;
+    const std::string what =
+        err != 0 && err != EINVAL
+            ? "cannot write (" + errno_text(err) + ")"
+            : std::string("cannot encode PNG (") +
+                  (png_->sink.message[0] != 0 ? png_->sink.message : "libpng error") + ")";
+    abandon();
+    fail(path_, what);
+}
+
+void write_png(const Image& image, const std::string& path, DisplayEncoding encoding,
+               PngOptions options) {
+    check_image_shape(image, path);
+    PngStreamWriter out(path, image.width, image.height, encoding, options);
+    for (int y = 0; y < image.height; ++y) {
+        out.write_row(&image.pixels[static_cast<std::size_t>(y) * image.width]);
+    }
+    out.finish();
 }
 
 void write_exr(const Image& image, const std::string& path) {

@@ -41,11 +41,64 @@ std::uint8_t to_srgb8(float linear);
 float encode_display(float linear, DisplayEncoding encoding);
 std::uint8_t to_display8(float linear, DisplayEncoding encoding);
 
+// How a PNG is compressed: the zlib level and the row filters libpng may choose from. The
+// image's pixels do not depend on them, only the file's size and the time to write it
+// (docs/results.md, "PNG encoding", has the measurements behind the defaults).
+enum class PngFilters : std::uint8_t {
+    All,   // libpng's adaptive choice per row among all five filters (libpng's default)
+    None,  // no filtering
+    Sub,   // one fixed filter for every row
+    Up,
+    Paeth,
+};
+struct PngOptions {
+    int compression_level = 6;  // zlib, 0 (store) to 9 (smallest)
+    PngFilters filters = PngFilters::All;
+};
+
+// Writes an 8-bit RGB PNG row by row as the rows become available, so that no whole image need
+// be held: the rows go to "<path>.tmp-<pid>" (see above), which finish() renames onto path. An
+// unfinished writer (an error, an exception, an interrupted render) removes its temporary file
+// when destroyed, so path never holds a partial image. Throws ImageIoError as write_png does;
+// after a throw the writer is closed and only its destructor may be called.
+class PngStreamWriter {
+  public:
+    PngStreamWriter(const std::string& path, int width, int height,
+                    DisplayEncoding encoding = DisplayEncoding::Srgb, PngOptions options = {});
+    ~PngStreamWriter();
+    PngStreamWriter(const PngStreamWriter&) = delete;
+    PngStreamWriter& operator=(const PngStreamWriter&) = delete;
+
+    // The next row from the top: `width` linear pixels, encoded as write_png encodes them.
+    void write_row(const Vec3* pixels);
+    int rows_written() const { return rows_written_; }
+
+    // After the last row: ends the PNG, flushes it to disk and renames it onto path, or onto
+    // `other_path` in the same file system (fastrt's preview of an interrupted render).
+    void finish();
+    void finish_as(const std::string& other_path);
+
+    // Closes and removes the temporary file (what the destructor does when not finished).
+    void abandon() noexcept;
+
+  private:
+    struct Png;  // libpng's state, kept out of this header
+    [[noreturn]] void fail_and_close();
+
+    std::string path_;
+    std::string tmp_;
+    int width_;
+    int height_;
+    DisplayEncoding encoding_;
+    int rows_written_ = 0;
+    Png* png_ = nullptr;  // owned; null once finished or abandoned
+};
+
 // 8-bit RGB PNG (with an sRGB chunk): codes from to_display8. Non-finite values are written as 0.
 // Direct is only for tools that copy 8-bit codes unchanged (fastrt_montage): fastrt's images
-// are always sRGB.
+// are always sRGB. A PngStreamWriter fed the image's rows writes the same bytes.
 void write_png(const Image& image, const std::string& path,
-               DisplayEncoding encoding = DisplayEncoding::Srgb);
+               DisplayEncoding encoding = DisplayEncoding::Srgb, PngOptions options = {});
 
 // Linear float RGB OpenEXR: channels R, G, B as 32-bit FLOAT, bit-exact.
 void write_exr(const Image& image, const std::string& path);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "common/image_io.h"
 
@@ -25,8 +26,14 @@ std::vector<Tile> resume_from(const std::string& path, std::uint64_t fingerprint
 }  // namespace
 
 FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string build_id,
-                   FrameJobOptions options)
-    : options_(std::move(options)), film_(width, height) {
+                   FrameJobOptions options, TileSink* stream)
+    : options_(std::move(options)), sink_(stream) {
+    if (stream == nullptr) {
+        film_.emplace(width, height);
+        sink_ = &*film_;
+    } else if (options_.resume || options_.preview_every_seconds > 0.0) {
+        throw std::invalid_argument("a streamed frame cannot resume or write previews");
+    }
     const auto total_pixels = static_cast<std::uint64_t>(width) * height;
     const bool have_file =
         !options_.checkpoint_path.empty() && std::filesystem::exists(options_.checkpoint_path);
@@ -34,7 +41,7 @@ FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string
         std::vector<Tile> done;
         std::uint64_t valid_bytes = 0;
         todo_ = resume_from(options_.checkpoint_path, fingerprint, width, height, build_id,
-                            options_, film_, done, valid_bytes);
+                            options_, *film_, done, valid_bytes);
         resumed_tiles_ = done.size();
         checkpoint_.emplace(CheckpointWriter::resume(options_.checkpoint_path, valid_bytes));
         std::uint64_t todo_pixels = 0;
@@ -54,7 +61,7 @@ FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string
 }
 
 void FrameJob::accept(const TileResult& result, double render_seconds) {
-    film_.add_tile(result);
+    sink_->add_tile(result);
     timings_.push_back(TileTiming{result.tile, render_seconds});
     rays_ += result.stats;
     ++done_tiles_;
@@ -70,10 +77,15 @@ void FrameJob::accept(const TileResult& result, double render_seconds) {
     }
 }
 
+const Film& FrameJob::film() const {
+    if (!film_) throw std::logic_error("FrameJob::film() of a streamed frame");
+    return *film_;
+}
+
 void FrameJob::write_preview() {
-    if (options_.preview_path.empty()) return;
+    if (options_.preview_path.empty() || !film_) return;
     try {
-        write_png(film_.image(), options_.preview_path);
+        write_png(film_->image(), options_.preview_path);
     } catch (const ImageIoError& e) {
         // A preview is a convenience: report it and keep rendering.
         std::fprintf(stderr, "\nfastrt: warning: %s\n", e.what());

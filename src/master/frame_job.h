@@ -30,8 +30,13 @@ struct FrameJobOptions {
 class FrameJob {
   public:
     // Reads and checks the checkpoint when resuming; throws CheckpointError on a mismatch.
+    // Finished tiles go to the job's own film, or, given `stream`, to that sink alone as they
+    // arrive (fastrt's streamed PNG; the sink outlives the job). A streamed job holds no film,
+    // so it can neither resume (std::invalid_argument) nor write previews (none is written).
     FrameJob(int width, int height, std::uint64_t fingerprint, std::string build_id,
-             FrameJobOptions options);
+             FrameJobOptions options, TileSink* stream = nullptr);
+    FrameJob(const FrameJob&) = delete;  // sink_ may point into the job itself
+    FrameJob& operator=(const FrameJob&) = delete;
 
     // The tiles still to render: all of them, or the rows a resumed checkpoint lacks.
     const std::vector<Tile>& todo() const { return todo_; }
@@ -48,13 +53,16 @@ class FrameJob {
     };
     const std::vector<TileTiming>& timings() const { return timings_; }
 
-    // Makes the checkpoint durable and writes the preview of what is done (on interruption).
+    // Makes the checkpoint durable and writes the preview of what is done (on interruption;
+    // a streamed job's preview is its sink's business).
     void flush_for_interruption();
 
     // Closes the progress bar line.
     void finish_progress() { progress_->finish(); }
 
-    const Film& film() const { return film_; }
+    // The assembled image; only for a job made without a stream (std::logic_error otherwise).
+    bool has_film() const { return film_.has_value(); }
+    const Film& film() const;
     const RayStats& rays() const { return rays_; }  // of the tiles rendered in this run
     std::size_t done_tiles() const { return done_tiles_; }
     const FrameJobOptions& options() const { return options_; }
@@ -63,7 +71,8 @@ class FrameJob {
     void write_preview();
 
     FrameJobOptions options_;
-    Film film_;
+    std::optional<Film> film_;  // none when streamed
+    TileSink* sink_;            // &*film_, or the stream
     std::vector<Tile> todo_;
     std::size_t resumed_tiles_ = 0;
     std::size_t done_tiles_ = 0;
