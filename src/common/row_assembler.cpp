@@ -28,6 +28,13 @@ void RowAssembler::add_tile(const TileResult& result) {
                                " arrived after row " + std::to_string(next_row_ - 1) +
                                " was handed on");
     }
+    if (pending_.empty() && t.y0 == next_row_ && t.width == width_) {
+        // The next full-width band: its rows go on straight from the tile, uncopied.
+        for (int y = 0; y < t.height; ++y, ++next_row_) {
+            emit_(result.pixels.data() + static_cast<std::size_t>(y) * t.width);
+        }
+        return;
+    }
     const std::size_t needed = static_cast<std::size_t>(t.y0 + t.height - next_row_);
     while (pending_.size() < needed) {
         pending_.push_back(PendingRow{std::vector<Vec3>(static_cast<std::size_t>(width_)), 0});

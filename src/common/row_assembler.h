@@ -2,8 +2,9 @@
 // fastrt encode its PNG while it renders instead of holding the whole film.
 //
 // Memory: it holds only the rows from the first unfinished one down to the lowest row received
-// so far. fastrt renders its tiles top to bottom, so full-width bands pass straight through and
-// the tiles of a --tile-cols band wait, one band at a time, until the band's last tile arrives.
+// so far. fastrt renders its tiles top to bottom, so full-width bands pass straight through
+// (uncopied) and the tiles of a --tile-cols band wait, one band at a time, until the band's
+// last tile arrives.
 // Tiles far out of order (fastrt-mpi's, which arrive as ranks finish) would make it hold most
 // of the image; fastrt-mpi keeps the film instead.
 #pragma once
