@@ -135,13 +135,16 @@ else()
                  "building without fastrt-mpi")
 endif()
 
-# ---- tools: the scheduling simulator (docs/scheduling.md), image montage and comparison ----
+# ---- tools: the scheduling simulator (docs/scheduling.md), image montage and comparison, PNG
+# encoding settings (docs/results.md) ----
 add_executable(fastrt_schedule_sim tools/schedule_sim.cpp)
 target_link_libraries(fastrt_schedule_sim PRIVATE fastrt_master CLI11::CLI11 fastrt_warnings fastrt_opt)
 add_executable(fastrt_montage tools/image_montage.cpp)
 target_link_libraries(fastrt_montage PRIVATE fastrt_common CLI11::CLI11 fastrt_warnings fastrt_opt)
 add_executable(fastrt_compare tools/image_compare.cpp)
 target_link_libraries(fastrt_compare PRIVATE fastrt_common CLI11::CLI11 fastrt_warnings fastrt_opt)
+add_executable(fastrt_png_bench tools/png_encode_bench.cpp)
+target_link_libraries(fastrt_png_bench PRIVATE fastrt_common CLI11::CLI11 fastrt_warnings fastrt_opt)
 
 # ---- tests ----
 if(FASTRT_BUILD_TESTS)

@@ -24,12 +24,14 @@ import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from tachyon_threaded import threaded_tachyon_env  # noqa: E402
 
 SCENE_DIR = "/usr/share/doc/tachyon/examples/scenes"
+GNU_TIME = "/usr/bin/time"
 TACHYON_AA = [0, 1, 3, 7, 15, 31, 63]
 FASTRT_ADAPTIVE_SPP = [1, 2, 4, 9, 16, 36, 64]
 FASTRT_NAIVE_SPP = [1, 2, 4, 8, 16, 32, 64]
@@ -37,17 +39,29 @@ TARGETS_DB = [35.0, 40.0]
 
 
 def run_timed(cmd, env=None):
-    """Runs cmd; returns (wall seconds, peak RSS in MiB of that child)."""
-    start = time.perf_counter()
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    _, status, usage = os.wait4(proc.pid, 0)
-    wall = time.perf_counter() - start
-    proc.returncode = os.waitstatus_to_exitcode(status)
-    err = proc.stderr.read().decode(errors="replace")
-    proc.stderr.close()
+    """Runs cmd; returns (wall seconds, peak RSS in MiB of that child).
+
+    The RSS comes from GNU time (/usr/bin/time -f %M), not from os.wait4: a child forked (or
+    vforked) by this Python process inherits Python's own resident set, about 15 MiB, as the
+    starting point of its ru_maxrss, which hid every peak below that (fastrt's streamed PNG
+    runs peak at about 12 MiB)."""
+    if not os.access(GNU_TIME, os.X_OK):
+        sys.exit(f"vs_tachyon: {GNU_TIME} not found (apt-get install time)")
+    fd, rss_file = tempfile.mkstemp(prefix="vs_tachyon_rss_")
+    os.close(fd)
+    try:
+        start = time.perf_counter()
+        proc = subprocess.run([GNU_TIME, "-f", "%M", "-o", rss_file] + cmd, env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        wall = time.perf_counter() - start
+        with open(rss_file) as f:
+            lines = f.read().split()
+    finally:
+        os.remove(rss_file)
     if proc.returncode != 0:
+        err = proc.stderr.decode(errors="replace")
         sys.exit(f"vs_tachyon: command failed ({proc.returncode}): {' '.join(cmd)}\n{err}")
-    return wall, usage.ru_maxrss / 1024.0
+    return wall, int(lines[-1]) / 1024.0
 
 
 class Renderers:
@@ -71,6 +85,8 @@ class Renderers:
                          env=self.tachyon_env)
 
     def fastrt_run(self, scene, args, png):
+        # The PNG is the only output, so fastrt streams it (no whole film): keep it so, or the
+        # memory column measures the film path instead (apps/render_job.h, can_stream_png).
         s = str(self.o.size)
         return run_timed([self.fastrt, scene, "-q", "--threads", str(self.o.threads),
                           "--width", s, "--height", s, "--hard-shadows", "-o", png] + args)
