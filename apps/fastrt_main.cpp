@@ -21,7 +21,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void print_plan(const PreparedRender& job, const RenderContext& context, int threads) {
+void print_plan(const PreparedRender& job, const RenderContext& context, int threads,
+                bool streamed) {
     const RenderSettings& s = context.settings();
     std::fprintf(stderr, "fastrt: %s, %dx%d, %d thread(s)\n%s\n", job.scene_name.c_str(),
                  context.width(), context.height(), threads, context.plan().describe().c_str());
@@ -31,6 +32,9 @@ void print_plan(const PreparedRender& job, const RenderContext& context, int thr
                  s.adaptive_aa ? "adaptive" : "jittered", s.aa_samples, s.aa_threshold,
                  s.hard_shadows ? "hard" : (s.adaptive_shadows ? "adaptive" : "sampled"),
                  s.shadow_samples, s.max_depth, static_cast<unsigned long long>(s.seed));
+    std::fprintf(stderr, "output: %s\n",
+                 streamed ? "PNG encoded as the bands finish (no film)"
+                          : "whole film kept, images written at the end");
 }
 
 int run(const CliOptions& opt) {
@@ -52,7 +56,7 @@ int run(const CliOptions& opt) {
                    stream ? &*stream : nullptr);
     const RenderContext context(job.scene, job.scene.settings);
     const double load_seconds = seconds_since(t_start);
-    if (opt.verbose && !opt.quiet) print_plan(job, context, threads);
+    if (opt.verbose && !opt.quiet) print_plan(job, context, threads, stream.has_value());
 
     const auto t_render = std::chrono::steady_clock::now();
     TileRenderer renderer(context, threads);

@@ -1,4 +1,5 @@
 // The fastrt program as a user runs it: outputs, overrides, exit codes and error lines.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -286,6 +287,14 @@ TEST_F(Cli, StreamedPngIsTheFilmPathsPng) {
     EXPECT_TRUE(others(dir_, {"film.png", "film.exr", "stream.png", "s.json", "stats.png",
                               "narrow.png", "thin.png"})
                     .empty());
+
+    // --verbose says which path a run took.
+    const CliResult v = run_fastrt("--width 8 --height 8 -v -o " + path("v.png"));
+    EXPECT_NE(v.output.find("output: PNG encoded as the bands finish"), std::string::npos)
+        << v.output;
+    const CliResult w =
+        run_fastrt("--width 8 --height 8 -v --heatmap " + path("h.png") + " -o " + path("v.png"));
+    EXPECT_NE(w.output.find("output: whole film kept"), std::string::npos) << w.output;
 }
 
 // A write that fails halfway through the image (a file size limit standing in for a full disk;
@@ -313,7 +322,9 @@ TEST_F(Cli, InterruptedStreamedRenderLeavesNoOutput) {
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
-        if (std::freopen(log.c_str(), "w", stderr) == nullptr) ::_exit(127);
+        // Only async-signal-safe calls between fork and exec (the test process has threads).
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd < 0 || ::dup2(fd, 2) < 0) ::_exit(127);
         ::execl(FASTRT_BINARY, FASTRT_BINARY, "--width", "400", "--height", "300", "--spp", "64",
                 "--threads", "1", "-o", out.c_str(), static_cast<char*>(nullptr));
         ::_exit(127);
