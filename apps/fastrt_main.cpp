@@ -21,7 +21,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void print_plan(const PreparedRender& job, const RenderContext& context, int threads) {
+void print_plan(const PreparedRender& job, const RenderContext& context, int threads,
+                bool streamed) {
     const RenderSettings& s = context.settings();
     std::fprintf(stderr, "fastrt: %s, %dx%d, %d thread(s)\n%s\n", job.scene_name.c_str(),
                  context.width(), context.height(), threads, context.plan().describe().c_str());
@@ -31,6 +32,9 @@ void print_plan(const PreparedRender& job, const RenderContext& context, int thr
                  s.adaptive_aa ? "adaptive" : "jittered", s.aa_samples, s.aa_threshold,
                  s.hard_shadows ? "hard" : (s.adaptive_shadows ? "adaptive" : "sampled"),
                  s.shadow_samples, s.max_depth, static_cast<unsigned long long>(s.seed));
+    std::fprintf(stderr, "output: %s\n",
+                 streamed ? "PNG encoded as the bands finish (no film)"
+                          : "whole film kept, images written at the end");
 }
 
 int run(const CliOptions& opt) {
@@ -43,11 +47,16 @@ int run(const CliOptions& opt) {
     const int width = job.scene.width;
     const int height = job.scene.height;
     const std::uint64_t fingerprint = render_fingerprint(job.scene, job.scene.settings, build_id());
+    // The PNG alone is encoded as the bands finish; anything else that needs the whole image
+    // (EXR, reference, heat map, previews, checkpoints) keeps the film.
+    std::optional<StreamedPng> stream;
+    if (can_stream_png(opt)) stream.emplace(job.png_path, width, height);
     FrameJob frame(width, height, fingerprint, std::string(build_id()),
-                   frame_job_options(opt, default_tile_shape(width, height, 1)));
+                   frame_job_options(opt, default_tile_shape(width, height, 1)),
+                   stream ? &*stream : nullptr);
     const RenderContext context(job.scene, job.scene.settings);
     const double load_seconds = seconds_since(t_start);
-    if (opt.verbose && !opt.quiet) print_plan(job, context, threads);
+    if (opt.verbose && !opt.quiet) print_plan(job, context, threads, stream.has_value());
 
     const auto t_render = std::chrono::steady_clock::now();
     TileRenderer renderer(context, threads);
@@ -56,11 +65,16 @@ int run(const CliOptions& opt) {
     const double render_seconds = seconds_since(t_render);
     if (!complete) {
         frame.flush_for_interruption();
+        if (stream) stream->finish_as_preview(frame.options().preview_path);
         print_interrupted("fastrt", opt, frame);
         return kExitInterrupted;
     }
 
-    write_images(opt, job, frame.film());
+    if (stream) {
+        stream->finish();
+    } else {
+        write_images(opt, job, frame.film());
+    }
     const double wall_seconds = seconds_since(t_start);
     std::optional<ImageError> error;
     if (!opt.reference_path.empty()) error = reference_error(job, frame.film().image());
