@@ -153,16 +153,23 @@ PAPER_TABLE1 = [
 
 def table1(o, size, ref, meta):
     """The paper's Table 1 rows as commands, with time, rays and error; the paper's ratios beside."""
-    rows = []
+    # Interleaved: each repeat runs every row once, so a slow spell of the shared machine falls
+    # on all rows alike rather than on one.
+    commands = []
     for name, args, n, paper_s in PAPER_TABLE1:
         a = args + ["--spp", str(n), "--shadow-samples", str(n), "--reference", ref]
         if "--threads" not in args:
             a += ["--threads", str(o.threads)]
-        runs = [fastrt_run(o.fastrt, o.scene, size, a, o.out, "table1") for _ in range(o.repeats)]
-        rows.append((name, statistics.median(r["render_seconds"] for r in runs), runs[-1], paper_s))
+        commands.append(a)
+    runs = [[] for _ in PAPER_TABLE1]
+    for _ in range(o.table_repeats):
+        for i, a in enumerate(commands):
+            runs[i].append(fastrt_run(o.fastrt, o.scene, size, a, o.out, "table1"))
+    rows = [(name, statistics.median(r["render_seconds"] for r in runs[i]), runs[i][-1], paper_s)
+            for i, (name, _, _, paper_s) in enumerate(PAPER_TABLE1)]
     base_s, base_rmse, base_paper = rows[0][1], rows[0][2]["error"]["rmse"], rows[0][3]
     w, h = meta["rendered_size"]
-    out = [f"Table 1 ({w}x{h}, median of {o.repeats}; 'all threads' = {o.threads}; reference naive "
+    out = [f"Table 1 ({w}x{h}, median of {o.table_repeats}, rows interleaved; 'all threads' = {o.threads}; reference naive "
            f"{o.reference_spp}x{o.reference_spp}, {meta['render_seconds']:.1f} s):", "",
            "| build | render s | speed-up | rays | RMSE | RMSE / naive's | PSNR dB | paper s | paper speed-up |",
            "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
@@ -190,6 +197,7 @@ def main():
     ap.add_argument("--reference-spp", type=int, default=64)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=3, help="median of this many timings")
+    ap.add_argument("--table-repeats", type=int, default=5, help="median of this many Table 1 timings")
     ap.add_argument("--fastrt-args", default="",
                     help="extra fastrt options for every run but the reference, e.g. '--shadow-probes 9'")
     o = ap.parse_args()
