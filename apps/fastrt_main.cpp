@@ -32,6 +32,12 @@ void print_plan(const PreparedRender& job, const RenderContext& context, int thr
                  s.adaptive_aa ? "adaptive" : "jittered", s.aa_samples, s.aa_threshold,
                  s.hard_shadows ? "hard" : (s.adaptive_shadows ? "adaptive" : "sampled"),
                  s.shadow_samples, s.max_depth, static_cast<unsigned long long>(s.seed));
+    if (s.adaptive_aa) {
+        std::fprintf(stderr,
+                     "refinement: corners take %dx the light and AO samples; differences within "
+                     "%g sigma of their noise do not refine\n",
+                     s.corner_sample_factor, s.aa_noise_sigmas);
+    }
     std::fprintf(stderr, "output: %s\n",
                  streamed ? "PNG encoded as the bands finish (no film)"
                           : "whole film kept, images written at the end");

@@ -28,6 +28,10 @@ struct BadFile {
 const BadFile kBadFiles[] = {
     {"bad_sampling_mode.json",
      "bad_sampling_mode.json: sampling.mode: unknown sampling mode \"adaptiv\"; did you mean \"adaptive\"?"},
+    {"zero_corner_sample_factor.json",
+     "zero_corner_sample_factor.json: sampling.corner_sample_factor: must be in [1, 16], got 0"},
+    {"negative_noise_sigmas.json",
+     "negative_noise_sigmas.json: sampling.aa_noise_sigmas: must be in [0, 16], got -0.5"},
     {"binary_garbage.json",
      "binary_garbage.json:1:1: syntax error while parsing value - invalid literal; last read: '\211'"},
     {"camera_position_is_look_at.json",

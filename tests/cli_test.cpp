@@ -295,6 +295,15 @@ TEST_F(Cli, StreamedPngIsTheFilmPathsPng) {
     const CliResult w =
         run_fastrt("--width 8 --height 8 -v --heatmap " + path("h.png") + " -o " + path("v.png"));
     EXPECT_NE(w.output.find("output: whole film kept"), std::string::npos) << w.output;
+    // ... and the refinement settings in effect.
+    const CliResult r = run_fastrt(
+        "--width 8 --height 8 -v --corner-sample-factor 3 "
+        "--aa-noise-sigmas 1.5 -o " +
+        path("v.png"));
+    EXPECT_NE(r.output.find("corners take 3x the light and AO samples; differences within 1.5 "
+                            "sigma"),
+              std::string::npos)
+        << r.output;
 }
 
 // A write that fails halfway through the image (a file size limit standing in for a full disk;
