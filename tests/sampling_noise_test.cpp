@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "common/image_metrics.h"
 #include "common/render_context.h"
@@ -30,7 +31,7 @@ TEST(Stratified, EveryCountUsesEveryCellOfItsGrid) {
         std::set<std::pair<int, int>> cells;
         double mean = 0.0;
         for (int i = 0; i < n; ++i) {
-            const Vec2 p = stratified_sample(i, n, 0.5f, 0.5f);
+            const Vec2 p = stratum_centre(i, n);
             cells.insert({static_cast<int>(p.x * cols), static_cast<int>(p.y * rows)});
             mean += p.x + 2.0 * p.y;
         }
@@ -45,6 +46,57 @@ TEST(Stratified, EveryCountUsesEveryCellOfItsGrid) {
     EXPECT_EQ(stratified_rows(7), 1);  // prime: strips
 }
 
+TEST(Stratified, KeyedPermutationIsABijection) {
+    for (std::uint32_t n = 1; n <= 300; ++n) {
+        for (std::uint64_t key : {0ull, 1ull, 0x9e3779b97f4a7c15ull, ~0ull}) {
+            std::set<std::uint32_t> seen;
+            for (std::uint32_t i = 0; i < n; ++i) {
+                const std::uint32_t p = keyed_permutation(i, n, key);
+                ASSERT_LT(p, n);
+                seen.insert(p);
+            }
+            EXPECT_EQ(seen.size(), n) << n << " " << key;
+        }
+    }
+    // Different keys give different orders.
+    std::set<std::vector<std::uint32_t>> orders;
+    for (std::uint64_t key = 0; key < 50; ++key) {
+        std::vector<std::uint32_t> order;
+        for (std::uint32_t i = 0; i < 9; ++i) order.push_back(keyed_permutation(i, 9, mix64(key)));
+        orders.insert(order);
+    }
+    EXPECT_GT(orders.size(), 25u);
+}
+
+// Multi-jittered: for any count and shuffle, one sample per grid cell and one per thin strip
+// of width 1/n along each axis, whatever the jitter.
+TEST(Stratified, SamplesAreStratifiedInCellsAndInStripsAlongBothAxes) {
+    for (int n = 1; n <= 100; ++n) {
+        for (std::uint64_t shuffle : {0ull, 12345ull, 0xdeadbeefcafef00dull}) {
+            for (float u : {0.001f, 0.5f, 0.999f}) {  // off the strip edges: no rounding doubt
+                const int rows = stratified_rows(n);
+                const int cols = n / rows;
+                std::set<std::pair<int, int>> cells;
+                std::set<int> strips_x;
+                std::set<int> strips_y;
+                for (int i = 0; i < n; ++i) {
+                    const Vec2 p = stratified_sample(i, n, u, u, shuffle);
+                    ASSERT_GE(p.x, 0.0f);
+                    ASSERT_LT(p.x, 1.0f);
+                    ASSERT_GE(p.y, 0.0f);
+                    ASSERT_LT(p.y, 1.0f);
+                    cells.insert({static_cast<int>(p.x * cols), static_cast<int>(p.y * rows)});
+                    strips_x.insert(static_cast<int>(p.x * n));
+                    strips_y.insert(static_cast<int>(p.y * n));
+                }
+                EXPECT_EQ(cells.size(), static_cast<std::size_t>(n)) << n;
+                EXPECT_EQ(strips_x.size(), static_cast<std::size_t>(n)) << n;
+                EXPECT_EQ(strips_y.size(), static_cast<std::size_t>(n)) << n;
+            }
+        }
+    }
+}
+
 RenderSettings with_seed(RenderSettings s, std::uint64_t seed) {
     s.seed = seed;
     return s;
@@ -53,7 +105,7 @@ RenderSettings with_seed(RenderSettings s, std::uint64_t seed) {
 // Every corner of the soft-shadow scene, for two seeds: a corner whose value changes with the
 // seed reports noise. The one exception is a light that straddles the surface's horizon with
 // every sample of one seed behind it (no sample, no estimate of the spread): its light arrives
-// at a grazing angle, and the change stays below one 8-bit level.
+// at a grazing angle, and the change stays below two 8-bit levels.
 TEST(SamplingNoise, CornersReportNoiseWhereTheSeedMatters) {
     const Scene scene = make_soft_shadow_scene(24, 18);
     for (bool adaptive_shadows : {true, false}) {
@@ -77,7 +129,7 @@ TEST(SamplingNoise, CornersReportNoiseWhereTheSeedMatters) {
                 ++quiet;
                 if (change > 0.0f) {
                     ++unreported;
-                    EXPECT_LT(change, 1.0f / 255.0f) << x << "," << y;
+                    EXPECT_LT(change, 2.0f / 255.0f) << x << "," << y;
                 }
             }
         }

@@ -8,6 +8,7 @@ namespace {
 // Dimensions of the image-plane jitter; path dimensions use the depth field, so no overlap.
 constexpr std::uint64_t kPixelJitterX = 0xfff0;
 constexpr std::uint64_t kPixelJitterY = 0xfff1;
+constexpr std::uint64_t kPixelShuffle = 0xfff2;  // keyed by the pixel alone (sample 0)
 }  // namespace
 
 AdaptiveSampler::AdaptiveSampler(const Integrator& integrator, const CameraModel& camera,
@@ -34,6 +35,8 @@ Vec3 AdaptiveSampler::jittered(int px, int py, bool refinement, RayStats& stats)
     const std::uint64_t pixel =
         static_cast<std::uint64_t>(py) * static_cast<std::uint64_t>(width_) +
         static_cast<std::uint64_t>(px);
+    const std::uint64_t shuffle =
+        random_bits(settings_.seed, PathKey{SampleDomain::PixelSample, pixel, 0}, kPixelShuffle);
     Vec3 sum(0.0f);
     for (int s = 0; s < n; ++s) {
         const PathKey key{SampleDomain::PixelSample, pixel, static_cast<std::uint32_t>(s)};
@@ -43,7 +46,7 @@ Vec3 AdaptiveSampler::jittered(int px, int py, bool refinement, RayStats& stats)
         const Vec2 o =
             n == 1 ? Vec2(0.5f)
                    : stratified_sample(s, n, random_float(settings_.seed, key, kPixelJitterX),
-                                       random_float(settings_.seed, key, kPixelJitterY));
+                                       random_float(settings_.seed, key, kPixelJitterY), shuffle);
         const Ray ray =
             camera_.generate(static_cast<float>(px) + o.x, static_cast<float>(py) + o.y);
         sum += integrator_.radiance(ray, key, stats);

@@ -12,6 +12,10 @@ namespace {
 // Paths whose remaining weight is below this cannot change an 8-bit pixel; they stop early
 // (this bounds facing mirrors even when max_depth is huge).
 constexpr float kMinPathWeight = 1.0f / 1024.0f;
+// Axes of the per-vertex shuffles of the stratified light samples and AO directions (the
+// samples themselves use axes 0-1 and 2-3).
+constexpr std::uint32_t kLightShuffleAxis = 0x10;
+constexpr std::uint32_t kAoShuffleAxis = 0x11;
 // A shadow ray stops just short of the light point so the light's own surface never blocks.
 constexpr float kShadowRayShortening = 1.0f - 1e-4f;
 
@@ -242,13 +246,15 @@ float Integrator::ambient_visibility(const SurfacePoint& sp, std::uint64_t verte
     // Same vertex bits as the light samples, but axes 2 and 3 (light samples use 0 and 1),
     // so no AO number ever equals a light-sample number of the same path.
     const std::uint64_t vertex_bits = mix64(vertex) & ~0xffffffffffffull;
+    const std::uint64_t shuffle =
+        random_bits(settings_.seed, key, vertex_bits ^ make_dimension(0, 0, 0, kAoShuffleAxis));
     int open = 0;
     for (int k = 0; k < n; ++k) {
         const std::uint64_t d =
             vertex_bits ^ make_dimension(0, 0, static_cast<std::uint32_t>(k), 2);
         const float u1 = random_float(settings_.seed, key, d);
         const float u2 = random_float(settings_.seed, key, d + 1);
-        const Vec3 dir = cosine_hemisphere(sp.normal, stratified_sample(k, n, u1, u2));
+        const Vec3 dir = cosine_hemisphere(sp.normal, stratified_sample(k, n, u1, u2, shuffle));
         // A direction below the geometric surface (possible with interpolated normals) is
         // blocked by the surface itself.
         if (glm::dot(dir, sp.geometric_normal) <= 0.0f) continue;
@@ -323,11 +329,13 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
     const bool attenuated = has_attenuation(light);
     const int n = sample_count(settings_.shadow_samples, key);
     const std::uint64_t vertex_bits = mix64(vertex) & ~0xffffffffffffull;
+    const std::uint64_t shuffle = random_bits(
+        settings_.seed, key, vertex_bits ^ make_dimension(0, light_index, 0, kLightShuffleAxis));
     auto sample_point = [&](int k) {
         const std::uint64_t d = vertex_bits ^ make_dimension(0, light_index, k, 0);
         const float u1 = random_float(settings_.seed, key, d);
         const float u2 = random_float(settings_.seed, key, d + 1);
-        return sample_light_point(light, sp.position, stratified_sample(k, n, u1, u2));
+        return sample_light_point(light, sp.position, stratified_sample(k, n, u1, u2, shuffle));
     };
     // Attenuation is by the distance to each sample point.
     auto response = [&](Vec3 q) {
@@ -362,8 +370,7 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
             const int m = settings_.shadow_samples;
             Vec3 sum(0.0f);
             for (int k = 0; k < m; ++k) {
-                sum += response(
-                    sample_light_point(light, sp.position, stratified_sample(k, m, 0.5f, 0.5f)));
+                sum += response(sample_light_point(light, sp.position, stratum_centre(k, m)));
             }
             return spot * (light.color * sum / static_cast<float>(m));
         }

@@ -25,16 +25,19 @@ struct PathKey {
     std::uint32_t sample = 0;  // sample number within that pixel
 };
 
-// Uniform float in [0, 1) for (seed, path, dimension). `dimension` separates the uses inside
-// one path (bounce depth, light, light sample, axis).
-inline float random_float(std::uint64_t seed, const PathKey& key, std::uint64_t dimension) {
+// 64 random bits, and a uniform float in [0, 1), for (seed, path, dimension). `dimension` separates
+// the uses inside one path (bounce depth, light, light sample, axis).
+inline std::uint64_t random_bits(std::uint64_t seed, const PathKey& key, std::uint64_t dimension) {
     std::uint64_t h = mix64(seed);
     h = mix64(h ^ static_cast<std::uint64_t>(key.domain));
     h = mix64(h ^ key.index);
     h = mix64(h ^ key.sample);
-    h = mix64(h ^ dimension);
+    return mix64(h ^ dimension);
+}
+
+inline float random_float(std::uint64_t seed, const PathKey& key, std::uint64_t dimension) {
     // 24 high bits give every float in [0,1) a multiple of 2^-24: never rounds up to 1.
-    return static_cast<float>(h >> 40) * (1.0f / 16777216.0f);
+    return static_cast<float>(random_bits(seed, key, dimension) >> 40) * (1.0f / 16777216.0f);
 }
 
 // Packs the parts of a dimension; each field has room far beyond what the renderer uses.
