@@ -1,5 +1,6 @@
 #include "common/image_io.h"
 #include "common/image_metrics.h"
+#include "temp_folder_test.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -20,35 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh, empty folder per test, removed afterwards.
-class ImageIoTest : public ::testing::Test {
+class ImageIoTest : public testing::TempFolderTest {
   protected:
-    void SetUp() override {
-        static std::atomic<int> counter{0};
-        const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("fastrt_image_io_" + std::to_string(::getpid()) + "_" +
-                                            std::to_string(counter++) + "_" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
-        fs::remove_all(dir_, ec);
-    }
-
-    std::string file(const std::string& name) const { return (dir_ / name).string(); }
-
-    // Names of everything in the test folder.
-    std::set<std::string> listing() const {
-        std::set<std::string> names;
-        for (const auto& entry : fs::directory_iterator(dir_)) {
-            names.insert(entry.path().filename().string());
-        }
-        return names;
-    }
-
-    fs::path dir_;
+    ImageIoTest() : TempFolderTest("fastrt_image_io_") {}
 };
 
 // Deterministic values covering below 0, [0, 1] and above 1, different per pixel and channel.

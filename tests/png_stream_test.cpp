@@ -20,34 +20,16 @@
 #include "common/image_io.h"
 #include "common/row_assembler.h"
 #include "common/tile.h"
+#include "temp_folder_test.h"
 
 namespace fastrt {
 namespace {
 
 namespace fs = std::filesystem;
 
-class PngStreamTest : public ::testing::Test {
+class PngStreamTest : public testing::TempFolderTest {
   protected:
-    void SetUp() override {
-        static std::atomic<int> counter{0};
-        const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("fastrt_png_stream_" + std::to_string(::getpid()) +
-                                            "_" + std::to_string(counter++) + "_" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string file(const std::string& name) const { return (dir_ / name).string(); }
-    std::set<std::string> listing() const {
-        std::set<std::string> names;
-        for (const auto& entry : fs::directory_iterator(dir_)) {
-            names.insert(entry.path().filename().string());
-        }
-        return names;
-    }
-
-    fs::path dir_;
+    PngStreamTest() : TempFolderTest("fastrt_png_stream_") {}
 };
 
 std::string read_bytes(const std::string& path) {

@@ -18,6 +18,8 @@ namespace {
 
 using testing::bit_identical;
 using testing::make_material;
+using testing::make_plane_only_scene;
+using testing::make_rect_light;
 using testing::make_soft_shadow_scene;
 using testing::render;
 using testing::Render;
@@ -119,23 +121,8 @@ TEST(Renderer, RefinementThresholdIsPerChannelRangeOfEncodedCorners) {
     EXPECT_NEAR(AdaptiveSampler::contrast_value(Vec3(0.5f)).x, 0.7354f, 1e-3f);
 }
 
-// Camera above a plane, looking down: every primary ray hits the plane, whose every point
-// faces the lights above it.
-Scene plane_only_scene(int w, int h) {
-    Scene s;
-    s.width = w;
-    s.height = h;
-    s.camera.position = Vec3(0, 5, 0);
-    s.camera.look_at = Vec3(0, 0, 0);
-    s.camera.up = Vec3(0, 0, 1);
-    s.camera.fov_deg = 40.0f;
-    s.materials = {make_material("default", Vec3(0.7f)), make_material("mirror", Vec3(0.1f), 0.9f)};
-    s.planes.push_back(Plane{Vec3(0), Vec3(0, 1, 0), 0});
-    return s;
-}
-
 TEST(Renderer, PointLightsTraceExactlyOneShadowRayPerShadingPoint) {
-    Scene s = plane_only_scene(16, 12);
+    Scene s = make_plane_only_scene(16, 12);
     Light a;
     a.position = Vec3(1, 4, 1);
     Light b;
@@ -163,7 +150,7 @@ TEST(Renderer, PointLightsTraceExactlyOneShadowRayPerShadingPoint) {
 }
 
 TEST(Renderer, UnusedMirrorMaterialSpawnsNoSecondaryRays) {
-    Scene s = plane_only_scene(8, 8);
+    Scene s = make_plane_only_scene(8, 8);
     s.lights.push_back(Light{});
     s.lights.back().position = Vec3(0, 3, 0);
     EXPECT_FALSE(make_scene_plan(s, RenderSettings{}).secondary_rays);  // mirror defined, unused
@@ -178,13 +165,8 @@ TEST(Renderer, UnusedMirrorMaterialSpawnsNoSecondaryRays) {
 }
 
 TEST(Renderer, UnoccludedAreaLightCostsOneRayPerProbeAdaptiveAndNRaysNaive) {
-    Scene s = plane_only_scene(12, 12);
-    Light rect;
-    rect.type = LightType::Rect;
-    rect.corner = Vec3(-1, 3, -1);
-    rect.edge_u = Vec3(2, 0, 0);
-    rect.edge_v = Vec3(0, 0, 2);
-    s.lights.push_back(rect);
+    Scene s = make_plane_only_scene(12, 12);
+    s.lights.push_back(make_rect_light(Vec3(-1, 3, -1), Vec3(2, 0, 0), Vec3(0, 0, 2)));
     RenderSettings adaptive;
     adaptive.shadow_samples = 16;
     const Render ra = render(s, adaptive, 2, 12);

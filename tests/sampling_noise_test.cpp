@@ -17,7 +17,8 @@
 namespace fastrt {
 namespace {
 
-using testing::make_material;
+using testing::make_plane_only_scene;
+using testing::make_rect_light;
 using testing::make_soft_shadow_scene;
 using testing::render;
 using testing::Render;
@@ -193,20 +194,8 @@ TEST(SamplingNoise, ReportedNoiseBoundsTheSpreadOverSeeds) {
 // Corners take corner_sample_factor times the light samples: on a plane under a rect light,
 // with sampled shadows and no refinement, every corner traces exactly n x factor rays.
 TEST(SamplingNoise, CornersTakeFactorTimesTheLightSamples) {
-    Scene s;
-    s.width = 10;
-    s.height = 8;
-    s.camera.position = Vec3(0, 5, 0);
-    s.camera.look_at = Vec3(0, 0, 0);
-    s.camera.up = Vec3(0, 0, 1);
-    s.materials = {make_material("default", Vec3(0.7f))};
-    s.planes.push_back(Plane{Vec3(0), Vec3(0, 1, 0), 0});
-    Light rect;
-    rect.type = LightType::Rect;
-    rect.corner = Vec3(-1, 3, -1);
-    rect.edge_u = Vec3(2, 0, 0);
-    rect.edge_v = Vec3(0, 0, 2);
-    s.lights.push_back(rect);
+    Scene s = make_plane_only_scene(10, 8);
+    s.lights.push_back(make_rect_light(Vec3(-1, 3, -1), Vec3(2, 0, 0), Vec3(0, 0, 2)));
     for (int factor : {1, 4}) {
         RenderSettings settings;
         settings.adaptive_shadows = false;
@@ -240,25 +229,12 @@ TEST(SamplingNoise, RefinementTestAllowsForTheCornersNoise) {
 // A plane seen from above, half shadowed by a wall's edge under a wide light: most of the
 // image is one smooth penumbra.
 Scene make_penumbra_scene(int width, int height) {
-    Scene s;
-    s.width = width;
-    s.height = height;
-    s.camera.position = Vec3(0, 5, 0);
-    s.camera.look_at = Vec3(0, 0, 0);
-    s.camera.up = Vec3(0, 0, 1);
-    s.camera.fov_deg = 40.0f;
-    s.materials = {make_material("default", Vec3(0.7f))};
-    s.planes.push_back(Plane{Vec3(0), Vec3(0, 1, 0), 0});
+    Scene s = make_plane_only_scene(width, height);
     Mesh wall;  // a horizontal sheet over x < 0, between the light and the plane
     wall.positions = {Vec3(-20, 2, -20), Vec3(0, 2, -20), Vec3(0, 2, 20), Vec3(-20, 2, 20)};
     wall.triangles = {UVec3(0, 1, 2), UVec3(0, 2, 3)};
     s.meshes.push_back(wall);
-    Light rect;
-    rect.type = LightType::Rect;
-    rect.corner = Vec3(-1, 4, -1);
-    rect.edge_u = Vec3(2, 0, 0);
-    rect.edge_v = Vec3(0, 0, 2);
-    s.lights.push_back(rect);
+    s.lights.push_back(make_rect_light(Vec3(-1, 4, -1), Vec3(2, 0, 0), Vec3(0, 0, 2)));
     return s;
 }
 

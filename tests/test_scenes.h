@@ -15,6 +15,31 @@ inline Material make_material(const char* name, Vec3 diffuse, float reflect = 0.
     return m;
 }
 
+// A rect light: the parallelogram corner + s edge_u + t edge_v, s and t in [0, 1].
+inline Light make_rect_light(Vec3 corner, Vec3 edge_u, Vec3 edge_v) {
+    Light rect;
+    rect.type = LightType::Rect;
+    rect.corner = corner;
+    rect.edge_u = edge_u;
+    rect.edge_v = edge_v;
+    return rect;
+}
+
+// Camera above the plane y = 0, looking down: every primary ray hits the plane, whose every
+// point faces the lights above it. Materials: "default" (grey) and "mirror"; no lights.
+inline Scene make_plane_only_scene(int width, int height) {
+    Scene s;
+    s.width = width;
+    s.height = height;
+    s.camera.position = Vec3(0, 5, 0);
+    s.camera.look_at = Vec3(0, 0, 0);
+    s.camera.up = Vec3(0, 0, 1);
+    s.camera.fov_deg = 40.0f;
+    s.materials = {make_material("default", Vec3(0.7f)), make_material("mirror", Vec3(0.1f), 0.9f)};
+    s.planes.push_back(Plane{Vec3(0), Vec3(0, 1, 0), 0});
+    return s;
+}
+
 // A plane under a sphere and a triangle mesh, lit by one area light; small image.
 inline Scene make_soft_shadow_scene(int width = 48, int height = 36) {
     Scene s;

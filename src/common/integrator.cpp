@@ -135,9 +135,8 @@ float Integrator::fog_weight(const Ray& ray, float t) const {
     return fog_factor(fog, z);
 }
 
-Vec3 Integrator::apply_fog(Vec3 color, const Ray& ray, float t) const {
-    const float f = fog_weight(ray, t);
-    return f * color + (1.0f - f) * scene_.fog.color;
+Vec3 Integrator::apply_fog(Vec3 color, float weight) const {
+    return weight * color + (1.0f - weight) * scene_.fog.color;
 }
 
 Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
@@ -147,7 +146,8 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
         // mode leaves it clear).
         if (depth == 0 && plan_.fog && !scene_.fog.planar) {
-            return apply_fog(background(ray), ray, std::numeric_limits<float>::infinity());
+            return apply_fog(background(ray),
+                             fog_weight(ray, std::numeric_limits<float>::infinity()));
         }
         return background(ray);
     }
@@ -159,11 +159,9 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     // Fog acts on the colour returned along the primary ray only, by its hit distance.
     auto finish = [&](Vec3 c) {
         const bool fogged = depth == 0 && plan_.fog;
-        if (variance) {
-            const float f = fogged ? fog_weight(ray, hit.t) : 1.0f;
-            *variance += (f * f) * var;
-        }
-        return fogged ? apply_fog(c, ray, hit.t) : c;
+        const float f = fogged ? fog_weight(ray, hit.t) : 1.0f;
+        if (variance) *variance += (f * f) * var;
+        return fogged ? apply_fog(c, f) : c;
     };
 
     // Both sides of every surface shade alike: orient the frame towards the viewer.

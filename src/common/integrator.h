@@ -60,7 +60,7 @@ class Integrator {
                              RayStats& stats, float* variance) const;
     Vec3 background(const Ray& ray) const;
     float fog_weight(const Ray& ray, float t) const;  // 1 = no fog
-    Vec3 apply_fog(Vec3 color, const Ray& ray, float t) const;
+    Vec3 apply_fog(Vec3 color, float weight) const;   // mixes towards the fog colour
 
     const Scene& scene_;
     const Accel& accel_;
