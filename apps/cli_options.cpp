@@ -63,6 +63,10 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
                    "Corner differences within this many standard deviations of the corners' "
                    "sampling noise do not refine (0: plain contrast test)")
         ->check(CLI::Range(0.0f, kMaxNoiseSigmas));
+    app.add_option("--aa-corner-weight", o.aa_corner_weight,
+                   "A refined pixel also averages its 4 corner rays, together worth this many "
+                   "jittered samples (0: the jittered samples alone)")
+        ->check(CLI::Range(0.0f, kMaxCornerWeight));
     app.add_option("--aa-threshold", o.aa_threshold,
                    "Corner contrast (sRGB-encoded, per channel) above which a pixel is refined")
         ->check(CLI::Range(0.0f, 1.0f));
@@ -93,6 +97,7 @@ RenderSettings effective_settings(const RenderSettings& scene_settings, const Cl
     if (o.aa_threshold) s.aa_threshold = *o.aa_threshold;
     if (o.corner_sample_factor) s.corner_sample_factor = *o.corner_sample_factor;
     if (o.aa_noise_sigmas) s.aa_noise_sigmas = *o.aa_noise_sigmas;
+    if (o.aa_corner_weight) s.aa_corner_weight = *o.aa_corner_weight;
     if (o.max_depth) s.max_depth = *o.max_depth;
     if (o.seed) s.seed = *o.seed;
     return s;

@@ -44,6 +44,7 @@ struct CliOptions {
     std::optional<int> shadow_probes;
     std::optional<int> corner_sample_factor;
     std::optional<float> aa_noise_sigmas;
+    std::optional<float> aa_corner_weight;
     std::optional<float> aa_threshold;
     std::optional<int> max_depth;
     std::optional<std::uint64_t> seed;

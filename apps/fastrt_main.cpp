@@ -35,8 +35,9 @@ void print_plan(const PreparedRender& job, const RenderContext& context, int thr
     if (s.adaptive_aa) {
         std::fprintf(stderr,
                      "refinement: corners take %dx the light and AO samples; differences within "
-                     "%g sigma of their noise do not refine\n",
-                     s.corner_sample_factor, s.aa_noise_sigmas);
+                     "%g sigma of their noise do not refine; a refined pixel's corners count as "
+                     "%g samples\n",
+                     s.corner_sample_factor, s.aa_noise_sigmas, s.aa_corner_weight);
     }
     std::fprintf(stderr, "output: %s\n",
                  streamed ? "PNG encoded as the bands finish (no film)"

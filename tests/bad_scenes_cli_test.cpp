@@ -32,6 +32,8 @@ const BadFile kBadFiles[] = {
      "zero_corner_sample_factor.json: sampling.corner_sample_factor: must be in [1, 16], got 0"},
     {"negative_noise_sigmas.json",
      "negative_noise_sigmas.json: sampling.aa_noise_sigmas: must be in [0, 16], got -0.5"},
+    {"huge_corner_weight.json",
+     "huge_corner_weight.json: sampling.aa_corner_weight: must be in [0, 64], got 100"},
     {"binary_garbage.json",
      "binary_garbage.json:1:1: syntax error while parsing value - invalid literal; last read: '\211'"},
     {"camera_position_is_look_at.json",

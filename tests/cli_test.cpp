@@ -298,10 +298,11 @@ TEST_F(Cli, StreamedPngIsTheFilmPathsPng) {
     // ... and the refinement settings in effect.
     const CliResult r = run_fastrt(
         "--width 8 --height 8 -v --corner-sample-factor 3 "
-        "--aa-noise-sigmas 1.5 -o " +
+        "--aa-noise-sigmas 1.5 --aa-corner-weight 0.5 -o " +
         path("v.png"));
     EXPECT_NE(r.output.find("corners take 3x the light and AO samples; differences within 1.5 "
-                            "sigma"),
+                            "sigma of their noise do not refine; a refined pixel's corners count "
+                            "as 0.5 samples"),
               std::string::npos)
         << r.output;
 }

@@ -268,7 +268,8 @@ TEST(SamplingNoise, NoiseAwareRefinementRefinesLessForNoMoreError) {
     EXPECT_LT(d.stats.refined_pixels * 2, p.stats.refined_pixels);
     EXPECT_LT(d.stats.total(), p.stats.total());
     EXPECT_LE(e_default, 1.05 * e_plain);
-    // Measured: plain 0.0091, noise-aware 0.0054, naive 9/9 0.0079.
+    // Measured: plain 0.0057, defaults 0.0038 (0.0029 without the corner blend, which adds a
+    // little bias at the 30 straight edges this tiny image refines), naive 9/9 0.0042.
     EXPECT_LE(e_default, e_naive);
 }
 

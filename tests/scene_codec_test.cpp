@@ -58,6 +58,7 @@ Scene make_rich_scene() {
     s.settings.shadow_probes = 9;
     s.settings.corner_sample_factor = 3;
     s.settings.aa_noise_sigmas = 1.5f;
+    s.settings.aa_corner_weight = 0.75f;
     s.settings.max_depth = 7;
     s.settings.seed = 0x123456789abcdef0ull;
 
@@ -182,6 +183,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.settings.shadow_probes, b.settings.shadow_probes);
     EXPECT_EQ(a.settings.corner_sample_factor, b.settings.corner_sample_factor);
     EXPECT_FLOAT_BITS(a.settings.aa_noise_sigmas, b.settings.aa_noise_sigmas);
+    EXPECT_FLOAT_BITS(a.settings.aa_corner_weight, b.settings.aa_corner_weight);
     EXPECT_EQ(a.settings.max_depth, b.settings.max_depth);
     EXPECT_EQ(a.settings.seed, b.settings.seed);
 
@@ -291,8 +293,8 @@ std::string decode_error(const std::vector<std::uint8_t>& bytes) {
 
 // Byte offset of the material count: magic, version, size, camera, background, ambient, settings.
 // magic, version, size, camera (40 + projection, frustum and sample offset 26), background (12 +
-// gradient 45), ambient 12, fog 26, ambient occlusion 24, settings 39.
-constexpr std::size_t kSettingsBytes = 39;
+// gradient 45), ambient 12, fog 26, ambient occlusion 24, settings 43.
+constexpr std::size_t kSettingsBytes = 43;
 constexpr std::size_t kMaterialCountOffset =
     4 + 4 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
 
@@ -386,7 +388,7 @@ TEST(SceneCodec, BadMagicVersionAndTrailingBytes) {
     std::vector<std::uint8_t> version = bytes;
     put_u32(version, 4, 99);
     EXPECT_EQ(decode_error(version),
-              "scene data: format version 99, this build reads version 3 (all ranks must run "
+              "scene data: format version 99, this build reads version 4 (all ranks must run "
               "the same build)");
     bytes.push_back(0);
     EXPECT_EQ(decode_error(bytes), "scene data: 1 trailing bytes at byte " +
@@ -402,6 +404,10 @@ TEST(SceneCodec, OutOfRangeSettingsThrow) {
     s = make_rich_scene();
     s.settings.aa_noise_sigmas = -1.0f;
     EXPECT_NE(decode_error(encode_scene(s)).find("noise allowance"), std::string::npos);
+    s = make_rich_scene();
+    s.settings.aa_corner_weight = std::nanf("");
+    EXPECT_NE(decode_error(encode_scene(s)).find("corner weight"),
+              std::string::npos);
 }
 
 TEST(SceneCodec, OutOfRangeIndicesThrow) {
@@ -488,6 +494,9 @@ TEST(SceneCodec, FingerprintChangesWithEverythingThatDecidesTheBits) {
     r = bs;
     r.aa_noise_sigmas = std::nextafter(r.aa_noise_sigmas, 16.0f);
     add(base, r, "b", "aa_noise_sigmas");
+    r = bs;
+    r.aa_corner_weight = std::nextafter(r.aa_corner_weight, 64.0f);
+    add(base, r, "b", "aa_corner_weight");
     r = bs;
     r.max_depth += 1;
     add(base, r, "b", "max_depth");

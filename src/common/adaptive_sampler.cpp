@@ -1,5 +1,7 @@
 #include "common/adaptive_sampler.h"
 
+#include <cmath>
+
 #include "common/image_io.h"
 #include "common/stratified.h"
 
@@ -53,6 +55,21 @@ Vec3 AdaptiveSampler::jittered(int px, int py, bool refinement, RayStats& stats)
     }
     (refinement ? stats.refinement : stats.camera) += static_cast<std::uint64_t>(n);
     return sum / static_cast<float>(n);
+}
+
+Vec3 AdaptiveSampler::refined(int px, int py, Vec3 corner_mean, RayStats& stats) const {
+    const Vec3 samples = jittered(px, py, true, stats);
+    const float a = corner_share(settings_.aa_samples, settings_.aa_corner_weight);
+    if (a == 0.0f) return samples;  // the paper's, to the bit
+    return (1.0f - a) * samples + a * corner_mean;
+}
+
+float AdaptiveSampler::corner_share(int samples, float corner_weight) {
+    if (!(corner_weight > 0.0f)) return 0.0f;
+    // Inverse-error weights: at an edge, the error of n stratified samples falls as n^-3/2.
+    const float c = corner_weight * std::sqrt(corner_weight);
+    const float n = static_cast<float>(samples);
+    return c / (n * std::sqrt(n) + c);
 }
 
 Vec3 AdaptiveSampler::contrast_value(Vec3 linear) {

@@ -29,6 +29,16 @@ class AdaptiveSampler {
     // refinement rays when `refinement`, else as camera rays.
     Vec3 jittered(int px, int py, bool refinement, RayStats& stats) const;
 
+    // Value of a refined pixel: its jittered samples blended with the mean of its 4 corner
+    // rays, which are traced already (corner_share).
+    Vec3 refined(int px, int py, Vec3 corner_mean, RayStats& stats) const;
+
+    // The corner mean's share of a refined pixel's value, when the 4 corners together count as
+    // `corner_weight` stratified samples against the pixel's `samples`: each estimate weighed
+    // by the inverse of its error at an edge, which falls as count^-3/2 for stratified
+    // samples. 0 when corner_weight is 0 (the paper's refinement).
+    static float corner_share(int samples, float corner_weight);
+
     // The value the refinement test compares: clamped to [0,1] and sRGB-encoded per channel,
     // so the threshold is in units of displayed intensity (0.01 ~ 2.5 levels of 8 bits).
     static Vec3 contrast_value(Vec3 linear);

@@ -39,8 +39,12 @@ inline std::uint64_t hash_bytes(const void* data, std::size_t size, std::uint64_
     for (; n >= 32; n -= 32, p += 32) {
         for (int i = 0; i < 4; ++i) lane[i] = mix64(lane[i] ^ hash_detail::load_u64_le(p + 8 * i));
     }
+    // n < 32 here, so at most 3 whole words; `i < 3` says so to the compiler, which otherwise
+    // warns that a 5th iteration would overrun `lane` for some constant sizes.
     int i = 0;
-    for (; n >= 8; n -= 8, p += 8, ++i) lane[i] = mix64(lane[i] ^ hash_detail::load_u64_le(p));
+    for (; n >= 8 && i < 3; n -= 8, p += 8, ++i) {
+        lane[i] = mix64(lane[i] ^ hash_detail::load_u64_le(p));
+    }
     if (n > 0) {
         unsigned char last[8] = {};
         for (std::size_t k = 0; k < n; ++k) last[k] = p[k];

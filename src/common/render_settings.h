@@ -9,6 +9,7 @@ namespace fastrt {
 // Bounds the loaders, the command line and the codec enforce.
 constexpr int kMaxCornerSampleFactor = 16;
 constexpr float kMaxNoiseSigmas = 16.0f;
+constexpr float kMaxCornerWeight = 64.0f;
 
 struct RenderSettings {
     bool adaptive_aa = true;       // corner grid + refinement; off = aa_samples per pixel
@@ -24,6 +25,9 @@ struct RenderSettings {
     // Corner differences within this many standard deviations of the corners' own sampling
     // noise do not refine a pixel; 0 = the paper's plain contrast test.
     float aa_noise_sigmas = 2.0f;
+    // A refined pixel's value also counts its 4 corner rays, together worth this many
+    // stratified samples (AdaptiveSampler::corner_share); 0 = the paper's, jittered alone.
+    float aa_corner_weight = 2.0f;
     int max_depth = 5;       // reflection/refraction bounces after the camera ray
     std::uint64_t seed = 1;  // keys the counter-based random numbers
 };

@@ -10,7 +10,7 @@ namespace fastrt {
 // Tripwires: a field added to one of these structs must be added to the codec (and so to the
 // fingerprint), or a resumed render could silently mix images made with different settings.
 // The sizes are those of the x86-64 and AArch64 ABIs.
-static_assert(sizeof(RenderSettings) == 40, "RenderSettings changed: update scene_codec.cpp");
+static_assert(sizeof(RenderSettings) == 48, "RenderSettings changed: update scene_codec.cpp");
 static_assert(sizeof(Camera) == 68, "Camera changed: update scene_codec.cpp");
 static_assert(sizeof(Light) == 100, "Light changed: update scene_codec.cpp");
 static_assert(sizeof(Sphere) == 20, "Sphere changed: update scene_codec.cpp");
@@ -47,6 +47,7 @@ void write_settings(ByteWriter& w, const RenderSettings& s) {
     w.i32(s.shadow_probes);
     w.i32(s.corner_sample_factor);
     w.f32(s.aa_noise_sigmas);
+    w.f32(s.aa_corner_weight);
     w.i32(s.max_depth);
     w.u64(s.seed);
 }
@@ -72,6 +73,11 @@ RenderSettings read_settings(ByteReader& r) {
     if (!(s.aa_noise_sigmas >= 0.0f && s.aa_noise_sigmas <= kMaxNoiseSigmas)) {
         r.fail("noise allowance " + std::to_string(s.aa_noise_sigmas) + " is outside [0, " +
                std::to_string(kMaxNoiseSigmas) + "]");
+    }
+    s.aa_corner_weight = r.f32();
+    if (!(s.aa_corner_weight >= 0.0f && s.aa_corner_weight <= kMaxCornerWeight)) {
+        r.fail("corner weight " + std::to_string(s.aa_corner_weight) + " is outside [0, " +
+               std::to_string(kMaxCornerWeight) + "]");
     }
     s.max_depth = r.i32();
     s.seed = r.u64();

@@ -26,7 +26,7 @@ class SceneCodecError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-constexpr std::uint32_t kSceneCodecVersion = 3;
+constexpr std::uint32_t kSceneCodecVersion = 4;
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene);
 

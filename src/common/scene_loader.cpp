@@ -156,7 +156,7 @@ Camera read_camera(const JsonCursor& c) {
 RenderSettings read_sampling(const JsonCursor& c) {
     c.check_keys({"mode", "adaptive_aa", "adaptive_shadows", "hard_shadows", "aa_samples",
                   "aa_threshold", "shadow_samples", "shadow_probes", "corner_sample_factor",
-                  "aa_noise_sigmas", "max_depth", "seed"});
+                  "aa_noise_sigmas", "aa_corner_weight", "max_depth", "seed"});
     RenderSettings s;
     if (auto m = c.find("mode")) {
         s.adaptive_aa = s.adaptive_shadows =
@@ -179,6 +179,9 @@ RenderSettings read_sampling(const JsonCursor& c) {
     }
     if (auto k = c.find("aa_noise_sigmas")) {
         s.aa_noise_sigmas = read_float(*k, Bounds::closed(0, kMaxNoiseSigmas));
+    }
+    if (auto w = c.find("aa_corner_weight")) {
+        s.aa_corner_weight = read_float(*w, Bounds::closed(0, kMaxCornerWeight));
     }
     if (auto d = c.find("max_depth")) s.max_depth = read_int(*d, 0, kMaxTraceDepth);
     if (auto seed = c.find("seed")) s.seed = seed->unsigned_integer();

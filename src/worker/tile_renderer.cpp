@@ -98,13 +98,14 @@ void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const Prog
             const std::array<Vec3, 4> contrast{q[0]->contrast, q[1]->contrast, q[2]->contrast,
                                                q[3]->contrast};
             const std::array<Vec3, 4> noise{q[0]->noise, q[1]->noise, q[2]->noise, q[3]->noise};
+            const Vec3 corner_mean =
+                0.25f * (q[0]->radiance + q[1]->radiance + q[2]->radiance + q[3]->radiance);
             if (AdaptiveSampler::needs_refinement(contrast, noise, threshold, noise_sigmas)) {
-                out.pixels[p] = sampler.jittered(tile.x0 + x, tile.y0 + row, true, stats);
+                out.pixels[p] = sampler.refined(tile.x0 + x, tile.y0 + row, corner_mean, stats);
                 out.refined[p] = 1;
                 ++stats.refined_pixels;
             } else {
-                out.pixels[p] =
-                    0.25f * (q[0]->radiance + q[1]->radiance + q[2]->radiance + q[3]->radiance);
+                out.pixels[p] = corner_mean;
             }
         }
         if (progress) progress(static_cast<std::uint64_t>(tile.width));
