@@ -19,6 +19,10 @@ nlohmann::ordered_json to_json(const RunReport& r) {
                      {"aa_samples", r.settings.aa_samples},
                      {"aa_threshold", r.settings.aa_threshold},
                      {"shadow_samples", r.settings.shadow_samples},
+                     {"shadow_probes", r.settings.shadow_probes},
+                     {"corner_sample_factor", r.settings.corner_sample_factor},
+                     {"aa_noise_sigmas", r.settings.aa_noise_sigmas},
+                     {"aa_corner_weight", r.settings.aa_corner_weight},
                      {"max_depth", r.settings.max_depth},
                      {"seed", r.settings.seed}};
     j["rays"] = {{"camera", r.rays.camera},         {"corner", r.rays.corner},

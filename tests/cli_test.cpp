@@ -123,6 +123,11 @@ TEST_F(Cli, StatsReportRaysByKindAndNaiveCountsMatch) {
     EXPECT_EQ(j["threads"].get<int>(), 2);
     EXPECT_FALSE(j["settings"]["adaptive_aa"].get<bool>());
     EXPECT_GT(j["wall_seconds"].get<double>(), 0.0);
+    // Every setting that decides the image is in the report, defaults included.
+    EXPECT_EQ(j["settings"]["shadow_probes"].get<int>(), 5);
+    EXPECT_EQ(j["settings"]["corner_sample_factor"].get<int>(), 4);
+    EXPECT_EQ(j["settings"]["aa_noise_sigmas"].get<float>(), 2.0f);
+    EXPECT_EQ(j["settings"]["aa_corner_weight"].get<float>(), 2.0f);
 }
 
 TEST_F(Cli, AdaptiveAaOnlyRowIsOneCommand) {

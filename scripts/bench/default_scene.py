@@ -25,6 +25,7 @@ ROWS = [
     ("both adaptive, 2 threads (final)", ["--sampling", "adaptive", "--threads", "2"]),
     ("final with the paper's plain test, 2 threads",
      ["--sampling", "adaptive", "--corner-sample-factor", "1", "--aa-noise-sigmas", "0",
+      "--aa-corner-weight", "0",
       "--threads", "2"]),
 ]
 

@@ -11,7 +11,8 @@ For each scene (from Debian's tachyon-doc examples):
   (b) error against time: each renderer against its *own* converged reference (tachyon-nox
       -aasamples --tachyon-ref-aa; fastrt naive --fastrt-ref-spp), PSNR on the PNGs' 8-bit
       codes, for a sweep of sample counts; and the time each needs to reach 35 and 40 dB
-      (interpolated in log time between the two runs around the target).
+      (interpolated in log time between the two runs around the target; those two are timed
+      --repeats times, interleaved, and their medians used).
 Writes results.csv, results.md and error_vs_time.png (gnuplot) to --out and prints the tables.
 fastrt renders with --hard-shadows throughout: Tachyon's lights cast hard shadows.
 """
@@ -123,8 +124,11 @@ def ensure_reference(o, r, name, scene, kind):
     """Cached converged reference of one renderer; remade when its settings change."""
     png = os.path.join(o.out, f"{name}-{kind}-reference.png")
     meta = os.path.join(o.out, f"{name}-{kind}-reference.json")
-    settings = {"size": o.size, "tachyon_aa": o.tachyon_ref_aa, "fastrt_spp": o.fastrt_ref_spp,
-                "fastrt_mtime": os.path.getmtime(r.fastrt), "tachyon_threads": 1}
+    # Tachyon's reference does not depend on this build: only fastrt's is remade with it.
+    settings = ({"size": o.size, "tachyon_aa": o.tachyon_ref_aa, "tachyon_threads": 1}
+                if kind == "tachyon" else
+                {"size": o.size, "fastrt_spp": o.fastrt_ref_spp,
+                 "fastrt_mtime": os.path.getmtime(r.fastrt)})
     if os.path.exists(png) and os.path.exists(meta):
         with open(meta) as f:
             if json.load(f) == settings:
@@ -164,20 +168,53 @@ def bench_scene(o, r, name):
 
     t_ref = ensure_reference(o, r, name, scene, "tachyon")
     f_ref = ensure_reference(o, r, name, scene, "fastrt")
+    # Each sweep point: (renderer, setting, a function that renders it to a PNG, reference).
+    points = [("tachyon-nox", f"aasamples {aa}",
+               lambda png, aa=aa: r.tachyon(scene, aa, png), t_ref) for aa in TACHYON_AA]
+    for mode, spps in (("adaptive", FASTRT_ADAPTIVE_SPP), ("naive", FASTRT_NAIVE_SPP)):
+        points += [(f"fastrt {mode}", f"spp {spp}",
+                    lambda png, mode=mode, spp=spp: r.fastrt_run(
+                        scene, ["--sampling", mode, "--spp", str(spp)], png), f_ref)
+                   for spp in spps]
     rows = []
     print(f"{name}: error against time ...", flush=True)
-    for aa in TACHYON_AA:
-        png = os.path.join(o.out, f"{name}-tachyon-aa{aa}.png")
-        sec, mib = r.tachyon(scene, aa, png)
-        rows.append({"scene": name, "renderer": "tachyon-nox", "mode": f"aasamples {aa}",
-                     "seconds": sec, "peak_mib": mib, "psnr_db": r.psnr(png, t_ref)})
-    for mode, spps in (("adaptive", FASTRT_ADAPTIVE_SPP), ("naive", FASTRT_NAIVE_SPP)):
-        for spp in spps:
-            png = os.path.join(o.out, f"{name}-fastrt-{mode}{spp}.png")
-            sec, mib = r.fastrt_run(scene, ["--sampling", mode, "--spp", str(spp)], png)
-            rows.append({"scene": name, "renderer": f"fastrt {mode}", "mode": f"spp {spp}",
-                         "seconds": sec, "peak_mib": mib, "psnr_db": r.psnr(png, f_ref)})
+    for renderer, mode, render, ref in points:
+        png = os.path.join(o.out, f"{name}-{renderer.split()[-1]}-{mode.replace(' ', '')}.png")
+        sec, mib = render(png)
+        rows.append({"scene": name, "renderer": renderer, "mode": mode, "seconds": sec,
+                     "runs": 1, "peak_mib": mib, "psnr_db": r.psnr(png, ref)})
+    retime_crossings(o, points, rows, os.path.join(o.out, f"{name}-retime.png"))
     return one, rows
+
+
+def crossing_points(rows, renderer, targets):
+    """Indices into rows of the sweep points either side of each target's first crossing."""
+    idx = sorted((i for i, x in enumerate(rows) if x["renderer"] == renderer),
+                 key=lambda i: rows[i]["seconds"])
+    out = set()
+    for target in targets:
+        for k, i in enumerate(idx):
+            if rows[i]["psnr_db"] >= target:
+                out.update(idx[max(0, k - 1):k + 1])
+                break
+    return out
+
+
+def retime_crossings(o, points, rows, png):
+    """The interpolated times to each target rest on the two points around it: time those
+    --repeats times in all (the renderers interleaved, so drift on this shared machine hits
+    all alike) and keep the medians. Their PSNR stays that of the first run."""
+    chosen = set()
+    for renderer in dict.fromkeys(x["renderer"] for x in rows):
+        chosen |= crossing_points(rows, renderer, TARGETS_DB)
+    chosen = sorted(chosen)
+    times = {i: [rows[i]["seconds"]] for i in chosen}
+    for _ in range(o.repeats - 1):
+        for i in chosen:
+            times[i].append(points[i][2](png)[0])
+    for i in chosen:
+        rows[i]["seconds"] = statistics.median(times[i])
+        rows[i]["runs"] = len(times[i])
 
 
 def fmt_time(t):
@@ -234,10 +271,12 @@ def main():
             md.append(f"| {name} | {target:.0f} dB | {fmt_time(t['tachyon-nox'])} | "
                       f"{fmt_time(t['fastrt adaptive'])} | {fmt_time(t['fastrt naive'])} | "
                       f"{ratio} |")
-    md += ["", "| scene | renderer | setting | seconds | PSNR dB |", "|---|---|---|---|---|"]
+    md += ["", "Every sweep point; the points either side of each target are medians of "
+           f"{o.repeats} interleaved runs (runs), the others one run.", "",
+           "| scene | renderer | setting | seconds | runs | PSNR dB |", "|---|---|---|---|---|---|"]
     for x in rows:
         md.append(f"| {x['scene']} | {x['renderer']} | {x['mode']} | {x['seconds']:.3f} | "
-                  f"{x['psnr_db']:.2f} |")
+                  f"{x['runs']} | {x['psnr_db']:.2f} |")
     text = "\n".join(md) + "\n"
     with open(os.path.join(o.out, "results.md"), "w") as f:
         f.write(text)
