@@ -406,8 +406,7 @@ TEST(SceneCodec, OutOfRangeSettingsThrow) {
     EXPECT_NE(decode_error(encode_scene(s)).find("noise allowance"), std::string::npos);
     s = make_rich_scene();
     s.settings.aa_corner_weight = std::nanf("");
-    EXPECT_NE(decode_error(encode_scene(s)).find("corner weight"),
-              std::string::npos);
+    EXPECT_NE(decode_error(encode_scene(s)).find("corner weight"), std::string::npos);
 }
 
 TEST(SceneCodec, OutOfRangeIndicesThrow) {
