@@ -14,6 +14,7 @@ namespace fastrt {
 namespace {
 
 using testing::make_material;
+using testing::make_point_light;
 using testing::render;
 using testing::Render;
 
@@ -29,11 +30,7 @@ Scene make_small_spheres_scene(int width, int height) {
     s.background = Vec3(0.08f, 0.36f, 0.75f);
     s.materials = {make_material("ground", Vec3(0.8f, 0.6f, 0.3f)),
                    make_material("ball", Vec3(0.5f), 0.5f)};
-    Light point;
-    point.type = LightType::Point;
-    point.position = Vec3(2.0f, 5.0f, -2.0f);
-    point.color = Vec3(0.9f);
-    s.lights.push_back(point);
+    s.lights.push_back(make_point_light(Vec3(2.0f, 5.0f, -2.0f), Vec3(0.9f)));
     s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
     for (int i = 0; i < 8; ++i) {
         for (int j = 0; j < 5; ++j) {

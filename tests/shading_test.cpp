@@ -19,6 +19,7 @@ namespace {
 
 using testing::bit_identical;
 using testing::make_material;
+using testing::make_point_light;
 using testing::render;
 using testing::Render;
 
@@ -64,14 +65,6 @@ Scene floor_scene(Vec3 diffuse = Vec3(0.5f)) {
     return s;
 }
 
-Light point_light(Vec3 position, Vec3 color = Vec3(1.0f)) {
-    Light l;
-    l.type = LightType::Point;
-    l.position = position;
-    l.color = color;
-    return l;
-}
-
 void expect_vec_near(Vec3 a, Vec3 b, float eps) {
     EXPECT_NEAR(a.x, b.x, eps);
     EXPECT_NEAR(a.y, b.y, eps);
@@ -87,7 +80,7 @@ Vec3 floor_radiance(Probe& p, float x, float z = 0.0f) {
 
 TEST(Shading, AttenuationDividesByConstantLinearQuadratic) {
     Scene s = floor_scene();
-    s.lights.push_back(point_light(Vec3(0.0f, 2.0f, 0.0f)));
+    s.lights.push_back(make_point_light(Vec3(0.0f, 2.0f, 0.0f)));
     {
         Probe p(s);
         expect_vec_near(floor_radiance(p, 0.0f), Vec3(0.5f), 1e-5f);  // no attenuation
@@ -135,7 +128,7 @@ float spot_ratio(Probe& p, float angle_deg) {
 
 TEST(Shading, SpotlightIsFullInsideStartDarkBeyondEndLinearInAngleBetween) {
     Scene s = floor_scene();
-    Light l = point_light(Vec3(0.0f, 2.0f, 0.0f));
+    Light l = make_point_light(Vec3(0.0f, 2.0f, 0.0f));
     l.direction = Vec3(0.0f, -1.0f, 0.0f);
     l.spot_falloff_start_deg = 20.0f;
     l.spot_falloff_end_deg = 40.0f;
@@ -158,7 +151,7 @@ TEST(Shading, SpotlightIsFullInsideStartDarkBeyondEndLinearInAngleBetween) {
 }
 
 TEST(Shading, SpotFactorOfNonSpotLightsIsExactlyOne) {
-    Light l = point_light(Vec3(0.0f));
+    Light l = make_point_light(Vec3(0.0f));
     EXPECT_EQ(spot_factor(l, Vec3(3.0f, -1.0f, 2.0f)), 1.0f);
     EXPECT_EQ(light_attenuation(l, 7.0f), 1.0f);
     l.spot_falloff_start_deg = 10.0f;
@@ -169,7 +162,7 @@ TEST(Shading, SpotFactorOfNonSpotLightsIsExactlyOne) {
 
 TEST(Shading, SpotlightOutsideItsConeTracesNoShadowRay) {
     Scene s = floor_scene();
-    Light l = point_light(Vec3(0.0f, 2.0f, 0.0f));
+    Light l = make_point_light(Vec3(0.0f, 2.0f, 0.0f));
     l.spot_falloff_start_deg = 5.0f;
     l.spot_falloff_end_deg = 10.0f;
     s.lights.push_back(l);
@@ -374,7 +367,7 @@ TEST(Shading, AmbientOcclusionMaxDistanceIgnoresFarOccluders) {
 
 TEST(Shading, AmbientOcclusionRescalesDirectLight) {
     Scene s = floor_scene();
-    s.lights.push_back(point_light(Vec3(0.0f, 2.0f, 0.0f)));
+    s.lights.push_back(make_point_light(Vec3(0.0f, 2.0f, 0.0f)));
     s.ambient_occlusion.samples = 4;
     s.ambient_occlusion.color = Vec3(0.0f);
     s.ambient_occlusion.rescale_direct = 0.25f;
@@ -500,7 +493,7 @@ TEST(Shading, VertexColourMultipliesDiffuseAndAmbient) {
     s.ambient = Vec3(0.5f);
     s.materials[0].diffuse = Vec3(0.8f);
     s.materials[0].ambient = Vec3(0.4f);
-    s.lights.push_back(point_light(Vec3(0.0f, 2.0f, 0.0f)));
+    s.lights.push_back(make_point_light(Vec3(0.0f, 2.0f, 0.0f)));
     Mesh m;
     m.positions = {Vec3(-5.0f, 0.0f, -5.0f), Vec3(5.0f, 0.0f, -5.0f), Vec3(0.0f, 0.0f, 5.0f)};
     m.triangles = {UVec3(0, 1, 2)};

@@ -25,6 +25,14 @@ inline Light make_rect_light(Vec3 corner, Vec3 edge_u, Vec3 edge_v) {
     return rect;
 }
 
+inline Light make_point_light(Vec3 position, Vec3 color = Vec3(1.0f)) {
+    Light l;
+    l.type = LightType::Point;
+    l.position = position;
+    l.color = color;
+    return l;
+}
+
 // Camera above the plane y = 0, looking down: every primary ray hits the plane, whose every
 // point faces the lights above it. Materials: "default" (grey) and "mirror"; no lights.
 inline Scene make_plane_only_scene(int width, int height) {
@@ -52,11 +60,8 @@ inline Scene make_soft_shadow_scene(int width = 48, int height = 36) {
     s.materials = {make_material("default", Vec3(0.8f)),
                    make_material("red", Vec3(0.8f, 0.2f, 0.1f))};
     s.materials[1].specular = Vec3(0.3f);
-    Light rect;
-    rect.type = LightType::Rect;
-    rect.corner = Vec3(-1.0f, 4.0f, -1.0f);
-    rect.edge_u = Vec3(2.0f, 0.0f, 0.0f);
-    rect.edge_v = Vec3(0.0f, 0.0f, 2.0f);
+    Light rect =
+        make_rect_light(Vec3(-1.0f, 4.0f, -1.0f), Vec3(2.0f, 0.0f, 0.0f), Vec3(0.0f, 0.0f, 2.0f));
     rect.color = Vec3(0.9f);
     s.lights.push_back(rect);
     s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});

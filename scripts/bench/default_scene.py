@@ -15,6 +15,8 @@ import subprocess
 import sys
 import tempfile
 
+from error_vs_time import PAPERS_REFINEMENT  # this folder is on the path of a script run here
+
 ROWS = [
     ("naive, 1 thread", ["--sampling", "naive", "--threads", "1"]),
     ("naive, 2 threads", ["--sampling", "naive", "--threads", "2"]),
@@ -24,9 +26,7 @@ ROWS = [
     ("both adaptive, 1 thread", ["--sampling", "adaptive", "--threads", "1"]),
     ("both adaptive, 2 threads (final)", ["--sampling", "adaptive", "--threads", "2"]),
     ("final with the paper's plain test, 2 threads",
-     ["--sampling", "adaptive", "--corner-sample-factor", "1", "--aa-noise-sigmas", "0",
-      "--aa-corner-weight", "0",
-      "--threads", "2"]),
+     ["--sampling", "adaptive"] + PAPERS_REFINEMENT + ["--threads", "2"]),
 ]
 
 

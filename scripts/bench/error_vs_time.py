@@ -28,14 +28,17 @@ import sys
 
 REFERENCE_SEED = 7777777
 
+# The paper's refinement: its plain corner-contrast test and jittered samples alone, before the
+# noise-aware test and the corner blend (docs/sampling.md). default_scene.py uses it too.
+PAPERS_REFINEMENT = ["--corner-sample-factor", "1", "--aa-noise-sigmas", "0",
+                     "--aa-corner-weight", "0"]
+
 MODES = {
     "naive": ["--sampling", "naive"],
     "adaptive AA only": ["--sampling", "naive", "--adaptive-aa", "on"],
     "adaptive shadows only": ["--sampling", "naive", "--adaptive-shadows", "on"],
     "adaptive (both)": ["--sampling", "adaptive"],
-    # The paper's plain corner-contrast test, before the noise-aware one (docs/sampling.md).
-    "adaptive, plain test (before)": ["--sampling", "adaptive", "--corner-sample-factor", "1",
-                                      "--aa-noise-sigmas", "0", "--aa-corner-weight", "0"],
+    "adaptive, plain test (before)": ["--sampling", "adaptive"] + PAPERS_REFINEMENT,
 }
 
 
@@ -145,8 +148,7 @@ PAPER_TABLE1 = [
     ("both, 9AA/9SS, 1 thread", ["--sampling", "adaptive", "--threads", "1"], 9, 99.001),
     ("final, 9AA/9SS", ["--sampling", "adaptive"], 9, 24.189),
     ("final with the paper's plain test, 9AA/9SS",
-     ["--sampling", "adaptive", "--corner-sample-factor", "1", "--aa-noise-sigmas", "0",
-      "--aa-corner-weight", "0"], 9, 24.189),
+     ["--sampling", "adaptive"] + PAPERS_REFINEMENT, 9, 24.189),
     ("final, 16AA/16SS", ["--sampling", "adaptive"], 16, 34.375),
     ("final, 25AA/25SS", ["--sampling", "adaptive"], 25, 57.680),
 ]

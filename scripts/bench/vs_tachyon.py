@@ -99,25 +99,27 @@ class Renderers:
         return math.inf if p is None else p
 
 
-def median_run(fn, repeats):
-    runs = [fn() for _ in range(repeats)]
-    return statistics.median(r[0] for r in runs), max(r[1] for r in runs)
+def first_reaching(points, target):
+    """Index of the first of points (seconds, psnr), in time order, whose PSNR reaches target,
+    or None."""
+    order = sorted(range(len(points)), key=lambda i: points[i][0])
+    return next((k for k, i in enumerate(order) if points[i][1] >= target), None), order
 
 
 def time_to_reach(points, target):
-    """Points (seconds, psnr) sorted by time: the interpolated time where PSNR first reaches
-    target, or None."""
-    points = sorted(points)
-    for i, (t, p) in enumerate(points):
-        if p >= target:
-            if i == 0:
-                return t
-            t0, p0 = points[i - 1]
-            if p0 >= p:
-                return t
-            f = (target - p0) / (p - p0)
-            return math.exp(math.log(t0) + f * (math.log(t) - math.log(t0)))
-    return None
+    """The interpolated time where PSNR first reaches target along points (seconds, psnr),
+    or None."""
+    k, order = first_reaching(points, target)
+    if k is None:
+        return None
+    t, p = points[order[k]]
+    if k == 0:
+        return t
+    t0, p0 = points[order[k - 1]]
+    if p0 >= p:
+        return t
+    f = (target - p0) / (p - p0)
+    return math.exp(math.log(t0) + f * (math.log(t) - math.log(t0)))
 
 
 def ensure_reference(o, r, name, scene, kind):
@@ -189,14 +191,13 @@ def bench_scene(o, r, name):
 
 def crossing_points(rows, renderer, targets):
     """Indices into rows of the sweep points either side of each target's first crossing."""
-    idx = sorted((i for i, x in enumerate(rows) if x["renderer"] == renderer),
-                 key=lambda i: rows[i]["seconds"])
+    idx = [i for i, x in enumerate(rows) if x["renderer"] == renderer]
+    points = [(rows[i]["seconds"], rows[i]["psnr_db"]) for i in idx]
     out = set()
     for target in targets:
-        for k, i in enumerate(idx):
-            if rows[i]["psnr_db"] >= target:
-                out.update(idx[max(0, k - 1):k + 1])
-                break
+        k, order = first_reaching(points, target)
+        if k is not None:
+            out.update(idx[j] for j in order[max(0, k - 1):k + 1])
     return out
 
 

@@ -15,7 +15,11 @@ constexpr std::uint64_t kPixelShuffle = 0xfff2;  // keyed by the pixel alone (sa
 
 AdaptiveSampler::AdaptiveSampler(const Integrator& integrator, const CameraModel& camera,
                                  const RenderSettings& settings, int image_width)
-    : integrator_(integrator), camera_(camera), settings_(settings), width_(image_width) {}
+    : integrator_(integrator),
+      camera_(camera),
+      settings_(settings),
+      width_(image_width),
+      corner_share_(corner_share(settings.aa_samples, settings.aa_corner_weight)) {}
 
 AdaptiveSampler::Corner AdaptiveSampler::corner(int cx, int cy, RayStats& stats) const {
     const PathKey key{SampleDomain::PixelCorner,
@@ -59,9 +63,8 @@ Vec3 AdaptiveSampler::jittered(int px, int py, bool refinement, RayStats& stats)
 
 Vec3 AdaptiveSampler::refined(int px, int py, Vec3 corner_mean, RayStats& stats) const {
     const Vec3 samples = jittered(px, py, true, stats);
-    const float a = corner_share(settings_.aa_samples, settings_.aa_corner_weight);
-    if (a == 0.0f) return samples;  // the paper's, to the bit
-    return (1.0f - a) * samples + a * corner_mean;
+    if (corner_share_ == 0.0f) return samples;  // the paper's, to the bit
+    return (1.0f - corner_share_) * samples + corner_share_ * corner_mean;
 }
 
 float AdaptiveSampler::corner_share(int samples, float corner_weight) {

@@ -58,6 +58,7 @@ class AdaptiveSampler {
     const CameraModel& camera_;
     RenderSettings settings_;
     int width_;
+    float corner_share_;  // corner_share of the settings, fixed for the render
 };
 
 }  // namespace fastrt
