@@ -65,86 +65,10 @@ if(FASTRT_NATIVE)
   endif()
 endif()
 
-# ---- the bundled default scene, compiled into the program ----
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default.json FASTRT_DEFAULT_SCENE_JSON)
-configure_file(src/common/default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scenes/default.json)
-
-# ---- the build id: version, hash of all sources, compiler, flags ----
-file(GLOB_RECURSE FASTRT_ALL_SOURCES CONFIGURE_DEPENDS src/*.h src/*.cpp src/*.in apps/*.h apps/*.cpp)
-list(SORT FASTRT_ALL_SOURCES)
-set(FASTRT_FLAGS_FOR_ID "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE}}")
-if(FASTRT_HAS_MARCH_NATIVE AND FASTRT_NATIVE)
-  string(APPEND FASTRT_FLAGS_FOR_ID " -march=native")
-endif()
-string(STRIP "${FASTRT_FLAGS_FOR_ID}" FASTRT_FLAGS_FOR_ID)
-add_custom_command(
-  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
-  COMMAND ${CMAKE_COMMAND} "-DSOURCES=${FASTRT_ALL_SOURCES}" -DVERSION=${PROJECT_VERSION}
-          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}"
-          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DFLAGS=${FASTRT_FLAGS_FOR_ID}"
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_info.cmake
-  DEPENDS ${FASTRT_ALL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_info.cmake
-  COMMENT "Computing the build id"
-  VERBATIM)
-
-# ---- libraries ----
-file(GLOB FASTRT_COMMON_SOURCES CONFIGURE_DEPENDS src/common/*.cpp)
-add_library(fastrt_common STATIC ${FASTRT_COMMON_SOURCES}
-            ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.cpp
-            ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
-target_include_directories(fastrt_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fastrt_common
-  PUBLIC glm::glm embree
-  PRIVATE fastrt_warnings fastrt_opt nlohmann_json::nlohmann_json PNG::PNG
-          tinyobjloader::tinyobjloader OpenEXR::OpenEXR)
-
-# Files named mpi_* hold the MPI loops; they go into the fastrt_mpi_* targets below, so the
-# threads-only build and its tests exist without MPI.
-file(GLOB FASTRT_WORKER_SOURCES CONFIGURE_DEPENDS src/worker/*.cpp)
-list(FILTER FASTRT_WORKER_SOURCES EXCLUDE REGEX "/mpi_[^/]*$")
-add_library(fastrt_worker STATIC ${FASTRT_WORKER_SOURCES})
-target_link_libraries(fastrt_worker PUBLIC fastrt_common TBB::tbb PRIVATE fastrt_warnings fastrt_opt)
-
-file(GLOB FASTRT_MASTER_SOURCES CONFIGURE_DEPENDS src/master/*.cpp)
-list(FILTER FASTRT_MASTER_SOURCES EXCLUDE REGEX "/mpi_[^/]*$")
-add_library(fastrt_master STATIC ${FASTRT_MASTER_SOURCES})
-target_link_libraries(fastrt_master PUBLIC fastrt_common PRIVATE fastrt_warnings fastrt_opt)
-
-# ---- programs ----
-add_library(fastrt_app STATIC apps/cli_options.cpp apps/run_report.cpp apps/render_job.cpp
-                              apps/local_render.cpp apps/stop_signals.cpp)
-target_include_directories(fastrt_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
-target_link_libraries(fastrt_app PUBLIC fastrt_master fastrt_worker CLI11::CLI11
-                                        nlohmann_json::nlohmann_json PRIVATE fastrt_warnings)
-add_executable(fastrt apps/fastrt_main.cpp)
-target_link_libraries(fastrt PRIVATE fastrt_app fastrt_warnings fastrt_opt)
-
-# ---- MPI (optional): fastrt-mpi ----
-find_package(MPI COMPONENTS CXX QUIET)
-if(MPI_CXX_FOUND)
-  add_library(fastrt_mpi STATIC src/mpi/mpi_util.cpp src/worker/mpi_worker.cpp
-                                src/master/mpi_master.cpp)
-  target_link_libraries(fastrt_mpi PUBLIC fastrt_master fastrt_worker MPI::MPI_CXX
-                                   PRIVATE fastrt_warnings fastrt_opt)
-  add_executable(fastrt-mpi apps/fastrt_mpi_main.cpp)
-  target_link_libraries(fastrt-mpi PRIVATE fastrt_mpi fastrt_app fastrt_warnings fastrt_opt)
-else()
-  message(STATUS "fastrt: MPI not found (apt-get install libopenmpi-dev openmpi-bin): "
-                 "building without fastrt-mpi")
-endif()
-
-# ---- tools: the scheduling simulator (docs/scheduling.md), image montage and comparison, PNG
-# encoding settings (docs/results.md) ----
-add_executable(fastrt_schedule_sim tools/schedule_sim.cpp)
-target_link_libraries(fastrt_schedule_sim PRIVATE fastrt_master CLI11::CLI11 fastrt_warnings fastrt_opt)
-add_executable(fastrt_montage tools/image_montage.cpp)
-target_link_libraries(fastrt_montage PRIVATE fastrt_common CLI11::CLI11 fastrt_warnings fastrt_opt)
-add_executable(fastrt_compare tools/image_compare.cpp)
-target_link_libraries(fastrt_compare PRIVATE fastrt_common CLI11::CLI11 fastrt_warnings fastrt_opt)
-add_executable(fastrt_png_bench tools/png_encode_bench.cpp)
-target_link_libraries(fastrt_png_bench PRIVATE fastrt_common CLI11::CLI11 fastrt_warnings fastrt_opt)
+# ---- libraries and programs: each folder lists its own sources ----
+add_subdirectory(src)
+add_subdirectory(apps)
+add_subdirectory(tools)
 
 # ---- tests ----
 if(FASTRT_BUILD_TESTS)

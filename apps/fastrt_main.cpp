@@ -3,15 +3,15 @@
 #include <cstdio>
 #include <optional>
 
-#include "cli_options.h"
-#include "common/build_info.h"
-#include "common/render_context.h"
-#include "common/scene_codec.h"
-#include "local_render.h"
+#include "app/cli_options.h"
+#include "app/local_render.h"
+#include "app/render_job.h"
+#include "app/run_report.h"
+#include "app/stop_signals.h"
+#include "common/base/build_info.h"
+#include "common/codec/scene_codec.h"
+#include "common/render/render_context.h"
 #include "master/tile_scheduler.h"
-#include "render_job.h"
-#include "run_report.h"
-#include "stop_signals.h"
 #include "worker/tile_renderer.h"
 
 namespace fastrt {

@@ -15,20 +15,20 @@
 #include <thread>
 #include <vector>
 
-#include "cli_options.h"
-#include "common/build_info.h"
-#include "common/hash.h"
-#include "common/protocol.h"
-#include "common/render_context.h"
-#include "common/scene_codec.h"
-#include "local_render.h"
-#include "master/mpi_master.h"
-#include "master/rank_check.h"
+#include "app/cli_options.h"
+#include "app/local_render.h"
+#include "app/render_job.h"
+#include "app/run_report.h"
+#include "app/stop_signals.h"
+#include "common/base/build_info.h"
+#include "common/base/hash.h"
+#include "common/codec/scene_codec.h"
+#include "common/render/render_context.h"
+#include "mpi/master_loop.h"
 #include "mpi/mpi_util.h"
-#include "render_job.h"
-#include "run_report.h"
-#include "stop_signals.h"
-#include "worker/mpi_worker.h"
+#include "mpi/protocol.h"
+#include "mpi/rank_check.h"
+#include "mpi/worker_loop.h"
 #include "worker/tile_renderer.h"
 
 namespace fastrt {

@@ -9,7 +9,7 @@ set(FASTRT_FUZZ_MESH_DIR "${PROJECT_SOURCE_DIR}/tests/scenes/good")
 
 if(FASTRT_BUILD_TESTS)
   add_executable(fastrt_fuzz_replay replay.cpp fuzz_entry.cpp)
-  target_link_libraries(fastrt_fuzz_replay PRIVATE fastrt_common fastrt_warnings fastrt_opt)
+  target_link_libraries(fastrt_fuzz_replay PRIVATE fastrt_scene fastrt_warnings fastrt_opt)
   target_compile_definitions(fastrt_fuzz_replay PRIVATE
     FASTRT_FUZZ_MESH_DIR="${FASTRT_FUZZ_MESH_DIR}")
   foreach(target scene_json scene_tachyon obj)
@@ -36,13 +36,8 @@ if(FASTRT_FUZZ)
   set(FASTRT_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
                         -fno-omit-frame-pointer -g)
   # Only the loaders and what they need, instrumented, tinyobjloader included.
-  add_library(fastrt_fuzz_loaders STATIC
-    ${PROJECT_SOURCE_DIR}/src/common/scene_loader.cpp
-    ${PROJECT_SOURCE_DIR}/src/common/tachyon_loader.cpp
-    ${PROJECT_SOURCE_DIR}/src/common/tachyon_tokenizer.cpp
-    ${PROJECT_SOURCE_DIR}/src/common/json_reader.cpp
-    ${PROJECT_SOURCE_DIR}/src/common/obj_mesh.cpp
-    ${PROJECT_BINARY_DIR}/generated/default_scene.cpp
+  get_property(FASTRT_SCENE_SOURCES GLOBAL PROPERTY FASTRT_SCENE_SOURCES)
+  add_library(fastrt_fuzz_loaders STATIC ${FASTRT_SCENE_SOURCES}
     tinyobj_impl.cpp
     fuzz_entry.cpp)
   target_include_directories(fastrt_fuzz_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)

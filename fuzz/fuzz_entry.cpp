@@ -4,9 +4,9 @@
 #include <string>
 #include <string_view>
 
-#include "common/obj_mesh.h"
-#include "common/scene_loader.h"
-#include "common/tachyon_loader.h"
+#include "common/scene/obj_mesh.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/tachyon/tachyon_loader.h"
 
 namespace fastrt::fuzz {
 

@@ -1,5 +1,5 @@
-#include "common/accel.h"
-#include "common/sphere_intersection.h"
+#include "common/render/accel.h"
+#include "common/render/sphere_intersection.h"
 
 #include <cmath>
 

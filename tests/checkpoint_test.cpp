@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "common/checkpoint.h"
-#include "common/tile.h"
+#include "common/codec/checkpoint.h"
+#include "common/tile/tile.h"
 
 namespace fastrt {
 namespace {

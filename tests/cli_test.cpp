@@ -18,7 +18,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 namespace fastrt {
 namespace {

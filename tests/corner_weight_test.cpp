@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "common/image_metrics.h"
-#include "common/render_context.h"
+#include "common/image/image_metrics.h"
+#include "common/render/render_context.h"
 #include "test_render.h"
 #include "test_scenes.h"
 

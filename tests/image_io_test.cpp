@@ -1,5 +1,5 @@
-#include "common/image_io.h"
-#include "common/image_metrics.h"
+#include "common/image/image_io.h"
+#include "common/image/image_metrics.h"
 #include "temp_folder_test.h"
 
 #include <gtest/gtest.h>

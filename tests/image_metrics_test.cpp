@@ -1,4 +1,4 @@
-#include "common/image_metrics.h"
+#include "common/image/image_metrics.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 namespace fastrt {
 namespace {

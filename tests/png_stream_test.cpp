@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "common/image_io.h"
-#include "common/row_assembler.h"
-#include "common/tile.h"
+#include "common/image/image_io.h"
+#include "common/image/row_assembler.h"
+#include "common/tile/tile.h"
 #include "temp_folder_test.h"
 
 namespace fastrt {

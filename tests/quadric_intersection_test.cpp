@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "common/cylinder_intersection.h"
-#include "common/ring_intersection.h"
+#include "common/render/cylinder_intersection.h"
+#include "common/render/ring_intersection.h"
 
 namespace fastrt {
 namespace {

@@ -1,4 +1,4 @@
-#include "master/rank_check.h"
+#include "mpi/rank_check.h"
 
 #include <cstring>
 

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "common/film.h"
-#include "common/image_metrics.h"
-#include "common/light_sampling.h"
-#include "common/render_context.h"
+#include "common/image/film.h"
+#include "common/image/image_metrics.h"
+#include "common/render/light_sampling.h"
+#include "common/render/render_context.h"
 #include "test_render.h"
 #include "test_scenes.h"
 #include "worker/tile_renderer.h"

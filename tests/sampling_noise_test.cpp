@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "common/image_metrics.h"
-#include "common/render_context.h"
-#include "common/stratified.h"
+#include "common/image/image_metrics.h"
+#include "common/render/render_context.h"
+#include "common/render/stratified.h"
 #include "test_render.h"
 #include "test_scenes.h"
 

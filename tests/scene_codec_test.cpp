@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "common/hash.h"
-#include "common/scene_codec.h"
+#include "common/base/hash.h"
+#include "common/codec/scene_codec.h"
 
 namespace fastrt {
 namespace {

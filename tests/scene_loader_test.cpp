@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "common/default_scene.h"
-#include "common/json_reader.h"
-#include "common/scene_loader.h"
+#include "common/scene/default_scene.h"
+#include "common/scene/json_reader.h"
+#include "common/scene/scene_loader.h"
 
 namespace fastrt {
 namespace {

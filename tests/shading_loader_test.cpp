@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "common/scene_codec.h"
-#include "common/scene_loader.h"
-#include "common/scene_plan.h"
+#include "common/codec/scene_codec.h"
+#include "common/render/scene_plan.h"
+#include "common/scene/scene_loader.h"
 
 namespace fastrt {
 namespace {

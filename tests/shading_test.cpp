@@ -7,10 +7,10 @@
 #include <limits>
 #include <memory>
 
-#include "common/accel.h"
-#include "common/integrator.h"
-#include "common/light_sampling.h"
-#include "common/scene_plan.h"
+#include "common/render/accel.h"
+#include "common/render/integrator.h"
+#include "common/render/light_sampling.h"
+#include "common/render/scene_plan.h"
 #include "test_render.h"
 #include "test_scenes.h"
 

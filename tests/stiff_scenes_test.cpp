@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "common/image_metrics.h"
-#include "common/scene_loader.h"
+#include "common/image/image_metrics.h"
+#include "common/scene/scene_loader.h"
 #include "test_render.h"
 
 namespace fastrt {

@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "common/accel.h"
-#include "common/camera_model.h"
-#include "common/scene_loader.h"
-#include "common/scene_plan.h"
+#include "common/render/accel.h"
+#include "common/render/camera_model.h"
+#include "common/render/scene_plan.h"
+#include "common/scene/scene_loader.h"
 #include "test_render.h"
 
 namespace fastrt {

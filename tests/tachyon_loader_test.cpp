@@ -1,6 +1,6 @@
-// The Tachyon scene reader (src/common/tachyon_loader.h) on small inline texts: each keyword
-// lands in the expected Scene fields, errors name file:line:col, --lenient skips exactly.
-#include "common/tachyon_loader.h"
+// The Tachyon scene reader (src/common/scene/tachyon/tachyon_loader.h) on small inline texts: each
+// keyword lands in the expected Scene fields, errors name file:line:col, --lenient skips exactly.
+#include "common/scene/tachyon/tachyon_loader.h"
 
 #include <unistd.h>
 
@@ -12,8 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "cli_options.h"
-#include "common/scene_codec.h"
+#include "app/cli_options.h"
+#include "common/codec/scene_codec.h"
 
 namespace fastrt {
 namespace {

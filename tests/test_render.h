@@ -5,8 +5,8 @@
 #include <cstring>
 #include <vector>
 
-#include "common/film.h"
-#include "common/render_context.h"
+#include "common/image/film.h"
+#include "common/render/render_context.h"
 #include "worker/tile_renderer.h"
 
 namespace fastrt::testing {

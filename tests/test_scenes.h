@@ -1,7 +1,7 @@
 // Small scenes built in code, so renderer tests do not depend on the loader.
 #pragma once
 
-#include "common/scene.h"
+#include "common/scene/scene.h"
 
 namespace fastrt::testing {
 

@@ -1,5 +1,5 @@
 // Tile geometry: grids cover the image exactly once, and resuming finds exactly what is missing.
-#include "common/tile.h"
+#include "common/tile/tile.h"
 
 #include <gtest/gtest.h>
 

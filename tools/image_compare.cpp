@@ -7,9 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/image.h"
-#include "common/image_io.h"
-#include "common/image_metrics.h"
+#include "common/image/image.h"
+#include "common/image/image_io.h"
+#include "common/image/image_metrics.h"
 
 using namespace fastrt;
 

@@ -8,8 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/image.h"
-#include "common/image_io.h"
+#include "common/image/image.h"
+#include "common/image/image_io.h"
 
 using namespace fastrt;
 

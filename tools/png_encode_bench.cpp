@@ -1,6 +1,6 @@
 // fastrt_png_bench: CPU seconds and file size of write_png for each zlib level and filter
 // choice, on a linear float image (an EXR from fastrt --exr). Behind the PNG defaults in
-// common/image_io.h; docs/results.md ("PNG encoding") has the numbers.
+// common/image/image_io.h; docs/results.md ("PNG encoding") has the numbers.
 //
 //     build/fastrt_png_bench balls.exr /tmp/scratch.png [--repeats 7]
 #include <time.h>
@@ -13,7 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 using namespace fastrt;
 

@@ -87,7 +87,7 @@ class Renderers:
 
     def fastrt_run(self, scene, args, png):
         # The PNG is the only output, so fastrt streams it (no whole film): keep it so, or the
-        # memory column measures the film path instead (apps/render_job.h, can_stream_png).
+        # memory column measures the film path instead (src/app/render_job.h, can_stream_png).
         s = str(self.o.size)
         return run_timed([self.fastrt, scene, "-q", "--threads", str(self.o.threads),
                           "--width", s, "--height", s, "--hard-shadows", "-o", png] + args)

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "common/image_io.h"
+#include "common/image/image_io.h"
 
 namespace fastrt {
 namespace {

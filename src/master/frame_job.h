@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "common/checkpoint.h"
-#include "common/film.h"
-#include "common/tile.h"
+#include "common/codec/checkpoint.h"
+#include "common/image/film.h"
+#include "common/tile/tile.h"
 #include "master/progress_bar.h"
 
 namespace fastrt {

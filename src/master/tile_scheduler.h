@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/tile.h"
+#include "common/tile/tile.h"
 
 namespace fastrt {
 

@@ -9,8 +9,8 @@
 
 #include <tbb/task_arena.h>
 
-#include "common/render_context.h"
-#include "common/tile.h"
+#include "common/render/render_context.h"
+#include "common/tile/tile.h"
 
 namespace fastrt {
 

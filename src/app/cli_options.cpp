@@ -1,0 +1,157 @@
+#include "app/cli_options.h"
+
+#include <sched.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+namespace fastrt {
+namespace {
+
+// Same limits as the scene loader, so an override cannot ask for more than a scene could.
+constexpr int kMaxImageSide = 65536;
+constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 28;
+
+}  // namespace
+
+void add_cli_options(CLI::App& app, CliOptions& o) {
+    app.add_option("scene", o.scene_path,
+                   "Scene file (.json, or Tachyon .dat); omitted: the bundled default scene");
+    app.add_flag("--lenient", o.lenient,
+                 "Tachyon scenes: skip unsupported keywords with a warning instead of failing");
+    app.add_option("-o,--output", o.output, "Output PNG (8-bit sRGB); default <scene>.png");
+    app.add_option("--exr", o.exr_path, "Also write the linear float image as OpenEXR");
+    app.add_option("--stats", o.stats_path, "Write a JSON report: times, rays by kind, threads");
+    app.add_option("--heatmap", o.heatmap_path, "Write the image with refined pixels in red");
+    app.add_option("--reference", o.reference_path,
+                   "Report RMSE, relative MSE and PSNR against this image (.exr: linear; "
+                   ".png: 8-bit sRGB)");
+    app.add_option("--width", o.width, "Override the scene's image width")
+        ->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--height", o.height, "Override the scene's image height")
+        ->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--threads", o.threads, "Render threads (1 = serial); default: all usable cores")
+        ->check(CLI::Range(1, 4096));
+    app.add_option("--tile-rows", o.tile_rows,
+                   "Rows per tile (default: chosen from the image and the workers)")
+        ->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--tile-cols", o.tile_cols, "Columns per tile (default: full-width bands)")
+        ->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--sampling", o.sampling,
+                   "naive (both adaptive parts off) or adaptive (both on)")
+        ->check(CLI::IsMember({"naive", "adaptive"}));
+    app.add_option("--adaptive-aa", o.adaptive_aa, "Corner-grid anti-aliasing with refinement")
+        ->check(CLI::IsMember({"on", "off"}));
+    app.add_option("--adaptive-shadows", o.adaptive_shadows,
+                   "4 corner shadow rays per area light before sampling it")
+        ->check(CLI::IsMember({"on", "off"}));
+    app.add_flag("--hard-shadows", o.hard_shadows,
+                 "Area lights act as points at their centres: one shadow ray, no penumbra");
+    app.add_option("--spp", o.spp, "Jittered samples per refined (or naive) pixel")
+        ->check(CLI::Range(1, 1024));
+    app.add_option("--shadow-samples", o.shadow_samples, "Random points per sampled area light")
+        ->check(CLI::Range(1, 1024));
+    app.add_option("--shadow-probes", o.shadow_probes,
+                   "Visibility probes of the adaptive shadow test: 4 (corners), 5 (+ centre), 9 "
+                   "(3x3)")
+        ->check(CLI::IsMember({4, 5, 9}));
+    app.add_option("--corner-sample-factor", o.corner_sample_factor,
+                   "Pixel corners take this many times the area-light and AO samples")
+        ->check(CLI::Range(1, kMaxCornerSampleFactor));
+    app.add_option("--aa-noise-sigmas", o.aa_noise_sigmas,
+                   "Corner differences within this many standard deviations of the corners' "
+                   "sampling noise do not refine (0: plain contrast test)")
+        ->check(CLI::Range(0.0f, kMaxNoiseSigmas));
+    app.add_option("--aa-corner-weight", o.aa_corner_weight,
+                   "A refined pixel also averages its 4 corner rays, together worth this many "
+                   "jittered samples (0: the jittered samples alone)")
+        ->check(CLI::Range(0.0f, kMaxCornerWeight));
+    app.add_option("--aa-threshold", o.aa_threshold,
+                   "Corner contrast (sRGB-encoded, per channel) above which a pixel is refined")
+        ->check(CLI::Range(0.0f, 1.0f));
+    app.add_option("--max-depth", o.max_depth, "Reflection/refraction bounces")
+        ->check(CLI::Range(0, 64));
+    app.add_option("--seed", o.seed, "Seed of the counter-based random numbers");
+    app.add_option("--checkpoint", o.checkpoint_path,
+                   "Append every finished tile to this file, so an interrupted render can resume");
+    app.add_flag(
+        "--resume", o.resume,
+        "Render only the tiles the --checkpoint file lacks (a missing file starts afresh)");
+    app.add_option("--preview-every", o.preview_every_seconds,
+                   "Rewrite <output>.preview.png with the tiles done so far every SECONDS")
+        ->check(CLI::NonNegativeNumber);
+    app.add_flag("-v,--verbose", o.verbose, "Print the scene plan and settings");
+    app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
+}
+
+RenderSettings effective_settings(const RenderSettings& scene_settings, const CliOptions& o) {
+    RenderSettings s = scene_settings;
+    if (!o.sampling.empty()) s.adaptive_aa = s.adaptive_shadows = (o.sampling == "adaptive");
+    if (!o.adaptive_aa.empty()) s.adaptive_aa = (o.adaptive_aa == "on");
+    if (!o.adaptive_shadows.empty()) s.adaptive_shadows = (o.adaptive_shadows == "on");
+    if (o.hard_shadows) s.hard_shadows = true;
+    if (o.spp) s.aa_samples = *o.spp;
+    if (o.shadow_samples) s.shadow_samples = *o.shadow_samples;
+    if (o.shadow_probes) s.shadow_probes = *o.shadow_probes;
+    if (o.aa_threshold) s.aa_threshold = *o.aa_threshold;
+    if (o.corner_sample_factor) s.corner_sample_factor = *o.corner_sample_factor;
+    if (o.aa_noise_sigmas) s.aa_noise_sigmas = *o.aa_noise_sigmas;
+    if (o.aa_corner_weight) s.aa_corner_weight = *o.aa_corner_weight;
+    if (o.max_depth) s.max_depth = *o.max_depth;
+    if (o.seed) s.seed = *o.seed;
+    return s;
+}
+
+void apply_image_size(Scene& scene, const CliOptions& o) {
+    const double old_aspect = static_cast<double>(scene.width) / scene.height;
+    if (o.width > 0) scene.width = o.width;
+    if (o.height > 0) scene.height = o.height;
+    // Pixels stay square: a frustum window widens or narrows to the new aspect about its
+    // centre, as Tachyon recomputes its window from the resolution (-res). Without a frustum
+    // the camera follows the image aspect already.
+    Camera& cam = scene.camera;
+    const double new_aspect = static_cast<double>(scene.width) / scene.height;
+    if (cam.use_frustum && new_aspect != old_aspect) {
+        const double centre = 0.5 * (double(cam.frustum_left) + cam.frustum_right);
+        const double half =
+            0.5 * (double(cam.frustum_right) - cam.frustum_left) * (new_aspect / old_aspect);
+        cam.frustum_left = static_cast<float>(centre - half);
+        cam.frustum_right = static_cast<float>(centre + half);
+    }
+    const std::int64_t pixels = std::int64_t{scene.width} * scene.height;
+    if (pixels > kMaxImagePixels) {
+        throw std::invalid_argument("image of " + std::to_string(scene.width) + "x" +
+                                    std::to_string(scene.height) + " pixels is too large (limit " +
+                                    std::to_string(kMaxImagePixels) + " pixels)");
+    }
+}
+
+std::string output_png_path(const CliOptions& o) {
+    if (!o.output.empty()) return o.output;
+    if (o.scene_path.empty()) return "default.png";
+    return std::filesystem::path(o.scene_path).stem().string() + ".png";
+}
+
+int affinity_cpu_count() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw > 0 ? static_cast<int>(hw) : 1;
+}
+
+int resolve_thread_count(const CliOptions& o) {
+    return o.threads > 0 ? o.threads : affinity_cpu_count();
+}
+
+std::string preview_png_path(const CliOptions& o) {
+    std::string out = output_png_path(o);
+    const std::string ext = ".png";
+    if (out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0) {
+        out.resize(out.size() - ext.size());
+    }
+    return out + ".preview.png";
+}
+
+}  // namespace fastrt

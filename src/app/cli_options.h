@@ -1,0 +1,75 @@
+// The command line shared by fastrt and (later) fastrt-mpi: one options struct, defaults in
+// the struct, bound to CLI11 in one place.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "common/scene/render_settings.h"
+#include "common/scene/scene.h"
+
+namespace fastrt {
+
+struct CliOptions {
+    std::string scene_path;      // empty: the bundled default scene
+    std::string output;          // PNG; empty: <scene stem>.png in the current folder
+    std::string exr_path;        // linear float image, optional
+    std::string stats_path;      // JSON run report, optional
+    std::string heatmap_path;    // refined pixels in red (the paper's Figure 1), optional
+    std::string reference_path;  // .exr (compared linear) or .png (compared as 8-bit sRGB)
+    int width = 0;               // 0: the scene's
+    int height = 0;
+    int threads = 0;    // 0: every core this process may run on
+    int tile_rows = 0;  // 0: the default tile geometry (master/tile_scheduler.h)
+    int tile_cols = 0;  // 0: full-width bands (when --tile-rows is given)
+    bool verbose = false;
+    bool lenient = false;  // Tachyon scenes: skip unsupported keywords with a warning
+    bool quiet = false;
+
+    // Resumable rendering (design invariant 6).
+    std::string checkpoint_path;       // append each finished tile here
+    bool resume = false;               // render only the tiles the checkpoint lacks
+    bool hard_shadows = false;         // --hard-shadows: area lights act as points
+    double preview_every_seconds = 0;  // rewrite <output>.preview.png this often (0: never)
+
+    // Sampling overrides; unset means "as the scene says".
+    std::string sampling;          // "naive" | "adaptive"
+    std::string adaptive_aa;       // "on" | "off"
+    std::string adaptive_shadows;  // "on" | "off"
+    std::optional<int> spp;
+    std::optional<int> shadow_samples;
+    std::optional<int> shadow_probes;
+    std::optional<int> corner_sample_factor;
+    std::optional<float> aa_noise_sigmas;
+    std::optional<float> aa_corner_weight;
+    std::optional<float> aa_threshold;
+    std::optional<int> max_depth;
+    std::optional<std::uint64_t> seed;
+};
+
+void add_cli_options(CLI::App& app, CliOptions& options);
+
+// The scene's settings with the command line's overrides applied, in that order:
+// --sampling first, then the individual switches.
+RenderSettings effective_settings(const RenderSettings& scene_settings, const CliOptions& options);
+
+// Applies --width/--height to the scene (the loader's size limits apply to the result).
+// Throws std::invalid_argument with a one-line message when out of range.
+void apply_image_size(Scene& scene, const CliOptions& options);
+
+// Output PNG path: --output, else the scene file's stem (or "default") + ".png".
+std::string output_png_path(const CliOptions& options);
+
+// Threads to use: --threads, else the CPUs in this process's affinity mask.
+int resolve_thread_count(const CliOptions& options);
+
+// CPUs in this process's affinity mask (what the OS lets it run on).
+int affinity_cpu_count();
+
+// Where previews go: the output PNG's name with ".preview.png" for ".png".
+std::string preview_png_path(const CliOptions& options);
+
+}  // namespace fastrt

@@ -1,0 +1,108 @@
+// What fastrt and fastrt-mpi share around the render itself: loading and checking the job
+// before any pixel is traced, and writing the results after.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "app/cli_options.h"
+#include "app/run_report.h"
+#include "common/image/film.h"
+#include "common/image/image_io.h"
+#include "common/image/image_metrics.h"
+#include "common/image/row_assembler.h"
+#include "common/scene/scene.h"
+#include "master/frame_job.h"
+#include "master/tile_scheduler.h"
+
+namespace fastrt {
+
+// Exit codes of both programs.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;      // internal error
+inline constexpr int kExitBadInput = 2;     // scene, options, output paths, checkpoint
+inline constexpr int kExitInterrupted = 3;  // signal: checkpoint flushed, resumable
+
+struct PreparedRender {
+    Scene scene;  // validated; size overrides applied; `settings` are the effective settings
+    std::string scene_name;
+    std::string png_path;
+    Image reference;               // --reference, read and size-checked before rendering
+    bool reference_srgb8 = false;  // a PNG reference: compare as 8-bit sRGB codes
+};
+
+// The render's error against --reference (rmse etc.; call only when a reference was given).
+ImageError reference_error(const PreparedRender& job, const Image& rendered);
+
+// {"reference", "space", "rmse", "relative_mse", "psnr_db"} for --stats; psnr_db is null when
+// the images are identical (infinite PSNR).
+nlohmann::ordered_json reference_error_json(const CliOptions& options, const PreparedRender& job,
+                                            const ImageError& error);
+
+// The last stderr line of a run with --reference.
+void print_reference_error(const char* program, const CliOptions& options,
+                           const PreparedRender& job, const ImageError& error, double seconds,
+                           std::uint64_t rays);
+
+// Loads the scene (or the default), applies the command line, and checks every output path
+// (image, float image, stats, heat map, checkpoint) before rendering. Throws SceneError,
+// ImageIoError or std::invalid_argument with a one-line message.
+PreparedRender prepare_render(const CliOptions& options);
+
+// The FrameJob options the command line asks for. `default_shape` is the tile geometry when
+// neither --tile-rows nor --tile-cols is given; --tile-rows alone means full-width bands.
+FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& default_shape);
+
+// PNG, then the optional EXR and heat map.
+void write_images(const CliOptions& options, const PreparedRender& job, const Film& film);
+
+// True when the PNG is the run's only use of the whole image, so that fastrt can encode it as
+// the rows arrive (StreamedPng) instead of holding the film to the end: no --exr, --reference,
+// --heatmap, --preview-every, --checkpoint or --resume (--stats needs only counters). fastrt-mpi
+// always keeps the film: its tiles arrive in any order.
+bool can_stream_png(const CliOptions& options);
+
+// fastrt's PNG written while the frame renders: finished tiles go through a RowAssembler into
+// a PngStreamWriter, so only the band being assembled is held, not the 13-byte-a-pixel film.
+// The bytes are those write_images writes from the film. Until finish(), the output path is
+// untouched; destroyed unfinished (an error), it leaves no file behind.
+class StreamedPng : public TileSink {
+  public:
+    StreamedPng(const std::string& path, int width, int height);
+
+    void add_tile(const TileResult& result) override { rows_.add_tile(result); }
+
+    // After the last tile: the PNG is complete and renamed onto its path.
+    void finish() { writer_.finish(); }
+
+    // An interrupted render: the rows done so far, black below, become the preview at
+    // `preview_path` (the image the film path's preview shows); the output path stays
+    // untouched. A failure is a warning on stderr, as for the film path's preview.
+    void finish_as_preview(const std::string& preview_path);
+
+  private:
+    PngStreamWriter writer_;
+    RowAssembler rows_;
+};
+
+// The --stats report both programs write: the RunReport fields, the error against --reference
+// (when there is one) and the per-tile render seconds. Callers add their own fields.
+nlohmann::ordered_json stats_json(const CliOptions& options, const PreparedRender& job,
+                                  const FrameJob& frame, int threads, double load_seconds,
+                                  double render_seconds, double wall_seconds,
+                                  const std::optional<ImageError>& error);
+
+// The per-tile render seconds of a run, as [[x0, y0, width, height, seconds], ...] (the
+// scheduling simulator's measured cost profile: scripts/bench/row_costs_from_stats.py).
+nlohmann::ordered_json tile_timings_json(const FrameJob& frame);
+
+// Writes text to `path` through a temporary file and a rename.
+void write_text_file(const std::string& path, const std::string& text);
+
+// The line after a stop signal: how far the frame got, where the preview is, how to resume.
+void print_interrupted(const char* program, const CliOptions& options, const FrameJob& frame);
+
+// Prints `what` of an exception as the one error line and returns the exit code for it.
+int report_error(const char* program, const std::exception& e);
+
+}  // namespace fastrt

@@ -1,0 +1,516 @@
+#include "common/image/image_io.h"
+
+#include <png.h>
+#include <unistd.h>
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace fastrt {
+namespace {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(float), "Image pixels must be three packed floats");
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+    throw ImageIoError(path + ": " + what);
+}
+
+// Library messages (OpenEXR's in particular) may span lines; ours are one line.
+std::string one_line(std::string text) {
+    for (char& c : text) {
+        if (c == '\n' || c == '\r') c = ' ';
+    }
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text;
+}
+
+std::string errno_text(int err) {
+    return std::strerror(err);
+}
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+std::string pid_suffix() {
+    return std::to_string(static_cast<long>(::getpid()));
+}
+
+void check_image_shape(const Image& image, const std::string& path) {
+    if (image.width <= 0 || image.height <= 0) {
+        fail(path, "cannot write an empty image (" + std::to_string(image.width) + "x" +
+                       std::to_string(image.height) + ")");
+    }
+    const std::size_t expected = static_cast<std::size_t>(image.width) * image.height;
+    if (image.pixels.size() != expected) {
+        fail(path, "image has " + std::to_string(image.pixels.size()) + " pixels, expected " +
+                       std::to_string(image.width) + "x" + std::to_string(image.height));
+    }
+}
+
+// The rename would replace a device, FIFO or socket at path (say /dev/null) by a regular file;
+// refuse instead. Directories are left to fail in rename (EISDIR) or in the caller's own check.
+void check_not_special(const std::string& path) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);  // follows symlinks
+    if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) {
+        fail(path, "cannot write (exists and is not a regular file)");
+    }
+}
+
+// Flushes `file` to disk and closes it; returns 0 or the first errno. (EINVAL and EROFS from
+// fsync mean a file system that cannot sync: the data is as durable as it can be.)
+int flush_and_close(std::FILE* file) {
+    int err = 0;
+    if (std::fflush(file) != 0) err = errno;
+    if (!err && ::fsync(::fileno(file)) != 0 && errno != EINVAL && errno != EROFS) err = errno;
+    if (std::fclose(file) != 0 && !err) err = errno;
+    return err;
+}
+
+// Writes bytes to "<path>.tmp-<pid>", flushes them to disk and renames the file onto path.
+// On any failure the temporary file is removed and ImageIoError names path.
+void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
+    check_not_special(path);
+    const std::string tmp = path + ".tmp-" + pid_suffix();
+    std::FILE* file = std::fopen(tmp.c_str(), "wb");
+    if (!file) fail(path, "cannot write (" + errno_text(errno) + ")");
+    errno = 0;
+    int err = 0;
+    if (size > 0 && std::fwrite(data, 1, size, file) != size) err = errno ? errno : EIO;
+    const int close_err = flush_and_close(file);
+    if (!err) err = close_err;
+    if (!err && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
+    if (err) {
+        std::remove(tmp.c_str());
+        fail(path, "cannot write (" + errno_text(err) + ")");
+    }
+}
+
+// libpng reports errors by longjmp: the message is copied into plain storage, and the frame
+// it jumps back to holds no C++ objects that could be clobbered.
+struct PngErrorSink {
+    char message[256];
+};
+
+void png_error_to_sink(png_structp png, png_const_charp message) {
+    auto* sink = static_cast<PngErrorSink*>(png_get_error_ptr(png));
+    std::snprintf(sink->message, sizeof sink->message, "%s", message);
+    png_longjmp(png, 1);
+}
+void png_ignore_warning(png_structp, png_const_charp) {}
+
+int png_filter_flags(PngFilters filters) {
+    switch (filters) {
+        case PngFilters::None:
+            return PNG_FILTER_NONE;
+        case PngFilters::Sub:
+            return PNG_FILTER_SUB;
+        case PngFilters::Up:
+            return PNG_FILTER_UP;
+        case PngFilters::Paeth:
+            return PNG_FILTER_PAETH;
+        case PngFilters::All:
+            break;
+    }
+    return PNG_ALL_FILTERS;
+}
+
+// Each libpng call that can fail gets its own setjmp, in a frame that holds no C++ objects.
+bool png_begin_checked(png_structp png, png_infop info, std::FILE* file, int width, int height,
+                       const PngOptions* options) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_init_io(png, file);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_set_compression_level(png, options->compression_level);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, png_filter_flags(options->filters));
+    png_write_info(png, info);
+    return true;
+}
+
+bool png_write_row_checked(png_structp png, png_bytep row) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_write_row(png, row);
+    return true;
+}
+
+bool png_write_end_checked(png_structp png) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_write_end(png, nullptr);
+    return true;
+}
+
+// Reading a missing or unreadable file gives the same message for both formats.
+void check_readable(const std::string& path) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) fail(path, "cannot read (Is a directory)");
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (!file) fail(path, "cannot read (" + errno_text(errno) + ")");
+    std::fclose(file);
+}
+
+// An OpenEXR output stream into memory, so that file errors are handled (and reported with
+// errno) in one place, write_file_atomically. OutputFile's destructor writes the line offset
+// table and swallows any exception, which a file-backed stream could not report.
+class MemoryOStream : public Imf::OStream {
+  public:
+    explicit MemoryOStream(const std::string& name) : Imf::OStream(name.c_str()) {}
+
+    void write(const char c[], int n) override {
+        if (n <= 0) return;
+        const std::size_t end = pos_ + static_cast<std::size_t>(n);
+        if (end > data_.size()) data_.resize(end);
+        std::memcpy(data_.data() + pos_, c, static_cast<std::size_t>(n));
+        pos_ = end;
+    }
+    uint64_t tellp() override { return pos_; }
+    void seekp(uint64_t pos) override { pos_ = static_cast<std::size_t>(pos); }
+
+    const std::vector<char>& data() const { return data_; }
+
+  private:
+    std::vector<char> data_;
+    std::size_t pos_ = 0;
+};
+
+// Lookup table: 8-bit sRGB code -> linear float.
+const std::array<float, 256>& srgb8_to_linear_table() {
+    static const std::array<float, 256> table = [] {
+        std::array<float, 256> t{};
+        for (int i = 0; i < 256; ++i) t[i] = srgb_to_linear(static_cast<float>(i) / 255.0f);
+        return t;
+    }();
+    return table;
+}
+
+}  // namespace
+
+float linear_to_srgb(float linear) {
+    if (!(linear > 0.0f)) return 0.0f;  // also NaN
+    if (linear >= 1.0f) return 1.0f;
+    if (linear <= 0.0031308f) return 12.92f * linear;
+    return 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+
+float srgb_to_linear(float srgb) {
+    if (srgb <= 0.04045f) return srgb / 12.92f;
+    return std::pow((srgb + 0.055f) / 1.055f, 2.4f);
+}
+
+std::uint8_t to_srgb8(float linear) {
+    if (!std::isfinite(linear)) return 0;
+    const float code = linear_to_srgb(linear) * 255.0f;  // in [0, 255]
+    return static_cast<std::uint8_t>(code + 0.5f);
+}
+
+float encode_display(float linear, DisplayEncoding encoding) {
+    if (encoding == DisplayEncoding::Srgb) return linear_to_srgb(linear);
+    if (!(linear > 0.0f)) return 0.0f;  // also NaN
+    return linear >= 1.0f ? 1.0f : linear;
+}
+
+std::uint8_t to_display8(float linear, DisplayEncoding encoding) {
+    if (!std::isfinite(linear)) return 0;
+    const float code = encode_display(linear, encoding) * 255.0f;  // in [0, 255]
+    return static_cast<std::uint8_t>(code + 0.5f);
+}
+
+// libpng's state of one PngStreamWriter. The error sink's address is handed to libpng, so
+// this lives on the heap and never moves.
+struct PngStreamWriter::Png {
+    PngErrorSink sink{};
+    std::FILE* file = nullptr;
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    std::vector<png_byte> row;  // one row of 8-bit codes
+};
+
+PngStreamWriter::PngStreamWriter(const std::string& path, int width, int height,
+                                 DisplayEncoding encoding, PngOptions options)
+    : path_(path),
+      tmp_(path + ".tmp-" + pid_suffix()),
+      width_(width),
+      height_(height),
+      encoding_(encoding) {
+    if (width <= 0 || height <= 0) {
+        fail(path, "cannot write an empty image (" + std::to_string(width) + "x" +
+                       std::to_string(height) + ")");
+    }
+    if (options.compression_level < 0 || options.compression_level > 9) {
+        fail(path, "PNG compression level " + std::to_string(options.compression_level) +
+                       " is not in 0..9");
+    }
+    check_not_special(path);
+    png_ = new Png;
+    png_->row.resize(3 * static_cast<std::size_t>(width));
+    png_->file = std::fopen(tmp_.c_str(), "wb");
+    if (!png_->file) {
+        const int err = errno;
+        delete png_;
+        png_ = nullptr;
+        fail(path, "cannot write (" + errno_text(err) + ")");
+    }
+    png_->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &png_->sink, png_error_to_sink,
+                                        png_ignore_warning);
+    if (png_->png != nullptr) png_->info = png_create_info_struct(png_->png);
+    if (png_->info == nullptr) {
+        errno = 0;
+        std::snprintf(png_->sink.message, sizeof png_->sink.message, "out of memory");
+        fail_and_close();
+    }
+    errno = 0;
+    if (!png_begin_checked(png_->png, png_->info, png_->file, width, height, &options)) {
+        fail_and_close();
+    }
+}
+
+PngStreamWriter::~PngStreamWriter() {
+    abandon();
+}
+
+void PngStreamWriter::write_row(const Vec3* pixels) {
+    if (png_ == nullptr || rows_written_ >= height_) {
+        throw std::logic_error(path_ + ": PngStreamWriter::write_row after the last row");
+    }
+    png_byte* row = png_->row.data();
+    for (int x = 0; x < width_; ++x) {
+        row[3 * x + 0] = to_display8(pixels[x].x, encoding_);
+        row[3 * x + 1] = to_display8(pixels[x].y, encoding_);
+        row[3 * x + 2] = to_display8(pixels[x].z, encoding_);
+    }
+    errno = 0;
+    if (!png_write_row_checked(png_->png, row)) fail_and_close();
+    ++rows_written_;
+}
+
+void PngStreamWriter::finish() {
+    finish_as(path_);
+}
+
+void PngStreamWriter::finish_as(const std::string& target) {
+    if (png_ == nullptr || rows_written_ != height_) {
+        throw std::logic_error(path_ + ": PngStreamWriter::finish after " +
+                               std::to_string(rows_written_) + " of " + std::to_string(height_) +
+                               " rows");
+    }
+    errno = 0;
+    if (!png_write_end_checked(png_->png)) fail_and_close();
+    png_destroy_write_struct(&png_->png, &png_->info);
+    std::FILE* file = std::exchange(png_->file, nullptr);
+    delete std::exchange(png_, nullptr);
+
+    // As write_file_atomically: flush, make durable, close, rename; on failure remove.
+    int err = flush_and_close(file);
+    if (!err && target != path_) {
+        try {
+            check_not_special(target);
+        } catch (const ImageIoError&) {
+            std::remove(tmp_.c_str());
+            throw;
+        }
+    }
+    if (!err && std::rename(tmp_.c_str(), target.c_str()) != 0) err = errno;
+    if (err) {
+        std::remove(tmp_.c_str());
+        fail(target, "cannot write (" + errno_text(err) + ")");
+    }
+}
+
+void PngStreamWriter::abandon() noexcept {
+    if (png_ == nullptr) return;
+    if (png_->png != nullptr) png_destroy_write_struct(&png_->png, &png_->info);
+    if (png_->file != nullptr) std::fclose(png_->file);
+    std::remove(tmp_.c_str());
+    delete png_;
+    png_ = nullptr;
+}
+
+void PngStreamWriter::fail_and_close() {
+    // A write error inside libpng shows up as errno; prefer it to libpng's own text.
+    const int err = errno;
+    const std::string what =
+        err != 0 && err != EINVAL
+            ? "cannot write (" + errno_text(err) + ")"
+            : std::string("cannot encode PNG (") +
+                  (png_->sink.message[0] != 0 ? png_->sink.message : "libpng error") + ")";
+    abandon();
+    fail(path_, what);
+}
+
+void write_png(const Image& image, const std::string& path, DisplayEncoding encoding,
+               PngOptions options) {
+    check_image_shape(image, path);
+    PngStreamWriter out(path, image.width, image.height, encoding, options);
+    for (int y = 0; y < image.height; ++y) {
+        out.write_row(&image.pixels[static_cast<std::size_t>(y) * image.width]);
+    }
+    out.finish();
+}
+
+void write_exr(const Image& image, const std::string& path) {
+    check_image_shape(image, path);
+    MemoryOStream stream(path);
+    try {
+        Imf::Header header(image.width, image.height);
+        header.channels().insert("R", Imf::Channel(Imf::FLOAT));
+        header.channels().insert("G", Imf::Channel(Imf::FLOAT));
+        header.channels().insert("B", Imf::Channel(Imf::FLOAT));
+
+        // OpenEXR only reads through these pointers when writing.
+        char* base = const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data()));
+        const std::size_t x_stride = sizeof(Vec3);
+        const std::size_t y_stride = x_stride * static_cast<std::size_t>(image.width);
+        Imf::FrameBuffer frame;
+        frame.insert("R", Imf::Slice(Imf::FLOAT, base + 0 * sizeof(float), x_stride, y_stride));
+        frame.insert("G", Imf::Slice(Imf::FLOAT, base + 1 * sizeof(float), x_stride, y_stride));
+        frame.insert("B", Imf::Slice(Imf::FLOAT, base + 2 * sizeof(float), x_stride, y_stride));
+
+        Imf::OutputFile file(stream, header);
+        file.setFrameBuffer(frame);
+        file.writePixels(image.height);
+    } catch (const std::exception& e) {
+        fail(path, "cannot encode EXR (" + one_line(e.what()) + ")");
+    }
+    write_file_atomically(path, stream.data().data(), stream.data().size());
+}
+
+bool is_supported_image_path(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".png" || ext == ".exr";
+}
+
+void write_image(const Image& image, const std::string& path, DisplayEncoding encoding) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".png") return write_png(image, path, encoding);
+    if (ext == ".exr") return write_exr(image, path);
+    fail(path, "unknown image format (expected .png or .exr)");
+}
+
+void check_output_writable(const std::string& path) {
+    if (path.empty()) throw ImageIoError("(empty path): no output file name given");
+    std::error_code ec;
+    const fs::path target(path);
+    if (fs::is_directory(target, ec)) fail(path, "is a directory, expected a file name");
+    // "a/b/" has an empty file name: it names a folder whether or not it exists.
+    if (!target.has_filename()) fail(path, "names a folder, expected a file name");
+    check_not_special(path);
+
+    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    const fs::file_status status = fs::status(folder, ec);
+    if (!fs::exists(status)) fail(path, "folder '" + folder.string() + "' does not exist");
+    if (!fs::is_directory(status)) fail(path, "'" + folder.string() + "' is not a folder");
+
+    const std::string probe = path + ".probe-" + pid_suffix();
+    std::FILE* file = std::fopen(probe.c_str(), "wx");  // exclusive: never clobbers a file
+    if (!file && errno == EEXIST) {
+        // A stale probe from a crashed run with the same pid: it is ours to replace.
+        std::remove(probe.c_str());
+        file = std::fopen(probe.c_str(), "wx");
+    }
+    if (!file)
+        fail(path, "cannot write in folder '" + folder.string() + "' (" + errno_text(errno) + ")");
+    std::fclose(file);
+    std::remove(probe.c_str());
+}
+
+Image read_png(const std::string& path, DisplayEncoding encoding) {
+    check_readable(path);
+    png_image png;
+    std::memset(&png, 0, sizeof(png));
+    png.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&png, path.c_str())) {
+        const std::string message = png.message;
+        png_image_free(&png);
+        fail(path, "cannot read PNG (" + message + ")");
+    }
+    if (static_cast<unsigned long long>(png.width) * png.height > (1ULL << 31)) {
+        const std::string size = std::to_string(png.width) + "x" + std::to_string(png.height);
+        png_image_free(&png);
+        fail(path, "unsupported PNG size " + size);
+    }
+    png.format = PNG_FORMAT_RGB;
+    const int width = static_cast<int>(png.width);
+    const int height = static_cast<int>(png.height);
+    // Zero-filled: with no background colour libpng composites alpha onto the buffer (black).
+    std::vector<png_byte> rgb(PNG_IMAGE_SIZE(png), 0);
+    const png_int_32 stride = static_cast<png_int_32>(PNG_IMAGE_ROW_STRIDE(png));
+    if (!png_image_finish_read(&png, nullptr, rgb.data(), stride, nullptr)) {
+        const std::string message = png.message;
+        png_image_free(&png);
+        fail(path, "cannot read PNG (" + message + ")");
+    }
+
+    std::array<float, 256> direct{};
+    for (int i = 0; i < 256; ++i) direct[i] = static_cast<float>(i) / 255.0f;
+    const std::array<float, 256>& lut =
+        encoding == DisplayEncoding::Srgb ? srgb8_to_linear_table() : direct;
+    Image image(width, height);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        image.pixels[i] = Vec3(lut[rgb[3 * i + 0]], lut[rgb[3 * i + 1]], lut[rgb[3 * i + 2]]);
+    }
+    return image;
+}
+
+Image read_exr(const std::string& path) {
+    check_readable(path);
+    try {
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i window = file.header().dataWindow();
+        const long long width = static_cast<long long>(window.max.x) - window.min.x + 1;
+        const long long height = static_cast<long long>(window.max.y) - window.min.y + 1;
+        if (width <= 0 || height <= 0 || width > (1 << 20) || height > (1 << 20) ||
+            width * height > (1LL << 31)) {
+            fail(path,
+                 "unsupported EXR size " + std::to_string(width) + "x" + std::to_string(height));
+        }
+        Image image(static_cast<int>(width), static_cast<int>(height));
+        char* base = reinterpret_cast<char*>(image.pixels.data());
+        const std::size_t x_stride = sizeof(Vec3);
+        const std::size_t y_stride = x_stride * static_cast<std::size_t>(width);
+        Imf::FrameBuffer frame;
+        const char* names[3] = {"R", "G", "B"};
+        for (int c = 0; c < 3; ++c) {
+            // Slice::Make offsets the base by the window origin; missing channels fill with 0.
+            frame.insert(names[c], Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), window,
+                                                    x_stride, y_stride, 1, 1, 0.0));
+        }
+        file.setFrameBuffer(frame);
+        file.readPixels(window.min.y, window.max.y);
+        return image;
+    } catch (const ImageIoError&) {
+        throw;
+    } catch (const std::exception& e) {
+        fail(path, "cannot read EXR (" + one_line(e.what()) + ")");
+    }
+}
+
+Image read_image(const std::string& path, DisplayEncoding encoding) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".png") return read_png(path, encoding);
+    if (ext == ".exr") return read_exr(path);
+    fail(path, "unknown image format (expected .png or .exr)");
+}
+
+}  // namespace fastrt

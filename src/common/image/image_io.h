@@ -1,0 +1,135 @@
+// Reading and writing images: 8-bit sRGB PNG and 32-bit float linear OpenEXR.
+//
+// Conventions: an Image holds linear RGB floats (see common/image/image.h). PNG files hold
+// sRGB-encoded 8-bit values; EXR files hold the linear floats unchanged (channels R, G, B,
+// 32-bit FLOAT, ZIP compression).
+//
+// Writes are atomic at the file level: the data goes to "<path>.tmp-<pid>" in the same folder,
+// is flushed to disk, and is then renamed onto <path>. A crash never leaves a partial image under
+// the final name; on failure the temporary file is removed. Consequences of the rename: a
+// symlink at <path> is replaced by a regular file (not written through), and a device, FIFO or
+// socket at <path> (/dev/null, /dev/stdout) is refused. Two threads of one process must not write
+// the same path at the same time (they would share the temporary name).
+//
+// Every failure throws ImageIoError with a one-line message that starts with the file name, e.g.
+// "out/x.png: cannot write (Permission denied)".
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "common/image/image.h"
+
+namespace fastrt {
+
+class ImageIoError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// Exact sRGB transfer functions (IEC 61966-2-1). linear_to_srgb clamps its input to [0, 1]
+// first and maps NaN to 0; srgb_to_linear applies the curve as is (meant for [0, 1]).
+float linear_to_srgb(float linear);
+float srgb_to_linear(float srgb);
+
+// Clamp to [0, 1], sRGB-encode, round to the nearest of 0..255. Non-finite values (NaN and
+// +-infinity) give 0, so one bad pixel shows up black instead of crashing or saturating.
+std::uint8_t to_srgb8(float linear);
+
+// A linear value as a display value in [0, 1] (clamped; NaN gives 0), and as an 8-bit code.
+float encode_display(float linear, DisplayEncoding encoding);
+std::uint8_t to_display8(float linear, DisplayEncoding encoding);
+
+// How a PNG is compressed: the zlib level and the row filters libpng may choose from. The
+// image's pixels do not depend on them, only the file's size and the time to write it
+// (docs/results.md, "PNG encoding", has the measurements behind the defaults).
+enum class PngFilters : std::uint8_t {
+    All,   // libpng's adaptive choice per row among all five filters (libpng's default)
+    None,  // no filtering
+    Sub,   // one fixed filter for every row
+    Up,
+    Paeth,
+};
+// The defaults, zlib level 4 with the Sub filter on every row, write fastrt's 1024x1024 images
+// with about half the CPU time of libpng's defaults (level 6, adaptive filters) for files 1-8%
+// larger.
+struct PngOptions {
+    int compression_level = 4;  // zlib, 0 (store) to 9 (smallest)
+    PngFilters filters = PngFilters::Sub;
+};
+
+// Writes an 8-bit RGB PNG row by row as the rows become available, so that no whole image need
+// be held: the rows go to "<path>.tmp-<pid>" (see above), which finish() renames onto path. An
+// unfinished writer (an error, an exception, an interrupted render) removes its temporary file
+// when destroyed, so path never holds a partial image. Throws ImageIoError as write_png does;
+// after a throw the writer is closed and only its destructor may be called.
+class PngStreamWriter {
+  public:
+    PngStreamWriter(const std::string& path, int width, int height,
+                    DisplayEncoding encoding = DisplayEncoding::Srgb, PngOptions options = {});
+    ~PngStreamWriter();
+    PngStreamWriter(const PngStreamWriter&) = delete;
+    PngStreamWriter& operator=(const PngStreamWriter&) = delete;
+
+    // The next row from the top: `width` linear pixels, encoded as write_png encodes them.
+    void write_row(const Vec3* pixels);
+    int rows_written() const { return rows_written_; }
+
+    // After the last row: ends the PNG, flushes it to disk and renames it onto path, or onto
+    // `other_path` in the same file system (fastrt's preview of an interrupted render).
+    void finish();
+    void finish_as(const std::string& other_path);
+
+    // Closes and removes the temporary file (what the destructor does when not finished).
+    void abandon() noexcept;
+
+  private:
+    struct Png;  // libpng's state, kept out of this header
+    [[noreturn]] void fail_and_close();
+
+    std::string path_;
+    std::string tmp_;
+    int width_;
+    int height_;
+    DisplayEncoding encoding_;
+    int rows_written_ = 0;
+    Png* png_ = nullptr;  // owned; null once finished or abandoned
+};
+
+// 8-bit RGB PNG (with an sRGB chunk): codes from to_display8. Non-finite values are written as 0.
+// Direct is only for tools that copy 8-bit codes unchanged (fastrt_montage): fastrt's images
+// are always sRGB. A PngStreamWriter fed the image's rows writes the same bytes.
+void write_png(const Image& image, const std::string& path,
+               DisplayEncoding encoding = DisplayEncoding::Srgb, PngOptions options = {});
+
+// Linear float RGB OpenEXR: channels R, G, B as 32-bit FLOAT, bit-exact.
+void write_exr(const Image& image, const std::string& path);
+
+// Dispatch on the extension, case-insensitive: ".png" or ".exr". Any other extension throws
+// "<path>: unknown image format (expected .png or .exr)".
+void write_image(const Image& image, const std::string& path,
+                 DisplayEncoding encoding = DisplayEncoding::Srgb);
+
+// True when write_image / read_image understand the extension of path (.png or .exr, any case).
+bool is_supported_image_path(const std::string& path);
+
+// Call before a long render so that a bad output path fails in the first second. Throws
+// ImageIoError if path is empty, names a directory or a device/FIFO/socket, if its folder does not
+// exist or is not a folder, or if a probe file cannot be created in that folder (the probe is
+// "<path>.probe-<pid>", removed at once). Never creates, opens or truncates path itself. Does not
+// look at the extension: see is_supported_image_path.
+void check_output_writable(const std::string& path);
+
+// Any PNG (grey, palette, 16-bit, with alpha...) converted by libpng to 8-bit sRGB RGB and
+// decoded to linear floats (the inverse of `encoding`). Alpha is composited onto black.
+Image read_png(const std::string& path, DisplayEncoding encoding = DisplayEncoding::Srgb);
+
+// The R, G and B channels of an OpenEXR file as floats (half and uint channels converted);
+// channels that are missing read as 0. The data window becomes the image; its origin is dropped.
+Image read_exr(const std::string& path);
+
+// Dispatch on the extension like write_image.
+Image read_image(const std::string& path, DisplayEncoding encoding = DisplayEncoding::Srgb);
+
+}  // namespace fastrt

@@ -1,0 +1,67 @@
+#include "common/image/row_assembler.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace fastrt {
+
+RowAssembler::RowAssembler(int width, int height, RowFn emit)
+    : width_(width), height_(height), emit_(std::move(emit)) {
+    if (width <= 0 || height <= 0) {
+        throw std::logic_error("RowAssembler: empty image " + std::to_string(width) + "x" +
+                               std::to_string(height));
+    }
+}
+
+void RowAssembler::add_tile(const TileResult& result) {
+    const Tile& t = result.tile;
+    if (t.x0 < 0 || t.y0 < 0 || t.width <= 0 || t.height <= 0 || t.x0 + t.width > width_ ||
+        t.y0 + t.height > height_ || result.pixels.size() != t.pixel_count()) {
+        throw std::logic_error("RowAssembler: tile (" + std::to_string(t.x0) + ", " +
+                               std::to_string(t.y0) + ") " + std::to_string(t.width) + "x" +
+                               std::to_string(t.height) + " does not fit the image");
+    }
+    if (t.y0 < next_row_) {
+        throw std::logic_error("RowAssembler: tile at row " + std::to_string(t.y0) +
+                               " arrived after row " + std::to_string(next_row_ - 1) +
+                               " was handed on");
+    }
+    if (pending_.empty() && t.y0 == next_row_ && t.width == width_) {
+        // The next full-width band: its rows go on straight from the tile, uncopied.
+        for (int y = 0; y < t.height; ++y, ++next_row_) {
+            emit_(result.pixels.data() + static_cast<std::size_t>(y) * t.width);
+        }
+        return;
+    }
+    const std::size_t needed = static_cast<std::size_t>(t.y0 + t.height - next_row_);
+    while (pending_.size() < needed) {
+        pending_.push_back(PendingRow{std::vector<Vec3>(static_cast<std::size_t>(width_)), 0});
+    }
+    for (int y = 0; y < t.height; ++y) {
+        PendingRow& row = pending_[static_cast<std::size_t>(t.y0 + y - next_row_)];
+        if (row.filled + t.width > width_) {
+            throw std::logic_error("RowAssembler: row " + std::to_string(t.y0 + y) +
+                                   " received more pixels than it has");
+        }
+        std::copy_n(result.pixels.begin() + static_cast<std::ptrdiff_t>(y) * t.width, t.width,
+                    row.pixels.begin() + t.x0);
+        row.filled += t.width;
+    }
+    while (!pending_.empty() && pending_.front().filled == width_) {
+        emit_(pending_.front().pixels.data());
+        pending_.pop_front();
+        ++next_row_;
+    }
+}
+
+void RowAssembler::flush_partial() {
+    for (; !pending_.empty(); pending_.pop_front(), ++next_row_) {
+        emit_(pending_.front().pixels.data());
+    }
+    const std::vector<Vec3> black(static_cast<std::size_t>(width_), Vec3(0.0f));
+    for (; next_row_ < height_; ++next_row_) emit_(black.data());
+}
+
+}  // namespace fastrt

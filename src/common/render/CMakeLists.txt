@@ -1,0 +1,12 @@
+# Rays, samplers, Embree acceleration, intersections, camera, lights, the integrator, the
+# ScenePlan and the render context: (scene, settings, pixel) -> colour.
+add_library(fastrt_render STATIC
+  accel.cpp
+  adaptive_sampler.cpp
+  camera_model.cpp
+  integrator.cpp
+  light_sampling.cpp
+  render_context.cpp
+  scene_plan.cpp)
+target_link_libraries(fastrt_render PUBLIC fastrt_scene fastrt_tile fastrt_image embree
+                                    PRIVATE fastrt_warnings fastrt_opt)

@@ -1,0 +1,468 @@
+#include "common/render/accel.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "common/render/cylinder_intersection.h"
+#include "common/render/ring_intersection.h"
+#include "common/render/sphere_intersection.h"
+
+namespace fastrt {
+namespace {
+
+void throw_on_embree_error(RTCDevice device, const char* what) {
+    const RTCError err = rtcGetDeviceError(device);
+    if (err != RTC_ERROR_NONE) {
+        throw std::runtime_error(std::string("Embree: ") + what + " failed (error " +
+                                 std::to_string(static_cast<int>(err)) + ")");
+    }
+}
+
+void init_rayhit(const Ray& ray, float t_max, RTCRayHit& rh) {
+    rh.ray.org_x = ray.origin.x;
+    rh.ray.org_y = ray.origin.y;
+    rh.ray.org_z = ray.origin.z;
+    rh.ray.dir_x = ray.dir.x;
+    rh.ray.dir_y = ray.dir.y;
+    rh.ray.dir_z = ray.dir.z;
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = t_max;
+    rh.ray.time = 0.0f;
+    rh.ray.mask = 0xffffffffu;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+
+// Parameter of the ray's crossing of a two-sided plane, or +inf when parallel.
+float plane_t(const Plane& plane, const Ray& ray) {
+    const float denom = glm::dot(ray.dir, plane.normal);
+    if (denom == 0.0f) return std::numeric_limits<float>::infinity();
+    return glm::dot(plane.point - ray.origin, plane.normal) / denom;
+}
+
+// ---- spheres as Embree user geometry, intersected in double precision ----
+
+const std::vector<Sphere>& spheres_of(void* user) {
+    return *static_cast<const std::vector<Sphere>*>(user);
+}
+
+// Embree builds the BVH on its own (TBB) threads, which call sphere_bounds. The scene data they
+// read was written before the build started, and the build is over when rtcCommitScene
+// returns; these release/acquire pairs make both orderings visible to ThreadSanitizer, which
+// cannot see Embree's internal hand-offs. (A few atomic operations per sphere, once per build.)
+std::atomic<unsigned> g_build_handoff{0};
+
+void sphere_bounds(const RTCBoundsFunctionArguments* args) {
+    g_build_handoff.load(std::memory_order_acquire);
+    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
+    // Widen a little so float rounding never cuts off the sphere's extreme points.
+    const float r = s.radius * (1.0f + 1e-6f);
+    RTCBounds* b = args->bounds_o;
+    b->lower_x = std::nextafter(s.center.x - r, -INFINITY);
+    b->lower_y = std::nextafter(s.center.y - r, -INFINITY);
+    b->lower_z = std::nextafter(s.center.z - r, -INFINITY);
+    b->upper_x = std::nextafter(s.center.x + r, INFINITY);
+    b->upper_y = std::nextafter(s.center.y + r, INFINITY);
+    b->upper_z = std::nextafter(s.center.z + r, INFINITY);
+    g_build_handoff.fetch_add(1, std::memory_order_release);
+}
+
+glm::dvec3 ray_org(RTCRayN* ray, unsigned n) {
+    return {RTCRayN_org_x(ray, n, 0), RTCRayN_org_y(ray, n, 0), RTCRayN_org_z(ray, n, 0)};
+}
+glm::dvec3 ray_dir(RTCRayN* ray, unsigned n) {
+    return {RTCRayN_dir_x(ray, n, 0), RTCRayN_dir_y(ray, n, 0), RTCRayN_dir_z(ray, n, 0)};
+}
+
+// Records a user-geometry hit at `t` (Embree calls the callbacks from rtcIntersect1 /
+// rtcOccluded1 only, so N = 1). fill_embree_hit recomputes position and normal.
+void report_user_hit(const RTCIntersectFunctionNArguments* args, double t) {
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCRayN_tfar(ray, args->N, 0) = static_cast<float>(t);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+    RTCHitN_u(hit, args->N, 0) = 0.0f;
+    RTCHitN_v(hit, args->N, 0) = 0.0f;
+    RTCHitN_primID(hit, args->N, 0) = args->primID;
+    RTCHitN_geomID(hit, args->N, 0) = args->geomID;
+    RTCHitN_instID(hit, args->N, 0, 0) = args->context->instID[0];
+}
+
+// Rounds a double box outwards to float and widens it by a few ULPs, so that neither the
+// conversion nor float traversal ever cuts off the primitive's extreme points.
+void store_bounds(const glm::dvec3& lo, const glm::dvec3& hi, RTCBounds* b) {
+    constexpr int kUlps = 4;
+    float l[3], h[3];
+    for (int a = 0; a < 3; ++a) {
+        l[a] = static_cast<float>(lo[a]);
+        h[a] = static_cast<float>(hi[a]);
+        for (int i = 0; i < kUlps; ++i) {
+            l[a] = std::nextafter(l[a], -INFINITY);
+            h[a] = std::nextafter(h[a], INFINITY);
+        }
+    }
+    b->lower_x = l[0];
+    b->lower_y = l[1];
+    b->lower_z = l[2];
+    b->upper_x = h[0];
+    b->upper_y = h[1];
+    b->upper_z = h[2];
+}
+
+// Half extent, along each world axis, of a circle of `radius` perpendicular to unit `n`.
+glm::dvec3 circle_extent(const glm::dvec3& n, double radius) {
+    glm::dvec3 e;
+    for (int a = 0; a < 3; ++a) e[a] = radius * std::sqrt(std::max(0.0, 1.0 - n[a] * n[a]));
+    return e * (1.0 + 1e-9);  // the unit normal is unit only to rounding
+}
+
+double sphere_hit_t(const Sphere& s, RTCRayN* ray, unsigned n) {
+    return intersect_sphere(ray_org(ray, n), ray_dir(ray, n), glm::dvec3(s.center), s.radius,
+                            RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
+}
+
+void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
+    const double t = sphere_hit_t(s, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
+    if (t >= 0.0) report_user_hit(args, t);
+}
+
+void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
+    if (sphere_hit_t(s, args->ray, args->N) >= 0.0) RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
+}
+
+// ---- finite open cylinders as Embree user geometry (cylinder_intersection.h) ----
+
+const std::vector<Cylinder>& cylinders_of(void* user) {
+    return *static_cast<const std::vector<Cylinder>*>(user);
+}
+
+// The unit axis and length of a cylinder, in double.
+struct CylinderFrame {
+    glm::dvec3 base, axis;
+    double length;
+};
+CylinderFrame cylinder_frame(const Cylinder& c) {
+    const glm::dvec3 a(c.axis);
+    const double len = glm::length(a);
+    return {glm::dvec3(c.base), len > 0.0 ? a / len : glm::dvec3(0, 1, 0), len};
+}
+
+void cylinder_bounds(const RTCBoundsFunctionArguments* args) {
+    g_build_handoff.load(std::memory_order_acquire);
+    const Cylinder& c = cylinders_of(args->geometryUserPtr)[args->primID];
+    const CylinderFrame f = cylinder_frame(c);
+    // The shell is swept by the circle at the base along the axis: its box is that of the
+    // two end circles.
+    const glm::dvec3 e = circle_extent(f.axis, c.radius);
+    const glm::dvec3 top = f.base + glm::dvec3(c.axis);
+    store_bounds(glm::min(f.base, top) - e, glm::max(f.base, top) + e, args->bounds_o);
+    g_build_handoff.fetch_add(1, std::memory_order_release);
+}
+
+double cylinder_hit_t(const Cylinder& c, RTCRayN* ray, unsigned n) {
+    const CylinderFrame f = cylinder_frame(c);
+    if (!(f.length > 0.0)) return -1.0;
+    return intersect_cylinder(ray_org(ray, n), ray_dir(ray, n), f.base, f.axis, f.length, c.radius,
+                              RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
+}
+
+void cylinder_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Cylinder& c = cylinders_of(args->geometryUserPtr)[args->primID];
+    const double t = cylinder_hit_t(c, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
+    if (t >= 0.0) report_user_hit(args, t);
+}
+
+void cylinder_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Cylinder& c = cylinders_of(args->geometryUserPtr)[args->primID];
+    if (cylinder_hit_t(c, args->ray, args->N) >= 0.0) {
+        RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
+    }
+}
+
+// ---- rings as Embree user geometry (ring_intersection.h) ----
+
+const std::vector<Ring>& rings_of(void* user) {
+    return *static_cast<const std::vector<Ring>*>(user);
+}
+
+void ring_bounds(const RTCBoundsFunctionArguments* args) {
+    g_build_handoff.load(std::memory_order_acquire);
+    const Ring& r = rings_of(args->geometryUserPtr)[args->primID];
+    const glm::dvec3 c(r.center);
+    const glm::dvec3 e = circle_extent(glm::dvec3(r.normal), r.outer);
+    store_bounds(c - e, c + e, args->bounds_o);
+    g_build_handoff.fetch_add(1, std::memory_order_release);
+}
+
+double ring_hit_t(const Ring& r, RTCRayN* ray, unsigned n) {
+    return intersect_ring(ray_org(ray, n), ray_dir(ray, n), glm::dvec3(r.center),
+                          glm::dvec3(r.normal), r.inner, r.outer, RTCRayN_tnear(ray, n, 0),
+                          RTCRayN_tfar(ray, n, 0));
+}
+
+void ring_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Ring& r = rings_of(args->geometryUserPtr)[args->primID];
+    const double t = ring_hit_t(r, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
+    if (t >= 0.0) report_user_hit(args, t);
+}
+
+void ring_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Ring& r = rings_of(args->geometryUserPtr)[args->primID];
+    if (ring_hit_t(r, args->ray, args->N) >= 0.0) RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
+}
+
+// ---- infinite cylinders, analytic like planes ----
+
+// The stored axis is unit only to float precision; renormalised in double, the projection onto
+// the perpendicular plane stays exact for points far along the axis.
+glm::dvec3 unit_axis(const InfiniteCylinder& c) {
+    return glm::normalize(glm::dvec3(c.axis));
+}
+
+double infinite_cylinder_t(const InfiniteCylinder& c, const Ray& ray, float t_max) {
+    return intersect_cylinder(glm::dvec3(ray.origin), glm::dvec3(ray.dir), glm::dvec3(c.point),
+                              unit_axis(c), std::numeric_limits<double>::infinity(), c.radius, 0.0,
+                              t_max);
+}
+
+}  // namespace
+
+Accel::Accel(const Scene& scene) : scene_(scene) {
+    if (scene.spheres.empty() && scene.meshes.empty() && scene.cylinders.empty() &&
+        scene.rings.empty()) {
+        return;
+    }
+
+    device_ = rtcNewDevice("verbose=0");
+    if (device_ == nullptr) throw std::runtime_error("Embree: cannot create a device");
+    rtc_scene_ = rtcNewScene(device_);
+    // Robust traversal: no cracks between triangles that share an edge.
+    rtcSetSceneFlags(rtc_scene_, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
+
+    // User geometry: Embree's own spheres (and its curves) intersect in single precision,
+    // which turns a ground sphere of radius 1e6 into shadow acne (sphere_intersection.h).
+    if (!scene.spheres.empty()) {
+        add_user_geometry(GeometryKind::Spheres, scene.spheres.size(),
+                          const_cast<std::vector<Sphere>*>(&scene.spheres), sphere_bounds,
+                          sphere_intersect, sphere_occluded);
+    }
+    if (!scene.cylinders.empty()) {
+        add_user_geometry(GeometryKind::Cylinders, scene.cylinders.size(),
+                          const_cast<std::vector<Cylinder>*>(&scene.cylinders), cylinder_bounds,
+                          cylinder_intersect, cylinder_occluded);
+    }
+    if (!scene.rings.empty()) {
+        add_user_geometry(GeometryKind::Rings, scene.rings.size(),
+                          const_cast<std::vector<Ring>*>(&scene.rings), ring_bounds, ring_intersect,
+                          ring_occluded);
+    }
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+        // Embree may read 16 bytes at the last vertex: allocate through Embree, which pads.
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                              RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                              mesh.positions.size()));
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+            v[3 * i + 0] = mesh.positions[i].x;
+            v[3 * i + 1] = mesh.positions[i].y;
+            v[3 * i + 2] = mesh.positions[i].z;
+        }
+        auto* idx = static_cast<unsigned*>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(unsigned), mesh.triangles.size()));
+        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+            idx[3 * i + 0] = mesh.triangles[i].x;
+            idx[3 * i + 1] = mesh.triangles[i].y;
+            idx[3 * i + 2] = mesh.triangles[i].z;
+        }
+        rtcCommitGeometry(geom);
+        const unsigned id = rtcAttachGeometry(rtc_scene_, geom);
+        rtcReleaseGeometry(geom);
+        if (geometries_.size() <= id) geometries_.resize(id + 1);
+        geometries_[id] = GeometryRef{GeometryKind::Mesh, static_cast<std::uint32_t>(m)};
+    }
+    g_build_handoff.fetch_add(1, std::memory_order_release);
+    rtcCommitScene(rtc_scene_);
+    g_build_handoff.load(std::memory_order_acquire);
+    throw_on_embree_error(device_, "building the scene");
+}
+
+void Accel::add_user_geometry(GeometryKind kind, std::size_t count, void* data,
+                              RTCBoundsFunction bounds, RTCIntersectFunctionN intersect_fn,
+                              RTCOccludedFunctionN occluded_fn) {
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(count));
+    rtcSetGeometryUserData(geom, data);
+    rtcSetGeometryBoundsFunction(geom, bounds, nullptr);
+    rtcSetGeometryIntersectFunction(geom, intersect_fn);
+    rtcSetGeometryOccludedFunction(geom, occluded_fn);
+    rtcCommitGeometry(geom);
+    const unsigned id = rtcAttachGeometry(rtc_scene_, geom);
+    rtcReleaseGeometry(geom);
+    if (geometries_.size() <= id) geometries_.resize(id + 1);
+    geometries_[id] = GeometryRef{kind, 0};
+}
+
+Accel::~Accel() {
+    if (rtc_scene_ != nullptr) rtcReleaseScene(rtc_scene_);
+    if (device_ != nullptr) rtcReleaseDevice(device_);
+}
+
+void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const {
+    const GeometryRef ref = geometries_[rh.hit.geomID];
+    hit.t = rh.ray.tfar;
+    hit.color = Vec3(1.0f);
+    const glm::dvec3 p = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.dir);
+    if (ref.kind == GeometryKind::Cylinders) {
+        const Cylinder& c = scene_.cylinders[rh.hit.primID];
+        const CylinderFrame f = cylinder_frame(c);
+        const CylinderPoint cp =
+            project_onto_cylinder(p, f.base, f.axis, c.radius, -glm::dvec3(ray.dir));
+        hit.position = Vec3(cp.position);
+        hit.geometric_normal = Vec3(cp.normal);
+        hit.shading_normal = hit.geometric_normal;
+        hit.material = c.material;
+        return;
+    }
+    if (ref.kind == GeometryKind::Rings) {
+        const Ring& r = scene_.rings[rh.hit.primID];
+        hit.position = Vec3(project_onto_ring_plane(p, glm::dvec3(r.center), glm::dvec3(r.normal)));
+        hit.geometric_normal = r.normal;
+        hit.shading_normal = r.normal;
+        hit.material = r.material;
+        return;
+    }
+    if (ref.kind == GeometryKind::Spheres) {
+        const Sphere& s = scene_.spheres[rh.hit.primID];
+        // Re-project onto the sphere in double precision: origin + t * dir drifts off the
+        // surface with distance, and for a huge sphere centre + r * n cancels in float.
+        const glm::dvec3 c(s.center);
+        const glm::dvec3 v = p - c;
+        const double len = glm::length(v);
+        const glm::dvec3 n = len > 0.0 ? v / len : -glm::dvec3(ray.dir);
+        hit.position = Vec3(c + double(s.radius) * n);
+        hit.geometric_normal = Vec3(n);
+        hit.shading_normal = hit.geometric_normal;
+        hit.material = s.material;
+        return;
+    }
+    const Mesh& mesh = scene_.meshes[ref.index];
+    const UVec3 tri = mesh.triangles[rh.hit.primID];
+    const float u = rh.hit.u;
+    const float v = rh.hit.v;
+    const float w = 1.0f - u - v;
+    // Barycentric interpolation is far more accurate than origin + t * dir.
+    hit.position =
+        w * mesh.positions[tri.x] + u * mesh.positions[tri.y] + v * mesh.positions[tri.z];
+    Vec3 ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+    const float ng_len = glm::length(ng);
+    ng = ng_len > 0.0f ? ng / ng_len : -ray.dir;
+    hit.geometric_normal = ng;
+    hit.shading_normal = ng;
+    if (!mesh.normals.empty()) {
+        const Vec3 ns = w * mesh.normals[tri.x] + u * mesh.normals[tri.y] + v * mesh.normals[tri.z];
+        const float ns_len = glm::length(ns);
+        if (ns_len > 0.0f) {
+            // Keep the interpolated normal on the geometric normal's side.
+            hit.shading_normal = glm::dot(ns, ng) < 0.0f ? -ns / ns_len : ns / ns_len;
+        }
+    }
+    if (!mesh.colors.empty()) {
+        hit.color = w * mesh.colors[tri.x] + u * mesh.colors[tri.y] + v * mesh.colors[tri.z];
+    }
+    hit.material = mesh.material;
+}
+
+bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
+    float best = t_max;
+    bool found = false;
+    if (rtc_scene_ != nullptr) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        RTCRayHit rh;
+        init_rayhit(ray, t_max, rh);
+        rtcIntersect1(rtc_scene_, &context, &rh);
+        if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+            fill_embree_hit(rh, ray, hit);
+            best = hit.t;
+            found = true;
+        }
+    }
+    for (const Plane& plane : scene_.planes) {
+        const float t = plane_t(plane, ray);
+        if (t > 0.0f && t < best) {
+            best = t;
+            found = true;
+            hit.t = t;
+            Vec3 p = ray.origin + t * ray.dir;
+            p -= glm::dot(p - plane.point, plane.normal) * plane.normal;  // back onto the plane
+            hit.position = p;
+            hit.geometric_normal = plane.normal;
+            hit.shading_normal = plane.normal;
+            hit.material = plane.material;
+            hit.color = Vec3(1.0f);
+        }
+    }
+    for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
+        const double t = infinite_cylinder_t(c, ray, best);
+        if (t < 0.0) continue;
+        best = static_cast<float>(t);
+        found = true;
+        hit.t = best;
+        const glm::dvec3 p = glm::dvec3(ray.origin) + t * glm::dvec3(ray.dir);
+        const CylinderPoint cp = project_onto_cylinder(p, glm::dvec3(c.point), unit_axis(c),
+                                                       c.radius, -glm::dvec3(ray.dir));
+        hit.position = Vec3(cp.position);
+        hit.geometric_normal = Vec3(cp.normal);
+        hit.shading_normal = hit.geometric_normal;
+        hit.material = c.material;
+        hit.color = Vec3(1.0f);
+    }
+    return found;
+}
+
+bool Accel::occluded(const Ray& ray, float t_max) const {
+    for (const Plane& plane : scene_.planes) {
+        const float t = plane_t(plane, ray);
+        if (t > 0.0f && t < t_max) return true;
+    }
+    for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
+        if (infinite_cylinder_t(c, ray, t_max) >= 0.0) return true;
+    }
+    if (rtc_scene_ == nullptr) return false;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay r;
+    r.org_x = ray.origin.x;
+    r.org_y = ray.origin.y;
+    r.org_z = ray.origin.z;
+    r.dir_x = ray.dir.x;
+    r.dir_y = ray.dir.y;
+    r.dir_z = ray.dir.z;
+    r.tnear = 0.0f;
+    r.tfar = t_max;
+    r.time = 0.0f;
+    r.mask = 0xffffffffu;
+    r.id = 0;
+    r.flags = 0;
+    rtcOccluded1(rtc_scene_, &context, &r);
+    return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+}
+
+}  // namespace fastrt

@@ -1,0 +1,73 @@
+// Whitted-style radiance: direct light from every light with shadow rays (adaptive or sampled
+// soft shadows for area lights, or one ray to the centre with hard_shadows), with attenuation
+// and spotlight cones, mirror reflection and Fresnel-weighted refraction up to the plan's
+// depth, plus an ambient term (optionally with ambient occlusion), a background gradient for
+// rays that miss, and depth fog on the primary ray. Pure: no threads, no global state.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/base/random.h"
+#include "common/render/accel.h"
+#include "common/render/scene_plan.h"
+#include "common/scene/render_settings.h"
+#include "common/scene/scene.h"
+#include "common/tile/ray_stats.h"
+
+namespace fastrt {
+
+class Integrator {
+  public:
+    Integrator(const Scene& scene, const Accel& accel, const ScenePlan& plan,
+               const RenderSettings& settings);
+
+    // Radiance arriving along a primary ray. `key` seeds every random decision on the path.
+    // With `variance`, also adds the estimated variance (per channel) of the result's sampled
+    // parts: area-light samples and AO directions, through reflections and refractions.
+    Vec3 radiance(const Ray& ray, const PathKey& key, RayStats& stats,
+                  Vec3* variance = nullptr) const;
+
+  private:
+    // Shading frame at a hit, oriented towards the viewer.
+    struct SurfacePoint {
+        Vec3 position;
+        Vec3 normal;            // shading normal, facing the incoming ray's origin
+        Vec3 geometric_normal;  // geometric normal, same side as `normal`
+        Vec3 to_viewer;
+    };
+
+    // The reflectances at one hit: the material's, times the hit's vertex colour.
+    struct Surface {
+        Vec3 diffuse;
+        Vec3 specular;
+        float shininess;
+        float cos_h_cutoff;  // no highlight where cos(n, h) is at or below this
+    };
+
+    Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
+               const PathKey& key, RayStats& stats, Vec3* variance) const;
+    Vec3 direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
+                      const PathKey& key, RayStats& stats, Vec3* variance) const;
+    Vec3 area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,
+                    const Surface& surf, std::uint64_t vertex, const PathKey& key, RayStats& stats,
+                    Vec3* variance) const;
+    // Pixel corners take corner_sample_factor times the samples of other paths.
+    int sample_count(int samples, const PathKey& key) const;
+    bool visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const;
+    // Fraction of the cosine-weighted hemisphere around the shading normal that is open.
+    float ambient_visibility(const SurfacePoint& sp, std::uint64_t vertex, const PathKey& key,
+                             RayStats& stats, float* variance) const;
+    Vec3 background(const Ray& ray) const;
+    float fog_weight(const Ray& ray, float t) const;  // 1 = no fog
+    Vec3 apply_fog(Vec3 color, float weight) const;   // mixes towards the fog colour
+
+    const Scene& scene_;
+    const Accel& accel_;
+    const ScenePlan& plan_;
+    RenderSettings settings_;
+    Vec3 view_dir_;                        // unit camera view direction (planar fog depth)
+    std::vector<float> highlight_cutoff_;  // per material: highlight_cutoff(shininess)
+};
+
+}  // namespace fastrt

@@ -1,0 +1,106 @@
+#include "common/render/scene_plan.h"
+
+#include <sstream>
+
+#include "common/render/light_sampling.h"
+
+namespace fastrt {
+
+bool is_area_light(const Light& light) {
+    return light.type == LightType::Rect ||
+           (light.type == LightType::Sphere && light.radius > 0.0f);
+}
+
+ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
+    ScenePlan plan;
+    for (const Light& light : scene.lights) {
+        if (is_area_light(light)) {
+            ++plan.area_lights;
+        } else {
+            ++plan.point_lights;
+        }
+    }
+    plan.hard_shadows = settings.hard_shadows;
+    plan.soft_shadows = plan.area_lights > 0 && !settings.hard_shadows;
+    for (const Light& light : scene.lights) {
+        if (light.is_spot() && light.type != LightType::Directional &&
+            light.type != LightType::Rect)
+            ++plan.spot_lights;
+        if (has_attenuation(light)) ++plan.attenuated_lights;
+    }
+    plan.ambient_occlusion = scene.ambient_occlusion.enabled();
+    plan.ao_samples = plan.ambient_occlusion ? scene.ambient_occlusion.samples : 0;
+    plan.fog = scene.fog.mode != FogMode::None;
+    plan.background = scene.background_gradient.mode;
+
+    // Only materials that some object uses can spawn secondary rays.
+    std::vector<bool> used(scene.materials.size(), false);
+    for (const Sphere& s : scene.spheres) used[s.material] = true;
+    for (const Plane& p : scene.planes) used[p.material] = true;
+    for (const Mesh& m : scene.meshes) used[m.material] = true;
+    for (const Cylinder& c : scene.cylinders) used[c.material] = true;
+    for (const InfiniteCylinder& c : scene.infinite_cylinders) used[c.material] = true;
+    for (const Ring& r : scene.rings) used[r.material] = true;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const Material& m = scene.materials[i];
+        if (used[i] && (m.reflect > 0.0f || m.transmit > 0.0f)) plan.secondary_rays = true;
+    }
+    plan.max_depth = plan.secondary_rays ? settings.max_depth : 0;
+    plan.embree = !scene.spheres.empty() || !scene.meshes.empty() || !scene.cylinders.empty() ||
+                  !scene.rings.empty();
+    plan.analytic_planes = static_cast<int>(scene.planes.size());
+    plan.analytic_cylinders = static_cast<int>(scene.infinite_cylinders.size());
+    plan.adaptive_aa = settings.adaptive_aa;
+    plan.adaptive_shadows = settings.adaptive_shadows && plan.soft_shadows;
+    plan.shadow_probes = settings.shadow_probes;
+    return plan;
+}
+
+std::string ScenePlan::describe() const {
+    std::ostringstream out;
+    out << "plan: primary rays: "
+        << (adaptive_aa ? "adaptive (pixel-corner grid, refinement over threshold)"
+                        : "jittered samples in every pixel")
+        << "\n";
+    out << "plan: lights: " << point_lights << " point/directional (1 shadow ray each), "
+        << area_lights << " area\n";
+    if (soft_shadows) {
+        out << "plan: soft shadows: "
+            << (adaptive_shadows ? "adaptive (" + std::to_string(shadow_probes) +
+                                       " probe rays, sampled when mixed)"
+                                 : std::string("sampled at every shading point"))
+            << "\n";
+    } else if (hard_shadows && area_lights > 0) {
+        out << "plan: soft shadows: off (hard_shadows: " << area_lights
+            << " area light(s) act as points at their centres, 1 shadow ray each)\n";
+    } else {
+        out << "plan: soft shadows: off (no area lights)\n";
+    }
+    if (spot_lights > 0) out << "plan: spotlights: " << spot_lights << "\n";
+    if (attenuated_lights > 0) {
+        out << "plan: distance attenuation: " << attenuated_lights << " light(s)\n";
+    }
+    if (ambient_occlusion) {
+        out << "plan: ambient occlusion: " << ao_samples << " rays per shading point\n";
+    } else {
+        out << "plan: ambient occlusion: off\n";
+    }
+    if (fog) out << "plan: fog: on the primary ray\n";
+    if (background == BackgroundMode::SkySphere) {
+        out << "plan: background: sky-sphere gradient (by ray direction)\n";
+    } else if (background == BackgroundMode::SkyOrthoPlane) {
+        out << "plan: background: sky-plane gradient (by ray origin)\n";
+    }
+    if (secondary_rays) {
+        out << "plan: secondary rays: on, max depth " << max_depth << "\n";
+    } else {
+        out << "plan: secondary rays: off (no reflective or transparent material)\n";
+    }
+    out << "plan: acceleration: "
+        << (embree ? "Embree BVH" : "none (no spheres, meshes, cylinders or rings)") << ", "
+        << analytic_planes << " analytic plane(s), " << analytic_cylinders
+        << " analytic infinite cylinder(s)";
+    return out.str();
+}
+
+}  // namespace fastrt

@@ -1,0 +1,41 @@
+// What a scene needs, decided once at load (design invariant 4): stages a scene does not use
+// are never run, and --verbose prints the decisions.
+#pragma once
+
+#include <string>
+
+#include "common/scene/render_settings.h"
+#include "common/scene/scene.h"
+
+namespace fastrt {
+
+struct ScenePlan {
+    int point_lights = 0;         // point and directional lights, and sphere lights of radius 0
+    int area_lights = 0;          // rect lights and sphere lights with radius > 0
+    bool soft_shadows = false;    // any area light: soft-shadow sampling exists
+    bool secondary_rays = false;  // any reflective or transparent material
+    int max_depth = 0;            // bounces that can matter: 0 without secondary rays
+    bool embree = false;          // spheres, meshes, cylinders or rings present: Embree scene built
+    int analytic_planes = 0;      // infinite planes, intersected outside Embree
+    int analytic_cylinders = 0;   // infinite cylinders, intersected outside Embree
+    bool adaptive_aa = false;
+    bool adaptive_shadows = false;   // only meaningful when soft_shadows
+    int shadow_probes = 5;           // probe rays of the adaptive shadow test
+    bool hard_shadows = false;       // area lights act as points at their centres
+    int spot_lights = 0;             // point/sphere lights with a cone
+    int attenuated_lights = 0;       // positional lights with attenuation other than (1, 0, 0)
+    bool ambient_occlusion = false;  // AO rays are traced at every shading point
+    int ao_samples = 0;
+    bool fog = false;  // fog on the primary ray
+    BackgroundMode background = BackgroundMode::Solid;
+
+    // One line per decision, for --verbose.
+    std::string describe() const;
+};
+
+ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings);
+
+// True where a light is sampled as an area (rect, or sphere with radius > 0).
+bool is_area_light(const Light& light);
+
+}  // namespace fastrt

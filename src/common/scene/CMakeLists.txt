@@ -1,0 +1,21 @@
+# The scene model and its loaders: JSON, OBJ meshes, Tachyon (tachyon/), the default scene.
+file(READ ${PROJECT_SOURCE_DIR}/scenes/default.json FASTRT_DEFAULT_SCENE_JSON)
+configure_file(default_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/default_scene.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/scenes/default.json)
+
+set(FASTRT_SCENE_SOURCES
+    json_reader.cpp
+    obj_mesh.cpp
+    scene_loader.cpp
+    tachyon/tachyon_loader.cpp
+    tachyon/tachyon_tokenizer.cpp)
+list(TRANSFORM FASTRT_SCENE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(APPEND FASTRT_SCENE_SOURCES ${PROJECT_BINARY_DIR}/generated/default_scene.cpp)
+# fuzz/ builds these same sources instrumented.
+set_property(GLOBAL PROPERTY FASTRT_SCENE_SOURCES ${FASTRT_SCENE_SOURCES})
+
+add_library(fastrt_scene STATIC ${FASTRT_SCENE_SOURCES})
+target_link_libraries(fastrt_scene PUBLIC fastrt_base
+                                   PRIVATE fastrt_warnings fastrt_opt nlohmann_json::nlohmann_json
+                                           tinyobjloader::tinyobjloader)

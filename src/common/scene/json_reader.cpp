@@ -1,0 +1,411 @@
+#include "common/scene/json_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "common/scene/scene_loader.h"
+
+namespace fastrt {
+
+namespace {
+
+std::string join_key(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string join_index(const std::string& path, std::size_t index) {
+    return path + "[" + std::to_string(index) + "]";
+}
+
+std::string place(const std::string& source, const std::string& path) {
+    return path.empty() ? source + ": " : source + ": " + path + ": ";
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+    return out;
+}
+
+// nlohmann's what() is "[json.exception.parse_error.101] parse error at line 1, column 5: <tail>";
+// the place is reported separately, so keep only the tail.
+std::string parse_error_tail(const std::string& what) {
+    std::size_t start = what.find("parse error");
+    if (start != std::string::npos) start = what.find(": ", start);
+    if (start == std::string::npos) start = what.find("] ");
+    return start == std::string::npos ? what : what.substr(start + 2);
+}
+
+// Byte offset of the bracket that opens a container nested deeper than `max_depth`, skipping
+// strings; the text's size when there is none.
+std::size_t offset_of_excess_nesting(std::string_view text, int max_depth) {
+    int depth = 0;
+    bool in_string = false;
+    bool escaped = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (escaped) {
+                escaped = false;
+            } else if (c == '\\') {
+                escaped = true;
+            } else if (c == '"') {
+                in_string = false;
+            }
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '{' || c == '[') {
+            if (++depth > max_depth) return i;
+        } else if (c == '}' || c == ']') {
+            --depth;
+        }
+    }
+    return text.size();
+}
+
+// Builds the DOM from SAX events while tracking the JSON path, so that duplicate keys and
+// overflowing numbers are reported by path and syntax errors by line and column.
+class DomBuilder final : public nlohmann::json_sax<Json> {
+  public:
+    DomBuilder(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+
+    Json take() { return std::move(root_); }
+
+    bool null() override { return add(nullptr); }
+    bool boolean(bool value) override { return add(value); }
+    bool number_integer(number_integer_t value) override { return add(value); }
+    bool number_unsigned(number_unsigned_t value) override { return add(value); }
+    bool number_float(number_float_t value, const string_t&) override { return add(value); }
+    bool string(string_t& value) override { return add(std::move(value)); }
+    bool binary(binary_t& value) override { return add(Json::binary(std::move(value))); }
+    bool start_object(std::size_t) override { return open(Json::object()); }
+    bool start_array(std::size_t) override { return open(Json::array()); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+
+    bool key(string_t& name) override {
+        Frame& top = stack_.back();
+        top.key = name;
+        if (top.node->contains(name)) fail(path_to_pending(), "duplicate key");
+        return true;
+    }
+
+    bool parse_error(std::size_t position, const std::string&,
+                     const nlohmann::detail::exception& error) override {
+        // 406: a number literal too large for a double (1e999); the lexer never yields inf.
+        if (error.id == 406) fail(path_to_pending(), "must be finite");
+        fail_at(position == 0 ? 0 : position - 1, parse_error_tail(error.what()));
+    }
+
+  private:
+    struct Frame {
+        Json* node;
+        std::string key;        // objects: the key of the member being read
+        std::size_t count = 0;  // arrays: elements added so far
+    };
+
+    [[noreturn]] void fail(const std::string& path, const std::string& message) const {
+        throw SceneError(place(source_, path) + message);
+    }
+
+    [[noreturn]] void fail_at(std::size_t offset, const std::string& message) const {
+        const auto [line, column] = line_and_column(text_, offset);
+        throw SceneError(source_ + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                         ": " + message);
+    }
+
+    // The path of the value the parser is about to deliver.
+    std::string path_to_pending() const {
+        std::string path;
+        for (std::size_t i = 0; i < stack_.size(); ++i) {
+            const Frame& frame = stack_[i];
+            const bool innermost = i + 1 == stack_.size();
+            if (frame.node->is_object()) {
+                path = join_key(path, frame.key);
+            } else {
+                path = join_index(path, innermost ? frame.count : frame.count - 1);
+            }
+        }
+        return path;
+    }
+
+    // Places `value` where the parser is (root, next array element, or current key).
+    Json* insert(Json value) {
+        if (stack_.empty()) {
+            root_ = std::move(value);
+            return &root_;
+        }
+        Frame& top = stack_.back();
+        if (top.node->is_array()) {
+            top.node->push_back(std::move(value));
+            ++top.count;
+            return &top.node->back();
+        }
+        Json& slot = (*top.node)[top.key];
+        slot = std::move(value);
+        return &slot;
+    }
+
+    bool add(Json value) {
+        insert(std::move(value));
+        return true;
+    }
+
+    bool open(Json container) {
+        if (stack_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+            fail_at(offset_of_excess_nesting(text_, kMaxJsonDepth),
+                    "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        }
+        stack_.push_back({insert(std::move(container)), {}, 0});
+        return true;
+    }
+
+    bool close() {
+        stack_.pop_back();
+        return true;
+    }
+
+    std::string_view text_;
+    const std::string& source_;
+    Json root_;
+    std::vector<Frame> stack_;
+};
+
+// Optimal string alignment distance on lower-cased text (a swap of neighbours is one edit).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    const auto lower = [](char c) { return std::tolower(static_cast<unsigned char>(c)); };
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+            if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+                lower(a[i - 2]) == lower(b[j - 1])) {
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+            }
+        }
+    }
+    return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+Json parse_json_document(std::string_view text, const std::string& source) {
+    DomBuilder builder(text, source);
+    Json::sax_parse(text.begin(), text.end(), &builder);
+    return builder.take();
+}
+
+std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t offset) {
+    offset = std::min(offset, text.size());
+    const std::string_view before = text.substr(0, offset);
+    const std::size_t line =
+        1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+    const std::size_t last_newline = before.rfind('\n');
+    const std::size_t column =
+        last_newline == std::string_view::npos ? offset + 1 : offset - last_newline;
+    return {line, column};
+}
+
+namespace {
+
+// Shortest "%g" text that reads back as `value` (as a double, or as a float when `as_float`);
+// integers below 1e15 are written out in full.
+std::string shortest_text(double value, bool as_float) {
+    char buffer[32];
+    if (value == std::floor(value) && std::fabs(value) < 1e15) {  // integers in full: 5000
+        std::snprintf(buffer, sizeof buffer, "%.0f", value);
+        return buffer;
+    }
+    for (int precision = 1; precision <= 17; ++precision) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+        const double back = as_float ? static_cast<double>(std::strtof(buffer, nullptr))
+                                     : std::strtod(buffer, nullptr);
+        if (back == value) break;
+    }
+    return buffer;
+}
+
+std::string format_float(float value) {
+    return shortest_text(value, true);
+}
+
+}  // namespace
+
+std::string format_number(double value) {
+    return shortest_text(value, false);
+}
+
+std::string format_vec3(Vec3 v) {
+    return "[" + format_float(v.x) + ", " + format_float(v.y) + ", " + format_float(v.z) + "]";
+}
+
+std::string in_quotes(std::string_view s) {
+    return "\"" + std::string(s) + "\"";
+}
+
+std::optional<std::string> nearest_name(std::string_view word,
+                                        const std::vector<std::string>& candidates) {
+    std::optional<std::string> best;
+    std::size_t best_distance = 0;
+    for (const std::string& candidate : candidates) {
+        const std::size_t distance = edit_distance(word, candidate);
+        // A plausible typo changes at most 3 characters and at most half of the name.
+        const std::size_t limit =
+            std::min<std::size_t>(3, std::max<std::size_t>(1, candidate.size() / 2));
+        if (distance <= limit && (!best || distance < best_distance)) {
+            best = candidate;
+            best_distance = distance;
+        }
+    }
+    return best;
+}
+
+std::string unknown_name_message(std::string_view what, std::string_view name,
+                                 const std::vector<std::string>& candidates) {
+    std::string message = "unknown " + std::string(what) + " " + in_quotes(name);
+    if (const auto suggestion = nearest_name(name, candidates)) {
+        message += "; did you mean " + in_quotes(*suggestion) + "?";
+    } else if (!candidates.empty()) {
+        message += " (expected one of: " + join_names(candidates) + ")";
+    }
+    return message;
+}
+
+bool Bounds::contains(double v) const {
+    const bool above = lo_open ? v > lo : v >= lo;
+    const bool below = hi_open ? v < hi : v <= hi;
+    return above && below;
+}
+
+std::string Bounds::describe() const {
+    if (std::isinf(hi)) return (lo_open ? "> " : ">= ") + format_number(lo);
+    if (std::isinf(lo)) return (hi_open ? "< " : "<= ") + format_number(hi);
+    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
+           format_number(hi) + (hi_open ? ")" : "]");
+}
+
+void JsonCursor::fail(const std::string& message) const {
+    throw SceneError(place(*source_, path_) + message);
+}
+
+void JsonCursor::fail_type(std::string_view what) const {
+    fail("expected " + std::string(what) + ", got " + node_->type_name());
+}
+
+void JsonCursor::expect_object() const {
+    if (!node_->is_object()) fail_type("an object");
+}
+
+void JsonCursor::expect_array() const {
+    if (!node_->is_array()) fail_type("an array");
+}
+
+JsonCursor JsonCursor::child(const Json& node, std::string path) const {
+    JsonCursor cursor(node, *source_);
+    cursor.path_ = std::move(path);
+    return cursor;
+}
+
+std::vector<JsonCursor> JsonCursor::elements() const {
+    expect_array();
+    std::vector<JsonCursor> out;
+    out.reserve(node_->size());
+    for (std::size_t i = 0; i < node_->size(); ++i) {
+        out.push_back(child((*node_)[i], join_index(path_, i)));
+    }
+    return out;
+}
+
+std::vector<std::pair<std::string, JsonCursor>> JsonCursor::members() const {
+    expect_object();
+    std::vector<std::pair<std::string, JsonCursor>> out;
+    for (const auto& [key, value] : node_->items()) {
+        out.emplace_back(key, child(value, join_key(path_, key)));
+    }
+    return out;
+}
+
+std::optional<JsonCursor> JsonCursor::find(std::string_view key) const {
+    expect_object();
+    const auto it = node_->find(std::string(key));
+    if (it == node_->end()) return std::nullopt;
+    return child(*it, join_key(path_, key));
+}
+
+JsonCursor JsonCursor::require(std::string_view key) const {
+    if (auto member = find(key)) return *member;
+    fail("missing required field " + in_quotes(key));
+}
+
+void JsonCursor::check_keys(const std::vector<std::string>& allowed) const {
+    for (const auto& [key, member] : members()) {
+        if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+        const auto suggestion = nearest_name(key, allowed);
+        member.fail(suggestion ? "unknown key; did you mean " + in_quotes(*suggestion) + "?"
+                               : "unknown key (expected one of: " + join_names(allowed) + ")");
+    }
+}
+
+double JsonCursor::number(const Bounds& bounds) const {
+    if (!node_->is_number()) fail_type("a number");
+    const double value = node_->get<double>();
+    if (!std::isfinite(value)) fail("must be finite");
+    if (std::fabs(value) > FLT_MAX)
+        fail("too large for single precision, got " + format_number(value));
+    if (!bounds.contains(value))
+        fail("must be " + bounds.describe() + ", got " + format_number(value));
+    return value;
+}
+
+std::int64_t JsonCursor::integer(const Bounds& bounds) const {
+    if (!node_->is_number()) fail_type("an integer");
+    const double value = node_->get<double>();
+    if (!std::isfinite(value)) fail("must be finite");
+    if (node_->is_number_float() && value != std::floor(value)) {
+        fail("expected an integer, got " + format_number(value));
+    }
+    if (!bounds.contains(value))
+        fail("must be " + bounds.describe() + ", got " + format_number(value));
+    if (std::fabs(value) >= 9.2e18) fail("too large, got " + format_number(value));
+    return node_->is_number_float() ? static_cast<std::int64_t>(value) : node_->get<std::int64_t>();
+}
+
+std::uint64_t JsonCursor::unsigned_integer() const {
+    if (node_->is_number_unsigned()) return node_->get<std::uint64_t>();
+    if (!node_->is_number()) fail_type("a non-negative integer");
+    const double value = node_->get<double>();
+    if (!std::isfinite(value)) fail("must be finite");
+    if (value != std::floor(value)) fail("expected an integer, got " + format_number(value));
+    if (value < 0) fail("must be >= 0, got " + format_number(value));
+    if (value >= 18446744073709551616.0) fail("too large, got " + format_number(value));
+    return static_cast<std::uint64_t>(value);
+}
+
+bool JsonCursor::boolean() const {
+    if (!node_->is_boolean()) fail_type("a boolean");
+    return node_->get<bool>();
+}
+
+std::string JsonCursor::string() const {
+    if (!node_->is_string()) fail_type("a string");
+    return node_->get<std::string>();
+}
+
+Vec3 JsonCursor::vec3(const Bounds& bounds) const {
+    if (!node_->is_array()) fail_type("an array of 3 numbers");
+    if (node_->size() != 3) {
+        fail("expected an array of 3 numbers, got " + std::to_string(node_->size()) + " elements");
+    }
+    const std::vector<JsonCursor> e = elements();
+    return Vec3(static_cast<float>(e[0].number(bounds)), static_cast<float>(e[1].number(bounds)),
+                static_cast<float>(e[2].number(bounds)));
+}
+
+}  // namespace fastrt

@@ -1,0 +1,164 @@
+#include "common/scene/obj_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <tiny_obj_loader.h>
+
+namespace fastrt {
+
+namespace {
+
+using Corner = tinyobj::index_t;
+
+std::string first_line(const std::string& text) {
+    const std::string line = text.substr(0, text.find('\n'));
+    return line.empty() ? "cannot parse the file" : line;
+}
+
+Vec3 read_triple(const std::vector<tinyobj::real_t>& values, int index) {
+    const auto i = static_cast<std::size_t>(index) * 3;
+    return Vec3(static_cast<float>(values[i]), static_cast<float>(values[i + 1]),
+                static_cast<float>(values[i + 2]));
+}
+
+// Every face corner of every shape, three per triangle, after checking that faces are
+// triangles and that vertex and normal indices are in range.
+std::vector<Corner> collect_corners(const tinyobj::attrib_t& attrib,
+                                    const std::vector<tinyobj::shape_t>& shapes) {
+    const int num_positions = static_cast<int>(attrib.vertices.size() / 3);
+    const int num_normals = static_cast<int>(attrib.normals.size() / 3);
+    std::vector<Corner> corners;
+    for (const tinyobj::shape_t& shape : shapes) {
+        std::size_t offset = 0;
+        for (const unsigned char face_size : shape.mesh.num_face_vertices) {
+            const std::size_t triangle = corners.size() / 3 + 1;
+            if (face_size != 3) {
+                throw ObjError("a face has " + std::to_string(face_size) +
+                               " vertices (at least 3 are needed)");
+            }
+            for (std::size_t k = 0; k < 3; ++k) {
+                const Corner& c = shape.mesh.indices[offset + k];
+                if (c.vertex_index < 0 || c.vertex_index >= num_positions) {
+                    throw ObjError("triangle " + std::to_string(triangle) + " refers to vertex " +
+                                   std::to_string(c.vertex_index + 1) + ", but the file has " +
+                                   std::to_string(num_positions) + " vertices");
+                }
+                if (c.normal_index >= num_normals) {
+                    throw ObjError("triangle " + std::to_string(triangle) + " refers to normal " +
+                                   std::to_string(c.normal_index + 1) + ", but the file has " +
+                                   std::to_string(num_normals) + " normals");
+                }
+                corners.push_back(c);
+            }
+            offset += face_size;
+        }
+    }
+    return corners;
+}
+
+// Whether every corner names a normal that can be normalised.
+bool all_corners_have_normals(const tinyobj::attrib_t& attrib, const std::vector<Corner>& corners) {
+    for (const Corner& c : corners) {
+        if (c.normal_index < 0) return false;
+        const Vec3 n = read_triple(attrib.normals, c.normal_index);
+        if (!all_finite(n) || glm::dot(n, n) == 0.0f) return false;
+    }
+    return true;
+}
+
+// Positions as in the file; triangles index them directly.
+Mesh mesh_without_normals(const tinyobj::attrib_t& attrib, const std::vector<Corner>& corners) {
+    Mesh mesh;
+    const std::size_t num_positions = attrib.vertices.size() / 3;
+    for (std::size_t i = 0; i < num_positions; ++i) {
+        mesh.positions.push_back(read_triple(attrib.vertices, static_cast<int>(i)));
+    }
+    for (std::size_t t = 0; t < corners.size(); t += 3) {
+        mesh.triangles.emplace_back(corners[t].vertex_index, corners[t + 1].vertex_index,
+                                    corners[t + 2].vertex_index);
+    }
+    return mesh;
+}
+
+// One vertex per distinct (position, normal) pair, in order of first use.
+Mesh mesh_with_normals(const tinyobj::attrib_t& attrib, const std::vector<Corner>& corners) {
+    Mesh mesh;
+    std::map<std::pair<int, int>, unsigned> vertex_of;
+    std::vector<unsigned> indices;
+    for (const Corner& c : corners) {
+        const auto key = std::make_pair(c.vertex_index, c.normal_index);
+        auto [it, inserted] = vertex_of.emplace(key, static_cast<unsigned>(mesh.positions.size()));
+        if (inserted) {
+            mesh.positions.push_back(read_triple(attrib.vertices, c.vertex_index));
+            mesh.normals.push_back(glm::normalize(read_triple(attrib.normals, c.normal_index)));
+        }
+        indices.push_back(it->second);
+    }
+    for (std::size_t t = 0; t < indices.size(); t += 3) {
+        mesh.triangles.emplace_back(indices[t], indices[t + 1], indices[t + 2]);
+    }
+    return mesh;
+}
+
+// tinyobjloader reads face indices with atoi, so an index too large for an int
+// (99999999999999999999) silently becomes another one (-1: the last vertex). Refuse those.
+void check_face_index_sizes(const std::string& text) {
+    std::istringstream lines(text);
+    std::string line;
+    for (std::size_t number = 1; std::getline(lines, line); ++number) {
+        const std::size_t start = line.find_first_not_of(" \t");
+        if (start == std::string::npos || line[start] != 'f' || start + 1 >= line.size() ||
+            (line[start + 1] != ' ' && line[start + 1] != '\t')) {
+            continue;
+        }
+        for (std::size_t i = start + 1; i < line.size();) {
+            const std::size_t end = std::min(line.find_first_not_of("0123456789", i), line.size());
+            if (end > i) {
+                const std::string digits = line.substr(i, end - i);
+                const std::string value =
+                    digits.substr(std::min(digits.find_first_not_of('0'), digits.size()));
+                if (value.size() > 10 || (value.size() == 10 && value > "2147483647")) {
+                    throw ObjError("line " + std::to_string(number) + ": index " + digits +
+                                   " is too large");
+                }
+            }
+            i = end + 1;
+        }
+    }
+}
+
+}  // namespace
+
+Mesh read_obj_mesh(std::istream& in) {
+    const std::string text(std::istreambuf_iterator<char>(in), {});
+    check_face_index_sizes(text);
+    std::istringstream text_in(text);
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warning;
+    std::string error;
+    // No material reader: "mtllib" lines are ignored. No vertex colour fallback.
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &text_in, nullptr, true,
+                          false)) {
+        throw ObjError(first_line(error));
+    }
+    for (std::size_t i = 0; i < attrib.vertices.size(); ++i) {
+        if (!std::isfinite(attrib.vertices[i])) {
+            throw ObjError("vertex " + std::to_string(i / 3 + 1) + " is not finite");
+        }
+    }
+    const std::vector<Corner> corners = collect_corners(attrib, shapes);
+    if (corners.empty()) throw ObjError("no triangles in the file");
+    return all_corners_have_normals(attrib, corners) ? mesh_with_normals(attrib, corners)
+                                                     : mesh_without_normals(attrib, corners);
+}
+
+}  // namespace fastrt

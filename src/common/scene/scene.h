@@ -1,0 +1,201 @@
+// The scene model: plain, validated data with integer handles. Loaders produce it, the renderer
+// reads it, and (later) the master serialises it to workers. No pointers between parts.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/base/math.h"
+#include "common/scene/render_settings.h"
+
+namespace fastrt {
+
+enum class Projection : std::uint8_t { Perspective, Orthographic };
+
+// Pinhole or orthographic camera. Without a frustum, `fov_deg` is the full vertical field of
+// view (perspective) and the image's aspect sets the width. With `use_frustum`, the image
+// plane is the window [left, right] x [bottom, top]: at distance 1 in front of the eye for
+// perspective, in world units around the eye for orthographic (Tachyon's ZOOM, ASPECTRATIO
+// and FRUSTUM all become such a window).
+struct Camera {
+    Vec3 position{0.0f, 1.0f, -5.0f};
+    Vec3 look_at{0.0f, 0.0f, 0.0f};
+    Vec3 up{0.0f, 1.0f, 0.0f};
+    float fov_deg = 45.0f;
+    Projection projection = Projection::Perspective;
+    bool use_frustum = false;
+    float frustum_left = -1.0f;
+    float frustum_right = 1.0f;
+    float frustum_bottom = -1.0f;
+    float frustum_top = 1.0f;
+    // Added to every image-plane sample position, in pixels (x right, y down). fastrt's pixel
+    // (i, j) covers [i, i+1] x [j, j+1]; Tachyon's sit half a pixel right and up, which its
+    // reader expresses as (+0.5, -0.5).
+    float sample_offset_x = 0.0f;
+    float sample_offset_y = 0.0f;
+};
+
+// Blinn-Phong plus Whitted-style mirror and dielectric terms. Colours are linear RGB.
+// Final colour = (1 - transmit) * local + kr * reflected + kt * refracted, where
+// kr = reflect + transmit * F and kt = transmit * (1 - F), F the Fresnel reflectance.
+// The ambient term is `scene.ambient * ambient`; with ambient occlusion on it gains
+// `ao.color * diffuse * (open fraction)`, as Tachyon adds AO light to its diffuse lighting
+// (docs/tachyon-shading.md).
+struct Material {
+    std::string name;
+    Vec3 diffuse{0.8f, 0.8f, 0.8f};
+    Vec3 ambient{0.8f, 0.8f, 0.8f};   // reflectance to ambient light; JSON defaults it to diffuse
+    Vec3 specular{0.0f, 0.0f, 0.0f};  // Blinn-Phong highlight colour (0 = none)
+    float shininess = 50.0f;          // Blinn-Phong exponent
+    float reflect = 0.0f;             // mirror weight in [0, 1]
+    float transmit = 0.0f;            // transparency in [0, 1]
+    float ior = 1.5f;                 // index of refraction (used when transmit > 0)
+};
+
+enum class LightType : std::uint8_t { Point, Directional, Rect, Sphere };
+
+// One light. Which fields are meaningful depends on `type`:
+//   Point:       position
+//   Directional: direction (the direction light travels, normalised)
+//   Rect:        corner, edge_u, edge_v (a parallelogram corner + s*edge_u + t*edge_v)
+//   Sphere:      position (centre), radius
+// `color` is the light's intensity in linear RGB, divided by the OpenGL/Tachyon attenuation
+// c + l*d + q*d^2 at distance d (default 1, 0, 0: no falloff; ignored for directional lights);
+// d is measured to the light's position, or to each sample point of a sampled area light.
+// A point or sphere light with spot_falloff_end_deg < 180 is a spotlight aimed along
+// `direction`: full intensity within spot_falloff_start_deg of it, then linearly down to 0 at
+// spot_falloff_end_deg (Tachyon's SPOTLIGHT).
+struct Light {
+    LightType type = LightType::Point;
+    Vec3 color{1.0f, 1.0f, 1.0f};
+    Vec3 position{0.0f, 0.0f, 0.0f};
+    Vec3 direction{0.0f, -1.0f, 0.0f};
+    Vec3 corner{0.0f, 0.0f, 0.0f};
+    Vec3 edge_u{1.0f, 0.0f, 0.0f};
+    Vec3 edge_v{0.0f, 0.0f, 1.0f};
+    float radius = 0.0f;
+    Vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
+    float spot_falloff_start_deg = 180.0f;
+    float spot_falloff_end_deg = 180.0f;
+
+    bool is_spot() const { return spot_falloff_end_deg < 180.0f; }
+    bool is_area() const { return type == LightType::Rect || type == LightType::Sphere; }
+};
+
+struct Sphere {
+    Vec3 center{0.0f, 0.0f, 0.0f};
+    float radius = 1.0f;
+    std::uint32_t material = 0;
+};
+
+// Infinite plane through `point` with unit `normal`; intersected outside Embree.
+struct Plane {
+    Vec3 point{0.0f, 0.0f, 0.0f};
+    Vec3 normal{0.0f, 1.0f, 0.0f};
+    std::uint32_t material = 0;
+};
+
+// Open cylinder (a shell without caps, as Tachyon's FCYLINDER) from `base` to `base + axis`.
+struct Cylinder {
+    Vec3 base{0.0f, 0.0f, 0.0f};
+    Vec3 axis{0.0f, 1.0f, 0.0f};  // not normalised: its length is the cylinder's length
+    float radius = 1.0f;
+    std::uint32_t material = 0;
+};
+
+// Infinite cylinder about the line through `point` along unit `axis`; like planes it has no
+// bounding box, so it is intersected outside Embree.
+struct InfiniteCylinder {
+    Vec3 point{0.0f, 0.0f, 0.0f};
+    Vec3 axis{0.0f, 1.0f, 0.0f};  // unit
+    float radius = 1.0f;
+    std::uint32_t material = 0;
+};
+
+// Flat annulus (Tachyon's RING): points of the plane through `center` with unit `normal` whose
+// distance to the centre is in [inner, outer]. inner = 0 gives a disk.
+struct Ring {
+    Vec3 center{0.0f, 0.0f, 0.0f};
+    Vec3 normal{0.0f, 1.0f, 0.0f};
+    float inner = 0.0f;
+    float outer = 1.0f;
+    std::uint32_t material = 0;
+};
+
+// Triangle mesh in world space (transforms are applied by the loader). `normals` is either
+// empty (flat shading with geometric normals) or one unit normal per position. `colors` is
+// either empty or one linear RGB colour per position; interpolated, it multiplies the
+// material's diffuse and ambient reflectance (Tachyon's VCSTRI and VERTEXARRAY COLORS).
+struct Mesh {
+    std::vector<Vec3> positions;
+    std::vector<UVec3> triangles;  // indices into positions, all validated < positions.size()
+    std::vector<Vec3> normals;
+    std::vector<Vec3> colors;
+    std::uint32_t material = 0;
+};
+
+// What a ray that hits nothing sees. Solid: `scene.background`. The gradients blend
+// bottom_color (at value bottom_value) to top_color (top_value) by a value v along `up`:
+// SkySphere uses v = dot(ray direction, up), SkyOrthoPlane v = dot(ray origin, up) (the point
+// on the image plane for primary rays, the spawn point for secondary ones) as Tachyon's
+// BACKGROUND_GRADIENT does; s = clamp((v - bottom_value) / (top_value - bottom_value), 0, 1).
+enum class BackgroundMode : std::uint8_t { Solid, SkySphere, SkyOrthoPlane };
+struct BackgroundGradient {
+    BackgroundMode mode = BackgroundMode::Solid;
+    Vec3 up{0.0f, 1.0f, 0.0f};
+    float top_value = 1.0f;
+    float bottom_value = -1.0f;
+    Vec3 top_color{1.0f, 1.0f, 1.0f};
+    Vec3 bottom_color{0.0f, 0.0f, 0.0f};
+};
+
+// OpenGL-style depth fog (Tachyon's FOG). The fogged colour is mix(fog color, colour, f) with
+// f = (end - z) / (end - start) (Linear), exp(-density * (z - start)) (Exp) or
+// exp(-(density * (z - start))^2) (Exp2) as Tachyon's CPU code, clamped to [0, 1]. z is the
+// primary ray's hit distance from the eye, or the depth along the view direction when `planar`
+// (VMD's FOG_VMD shader mode). A miss is fully fogged unless `planar`, as in Tachyon.
+enum class FogMode : std::uint8_t { None, Linear, Exp, Exp2 };
+struct Fog {
+    FogMode mode = FogMode::None;
+    bool planar = false;
+    float start = 0.0f;
+    float end = 1.0f;
+    float density = 1.0f;
+    Vec3 color{1.0f, 1.0f, 1.0f};
+};
+
+// Ambient occlusion (Tachyon's SHADER_MODE AMBIENT_OCCLUSION): with samples > 0 the shading
+// adds `color` times the fraction of `samples` cosine-distributed rays (up to max_distance)
+// that escape, reflected by the material's diffuse colour (as Tachyon), and direct lighting is
+// scaled by rescale_direct.
+struct AmbientOcclusion {
+    int samples = 0;
+    Vec3 color{1.0f, 1.0f, 1.0f};
+    float rescale_direct = 1.0f;
+    float max_distance = 1e30f;
+
+    bool enabled() const { return samples > 0; }
+};
+
+struct Scene {
+    int width = 800;  // image size in pixels
+    int height = 600;
+    Camera camera;
+    Vec3 background{0.0f, 0.0f, 0.0f};  // radiance of rays that hit nothing (Solid mode)
+    BackgroundGradient background_gradient;
+    Vec3 ambient{0.1f, 0.1f, 0.1f};  // ambient light, multiplied by each material's ambient
+    Fog fog;
+    AmbientOcclusion ambient_occlusion;
+    RenderSettings settings;          // the scene's "sampling" block; the CLI may override
+    std::vector<Material> materials;  // index 0 always exists (the default grey)
+    std::vector<Light> lights;
+    std::vector<Sphere> spheres;
+    std::vector<Plane> planes;
+    std::vector<Mesh> meshes;
+    std::vector<Cylinder> cylinders;
+    std::vector<InfiniteCylinder> infinite_cylinders;
+    std::vector<Ring> rings;
+};
+
+}  // namespace fastrt

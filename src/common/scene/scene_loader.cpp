@@ -1,0 +1,707 @@
+// The JSON scene format (docs/scene-format.md). Each block has one reader that checks its keys,
+// reads its fields through JsonCursor (which supplies the path for errors) and fills the Scene.
+#include "common/scene/scene_loader.h"
+
+#include <sys/stat.h>
+#include <algorithm>
+#include <cctype>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "common/scene/default_scene.h"
+#include "common/scene/json_reader.h"
+#include "common/scene/obj_mesh.h"
+#include "common/scene/tachyon/tachyon_loader.h"
+
+namespace fastrt {
+
+namespace {
+
+constexpr std::int64_t kMaxImageSide = 65536;
+constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 28;
+constexpr int kMaxSamples = 1024;
+constexpr int kMaxTraceDepth = 64;
+
+// ---- small value readers shared by the blocks ----
+
+// A colour: [r, g, b], each finite and >= 0.
+Vec3 read_color(const JsonCursor& c) {
+    return c.vec3(Bounds::at_least(0));
+}
+
+// A colour, or one number s meaning [s, s, s].
+Vec3 read_color_or_grey(const JsonCursor& c) {
+    if (c.is_number()) return Vec3(static_cast<float>(c.number(Bounds::at_least(0))));
+    return read_color(c);
+}
+
+float read_float(const JsonCursor& c, const Bounds& bounds = Bounds::any()) {
+    return static_cast<float>(c.number(bounds));
+}
+
+int read_int(const JsonCursor& c, int lo, int hi) {
+    return static_cast<int>(c.integer(Bounds::closed(lo, hi)));
+}
+
+// A vector that must not be zero, as written.
+Vec3 read_nonzero_vec3(const JsonCursor& c) {
+    const Vec3 v = c.vec3();
+    if (v == Vec3(0.0f)) c.fail("must be non-zero, got " + format_vec3(v));
+    return v;
+}
+
+// A non-zero vector, normalised (in double precision, so tiny vectors survive).
+Vec3 read_direction(const JsonCursor& c) {
+    const glm::dvec3 v(read_nonzero_vec3(c));
+    return Vec3(v / glm::length(v));
+}
+
+bool parallel(Vec3 a, Vec3 b) {
+    const glm::dvec3 u = glm::normalize(glm::dvec3(a));
+    const glm::dvec3 v = glm::normalize(glm::dvec3(b));
+    return glm::length(glm::cross(u, v)) < 1e-6;
+}
+
+// Index of the string at `c` in `names`; an unknown name fails with the nearest suggestion.
+std::size_t read_enum(const JsonCursor& c, std::string_view what,
+                      const std::vector<std::string>& names) {
+    const std::string name = c.string();
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) c.fail(unknown_name_message(what, name, names));
+    return static_cast<std::size_t>(it - names.begin());
+}
+
+// ---- image, camera, sampling ----
+
+int read_image_side(const JsonCursor& c) {
+    const std::int64_t side = c.integer(Bounds::any());
+    if (side < 1) c.fail("must be >= 1, got " + std::to_string(side));
+    if (side > kMaxImageSide) {
+        c.fail("too large, got " + std::to_string(side) + " (max " + std::to_string(kMaxImageSide) +
+               ")");
+    }
+    return static_cast<int>(side);
+}
+
+void read_image(const JsonCursor& c, Scene& scene) {
+    c.check_keys({"width", "height"});
+    if (auto w = c.find("width")) scene.width = read_image_side(*w);
+    if (auto h = c.find("height")) scene.height = read_image_side(*h);
+    const std::int64_t pixels = std::int64_t{scene.width} * scene.height;
+    if (pixels > kMaxImagePixels) {
+        c.fail("too large, " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
+               " = " + std::to_string(pixels) + " pixels (max " + std::to_string(kMaxImagePixels) +
+               ")");
+    }
+}
+
+// [left, right, bottom, top] with left < right and bottom < top.
+void read_frustum(const JsonCursor& c, Camera& camera) {
+    const std::vector<JsonCursor> e = c.elements();
+    if (e.size() != 4) {
+        c.fail("expected an array of 4 numbers [left, right, bottom, top], got " +
+               std::to_string(e.size()) + " elements");
+    }
+    camera.use_frustum = true;
+    camera.frustum_left = read_float(e[0]);
+    camera.frustum_right = read_float(e[1]);
+    camera.frustum_bottom = read_float(e[2]);
+    camera.frustum_top = read_float(e[3]);
+    if (!(camera.frustum_left < camera.frustum_right)) {
+        e[1].fail("right must be > left (" + format_number(camera.frustum_left) + "), got " +
+                  format_number(camera.frustum_right));
+    }
+    if (!(camera.frustum_bottom < camera.frustum_top)) {
+        e[3].fail("top must be > bottom (" + format_number(camera.frustum_bottom) + "), got " +
+                  format_number(camera.frustum_top));
+    }
+}
+
+Camera read_camera(const JsonCursor& c) {
+    c.check_keys({"position", "look_at", "up", "fov_deg", "projection", "frustum"});
+    Camera camera;
+    if (auto p = c.find("position")) camera.position = p->vec3();
+    if (auto l = c.find("look_at")) camera.look_at = l->vec3();
+    const std::optional<JsonCursor> up = c.find("up");
+    if (up) camera.up = read_nonzero_vec3(*up);
+    if (auto f = c.find("fov_deg")) camera.fov_deg = read_float(*f, Bounds::open(0, 180));
+    if (auto p = c.find("projection")) {
+        camera.projection =
+            static_cast<Projection>(read_enum(*p, "projection", {"perspective", "orthographic"}));
+    }
+    if (auto f = c.find("frustum")) read_frustum(*f, camera);
+
+    const Vec3 view = camera.look_at - camera.position;
+    if (view == Vec3(0.0f)) {
+        c.fail("position and look_at must differ, both are " + format_vec3(camera.position));
+    }
+    if (parallel(camera.up, view)) {
+        if (up) up->fail("must not be parallel to the view direction");
+        c.fail("the default up " + format_vec3(camera.up) +
+               " is parallel to the view direction; set \"up\"");
+    }
+    return camera;
+}
+
+RenderSettings read_sampling(const JsonCursor& c) {
+    c.check_keys({"mode", "adaptive_aa", "adaptive_shadows", "hard_shadows", "aa_samples",
+                  "aa_threshold", "shadow_samples", "shadow_probes", "corner_sample_factor",
+                  "aa_noise_sigmas", "aa_corner_weight", "max_depth", "seed"});
+    RenderSettings s;
+    if (auto m = c.find("mode")) {
+        s.adaptive_aa = s.adaptive_shadows =
+            read_enum(*m, "sampling mode", {"adaptive", "naive"}) == 0;
+    }
+    if (auto a = c.find("adaptive_aa")) s.adaptive_aa = a->boolean();
+    if (auto a = c.find("adaptive_shadows")) s.adaptive_shadows = a->boolean();
+    if (auto h = c.find("hard_shadows")) s.hard_shadows = h->boolean();
+    if (auto n = c.find("aa_samples")) s.aa_samples = read_int(*n, 1, kMaxSamples);
+    if (auto t = c.find("aa_threshold")) s.aa_threshold = read_float(*t, Bounds::at_least(0));
+    if (auto n = c.find("shadow_samples")) s.shadow_samples = read_int(*n, 1, kMaxSamples);
+    if (auto n = c.find("shadow_probes")) {
+        s.shadow_probes = read_int(*n, 4, 9);
+        if (s.shadow_probes != 4 && s.shadow_probes != 5 && s.shadow_probes != 9) {
+            n->fail("must be 4, 5 or 9, got " + std::to_string(s.shadow_probes));
+        }
+    }
+    if (auto f = c.find("corner_sample_factor")) {
+        s.corner_sample_factor = read_int(*f, 1, kMaxCornerSampleFactor);
+    }
+    if (auto k = c.find("aa_noise_sigmas")) {
+        s.aa_noise_sigmas = read_float(*k, Bounds::closed(0, kMaxNoiseSigmas));
+    }
+    if (auto w = c.find("aa_corner_weight")) {
+        s.aa_corner_weight = read_float(*w, Bounds::closed(0, kMaxCornerWeight));
+    }
+    if (auto d = c.find("max_depth")) s.max_depth = read_int(*d, 0, kMaxTraceDepth);
+    if (auto seed = c.find("seed")) s.seed = seed->unsigned_integer();
+    return s;
+}
+
+// ---- materials ----
+
+Material read_material(const JsonCursor& c, const std::string& name) {
+    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior"});
+    Material m;
+    m.name = name;
+    if (auto d = c.find("diffuse")) m.diffuse = read_color(*d);
+    m.ambient = m.diffuse;
+    if (auto a = c.find("ambient")) m.ambient = read_color(*a);
+    if (auto s = c.find("specular")) m.specular = read_color_or_grey(*s);
+    if (auto s = c.find("shininess")) m.shininess = read_float(*s, Bounds::greater_than(0));
+    if (auto r = c.find("reflect")) m.reflect = read_float(*r, Bounds::closed(0, 1));
+    if (auto t = c.find("transmit")) m.transmit = read_float(*t, Bounds::closed(0, 1));
+    if (auto i = c.find("ior")) m.ior = read_float(*i, Bounds::greater_than(0));
+    return m;
+}
+
+// Material 0 is the built-in "default"; a user material of that name replaces it, and the
+// others follow in file order.
+std::vector<Material> read_materials(const std::optional<JsonCursor>& c) {
+    std::vector<Material> materials(1);
+    materials[0].name = "default";
+    if (!c) return materials;
+    for (const auto& [name, definition] : c->members()) {
+        definition.expect_object();
+        Material m = read_material(definition, name);
+        if (name == "default") {
+            materials[0] = std::move(m);
+        } else {
+            materials.push_back(std::move(m));
+        }
+    }
+    return materials;
+}
+
+// The index of the material named at `object.material`, or 0 when there is no such key.
+std::uint32_t read_material_ref(const JsonCursor& object, const std::vector<Material>& materials) {
+    const std::optional<JsonCursor> c = object.find("material");
+    if (!c) return 0;
+    const std::string name = c->string();
+    for (std::size_t i = 0; i < materials.size(); ++i) {
+        if (materials[i].name == name) return static_cast<std::uint32_t>(i);
+    }
+    std::vector<std::string> names;
+    for (const Material& m : materials) names.push_back(m.name);
+    c->fail(unknown_name_message("material", name, names));
+}
+
+// ---- lights ----
+
+// "attenuation": [constant, linear, quadratic], each >= 0 and not all 0.
+Vec3 read_attenuation(const JsonCursor& c) {
+    const Vec3 k = c.vec3(Bounds::at_least(0));
+    if (k == Vec3(0.0f)) c.fail("must not be all zero (the light would be infinite)");
+    return k;
+}
+
+// "spot": {"falloff_start": deg, "falloff_end": deg}, aimed along the light's "direction".
+void read_spot(const JsonCursor& light_cursor, const JsonCursor& c, Light& light) {
+    c.expect_object();
+    c.check_keys({"falloff_start", "falloff_end"});
+    const JsonCursor end = c.require("falloff_end");
+    light.spot_falloff_end_deg = read_float(end, Bounds::closed(0, 180));
+    light.spot_falloff_start_deg = light.spot_falloff_end_deg;
+    if (auto start = c.find("falloff_start")) {
+        light.spot_falloff_start_deg = read_float(*start, Bounds::closed(0, 180));
+        if (light.spot_falloff_start_deg > light.spot_falloff_end_deg) {
+            start->fail("must be <= falloff_end (" + format_number(light.spot_falloff_end_deg) +
+                        "), got " + format_number(light.spot_falloff_start_deg));
+        }
+    }
+    light.direction = read_direction(light_cursor.require("direction"));
+}
+
+Light read_light(const JsonCursor& c) {
+    c.expect_object();
+    static const std::vector<std::string> kTypes = {"point", "directional", "rect", "sphere"};
+    const auto type = static_cast<LightType>(read_enum(c.require("type"), "light type", kTypes));
+    Light light;
+    light.type = type;
+    switch (type) {
+        case LightType::Point:
+            c.check_keys(
+                {"type", "position", "color", "intensity", "attenuation", "spot", "direction"});
+            light.position = c.require("position").vec3();
+            break;
+        case LightType::Directional:
+            c.check_keys({"type", "direction", "color", "intensity"});
+            light.direction = read_direction(c.require("direction"));
+            break;
+        case LightType::Rect: {
+            c.check_keys(
+                {"type", "corner", "edge_u", "edge_v", "color", "intensity", "attenuation"});
+            light.corner = c.require("corner").vec3();
+            light.edge_u = read_nonzero_vec3(c.require("edge_u"));
+            const JsonCursor edge_v = c.require("edge_v");
+            light.edge_v = read_nonzero_vec3(edge_v);
+            if (parallel(light.edge_u, light.edge_v)) edge_v.fail("must not be parallel to edge_u");
+            break;
+        }
+        case LightType::Sphere:
+            c.check_keys({"type", "center", "radius", "color", "intensity", "attenuation", "spot",
+                          "direction"});
+            light.position = c.require("center").vec3();
+            light.radius = read_float(c.require("radius"), Bounds::at_least(0));
+            break;
+    }
+    if (auto col = c.find("color")) light.color = read_color_or_grey(*col);
+    if (auto i = c.find("intensity")) light.color *= read_float(*i, Bounds::at_least(0));
+    if (auto a = c.find("attenuation")) light.attenuation = read_attenuation(*a);
+    if (type == LightType::Point || type == LightType::Sphere) {
+        if (auto spot = c.find("spot")) {
+            read_spot(c, *spot, light);
+        } else if (auto d = c.find("direction")) {
+            d->fail("only a spotlight has a direction; add \"spot\"");
+        }
+    }
+    return light;
+}
+
+// ---- fog, background gradient, ambient occlusion ----
+
+Fog read_fog(const JsonCursor& c) {
+    c.expect_object();
+    c.check_keys({"mode", "planar", "start", "end", "density", "color"});
+    Fog fog;
+    fog.mode = static_cast<FogMode>(
+        read_enum(c.require("mode"), "fog mode", {"none", "linear", "exp", "exp2"}));
+    if (auto p = c.find("planar")) fog.planar = p->boolean();
+    if (auto s = c.find("start")) fog.start = read_float(*s, Bounds::at_least(0));
+    if (auto e = c.find("end")) fog.end = read_float(*e, Bounds::at_least(0));
+    if (auto d = c.find("density")) fog.density = read_float(*d, Bounds::at_least(0));
+    if (auto col = c.find("color")) fog.color = read_color(*col);
+    if (fog.mode == FogMode::Linear && !(fog.end > fog.start)) {
+        const auto e = c.find("end");
+        (e ? *e : c)
+            .fail("linear fog needs end > start (" + format_number(fog.start) + "), got " +
+                  format_number(fog.end));
+    }
+    return fog;
+}
+
+BackgroundGradient read_background_gradient(const JsonCursor& c) {
+    c.expect_object();
+    c.check_keys({"mode", "up", "top_value", "bottom_value", "top_color", "bottom_color"});
+    BackgroundGradient g;
+    g.mode = static_cast<BackgroundMode>(
+        read_enum(c.require("mode"), "background mode", {"solid", "sky_sphere", "sky_plane"}));
+    if (auto u = c.find("up")) g.up = read_direction(*u);
+    if (auto t = c.find("top_value")) g.top_value = read_float(*t);
+    if (auto b = c.find("bottom_value")) g.bottom_value = read_float(*b);
+    if (auto t = c.find("top_color")) g.top_color = read_color(*t);
+    if (auto b = c.find("bottom_color")) g.bottom_color = read_color(*b);
+    if (g.top_value == g.bottom_value) {
+        const auto t = c.find("top_value");
+        (t ? *t : c).fail("must differ from bottom_value, both are " + format_number(g.top_value));
+    }
+    return g;
+}
+
+AmbientOcclusion read_ambient_occlusion(const JsonCursor& c) {
+    c.expect_object();
+    c.check_keys({"samples", "color", "rescale_direct", "max_distance"});
+    AmbientOcclusion ao;
+    ao.samples = read_int(c.require("samples"), 0, kMaxSamples);
+    if (auto col = c.find("color")) ao.color = read_color_or_grey(*col);
+    if (auto r = c.find("rescale_direct")) ao.rescale_direct = read_float(*r, Bounds::at_least(0));
+    if (auto m = c.find("max_distance")) {
+        ao.max_distance = read_float(*m, Bounds::greater_than(0));
+    }
+    return ao;
+}
+
+// ---- transforms ----
+
+// Scale, then rotate about X, Y and Z (degrees, in that order), then translate.
+struct Transform {
+    Vec3 scale{1.0f};
+    Vec3 rotate_deg{0.0f};
+    Vec3 translate{0.0f};
+
+    glm::mat3 linear() const {
+        glm::mat4 r(1.0f);
+        r = glm::rotate(r, glm::radians(rotate_deg.z), Vec3(0, 0, 1));
+        r = glm::rotate(r, glm::radians(rotate_deg.y), Vec3(0, 1, 0));
+        r = glm::rotate(r, glm::radians(rotate_deg.x), Vec3(1, 0, 0));
+        return glm::mat3(r) * glm::mat3(glm::scale(glm::mat4(1.0f), scale));
+    }
+    Vec3 apply_to_point(Vec3 p) const { return linear() * p + translate; }
+};
+
+Vec3 read_scale(const JsonCursor& c) {
+    if (c.is_number()) {
+        const float s = read_float(c);
+        if (s == 0.0f) c.fail("must be non-zero, got 0");
+        return Vec3(s);
+    }
+    const Vec3 s = c.vec3();
+    const std::vector<JsonCursor> e = c.elements();
+    for (int i = 0; i < 3; ++i) {
+        if (s[i] == 0.0f) e[static_cast<std::size_t>(i)].fail("must be non-zero, got 0");
+    }
+    return s;
+}
+
+Transform read_transform(const JsonCursor& c) {
+    c.check_keys({"scale", "rotate_deg", "translate"});
+    Transform t;
+    if (auto s = c.find("scale")) t.scale = read_scale(*s);
+    if (auto r = c.find("rotate_deg")) t.rotate_deg = r->vec3();
+    if (auto p = c.find("translate")) t.translate = p->vec3();
+    return t;
+}
+
+// Moves a mesh to world space. Normals go through the inverse transpose; a mirroring transform
+// also flips the winding so that geometric and shading normals still agree.
+void apply_transform(const Transform& t, Mesh& mesh) {
+    const glm::mat3 linear = t.linear();
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
+    for (Vec3& p : mesh.positions) p = linear * p + t.translate;
+    for (Vec3& n : mesh.normals) n = glm::normalize(normal_matrix * n);
+    if (glm::determinant(linear) < 0.0f) {
+        for (UVec3& tri : mesh.triangles) std::swap(tri.y, tri.z);
+    }
+}
+
+// ---- objects ----
+
+// Where mesh files named in the scene are looked up.
+struct LoadContext {
+    std::string base_dir;
+    const std::vector<Material>* materials;
+};
+
+void read_sphere(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys({"type", "center", "radius", "material", "transform"});
+    Sphere sphere;
+    sphere.center = c.require("center").vec3();
+    sphere.radius = read_float(c.require("radius"), Bounds::at_least(0));
+    sphere.material = read_material_ref(c, *ctx.materials);
+    if (auto tc = c.find("transform")) {
+        const Transform t = read_transform(*tc);
+        if (t.scale.x != t.scale.y || t.scale.y != t.scale.z) {
+            tc->require("scale").fail("spheres take a uniform scale only, got " +
+                                      format_vec3(t.scale));
+        }
+        sphere.center = t.apply_to_point(sphere.center);
+        sphere.radius *= std::fabs(t.scale.x);
+    }
+    scene.spheres.push_back(sphere);
+}
+
+void read_plane(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys({"type", "point", "normal", "material"});
+    Plane plane;
+    plane.point = c.require("point").vec3();
+    plane.normal = read_direction(c.require("normal"));
+    plane.material = read_material_ref(c, *ctx.materials);
+    scene.planes.push_back(plane);
+}
+
+void read_cylinder(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys({"type", "base", "axis", "radius", "material"});
+    Cylinder cylinder;
+    cylinder.base = c.require("base").vec3();
+    cylinder.axis = read_nonzero_vec3(c.require("axis"));
+    cylinder.radius = read_float(c.require("radius"), Bounds::at_least(0));
+    cylinder.material = read_material_ref(c, *ctx.materials);
+    scene.cylinders.push_back(cylinder);
+}
+
+void read_infinite_cylinder(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys({"type", "point", "axis", "radius", "material"});
+    InfiniteCylinder cylinder;
+    cylinder.point = c.require("point").vec3();
+    cylinder.axis = read_direction(c.require("axis"));
+    cylinder.radius = read_float(c.require("radius"), Bounds::at_least(0));
+    cylinder.material = read_material_ref(c, *ctx.materials);
+    scene.infinite_cylinders.push_back(cylinder);
+}
+
+void read_ring(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys({"type", "center", "normal", "inner", "outer", "material"});
+    Ring ring;
+    ring.center = c.require("center").vec3();
+    ring.normal = read_direction(c.require("normal"));
+    if (auto i = c.find("inner")) ring.inner = read_float(*i, Bounds::at_least(0));
+    const JsonCursor outer = c.require("outer");
+    ring.outer = read_float(outer, Bounds::at_least(0));
+    if (ring.outer < ring.inner) {
+        outer.fail("must be >= inner (" + format_number(ring.inner) + "), got " +
+                   format_number(ring.outer));
+    }
+    ring.material = read_material_ref(c, *ctx.materials);
+    scene.rings.push_back(ring);
+}
+
+std::vector<Vec3> read_points(const JsonCursor& c) {
+    std::vector<Vec3> points;
+    for (const JsonCursor& e : c.elements()) points.push_back(e.vec3());
+    return points;
+}
+
+void read_triangle(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys({"type", "vertices", "material", "transform"});
+    const JsonCursor vertices = c.require("vertices");
+    Mesh mesh;
+    mesh.positions = read_points(vertices);
+    if (mesh.positions.size() != 3) {
+        vertices.fail("expected 3 vertices, got " + std::to_string(mesh.positions.size()));
+    }
+    mesh.triangles.emplace_back(0, 1, 2);
+    mesh.material = read_material_ref(c, *ctx.materials);
+    if (auto t = c.find("transform")) apply_transform(read_transform(*t), mesh);
+    scene.meshes.push_back(std::move(mesh));
+}
+
+unsigned read_index(const JsonCursor& c, std::size_t num_positions) {
+    const std::int64_t i = c.integer(Bounds::at_least(0));
+    if (static_cast<std::uint64_t>(i) >= num_positions) {
+        c.fail("index " + std::to_string(i) + " out of range; the mesh has " +
+               std::to_string(num_positions) + " positions");
+    }
+    return static_cast<unsigned>(i);
+}
+
+// [[i, j, k], ...] or a flat [i, j, k, i, j, k, ...].
+std::vector<UVec3> read_indices(const JsonCursor& c, std::size_t num_positions) {
+    const std::vector<JsonCursor> e = c.elements();
+    if (e.empty()) c.fail("must not be empty");
+    std::vector<unsigned> flat;
+    if (e[0].is_array()) {
+        for (const JsonCursor& triple : e) {
+            if (!triple.is_array()) triple.fail_type("an array of 3 indices");
+            const std::vector<JsonCursor> t = triple.elements();
+            if (t.size() != 3) {
+                triple.fail("expected an array of 3 indices, got " + std::to_string(t.size()) +
+                            " elements");
+            }
+            for (const JsonCursor& i : t) flat.push_back(read_index(i, num_positions));
+        }
+    } else {
+        if (e.size() % 3 != 0) {
+            c.fail("expected a multiple of 3 indices, got " + std::to_string(e.size()));
+        }
+        for (const JsonCursor& i : e) flat.push_back(read_index(i, num_positions));
+    }
+    std::vector<UVec3> triangles;
+    for (std::size_t i = 0; i < flat.size(); i += 3) {
+        triangles.emplace_back(flat[i], flat[i + 1], flat[i + 2]);
+    }
+    return triangles;
+}
+
+Mesh read_inline_mesh(const JsonCursor& c) {
+    Mesh mesh;
+    const JsonCursor positions = c.require("positions");
+    mesh.positions = read_points(positions);
+    if (mesh.positions.empty()) positions.fail("must not be empty");
+    mesh.triangles = read_indices(c.require("indices"), mesh.positions.size());
+    if (auto normals = c.find("normals")) {
+        for (const JsonCursor& n : normals->elements()) mesh.normals.push_back(read_direction(n));
+        if (mesh.normals.size() != mesh.positions.size()) {
+            normals->fail("expected " + std::to_string(mesh.positions.size()) +
+                          " normals (one per position), got " +
+                          std::to_string(mesh.normals.size()));
+        }
+    }
+    if (auto colors = c.find("colors")) {
+        for (const JsonCursor& col : colors->elements()) mesh.colors.push_back(read_color(col));
+        if (mesh.colors.size() != mesh.positions.size()) {
+            colors->fail("expected " + std::to_string(mesh.positions.size()) +
+                         " colors (one per position), got " + std::to_string(mesh.colors.size()));
+        }
+    }
+    return mesh;
+}
+
+std::string resolve_path(const std::string& base_dir, const std::string& file) {
+    const std::filesystem::path path(file);
+    if (base_dir.empty() || path.is_absolute()) return file;
+    return (std::filesystem::path(base_dir) / path).string();
+}
+
+Mesh read_mesh_file(const JsonCursor& c, const LoadContext& ctx) {
+    const std::string file = c.string();
+    const std::string path = resolve_path(ctx.base_dir, file);
+    // A directory opens and reads as empty; a FIFO or a device can block or never end.
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        c.fail(in_quotes(file) + " is not a regular file");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) c.fail("cannot open " + in_quotes(file));
+    try {
+        return read_obj_mesh(in);
+    } catch (const ObjError& e) {
+        c.fail(in_quotes(file) + ": " + e.what());
+    }
+}
+
+void read_mesh(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.check_keys(
+        {"type", "file", "positions", "indices", "normals", "colors", "material", "transform"});
+    const std::optional<JsonCursor> file = c.find("file");
+    Mesh mesh;
+    if (file) {
+        for (const char* key : {"positions", "indices", "normals", "colors"}) {
+            if (auto inline_data = c.find(key)) {
+                inline_data->fail("not allowed together with \"file\"");
+            }
+        }
+        mesh = read_mesh_file(*file, ctx);
+    } else {
+        if (!c.find("positions")) c.fail("missing required field \"file\" or \"positions\"");
+        mesh = read_inline_mesh(c);
+    }
+    mesh.material = read_material_ref(c, *ctx.materials);
+    if (auto t = c.find("transform")) apply_transform(read_transform(*t), mesh);
+    scene.meshes.push_back(std::move(mesh));
+}
+
+void read_object(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
+    c.expect_object();
+    using Reader = void (*)(const JsonCursor&, const LoadContext&, Scene&);
+    static const std::vector<std::string> kTypes = {
+        "sphere", "plane", "triangle", "mesh", "cylinder", "infinite_cylinder", "ring"};
+    static const Reader kReaders[] = {read_sphere, read_plane,    read_triangle,
+                                      read_mesh,   read_cylinder, read_infinite_cylinder,
+                                      read_ring};
+    kReaders[read_enum(c.require("type"), "object type", kTypes)](c, ctx, scene);
+}
+
+// ---- the whole scene ----
+
+Scene read_scene(const JsonCursor& root, const std::string& base_dir) {
+    root.expect_object();
+    root.check_keys({"image", "camera", "background", "background_gradient", "ambient", "fog",
+                     "ambient_occlusion", "sampling", "materials", "lights", "objects", "comment"});
+    Scene scene;
+    if (auto c = root.find("comment")) c->string();
+    if (auto c = root.find("image")) read_image(*c, scene);
+    if (auto c = root.find("camera")) scene.camera = read_camera(*c);
+    if (auto c = root.find("background")) scene.background = read_color(*c);
+    if (auto c = root.find("ambient")) scene.ambient = read_color(*c);
+    if (auto c = root.find("background_gradient")) {
+        scene.background_gradient = read_background_gradient(*c);
+    }
+    if (auto c = root.find("fog")) scene.fog = read_fog(*c);
+    if (auto c = root.find("ambient_occlusion")) {
+        scene.ambient_occlusion = read_ambient_occlusion(*c);
+    }
+    if (auto c = root.find("sampling")) scene.settings = read_sampling(*c);
+    scene.materials = read_materials(root.find("materials"));
+    if (auto c = root.find("lights")) {
+        for (const JsonCursor& light : c->elements()) scene.lights.push_back(read_light(light));
+    }
+    if (auto c = root.find("objects")) {
+        const LoadContext ctx{base_dir, &scene.materials};
+        for (const JsonCursor& object : c->elements()) read_object(object, ctx, scene);
+    }
+    return scene;
+}
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    return ext;
+}
+
+}  // namespace
+
+std::string read_scene_text(const std::string& path, const std::string& error_prefix,
+                            const std::string& what) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        throw SceneError(error_prefix + "is not a regular file");
+    }
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (!file) {
+        throw SceneError(error_prefix + "cannot open" + what + " (" + std::strerror(errno) + ")");
+    }
+    std::string text;
+    if (st.st_size > 0) text.reserve(static_cast<std::size_t>(st.st_size));
+    char buffer[65536];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
+    const bool failed = std::ferror(file) != 0;
+    const int error = errno;
+    std::fclose(file);
+    if (failed) {
+        throw SceneError(error_prefix + "cannot read" + what + " (" + std::strerror(error) + ")");
+    }
+    return text;
+}
+
+Scene load_scene_file(const std::string& path, const SceneLoadOptions& options) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".dat") return load_scene_tachyon_file(path, options);
+    if (ext != ".json") throw SceneError(path + ": unknown scene format (expected .json or .dat)");
+    const std::string text = read_scene_text(path, path + ": ", " scene file");
+    return parse_scene_json(text, path, std::filesystem::path(path).parent_path().string());
+}
+
+Scene parse_scene_json(std::string_view text, const std::string& source_name,
+                       const std::string& base_dir) {
+    const Json document = parse_json_document(text, source_name);
+    return read_scene(JsonCursor(document, source_name), base_dir);
+}
+
+Scene load_default_scene() {
+    return parse_scene_json(default_scene_json(), kDefaultSceneName, "");
+}
+
+}  // namespace fastrt

@@ -1,0 +1,48 @@
+// Scene files to validated Scene data. Every input error is a SceneError whose message is one
+// line that names the file and the place: "file:line:col: ..." for syntax, "file: json.path: ..."
+// for values. Library code throws; only main() decides how to exit.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "common/scene/scene.h"
+
+namespace fastrt {
+
+class SceneError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// How to load a scene file. `lenient` matters to Tachyon files only (docs/tachyon.md): a
+// keyword outside fastrt's subset whose grammar is known is skipped with a warning instead of
+// being an error. Warnings are one line each ("file:line:col: warning: ..."), handed to `warn`
+// (dropped when it is empty); the library never prints.
+struct SceneLoadOptions {
+    bool lenient = false;
+    std::function<void(const std::string&)> warn;
+};
+
+// Loads a scene file; the format is chosen by extension (.json, or .dat for Tachyon's scene
+// language, case-insensitive). Mesh and include files named inside are resolved relative to
+// the scene file's folder.
+Scene load_scene_file(const std::string& path, const SceneLoadOptions& options = {});
+
+// The whole of a scene (or included) file. Errors are SceneErrors of one line:
+// "<error_prefix>is not a regular file" (a directory, FIFO or device), "<error_prefix>cannot
+// open<what> (reason)" and "<error_prefix>cannot read<what> (reason)".
+std::string read_scene_text(const std::string& path, const std::string& error_prefix,
+                            const std::string& what = "");
+
+// Parses JSON scene text. `source_name` is used in error messages; `base_dir` resolves
+// relative mesh file paths.
+Scene parse_scene_json(std::string_view text, const std::string& source_name,
+                       const std::string& base_dir);
+
+// The bundled default scene (scenes/default.json compiled into the program).
+Scene load_default_scene();
+
+}  // namespace fastrt

@@ -1,0 +1,5 @@
+# The master's logic without MPI: the tile scheduler, the frame job (film, checkpoint,
+# progress) and the progress bar.
+add_library(fastrt_master STATIC frame_job.cpp progress_bar.cpp tile_scheduler.cpp)
+target_link_libraries(fastrt_master PUBLIC fastrt_tile fastrt_image fastrt_codec
+                                    PRIVATE fastrt_warnings fastrt_opt)

@@ -1,0 +1,74 @@
+// The fastrt-mpi message protocol: every tag and payload that crosses between ranks. Plain
+// data only (no MPI here): the MPI code sends these structs as bytes.
+//
+// Start-up (collectives, in this order, on MPI_COMM_WORLD):
+//   1. MPI_Gather of HelloMsg from every rank to rank 0.
+//   2. MPI_Bcast of StartMsg from rank 0. status != kStartOk: every rank exits with `status`
+//      (rank 0 has printed the one-line reason).
+//   3. MPI_Bcast of StartMsg::scene_bytes bytes: the validated scene (scene_codec.h), with the
+//      effective settings and image size already applied.
+// Work (point to point; worker w is rank w + 1):
+//   master -> worker  Tag::Assign   AssignMsg          a tile to render; tile_id < 0: stop
+//   worker -> master  Tag::Result   ResultHeader, then pixels (float RGB) and refined bytes
+//   worker -> master  Tag::Stats    WorkerStatsMsg     after the stop message, last message
+// A worker holds up to SchedulerOptions::max_in_flight_per_worker assignments, so the next
+// tile is already there when it finishes one. Rank 0 never renders when there are workers.
+#pragma once
+
+#include <cstdint>
+#include <type_traits>
+
+#include "common/tile/ray_stats.h"
+#include "common/tile/tile.h"
+
+namespace fastrt::protocol {
+
+inline constexpr std::uint32_t kVersion = 1;
+
+enum class Tag : int { Assign = 101, Result = 102, Stats = 103 };
+
+inline constexpr std::int32_t kStartOk = 0;
+
+struct HelloMsg {
+    std::uint32_t version = kVersion;
+    std::uint32_t threads = 0;        // render threads this rank will use
+    std::uint32_t affinity_cpus = 0;  // CPUs in its affinity mask
+    std::uint32_t node_workers = 0;   // worker ranks on its node
+    std::uint64_t build_hash = 0;     // hash of build_id()
+    char host[64] = {};
+};
+
+struct StartMsg {
+    std::int32_t status = kStartOk;  // exit code for every rank when not kStartOk
+    std::int32_t reserved = 0;
+    std::uint64_t scene_bytes = 0;
+};
+
+struct AssignMsg {
+    std::int32_t tile_id = -1;  // < 0: no more work, send Stats and finish
+    Tile tile;
+};
+
+struct ResultHeader {
+    std::int32_t tile_id = -1;
+    Tile tile;
+    RayStats stats;
+    double render_seconds = 0.0;
+    // Followed by tile.pixel_count() * 3 float32 (RGB) and tile.pixel_count() bytes (refined).
+};
+
+struct WorkerStatsMsg {
+    std::uint64_t tiles = 0;
+    double busy_seconds = 0.0;  // rendering
+    double idle_seconds = 0.0;  // waiting for an assignment
+    std::uint64_t bytes_sent = 0;
+    RayStats rays;
+};
+
+static_assert(std::is_trivially_copyable_v<HelloMsg>);
+static_assert(std::is_trivially_copyable_v<StartMsg>);
+static_assert(std::is_trivially_copyable_v<AssignMsg>);
+static_assert(std::is_trivially_copyable_v<ResultHeader>);
+static_assert(std::is_trivially_copyable_v<WorkerStatsMsg>);
+
+}  // namespace fastrt::protocol

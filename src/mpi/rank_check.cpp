@@ -1,0 +1,44 @@
+#include "mpi/rank_check.h"
+
+#include <stdexcept>
+
+namespace fastrt {
+
+void refuse_mismatched_ranks(const std::vector<protocol::HelloMsg>& hellos,
+                             std::string_view build_id) {
+    for (std::size_t r = 1; r < hellos.size(); ++r) {
+        const std::string who = "rank " + std::to_string(r) + " on " + hellos[r].host;
+        if (hellos[r].version != protocol::kVersion) {
+            throw std::invalid_argument(who + " speaks protocol " +
+                                        std::to_string(hellos[r].version) + ", rank 0 speaks " +
+                                        std::to_string(protocol::kVersion));
+        }
+        if (hellos[r].build_hash != hellos[0].build_hash) {
+            throw std::invalid_argument(who + " runs another build of fastrt-mpi than rank 0 (" +
+                                        std::string(build_id) +
+                                        "); install one build on every node");
+        }
+    }
+}
+
+std::string pinned_ranks_warning(const std::vector<protocol::HelloMsg>& hellos) {
+    constexpr int kListed = 4;
+    std::string pinned;
+    int count = 0;
+    const std::size_t first = hellos.size() > 1 ? 1 : 0;  // rank 0 renders only when alone
+    for (std::size_t r = first; r < hellos.size(); ++r) {
+        if (hellos[r].affinity_cpus >= hellos[r].threads) continue;
+        if (count++ < kListed) {
+            pinned += (pinned.empty() ? "" : ", ") + std::to_string(r) + " (" +
+                      std::to_string(hellos[r].affinity_cpus) + " CPU for " +
+                      std::to_string(hellos[r].threads) + " threads)";
+        }
+    }
+    if (count == 0) return {};
+    return "warning: " + std::to_string(count) +
+           " rank(s) may run on fewer CPUs than threads: " + pinned +
+           (count > kListed ? ", ..." : "") +
+           "; pass --bind-to none to mpirun (or --cpu-bind=none to srun)";
+}
+
+}  // namespace fastrt

@@ -1,0 +1,21 @@
+// The worker side of the fastrt-mpi protocol (mpi/protocol.h): take assignments, render
+// them with the local threads of a TileRenderer, send the pixels back, repeat. All MPI calls
+// happen on the calling thread, between tiles (MPI_THREAD_FUNNELED is enough).
+#pragma once
+
+#include <mpi.h>
+
+#include <functional>
+
+#include "mpi/protocol.h"
+#include "worker/tile_renderer.h"
+
+namespace fastrt {
+
+// Runs until the master's stop message, then sends this worker's stats and returns them.
+// When `interrupted()` turns true the loop finishes and sends the tile in hand, takes no more
+// work and returns early; the master decides how the job ends.
+protocol::WorkerStatsMsg run_worker_loop(MPI_Comm comm, TileRenderer& renderer,
+                                         const std::function<bool()>& interrupted);
+
+}  // namespace fastrt
