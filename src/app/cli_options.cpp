@@ -6,15 +6,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/scene/scene_limits.h"
+
 namespace fastrt {
-namespace {
 
-// Same limits as the scene loader, so an override cannot ask for more than a scene could.
-constexpr int kMaxImageSide = 65536;
-constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 28;
-
-}  // namespace
-
+// The size limits are the scene loaders' (scene_limits.h): an override cannot ask for more than
+// a scene could.
 void add_cli_options(CLI::App& app, CliOptions& o) {
     app.add_option("scene", o.scene_path,
                    "Scene file (.json, or Tachyon .dat); omitted: the bundled default scene");
@@ -28,16 +25,16 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
                    "Report RMSE, relative MSE and PSNR against this image (.exr: linear; "
                    ".png: 8-bit sRGB)");
     app.add_option("--width", o.width, "Override the scene's image width")
-        ->check(CLI::Range(1, kMaxImageSide));
+        ->check(CLI::Range(std::int64_t{1}, kMaxImageSide));
     app.add_option("--height", o.height, "Override the scene's image height")
-        ->check(CLI::Range(1, kMaxImageSide));
+        ->check(CLI::Range(std::int64_t{1}, kMaxImageSide));
     app.add_option("--threads", o.threads, "Render threads (1 = serial); default: all usable cores")
         ->check(CLI::Range(1, 4096));
     app.add_option("--tile-rows", o.tile_rows,
                    "Rows per tile (default: chosen from the image and the workers)")
-        ->check(CLI::Range(1, kMaxImageSide));
+        ->check(CLI::Range(std::int64_t{1}, kMaxImageSide));
     app.add_option("--tile-cols", o.tile_cols, "Columns per tile (default: full-width bands)")
-        ->check(CLI::Range(1, kMaxImageSide));
+        ->check(CLI::Range(std::int64_t{1}, kMaxImageSide));
     app.add_option("--sampling", o.sampling,
                    "naive (both adaptive parts off) or adaptive (both on)")
         ->check(CLI::IsMember({"naive", "adaptive"}));

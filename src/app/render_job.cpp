@@ -18,9 +18,9 @@ namespace fastrt {
 namespace {
 
 void require_extension(const std::string& path, const char* ext) {
-    std::string got = std::filesystem::path(path).extension().string();
-    for (char& c : got) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (got != ext) throw ImageIoError(path + ": unsupported output format (expected " + ext + ")");
+    if (lower_extension(path) != ext) {
+        throw FileError(path + ": unsupported output format (expected " + ext + ")");
+    }
 }
 
 }  // namespace
@@ -51,9 +51,7 @@ PreparedRender prepare_render(const CliOptions& opt) {
     check_output_writable(job.png_path);
     if (!opt.reference_path.empty()) {
         job.reference = read_image(opt.reference_path);
-        std::string ext = std::filesystem::path(opt.reference_path).extension().string();
-        for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        job.reference_srgb8 = ext == ".png";
+        job.reference_srgb8 = lower_extension(opt.reference_path) == ".png";
         if (job.reference.width != job.scene.width || job.reference.height != job.scene.height) {
             throw ImageIoError(
                 opt.reference_path + ": reference is " + std::to_string(job.reference.width) + "x" +
@@ -170,19 +168,7 @@ nlohmann::ordered_json tile_timings_json(const FrameJob& frame) {
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".tmp-" + std::to_string(getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out << text;
-        if (!out.flush()) {
-            std::remove(tmp.c_str());
-            throw ImageIoError(path + ": cannot write");
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw ImageIoError(path + ": cannot write");
-    }
+    write_file_atomically(path, text);
 }
 
 void print_interrupted(const char* program, const CliOptions& opt, const FrameJob& frame) {

@@ -1,4 +1,4 @@
-# Math types, hashing, counter-based random numbers, the build id.
+# Math types, hashing, counter-based random numbers, atomic file writes, the build id.
 # The build id: version, hash of all sources, compiler, flags (checkpoints and the MPI hello
 # carry it).
 # (A glob is right here: every source decides the id; which library a file joins is listed in
@@ -23,7 +23,6 @@ add_custom_command(
   COMMENT "Computing the build id"
   VERBATIM)
 
-
-add_library(fastrt_base STATIC ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
+add_library(fastrt_base STATIC file_io.cpp ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
 target_include_directories(fastrt_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fastrt_base PUBLIC glm::glm PRIVATE fastrt_warnings fastrt_opt)

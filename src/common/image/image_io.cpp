@@ -45,16 +45,6 @@ std::string errno_text(int err) {
     return std::strerror(err);
 }
 
-std::string lower_extension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
-
-std::string pid_suffix() {
-    return std::to_string(static_cast<long>(::getpid()));
-}
-
 void check_image_shape(const Image& image, const std::string& path) {
     if (image.width <= 0 || image.height <= 0) {
         fail(path, "cannot write an empty image (" + std::to_string(image.width) + "x" +
@@ -64,45 +54,6 @@ void check_image_shape(const Image& image, const std::string& path) {
     if (image.pixels.size() != expected) {
         fail(path, "image has " + std::to_string(image.pixels.size()) + " pixels, expected " +
                        std::to_string(image.width) + "x" + std::to_string(image.height));
-    }
-}
-
-// The rename would replace a device, FIFO or socket at path (say /dev/null) by a regular file;
-// refuse instead. Directories are left to fail in rename (EISDIR) or in the caller's own check.
-void check_not_special(const std::string& path) {
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);  // follows symlinks
-    if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) {
-        fail(path, "cannot write (exists and is not a regular file)");
-    }
-}
-
-// Flushes `file` to disk and closes it; returns 0 or the first errno. (EINVAL and EROFS from
-// fsync mean a file system that cannot sync: the data is as durable as it can be.)
-int flush_and_close(std::FILE* file) {
-    int err = 0;
-    if (std::fflush(file) != 0) err = errno;
-    if (!err && ::fsync(::fileno(file)) != 0 && errno != EINVAL && errno != EROFS) err = errno;
-    if (std::fclose(file) != 0 && !err) err = errno;
-    return err;
-}
-
-// Writes bytes to "<path>.tmp-<pid>", flushes them to disk and renames the file onto path.
-// On any failure the temporary file is removed and ImageIoError names path.
-void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
-    check_not_special(path);
-    const std::string tmp = path + ".tmp-" + pid_suffix();
-    std::FILE* file = std::fopen(tmp.c_str(), "wb");
-    if (!file) fail(path, "cannot write (" + errno_text(errno) + ")");
-    errno = 0;
-    int err = 0;
-    if (size > 0 && std::fwrite(data, 1, size, file) != size) err = errno ? errno : EIO;
-    const int close_err = flush_and_close(file);
-    if (!err) err = close_err;
-    if (!err && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
-    if (err) {
-        std::remove(tmp.c_str());
-        fail(path, "cannot write (" + errno_text(err) + ")");
     }
 }
 
@@ -249,11 +200,7 @@ struct PngStreamWriter::Png {
 
 PngStreamWriter::PngStreamWriter(const std::string& path, int width, int height,
                                  DisplayEncoding encoding, PngOptions options)
-    : path_(path),
-      tmp_(path + ".tmp-" + pid_suffix()),
-      width_(width),
-      height_(height),
-      encoding_(encoding) {
+    : path_(path), tmp_(temporary_path(path)), width_(width), height_(height), encoding_(encoding) {
     if (width <= 0 || height <= 0) {
         fail(path, "cannot write an empty image (" + std::to_string(width) + "x" +
                        std::to_string(height) + ")");
@@ -322,20 +269,16 @@ void PngStreamWriter::finish_as(const std::string& target) {
     delete std::exchange(png_, nullptr);
 
     // As write_file_atomically: flush, make durable, close, rename; on failure remove.
-    int err = flush_and_close(file);
+    const int err = flush_and_close(file);
     if (!err && target != path_) {
         try {
             check_not_special(target);
-        } catch (const ImageIoError&) {
+        } catch (const FileError&) {
             std::remove(tmp_.c_str());
             throw;
         }
     }
-    if (!err && std::rename(tmp_.c_str(), target.c_str()) != 0) err = errno;
-    if (err) {
-        std::remove(tmp_.c_str());
-        fail(target, "cannot write (" + errno_text(err) + ")");
-    }
+    commit_temporary(tmp_, target, err);
 }
 
 void PngStreamWriter::abandon() noexcept {
@@ -422,7 +365,7 @@ void check_output_writable(const std::string& path) {
     if (!fs::exists(status)) fail(path, "folder '" + folder.string() + "' does not exist");
     if (!fs::is_directory(status)) fail(path, "'" + folder.string() + "' is not a folder");
 
-    const std::string probe = path + ".probe-" + pid_suffix();
+    const std::string probe = path + ".probe-" + std::to_string(static_cast<long>(::getpid()));
     std::FILE* file = std::fopen(probe.c_str(), "wx");  // exclusive: never clobbers a file
     if (!file && errno == EEXIST) {
         // A stale probe from a crashed run with the same pid: it is ours to replace.

@@ -19,14 +19,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/base/file_io.h"
 #include "common/image/image.h"
 
 namespace fastrt {
 
-class ImageIoError : public std::runtime_error {
-  public:
-    using std::runtime_error::runtime_error;
-};
+// Image files fail as every file does (common/base/file_io.h).
+using ImageIoError = FileError;
 
 // Exact sRGB transfer functions (IEC 61966-2-1). linear_to_srgb clamps its input to [0, 1]
 // first and maps NaN to 0; srgb_to_linear applies the curve as is (meant for [0, 1]).

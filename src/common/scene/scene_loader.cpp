@@ -18,17 +18,17 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/base/file_io.h"
 #include "common/scene/default_scene.h"
 #include "common/scene/json_reader.h"
 #include "common/scene/obj_mesh.h"
+#include "common/scene/scene_limits.h"
 #include "common/scene/tachyon/tachyon_loader.h"
 
 namespace fastrt {
 
 namespace {
 
-constexpr std::int64_t kMaxImageSide = 65536;
-constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 28;
 constexpr int kMaxSamples = 1024;
 constexpr int kMaxTraceDepth = 64;
 
@@ -651,13 +651,6 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir) {
         for (const JsonCursor& object : c->elements()) read_object(object, ctx, scene);
     }
     return scene;
-}
-
-std::string lower_extension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-    return ext;
 }
 
 }  // namespace

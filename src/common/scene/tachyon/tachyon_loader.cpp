@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/scene/scene_limits.h"
 #include "common/scene/tachyon/tachyon_tokenizer.h"
 
 namespace fastrt {
@@ -27,8 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr long long kMaxImageSide = 65536;
-constexpr long long kMaxImagePixels = 1LL << 28;
 constexpr int kMaxSamples = 1024;
 constexpr int kMaxTraceDepth = 64;
 constexpr int kMaxIncludeDepth = 64;
