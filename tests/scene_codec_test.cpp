@@ -3,6 +3,7 @@
 // and hash_bytes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -37,6 +38,35 @@ float from_bits(std::uint32_t b) {
         EXPECT_FLOAT_BITS((a).y, (b).y); \
         EXPECT_FLOAT_BITS((a).z, (b).z); \
     } while (0)
+
+void expect_same_bits(float a, float b) {
+    EXPECT_FLOAT_BITS(a, b);
+}
+template <typename T>
+void expect_same_bits(T a, T b) {
+    EXPECT_EQ(a, b);
+}
+
+// The nearest other value a setting accepts: each must change the fingerprint.
+bool nudged(const SettingField<bool>&, bool v) {
+    return !v;
+}
+int nudged(const SettingField<int>& f, int v) {
+    for (int next = v + 1; next <= f.max; ++next) {
+        if (f.accepts(next)) return next;
+    }
+    for (int next = v - 1; next >= f.min; --next) {
+        if (f.accepts(next)) return next;
+    }
+    ADD_FAILURE() << f.key << " accepts only " << v;
+    return v;
+}
+float nudged(const SettingField<float>& f, float v) {
+    return std::nextafter(v, static_cast<float>(std::min(f.max, 1e30)));
+}
+std::uint64_t nudged(const SettingField<std::uint64_t>&, std::uint64_t v) {
+    return v ^ 1;
+}
 
 // Every field set to a value unlike its default, every light type, a mesh with normals and one
 // without, and floats whose bits a printed decimal would lose.
@@ -173,19 +203,10 @@ void expect_same_scene(const Scene& a, const Scene& b) {
     EXPECT_VEC3_BITS(a.ambient_occlusion.color, b.ambient_occlusion.color);
     EXPECT_FLOAT_BITS(a.ambient_occlusion.rescale_direct, b.ambient_occlusion.rescale_direct);
     EXPECT_FLOAT_BITS(a.ambient_occlusion.max_distance, b.ambient_occlusion.max_distance);
-    EXPECT_EQ(a.settings.hard_shadows, b.settings.hard_shadows);
-
-    EXPECT_EQ(a.settings.adaptive_aa, b.settings.adaptive_aa);
-    EXPECT_EQ(a.settings.adaptive_shadows, b.settings.adaptive_shadows);
-    EXPECT_EQ(a.settings.aa_samples, b.settings.aa_samples);
-    EXPECT_FLOAT_BITS(a.settings.aa_threshold, b.settings.aa_threshold);
-    EXPECT_EQ(a.settings.shadow_samples, b.settings.shadow_samples);
-    EXPECT_EQ(a.settings.shadow_probes, b.settings.shadow_probes);
-    EXPECT_EQ(a.settings.corner_sample_factor, b.settings.corner_sample_factor);
-    EXPECT_FLOAT_BITS(a.settings.aa_noise_sigmas, b.settings.aa_noise_sigmas);
-    EXPECT_FLOAT_BITS(a.settings.aa_corner_weight, b.settings.aa_corner_weight);
-    EXPECT_EQ(a.settings.max_depth, b.settings.max_depth);
-    EXPECT_EQ(a.settings.seed, b.settings.seed);
+    for_each_setting([&](const auto& f) {
+        SCOPED_TRACE(f.key);
+        expect_same_bits(a.settings.*f.member, b.settings.*f.member);
+    });
 
     ASSERT_EQ(a.materials.size(), b.materials.size());
     for (std::size_t i = 0; i < a.materials.size(); ++i) {
@@ -399,14 +420,23 @@ TEST(SceneCodec, BadMagicVersionAndTrailingBytes) {
 TEST(SceneCodec, OutOfRangeSettingsThrow) {
     Scene s = make_rich_scene();
     s.settings.corner_sample_factor = 0;
-    EXPECT_NE(decode_error(encode_scene(s)).find("corner sample factor 0 is outside [1, 16]"),
+    EXPECT_NE(decode_error(encode_scene(s)).find("setting corner_sample_factor 0 is not [1, 16]"),
               std::string::npos);
     s = make_rich_scene();
     s.settings.aa_noise_sigmas = -1.0f;
-    EXPECT_NE(decode_error(encode_scene(s)).find("noise allowance"), std::string::npos);
+    EXPECT_NE(decode_error(encode_scene(s)).find("setting aa_noise_sigmas"), std::string::npos);
     s = make_rich_scene();
     s.settings.aa_corner_weight = std::nanf("");
-    EXPECT_NE(decode_error(encode_scene(s)).find("corner weight"), std::string::npos);
+    EXPECT_NE(decode_error(encode_scene(s)).find("setting aa_corner_weight nan is not [0, 64]"),
+              std::string::npos);
+    s = make_rich_scene();
+    s.settings.shadow_probes = 7;
+    EXPECT_NE(decode_error(encode_scene(s)).find("setting shadow_probes 7 is not 4, 5 or 9"),
+              std::string::npos);
+    s = make_rich_scene();
+    s.settings.max_depth = 65;
+    EXPECT_NE(decode_error(encode_scene(s)).find("setting max_depth 65 is not [0, 64]"),
+              std::string::npos);
 }
 
 TEST(SceneCodec, OutOfRangeIndicesThrow) {
@@ -469,39 +499,11 @@ TEST(SceneCodec, FingerprintChangesWithEverythingThatDecidesTheBits) {
     add(base, bs, "c", "build id");
     add(base, bs, "", "empty build id");
 
-    RenderSettings r = bs;
-    r.adaptive_aa = !r.adaptive_aa;
-    add(base, r, "b", "adaptive_aa");
-    r = bs;
-    r.adaptive_shadows = !r.adaptive_shadows;
-    add(base, r, "b", "adaptive_shadows");
-    r = bs;
-    r.aa_samples += 1;
-    add(base, r, "b", "aa_samples");
-    r = bs;
-    r.aa_threshold = std::nextafter(r.aa_threshold, 1.0f);
-    add(base, r, "b", "aa_threshold");
-    r = bs;
-    r.shadow_samples += 1;
-    add(base, r, "b", "shadow_samples");
-    r = bs;
-    r.shadow_probes = r.shadow_probes == 4 ? 5 : 4;
-    add(base, r, "b", "shadow_probes");
-    r = bs;
-    r.corner_sample_factor += 1;
-    add(base, r, "b", "corner_sample_factor");
-    r = bs;
-    r.aa_noise_sigmas = std::nextafter(r.aa_noise_sigmas, 16.0f);
-    add(base, r, "b", "aa_noise_sigmas");
-    r = bs;
-    r.aa_corner_weight = std::nextafter(r.aa_corner_weight, 64.0f);
-    add(base, r, "b", "aa_corner_weight");
-    r = bs;
-    r.max_depth += 1;
-    add(base, r, "b", "max_depth");
-    r = bs;
-    r.seed ^= 1;
-    add(base, r, "b", "seed");
+    for_each_setting([&](const auto& f) {
+        RenderSettings r = bs;
+        r.*f.member = nudged(f, r.*f.member);
+        add(base, r, "b", f.key);
+    });
 
     Scene s = base;
     s.width += 1;

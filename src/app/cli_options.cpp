@@ -2,13 +2,57 @@
 
 #include <sched.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 
 #include "common/scene/scene_limits.h"
 
 namespace fastrt {
+
+namespace {
+
+template <typename T>
+void remember(CliOptions& o, T RenderSettings::*member, const char* key, T value) {
+    o.setting_values.*member = value;
+    o.settings_given.emplace_back(key);
+}
+
+// A bool setting is "on" or "off" on the command line.
+void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<bool>& f) {
+    app.add_option_function<std::string>(
+           f.flag, [&o, f](const std::string& v) { remember(o, f.member, f.key, v == "on"); },
+           f.help)
+        ->check(CLI::IsMember({"on", "off"}));
+}
+
+template <typename T>
+void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<T>& f) {
+    CLI::Option* option = app.add_option_function<T>(
+        f.flag, [&o, f](const T& v) { remember(o, f.member, f.key, v); }, f.help);
+    if (f.choice_count > 0) {
+        option->check(CLI::Validator(
+            [f](std::string& text) -> std::string {
+                char* end = nullptr;
+                const double v = std::strtod(text.c_str(), &end);
+                if (end == text.c_str() || *end != '\0' || !f.accepts(v)) {
+                    return "must be " + f.range_text() + ", got " + text;
+                }
+                return "";
+            },
+            f.range_text()));
+    } else if (f.min > 0 || f.max < std::numeric_limits<double>::infinity()) {
+        option->check(CLI::Range(static_cast<T>(f.min), static_cast<T>(f.max)));
+    } else if (!std::is_unsigned_v<T>) {
+        option->check(CLI::NonNegativeNumber);
+    }
+}
+
+}  // namespace
 
 // The size limits are the scene loaders' (scene_limits.h): an override cannot ask for more than
 // a scene could.
@@ -38,38 +82,11 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
     app.add_option("--sampling", o.sampling,
                    "naive (both adaptive parts off) or adaptive (both on)")
         ->check(CLI::IsMember({"naive", "adaptive"}));
-    app.add_option("--adaptive-aa", o.adaptive_aa, "Corner-grid anti-aliasing with refinement")
-        ->check(CLI::IsMember({"on", "off"}));
-    app.add_option("--adaptive-shadows", o.adaptive_shadows,
-                   "4 corner shadow rays per area light before sampling it")
-        ->check(CLI::IsMember({"on", "off"}));
     app.add_flag("--hard-shadows", o.hard_shadows,
                  "Area lights act as points at their centres: one shadow ray, no penumbra");
-    app.add_option("--spp", o.spp, "Jittered samples per refined (or naive) pixel")
-        ->check(CLI::Range(1, 1024));
-    app.add_option("--shadow-samples", o.shadow_samples, "Random points per sampled area light")
-        ->check(CLI::Range(1, 1024));
-    app.add_option("--shadow-probes", o.shadow_probes,
-                   "Visibility probes of the adaptive shadow test: 4 (corners), 5 (+ centre), 9 "
-                   "(3x3)")
-        ->check(CLI::IsMember({4, 5, 9}));
-    app.add_option("--corner-sample-factor", o.corner_sample_factor,
-                   "Pixel corners take this many times the area-light and AO samples")
-        ->check(CLI::Range(1, kMaxCornerSampleFactor));
-    app.add_option("--aa-noise-sigmas", o.aa_noise_sigmas,
-                   "Corner differences within this many standard deviations of the corners' "
-                   "sampling noise do not refine (0: plain contrast test)")
-        ->check(CLI::Range(0.0f, kMaxNoiseSigmas));
-    app.add_option("--aa-corner-weight", o.aa_corner_weight,
-                   "A refined pixel also averages its 4 corner rays, together worth this many "
-                   "jittered samples (0: the jittered samples alone)")
-        ->check(CLI::Range(0.0f, kMaxCornerWeight));
-    app.add_option("--aa-threshold", o.aa_threshold,
-                   "Corner contrast (sRGB-encoded, per channel) above which a pixel is refined")
-        ->check(CLI::Range(0.0f, 1.0f));
-    app.add_option("--max-depth", o.max_depth, "Reflection/refraction bounces")
-        ->check(CLI::Range(0, 64));
-    app.add_option("--seed", o.seed, "Seed of the counter-based random numbers");
+    for_each_setting([&](const auto& f) {
+        if (f.flag != nullptr) add_setting_option(app, o, f);
+    });
     app.add_option("--checkpoint", o.checkpoint_path,
                    "Append every finished tile to this file, so an interrupted render can resume");
     app.add_flag(
@@ -85,18 +102,13 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
 RenderSettings effective_settings(const RenderSettings& scene_settings, const CliOptions& o) {
     RenderSettings s = scene_settings;
     if (!o.sampling.empty()) s.adaptive_aa = s.adaptive_shadows = (o.sampling == "adaptive");
-    if (!o.adaptive_aa.empty()) s.adaptive_aa = (o.adaptive_aa == "on");
-    if (!o.adaptive_shadows.empty()) s.adaptive_shadows = (o.adaptive_shadows == "on");
     if (o.hard_shadows) s.hard_shadows = true;
-    if (o.spp) s.aa_samples = *o.spp;
-    if (o.shadow_samples) s.shadow_samples = *o.shadow_samples;
-    if (o.shadow_probes) s.shadow_probes = *o.shadow_probes;
-    if (o.aa_threshold) s.aa_threshold = *o.aa_threshold;
-    if (o.corner_sample_factor) s.corner_sample_factor = *o.corner_sample_factor;
-    if (o.aa_noise_sigmas) s.aa_noise_sigmas = *o.aa_noise_sigmas;
-    if (o.aa_corner_weight) s.aa_corner_weight = *o.aa_corner_weight;
-    if (o.max_depth) s.max_depth = *o.max_depth;
-    if (o.seed) s.seed = *o.seed;
+    for_each_setting([&](const auto& f) {
+        const auto& given = o.settings_given;
+        if (std::find(given.begin(), given.end(), f.key) != given.end()) {
+            s.*f.member = o.setting_values.*f.member;
+        }
+    });
     return s;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -35,19 +36,11 @@ struct CliOptions {
     bool hard_shadows = false;         // --hard-shadows: area lights act as points
     double preview_every_seconds = 0;  // rewrite <output>.preview.png this often (0: never)
 
-    // Sampling overrides; unset means "as the scene says".
-    std::string sampling;          // "naive" | "adaptive"
-    std::string adaptive_aa;       // "on" | "off"
-    std::string adaptive_shadows;  // "on" | "off"
-    std::optional<int> spp;
-    std::optional<int> shadow_samples;
-    std::optional<int> shadow_probes;
-    std::optional<int> corner_sample_factor;
-    std::optional<float> aa_noise_sigmas;
-    std::optional<float> aa_corner_weight;
-    std::optional<float> aa_threshold;
-    std::optional<int> max_depth;
-    std::optional<std::uint64_t> seed;
+    // Sampling overrides; unset means "as the scene says". --sampling first, then each
+    // setting given by its flag (render_settings.h), in the order of the field list.
+    std::string sampling;  // "naive" | "adaptive"
+    RenderSettings setting_values;
+    std::vector<std::string> settings_given;  // the keys of the settings given on the line
 };
 
 void add_cli_options(CLI::App& app, CliOptions& options);

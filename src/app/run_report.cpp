@@ -13,18 +13,9 @@ nlohmann::ordered_json to_json(const RunReport& r) {
     j["load_seconds"] = r.load_seconds;
     j["render_seconds"] = r.render_seconds;
     j["wall_seconds"] = r.wall_seconds;
-    j["settings"] = {{"adaptive_aa", r.settings.adaptive_aa},
-                     {"adaptive_shadows", r.settings.adaptive_shadows},
-                     {"hard_shadows", r.settings.hard_shadows},
-                     {"aa_samples", r.settings.aa_samples},
-                     {"aa_threshold", r.settings.aa_threshold},
-                     {"shadow_samples", r.settings.shadow_samples},
-                     {"shadow_probes", r.settings.shadow_probes},
-                     {"corner_sample_factor", r.settings.corner_sample_factor},
-                     {"aa_noise_sigmas", r.settings.aa_noise_sigmas},
-                     {"aa_corner_weight", r.settings.aa_corner_weight},
-                     {"max_depth", r.settings.max_depth},
-                     {"seed", r.settings.seed}};
+    nlohmann::ordered_json settings;
+    for_each_setting([&](const auto& f) { settings[f.key] = r.settings.*f.member; });
+    j["settings"] = settings;
     j["rays"] = {{"camera", r.rays.camera},         {"corner", r.rays.corner},
                  {"refinement", r.rays.refinement}, {"shadow", r.rays.shadow},
                  {"secondary", r.rays.secondary},   {"ambient_occlusion", r.rays.ambient_occlusion},

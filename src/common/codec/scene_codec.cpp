@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <limits>
+#include <sstream>
 
 #include "common/base/hash.h"
 
@@ -37,50 +38,49 @@ constexpr std::size_t kSphereBytes = kVec3Bytes + 4 + 4;
 constexpr std::size_t kPlaneBytes = 2 * kVec3Bytes + 4;
 constexpr std::size_t kMeshMinBytes = 4 * 4 + 4;
 
+// Settings travel as their field list says (render_settings.h): bools u8, ints i32, floats f32,
+// the seed u64, each read back checked against the field's range.
+void write_setting(ByteWriter& w, bool v) {
+    w.boolean(v);
+}
+void write_setting(ByteWriter& w, int v) {
+    w.i32(v);
+}
+void write_setting(ByteWriter& w, float v) {
+    w.f32(v);
+}
+void write_setting(ByteWriter& w, std::uint64_t v) {
+    w.u64(v);
+}
+
+void read_setting(ByteReader& r, bool& v) {
+    v = r.boolean();
+}
+void read_setting(ByteReader& r, int& v) {
+    v = r.i32();
+}
+void read_setting(ByteReader& r, float& v) {
+    v = r.f32();
+}
+void read_setting(ByteReader& r, std::uint64_t& v) {
+    v = r.u64();
+}
+
 void write_settings(ByteWriter& w, const RenderSettings& s) {
-    w.boolean(s.adaptive_aa);
-    w.boolean(s.adaptive_shadows);
-    w.boolean(s.hard_shadows);
-    w.i32(s.aa_samples);
-    w.f32(s.aa_threshold);
-    w.i32(s.shadow_samples);
-    w.i32(s.shadow_probes);
-    w.i32(s.corner_sample_factor);
-    w.f32(s.aa_noise_sigmas);
-    w.f32(s.aa_corner_weight);
-    w.i32(s.max_depth);
-    w.u64(s.seed);
+    for_each_setting([&](const auto& f) { write_setting(w, s.*f.member); });
 }
 
 RenderSettings read_settings(ByteReader& r) {
     RenderSettings s;
-    s.adaptive_aa = r.boolean();
-    s.adaptive_shadows = r.boolean();
-    s.hard_shadows = r.boolean();
-    s.aa_samples = r.i32();
-    s.aa_threshold = r.f32();
-    s.shadow_samples = r.i32();
-    s.shadow_probes = r.i32();
-    if (s.shadow_probes != 4 && s.shadow_probes != 5 && s.shadow_probes != 9) {
-        r.fail("shadow probe count " + std::to_string(s.shadow_probes) + " is not 4, 5 or 9");
-    }
-    s.corner_sample_factor = r.i32();
-    if (s.corner_sample_factor < 1 || s.corner_sample_factor > kMaxCornerSampleFactor) {
-        r.fail("corner sample factor " + std::to_string(s.corner_sample_factor) +
-               " is outside [1, " + std::to_string(kMaxCornerSampleFactor) + "]");
-    }
-    s.aa_noise_sigmas = r.f32();
-    if (!(s.aa_noise_sigmas >= 0.0f && s.aa_noise_sigmas <= kMaxNoiseSigmas)) {
-        r.fail("noise allowance " + std::to_string(s.aa_noise_sigmas) + " is outside [0, " +
-               std::to_string(kMaxNoiseSigmas) + "]");
-    }
-    s.aa_corner_weight = r.f32();
-    if (!(s.aa_corner_weight >= 0.0f && s.aa_corner_weight <= kMaxCornerWeight)) {
-        r.fail("corner weight " + std::to_string(s.aa_corner_weight) + " is outside [0, " +
-               std::to_string(kMaxCornerWeight) + "]");
-    }
-    s.max_depth = r.i32();
-    s.seed = r.u64();
+    for_each_setting([&](const auto& f) {
+        auto& v = s.*f.member;
+        read_setting(r, v);
+        if (!f.accepts(static_cast<double>(v))) {
+            std::ostringstream text;
+            text << "setting " << f.key << " " << +v << " is not " << f.range_text();
+            r.fail(text.str());
+        }
+    });
     return s;
 }
 

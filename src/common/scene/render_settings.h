@@ -1,15 +1,18 @@
 // How to sample and how deep to trace. Defaults here are the documented defaults; the scene's
 // "sampling" block and then the command line override them.
+//
+// Every setting is one row of for_each_setting below: its JSON key, its command-line flag, its
+// range and its help. The JSON loader, the command line, the scene codec (which writes the
+// rows in this order), the run report and the tests' comparator all walk that list, so a new
+// setting is a field here, a row there, and the code that uses it.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <limits>
+#include <string>
 
 namespace fastrt {
-
-// Bounds the loaders, the command line and the codec enforce.
-constexpr int kMaxCornerSampleFactor = 16;
-constexpr float kMaxNoiseSigmas = 16.0f;
-constexpr float kMaxCornerWeight = 64.0f;
 
 struct RenderSettings {
     bool adaptive_aa = true;       // corner grid + refinement; off = aa_samples per pixel
@@ -31,5 +34,146 @@ struct RenderSettings {
     int max_depth = 5;       // reflection/refraction bounces after the camera ray
     std::uint64_t seed = 1;  // keys the counter-based random numbers
 };
+
+// Bounds shared with the Tachyon reader, which maps its own keywords onto these fields.
+inline constexpr int kSampleCountLimit = 1024;  // aa_samples, shadow_samples
+inline constexpr int kBounceLimit = 64;         // max_depth
+
+// One setting: where it lives and what values it accepts. Bools take 0..1; seed any uint64.
+template <typename T>
+struct SettingField {
+    T RenderSettings::*member;
+    const char* key;   // in the scene's "sampling" block, the codec's errors and the report
+    const char* flag;  // command-line option; nullptr where the CLI spells it otherwise
+    double min;
+    double max;  // infinity: unbounded above
+    // Where only some values in [min, max] are allowed (shadow_probes: 4, 5, 9); 0 = all.
+    int choice_count = 0;
+    std::array<int, 3> choices{};
+    const char* help = "";
+
+    bool accepts(double v) const {
+        if (!(v >= min && v <= max)) return false;
+        if (choice_count == 0) return true;
+        for (int i = 0; i < choice_count; ++i) {
+            if (v == choices[static_cast<std::size_t>(i)]) return true;
+        }
+        return false;
+    }
+
+    // "[1, 16]", ">= 0" or "4, 5 or 9", for messages.
+    std::string range_text() const {
+        if (choice_count > 0) {
+            std::string text;
+            for (int i = 0; i < choice_count; ++i) {
+                if (i > 0) text += i + 1 == choice_count ? " or " : ", ";
+                text += std::to_string(choices[static_cast<std::size_t>(i)]);
+            }
+            return text;
+        }
+        if (max == std::numeric_limits<double>::infinity()) return ">= " + number_text(min);
+        return "[" + number_text(min) + ", " + number_text(max) + "]";
+    }
+
+  private:
+    static std::string number_text(double v) {
+        std::string text = std::to_string(v);  // bounds are whole numbers: drop ".000000"
+        return text.substr(0, text.find('.'));
+    }
+};
+
+// Calls visit(field) for every setting, in the codec's order (the struct's).
+template <typename Visit>
+void for_each_setting(Visit&& visit) {
+    using S = RenderSettings;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    visit(SettingField<bool>{&S::adaptive_aa,
+                             "adaptive_aa",
+                             "--adaptive-aa",
+                             0,
+                             1,
+                             0,
+                             {},
+                             "Corner-grid anti-aliasing with refinement"});
+    visit(SettingField<bool>{&S::adaptive_shadows,
+                             "adaptive_shadows",
+                             "--adaptive-shadows",
+                             0,
+                             1,
+                             0,
+                             {},
+                             "4 corner shadow rays per area light before sampling it"});
+    visit(SettingField<bool>{&S::hard_shadows, "hard_shadows", nullptr, 0, 1});
+    visit(SettingField<int>{&S::aa_samples,
+                            "aa_samples",
+                            "--spp",
+                            1,
+                            kSampleCountLimit,
+                            0,
+                            {},
+                            "Jittered samples per refined (or naive) pixel"});
+    visit(SettingField<float>{&S::aa_threshold,
+                              "aa_threshold",
+                              "--aa-threshold",
+                              0,
+                              kInf,
+                              0,
+                              {},
+                              "Corner contrast (sRGB-encoded, per channel) above which a pixel "
+                              "is refined"});
+    visit(SettingField<int>{&S::shadow_samples,
+                            "shadow_samples",
+                            "--shadow-samples",
+                            1,
+                            kSampleCountLimit,
+                            0,
+                            {},
+                            "Random points per sampled area light"});
+    visit(SettingField<int>{&S::shadow_probes,
+                            "shadow_probes",
+                            "--shadow-probes",
+                            4,
+                            9,
+                            3,
+                            {4, 5, 9},
+                            "Visibility probes of the adaptive shadow test: 4 (corners), 5 (+ "
+                            "centre), 9 (3x3)"});
+    visit(SettingField<int>{&S::corner_sample_factor,
+                            "corner_sample_factor",
+                            "--corner-sample-factor",
+                            1,
+                            16,
+                            0,
+                            {},
+                            "Pixel corners take this many times the area-light and AO samples"});
+    visit(SettingField<float>{&S::aa_noise_sigmas,
+                              "aa_noise_sigmas",
+                              "--aa-noise-sigmas",
+                              0,
+                              16,
+                              0,
+                              {},
+                              "Corner differences within this many standard deviations of the "
+                              "corners' sampling noise do not refine (0: plain contrast test)"});
+    visit(SettingField<float>{&S::aa_corner_weight,
+                              "aa_corner_weight",
+                              "--aa-corner-weight",
+                              0,
+                              64,
+                              0,
+                              {},
+                              "A refined pixel also averages its 4 corner rays, together worth "
+                              "this many jittered samples (0: the jittered samples alone)"});
+    visit(SettingField<int>{&S::max_depth,
+                            "max_depth",
+                            "--max-depth",
+                            0,
+                            kBounceLimit,
+                            0,
+                            {},
+                            "Reflection/refraction bounces"});
+    visit(SettingField<std::uint64_t>{
+        &S::seed, "seed", "--seed", 0, kInf, 0, {}, "Seed of the counter-based random numbers"});
+}
 
 }  // namespace fastrt

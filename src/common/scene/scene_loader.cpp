@@ -29,9 +29,6 @@ namespace fastrt {
 
 namespace {
 
-constexpr int kMaxSamples = 1024;
-constexpr int kMaxTraceDepth = 64;
-
 // ---- small value readers shared by the blocks ----
 
 // A colour: [r, g, b], each finite and >= 0.
@@ -153,38 +150,35 @@ Camera read_camera(const JsonCursor& c) {
     return camera;
 }
 
+void read_setting(const JsonCursor& c, const SettingField<bool>& f, RenderSettings& s) {
+    s.*f.member = c.boolean();
+}
+void read_setting(const JsonCursor& c, const SettingField<int>& f, RenderSettings& s) {
+    s.*f.member = read_int(c, static_cast<int>(f.min), static_cast<int>(f.max));
+    if (!f.accepts(s.*f.member)) {
+        c.fail("must be " + f.range_text() + ", got " + std::to_string(s.*f.member));
+    }
+}
+void read_setting(const JsonCursor& c, const SettingField<float>& f, RenderSettings& s) {
+    s.*f.member =
+        read_float(c, std::isinf(f.max) ? Bounds::at_least(f.min) : Bounds::closed(f.min, f.max));
+}
+void read_setting(const JsonCursor& c, const SettingField<std::uint64_t>& f, RenderSettings& s) {
+    s.*f.member = c.unsigned_integer();
+}
+
 RenderSettings read_sampling(const JsonCursor& c) {
-    c.check_keys({"mode", "adaptive_aa", "adaptive_shadows", "hard_shadows", "aa_samples",
-                  "aa_threshold", "shadow_samples", "shadow_probes", "corner_sample_factor",
-                  "aa_noise_sigmas", "aa_corner_weight", "max_depth", "seed"});
+    std::vector<std::string> keys{"mode"};
+    for_each_setting([&](const auto& f) { keys.push_back(f.key); });
+    c.check_keys(keys);
     RenderSettings s;
     if (auto m = c.find("mode")) {
         s.adaptive_aa = s.adaptive_shadows =
             read_enum(*m, "sampling mode", {"adaptive", "naive"}) == 0;
     }
-    if (auto a = c.find("adaptive_aa")) s.adaptive_aa = a->boolean();
-    if (auto a = c.find("adaptive_shadows")) s.adaptive_shadows = a->boolean();
-    if (auto h = c.find("hard_shadows")) s.hard_shadows = h->boolean();
-    if (auto n = c.find("aa_samples")) s.aa_samples = read_int(*n, 1, kMaxSamples);
-    if (auto t = c.find("aa_threshold")) s.aa_threshold = read_float(*t, Bounds::at_least(0));
-    if (auto n = c.find("shadow_samples")) s.shadow_samples = read_int(*n, 1, kMaxSamples);
-    if (auto n = c.find("shadow_probes")) {
-        s.shadow_probes = read_int(*n, 4, 9);
-        if (s.shadow_probes != 4 && s.shadow_probes != 5 && s.shadow_probes != 9) {
-            n->fail("must be 4, 5 or 9, got " + std::to_string(s.shadow_probes));
-        }
-    }
-    if (auto f = c.find("corner_sample_factor")) {
-        s.corner_sample_factor = read_int(*f, 1, kMaxCornerSampleFactor);
-    }
-    if (auto k = c.find("aa_noise_sigmas")) {
-        s.aa_noise_sigmas = read_float(*k, Bounds::closed(0, kMaxNoiseSigmas));
-    }
-    if (auto w = c.find("aa_corner_weight")) {
-        s.aa_corner_weight = read_float(*w, Bounds::closed(0, kMaxCornerWeight));
-    }
-    if (auto d = c.find("max_depth")) s.max_depth = read_int(*d, 0, kMaxTraceDepth);
-    if (auto seed = c.find("seed")) s.seed = seed->unsigned_integer();
+    for_each_setting([&](const auto& f) {
+        if (auto v = c.find(f.key)) read_setting(*v, f, s);
+    });
     return s;
 }
 
@@ -352,7 +346,7 @@ AmbientOcclusion read_ambient_occlusion(const JsonCursor& c) {
     c.expect_object();
     c.check_keys({"samples", "color", "rescale_direct", "max_distance"});
     AmbientOcclusion ao;
-    ao.samples = read_int(c.require("samples"), 0, kMaxSamples);
+    ao.samples = read_int(c.require("samples"), 0, kSampleCountLimit);
     if (auto col = c.find("color")) ao.color = read_color_or_grey(*col);
     if (auto r = c.find("rescale_direct")) ao.rescale_direct = read_float(*r, Bounds::at_least(0));
     if (auto m = c.find("max_distance")) {
