@@ -5,7 +5,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/scenes/default.json)
 
 set(FASTRT_SCENE_SOURCES
+    json_objects.cpp
     json_reader.cpp
+    json_scene.cpp
     obj_mesh.cpp
     scene_loader.cpp
     tachyon/tachyon_loader.cpp

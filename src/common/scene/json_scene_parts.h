@@ -1,0 +1,42 @@
+// The JSON scene reader's parts, shared by json_scene.cpp (the scene's blocks) and
+// json_objects.cpp (objects, meshes, transforms). Internal to common/scene: the public entry
+// point is parse_scene_json (scene_loader.h).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/scene/json_reader.h"
+#include "common/scene/scene.h"
+
+namespace fastrt::json_scene {
+
+// A colour: [r, g, b], each finite and >= 0.
+Vec3 read_color(const JsonCursor& c);
+// A colour, or one number s meaning [s, s, s].
+Vec3 read_color_or_grey(const JsonCursor& c);
+float read_float(const JsonCursor& c, const Bounds& bounds = Bounds::any());
+int read_int(const JsonCursor& c, int lo, int hi);
+// A vector that must not be zero, as written.
+Vec3 read_nonzero_vec3(const JsonCursor& c);
+// A non-zero vector, normalised (in double precision, so tiny vectors survive).
+Vec3 read_direction(const JsonCursor& c);
+bool parallel(Vec3 a, Vec3 b);
+// Index of the string at `c` in `names`; an unknown name fails with the nearest suggestion.
+std::size_t read_enum(const JsonCursor& c, std::string_view what,
+                      const std::vector<std::string>& names);
+// The index of the material named at `object.material`, or 0 when there is no such key.
+std::uint32_t read_material_ref(const JsonCursor& object, const std::vector<Material>& materials);
+
+// Where mesh files named in the scene are looked up.
+struct LoadContext {
+    std::string base_dir;
+    const std::vector<Material>* materials;
+};
+
+// One element of "objects", appended to the scene.
+void read_object(const JsonCursor& c, const LoadContext& ctx, Scene& scene);
+
+}  // namespace fastrt::json_scene
