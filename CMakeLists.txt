@@ -11,6 +11,7 @@ endif()
 
 option(FASTRT_NATIVE "Tune for the building machine (-march=native) when the compiler supports it" ON)
 option(FASTRT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FASTRT_WERROR "Warnings are errors (CI sets it: scripts/build.sh with FASTRT_CI=1)" OFF)
 option(FASTRT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
 set(FASTRT_SANITIZE "" CACHE STRING
     "Sanitizers for every target: address,undefined or thread (scripts/sanitizers.sh)")
@@ -55,6 +56,9 @@ endif()
 # ---- flags on interface targets ----
 add_library(fastrt_warnings INTERFACE)
 target_compile_options(fastrt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(FASTRT_WERROR)
+  target_compile_options(fastrt_warnings INTERFACE -Werror)
+endif()
 
 add_library(fastrt_opt INTERFACE)
 include(CheckCXXCompilerFlag)

@@ -50,6 +50,11 @@ if(FASTRT_CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/tools/*.cpp)
   add_test(NAME clang_format
            COMMAND ${FASTRT_CLANG_FORMAT} --dry-run --Werror ${FASTRT_FORMATTED_SOURCES})
+else()
+  # Shown as skipped, not silently absent (scripts/install-deps.sh installs clang-format).
+  add_test(NAME clang_format COMMAND ${CMAKE_COMMAND} -E echo
+           "clang-format not found: apt-get install clang-format")
+  set_tests_properties(clang_format PROPERTIES SKIP_REGULAR_EXPRESSION "clang-format not found")
 endif()
 
 # SLURM job scripts (scripts/slurm/) against a real single-node SLURM brought up once by the

@@ -137,7 +137,7 @@ void TileScheduler::index(int tile) {
 // Chosen with tools/schedule_sim.cpp (docs/scheduling.md): about 8 tiles per worker, at most
 // 32 rows. Balance needs many tiles per worker (the simulated efficiency drops sharply below
 // ~8: the frame ends on one worker's last heavy band); each tile costs one extra row of corner
-// rays (~30% of a row), so fewer rows cost more, but below 8 tiles per worker balance loses
+// rays, so fewer rows cost more, but below 8 tiles per worker balance loses
 // more than overhead saves. The cap bounds one tile's time (progress, checkpoints, the work a
 // failed worker loses). The width does not enter: both costs scale with it.
 int default_tile_rows(int /*width*/, int height, int workers) {
@@ -152,8 +152,8 @@ int default_tile_rows(int /*width*/, int height, int workers) {
 TileShape default_tile_shape(int width, int height, int workers) {
     constexpr int kTileRows = 16;
     constexpr int kMinTileCols = 64;
-    // More tiles per worker than the band rule's 8: a tile over the heaviest rows of a measured
-    // frame costs about 4x the mean, and 16 per worker keep the last of them short.
+    // More tiles per worker than the band rule's 8: a tile over the heaviest rows costs several
+    // times the mean (docs/scheduling.md), and 16 per worker keep the last of them short.
     constexpr long long kTilesPerWorker = 16;
     constexpr long long kMinBandRows = 32;
     const long long wanted = kTilesPerWorker * std::max(1, workers);

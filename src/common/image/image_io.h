@@ -50,9 +50,9 @@ enum class PngFilters : std::uint8_t {
     Up,
     Paeth,
 };
-// The defaults, zlib level 4 with the Sub filter on every row, write fastrt's 1024x1024 images
-// with about half the CPU time of libpng's defaults (level 6, adaptive filters) for files 1-8%
-// larger.
+// The defaults, zlib level 4 with the Sub filter on every row, trade a little size for much
+// less CPU than libpng's own (level 6, adaptive filters); the measurements are in
+// docs/results.md ("Peak memory and PNG writing").
 struct PngOptions {
     int compression_level = 4;  // zlib, 0 (store) to 9 (smallest)
     PngFilters filters = PngFilters::Sub;

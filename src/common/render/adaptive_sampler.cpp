@@ -47,8 +47,7 @@ Vec3 AdaptiveSampler::jittered(int px, int py, bool refinement, RayStats& stats)
     for (int s = 0; s < n; ++s) {
         const PathKey key{SampleDomain::PixelSample, pixel, static_cast<std::uint32_t>(s)};
         // One sample goes to the pixel's centre: the best single point for a box filter, and
-        // what Tachyon does (its 1-sample images are 2.6 dB closer to converged than a
-        // random point's on balls.dat).
+        // what Tachyon does (docs/sampling.md compares it with a random point).
         const Vec2 o =
             n == 1 ? Vec2(0.5f)
                    : stratified_sample(s, n, random_float(settings_.seed, key, kPixelJitterX),
