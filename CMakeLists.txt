@@ -25,32 +25,26 @@ if(FASTRT_SANITIZE)
 endif()
 
 # ---- dependencies: each one says which Debian package provides it when missing ----
-function(fastrt_require found_var what package)
-  if(NOT ${found_var})
-    message(FATAL_ERROR "fastrt: ${what} not found. On Debian: apt-get install ${package} "
+# fastrt_find(<package> <version or ""> <what> <debian package>): find_package, or stop with the
+# package to install. A macro, so the package's variables reach this scope.
+macro(fastrt_find name version what debian)
+  find_package(${name} ${version} QUIET)
+  if(NOT ${name}_FOUND)
+    message(FATAL_ERROR "fastrt: ${what} not found. On Debian: apt-get install ${debian} "
                         "(or run scripts/setup.sh, which installs every dependency).")
   endif()
-endfunction()
+endmacro()
 
-find_package(embree 3 QUIET)
-fastrt_require(embree_FOUND "Embree 3" libembree-dev)
-find_package(TBB QUIET)
-fastrt_require(TBB_FOUND "oneTBB" libtbb-dev)
-find_package(glm QUIET)
-fastrt_require(glm_FOUND "GLM" libglm-dev)
-find_package(nlohmann_json 3 QUIET)
-fastrt_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)
-find_package(PNG QUIET)
-fastrt_require(PNG_FOUND "libpng" libpng-dev)
-find_package(CLI11 QUIET)
-fastrt_require(CLI11_FOUND "CLI11" libcli11-dev)
-find_package(tinyobjloader QUIET)
-fastrt_require(tinyobjloader_FOUND "tinyobjloader" libtinyobjloader-dev)
-find_package(OpenEXR 3 QUIET)
-fastrt_require(OpenEXR_FOUND "OpenEXR" libopenexr-dev)
+fastrt_find(embree 3 "Embree 3" libembree-dev)
+fastrt_find(TBB "" "oneTBB" libtbb-dev)
+fastrt_find(glm "" "GLM" libglm-dev)
+fastrt_find(nlohmann_json 3 "nlohmann-json" nlohmann-json3-dev)
+fastrt_find(PNG "" "libpng" libpng-dev)
+fastrt_find(CLI11 "" "CLI11" libcli11-dev)
+fastrt_find(tinyobjloader "" "tinyobjloader" libtinyobjloader-dev)
+fastrt_find(OpenEXR 3 "OpenEXR" libopenexr-dev)
 if(FASTRT_BUILD_TESTS)
-  find_package(GTest QUIET)
-  fastrt_require(GTest_FOUND "GoogleTest" libgtest-dev)
+  fastrt_find(GTest "" "GoogleTest" libgtest-dev)
 endif()
 
 # ---- flags on interface targets ----

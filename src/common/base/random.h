@@ -1,5 +1,6 @@
 // Counter-based random numbers: every value is a pure function of its key, so a pixel's
-// samples are the same whichever thread, rank or tile computes them (design invariant 1).
+// samples are the same whichever thread, rank or tile computes them (invariant 1,
+// docs/architecture.md).
 #pragma once
 
 #include <cstdint>

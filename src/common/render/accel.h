@@ -16,7 +16,7 @@ namespace fastrt {
 class Accel {
   public:
     // Builds an Embree scene only when the scene has spheres, meshes, cylinders or rings
-    // (design invariant 4).
+    // (invariant 4, docs/architecture.md).
     explicit Accel(const Scene& scene);
     ~Accel();
     Accel(const Accel&) = delete;

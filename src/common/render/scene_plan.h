@@ -1,5 +1,5 @@
-// What a scene needs, decided once at load (design invariant 4): stages a scene does not use
-// are never run, and --verbose prints the decisions.
+// What a scene needs, decided once at load (invariant 4, docs/architecture.md): stages a scene does
+// not use are never run, and --verbose prints the decisions.
 #pragma once
 
 #include <string>
