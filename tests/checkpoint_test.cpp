@@ -17,6 +17,7 @@
 
 #include "common/codec/checkpoint.h"
 #include "common/tile/tile.h"
+#include "wire_fields_compare.h"
 
 namespace fastrt {
 namespace {
@@ -26,12 +27,6 @@ namespace fs = std::filesystem;
 constexpr int kWidth = 7;
 constexpr int kHeight = 10;
 constexpr std::uint64_t kFingerprint = 0x0123456789abcdefull;
-
-std::uint32_t bits(float f) {
-    std::uint32_t b;
-    std::memcpy(&b, &f, sizeof b);
-    return b;
-}
 
 // A tile whose pixels, mask and stats all depend on `seed`, with some awkward float values.
 TileResult make_result(Tile tile, int seed) {
@@ -48,6 +43,7 @@ TileResult make_result(Tile tile, int seed) {
     r.stats.refinement = 3 + seed;
     r.stats.shadow = 4 + seed;
     r.stats.secondary = 5 + seed;
+    r.stats.ambient_occlusion = 7 + seed;
     r.stats.shading_points = 6 + seed;
     r.stats.refined_pixels = 0xffffffffffffull + seed;
     return r;
@@ -58,27 +54,6 @@ const std::vector<TileResult>& three_tiles() {
                                                   make_result(Tile{0, 4, kWidth, 4}, 2),
                                                   make_result(Tile{0, 8, kWidth, 2}, 3)};
     return tiles;
-}
-
-void expect_same_result(const TileResult& a, const TileResult& b) {
-    EXPECT_EQ(a.tile.x0, b.tile.x0);
-    EXPECT_EQ(a.tile.y0, b.tile.y0);
-    EXPECT_EQ(a.tile.width, b.tile.width);
-    EXPECT_EQ(a.tile.height, b.tile.height);
-    ASSERT_EQ(a.pixels.size(), b.pixels.size());
-    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-        EXPECT_EQ(bits(a.pixels[i].x), bits(b.pixels[i].x)) << i;
-        EXPECT_EQ(bits(a.pixels[i].y), bits(b.pixels[i].y)) << i;
-        EXPECT_EQ(bits(a.pixels[i].z), bits(b.pixels[i].z)) << i;
-    }
-    EXPECT_EQ(a.refined, b.refined);
-    EXPECT_EQ(a.stats.camera, b.stats.camera);
-    EXPECT_EQ(a.stats.corner, b.stats.corner);
-    EXPECT_EQ(a.stats.refinement, b.stats.refinement);
-    EXPECT_EQ(a.stats.shadow, b.stats.shadow);
-    EXPECT_EQ(a.stats.secondary, b.stats.secondary);
-    EXPECT_EQ(a.stats.shading_points, b.stats.shading_points);
-    EXPECT_EQ(a.stats.refined_pixels, b.stats.refined_pixels);
 }
 
 std::vector<char> read_file(const std::string& path) {
@@ -144,7 +119,7 @@ TEST_F(Checkpoint, RoundTripIsBitExact) {
     EXPECT_EQ(c.valid_bytes, sizes_.back());
     EXPECT_FALSE(c.truncated_tail);
     ASSERT_EQ(c.tiles.size(), 3u);
-    for (int i = 0; i < 3; ++i) expect_same_result(c.tiles[i], three_tiles()[i]);
+    for (int i = 0; i < 3; ++i) expect_same_fields(c.tiles[i], three_tiles()[i]);
     EXPECT_EQ(read_file(path_).size(), sizes_.back());
     EXPECT_EQ(std::string(read_file(path_).data(), 8), "FRTCKPT1");
 }
@@ -167,7 +142,7 @@ TEST_F(Checkpoint, TruncationInsideLastRecordKeepsTheOthers) {
         ASSERT_EQ(c.tiles.size(), 2u) << "cut at " << n;
         EXPECT_EQ(c.valid_bytes, sizes_[2]);
         EXPECT_EQ(c.truncated_tail, n > sizes_[2]) << "cut at " << n;
-        expect_same_result(c.tiles[1], three_tiles()[1]);
+        expect_same_fields(c.tiles[1], three_tiles()[1]);
     }
 }
 
@@ -217,7 +192,7 @@ TEST_F(Checkpoint, ResumeTruncatesTornRecordAndAppends) {
     EXPECT_FALSE(after.truncated_tail);
     EXPECT_EQ(after.valid_bytes, sizes_[3]);
     ASSERT_EQ(after.tiles.size(), 3u);
-    for (int i = 0; i < 3; ++i) expect_same_result(after.tiles[i], three_tiles()[i]);
+    for (int i = 0; i < 3; ++i) expect_same_fields(after.tiles[i], three_tiles()[i]);
 }
 
 TEST_F(Checkpoint, ResumeBeyondTheEndIsRefused) {

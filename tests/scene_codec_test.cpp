@@ -14,37 +14,15 @@
 
 #include "common/base/hash.h"
 #include "common/codec/scene_codec.h"
+#include "wire_fields_compare.h"
 
 namespace fastrt {
 namespace {
-
-std::uint32_t bits(float f) {
-    std::uint32_t b;
-    std::memcpy(&b, &f, sizeof b);
-    return b;
-}
 
 float from_bits(std::uint32_t b) {
     float f;
     std::memcpy(&f, &b, sizeof f);
     return f;
-}
-
-// Floats compared by their bits, so -0.0, denormals and NaN payloads must survive too.
-#define EXPECT_FLOAT_BITS(a, b) EXPECT_EQ(bits(a), bits(b))
-#define EXPECT_VEC3_BITS(a, b)           \
-    do {                                 \
-        EXPECT_FLOAT_BITS((a).x, (b).x); \
-        EXPECT_FLOAT_BITS((a).y, (b).y); \
-        EXPECT_FLOAT_BITS((a).z, (b).z); \
-    } while (0)
-
-void expect_same_bits(float a, float b) {
-    EXPECT_FLOAT_BITS(a, b);
-}
-template <typename T>
-void expect_same_bits(T a, T b) {
-    EXPECT_EQ(a, b);
 }
 
 // The nearest other value a setting accepts: each must change the fingerprint.
@@ -170,139 +148,6 @@ Scene make_rich_scene() {
     return s;
 }
 
-void expect_same_scene(const Scene& a, const Scene& b) {
-    EXPECT_EQ(a.width, b.width);
-    EXPECT_EQ(a.height, b.height);
-    EXPECT_VEC3_BITS(a.camera.position, b.camera.position);
-    EXPECT_VEC3_BITS(a.camera.look_at, b.camera.look_at);
-    EXPECT_VEC3_BITS(a.camera.up, b.camera.up);
-    EXPECT_FLOAT_BITS(a.camera.fov_deg, b.camera.fov_deg);
-    EXPECT_EQ(a.camera.projection, b.camera.projection);
-    EXPECT_EQ(a.camera.use_frustum, b.camera.use_frustum);
-    EXPECT_FLOAT_BITS(a.camera.frustum_left, b.camera.frustum_left);
-    EXPECT_FLOAT_BITS(a.camera.frustum_right, b.camera.frustum_right);
-    EXPECT_FLOAT_BITS(a.camera.frustum_bottom, b.camera.frustum_bottom);
-    EXPECT_FLOAT_BITS(a.camera.frustum_top, b.camera.frustum_top);
-    EXPECT_FLOAT_BITS(a.camera.sample_offset_x, b.camera.sample_offset_x);
-    EXPECT_FLOAT_BITS(a.camera.sample_offset_y, b.camera.sample_offset_y);
-    EXPECT_VEC3_BITS(a.background, b.background);
-    EXPECT_EQ(a.background_gradient.mode, b.background_gradient.mode);
-    EXPECT_VEC3_BITS(a.background_gradient.up, b.background_gradient.up);
-    EXPECT_FLOAT_BITS(a.background_gradient.top_value, b.background_gradient.top_value);
-    EXPECT_FLOAT_BITS(a.background_gradient.bottom_value, b.background_gradient.bottom_value);
-    EXPECT_VEC3_BITS(a.background_gradient.top_color, b.background_gradient.top_color);
-    EXPECT_VEC3_BITS(a.background_gradient.bottom_color, b.background_gradient.bottom_color);
-    EXPECT_VEC3_BITS(a.ambient, b.ambient);
-    EXPECT_EQ(a.fog.mode, b.fog.mode);
-    EXPECT_EQ(a.fog.planar, b.fog.planar);
-    EXPECT_FLOAT_BITS(a.fog.start, b.fog.start);
-    EXPECT_FLOAT_BITS(a.fog.end, b.fog.end);
-    EXPECT_FLOAT_BITS(a.fog.density, b.fog.density);
-    EXPECT_VEC3_BITS(a.fog.color, b.fog.color);
-    EXPECT_EQ(a.ambient_occlusion.samples, b.ambient_occlusion.samples);
-    EXPECT_VEC3_BITS(a.ambient_occlusion.color, b.ambient_occlusion.color);
-    EXPECT_FLOAT_BITS(a.ambient_occlusion.rescale_direct, b.ambient_occlusion.rescale_direct);
-    EXPECT_FLOAT_BITS(a.ambient_occlusion.max_distance, b.ambient_occlusion.max_distance);
-    for_each_setting([&](const auto& f) {
-        SCOPED_TRACE(f.key);
-        expect_same_bits(a.settings.*f.member, b.settings.*f.member);
-    });
-
-    ASSERT_EQ(a.materials.size(), b.materials.size());
-    for (std::size_t i = 0; i < a.materials.size(); ++i) {
-        SCOPED_TRACE("material " + std::to_string(i));
-        const Material& x = a.materials[i];
-        const Material& y = b.materials[i];
-        EXPECT_EQ(x.name, y.name);
-        EXPECT_VEC3_BITS(x.diffuse, y.diffuse);
-        EXPECT_VEC3_BITS(x.ambient, y.ambient);
-        EXPECT_VEC3_BITS(x.specular, y.specular);
-        EXPECT_FLOAT_BITS(x.shininess, y.shininess);
-        EXPECT_FLOAT_BITS(x.reflect, y.reflect);
-        EXPECT_FLOAT_BITS(x.transmit, y.transmit);
-        EXPECT_FLOAT_BITS(x.ior, y.ior);
-    }
-
-    ASSERT_EQ(a.lights.size(), b.lights.size());
-    for (std::size_t i = 0; i < a.lights.size(); ++i) {
-        SCOPED_TRACE("light " + std::to_string(i));
-        const Light& x = a.lights[i];
-        const Light& y = b.lights[i];
-        EXPECT_EQ(x.type, y.type);
-        EXPECT_VEC3_BITS(x.color, y.color);
-        EXPECT_VEC3_BITS(x.position, y.position);
-        EXPECT_VEC3_BITS(x.direction, y.direction);
-        EXPECT_VEC3_BITS(x.corner, y.corner);
-        EXPECT_VEC3_BITS(x.edge_u, y.edge_u);
-        EXPECT_VEC3_BITS(x.edge_v, y.edge_v);
-        EXPECT_FLOAT_BITS(x.radius, y.radius);
-        EXPECT_VEC3_BITS(x.attenuation, y.attenuation);
-        EXPECT_FLOAT_BITS(x.spot_falloff_start_deg, y.spot_falloff_start_deg);
-        EXPECT_FLOAT_BITS(x.spot_falloff_end_deg, y.spot_falloff_end_deg);
-    }
-
-    ASSERT_EQ(a.spheres.size(), b.spheres.size());
-    for (std::size_t i = 0; i < a.spheres.size(); ++i) {
-        EXPECT_VEC3_BITS(a.spheres[i].center, b.spheres[i].center);
-        EXPECT_FLOAT_BITS(a.spheres[i].radius, b.spheres[i].radius);
-        EXPECT_EQ(a.spheres[i].material, b.spheres[i].material);
-    }
-
-    ASSERT_EQ(a.planes.size(), b.planes.size());
-    for (std::size_t i = 0; i < a.planes.size(); ++i) {
-        EXPECT_VEC3_BITS(a.planes[i].point, b.planes[i].point);
-        EXPECT_VEC3_BITS(a.planes[i].normal, b.planes[i].normal);
-        EXPECT_EQ(a.planes[i].material, b.planes[i].material);
-    }
-
-    ASSERT_EQ(a.meshes.size(), b.meshes.size());
-    for (std::size_t i = 0; i < a.meshes.size(); ++i) {
-        SCOPED_TRACE("mesh " + std::to_string(i));
-        const Mesh& x = a.meshes[i];
-        const Mesh& y = b.meshes[i];
-        ASSERT_EQ(x.positions.size(), y.positions.size());
-        for (std::size_t k = 0; k < x.positions.size(); ++k) {
-            EXPECT_VEC3_BITS(x.positions[k], y.positions[k]);
-        }
-        ASSERT_EQ(x.triangles.size(), y.triangles.size());
-        for (std::size_t k = 0; k < x.triangles.size(); ++k) {
-            EXPECT_EQ(x.triangles[k], y.triangles[k]);
-        }
-        ASSERT_EQ(x.normals.size(), y.normals.size());
-        for (std::size_t k = 0; k < x.normals.size(); ++k) {
-            EXPECT_VEC3_BITS(x.normals[k], y.normals[k]);
-        }
-        ASSERT_EQ(x.colors.size(), y.colors.size());
-        for (std::size_t k = 0; k < x.colors.size(); ++k) {
-            EXPECT_VEC3_BITS(x.colors[k], y.colors[k]);
-        }
-        EXPECT_EQ(x.material, y.material);
-    }
-
-    ASSERT_EQ(a.cylinders.size(), b.cylinders.size());
-    for (std::size_t i = 0; i < a.cylinders.size(); ++i) {
-        EXPECT_VEC3_BITS(a.cylinders[i].base, b.cylinders[i].base);
-        EXPECT_VEC3_BITS(a.cylinders[i].axis, b.cylinders[i].axis);
-        EXPECT_FLOAT_BITS(a.cylinders[i].radius, b.cylinders[i].radius);
-        EXPECT_EQ(a.cylinders[i].material, b.cylinders[i].material);
-    }
-    ASSERT_EQ(a.infinite_cylinders.size(), b.infinite_cylinders.size());
-    for (std::size_t i = 0; i < a.infinite_cylinders.size(); ++i) {
-        EXPECT_VEC3_BITS(a.infinite_cylinders[i].point, b.infinite_cylinders[i].point);
-        EXPECT_VEC3_BITS(a.infinite_cylinders[i].axis, b.infinite_cylinders[i].axis);
-        EXPECT_FLOAT_BITS(a.infinite_cylinders[i].radius, b.infinite_cylinders[i].radius);
-        EXPECT_EQ(a.infinite_cylinders[i].material, b.infinite_cylinders[i].material);
-    }
-    ASSERT_EQ(a.rings.size(), b.rings.size());
-    for (std::size_t i = 0; i < a.rings.size(); ++i) {
-        EXPECT_VEC3_BITS(a.rings[i].center, b.rings[i].center);
-        EXPECT_VEC3_BITS(a.rings[i].normal, b.rings[i].normal);
-        EXPECT_FLOAT_BITS(a.rings[i].inner, b.rings[i].inner);
-        EXPECT_FLOAT_BITS(a.rings[i].outer, b.rings[i].outer);
-        EXPECT_EQ(a.rings[i].material, b.rings[i].material);
-    }
-}
-
 std::string decode_error(const std::vector<std::uint8_t>& bytes) {
     try {
         decode_scene(bytes);
@@ -332,17 +177,17 @@ TEST(SceneCodec, RoundTripIsBitExact) {
     EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 4), "FRTS");
     EXPECT_EQ(bytes[4], kSceneCodecVersion);  // little-endian u32
     const Scene back = decode_scene(bytes);
-    expect_same_scene(s, back);
+    expect_same_fields(s, back);
     EXPECT_EQ(encode_scene(back), bytes);
 }
 
 TEST(SceneCodec, RoundTripOfDefaultAndEmptyScenes) {
     const Scene s;
-    expect_same_scene(s, decode_scene(encode_scene(s)));
+    expect_same_fields(s, decode_scene(encode_scene(s)));
     Scene one;
     one.materials.resize(1);
     one.meshes.resize(1);  // an empty mesh is legal data
-    expect_same_scene(one, decode_scene(encode_scene(one)));
+    expect_same_fields(one, decode_scene(encode_scene(one)));
 }
 
 // ---- corrupt input ----

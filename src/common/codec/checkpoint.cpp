@@ -10,21 +10,31 @@
 #include <cstring>
 
 #include "common/base/hash.h"
-#include "common/codec/scene_codec.h"
+#include "common/codec/field_codec.h"
 
 namespace fastrt {
+
+static_assert(sizeof(Tile) == 16, "Tile changed: update wire_fields.h");
+static_assert(sizeof(RayStats) == 64, "RayStats changed: update wire_fields.h");
 
 namespace {
 
 constexpr char kMagic[8] = {'F', 'R', 'T', 'C', 'K', 'P', 'T', '1'};
 constexpr std::uint32_t kRecordMagic = 0x52545246u;  // "FRTR" as little-endian bytes
-// Magic, version, fingerprint, width, height, build id length.
-constexpr std::size_t kHeaderFixedBytes = 8 + 4 + 8 + 4 + 4 + 4;
+constexpr std::size_t kChecksumBytes = 8;
 // A build id is a version string or commit hash; anything longer is a corrupt header.
 constexpr std::uint32_t kMaxBuildIdBytes = 4096;
-// Magic, tile, stats, pixel count.
-constexpr std::size_t kRecordFixedBytes = 4 + 4 * 4 + 8 * 8 + 8;
 constexpr std::size_t kBytesPerPixel = 3 * 4 + 1;  // RGB float32 + refined mask byte
+
+// Magic, version and the header's fields with an empty build id.
+std::size_t header_min_bytes() {
+    return sizeof kMagic + 4 + wire_shape<CheckpointHeader>().min_bytes;
+}
+
+// Magic, tile, stats and pixel count: what read_checkpoint reads before it checks the count.
+std::size_t record_fixed_bytes() {
+    return 4 + wire_shape<TileResult>().min_bytes;
+}
 
 [[noreturn]] void fail_errno(const std::string& path, const std::string& what) {
     throw CheckpointError(path + ": " + what + " (" + std::strerror(errno) + ")");
@@ -57,29 +67,15 @@ struct FdGuard {
     ~FdGuard() { ::close(fd); }
 };
 
-void write_stats(ByteWriter& w, const RayStats& s) {
-    w.u64(s.camera);
-    w.u64(s.corner);
-    w.u64(s.refinement);
-    w.u64(s.shadow);
-    w.u64(s.secondary);
-    w.u64(s.ambient_occlusion);
-    w.u64(s.shading_points);
-    w.u64(s.refined_pixels);
-}
+// Reads a record up to its pixel count, which read_checkpoint checks against the tile and the
+// bytes left in the file before it reads the pixels.
+class RecordHeadReader : public FieldReader {
+  public:
+    using FieldReader::FieldReader;
+    void pixels(std::vector<Vec3>&, std::vector<std::uint8_t>&) { pixel_count = in().u64(); }
 
-RayStats read_stats(ByteReader& r) {
-    RayStats s;
-    s.camera = r.u64();
-    s.corner = r.u64();
-    s.refinement = r.u64();
-    s.shadow = r.u64();
-    s.secondary = r.u64();
-    s.ambient_occlusion = r.u64();
-    s.shading_points = r.u64();
-    s.refined_pixels = r.u64();
-    return s;
-}
+    std::uint64_t pixel_count = 0;
+};
 
 bool tile_inside(const Tile& t, int width, int height) {
     return t.x0 >= 0 && t.y0 >= 0 && t.width > 0 && t.height > 0 &&
@@ -104,10 +100,8 @@ CheckpointWriter CheckpointWriter::create(const std::string& path, std::uint64_t
     ByteWriter w;
     w.raw(kMagic, sizeof kMagic);
     w.u32(kCheckpointVersion);
-    w.u64(fingerprint);
-    w.i32(width);
-    w.i32(height);
-    w.string(build_id);
+    FieldWriter(w).field("header",
+                         CheckpointHeader{fingerprint, width, height, std::string(build_id)});
     w.u64(hash_of(w.bytes(), w.size()));
 
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -184,16 +178,9 @@ void CheckpointWriter::append(const TileResult& result) {
                               std::to_string(count));
     }
     ByteWriter w;
-    w.reserve(kRecordFixedBytes + count * kBytesPerPixel + 8);
+    w.reserve(record_fixed_bytes() + count * kBytesPerPixel + kChecksumBytes);
     w.u32(kRecordMagic);
-    w.i32(result.tile.x0);
-    w.i32(result.tile.y0);
-    w.i32(result.tile.width);
-    w.i32(result.tile.height);
-    write_stats(w, result.stats);
-    w.u64(count);
-    for (const Vec3& p : result.pixels) w.vec3(p);
-    w.raw(result.refined.data(), count);
+    FieldWriter(w).field("record", result);
     w.u64(hash_of(w.bytes(), w.size()));
     write_all(w.bytes());  // one write() for the whole record when the kernel takes it all
 }
@@ -220,15 +207,15 @@ CheckpointContents read_checkpoint(const std::string& path) {
     const std::uint64_t file_size = static_cast<std::uint64_t>(st.st_size);
     const std::string not_checkpoint = path + ": not a fastrt checkpoint";
 
-    // The header.
-    std::vector<std::uint8_t> buf(kHeaderFixedBytes);
-    if (read_up_to(fd, path, buf.data(), buf.size()) != buf.size() ||
-        std::memcmp(buf.data(), kMagic, sizeof kMagic) != 0) {
+    // The header, read whole: a build id is short, so this over-reads only a few kilobytes.
+    std::vector<std::uint8_t> buf(header_min_bytes() + kMaxBuildIdBytes + kChecksumBytes);
+    buf.resize(read_up_to(fd, path, buf.data(), buf.size()));
+    if (buf.size() < header_min_bytes() || std::memcmp(buf.data(), kMagic, sizeof kMagic) != 0) {
         throw CheckpointError(not_checkpoint);
     }
     CheckpointContents out;
-    std::uint32_t build_id_bytes = 0;
-    {
+    CheckpointHeader header;
+    try {
         ByteReader r(buf.data(), buf.size());
         r.raw(sizeof kMagic);
         const std::uint32_t version = r.u32();
@@ -237,62 +224,58 @@ CheckpointContents read_checkpoint(const std::string& path) {
                                   ", this build reads version " +
                                   std::to_string(kCheckpointVersion));
         }
-        out.fingerprint = r.u64();
-        out.width = r.i32();
-        out.height = r.i32();
-        build_id_bytes = r.u32();
-    }
-    if (build_id_bytes > kMaxBuildIdBytes || kHeaderFixedBytes + build_id_bytes + 8 > file_size) {
-        throw CheckpointError(not_checkpoint);
-    }
-    buf.resize(kHeaderFixedBytes + build_id_bytes + 8);
-    if (read_up_to(fd, path, buf.data() + kHeaderFixedBytes, build_id_bytes + 8) !=
-        build_id_bytes + 8) {
-        throw CheckpointError(not_checkpoint);
-    }
-    {
-        ByteReader r(buf.data() + kHeaderFixedBytes, build_id_bytes + 8);
-        out.build_id.assign(reinterpret_cast<const char*>(r.raw(build_id_bytes)), build_id_bytes);
-        if (r.u64() != hash_of(buf, buf.size() - 8) || out.width <= 0 || out.height <= 0) {
+        FieldReader(r).field("header", header);
+        if (header.build_id.size() > kMaxBuildIdBytes) throw CheckpointError(not_checkpoint);
+        const std::size_t hashed_bytes = r.offset();
+        const std::uint64_t checksum = r.u64();
+        if (checksum != hash_of(buf, hashed_bytes) || header.width <= 0 || header.height <= 0) {
             throw CheckpointError(not_checkpoint + " (corrupt header)");
         }
+        out.valid_bytes = r.offset();
+    } catch (const SceneCodecError&) {
+        throw CheckpointError(not_checkpoint);  // truncated
     }
-    out.valid_bytes = buf.size();
+    out.fingerprint = header.fingerprint;
+    out.width = header.width;
+    out.height = header.height;
+    out.build_id = std::move(header.build_id);
+    if (::lseek(fd, static_cast<off_t>(out.valid_bytes), SEEK_SET) < 0) {
+        fail_errno(path, "cannot seek in checkpoint");
+    }
 
     // The records, until the end of the file or the first bad one.
+    const std::size_t fixed_bytes = record_fixed_bytes();
     while (out.valid_bytes < file_size) {
         const std::uint64_t left = file_size - out.valid_bytes;
-        if (left < kRecordFixedBytes + 8) break;
-        buf.resize(kRecordFixedBytes);
+        if (left < fixed_bytes + kChecksumBytes) break;
+        buf.resize(fixed_bytes);
         if (read_up_to(fd, path, buf.data(), buf.size()) != buf.size()) break;
         TileResult t;
         std::uint64_t count = 0;
         {
             ByteReader r(buf.data(), buf.size());
             if (r.u32() != kRecordMagic) break;
-            t.tile.x0 = r.i32();
-            t.tile.y0 = r.i32();
-            t.tile.width = r.i32();
-            t.tile.height = r.i32();
-            t.stats = read_stats(r);
-            count = r.u64();
+            RecordHeadReader head(r);
+            visit_fields(t, head);
+            count = head.pixel_count;
         }
         // Checked before allocating: a corrupt count must not ask for gigabytes.
         if (!tile_inside(t.tile, out.width, out.height) || count != t.tile.pixel_count() ||
-            count > (left - kRecordFixedBytes - 8) / kBytesPerPixel) {
+            count > (left - fixed_bytes - kChecksumBytes) / kBytesPerPixel) {
             break;
         }
-        const std::size_t record_bytes = kRecordFixedBytes + count * kBytesPerPixel + 8;
+        const std::size_t record_bytes = fixed_bytes + count * kBytesPerPixel + kChecksumBytes;
         buf.resize(record_bytes);
-        const std::size_t rest = record_bytes - kRecordFixedBytes;
-        if (read_up_to(fd, path, buf.data() + kRecordFixedBytes, rest) != rest) break;
+        const std::size_t rest = record_bytes - fixed_bytes;
+        if (read_up_to(fd, path, buf.data() + fixed_bytes, rest) != rest) break;
 
-        ByteReader r(buf.data() + kRecordFixedBytes, rest);
+        // The rest of FieldWriter::pixels, then the checksum.
+        ByteReader r(buf.data() + fixed_bytes, rest);
         t.pixels.resize(count);
         for (Vec3& p : t.pixels) p = r.vec3();
         const std::uint8_t* mask = r.raw(count);
         t.refined.assign(mask, mask + count);
-        if (r.u64() != hash_of(buf, record_bytes - 8)) break;
+        if (r.u64() != hash_of(buf, record_bytes - kChecksumBytes)) break;
 
         out.tiles.push_back(std::move(t));
         out.valid_bytes += record_bytes;

@@ -1,10 +1,11 @@
 // The checkpoint file (design invariant 6): finished tiles are appended as they arrive, so a
 // killed or timed-out job resumes with only the missing tiles and ends with the same bits.
 //
-// Format (all little-endian):
+// Format (all little-endian; the field lists are CheckpointHeader and TileResult in
+// wire_fields.h):
 //   header:  "FRTCKPT1", format version u32, fingerprint u64 (render_fingerprint), width i32,
 //            height i32, build id (u32 length + bytes), u64 hash_bytes of the header bytes before
-//   records: record magic u32 ("FRTR"), tile x0, y0, width, height (i32), RayStats (7 u64 in
+//   records: record magic u32 ("FRTR"), tile x0, y0, width, height (i32), RayStats (8 u64 in
 //            declaration order), pixel count u64, pixels (3 float32 each, IEEE bits), refined
 //            mask (one byte per pixel), u64 hash_bytes of the record bytes before it.
 // A record is written with one write() call, so after it returns it is in the page cache and
