@@ -119,7 +119,7 @@ TEST_F(Checkpoint, RoundTripIsBitExact) {
     EXPECT_EQ(c.valid_bytes, sizes_.back());
     EXPECT_FALSE(c.truncated_tail);
     ASSERT_EQ(c.tiles.size(), 3u);
-    for (int i = 0; i < 3; ++i) expect_same_fields(c.tiles[i], three_tiles()[i]);
+    for (int i = 0; i < 3; ++i) wire::expect_same_fields(c.tiles[i], three_tiles()[i]);
     EXPECT_EQ(read_file(path_).size(), sizes_.back());
     EXPECT_EQ(std::string(read_file(path_).data(), 8), "FRTCKPT1");
 }
@@ -142,7 +142,7 @@ TEST_F(Checkpoint, TruncationInsideLastRecordKeepsTheOthers) {
         ASSERT_EQ(c.tiles.size(), 2u) << "cut at " << n;
         EXPECT_EQ(c.valid_bytes, sizes_[2]);
         EXPECT_EQ(c.truncated_tail, n > sizes_[2]) << "cut at " << n;
-        expect_same_fields(c.tiles[1], three_tiles()[1]);
+        wire::expect_same_fields(c.tiles[1], three_tiles()[1]);
     }
 }
 
@@ -192,7 +192,7 @@ TEST_F(Checkpoint, ResumeTruncatesTornRecordAndAppends) {
     EXPECT_FALSE(after.truncated_tail);
     EXPECT_EQ(after.valid_bytes, sizes_[3]);
     ASSERT_EQ(after.tiles.size(), 3u);
-    for (int i = 0; i < 3; ++i) expect_same_fields(after.tiles[i], three_tiles()[i]);
+    for (int i = 0; i < 3; ++i) wire::expect_same_fields(after.tiles[i], three_tiles()[i]);
 }
 
 TEST_F(Checkpoint, ResumeBeyondTheEndIsRefused) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/base/hash.h"
+#include "common/codec/field_codec.h"
 #include "common/codec/scene_codec.h"
 #include "wire_fields_compare.h"
 
@@ -177,17 +178,41 @@ TEST(SceneCodec, RoundTripIsBitExact) {
     EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 4), "FRTS");
     EXPECT_EQ(bytes[4], kSceneCodecVersion);  // little-endian u32
     const Scene back = decode_scene(bytes);
-    expect_same_fields(s, back);
+    wire::expect_same_fields(s, back);
     EXPECT_EQ(encode_scene(back), bytes);
 }
 
 TEST(SceneCodec, RoundTripOfDefaultAndEmptyScenes) {
     const Scene s;
-    expect_same_fields(s, decode_scene(encode_scene(s)));
+    wire::expect_same_fields(s, decode_scene(encode_scene(s)));
     Scene one;
     one.materials.resize(1);
     one.meshes.resize(1);  // an empty mesh is legal data
-    expect_same_fields(one, decode_scene(encode_scene(one)));
+    wire::expect_same_fields(one, decode_scene(encode_scene(one)));
+}
+
+TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
+    // The bounds of the decoder's count checks: the fewest bytes an element can take.
+    EXPECT_EQ(wire::shape<Material>().min_bytes, 4u + 3 * 12 + 4 * 4);  // an empty name
+    EXPECT_FALSE(wire::shape<Material>().fixed);
+    EXPECT_EQ(wire::shape<Light>().min_bytes, 1u + 7 * 12 + 3 * 4);
+    EXPECT_TRUE(wire::shape<Light>().fixed);
+    EXPECT_EQ(wire::shape<Mesh>().min_bytes, 4u * 4 + 4);
+    EXPECT_EQ(wire::shape<Ring>().min_bytes, 2u * 12 + 2 * 4 + 4);
+    EXPECT_EQ(wire::shape<RenderSettings>().min_bytes, kSettingsBytes);
+    const Scene empty;  // every list empty
+    EXPECT_EQ(encode_scene(empty).size(), 8 + wire::shape<Scene>().min_bytes);
+    EXPECT_EQ(wire::shape<Scene>().min_bytes, kMaterialCountOffset - 8 + 8 * 4);
+}
+
+TEST(SceneCodec, ComparatorSeesASingleBit) {
+    const Scene a = make_rich_scene();
+    Scene b = a;
+    b.meshes[1].colors[2].z = -b.meshes[1].colors[2].z;
+    EXPECT_NE(wire::dump_fields(a), wire::dump_fields(b));
+    b = a;
+    b.lights[0].radius = from_bits(0x7fc01235u);  // another NaN payload
+    EXPECT_NE(wire::dump_fields(a), wire::dump_fields(b));
 }
 
 // ---- corrupt input ----

@@ -14,58 +14,74 @@
 
 #include "common/codec/wire_fields.h"
 
-namespace fastrt {
+namespace fastrt::wire {
 
 class FieldDump {
   public:
-    void field(const char* name, bool x) { line(name, x ? "true" : "false"); }
-    void field(const char* name, int x) { line(name, std::to_string(x)); }
-    void field(const char* name, std::uint32_t x) { line(name, std::to_string(x)); }
-    void field(const char* name, std::uint64_t x) { line(name, std::to_string(x)); }
-    void field(const char* name, float x) { line(name, bits(x)); }
-    void field(const char* name, const Vec3& x) {
+    template <class... Parts>
+    void operator()(const Parts&... parts) {
+        (take(parts), ...);
+    }
+
+    void value(const std::string& name, bool x) { line(name, x ? "true" : "false"); }
+    void value(const std::string& name, int x) { line(name, std::to_string(x)); }
+    void value(const std::string& name, std::uint32_t x) { line(name, std::to_string(x)); }
+    void value(const std::string& name, std::uint64_t x) { line(name, std::to_string(x)); }
+    void value(const std::string& name, std::uint8_t x) { line(name, std::to_string(x)); }
+    void value(const std::string& name, float x) { line(name, bits(x)); }
+    void value(const std::string& name, const Vec3& x) {
         line(name, bits(x.x) + " " + bits(x.y) + " " + bits(x.z));
     }
-    void field(const char* name, const UVec3& x) {
+    void value(const std::string& name, const UVec3& x) {
         line(name, std::to_string(x.x) + " " + std::to_string(x.y) + " " + std::to_string(x.z));
     }
-    void field(const char* name, const std::string& x) { line(name, "\"" + x + "\""); }
+    void value(const std::string& name, const std::string& x) { line(name, "\"" + x + "\""); }
     template <class T>
-    void field(const char* name, const T& x) {
+    void value(const std::string& name, const T& x) {
         const std::size_t outer = path_.size();
-        path_ += std::string(name) + ".";
+        path_ += name.empty() ? name : name + ".";
         visit_fields(x, *this);
         path_.resize(outer);
-    }
-    template <class Enum>
-    void enumeration(const char* name, Enum x, Enum) {
-        line(name, std::to_string(static_cast<int>(x)));
-    }
-    void material(std::uint32_t x) { field("material", x); }
-    template <class T>
-    void setting(const T& x, const SettingField<T>& f) {
-        field(f.key, x);
-    }
-    template <class T, class Check = AnyItems>
-    void list(const char* name, const std::vector<T>& items, const char*, const Check& = Check()) {
-        line(std::string(name) + ".size", std::to_string(items.size()));
-        for (std::size_t i = 0; i < items.size(); ++i) {
-            field((std::string(name) + "[" + std::to_string(i) + "]").c_str(), items[i]);
-        }
-    }
-    template <class Message>
-    void require(bool, Message&&) {}
-    void pixels(const std::vector<Vec3>& pixels, const std::vector<std::uint8_t>& refined) {
-        list("pixels", pixels, nullptr);
-        line("refined.size", std::to_string(refined.size()));
-        for (std::size_t i = 0; i < refined.size(); ++i) {
-            line("refined[" + std::to_string(i) + "]", std::to_string(refined[i]));
-        }
     }
 
     const std::vector<std::string>& lines() const { return lines_; }
 
   private:
+    template <class T>
+    void take(const Field<T>& f) {
+        value(f.name, f.value);
+    }
+    template <class T>
+    void take(const SettingPart<T>& s) {
+        value(s.field.key, s.value);
+    }
+    template <class Enum>
+    void take(const EnumField<Enum>& f) {
+        line(f.name, std::to_string(static_cast<int>(f.value)));
+    }
+    template <class Index>
+    void take(const MaterialField<Index>& m) {
+        value("material", m.value);
+    }
+    template <class Items, class Check>
+    void take(const ListField<Items, Check>& l) {
+        items(l.name, l.items);
+    }
+    template <class Error>
+    void take(const Requirement<Error>&) {}
+    template <class Pixels, class Mask>
+    void take(const PixelsField<Pixels, Mask>& p) {
+        items("pixels", p.pixels);
+        items("refined", p.refined);
+    }
+
+    template <class Items>
+    void items(const std::string& name, const Items& items) {
+        line(name + ".size", std::to_string(items.size()));
+        for (std::size_t i = 0; i < items.size(); ++i) {
+            value(name + "[" + std::to_string(i) + "]", items[i]);
+        }
+    }
     static std::string bits(float f) {
         std::uint32_t b;
         std::memcpy(&b, &f, sizeof b);
@@ -84,7 +100,7 @@ class FieldDump {
 template <class T>
 std::vector<std::string> dump_fields(const T& x) {
     FieldDump dump;
-    visit_fields(x, dump);
+    dump.value("", x);
     return dump.lines();
 }
 
@@ -103,4 +119,4 @@ void expect_same_fields(const T& a, const T& b) {
     EXPECT_EQ(x.size(), y.size()) << "field count";
 }
 
-}  // namespace fastrt
+}  // namespace fastrt::wire

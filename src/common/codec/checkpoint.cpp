@@ -28,12 +28,12 @@ constexpr std::size_t kBytesPerPixel = 3 * 4 + 1;  // RGB float32 + refined mask
 
 // Magic, version and the header's fields with an empty build id.
 std::size_t header_min_bytes() {
-    return sizeof kMagic + 4 + wire_shape<CheckpointHeader>().min_bytes;
+    return sizeof kMagic + 4 + wire::shape<wire::CheckpointHeader>().min_bytes;
 }
 
 // Magic, tile, stats and pixel count: what read_checkpoint reads before it checks the count.
 std::size_t record_fixed_bytes() {
-    return 4 + wire_shape<TileResult>().min_bytes;
+    return 4 + wire::shape<TileResult>().min_bytes;
 }
 
 [[noreturn]] void fail_errno(const std::string& path, const std::string& what) {
@@ -67,16 +67,6 @@ struct FdGuard {
     ~FdGuard() { ::close(fd); }
 };
 
-// Reads a record up to its pixel count, which read_checkpoint checks against the tile and the
-// bytes left in the file before it reads the pixels.
-class RecordHeadReader : public FieldReader {
-  public:
-    using FieldReader::FieldReader;
-    void pixels(std::vector<Vec3>&, std::vector<std::uint8_t>&) { pixel_count = in().u64(); }
-
-    std::uint64_t pixel_count = 0;
-};
-
 bool tile_inside(const Tile& t, int width, int height) {
     return t.x0 >= 0 && t.y0 >= 0 && t.width > 0 && t.height > 0 &&
            static_cast<std::int64_t>(t.x0) + t.width <= width &&
@@ -100,8 +90,8 @@ CheckpointWriter CheckpointWriter::create(const std::string& path, std::uint64_t
     ByteWriter w;
     w.raw(kMagic, sizeof kMagic);
     w.u32(kCheckpointVersion);
-    FieldWriter(w).field("header",
-                         CheckpointHeader{fingerprint, width, height, std::string(build_id)});
+    wire::Writer(w).value(
+        wire::CheckpointHeader{fingerprint, width, height, std::string(build_id)});
     w.u64(hash_of(w.bytes(), w.size()));
 
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -180,7 +170,7 @@ void CheckpointWriter::append(const TileResult& result) {
     ByteWriter w;
     w.reserve(record_fixed_bytes() + count * kBytesPerPixel + kChecksumBytes);
     w.u32(kRecordMagic);
-    FieldWriter(w).field("record", result);
+    wire::Writer(w).value(result);
     w.u64(hash_of(w.bytes(), w.size()));
     write_all(w.bytes());  // one write() for the whole record when the kernel takes it all
 }
@@ -214,7 +204,7 @@ CheckpointContents read_checkpoint(const std::string& path) {
         throw CheckpointError(not_checkpoint);
     }
     CheckpointContents out;
-    CheckpointHeader header;
+    wire::CheckpointHeader header;
     try {
         ByteReader r(buf.data(), buf.size());
         r.raw(sizeof kMagic);
@@ -224,7 +214,7 @@ CheckpointContents read_checkpoint(const std::string& path) {
                                   ", this build reads version " +
                                   std::to_string(kCheckpointVersion));
         }
-        FieldReader(r).field("header", header);
+        wire::Reader(r).value(header);
         if (header.build_id.size() > kMaxBuildIdBytes) throw CheckpointError(not_checkpoint);
         const std::size_t hashed_bytes = r.offset();
         const std::uint64_t checksum = r.u64();
@@ -255,9 +245,9 @@ CheckpointContents read_checkpoint(const std::string& path) {
         {
             ByteReader r(buf.data(), buf.size());
             if (r.u32() != kRecordMagic) break;
-            RecordHeadReader head(r);
-            visit_fields(t, head);
-            count = head.pixel_count;
+            wire::Reader head(r);
+            head.value(t);
+            count = head.pixel_count();
         }
         // Checked before allocating: a corrupt count must not ask for gigabytes.
         if (!tile_inside(t.tile, out.width, out.height) || count != t.tile.pixel_count() ||
@@ -269,7 +259,7 @@ CheckpointContents read_checkpoint(const std::string& path) {
         const std::size_t rest = record_bytes - fixed_bytes;
         if (read_up_to(fd, path, buf.data() + fixed_bytes, rest) != rest) break;
 
-        // The rest of FieldWriter::pixels, then the checksum.
+        // The rest of the pixels part (wire::Writer), then the checksum.
         ByteReader r(buf.data() + fixed_bytes, rest);
         t.pixels.resize(count);
         for (Vec3& p : t.pixels) p = r.vec3();

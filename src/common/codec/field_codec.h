@@ -1,6 +1,6 @@
-// The visitors that turn the field lists of wire_fields.h into bytes and back: FieldWriter
-// appends a value, FieldReader reads one with every check its list names, and wire_shape gives
-// the fewest bytes a value can take, which bounds the element counts the reader accepts.
+// The visitors that turn the field lists of wire_fields.h into bytes and back: Writer appends a
+// value, Reader reads one with every check its list names, and shape<T>() gives the fewest bytes
+// a T can take, which bounds the element counts the reader accepts before it allocates.
 #pragma once
 
 #include <cstddef>
@@ -14,7 +14,7 @@
 #include "common/codec/byte_stream.h"
 #include "common/codec/wire_fields.h"
 
-namespace fastrt {
+namespace fastrt::wire {
 
 // How a value looks on the wire: its smallest encoding and whether every value takes that much.
 struct WireShape {
@@ -22,40 +22,52 @@ struct WireShape {
     bool fixed = true;  // no strings, lists or pixels inside
 };
 
-class FieldSizer {
+class Sizer {
   public:
-    void field(const char*, bool) { add(1); }
-    void field(const char*, int) { add(4); }
-    void field(const char*, std::uint32_t) { add(4); }
-    void field(const char*, std::uint64_t) { add(8); }
-    void field(const char*, float) { add(4); }
-    void field(const char*, const Vec3&) { add(12); }
-    void field(const char*, const UVec3&) { add(12); }
-    void field(const char*, const std::string&) { add_variable(4); }
+    template <class... Parts>
+    void operator()(const Parts&... parts) {
+        (take(parts), ...);
+    }
+
+    void value(bool) { add(1); }
+    void value(int) { add(4); }
+    void value(std::uint32_t) { add(4); }
+    void value(std::uint64_t) { add(8); }
+    void value(float) { add(4); }
+    void value(const Vec3&) { add(12); }
+    void value(const UVec3&) { add(12); }
+    void value(const std::string&) { add_variable(4); }
     template <class T>
-    void field(const char*, const T& x) {
+    void value(const T& x) {
         visit_fields(x, *this);
     }
-    template <class Enum>
-    void enumeration(const char*, Enum, Enum) {
-        add(1);
-    }
-    void material(std::uint32_t) { add(4); }
-    template <class T>
-    void setting(const T& x, const SettingField<T>&) {
-        field(nullptr, x);
-    }
-    template <class T, class Check = AnyItems>
-    void list(const char*, const std::vector<T>&, const char*, const Check& = Check()) {
-        add_variable(4);
-    }
-    template <class Message>
-    void require(bool, Message&&) {}
-    void pixels(const std::vector<Vec3>&, const std::vector<std::uint8_t>&) { add_variable(8); }
 
     WireShape shape() const { return shape_; }
 
   private:
+    template <class Enum>
+    void take(const EnumField<Enum>&) {
+        add(1);
+    }
+    template <class Index>
+    void take(const MaterialField<Index>&) {
+        add(4);
+    }
+    template <class Items, class Check>
+    void take(const ListField<Items, Check>&) {
+        add_variable(4);
+    }
+    template <class Error>
+    void take(const Requirement<Error>&) {}
+    template <class Pixels, class Mask>
+    void take(const PixelsField<Pixels, Mask>&) {
+        add_variable(8);
+    }
+    template <class Part>  // a Field or a SettingPart
+    void take(const Part& part) {
+        value(part.value);
+    }
+
     void add(std::size_t n) { shape_.min_bytes += n; }
     void add_variable(std::size_t n) {
         shape_.min_bytes += n;
@@ -66,152 +78,180 @@ class FieldSizer {
 };
 
 template <class T>
-const WireShape& wire_shape() {
-    static const WireShape shape = [] {
-        FieldSizer sizer;
-        sizer.field(nullptr, T{});
+const WireShape& shape() {
+    static const WireShape the_shape = [] {
+        Sizer sizer;
+        sizer.value(T{});
         return sizer.shape();
     }();
-    return shape;
+    return the_shape;
 }
 
 // Whether T is a struct with a list in wire_fields.h (rather than a Vec3 or a number).
 template <class T, class = void>
 struct HasFieldList : std::false_type {};
 template <class T>
-struct HasFieldList<
-    T, std::void_t<decltype(visit_fields(std::declval<T&>(), std::declval<FieldSizer&>()))>>
+struct HasFieldList<T,
+                    std::void_t<decltype(visit_fields(std::declval<T&>(), std::declval<Sizer&>()))>>
     : std::true_type {};
 
-class FieldWriter {
+class Writer {
   public:
-    explicit FieldWriter(ByteWriter& out) : out_(out) {}
+    explicit Writer(ByteWriter& out) : out_(out) {}
 
-    void field(const char*, bool x) { out_.boolean(x); }
-    void field(const char*, int x) { out_.i32(x); }
-    void field(const char*, std::uint32_t x) { out_.u32(x); }
-    void field(const char*, std::uint64_t x) { out_.u64(x); }
-    void field(const char*, float x) { out_.f32(x); }
-    void field(const char*, const Vec3& x) { out_.vec3(x); }
-    void field(const char*, const UVec3& x) { out_.uvec3(x); }
-    void field(const char*, const std::string& x) { out_.string(x); }
+    template <class... Parts>
+    void operator()(const Parts&... parts) {
+        (take(parts), ...);
+    }
+
+    void value(bool x) { out_.boolean(x); }
+    void value(int x) { out_.i32(x); }
+    void value(std::uint32_t x) { out_.u32(x); }
+    void value(std::uint64_t x) { out_.u64(x); }
+    void value(float x) { out_.f32(x); }
+    void value(const Vec3& x) { out_.vec3(x); }
+    void value(const UVec3& x) { out_.uvec3(x); }
+    void value(const std::string& x) { out_.string(x); }
     template <class T>
-    void field(const char*, const T& x) {
+    void value(const T& x) {
         visit_fields(x, *this);
-    }
-    template <class Enum>
-    void enumeration(const char*, Enum x, Enum) {
-        out_.u8(static_cast<std::uint8_t>(x));
-    }
-    void material(std::uint32_t x) { out_.u32(x); }
-    template <class T>
-    void setting(const T& x, const SettingField<T>&) {
-        field(nullptr, x);
-    }
-    template <class T, class Check = AnyItems>
-    void list(const char*, const std::vector<T>& items, const char* count_name,
-              const Check& = Check()) {
-        out_.count(items.size(), count_name);
-        for (const T& x : items) field(nullptr, x);
-    }
-    template <class Message>
-    void require(bool, Message&&) {}
-    // The caller has checked that the mask has a byte per pixel.
-    void pixels(const std::vector<Vec3>& pixels, const std::vector<std::uint8_t>& refined) {
-        out_.u64(pixels.size());
-        for (const Vec3& p : pixels) out_.vec3(p);
-        out_.raw(refined.data(), refined.size());
     }
 
   private:
+    template <class Enum>
+    void take(const EnumField<Enum>& f) {
+        out_.u8(static_cast<std::uint8_t>(f.value));
+    }
+    template <class Index>
+    void take(const MaterialField<Index>& m) {
+        out_.u32(m.value);
+    }
+    template <class Items, class Check>
+    void take(const ListField<Items, Check>& l) {
+        out_.count(l.items.size(), l.count_name);
+        for (const auto& x : l.items) value(x);
+    }
+    template <class Error>
+    void take(const Requirement<Error>&) {}
+    // The caller has checked that the mask has a byte per pixel.
+    template <class Pixels, class Mask>
+    void take(const PixelsField<Pixels, Mask>& p) {
+        out_.u64(p.pixels.size());
+        for (const Vec3& x : p.pixels) out_.vec3(x);
+        out_.raw(p.refined.data(), p.refined.size());
+    }
+    template <class Part>  // a Field or a SettingPart: the value, unchecked
+    void take(const Part& part) {
+        value(part.value);
+    }
+
     ByteWriter& out_;
 };
 
-// Has no pixels(): a checkpoint record is read in two steps, its size checked between them
-// (checkpoint.cpp).
-class FieldReader {
+class Reader {
   public:
-    explicit FieldReader(ByteReader& in) : in_(in) {}
+    // Material indices are checked against `materials`: those of the scene being decoded, which
+    // its list reads before anything that indexes them.
+    explicit Reader(ByteReader& in, const std::vector<Material>* materials = nullptr)
+        : in_(in), materials_(materials) {}
 
-    // Material indices are checked against these: the materials of the scene being decoded,
-    // which its list reads before anything that indexes them.
-    const std::vector<Material>* materials = nullptr;
+    template <class... Parts>
+    void operator()(const Parts&... parts) {
+        (take(parts), ...);
+    }
 
-    void field(const char*, bool& x) { x = in_.boolean(); }
-    void field(const char*, int& x) { x = in_.i32(); }
-    void field(const char*, std::uint32_t& x) { x = in_.u32(); }
-    void field(const char*, std::uint64_t& x) { x = in_.u64(); }
-    void field(const char*, float& x) { x = in_.f32(); }
-    void field(const char*, Vec3& x) { x = in_.vec3(); }
-    void field(const char*, UVec3& x) { x = in_.uvec3(); }
-    void field(const char*, std::string& x) { x = in_.string(); }
+    void value(bool& x) { x = in_.boolean(); }
+    void value(int& x) { x = in_.i32(); }
+    void value(std::uint32_t& x) { x = in_.u32(); }
+    void value(std::uint64_t& x) { x = in_.u64(); }
+    void value(float& x) { x = in_.f32(); }
+    void value(Vec3& x) { x = in_.vec3(); }
+    void value(UVec3& x) { x = in_.uvec3(); }
+    void value(std::string& x) { x = in_.string(); }
     template <class T>
-    void field(const char*, T& x) {
+    void value(T& x) {
         visit_fields(x, *this);
     }
 
-    template <class Enum>
-    void enumeration(const char* name, Enum& x, Enum last) {
-        const std::uint8_t v = in_.u8();
-        if (v > static_cast<std::uint8_t>(last)) {
-            in_.fail(std::string("invalid ") + name + " " + std::to_string(v));
-        }
-        x = static_cast<Enum>(v);
-    }
+    // A tile's pixels are only counted: the checkpoint checks the count against the tile and
+    // the file before it reads them (checkpoint.cpp).
+    std::uint64_t pixel_count() const { return pixel_count_; }
 
-    void material(std::uint32_t& m) {
-        m = in_.u32();
-        const std::size_t count = materials ? materials->size() : 0;
-        if (m >= count) {
-            in_.fail("material index " + std::to_string(m) + " out of range (" +
-                     std::to_string(count) + " materials)");
-        }
+  private:
+    template <class T>
+    void take(const Field<T>& f) {
+        value(f.value);
     }
 
     template <class T>
-    void setting(T& x, const SettingField<T>& f) {
-        field(f.key, x);
-        if (!f.accepts(static_cast<double>(x))) {
+    void take(const SettingPart<T>& s) {
+        value(s.value);
+        if (!s.field.accepts(static_cast<double>(s.value))) {
             std::ostringstream text;
-            text << "setting " << f.key << " " << +x << " is not " << f.range_text();
+            text << "setting " << s.field.key << " " << +s.value << " is not "
+                 << s.field.range_text();
             in_.fail(text.str());
         }
     }
 
-    template <class T, class Check = AnyItems>
-    void list(const char* name, std::vector<T>& items, const char*, const Check& check = Check()) {
-        constexpr bool kStructs = HasFieldList<T>::value;
+    template <class Enum>
+    void take(const EnumField<Enum>& f) {
+        const std::uint8_t v = in_.u8();
+        if (v > static_cast<std::uint8_t>(f.last)) {
+            in_.fail(std::string("invalid ") + f.name + " " + std::to_string(v));
+        }
+        f.value = static_cast<Enum>(v);
+    }
+
+    template <class Index>
+    void take(const MaterialField<Index>& m) {
+        m.value = in_.u32();
+        const std::size_t count = materials_ ? materials_->size() : 0;
+        if (m.value >= count) {
+            in_.fail("material index " + std::to_string(m.value) + " out of range (" +
+                     std::to_string(count) + " materials)");
+        }
+    }
+
+    template <class Items, class Check>
+    void take(const ListField<Items, Check>& l) {
+        using Item = typename Items::value_type;
+        constexpr bool kStructs = HasFieldList<Item>::value;
         if constexpr (kStructs) {
-            part_ = name;
+            part_ = l.name;
             in_.set_context(part_);
         }
-        const WireShape& shape = wire_shape<T>();
-        const std::size_t n = in_.count(shape.min_bytes);
-        const std::string count_error = check.count_error(n);
+        const WireShape& item_shape = shape<Item>();
+        const std::size_t n = in_.count(item_shape.min_bytes);
+        const std::string count_error = l.check.count_error(n);
         if (!count_error.empty()) in_.fail(count_error);
-        items.resize(n);
+        l.items.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             // Items that vary in size are named one by one ("meshes[2]"); for the others the
             // count check has already found their bytes.
-            if (kStructs && !shape.fixed) {
+            if (kStructs && !item_shape.fixed) {
                 in_.set_context(part_ + "[" + std::to_string(i) + "]");
             }
-            field(name, items[i]);
-            if (!check.accepts(items[i])) in_.fail(check.item_error());
+            value(l.items[i]);
+            if (!l.check.accepts(l.items[i])) in_.fail(l.check.item_error());
         }
     }
 
-    template <class Message>
-    void require(bool ok, Message&& message) {
-        if (!ok) in_.fail(message());
+    template <class Error>
+    void take(const Requirement<Error>& r) {
+        const std::string error = r.error();
+        if (!error.empty()) in_.fail(error);
     }
 
-  protected:
-    ByteReader& in() { return in_; }
+    template <class Pixels, class Mask>
+    void take(const PixelsField<Pixels, Mask>&) {
+        pixel_count_ = in_.u64();
+    }
 
-  private:
     ByteReader& in_;
+    const std::vector<Material>* materials_;
     std::string part_;  // the list of structs being read, for error contexts
+    std::uint64_t pixel_count_ = 0;
 };
 
-}  // namespace fastrt
+}  // namespace fastrt::wire

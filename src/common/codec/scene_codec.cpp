@@ -32,7 +32,7 @@ std::vector<std::uint8_t> encode_scene(const Scene& scene) {
     ByteWriter w;
     w.raw(kMagic, sizeof kMagic);
     w.u32(kSceneCodecVersion);
-    FieldWriter(w).field("scene", scene);
+    wire::Writer(w).value(scene);
     return w.take();
 }
 
@@ -51,9 +51,7 @@ Scene decode_scene(const std::uint8_t* data, std::size_t size) {
 
     Scene scene;
     r.set_context("image, camera and settings");
-    FieldReader fields(r);
-    fields.materials = &scene.materials;
-    fields.field("scene", scene);
+    wire::Reader(r, &scene.materials).value(scene);
 
     r.set_context("");
     if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " trailing bytes");
@@ -69,7 +67,7 @@ std::uint64_t render_fingerprint(const Scene& scene, const RenderSettings& effec
         hash_bytes(scene_bytes.data(), scene_bytes.size(), 0x4652545346503031ull);  // "FRTSFP01"
 
     ByteWriter w;
-    FieldWriter(w).field("settings", effective_settings);
+    wire::Writer(w).value(effective_settings);
     w.i32(scene.width);
     w.i32(scene.height);
     w.string(build_id);
