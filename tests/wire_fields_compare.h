@@ -76,10 +76,10 @@ class FieldDump {
     }
 
     template <class Items>
-    void items(const std::string& name, const Items& items) {
-        line(name + ".size", std::to_string(items.size()));
-        for (std::size_t i = 0; i < items.size(); ++i) {
-            value(name + "[" + std::to_string(i) + "]", items[i]);
+    void items(const std::string& name, const Items& values) {
+        line(name + ".size", std::to_string(values.size()));
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            value(name + "[" + std::to_string(i) + "]", values[i]);
         }
     }
     static std::string bits(float f) {

@@ -1,11 +1,11 @@
 // The scene as bytes: rank 0 loads and validates the scene once and broadcasts this encoding
 // (design invariant 3), so workers need no shared file system; meshes travel as data.
 //
-// Format (all little-endian): "FRTS", format version u32, then every Scene field in declaration
-// order. Floats are their IEEE bits (u32), so a round trip is bit-exact; ints are i32, bools u8,
-// counts and string lengths u32. Decoding checks every length against the bytes left before
-// allocating, so a corrupt message throws SceneCodecError instead of crashing or allocating
-// gigabytes.
+// Format (all little-endian): "FRTS", format version u32, then every Scene field as the lists
+// of wire_fields.h give them (declaration order). Floats are their IEEE bits (u32), so a round trip
+// is bit-exact; ints are i32, bools u8, counts and string lengths u32. Decoding checks every length
+// against the bytes left before allocating, so a corrupt message throws SceneCodecError instead of
+// crashing or allocating gigabytes.
 #pragma once
 
 #include <cstddef>

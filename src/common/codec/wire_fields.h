@@ -8,7 +8,8 @@
 //   field(name, x)              bool u8, int i32, uint32 u32, uint64 u64, float (IEEE bits) u32,
 //                               Vec3 and UVec3 3 x 32 bits, std::string u32 length and bytes,
 //                               or a struct with its own list, inline
-//   enumeration(name, x, last)  a u8 that the reader accepts up to `last`
+//   enumeration(name, x, last)  a u8 that the reader accepts up to `last`; `name` is the noun
+//                               of its message ("invalid light type 9")
 //   material(x)                 a u32 index that the reader checks against scene.materials
 //   setting(x, field)           a RenderSettings member, as for_each_setting describes it
 //   list(name, items, count_name[, check])
