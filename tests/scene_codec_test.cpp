@@ -1,6 +1,6 @@
 // The scene codec that carries the validated scene to workers: a bit-exact round trip of every
-// field, clean errors (never a crash) for truncated or corrupt bytes, the render fingerprint,
-// and hash_bytes.
+// field (compared through the codec's own field lists), pinned bytes, clean errors (never a crash)
+// for truncated or corrupt bytes, the render fingerprint, and hash_bytes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -189,6 +189,15 @@ TEST(SceneCodec, RoundTripOfDefaultAndEmptyScenes) {
     one.materials.resize(1);
     one.meshes.resize(1);  // an empty mesh is legal data
     wire::expect_same_fields(one, decode_scene(encode_scene(one)));
+}
+
+TEST(SceneCodec, EncodingIsPinned) {
+    // The bytes of the rich scene as kSceneCodecVersion 4 writes them. A change here changes
+    // the format: bump the version so that mixed builds refuse each other.
+    const std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
+    EXPECT_EQ(bytes.size(), 1295u);
+    EXPECT_EQ(hash_bytes(bytes.data(), bytes.size()), 0xeb970b4a86d78241ull)
+        << std::hex << hash_bytes(bytes.data(), bytes.size());
 }
 
 TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
