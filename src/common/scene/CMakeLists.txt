@@ -8,8 +8,15 @@ set(FASTRT_SCENE_SOURCES
     json_reader.cpp
     obj_mesh.cpp
     scene_loader.cpp
+    tachyon/grammar.cpp
+    tachyon/grammar_objects.cpp
+    tachyon/grammar_settings.cpp
+    tachyon/grammar_textures.cpp
+    tachyon/scene_builder.cpp
     tachyon/tachyon_loader.cpp
-    tachyon/tachyon_tokenizer.cpp)
+    tachyon/tachyon_tokenizer.cpp
+    tachyon/token_cursor.cpp
+    value_bounds.cpp)
 list(TRANSFORM FASTRT_SCENE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 list(APPEND FASTRT_SCENE_SOURCES ${PROJECT_BINARY_DIR}/generated/default_scene.cpp)
 # fuzz/ builds these same sources instrumented.

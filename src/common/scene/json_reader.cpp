@@ -4,8 +4,6 @@
 #include <cctype>
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "common/scene/scene_loader.h"
 
@@ -213,35 +211,6 @@ std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::
     return {line, column};
 }
 
-namespace {
-
-// Shortest "%g" text that reads back as `value` (as a double, or as a float when `as_float`);
-// integers below 1e15 are written out in full.
-std::string shortest_text(double value, bool as_float) {
-    char buffer[32];
-    if (value == std::floor(value) && std::fabs(value) < 1e15) {  // integers in full: 5000
-        std::snprintf(buffer, sizeof buffer, "%.0f", value);
-        return buffer;
-    }
-    for (int precision = 1; precision <= 17; ++precision) {
-        std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-        const double back = as_float ? static_cast<double>(std::strtof(buffer, nullptr))
-                                     : std::strtod(buffer, nullptr);
-        if (back == value) break;
-    }
-    return buffer;
-}
-
-std::string format_float(float value) {
-    return shortest_text(value, true);
-}
-
-}  // namespace
-
-std::string format_number(double value) {
-    return shortest_text(value, false);
-}
-
 std::string format_vec3(Vec3 v) {
     return "[" + format_float(v.x) + ", " + format_float(v.y) + ", " + format_float(v.z) + "]";
 }
@@ -276,19 +245,6 @@ std::string unknown_name_message(std::string_view what, std::string_view name,
         message += " (expected one of: " + join_names(candidates) + ")";
     }
     return message;
-}
-
-bool Bounds::contains(double v) const {
-    const bool above = lo_open ? v > lo : v >= lo;
-    const bool below = hi_open ? v < hi : v <= hi;
-    return above && below;
-}
-
-std::string Bounds::describe() const {
-    if (std::isinf(hi)) return (lo_open ? "> " : ">= ") + format_number(lo);
-    if (std::isinf(lo)) return (hi_open ? "< " : "<= ") + format_number(hi);
-    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
-           format_number(hi) + (hi_open ? ")" : "]");
 }
 
 void JsonCursor::fail(const std::string& message) const {
@@ -359,8 +315,7 @@ double JsonCursor::number(const Bounds& bounds) const {
     if (!std::isfinite(value)) fail("must be finite");
     if (std::fabs(value) > FLT_MAX)
         fail("too large for single precision, got " + format_number(value));
-    if (!bounds.contains(value))
-        fail("must be " + bounds.describe() + ", got " + format_number(value));
+    if (!bounds.contains(value)) fail(bounds_violation(bounds, format_number(value)));
     return value;
 }
 
@@ -371,8 +326,7 @@ std::int64_t JsonCursor::integer(const Bounds& bounds) const {
     if (node_->is_number_float() && value != std::floor(value)) {
         fail("expected an integer, got " + format_number(value));
     }
-    if (!bounds.contains(value))
-        fail("must be " + bounds.describe() + ", got " + format_number(value));
+    if (!bounds.contains(value)) fail(bounds_violation(bounds, format_number(value)));
     if (std::fabs(value) >= 9.2e18) fail("too large, got " + format_number(value));
     return node_->is_number_float() ? static_cast<std::int64_t>(value) : node_->get<std::int64_t>();
 }
@@ -383,7 +337,7 @@ std::uint64_t JsonCursor::unsigned_integer() const {
     const double value = node_->get<double>();
     if (!std::isfinite(value)) fail("must be finite");
     if (value != std::floor(value)) fail("expected an integer, got " + format_number(value));
-    if (value < 0) fail("must be >= 0, got " + format_number(value));
+    if (value < 0) fail(bounds_violation(Bounds::at_least(0), format_number(value)));
     if (value >= 18446744073709551616.0) fail("too large, got " + format_number(value));
     return static_cast<std::uint64_t>(value);
 }

@@ -6,7 +6,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/math.h"
+#include "common/scene/value_bounds.h"
 
 namespace fastrt {
 
@@ -37,9 +37,7 @@ Json parse_json_document(std::string_view text, const std::string& source);
 // position just after the last byte.
 std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t offset);
 
-// Shortest "%g" form that reads back as the same double (1, -0.5, 0.1, 1.5e+30, inf), except
-// that integers below 1e15 are written in full (5000, not 5e+03).
-std::string format_number(double value);
+// format_number, format_float and Bounds are in value_bounds.h.
 std::string format_vec3(Vec3 v);            // "[1, 0, 0.5]"
 std::string in_quotes(std::string_view s);  // "\"s\"" (no escaping)
 
@@ -52,25 +50,6 @@ std::optional<std::string> nearest_name(std::string_view word,
 // near. Used for types, modes and material names.
 std::string unknown_name_message(std::string_view what, std::string_view name,
                                  const std::vector<std::string>& candidates);
-
-// An allowed interval for a number, and its description for error messages.
-struct Bounds {
-    static constexpr double kInf = std::numeric_limits<double>::infinity();
-
-    double lo = -kInf;
-    double hi = kInf;
-    bool lo_open = false;
-    bool hi_open = false;
-
-    static Bounds any() { return {}; }
-    static Bounds greater_than(double min) { return {min, kInf, true, false}; }
-    static Bounds at_least(double min) { return {min, kInf, false, false}; }
-    static Bounds closed(double min, double max) { return {min, max, false, false}; }
-    static Bounds open(double min, double max) { return {min, max, true, true}; }
-
-    bool contains(double v) const;
-    std::string describe() const;  // "> 0", ">= 0", "in [0, 1]", "in (0, 180)"
-};
 
 // A position in a parsed document: the node, the file it came from and its JSON path. Cheap to
 // copy; the document and the source name must outlive it.

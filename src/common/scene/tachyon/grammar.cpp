@@ -1,0 +1,221 @@
+// The top level of a Tachyon scene: BEGIN_SCENE, RESOLUTION, then blocks dispatched by keyword
+// from one table until END_SCENE. INCLUDE reads another file's blocks in place.
+#include "common/scene/tachyon/grammar.h"
+
+#include <filesystem>
+#include <string>
+
+namespace fastrt::tachyon {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxIncludeDepth = 64;
+
+// ---- keywords outside the subset whose grammar is known: read to be skipped ----
+
+void skip_scalarvol(Reader& r) {
+    TokenCursor& in = *r.in;
+    in.keyword_vec3("MIN", "SCALARVOL");
+    in.keyword_vec3("MAX", "SCALARVOL");
+    in.expect("DIM", "SCALARVOL");
+    for (int i = 0; i < 3; ++i) in.integer("DIM", 0, 1LL << 31);
+    in.expect("FILE", "SCALARVOL");
+    in.need("a file name after FILE");
+    skip_texture_ref(r);
+}
+
+void skip_imagedef(Reader& r) {
+    TokenCursor& in = *r.in;
+    in.need("a texture name after IMAGEDEF");
+    in.expect("FORMAT", "IMAGEDEF");
+    in.expect("RGB24", "IMAGEDEF");
+    in.expect("RESOLUTION", "IMAGEDEF");
+    long long pixels = 1;
+    for (int i = 0; i < 3; ++i) {
+        pixels *= in.integer("RESOLUTION", 0, 1 << 16);
+        if (pixels > (1LL << 32)) in.fail(in.last_offset(), "IMAGEDEF RESOLUTION is too large");
+    }
+    in.expect("ENCODING", "IMAGEDEF");
+    in.expect("HEX", "IMAGEDEF");
+    for (long long i = 0; i < pixels; ++i) in.need("a hexadecimal colour in IMAGEDEF");
+}
+
+void skip_scape(Reader& r) {
+    TokenCursor& in = *r.in;
+    in.expect("RES", "SCAPE");
+    in.integer("RES", 0, 1LL << 31);
+    in.integer("RES", 0, 1LL << 31);
+    in.expect("SCALE", "SCAPE");
+    in.number("SCALE");
+    in.number("SCALE");
+    in.keyword_vec3("CENTER", "SCAPE");
+    skip_texture_ref(r);
+}
+
+void skip_tpolyfile(Reader& r) {
+    TokenCursor& in = *r.in;
+    in.keyword_vec3("SCALE", "TPOLYFILE");
+    in.keyword_vec3("ROT", "TPOLYFILE");
+    in.keyword_vec3("CENTER", "TPOLYFILE");
+    in.expect("FILE", "TPOLYFILE");
+    in.need("a file name after FILE");
+    skip_texture_ref(r);
+}
+
+void skip_clipgroup(Reader& r) {
+    TokenCursor& in = *r.in;
+    in.expect("NUMPLANES", "START_CLIPGROUP");
+    const auto n = in.integer("NUMPLANES", 0, 1LL << 20);
+    for (long long i = 0; i < 4 * n; ++i) in.number("NUMPLANES");
+}
+
+void skip_mgffile(Reader& r) {
+    r.in->need("a file name after MGFFILE");
+}
+
+void skip_nothing(Reader&) {}
+
+void read_include(Reader& r);
+
+// ---- the keyword table ----
+
+struct Keyword {
+    const char* name;  // upper case; matched case-insensitively
+    BlockReader read;  // the block after the keyword (outside the subset: skips it exactly)
+    // Set for a keyword outside the subset: an error naming why, or with --lenient a warning
+    // saying what it does instead, then `read`.
+    const char* unsupported_because = nullptr;
+    const char* lenient_does = "skips it";
+    bool lenient_warns = true;  // END_CLIPGROUP: START_CLIPGROUP's warning covers it
+};
+
+constexpr const char* kNoClipPlanes = "clip planes are outside the subset";
+
+const Keyword kKeywords[] = {
+    {"SPHERE", read_sphere},
+    {"TRI", read_tri},
+    {"STRI", read_stri},
+    {"VCSTRI", read_vcstri},
+    {"FCYLINDER", read_fcylinder},
+    {"TEXDEF", read_texdef},
+    {"TEXALIAS", read_texalias},
+    {"VERTEXARRAY", read_vertex_array},
+    {"CYLINDER", read_cylinder},
+    {"POLYCYLINDER", read_polycylinder},
+    {"RING", read_ring},
+    {"PLANE", read_plane},
+    {"BOX", read_box},
+    {"LIGHT", read_light},
+    {"SPOTLIGHT", read_spotlight},
+    {"DIRECTIONAL_LIGHT", read_directional_light},
+    {"CAMERA", read_camera},
+    {"RESOLUTION", read_resolution},
+    {"BACKGROUND", read_background},
+    {"BACKGROUND_GRADIENT", read_background_gradient},
+    {"FOG", read_fog},
+    {"SHADER_MODE", read_shader_mode},
+    {"SKY_LIGHT", read_sky_light},
+    {"INCLUDE", read_include},
+    {"SCALARVOL", skip_scalarvol, "volume rendering is outside the subset"},
+    {"IMAGEDEF", skip_imagedef, "image textures are outside the subset"},
+    {"SCAPE", skip_scape, "height-field landscapes are outside the subset"},
+    {"TPOLYFILE", skip_tpolyfile, "external polygon files are outside the subset"},
+    {"START_CLIPGROUP", skip_clipgroup, kNoClipPlanes,
+     "skips it and leaves the group's objects unclipped"},
+    {"END_CLIPGROUP", skip_nothing, kNoClipPlanes, "skips it", false},
+    {"MGFFILE", skip_mgffile, "MGF files are outside the subset"},
+};
+
+const Keyword* find_keyword(std::string_view token) {
+    for (const Keyword& k : kKeywords) {
+        if (keyword_is(token, k.name)) return &k;
+    }
+    return nullptr;
+}
+
+// Blocks until END_SCENE (true) or the end of the input (false).
+bool read_blocks(Reader& r, bool top) {
+    TokenCursor& in = *r.in;
+    while (true) {
+        const TachyonToken t = in.next();
+        if (t.end()) return false;
+        if (keyword_is(t.text, "END_SCENE")) return true;
+        if (keyword_is(t.text, "BEGIN_SCENE")) {
+            in.fail(t.offset, top ? "BEGIN_SCENE twice" : "BEGIN_SCENE in an included file");
+        }
+        const Keyword* k = find_keyword(t.text);
+        if (!k) in.fail(t.offset, "unknown keyword '" + std::string(t.text) + "'");
+        if (k->unsupported_because && (k->lenient_warns || !in.lenient())) {
+            in.unsupported(t.offset, k->name, k->unsupported_because, k->lenient_does);
+        }
+        k->read(r);
+    }
+}
+
+// A file's identity for cycle detection: its canonical path where it has one.
+std::string canonical_key(const fs::path& path) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(path, ec);
+    return ec ? path.string() : canonical.string();
+}
+
+// INCLUDE name: that file's blocks, read in place (up to its END_SCENE, if any).
+void read_include(Reader& r) {
+    TokenCursor& outer = *r.in;
+    const TachyonToken name = outer.need("a file name after INCLUDE");
+    fs::path path(std::string(name.text));
+    if (path.is_relative() && !r.base_dir.empty()) path = fs::path(r.base_dir) / path;
+    const std::string file = path.string();
+    const std::string key = canonical_key(path);
+    for (const std::string& open : r.include_stack) {
+        if (open == key) {
+            outer.fail(name.offset,
+                       "include cycle: '" + shown(name.text) + "' is already being read");
+        }
+    }
+    if (r.include_stack.size() >= static_cast<std::size_t>(kMaxIncludeDepth)) {
+        outer.fail(name.offset, "INCLUDE nested deeper than " + std::to_string(kMaxIncludeDepth));
+    }
+    std::string text;
+    try {
+        text = read_scene_text(file, "");
+    } catch (const SceneError& e) {
+        outer.fail(name.offset, "INCLUDE '" + shown(name.text) + "': " + e.what());
+    }
+    TokenCursor inner(text, file, r.diagnostics);
+    const std::string outer_dir = r.base_dir;
+    r.in = &inner;
+    r.base_dir = path.parent_path().string();
+    r.include_stack.push_back(key);
+    read_blocks(r, false);
+    r.include_stack.pop_back();
+    r.base_dir = outer_dir;
+    r.in = &outer;
+}
+
+}  // namespace
+
+void read_scene(Reader& r, std::string_view text, const std::string& source) {
+    TokenCursor in(text, source, r.diagnostics);
+    r.in = &in;
+    r.include_stack.push_back(canonical_key(fs::path(source)));
+    TachyonToken t = in.next();
+    if (!keyword_is(t.text, "BEGIN_SCENE")) {
+        if (t.end()) in.fail(t.offset, "unexpected end of file, expected BEGIN_SCENE");
+        in.fail(t.offset, "expected BEGIN_SCENE, got '" + shown(t.text) + "'");
+    }
+    t = in.next();
+    if (!keyword_is(t.text, "RESOLUTION")) {
+        if (t.end()) in.fail(t.offset, "unexpected end of file, expected RESOLUTION");
+        in.fail(t.offset, "expected RESOLUTION after BEGIN_SCENE, got '" + shown(t.text) + "'");
+    }
+    read_resolution(r);
+    if (!read_blocks(r, true)) in.fail(in.offset(), "unexpected end of file, expected END_SCENE");
+    finish_camera(r);
+    r.diagnostics.report_hidden(source);
+    r.in = nullptr;
+}
+
+}  // namespace fastrt::tachyon

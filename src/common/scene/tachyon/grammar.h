@@ -1,0 +1,82 @@
+// Tachyon's scene grammar, read the way Tachyon's parse.c reads it: keywords case-insensitive,
+// whitespace-separated tokens, each block's keywords in a fixed order. One function reads one
+// block (the keyword itself already read) and hands its values to the SceneBuilder; grammar.cpp
+// dispatches to them from its keyword table.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "common/scene/scene.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/tachyon/scene_builder.h"
+#include "common/scene/tachyon/token_cursor.h"
+
+namespace fastrt::tachyon {
+
+// Everything one load reads into, across INCLUDEd files.
+struct Reader {
+    Reader(Scene& scene, const SceneLoadOptions& options) : builder(scene), diagnostics(options) {}
+
+    SceneBuilder builder;
+    Diagnostics diagnostics;
+    TokenCursor* in = nullptr;               // the file being read; an INCLUDE swaps in its own
+    std::string base_dir;                    // INCLUDE paths are relative to it
+    std::vector<std::string> include_stack;  // canonical paths of the files being read
+    std::unordered_map<std::string, Texture> textures;  // TEXDEF and TEXALIAS names
+    CameraKeywords camera;
+    // Where VIEWDIR and UPDIR were last given, for the camera's errors (in the file being read
+    // when the camera is built: the top one).
+    std::optional<std::size_t> view_offset;
+    std::optional<std::size_t> up_offset;
+};
+
+// Reads the whole scene: BEGIN_SCENE RESOLUTION w h, blocks, END_SCENE.
+void read_scene(Reader& r, std::string_view text, const std::string& source);
+
+// A block after its keyword.
+using BlockReader = void (*)(Reader&);
+
+// ---- grammar_objects.cpp ----
+void read_sphere(Reader& r);
+void read_plane(Reader& r);
+void read_ring(Reader& r);
+void read_cylinder(Reader& r);
+void read_fcylinder(Reader& r);
+void read_polycylinder(Reader& r);
+void read_box(Reader& r);
+void read_tri(Reader& r);
+void read_stri(Reader& r);
+void read_vcstri(Reader& r);
+void read_vertex_array(Reader& r);
+
+// ---- grammar_settings.cpp ----
+void read_resolution(Reader& r);
+void read_camera(Reader& r);
+void read_light(Reader& r);
+void read_spotlight(Reader& r);
+void read_directional_light(Reader& r);
+void read_background(Reader& r);
+void read_background_gradient(Reader& r);
+void read_fog(Reader& r);
+void read_shader_mode(Reader& r);
+void read_sky_light(Reader& r);
+// After END_SCENE: the camera from everything CAMERA blocks said.
+void finish_camera(Reader& r);
+
+// ---- grammar_textures.cpp ----
+// AMBIENT ... OPACITY ... then COLOR and TEXFUNC, or VCST for the texture of a VCSTRI.
+Texture read_texture_body(Reader& r, bool vcst);
+// "TEXTURE body" or a texture name, as the Material it becomes.
+std::uint32_t read_material(Reader& r);
+// A texture reference of an object that is skipped: read, unchecked, not made a Material.
+void skip_texture_ref(Reader& r);
+void read_texdef(Reader& r);
+void read_texalias(Reader& r);
+
+}  // namespace fastrt::tachyon

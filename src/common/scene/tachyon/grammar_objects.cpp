@@ -1,0 +1,232 @@
+// The geometry blocks: SPHERE, PLANE, RING, CYLINDER, FCYLINDER, POLYCYLINDER, BOX, TRI, STRI,
+// VCSTRI and VERTEXARRAY. A degenerate object is an error, or with --lenient a warning and no
+// object; its texture is read (and its Material made) either way.
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/scene/tachyon/grammar.h"
+
+namespace fastrt::tachyon {
+
+namespace {
+
+// True when the radius makes an object; false when --lenient skips the object.
+bool positive_radius(TokenCursor& in, std::size_t at, const char* object, float radius) {
+    const Bounds positive = Bounds::greater_than(0);
+    return positive.contains(radius) ||
+           in.degenerate(at, std::string(object) + " RAD " +
+                                 bounds_violation(positive, format_float(radius)));
+}
+
+// True when `v` is a direction; false when --lenient skips the object.
+bool non_zero(TokenCursor& in, std::size_t at, Vec3 v, const char* message) {
+    return !is_zero(v) || in.degenerate(at, message);
+}
+
+// RAD r: the radius and where it was written.
+std::pair<float, std::size_t> read_radius(TokenCursor& in, const char* object) {
+    in.expect("RAD", object);
+    const float radius = in.number("RAD");
+    return {radius, in.last_offset()};
+}
+
+// `keyword` x y z: the vector and where it was written.
+std::pair<Vec3, std::size_t> read_keyword_vec3(TokenCursor& in, const char* keyword,
+                                               const char* object) {
+    const Vec3 v = in.keyword_vec3(keyword, object);
+    return {v, in.last_offset()};
+}
+
+enum class TriangleKind { Flat, Smooth, VertexColoured };
+
+void read_triangle(Reader& r, TriangleKind kind, const char* object) {
+    TokenCursor& in = *r.in;
+    Vec3 v[3];
+    Vec3 n[3];
+    Vec3 c[3];
+    v[0] = in.keyword_vec3("V0", object);
+    v[1] = in.keyword_vec3("V1", object);
+    v[2] = in.keyword_vec3("V2", object);
+    if (kind != TriangleKind::Flat) {
+        n[0] = in.keyword_vec3("N0", object);
+        n[1] = in.keyword_vec3("N1", object);
+        n[2] = in.keyword_vec3("N2", object);
+    }
+    if (kind == TriangleKind::VertexColoured) {
+        static const char* const kColours[] = {"C0", "C1", "C2"};
+        for (int i = 0; i < 3; ++i) {
+            in.expect(kColours[i], object);
+            c[i] = in.colour(kColours[i]);
+        }
+        const std::uint32_t material = r.builder.material(read_texture_body(r, true), true, {});
+        r.builder.triangle(material, v, n, c);
+        return;
+    }
+    const std::uint32_t material = read_material(r);
+    r.builder.triangle(material, v, kind == TriangleKind::Smooth ? n : nullptr, nullptr);
+}
+
+// `count` vectors; the reservation is bounded by what the rest of the file could hold.
+std::vector<Vec3> read_vec3_array(TokenCursor& in, long long count, const char* after) {
+    std::vector<Vec3> out;
+    out.reserve(static_cast<std::size_t>(
+        std::min<long long>(count, static_cast<long long>(in.remaining() / 6 + 1))));
+    for (long long i = 0; i < count; ++i) out.push_back(in.vec3(after));
+    return out;
+}
+
+// TRIMESH n (3n indices) or TRISTRIP n (n indices), each < the array's vertex count.
+std::vector<std::uint32_t> read_indices(TokenCursor& in, bool strip, std::size_t vertex_count) {
+    const char* what = strip ? "TRISTRIP" : "TRIMESH";
+    const long long n = in.integer(what, 0, 1LL << 31);
+    const long long count = strip ? n : 3 * n;
+    std::vector<std::uint32_t> indices;
+    for (long long k = 0; k < count; ++k) {
+        const long long i = in.integer(what, 0, 1LL << 31);
+        if (i >= static_cast<long long>(vertex_count)) {
+            in.fail(in.last_offset(), std::string(what) + " index " + std::to_string(i) +
+                                          " out of range; the array has " +
+                                          std::to_string(vertex_count) + " vertices");
+        }
+        indices.push_back(static_cast<std::uint32_t>(i));
+    }
+    return indices;
+}
+
+}  // namespace
+
+void read_sphere(Reader& r) {
+    TokenCursor& in = *r.in;
+    const Vec3 center = in.keyword_vec3("CENTER", "SPHERE");
+    const auto [radius, radius_at] = read_radius(in, "SPHERE");
+    const std::uint32_t material = read_material(r);
+    if (!positive_radius(in, radius_at, "SPHERE", radius)) return;
+    r.builder.sphere(center, radius, material);
+}
+
+void read_plane(Reader& r) {
+    TokenCursor& in = *r.in;
+    const Vec3 point = in.keyword_vec3("CENTER", "PLANE");
+    const auto [normal, normal_at] = read_keyword_vec3(in, "NORMAL", "PLANE");
+    const std::uint32_t material = read_material(r);
+    if (!non_zero(in, normal_at, normal, "PLANE NORMAL must be non-zero")) return;
+    r.builder.plane(point, normal, material);
+}
+
+void read_ring(Reader& r) {
+    static constexpr const char* kIn = "RING";
+    TokenCursor& in = *r.in;
+    const Vec3 center = in.keyword_vec3("CENTER", kIn);
+    const auto [normal, normal_at] = read_keyword_vec3(in, "NORMAL", kIn);
+    in.expect("INNER", kIn);
+    const float inner = in.number("INNER");
+    const std::size_t inner_at = in.last_offset();
+    in.expect("OUTER", kIn);
+    const float outer = in.number("OUTER");
+    const std::uint32_t material = read_material(r);
+    if (!non_zero(in, normal_at, normal, "RING NORMAL must be non-zero")) return;
+    if (!(inner >= 0.0f && inner < outer) &&
+        !in.degenerate(inner_at, "RING needs 0 <= INNER < OUTER, got " + format_float(inner) +
+                                     " and " + format_float(outer))) {
+        return;
+    }
+    r.builder.ring(center, normal, inner, outer, material);
+}
+
+void read_cylinder(Reader& r) {
+    TokenCursor& in = *r.in;
+    const Vec3 point = in.keyword_vec3("CENTER", "CYLINDER");
+    const auto [axis, axis_at] = read_keyword_vec3(in, "AXIS", "CYLINDER");
+    const auto [radius, radius_at] = read_radius(in, "CYLINDER");
+    const std::uint32_t material = read_material(r);
+    if (!non_zero(in, axis_at, axis, "CYLINDER AXIS must be non-zero") ||
+        !positive_radius(in, radius_at, "CYLINDER", radius)) {
+        return;
+    }
+    r.builder.cylinder(point, axis, radius, material);
+}
+
+void read_fcylinder(Reader& r) {
+    TokenCursor& in = *r.in;
+    const Vec3 base = in.keyword_vec3("BASE", "FCYLINDER");
+    const auto [apex, apex_at] = read_keyword_vec3(in, "APEX", "FCYLINDER");
+    const auto [radius, radius_at] = read_radius(in, "FCYLINDER");
+    const std::uint32_t material = read_material(r);
+    const Vec3 axis = apex - base;
+    if (!non_zero(in, apex_at, axis, "FCYLINDER APEX must differ from BASE") ||
+        !positive_radius(in, radius_at, "FCYLINDER", radius)) {
+        return;
+    }
+    r.builder.fcylinder(base, axis, radius, material);
+}
+
+void read_polycylinder(Reader& r) {
+    TokenCursor& in = *r.in;
+    in.expect("POINTS", "POLYCYLINDER");
+    const auto n = in.integer("POINTS", 0, 1LL << 28);
+    std::vector<Vec3> points;
+    points.reserve(static_cast<std::size_t>(std::min<long long>(n, 1 << 16)));
+    for (long long i = 0; i < n; ++i) points.push_back(in.vec3("POINTS"));
+    const auto [radius, radius_at] = read_radius(in, "POLYCYLINDER");
+    const std::uint32_t material = read_material(r);
+    if (!positive_radius(in, radius_at, "POLYCYLINDER", radius)) return;
+    r.builder.polycylinder(points, radius, material);
+}
+
+void read_box(Reader& r) {
+    const Vec3 a = r.in->keyword_vec3("MIN", "BOX");
+    const Vec3 b = r.in->keyword_vec3("MAX", "BOX");
+    r.builder.box(a, b, read_material(r));
+}
+
+void read_tri(Reader& r) {
+    read_triangle(r, TriangleKind::Flat, "TRI");
+}
+
+void read_stri(Reader& r) {
+    read_triangle(r, TriangleKind::Smooth, "STRI");
+}
+
+void read_vcstri(Reader& r) {
+    read_triangle(r, TriangleKind::VertexColoured, "VCSTRI");
+}
+
+// NUMVERTS n COORDS ... NORMALS ... then COLORS, TEXTURE, TRIMESH and TRISTRIP blocks in any
+// order until END_VERTEXARRAY; each index block uses the texture and colours given before it.
+void read_vertex_array(Reader& r) {
+    static constexpr const char* kIn = "VERTEXARRAY";
+    TokenCursor& in = *r.in;
+    in.expect("NUMVERTS", kIn);
+    const auto count = in.integer("NUMVERTS", 0, 1LL << 31);
+    in.expect("COORDS", kIn);
+    std::vector<Vec3> positions = read_vec3_array(in, count, "COORDS");
+    in.expect("NORMALS", kIn);
+    VertexArray vertices(std::move(positions), read_vec3_array(in, count, "NORMALS"));
+    Texture tex;  // Tachyon's default texture until a TEXTURE block
+    while (true) {
+        const TachyonToken t = in.need("END_VERTEXARRAY");
+        if (keyword_is(t.text, "END_VERTEXARRAY")) break;
+        if (keyword_is(t.text, "COLORS")) {
+            std::vector<Vec3> colours = read_vec3_array(in, count, "COLORS");
+            for (const Vec3& c : colours) {
+                if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f)
+                    in.fail(t.offset, "COLORS must be >= 0");
+            }
+            vertices.set_colours(std::move(colours));
+        } else if (keyword_is(t.text, "TEXTURE")) {
+            tex = read_texture_body(r, false);
+        } else if (keyword_is(t.text, "TRIMESH") || keyword_is(t.text, "TRISTRIP")) {
+            const bool strip = keyword_is(t.text, "TRISTRIP");
+            const std::uint32_t material = r.builder.material(tex, vertices.has_colours(), {});
+            r.builder.vertex_array_triangles(vertices, material,
+                                             read_indices(in, strip, vertices.size()), strip);
+        } else {
+            in.fail(t.offset, "unknown keyword '" + shown(t.text) + "' in VERTEXARRAY");
+        }
+    }
+    r.builder.finish_vertex_array(vertices);
+}
+
+}  // namespace fastrt::tachyon

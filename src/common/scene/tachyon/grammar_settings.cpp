@@ -1,0 +1,304 @@
+// The blocks that set up the scene rather than add geometry: RESOLUTION, CAMERA, the lights,
+// BACKGROUND and BACKGROUND_GRADIENT, FOG, SHADER_MODE and SKY_LIGHT.
+#include <array>
+#include <initializer_list>
+#include <optional>
+#include <string>
+
+#include "common/scene/scene_limits.h"
+#include "common/scene/tachyon/grammar.h"
+
+namespace fastrt::tachyon {
+
+namespace {
+
+constexpr int kMaxSamples = 1024;
+constexpr int kMaxTraceDepth = 64;
+
+// PROJECTION's argument; the unsupported ones are rendered as PERSPECTIVE.
+Projection read_projection(TokenCursor& in) {
+    const TachyonToken p = in.need("a projection after PROJECTION");
+    if (keyword_is(p.text, "PERSPECTIVE")) return Projection::Perspective;
+    if (keyword_is(p.text, "ORTHOGRAPHIC")) return Projection::Orthographic;
+    if (keyword_is(p.text, "PERSPECTIVE_DOF")) {
+        in.unsupported(p.offset, p.text, "depth of field is outside the subset",
+                       "renders it as PERSPECTIVE");
+        in.expect("FOCALLENGTH", "CAMERA");
+        in.number("FOCALLENGTH");
+        in.expect("APERTURE", "CAMERA");
+        in.number("APERTURE");
+        return Projection::Perspective;
+    }
+    if (keyword_is(p.text, "FISHEYE")) {
+        in.unsupported(p.offset, p.text, "fisheye projection is outside the subset",
+                       "renders it as PERSPECTIVE");
+        return Projection::Perspective;
+    }
+    in.fail(p.offset, "unknown projection '" + shown(p.text) +
+                          "' (PERSPECTIVE, ORTHOGRAPHIC, PERSPECTIVE_DOF, FISHEYE)");
+}
+
+// FRUSTUM left right bottom top.
+std::array<float, 4> read_frustum(TokenCursor& in) {
+    const float l = in.number("FRUSTUM");
+    const std::size_t at = in.last_offset();
+    const float r = in.number("FRUSTUM");
+    const float b = in.number("FRUSTUM");
+    const float t = in.number("FRUSTUM");
+    if (!(l < r) || !(b < t)) {
+        in.fail(at, "FRUSTUM needs left < right and bottom < top, got " + format_float(l) + " " +
+                        format_float(r) + " " + format_float(b) + " " + format_float(t));
+    }
+    return {l, r, b, t};
+}
+
+// ATTENUATION CONSTANT c LINEAR l QUADRATIC q, already past ATTENUATION.
+Vec3 read_attenuation(TokenCursor& in, const char* object) {
+    in.expect("CONSTANT", object);
+    const float c = in.number("CONSTANT", Bounds::at_least(0));
+    const std::size_t at = in.last_offset();
+    in.expect("LINEAR", object);
+    const float l = in.number("LINEAR", Bounds::at_least(0));
+    in.expect("QUADRATIC", object);
+    const float q = in.number("QUADRATIC", Bounds::at_least(0));
+    if (c == 0.0f && l == 0.0f && q == 0.0f) in.fail(at, "ATTENUATION must not be all zero");
+    return Vec3(c, l, q);
+}
+
+// A non-zero DIRECTION (Tachyon's DIRECTION is the way the light travels).
+Vec3 read_direction(TokenCursor& in, const char* object) {
+    in.expect("DIRECTION", object);
+    const Vec3 d = in.vec3("DIRECTION");
+    if (is_zero(d)) in.fail(in.last_offset(), "DIRECTION must be non-zero");
+    return d;
+}
+
+// FALLOFF_START s FALLOFF_END e, in degrees.
+void read_falloff(TokenCursor& in, SpotKeywords& spot) {
+    in.expect("FALLOFF_START", "SPOTLIGHT");
+    spot.falloff_start_deg = in.number("FALLOFF_START", Bounds::closed(0, 180));
+    in.expect("FALLOFF_END", "SPOTLIGHT");
+    spot.falloff_end_deg = in.number("FALLOFF_END", Bounds::closed(0, 180));
+    if (spot.falloff_start_deg > spot.falloff_end_deg) {
+        in.fail(in.last_offset(), "FALLOFF_END must be >= FALLOFF_START, got " +
+                                      format_float(spot.falloff_end_deg) + " < " +
+                                      format_float(spot.falloff_start_deg));
+    }
+}
+
+// CENTER c RAD r [spot's DIRECTION and FALLOFF] [ATTENUATION ...] COLOR r g b.
+void read_light_block(Reader& r, bool spot) {
+    TokenCursor& in = *r.in;
+    const char* object = spot ? "SPOTLIGHT" : "LIGHT";
+    LightKeywords light;
+    light.center = in.keyword_vec3("CENTER", object);
+    in.expect("RAD", object);
+    light.radius = in.number("RAD", Bounds::at_least(0));
+    if (spot) {
+        light.spot.emplace();
+        light.spot->direction = read_direction(in, object);
+        read_falloff(in, *light.spot);
+    }
+    TachyonToken t = in.need("COLOR or ATTENUATION", std::string(" in ") + object);
+    if (keyword_is(t.text, "ATTENUATION")) {
+        light.attenuation = read_attenuation(in, object);
+        t = in.need("COLOR", std::string(" in ") + object);
+    }
+    if (!keyword_is(t.text, "COLOR")) {
+        in.fail(t.offset, std::string("expected COLOR or ATTENUATION in ") + object + ", got '" +
+                              shown(t.text) + "'");
+    }
+    light.colour = in.colour("COLOR");
+    r.builder.light(light);
+}
+
+// One of `names` (upper case), as its index. `expected` says what may come, for the error;
+// `at_end` the same at the end of the input.
+std::size_t read_choice(TokenCursor& in, std::initializer_list<const char*> names,
+                        const std::string& expected, const std::string& at_end) {
+    const TachyonToken t = in.need(at_end);
+    std::size_t i = 0;
+    for (const char* name : names) {
+        if (keyword_is(t.text, name)) return i;
+        ++i;
+    }
+    in.fail(t.offset, "expected " + expected + ", got '" + shown(t.text) + "'");
+}
+
+std::size_t read_choice(TokenCursor& in, std::initializer_list<const char*> names,
+                        const std::string& expected) {
+    return read_choice(in, names, expected, expected);
+}
+
+}  // namespace
+
+void read_resolution(Reader& r) {
+    TokenCursor& in = *r.in;
+    const auto w = in.integer("RESOLUTION", 1, kMaxImageSide);
+    const std::size_t at = in.last_offset();
+    const auto h = in.integer("RESOLUTION", 1, kMaxImageSide);
+    if (w * h > kMaxImagePixels) {
+        in.fail(at, "RESOLUTION " + std::to_string(w) + " x " + std::to_string(h) +
+                        " is too large (at most " + std::to_string(kMaxImagePixels) + " pixels)");
+    }
+    r.builder.scene().width = static_cast<int>(w);
+    r.builder.scene().height = static_cast<int>(h);
+}
+
+// Keywords in any order until END_CAMERA; the camera itself is built after END_SCENE.
+void read_camera(Reader& r) {
+    TokenCursor& in = *r.in;
+    CameraKeywords& camera = r.camera;
+    RenderSettings& settings = r.builder.scene().settings;
+    while (true) {
+        const TachyonToken t = in.need("END_CAMERA");
+        if (keyword_is(t.text, "END_CAMERA")) return;
+        if (keyword_is(t.text, "PROJECTION")) {
+            camera.projection = read_projection(in);
+        } else if (keyword_is(t.text, "ZOOM")) {
+            camera.zoom = in.number("ZOOM", Bounds::greater_than(0));
+        } else if (keyword_is(t.text, "ASPECTRATIO")) {
+            camera.aspect = in.number("ASPECTRATIO", Bounds::greater_than(0));
+        } else if (keyword_is(t.text, "ANTIALIASING")) {
+            settings.aa_samples =
+                static_cast<int>(in.integer("ANTIALIASING", 0, kMaxSamples - 1)) + 1;
+        } else if (keyword_is(t.text, "RAYDEPTH")) {
+            settings.max_depth =
+                static_cast<int>(in.integer("RAYDEPTH", 1, kMaxTraceDepth + 1)) - 1;
+        } else if (keyword_is(t.text, "CENTER")) {
+            camera.center = in.vec3("CENTER");
+        } else if (keyword_is(t.text, "VIEWDIR")) {
+            camera.view = in.vec3("VIEWDIR");
+            r.view_offset = in.last_offset();
+        } else if (keyword_is(t.text, "UPDIR")) {
+            camera.up = in.vec3("UPDIR");
+            r.up_offset = in.last_offset();
+        } else if (keyword_is(t.text, "FRUSTUM")) {
+            camera.frustum = read_frustum(in);
+        } else {
+            in.fail(t.offset, "unknown keyword '" + shown(t.text) + "' in CAMERA");
+        }
+    }
+}
+
+void finish_camera(Reader& r) {
+    const CameraFault fault = r.builder.camera(r.camera);
+    if (fault == CameraFault::None) return;
+    const bool about_up = fault == CameraFault::UpZero || fault == CameraFault::UpParallelToView;
+    const std::optional<std::size_t> at = about_up ? r.up_offset : r.view_offset;
+    r.in->fail(at.value_or(0), camera_fault_message(fault));
+}
+
+void read_light(Reader& r) {
+    read_light_block(r, false);
+}
+
+void read_spotlight(Reader& r) {
+    read_light_block(r, true);
+}
+
+void read_directional_light(Reader& r) {
+    TokenCursor& in = *r.in;
+    const Vec3 direction = read_direction(in, "DIRECTIONAL_LIGHT");
+    in.expect("COLOR", "DIRECTIONAL_LIGHT");
+    r.builder.directional_light(direction, in.colour("COLOR"));
+}
+
+void read_background(Reader& r) {
+    r.builder.scene().background = r.in->colour("BACKGROUND");
+}
+
+void read_background_gradient(Reader& r) {
+    static constexpr const char* kIn = "BACKGROUND_GRADIENT";
+    TokenCursor& in = *r.in;
+    BackgroundGradient& g = r.builder.scene().background_gradient;
+    const std::size_t mode = read_choice(in, {"SKY_SPHERE", "SKY_ORTHO_PLANE"},
+                                         "SKY_SPHERE or SKY_ORTHO_PLANE after BACKGROUND_GRADIENT",
+                                         "SKY_SPHERE or SKY_ORTHO_PLANE");
+    g.mode = mode == 0 ? BackgroundMode::SkySphere : BackgroundMode::SkyOrthoPlane;
+    g.up = in.keyword_vec3("UPDIR", kIn);
+    if (is_zero(g.up)) in.fail(in.last_offset(), "BACKGROUND_GRADIENT UPDIR must be non-zero");
+    in.expect("TOPVAL", kIn);
+    g.top_value = in.number("TOPVAL");
+    in.expect("BOTTOMVAL", kIn);
+    g.bottom_value = in.number("BOTTOMVAL");
+    if (g.top_value == g.bottom_value) {
+        in.fail(in.last_offset(),
+                "BOTTOMVAL must differ from TOPVAL, both are " + format_float(g.top_value));
+    }
+    in.expect("TOPCOLOR", kIn);
+    g.top_color = in.colour("TOPCOLOR");
+    in.expect("BOTTOMCOLOR", kIn);
+    g.bottom_color = in.colour("BOTTOMCOLOR");
+}
+
+// FOG LINEAR|EXP|EXP2|OFF START s END e DENSITY d COLOR r g b; SHADER_MODE's FOG_VMD, which
+// may come first, makes it planar.
+void read_fog(Reader& r) {
+    static constexpr const char* kIn = "FOG";
+    static constexpr FogMode kModes[] = {FogMode::Linear, FogMode::Exp, FogMode::Exp2,
+                                         FogMode::None};
+    TokenCursor& in = *r.in;
+    Fog& fog = r.builder.scene().fog;
+    const bool planar = fog.planar;
+    fog.mode = kModes[read_choice(in, {"LINEAR", "EXP", "EXP2", "OFF"},
+                                  "LINEAR, EXP, EXP2 or OFF after FOG")];
+    in.expect("START", kIn);
+    fog.start = in.number("START");
+    in.expect("END", kIn);
+    fog.end = in.number("END");
+    if (fog.mode == FogMode::Linear && !(fog.end != fog.start)) {
+        in.fail(in.last_offset(),
+                "FOG LINEAR needs END != START, both are " + format_float(fog.start));
+    }
+    in.expect("DENSITY", kIn);
+    fog.density = in.number("DENSITY", Bounds::at_least(0));
+    in.expect("COLOR", kIn);
+    fog.color = in.colour("COLOR");
+    fog.planar = planar;
+}
+
+// SHADER_MODE FULL|MEDIUM|LOW|LOWEST, then keywords until END_SHADER_MODE.
+void read_shader_mode(Reader& r) {
+    static constexpr const char* kIn = "SHADER_MODE";
+    TokenCursor& in = *r.in;
+    Scene& scene = r.builder.scene();
+    read_choice(in, {"FULL", "MEDIUM", "LOW", "LOWEST"},
+                "FULL, MEDIUM, LOW or LOWEST after SHADER_MODE");
+    while (true) {
+        const TachyonToken t = in.need("END_SHADER_MODE");
+        if (keyword_is(t.text, "END_SHADER_MODE")) return;
+        if (keyword_is(t.text, "SHADOW_FILTER_ON") || keyword_is(t.text, "SHADOW_FILTER_OFF") ||
+            keyword_is(t.text, "TRANS_ORIG") || keyword_is(t.text, "TRANS_RASTER3D") ||
+            keyword_is(t.text, "TRANS_VMD")) {
+            continue;  // transparency and shadow-filter modes: fastrt has one look
+        }
+        if (keyword_is(t.text, "TRANS_MAX_SURFACES")) {
+            in.integer("TRANS_MAX_SURFACES", 0, 1LL << 30);
+        } else if (keyword_is(t.text, "FOG_VMD")) {
+            scene.fog.planar = true;
+        } else if (keyword_is(t.text, "AMBIENT_OCCLUSION")) {
+            AmbientOcclusion& ao = scene.ambient_occlusion;
+            in.expect("AMBIENT_COLOR", "AMBIENT_OCCLUSION");
+            ao.color = in.colour("AMBIENT_COLOR");
+            in.expect("RESCALE_DIRECT", "AMBIENT_OCCLUSION");
+            ao.rescale_direct = in.number("RESCALE_DIRECT", Bounds::at_least(0));
+            in.expect("SAMPLES", "AMBIENT_OCCLUSION");
+            ao.samples = static_cast<int>(in.integer("SAMPLES", 0, kMaxSamples));
+        } else {
+            in.fail(t.offset, "unknown keyword '" + shown(t.text) + "' in " + kIn);
+        }
+    }
+}
+
+// SKY_LIGHT is Tachyon's other spelling of ambient occlusion.
+void read_sky_light(Reader& r) {
+    TokenCursor& in = *r.in;
+    AmbientOcclusion& ao = r.builder.scene().ambient_occlusion;
+    in.expect("NUMSAMPLES", "SKY_LIGHT");
+    ao.samples = static_cast<int>(in.integer("NUMSAMPLES", 0, kMaxSamples));
+    in.expect("COLOR", "SKY_LIGHT");
+    ao.color = in.colour("COLOR");
+}
+
+}  // namespace fastrt::tachyon

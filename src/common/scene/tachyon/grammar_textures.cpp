@@ -1,0 +1,160 @@
+// TEXTURE bodies, texture references, TEXDEF and TEXALIAS.
+#include <string>
+
+#include "common/scene/tachyon/grammar.h"
+
+namespace fastrt::tachyon {
+
+namespace {
+
+constexpr const char* kTexture = "TEXTURE";
+
+// TEXFUNC n's texture, by n.
+const char* const kTexfuncNames[] = {"",
+                                     "3D checker",
+                                     "grit",
+                                     "marble",
+                                     "wood",
+                                     "gradient",
+                                     "cylindrical checker",
+                                     "cylindrical image",
+                                     "spherical image",
+                                     "planar image",
+                                     "volume image"};
+
+// TEXFUNC n > 0 and its parameters: an error, or with --lenient the plain COLOR.
+void read_texfunc_parameters(TokenCursor& in, long long func) {
+    const std::size_t at = in.last_offset();
+    const std::string what = std::to_string(func) + " (" + kTexfuncNames[func] + " texture";
+    if (!in.lenient()) {
+        in.fail(at, "unsupported TEXFUNC " + what +
+                        "; only TEXFUNC 0 is in the subset; --lenient uses the plain COLOR)");
+    }
+    in.warn(at, "TEXFUNC " + what + ") replaced by its plain COLOR");
+    if (func >= 7) in.need("an image name after TEXFUNC");
+    in.keyword_vec3("CENTER", kTexture);
+    in.keyword_vec3("ROTATE", kTexture);
+    in.keyword_vec3("SCALE", kTexture);
+    if (func >= 9) {
+        in.keyword_vec3("UAXIS", kTexture);
+        in.keyword_vec3("VAXIS", kTexture);
+    }
+    if (func == 10) in.keyword_vec3("WAXIS", kTexture);
+}
+
+// A texture reference: the texture and, for a named one, its name (a key of r.textures).
+struct TextureRef {
+    Texture texture;
+    std::string_view name;
+};
+
+// A texture by name (names are case-sensitive); an unknown one is an error, or with --lenient
+// Tachyon's default texture.
+TextureRef find_texture(Reader& r, const TachyonToken& name) {
+    const auto it = r.textures.find(std::string(name.text));
+    if (it != r.textures.end()) return {it->second, it->first};
+    TokenCursor& in = *r.in;
+    if (!in.lenient()) in.fail(name.offset, "unknown texture name '" + shown(name.text) + "'");
+    in.warn(name.offset,
+            "unknown texture name '" + shown(name.text) + "', using Tachyon's default texture");
+    return {};
+}
+
+TextureRef read_texture_ref(Reader& r) {
+    const TachyonToken t = r.in->need("TEXTURE or a texture name");
+    if (keyword_is(t.text, "TEXTURE")) return {read_texture_body(r, false), {}};
+    return find_texture(r, t);
+}
+
+// Tachyon keeps the first definition of a name and silently ignores later ones (its
+// lattice.dat example relies on it: its generator cut names to six characters).
+void define_texture(Reader& r, const TachyonToken& name, const Texture& texture) {
+    if (!r.textures.emplace(std::string(name.text), texture).second) {
+        r.in->warn(name.offset,
+                   "texture '" + shown(name.text) +
+                       "' is defined again; the first definition is kept, as Tachyon does");
+    }
+}
+
+}  // namespace
+
+// AMBIENT a DIFFUSE d SPECULAR s OPACITY o [TRANSMODE m] [OUTLINE o OUTLINE_WIDTH w]
+// [PHONG PLASTIC|METAL p PHONG_SIZE s] then COLOR r g b TEXFUNC n [...], or VCST.
+Texture read_texture_body(Reader& r, bool vcst) {
+    TokenCursor& in = *r.in;
+    Texture tex;
+    if (vcst && keyword_is(in.peek().text, "TEXTURE")) in.next();  // optional here
+    in.expect("AMBIENT", kTexture);
+    tex.ambient = in.number("AMBIENT", Bounds::at_least(0));
+    in.expect("DIFFUSE", kTexture);
+    tex.diffuse = in.number("DIFFUSE", Bounds::at_least(0));
+    in.expect("SPECULAR", kTexture);
+    tex.specular = in.number("SPECULAR", Bounds::closed(0, 1));
+    in.expect("OPACITY", kTexture);
+    tex.opacity = in.number("OPACITY", Bounds::closed(0, 1));
+    const char* next_what = vcst ? "VCST" : "COLOR";
+    TachyonToken t = in.need(next_what, " in TEXTURE");
+    if (keyword_is(t.text, "TRANSMODE")) {
+        in.need("a transparency mode after TRANSMODE");  // R3D or other: no effect here
+        t = in.need(next_what, " in TEXTURE");
+    }
+    if (keyword_is(t.text, "OUTLINE")) {
+        in.number("OUTLINE", Bounds::at_least(0));  // VMD's outline shading: not rendered
+        in.expect("OUTLINE_WIDTH", kTexture);
+        in.number("OUTLINE_WIDTH", Bounds::at_least(0));
+        t = in.need(next_what, " in TEXTURE");
+    }
+    if (keyword_is(t.text, "PHONG")) {
+        const TachyonToken kind = in.need("PLASTIC or METAL after PHONG");
+        if (keyword_is(kind.text, "METAL")) {
+            tex.metal = true;
+        } else if (!keyword_is(kind.text, "PLASTIC")) {
+            in.fail(kind.offset,
+                    "expected PLASTIC or METAL after PHONG, got '" + shown(kind.text) + "'");
+        }
+        tex.phong = in.number("PHONG", Bounds::at_least(0));
+        in.expect("PHONG_SIZE", kTexture);
+        tex.phong_size = in.number("PHONG_SIZE", Bounds::at_least(0));
+        t = in.need(next_what, " in TEXTURE");
+    }
+    if (vcst) {
+        if (!keyword_is(t.text, "VCST")) {
+            in.fail(t.offset, "expected VCST in a VCSTRI's TEXTURE, got '" + shown(t.text) + "'");
+        }
+        return tex;
+    }
+    if (!keyword_is(t.text, "COLOR")) {
+        in.fail(t.offset, "expected COLOR in TEXTURE, got '" + shown(t.text) + "'");
+    }
+    tex.color = in.colour("COLOR");
+    in.expect("TEXFUNC", kTexture);
+    const auto func = in.integer("TEXFUNC", 0, 10);
+    if (func != 0) read_texfunc_parameters(in, func);
+    return tex;
+}
+
+// A named texture names the Material (the first name wins when several textures have the same
+// value).
+std::uint32_t read_material(Reader& r) {
+    const TextureRef ref = read_texture_ref(r);
+    return r.builder.material(ref.texture, false, ref.name);
+}
+
+void skip_texture_ref(Reader& r) {
+    r.in->set_range_checks(false);
+    read_texture_ref(r);
+    r.in->set_range_checks(true);
+}
+
+void read_texdef(Reader& r) {
+    const TachyonToken name = r.in->need("a texture name after TEXDEF");
+    define_texture(r, name, read_texture_body(r, false));
+}
+
+void read_texalias(Reader& r) {
+    const TachyonToken name = r.in->need("a texture name after TEXALIAS");
+    const TachyonToken old = r.in->need("a texture name after TEXALIAS ", name.text);
+    define_texture(r, name, find_texture(r, old).texture);
+}
+
+}  // namespace fastrt::tachyon

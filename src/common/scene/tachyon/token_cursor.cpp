@@ -1,0 +1,172 @@
+#include "common/scene/tachyon/token_cursor.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <system_error>
+
+namespace fastrt::tachyon {
+
+namespace {
+
+constexpr long long kMaxWarnings = 20;
+
+// from_chars does not take the leading '+' that Tachyon's files may have.
+const char* skip_plus(const char* first, const char* last) {
+    return first != last && *first == '+' ? first + 1 : first;
+}
+
+}  // namespace
+
+std::string shown(std::string_view token) {
+    std::string out;
+    const std::size_t n = std::min<std::size_t>(token.size(), 40);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto c = static_cast<unsigned char>(token[i]);
+        if (c >= 0x20 && c < 0x7f) {
+            out += static_cast<char>(c);
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02X", c);
+            out += buf;
+        }
+    }
+    if (token.size() > n) out += "...";
+    return out;
+}
+
+void Diagnostics::report_hidden(const std::string& source) const {
+    if (warnings > kMaxWarnings && options.warn) {
+        options.warn(source + ": warning: " + std::to_string(warnings - kMaxWarnings) +
+                     " more warnings not shown");
+    }
+}
+
+TokenCursor::TokenCursor(std::string_view text, const std::string& source, Diagnostics& diagnostics)
+    : tokens_(text, source), size_(text.size()), diagnostics_(&diagnostics) {}
+
+void TokenCursor::fail(std::size_t offset, const std::string& message) const {
+    throw SceneError(tokens_.where(offset) + ": " + message);
+}
+
+void TokenCursor::warn(std::size_t offset, const std::string& message) {
+    if (++diagnostics_->warnings > kMaxWarnings || !diagnostics_->options.warn) return;
+    diagnostics_->options.warn(tokens_.where(offset) + ": warning: " + message);
+}
+
+void TokenCursor::unsupported(std::size_t offset, std::string_view keyword, std::string_view why,
+                              std::string_view lenient_does) {
+    std::string upper(keyword);
+    for (char& c : upper) {
+        if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+    }
+    const std::string what = "unsupported keyword '" + upper + "' (" + std::string(why);
+    if (!lenient()) fail(offset, what + "; --lenient " + std::string(lenient_does) + ")");
+    warn(offset, what + "): " + std::string(lenient_does));
+}
+
+bool TokenCursor::degenerate(std::size_t offset, const std::string& message) {
+    if (!lenient()) fail(offset, message);
+    warn(offset, message + "; skipped");
+    return false;
+}
+
+TachyonToken TokenCursor::need(std::string_view what, std::string_view more) {
+    const TachyonToken t = tokens_.next();
+    if (t.end()) {
+        fail(t.offset, "unexpected end of file, expected " + std::string(what) + std::string(more));
+    }
+    return t;
+}
+
+std::size_t TokenCursor::expect(const char* keyword, const char* in) {
+    const TachyonToken t = need(keyword, std::string(" in ") + in);
+    if (!keyword_is(t.text, keyword)) {
+        fail(t.offset,
+             std::string("expected ") + keyword + " in " + in + ", got '" + shown(t.text) + "'");
+    }
+    return t.offset;
+}
+
+float TokenCursor::number(const char* after) {
+    const TachyonToken t = need("a number after ", after);
+    last_offset_ = t.offset;
+    const char* last = t.text.data() + t.text.size();
+    const char* first = skip_plus(t.text.data(), last);
+    float v = 0.0f;
+    auto [ptr, ec] = std::from_chars(first, last, v);
+    if (ec == std::errc::result_out_of_range) {
+        double d = 0.0;
+        auto r = std::from_chars(first, last, d);
+        if (r.ptr == last && std::isfinite(d) && std::fabs(d) < 1.0) {
+            return static_cast<float>(d);  // underflow: as close to zero as floats get
+        }
+        fail(t.offset, std::string("number after ") + after +
+                           " is too large for single precision, got '" + shown(t.text) + "'");
+    }
+    if (ec != std::errc() || ptr != last) {
+        fail(t.offset,
+             std::string("expected a number after ") + after + ", got '" + shown(t.text) + "'");
+    }
+    if (!std::isfinite(v)) {
+        fail(t.offset, std::string("expected a finite number after ") + after + ", got '" +
+                           shown(t.text) + "'");
+    }
+    return v;
+}
+
+float TokenCursor::number(const char* after, const Bounds& bounds) {
+    const float v = number(after);
+    if (range_checks_ && !bounds.contains(v)) {
+        fail(last_offset_, std::string(after) + " " + bounds_violation(bounds, format_float(v)));
+    }
+    return v;
+}
+
+long long TokenCursor::integer(const char* after, long long lo, long long hi) {
+    const TachyonToken t = need("an integer after ", after);
+    last_offset_ = t.offset;
+    const char* last = t.text.data() + t.text.size();
+    const char* first = skip_plus(t.text.data(), last);
+    long long v = 0;
+    auto [ptr, ec] = std::from_chars(first, last, v);
+    if (ec != std::errc() || ptr != last) {
+        fail(t.offset,
+             std::string("expected an integer after ") + after + ", got '" + shown(t.text) + "'");
+    }
+    if (v < lo || v > hi) {
+        const Bounds bounds = Bounds::closed(static_cast<double>(lo), static_cast<double>(hi));
+        fail(t.offset, std::string(after) + " " +
+                           bounds_violation(bounds, format_number(static_cast<double>(v))));
+    }
+    return v;
+}
+
+Vec3 TokenCursor::vec3(const char* after) {
+    const float x = number(after);
+    const std::size_t at = last_offset_;
+    const float y = number(after);
+    const float z = number(after);
+    last_offset_ = at;
+    return Vec3(x, y, z);
+}
+
+Vec3 TokenCursor::colour(const char* after) {
+    const Vec3 c = vec3(after);
+    // Always checked, also in a skipped object's texture.
+    if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f) {
+        fail(last_offset_,
+             std::string(after) + " " +
+                 bounds_violation(Bounds::at_least(0), format_float(c.x) + " " + format_float(c.y) +
+                                                           " " + format_float(c.z)));
+    }
+    return c;
+}
+
+Vec3 TokenCursor::keyword_vec3(const char* keyword, const char* in) {
+    expect(keyword, in);
+    return vec3(keyword);
+}
+
+}  // namespace fastrt::tachyon

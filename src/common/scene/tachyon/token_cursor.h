@@ -1,0 +1,90 @@
+// Reading Tachyon's tokens as values: keywords, numbers, integers, vectors and colours, each
+// failure a SceneError with one line "file:line:col: message". Range checks take the Bounds the
+// JSON reader takes and say so the same way ("OPACITY must be in [0, 1], got 1.5").
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "common/base/math.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/tachyon/tachyon_tokenizer.h"
+#include "common/scene/value_bounds.h"
+
+namespace fastrt::tachyon {
+
+// What all the cursors of one load share (an INCLUDE opens a cursor of its own): the options
+// and the warnings so far.
+struct Diagnostics {
+    explicit Diagnostics(const SceneLoadOptions& load_options) : options(load_options) {}
+
+    // One line "source: warning: N more warnings not shown" when some were held back.
+    void report_hidden(const std::string& source) const;
+
+    const SceneLoadOptions& options;
+    long long warnings = 0;
+};
+
+class TokenCursor {
+  public:
+    // `text`, `source` and `diagnostics` must outlive the cursor.
+    TokenCursor(std::string_view text, const std::string& source, Diagnostics& diagnostics);
+
+    TachyonToken next() { return tokens_.next(); }
+    TachyonToken peek() { return tokens_.peek(); }
+    std::size_t offset() const { return tokens_.offset(); }
+    // Bytes not yet read: a bound on how many values can still follow.
+    std::size_t remaining() const { return size_ > offset() ? size_ - offset() : 0; }
+    bool lenient() const { return diagnostics_->options.lenient; }
+
+    // ---- problems ----
+
+    [[noreturn]] void fail(std::size_t offset, const std::string& message) const;
+    // At most a fixed number of lines (a VMD file can repeat one problem 100 000 times); the
+    // rest are counted for Diagnostics::report_hidden.
+    void warn(std::size_t offset, const std::string& message);
+    // A keyword outside the subset: an error, or with --lenient a warning; the caller then
+    // reads (skips) exactly its tokens.
+    void unsupported(std::size_t offset, std::string_view keyword, std::string_view why,
+                     std::string_view lenient_does);
+    // A degenerate object: an error, or with --lenient a warning and false (no object).
+    bool degenerate(std::size_t offset, const std::string& message);
+
+    // ---- tokens and values ----
+
+    // The next token; at the end of the input "unexpected end of file, expected <what><more>".
+    TachyonToken need(std::string_view what, std::string_view more = {});
+    // The next token must be `keyword` (upper case); `in` names the block. Returns its offset.
+    std::size_t expect(const char* keyword, const char* in);
+
+    // A finite single-precision number; `after` names it in messages.
+    float number(const char* after);
+    float number(const char* after, const Bounds& bounds);
+    long long integer(const char* after, long long lo, long long hi);
+    Vec3 vec3(const char* after);
+    // Three numbers, each >= 0.
+    Vec3 colour(const char* after);
+    // `keyword` then three numbers.
+    Vec3 keyword_vec3(const char* keyword, const char* in);
+
+    // Where the last value began (for a vector or colour: its first component).
+    std::size_t last_offset() const { return last_offset_; }
+
+    // Numbers go unchecked against their Bounds while off: an unsupported object's texture is
+    // read only to be skipped.
+    void set_range_checks(bool on) { range_checks_ = on; }
+
+  private:
+    TachyonTokenizer tokens_;
+    std::size_t size_;
+    Diagnostics* diagnostics_;
+    std::size_t last_offset_ = 0;
+    bool range_checks_ = true;
+};
+
+// A token as messages show it: at most 40 bytes, control and non-ASCII bytes as \xNN, so that
+// a message stays one printable line whatever the file holds.
+std::string shown(std::string_view token);
+
+}  // namespace fastrt::tachyon
