@@ -313,6 +313,23 @@ TEST(TachyonLoader, ErrorsNameLineAndColumn) {
     EXPECT_EQ(error_of(kHead), "t.dat:3:1: unexpected end of file, expected END_SCENE");
 }
 
+// Range errors say what the JSON reader says ("must be in [0, 1], got 1.5"), after the keyword,
+// with numbers written as the shortest text that reads back as the same float.
+TEST(TachyonLoader, RangeErrorsHaveTheJsonReadersShape) {
+    const std::string sphere = "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 ";
+    EXPECT_EQ(error_of(kHead + sphere + "SPECULAR 0 OPACITY 1.5"),
+              "t.dat:3:78: OPACITY must be in [0, 1], got 1.5");
+    EXPECT_EQ(error_of(kHead + sphere + "SPECULAR -0.33333334"),
+              "t.dat:3:68: SPECULAR must be in [0, 1], got -0.33333334");
+    EXPECT_EQ(error_of(kHead + "BACKGROUND 1 -1 2e6\n"),
+              "t.dat:3:12: BACKGROUND must be >= 0, got 1 -1 2000000");
+    EXPECT_EQ(error_of(kHead + "CAMERA ZOOM -0.1\n"), "t.dat:3:13: ZOOM must be > 0, got -0.1");
+    EXPECT_EQ(error_of(kHead + "CAMERA ANTIALIASING +2000\n"),
+              "t.dat:3:21: ANTIALIASING must be in [0, 1023], got 2000");
+    EXPECT_EQ(error_of(kHead + "SPHERE CENTER 0 0 0 RAD -1234567 " + kWhite),
+              "t.dat:3:25: SPHERE RAD must be > 0, got -1234567");
+}
+
 TEST(TachyonLoader, LenientSkipsExactly) {
     std::vector<std::string> warnings;
     const Scene s =

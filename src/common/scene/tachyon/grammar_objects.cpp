@@ -3,6 +3,7 @@
 // object; its texture is read (and its Material made) either way.
 #include <algorithm>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -37,6 +38,25 @@ std::pair<Vec3, std::size_t> read_keyword_vec3(TokenCursor& in, const char* keyw
                                                const char* object) {
     const Vec3 v = in.keyword_vec3(keyword, object);
     return {v, in.last_offset()};
+}
+
+// CYLINDER CENTER c AXIS a RAD r <texture> and FCYLINDER BASE b APEX a RAD r <texture>.
+struct Cylinder {
+    Vec3 start;  // CENTER or BASE
+    Vec3 end;    // AXIS or APEX
+    std::size_t end_at = 0;
+    float radius = 0.0f;
+    std::size_t radius_at = 0;
+    std::uint32_t material = 0;
+};
+
+Cylinder read_cylinder_keywords(Reader& r, const char* object, const char* start, const char* end) {
+    Cylinder c;
+    c.start = r.in->keyword_vec3(start, object);
+    std::tie(c.end, c.end_at) = read_keyword_vec3(*r.in, end, object);
+    std::tie(c.radius, c.radius_at) = read_radius(*r.in, object);
+    c.material = read_material(r);
+    return c;
 }
 
 enum class TriangleKind { Flat, Smooth, VertexColoured };
@@ -136,30 +156,22 @@ void read_ring(Reader& r) {
 }
 
 void read_cylinder(Reader& r) {
-    TokenCursor& in = *r.in;
-    const Vec3 point = in.keyword_vec3("CENTER", "CYLINDER");
-    const auto [axis, axis_at] = read_keyword_vec3(in, "AXIS", "CYLINDER");
-    const auto [radius, radius_at] = read_radius(in, "CYLINDER");
-    const std::uint32_t material = read_material(r);
-    if (!non_zero(in, axis_at, axis, "CYLINDER AXIS must be non-zero") ||
-        !positive_radius(in, radius_at, "CYLINDER", radius)) {
+    const Cylinder c = read_cylinder_keywords(r, "CYLINDER", "CENTER", "AXIS");
+    if (!non_zero(*r.in, c.end_at, c.end, "CYLINDER AXIS must be non-zero") ||
+        !positive_radius(*r.in, c.radius_at, "CYLINDER", c.radius)) {
         return;
     }
-    r.builder.cylinder(point, axis, radius, material);
+    r.builder.cylinder(c.start, c.end, c.radius, c.material);
 }
 
 void read_fcylinder(Reader& r) {
-    TokenCursor& in = *r.in;
-    const Vec3 base = in.keyword_vec3("BASE", "FCYLINDER");
-    const auto [apex, apex_at] = read_keyword_vec3(in, "APEX", "FCYLINDER");
-    const auto [radius, radius_at] = read_radius(in, "FCYLINDER");
-    const std::uint32_t material = read_material(r);
-    const Vec3 axis = apex - base;
-    if (!non_zero(in, apex_at, axis, "FCYLINDER APEX must differ from BASE") ||
-        !positive_radius(in, radius_at, "FCYLINDER", radius)) {
+    const Cylinder c = read_cylinder_keywords(r, "FCYLINDER", "BASE", "APEX");
+    const Vec3 axis = c.end - c.start;
+    if (!non_zero(*r.in, c.end_at, axis, "FCYLINDER APEX must differ from BASE") ||
+        !positive_radius(*r.in, c.radius_at, "FCYLINDER", c.radius)) {
         return;
     }
-    r.builder.fcylinder(base, axis, radius, material);
+    r.builder.fcylinder(c.start, axis, c.radius, c.material);
 }
 
 void read_polycylinder(Reader& r) {
