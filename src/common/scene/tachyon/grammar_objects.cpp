@@ -41,7 +41,7 @@ std::pair<Vec3, std::size_t> read_keyword_vec3(TokenCursor& in, const char* keyw
 }
 
 // CYLINDER CENTER c AXIS a RAD r <texture> and FCYLINDER BASE b APEX a RAD r <texture>.
-struct Cylinder {
+struct CylinderKeywords {
     Vec3 start;  // CENTER or BASE
     Vec3 end;    // AXIS or APEX
     std::size_t end_at = 0;
@@ -50,8 +50,9 @@ struct Cylinder {
     std::uint32_t material = 0;
 };
 
-Cylinder read_cylinder_keywords(Reader& r, const char* object, const char* start, const char* end) {
-    Cylinder c;
+CylinderKeywords read_cylinder_keywords(Reader& r, const char* object, const char* start,
+                                        const char* end) {
+    CylinderKeywords c;
     c.start = r.in->keyword_vec3(start, object);
     std::tie(c.end, c.end_at) = read_keyword_vec3(*r.in, end, object);
     std::tie(c.radius, c.radius_at) = read_radius(*r.in, object);
@@ -156,7 +157,7 @@ void read_ring(Reader& r) {
 }
 
 void read_cylinder(Reader& r) {
-    const Cylinder c = read_cylinder_keywords(r, "CYLINDER", "CENTER", "AXIS");
+    const CylinderKeywords c = read_cylinder_keywords(r, "CYLINDER", "CENTER", "AXIS");
     if (!non_zero(*r.in, c.end_at, c.end, "CYLINDER AXIS must be non-zero") ||
         !positive_radius(*r.in, c.radius_at, "CYLINDER", c.radius)) {
         return;
@@ -165,7 +166,7 @@ void read_cylinder(Reader& r) {
 }
 
 void read_fcylinder(Reader& r) {
-    const Cylinder c = read_cylinder_keywords(r, "FCYLINDER", "BASE", "APEX");
+    const CylinderKeywords c = read_cylinder_keywords(r, "FCYLINDER", "BASE", "APEX");
     const Vec3 axis = c.end - c.start;
     if (!non_zero(*r.in, c.end_at, axis, "FCYLINDER APEX must differ from BASE") ||
         !positive_radius(*r.in, c.radius_at, "FCYLINDER", c.radius)) {
