@@ -10,9 +10,13 @@
 #include "common/scene/default_scene.h"
 #include "common/scene/json_reader.h"
 #include "common/scene/scene_loader.h"
+#include "scene_errors.h"
 
 namespace fastrt {
 namespace {
+
+using testing::load_error;
+using testing::parse_error;
 
 const std::string kScenes = std::string(FASTRT_SOURCE_DIR) + "/tests/scenes";
 
@@ -21,25 +25,6 @@ std::string good_path(const std::string& name) {
 }
 std::string bad_path(const std::string& name) {
     return kScenes + "/bad/" + name;
-}
-
-// The SceneError message of loading `path`, or "no error".
-std::string load_error(const std::string& path) {
-    try {
-        load_scene_file(path);
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    return "no error";
-}
-
-std::string parse_error(const std::string& text) {
-    try {
-        parse_scene_json(text, "scene.json", "");
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    return "no error";
 }
 
 // Loading tests/scenes/bad/<name> fails with "<path><suffix>".

@@ -7,22 +7,13 @@
 #include "common/codec/scene_codec.h"
 #include "common/render/scene_plan.h"
 #include "common/scene/scene_loader.h"
+#include "scene_errors.h"
 
 namespace fastrt {
 namespace {
 
-Scene parse(const std::string& text) {
-    return parse_scene_json(text, "scene.json", "");
-}
-
-std::string error_of(const std::string& text) {
-    try {
-        parse(text);
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    return "";
-}
+using testing::parse;
+using testing::parse_error;
 
 TEST(ShadingLoader, DefaultsLeaveEveryFeatureOff) {
     const Scene s = parse("{}");
@@ -96,24 +87,24 @@ TEST(ShadingLoader, ReadsAttenuationAndSpot) {
 }
 
 TEST(ShadingLoader, ErrorsCarryThePath) {
-    EXPECT_EQ(error_of(R"({"fog": {"mode": "linear", "start": 3, "end": 3}})"),
+    EXPECT_EQ(parse_error(R"({"fog": {"mode": "linear", "start": 3, "end": 3}})"),
               "scene.json: fog.end: linear fog needs end > start (3), got 3");
-    EXPECT_EQ(error_of(R"({"fog": {"density": 1}})"),
+    EXPECT_EQ(parse_error(R"({"fog": {"density": 1}})"),
               "scene.json: fog: missing required field \"mode\"");
-    EXPECT_EQ(error_of(R"({"fog": {"mode": "exp", "densty": 1}})"),
+    EXPECT_EQ(parse_error(R"({"fog": {"mode": "exp", "densty": 1}})"),
               "scene.json: fog.densty: unknown key; did you mean \"density\"?");
-    EXPECT_EQ(error_of(R"({"background_gradient": {"mode": "sky_sphere", "up": [0, 0, 0]}})"),
+    EXPECT_EQ(parse_error(R"({"background_gradient": {"mode": "sky_sphere", "up": [0, 0, 0]}})"),
               "scene.json: background_gradient.up: must be non-zero, got [0, 0, 0]");
-    EXPECT_EQ(error_of(R"({"ambient_occlusion": {"samples": 4, "max_distance": 0}})"),
+    EXPECT_EQ(parse_error(R"({"ambient_occlusion": {"samples": 4, "max_distance": 0}})"),
               "scene.json: ambient_occlusion.max_distance: must be > 0, got 0");
-    EXPECT_EQ(error_of(R"({"lights": [{"type": "point", "position": [0, 1, 0],
+    EXPECT_EQ(parse_error(R"({"lights": [{"type": "point", "position": [0, 1, 0],
                                        "attenuation": [1, -1, 0]}]})"),
               "scene.json: lights[0].attenuation[1]: must be >= 0, got -1");
-    EXPECT_EQ(error_of(R"({"lights": [{"type": "directional", "direction": [0, -1, 0],
+    EXPECT_EQ(parse_error(R"({"lights": [{"type": "directional", "direction": [0, -1, 0],
                                        "attenuation": [1, 0, 0]}]})"),
               "scene.json: lights[0].attenuation: unknown key (expected one of: type, direction, "
               "color, intensity)");
-    EXPECT_EQ(error_of(R"({"lights": [{"type": "point", "position": [0, 1, 0],
+    EXPECT_EQ(parse_error(R"({"lights": [{"type": "point", "position": [0, 1, 0],
                                        "direction": [0, -1, 0],
                                        "spot": {"falloff_end": 200}}]})"),
               "scene.json: lights[0].spot.falloff_end: must be in [0, 180], got 200");
