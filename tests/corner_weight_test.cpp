@@ -13,6 +13,7 @@
 namespace fastrt {
 namespace {
 
+using testing::make_empty_scene;
 using testing::make_material;
 using testing::make_point_light;
 using testing::render;
@@ -21,12 +22,8 @@ using testing::Render;
 // Rows of small spheres on a plane under one point light: most refined pixels hold a sphere's
 // silhouette or a hard shadow's edge, as in Tachyon's balls.dat.
 Scene make_small_spheres_scene(int width, int height) {
-    Scene s;
-    s.width = width;
-    s.height = height;
-    s.camera.position = Vec3(0.0f, 2.5f, -4.0f);
-    s.camera.look_at = Vec3(0.0f, 0.2f, 0.0f);
-    s.camera.fov_deg = 40.0f;
+    Scene s =
+        make_empty_scene(width, height, Vec3(0.0f, 2.5f, -4.0f), Vec3(0.0f, 0.2f, 0.0f), 40.0f);
     s.background = Vec3(0.08f, 0.36f, 0.75f);
     s.materials = {make_material("ground", Vec3(0.8f, 0.6f, 0.3f)),
                    make_material("ball", Vec3(0.5f), 0.5f)};

@@ -33,16 +33,22 @@ inline Light make_point_light(Vec3 position, Vec3 color = Vec3(1.0f)) {
     return l;
 }
 
-// Camera above the plane y = 0, looking down: every primary ray hits the plane, whose every
-// point faces the lights above it. Materials: "default" (grey) and "mirror"; no lights.
-inline Scene make_plane_only_scene(int width, int height) {
+// An empty width x height scene: a camera at `position` looking at `look_at`, nothing else.
+inline Scene make_empty_scene(int width, int height, Vec3 position, Vec3 look_at, float fov_deg) {
     Scene s;
     s.width = width;
     s.height = height;
-    s.camera.position = Vec3(0, 5, 0);
-    s.camera.look_at = Vec3(0, 0, 0);
+    s.camera.position = position;
+    s.camera.look_at = look_at;
+    s.camera.fov_deg = fov_deg;
+    return s;
+}
+
+// Camera above the plane y = 0, looking down: every primary ray hits the plane, whose every
+// point faces the lights above it. Materials: "default" (grey) and "mirror"; no lights.
+inline Scene make_plane_only_scene(int width, int height) {
+    Scene s = make_empty_scene(width, height, Vec3(0, 5, 0), Vec3(0, 0, 0), 40.0f);
     s.camera.up = Vec3(0, 0, 1);
-    s.camera.fov_deg = 40.0f;
     s.materials = {make_material("default", Vec3(0.7f)), make_material("mirror", Vec3(0.1f), 0.9f)};
     s.planes.push_back(Plane{Vec3(0), Vec3(0, 1, 0), 0});
     return s;
@@ -50,12 +56,8 @@ inline Scene make_plane_only_scene(int width, int height) {
 
 // A plane under a sphere and a triangle mesh, lit by one area light; small image.
 inline Scene make_soft_shadow_scene(int width = 48, int height = 36) {
-    Scene s;
-    s.width = width;
-    s.height = height;
-    s.camera.position = Vec3(0.0f, 2.0f, -6.0f);
-    s.camera.look_at = Vec3(0.0f, 0.6f, 0.0f);
-    s.camera.fov_deg = 45.0f;
+    Scene s =
+        make_empty_scene(width, height, Vec3(0.0f, 2.0f, -6.0f), Vec3(0.0f, 0.6f, 0.0f), 45.0f);
     s.background = Vec3(0.1f, 0.1f, 0.2f);
     s.materials = {make_material("default", Vec3(0.8f)),
                    make_material("red", Vec3(0.8f, 0.2f, 0.1f))};
