@@ -1,6 +1,7 @@
 #include "common/image/image_io.h"
 #include "common/image/image_metrics.h"
 #include "temp_folder_test.h"
+#include "test_images.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -20,23 +21,12 @@ namespace fastrt {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::make_pattern;
 
 class ImageIoTest : public testing::TempFolderTest {
   protected:
     ImageIoTest() : TempFolderTest("fastrt_image_io_") {}
 };
-
-// Deterministic values covering below 0, [0, 1] and above 1, different per pixel and channel.
-Image make_pattern(int w, int h) {
-    Image image(w, h);
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            const float t = static_cast<float>((x * 7 + y * 13) % 29) / 23.0f;  // [0, 1.22]
-            image.at(x, y) = Vec3(t - 0.1f, 1.0f - t, 0.5f * t + 0.01f * static_cast<float>(y));
-        }
-    }
-    return image;
-}
 
 void expect_starts_with(const std::string& text, const std::string& prefix) {
     EXPECT_EQ(text.substr(0, prefix.size()), prefix) << "message: " << text;

@@ -21,6 +21,7 @@
 #include "common/image/row_assembler.h"
 #include "common/tile/tile.h"
 #include "temp_folder_test.h"
+#include "test_images.h"
 
 namespace fastrt {
 namespace {
@@ -37,15 +38,10 @@ std::string read_bytes(const std::string& path) {
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// Values below 0, in [0, 1] and above 1, and a NaN, different per pixel and channel.
-Image make_pattern(int w, int h) {
-    Image image(w, h);
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            const float t = static_cast<float>((x * 7 + y * 13) % 29) / 23.0f;  // [0, 1.22]
-            image.at(x, y) = Vec3(t - 0.1f, 1.0f - t, 0.5f * t + 0.01f * static_cast<float>(y));
-        }
-    }
+// The shared pattern with a NaN in the middle: the streamed bytes must match write_png's for
+// a NaN too.
+Image make_pattern_with_nan(int w, int h) {
+    Image image = testing::make_pattern(w, h);
     image.at(w / 2, h / 2).x = std::numeric_limits<float>::quiet_NaN();
     return image;
 }
@@ -66,7 +62,7 @@ std::vector<TileResult> tiles_of(const Image& image, int rows, int cols) {
 }
 
 TEST_F(PngStreamTest, RowsStreamedGiveTheBytesOfWritePng) {
-    const Image image = make_pattern(37, 23);
+    const Image image = make_pattern_with_nan(37, 23);
     for (const DisplayEncoding encoding : {DisplayEncoding::Srgb, DisplayEncoding::Direct}) {
         fs::remove(file("streamed.png"));
         write_png(image, file("whole.png"), encoding);
@@ -85,7 +81,7 @@ TEST_F(PngStreamTest, RowsStreamedGiveTheBytesOfWritePng) {
 }
 
 TEST_F(PngStreamTest, CompressionOptionsChangeTheFileNotThePixels) {
-    const Image image = make_pattern(64, 40);
+    const Image image = make_pattern_with_nan(64, 40);
     write_png(image, file("default.png"));
     const Image expected = read_png(file("default.png"));
     for (int level : {0, 1, 3, 6, 9}) {
@@ -106,7 +102,7 @@ TEST_F(PngStreamTest, CompressionOptionsChangeTheFileNotThePixels) {
 }
 
 TEST_F(PngStreamTest, UnfinishedWriterLeavesNoFile) {
-    const Image image = make_pattern(16, 8);
+    const Image image = make_pattern_with_nan(16, 8);
     write_png(image, file("out.png"));  // an older image under the name stays as it was
     const std::string before = read_bytes(file("out.png"));
     {
@@ -125,7 +121,7 @@ TEST_F(PngStreamTest, UnfinishedWriterLeavesNoFile) {
 }
 
 TEST_F(PngStreamTest, FinishAsWritesAnotherName) {
-    const Image image = make_pattern(9, 4);
+    const Image image = make_pattern_with_nan(9, 4);
     {
         PngStreamWriter out(file("out.png"), image.width, image.height);
         for (int y = 0; y < image.height; ++y) out.write_row(&image.at(0, y));
@@ -182,7 +178,7 @@ TEST_F(PngStreamTest, WriteErrorMidwayThrowsAndLeavesNoFile) {
 }
 
 TEST(RowAssembler, FullWidthBandsPassStraightThrough) {
-    const Image image = make_pattern(20, 13);
+    const Image image = make_pattern_with_nan(20, 13);
     std::vector<Vec3> got;
     RowAssembler rows(image.width, image.height,
                       [&](const Vec3* row) { got.insert(got.end(), row, row + image.width); });
@@ -198,7 +194,7 @@ TEST(RowAssembler, FullWidthBandsPassStraightThrough) {
 }
 
 TEST(RowAssembler, NarrowTilesWaitForTheirBand) {
-    const Image image = make_pattern(23, 11);
+    const Image image = make_pattern_with_nan(23, 11);
     std::vector<Vec3> got;
     RowAssembler rows(image.width, image.height,
                       [&](const Vec3* row) { got.insert(got.end(), row, row + image.width); });
@@ -216,7 +212,7 @@ TEST(RowAssembler, NarrowTilesWaitForTheirBand) {
 }
 
 TEST(RowAssembler, FlushPartialIsTheInterruptedFilm) {
-    const Image image = make_pattern(10, 9);
+    const Image image = make_pattern_with_nan(10, 9);
     std::vector<TileResult> tiles = tiles_of(image, 2, 4);  // 5 bands of 3 tiles
     std::vector<Vec3> got;
     RowAssembler rows(image.width, image.height,
@@ -237,7 +233,7 @@ TEST(RowAssembler, FlushPartialIsTheInterruptedFilm) {
 }
 
 TEST(RowAssembler, RefusesTilesThatCannotBeRight) {
-    const Image image = make_pattern(8, 8);
+    const Image image = make_pattern_with_nan(8, 8);
     const std::vector<TileResult> tiles = tiles_of(image, 4, 0);
     RowAssembler rows(8, 8, [](const Vec3*) {});
     rows.add_tile(tiles[0]);
