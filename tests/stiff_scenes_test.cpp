@@ -34,6 +34,23 @@ RenderSettings one_sample() {
     return s;
 }
 
+// One sample per pixel, so each pixel is one primary ray's answer; none may be NaN or negative.
+Render render_one_sample(const Scene& scene) {
+    Render r = render(scene, one_sample(), 2, 16);
+    expect_finite(r.image);
+    return r;
+}
+
+// Of `checked` pixels (more than `at_least`, or the check saw too little to mean anything),
+// none may be bad; both counts are recorded as test properties, pass or fail.
+void expect_no_bad_pixels(const std::string& checked_name, int checked, int at_least,
+                          const std::string& bad_name, int bad) {
+    EXPECT_GT(checked, at_least);
+    EXPECT_EQ(bad, 0) << "of " << checked << " " << checked_name;
+    ::testing::Test::RecordProperty(checked_name, checked);
+    ::testing::Test::RecordProperty(bad_name, bad);
+}
+
 // A ground sphere of radius 1e6 against the same ground as an exact plane: wherever the plane
 // render is lit, the sphere render must be lit too. A dark speckle is a lit plane pixel whose
 // sphere twin is much darker (the sphere's top deviates from the plane by < 1e-4 here).
@@ -43,9 +60,8 @@ TEST(StiffScenes, HugeGroundSphereHasNoShadowAcne) {
     plane_ground.spheres.erase(plane_ground.spheres.begin());
     plane_ground.planes.push_back(
         Plane{Vec3(0.0f), Vec3(0, 1, 0), sphere_ground.spheres[0].material});
-    const Render a = render(sphere_ground, one_sample(), 2, 16);
+    const Render a = render_one_sample(sphere_ground);
     const Render b = render(plane_ground, one_sample(), 2, 16);
-    expect_finite(a.image);
     int lit = 0, speckles = 0;
     for (std::size_t i = 0; i < a.image.pixels.size(); ++i) {
         const float want = luminance(b.image.pixels[i]);
@@ -53,17 +69,13 @@ TEST(StiffScenes, HugeGroundSphereHasNoShadowAcne) {
         ++lit;
         if (luminance(a.image.pixels[i]) < 0.5f * want) ++speckles;
     }
-    EXPECT_GT(lit, 5000);
-    EXPECT_EQ(speckles, 0) << "of " << lit << " lit ground pixels";
-    RecordProperty("lit_pixels", lit);
-    RecordProperty("speckles", speckles);
+    expect_no_bad_pixels("lit_pixels", lit, 5000, "speckles", speckles);
 }
 
 // r = 1e-5 seen from 5e-5: the disk must have the analytic size and be shaded smoothly.
 TEST(StiffScenes, TinySphereSeenFromCloseIsARoundShadedDisk) {
     const Scene scene = load_scene_file(kStiff + "tiny_sphere.json");
-    const Render r = render(scene, one_sample(), 2, 16);
-    expect_finite(r.image);
+    const Render r = render_one_sample(scene);
     int covered = 0;
     for (const Vec3& p : r.image.pixels) covered += luminance(p) > 0.0f ? 1 : 0;
     // Silhouette half-angle asin(r/d); image half-height tan(20 deg).
@@ -116,8 +128,7 @@ TEST(StiffScenes, SceneFarFromTheOriginRendersLikeTheSceneAtTheOrigin) {
 // Looking along a plane from 1e-3 above it, nothing to cast a shadow: every plane pixel lit.
 TEST(StiffScenes, GrazingViewOfAPlaneIsLitEverywhere) {
     const Scene scene = load_scene_file(kStiff + "grazing_plane.json");
-    const Render r = render(scene, one_sample(), 2, 16);
-    expect_finite(r.image);
+    const Render r = render_one_sample(scene);
     const float ambient_only = luminance(scene.ambient * scene.materials[1].diffuse);
     int plane = 0, dark = 0;
     for (const Vec3& p : r.image.pixels) {
@@ -125,10 +136,7 @@ TEST(StiffScenes, GrazingViewOfAPlaneIsLitEverywhere) {
         ++plane;
         if (luminance(p) <= ambient_only * 1.01f) ++dark;
     }
-    EXPECT_GT(plane, 1000);
-    EXPECT_EQ(dark, 0) << "of " << plane << " plane pixels";
-    RecordProperty("plane_pixels", plane);
-    RecordProperty("dark_pixels", dark);
+    expect_no_bad_pixels("plane_pixels", plane, 1000, "dark_pixels", dark);
 }
 
 // Seen from above, a floor of triangles that share edges must cover its square: no
@@ -136,8 +144,7 @@ TEST(StiffScenes, GrazingViewOfAPlaneIsLitEverywhere) {
 // not add noise (both have the same material, so the floor must be one flat colour).
 TEST(StiffScenes, CoplanarTrianglesAreWatertightAndQuiet) {
     const Scene scene = load_scene_file(kStiff + "coplanar_triangles.json");
-    const Render r = render(scene, one_sample(), 2, 16);
-    expect_finite(r.image);
+    const Render r = render_one_sample(scene);
     // The floor spans [-2, 2]^2 at distance 10 with a 20-degree field of view: its image is the
     // central 4 / (2 * 10 * tan 10deg) = 113% of the frame, so it fills every pixel.
     int holes = 0;
