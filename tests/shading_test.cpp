@@ -188,13 +188,18 @@ Scene wall_scene() {
     return s;
 }
 
-TEST(Shading, LinearFogMixesByHitDistance) {
+// The wall in white linear fog from `start` to `end`.
+Scene wall_in_linear_fog(float start, float end) {
     Scene s = wall_scene();
     s.fog.mode = FogMode::Linear;
-    s.fog.start = 5.0f;
-    s.fog.end = 15.0f;
+    s.fog.start = start;
+    s.fog.end = end;
     s.fog.color = Vec3(1.0f);
-    Probe p(s);
+    return s;
+}
+
+TEST(Shading, LinearFogMixesByHitDistance) {
+    Probe p(wall_in_linear_fog(5.0f, 15.0f));
     EXPECT_TRUE(p.plan().fog);
     // Distance 10: f = (15 - 10) / 10 = 0.5.
     expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)),
@@ -207,12 +212,8 @@ TEST(Shading, LinearFogMixesByHitDistance) {
 }
 
 TEST(Shading, PlanarFogUsesDepthAlongTheViewAndLeavesTheBackground) {
-    Scene s = wall_scene();
-    s.fog.mode = FogMode::Linear;
+    Scene s = wall_in_linear_fog(5.0f, 15.0f);
     s.fog.planar = true;
-    s.fog.start = 5.0f;
-    s.fog.end = 15.0f;
-    s.fog.color = Vec3(1.0f);
     Probe p(s);
     const Vec3 oblique = glm::normalize(Vec3(std::sqrt(3.0f), 0.0f, 1.0f));
     expect_vec_near(p.trace_dir(Vec3(0.0f), oblique),
@@ -240,15 +241,11 @@ TEST(Shading, ExpFogFollowsTachyon) {
 TEST(Shading, FogActsOnThePrimaryRayOnly) {
     // A mirror at distance 10 facing the wall behind the camera at distance 10: the reflected
     // colour is fogged once, by the primary distance (10), not by the path length (20).
-    Scene s = wall_scene();
+    Scene s = wall_in_linear_fog(0.0f, 20.0f);
     s.materials.push_back(make_material("mirror", Vec3(0.0f), 1.0f));
     s.materials[1].ambient = Vec3(0.0f);
     s.planes[0].material = 1;
     s.planes.push_back(Plane{Vec3(0.0f, 0.0f, -10.0f), Vec3(0.0f, 0.0f, 1.0f), 0});
-    s.fog.mode = FogMode::Linear;
-    s.fog.start = 0.0f;
-    s.fog.end = 20.0f;
-    s.fog.color = Vec3(1.0f);
     Probe p(s);
     expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)),
                     0.5f * Vec3(0.2f, 0.4f, 0.6f) + 0.5f * Vec3(1.0f), 1e-4f);
