@@ -2,6 +2,7 @@
 #include "common/render/sphere_intersection.h"
 
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -17,23 +18,29 @@ Scene scene_with_sphere(Vec3 c, float r) {
     return s;
 }
 
-TEST(Accel, SphereFromOutsideHitsNearSide) {
-    const Scene s = scene_with_sphere(Vec3(0, 0, 5), 1.0f);
+// The nearest hit of `ray` in a fresh Accel over `s`, or none.
+std::optional<Hit> first_hit(const Scene& s, const Ray& ray) {
     const Accel accel(s);
     Hit hit;
-    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, kInf, hit));
-    EXPECT_NEAR(hit.t, 4.0f, 1e-5f);
-    EXPECT_NEAR(hit.position.z, 4.0f, 1e-5f);
-    EXPECT_NEAR(hit.geometric_normal.z, -1.0f, 1e-6f);
+    if (!accel.intersect(ray, kInf, hit)) return std::nullopt;
+    return hit;
+}
+
+TEST(Accel, SphereFromOutsideHitsNearSide) {
+    const std::optional<Hit> hit =
+        first_hit(scene_with_sphere(Vec3(0, 0, 5), 1.0f), Ray{Vec3(0), Vec3(0, 0, 1)});
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->t, 4.0f, 1e-5f);
+    EXPECT_NEAR(hit->position.z, 4.0f, 1e-5f);
+    EXPECT_NEAR(hit->geometric_normal.z, -1.0f, 1e-6f);
 }
 
 TEST(Accel, SphereFromInsideHitsFarSide) {
-    const Scene s = scene_with_sphere(Vec3(0, 0, 0), 2.0f);
-    const Accel accel(s);
-    Hit hit;
-    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(1, 0, 0)}, kInf, hit));
-    EXPECT_NEAR(hit.t, 2.0f, 1e-5f);
-    EXPECT_NEAR(hit.geometric_normal.x, 1.0f, 1e-6f);  // outward, whichever side we came from
+    const std::optional<Hit> hit =
+        first_hit(scene_with_sphere(Vec3(0, 0, 0), 2.0f), Ray{Vec3(0), Vec3(1, 0, 0)});
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->t, 2.0f, 1e-5f);
+    EXPECT_NEAR(hit->geometric_normal.x, 1.0f, 1e-6f);  // outward, whichever side we came from
 }
 
 TEST(Accel, SphereMissAndTangent) {
@@ -58,13 +65,23 @@ TEST(Accel, RespectsTMax) {
     EXPECT_TRUE(accel.occluded(Ray{Vec3(0), Vec3(0, 0, 1)}, 4.1f));
 }
 
-TEST(Accel, TriangleHitInsideAndMissOutside) {
-    Scene s;
-    s.materials.resize(1);
+// One triangle across the z axis in the plane z = 3.
+Mesh triangle_at_z3() {
     Mesh m;
     m.positions = {Vec3(-1, -1, 3), Vec3(1, -1, 3), Vec3(0, 1, 3)};
     m.triangles = {UVec3(0, 1, 2)};
+    return m;
+}
+
+Scene scene_with_mesh(const Mesh& m) {
+    Scene s;
+    s.materials.resize(1);
     s.meshes.push_back(m);
+    return s;
+}
+
+TEST(Accel, TriangleHitInsideAndMissOutside) {
+    const Scene s = scene_with_mesh(triangle_at_z3());
     const Accel accel(s);
     Hit hit;
     ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, kInf, hit));
@@ -80,20 +97,14 @@ TEST(Accel, TriangleHitInsideAndMissOutside) {
 }
 
 TEST(Accel, SmoothNormalsAreInterpolated) {
-    Scene s;
-    s.materials.resize(1);
-    Mesh m;
-    m.positions = {Vec3(-1, -1, 3), Vec3(1, -1, 3), Vec3(0, 1, 3)};
-    m.triangles = {UVec3(0, 1, 2)};
+    Mesh m = triangle_at_z3();
     const Vec3 tilted = glm::normalize(Vec3(1, 0, -1));
     m.normals = {tilted, tilted, tilted};
-    s.meshes.push_back(m);
-    const Accel accel(s);
-    Hit hit;
-    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, kInf, hit));
+    const std::optional<Hit> hit = first_hit(scene_with_mesh(m), Ray{Vec3(0), Vec3(0, 0, 1)});
+    ASSERT_TRUE(hit);
     // The shading normal stays on the geometric normal's side, whichever way that faces.
-    EXPECT_GT(glm::dot(hit.shading_normal, hit.geometric_normal), 0.0f);
-    EXPECT_NEAR(std::fabs(hit.shading_normal.x), tilted.x, 1e-5f);
+    EXPECT_GT(glm::dot(hit->shading_normal, hit->geometric_normal), 0.0f);
+    EXPECT_NEAR(std::fabs(hit->shading_normal.x), tilted.x, 1e-5f);
 }
 
 TEST(Accel, PlaneBothSidesAndParallel) {
@@ -117,10 +128,9 @@ TEST(Accel, PlaneBothSidesAndParallel) {
 TEST(Accel, NearestOfPlaneAndSphereWins) {
     Scene s = scene_with_sphere(Vec3(0, 0, 5), 1.0f);
     s.planes.push_back(Plane{Vec3(0, 0, 2), Vec3(0, 0, 1), 0});
-    const Accel accel(s);
-    Hit hit;
-    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, kInf, hit));
-    EXPECT_NEAR(hit.t, 2.0f, 1e-6f);
+    const std::optional<Hit> hit = first_hit(s, Ray{Vec3(0), Vec3(0, 0, 1)});
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->t, 2.0f, 1e-6f);
 }
 
 TEST(RayOffset, MovesAlongNormalByScaleOfPosition) {
