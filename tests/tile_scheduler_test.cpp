@@ -11,6 +11,13 @@ std::vector<Tile> bands(int count) {
     return make_row_tiles(64, count, 1);
 }
 
+// Gives the only tile to worker 0, then, with nothing fresh left, its copy to idle worker 1:
+// the start of every race between an original and its duplicate.
+void hand_out_tile_0_twice(TileScheduler& s) {
+    EXPECT_EQ(s.next_tile(0, 0), 0);
+    EXPECT_EQ(s.next_tile(1, 1), 0);
+}
+
 TEST(TileScheduler, EveryTileHandedOutExactlyOnceWithoutStragglers) {
     TileScheduler s(bands(37), 4);
     std::multiset<int> given;
@@ -135,8 +142,7 @@ TEST(TileScheduler, DuplicateNeverGoesBackToItsHolder) {
 
 TEST(TileScheduler, FirstResultWinsDuplicateIsWasted) {
     TileScheduler s(bands(1), 2);
-    EXPECT_EQ(s.next_tile(0, 0), 0);
-    EXPECT_EQ(s.next_tile(1, 1), 0);
+    hand_out_tile_0_twice(s);
     // The duplicate returns first: it is used; the original is then wasted.
     EXPECT_TRUE(s.complete(0, 1, 2));
     EXPECT_TRUE(s.finished());
@@ -151,8 +157,7 @@ TEST(TileScheduler, FirstResultWinsDuplicateIsWasted) {
 
 TEST(TileScheduler, OriginalWinsDuplicateIsWasted) {
     TileScheduler s(bands(1), 2);
-    EXPECT_EQ(s.next_tile(0, 0), 0);
-    EXPECT_EQ(s.next_tile(1, 1), 0);
+    hand_out_tile_0_twice(s);
     EXPECT_TRUE(s.complete(0, 0, 2));
     EXPECT_FALSE(s.complete(0, 1, 3));
     EXPECT_EQ(s.duplicates_wasted(), 1u);
@@ -214,8 +219,7 @@ TEST(TileScheduler, WorkerFailedRequeues) {
 
 TEST(TileScheduler, FailedWorkerTileStillOutElsewhereIsNotRequeued) {
     TileScheduler s(bands(1), 3);
-    EXPECT_EQ(s.next_tile(0, 0), 0);
-    EXPECT_EQ(s.next_tile(1, 1), 0);  // duplicate
+    hand_out_tile_0_twice(s);
     EXPECT_TRUE(s.worker_failed(0).empty());
     // Tile 0 now has one copy again (on worker 1), so an idle worker may copy it.
     EXPECT_EQ(s.next_tile(2, 2), 0);
@@ -225,8 +229,7 @@ TEST(TileScheduler, FailedWorkerTileStillOutElsewhereIsNotRequeued) {
 
 TEST(TileScheduler, FailedWorkerHoldingDoneTileRequeuesNothing) {
     TileScheduler s(bands(1), 2);
-    EXPECT_EQ(s.next_tile(0, 0), 0);
-    EXPECT_EQ(s.next_tile(1, 1), 0);
+    hand_out_tile_0_twice(s);
     EXPECT_TRUE(s.complete(0, 1, 2));
     EXPECT_TRUE(s.worker_failed(0).empty());
     EXPECT_TRUE(s.finished());
