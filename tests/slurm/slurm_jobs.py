@@ -128,34 +128,35 @@ def reference(c, work, opts, name):
     return exr
 
 
-def procs_of_job(jid):
-    """PIDs of every process whose environment says it belongs to SLURM job jid."""
-    out = []
-    want = f"SLURM_JOB_ID={jid}".encode()
+def processes():
+    """(pid, command name, environment entries as bytes) of every process that can be read;
+    one that ends or is not ours to read while we look is passed over."""
     for pid in os.listdir("/proc"):
         if not pid.isdigit():
             continue
         try:
+            with open(f"/proc/{pid}/comm") as f:
+                comm = f.read().strip()
             with open(f"/proc/{pid}/environ", "rb") as f:
-                if want in f.read().split(b"\0"):
-                    out.append(int(pid))
+                env = f.read().split(b"\0")
         except OSError:
-            pass
-    return out
+            continue
+        yield int(pid), comm, env
+
+
+def procs_of_job(jid):
+    """PIDs of every process whose environment says it belongs to SLURM job jid."""
+    want = f"SLURM_JOB_ID={jid}".encode()
+    return [pid for pid, _, env in processes() if want in env]
 
 
 def rank_pid(jid, rank, timeout=30):
+    job = f"SLURM_JOB_ID={jid}".encode()
+    procid = f"SLURM_PROCID={rank}".encode()
     t0 = time.time()
     while time.time() - t0 < timeout:
-        for pid in procs_of_job(jid):
-            try:
-                with open(f"/proc/{pid}/comm") as f:
-                    comm = f.read().strip()
-                with open(f"/proc/{pid}/environ", "rb") as f:
-                    env = f.read().split(b"\0")
-            except OSError:
-                continue
-            if comm == "fastrt-mpi" and f"SLURM_PROCID={rank}".encode() in env:
+        for pid, comm, env in processes():
+            if comm == "fastrt-mpi" and job in env and procid in env:
                 return pid
         time.sleep(0.05)
     raise Fail(f"rank {rank} of job {jid} not found")
@@ -223,19 +224,9 @@ def case_stop(c, work):
         except OSError:
             pass
     conf = f"SLURM_CONF={c.env['SLURM_CONF']}".encode()
-    left = []
-    for pid in os.listdir("/proc"):
-        if not pid.isdigit() or int(pid) == os.getpid():
-            continue
-        try:
-            with open(f"/proc/{pid}/comm") as f:
-                comm = f.read().strip()
-            with open(f"/proc/{pid}/environ", "rb") as f:
-                env = f.read().split(b"\0")
-        except OSError:
-            continue
-        if conf in env and comm in ("fastrt-mpi", "slurmstepd", "srun", "mpirun", "orted"):
-            left.append(f"{pid} {comm}")
+    left = [f"{pid} {comm}" for pid, comm, env in processes()
+            if pid != os.getpid() and conf in env
+            and comm in ("fastrt-mpi", "slurmstepd", "srun", "mpirun", "orted")]
     check(not left, f"processes of the local cluster left after stop: {left}")
 
 
