@@ -47,11 +47,15 @@ float plane_t(const Plane& plane, const Ray& ray) {
     return glm::dot(plane.point - ray.origin, plane.normal) / denom;
 }
 
-// ---- spheres as Embree user geometry, intersected in double precision ----
+// ---- Embree user geometry: the callbacks common to spheres, cylinders and rings ----
 
-const std::vector<Sphere>& spheres_of(void* user) {
-    return *static_cast<const std::vector<Sphere>*>(user);
+// The user data of each user geometry is the scene's vector of its primitives.
+template <class Primitive>
+const Primitive& primitive_of(void* user, unsigned prim_id) {
+    return (*static_cast<const std::vector<Primitive>*>(user))[prim_id];
 }
+
+// ---- spheres as Embree user geometry, intersected in double precision ----
 
 // Embree builds the BVH on its own (TBB) threads, which call sphere_bounds. The scene data they
 // read was written before the build started, and the build is over when rtcCommitScene
@@ -61,7 +65,7 @@ std::atomic<unsigned> g_build_handoff{0};
 
 void sphere_bounds(const RTCBoundsFunctionArguments* args) {
     g_build_handoff.load(std::memory_order_acquire);
-    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
+    const Sphere& s = primitive_of<Sphere>(args->geometryUserPtr, args->primID);
     // Widen a little so float rounding never cuts off the sphere's extreme points.
     const float r = s.radius * (1.0f + 1e-6f);
     RTCBounds* b = args->bounds_o;
@@ -92,6 +96,25 @@ void report_user_hit(const RTCIntersectFunctionNArguments* args, double t) {
     RTCHitN_primID(hit, args->N, 0) = args->primID;
     RTCHitN_geomID(hit, args->N, 0) = args->geomID;
     RTCHitN_instID(hit, args->N, 0, 0) = args->context->instID[0];
+}
+
+// The intersect and occluded callbacks of a user geometry whose primitive's hit parameter is
+// HitT(primitive, ray, n): the parameter in [tnear, tfar], or negative for none. HitT is a
+// template argument, not a pointer read at run time, so each instantiation inlines it as the
+// hand-written callbacks did.
+template <class Primitive, double (*HitT)(const Primitive&, RTCRayN*, unsigned)>
+void user_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Primitive& p = primitive_of<Primitive>(args->geometryUserPtr, args->primID);
+    const double t = HitT(p, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
+    if (t >= 0.0) report_user_hit(args, t);
+}
+
+template <class Primitive, double (*HitT)(const Primitive&, RTCRayN*, unsigned)>
+void user_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Primitive& p = primitive_of<Primitive>(args->geometryUserPtr, args->primID);
+    if (HitT(p, args->ray, args->N) >= 0.0) RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
 }
 
 // Rounds a double box outwards to float and widens it by a few ULPs, so that neither the
@@ -127,24 +150,7 @@ double sphere_hit_t(const Sphere& s, RTCRayN* ray, unsigned n) {
                             RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
 }
 
-void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
-    if (!args->valid[0]) return;
-    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
-    const double t = sphere_hit_t(s, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
-    if (t >= 0.0) report_user_hit(args, t);
-}
-
-void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
-    if (!args->valid[0]) return;
-    const Sphere& s = spheres_of(args->geometryUserPtr)[args->primID];
-    if (sphere_hit_t(s, args->ray, args->N) >= 0.0) RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
-}
-
 // ---- finite open cylinders as Embree user geometry (cylinder_intersection.h) ----
-
-const std::vector<Cylinder>& cylinders_of(void* user) {
-    return *static_cast<const std::vector<Cylinder>*>(user);
-}
 
 // The unit axis and length of a cylinder, in double.
 struct CylinderFrame {
@@ -159,7 +165,7 @@ CylinderFrame cylinder_frame(const Cylinder& c) {
 
 void cylinder_bounds(const RTCBoundsFunctionArguments* args) {
     g_build_handoff.load(std::memory_order_acquire);
-    const Cylinder& c = cylinders_of(args->geometryUserPtr)[args->primID];
+    const Cylinder& c = primitive_of<Cylinder>(args->geometryUserPtr, args->primID);
     const CylinderFrame f = cylinder_frame(c);
     // The shell is swept by the circle at the base along the axis: its box is that of the
     // two end circles.
@@ -176,30 +182,11 @@ double cylinder_hit_t(const Cylinder& c, RTCRayN* ray, unsigned n) {
                               RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
 }
 
-void cylinder_intersect(const RTCIntersectFunctionNArguments* args) {
-    if (!args->valid[0]) return;
-    const Cylinder& c = cylinders_of(args->geometryUserPtr)[args->primID];
-    const double t = cylinder_hit_t(c, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
-    if (t >= 0.0) report_user_hit(args, t);
-}
-
-void cylinder_occluded(const RTCOccludedFunctionNArguments* args) {
-    if (!args->valid[0]) return;
-    const Cylinder& c = cylinders_of(args->geometryUserPtr)[args->primID];
-    if (cylinder_hit_t(c, args->ray, args->N) >= 0.0) {
-        RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
-    }
-}
-
 // ---- rings as Embree user geometry (ring_intersection.h) ----
-
-const std::vector<Ring>& rings_of(void* user) {
-    return *static_cast<const std::vector<Ring>*>(user);
-}
 
 void ring_bounds(const RTCBoundsFunctionArguments* args) {
     g_build_handoff.load(std::memory_order_acquire);
-    const Ring& r = rings_of(args->geometryUserPtr)[args->primID];
+    const Ring& r = primitive_of<Ring>(args->geometryUserPtr, args->primID);
     const glm::dvec3 c(r.center);
     const glm::dvec3 e = circle_extent(glm::dvec3(r.normal), r.outer);
     store_bounds(c - e, c + e, args->bounds_o);
@@ -210,19 +197,6 @@ double ring_hit_t(const Ring& r, RTCRayN* ray, unsigned n) {
     return intersect_ring(ray_org(ray, n), ray_dir(ray, n), glm::dvec3(r.center),
                           glm::dvec3(r.normal), r.inner, r.outer, RTCRayN_tnear(ray, n, 0),
                           RTCRayN_tfar(ray, n, 0));
-}
-
-void ring_intersect(const RTCIntersectFunctionNArguments* args) {
-    if (!args->valid[0]) return;
-    const Ring& r = rings_of(args->geometryUserPtr)[args->primID];
-    const double t = ring_hit_t(r, RTCRayHitN_RayN(args->rayhit, args->N), args->N);
-    if (t >= 0.0) report_user_hit(args, t);
-}
-
-void ring_occluded(const RTCOccludedFunctionNArguments* args) {
-    if (!args->valid[0]) return;
-    const Ring& r = rings_of(args->geometryUserPtr)[args->primID];
-    if (ring_hit_t(r, args->ray, args->N) >= 0.0) RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
 }
 
 // ---- infinite cylinders, analytic like planes ----
@@ -259,17 +233,19 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
     if (!scene.spheres.empty()) {
         add_user_geometry(GeometryKind::Spheres, scene.spheres.size(),
                           const_cast<std::vector<Sphere>*>(&scene.spheres), sphere_bounds,
-                          sphere_intersect, sphere_occluded);
+                          user_intersect<Sphere, sphere_hit_t>,
+                          user_occluded<Sphere, sphere_hit_t>);
     }
     if (!scene.cylinders.empty()) {
         add_user_geometry(GeometryKind::Cylinders, scene.cylinders.size(),
                           const_cast<std::vector<Cylinder>*>(&scene.cylinders), cylinder_bounds,
-                          cylinder_intersect, cylinder_occluded);
+                          user_intersect<Cylinder, cylinder_hit_t>,
+                          user_occluded<Cylinder, cylinder_hit_t>);
     }
     if (!scene.rings.empty()) {
         add_user_geometry(GeometryKind::Rings, scene.rings.size(),
-                          const_cast<std::vector<Ring>*>(&scene.rings), ring_bounds, ring_intersect,
-                          ring_occluded);
+                          const_cast<std::vector<Ring>*>(&scene.rings), ring_bounds,
+                          user_intersect<Ring, ring_hit_t>, user_occluded<Ring, ring_hit_t>);
     }
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
