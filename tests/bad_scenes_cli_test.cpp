@@ -1,28 +1,22 @@
 // Every hostile scene file in tests/scenes/bad/, run through the real fastrt program: exit code
 // 2, exactly one line on stderr that is the expected message (beginning with the path as given
 // on the command line), nothing on stdout, no output file, and quickly (docs/robustness.md).
-#include <sys/wait.h>
-
-#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "bad_input_cli.h"
 
 namespace fastrt {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct BadFile {
-    const char* file;     // in tests/scenes/bad/, passed as is with that folder as the cwd
-    const char* message;  // the whole stderr, less its final newline
-};
+using BadFile = testing::BadInput;
 
 // clang-format off
 const BadFile kBadFiles[] = {
@@ -187,67 +181,26 @@ const BadFile kBadFiles[] = {
 
 const fs::path kBadDir = fs::path(FASTRT_SOURCE_DIR) / "tests" / "scenes" / "bad";
 
-std::string quoted(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // Slower builds (sanitizers) scale the time limit: FASTRT_TIME_SCALE=5.
 double time_scale() {
     const char* scale = std::getenv("FASTRT_TIME_SCALE");
     return scale != nullptr && std::atof(scale) > 0 ? std::atof(scale) : 1.0;
 }
 
-class BadSceneCli : public ::testing::TestWithParam<BadFile> {
-  protected:
-    void SetUp() override {
-        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-        std::replace(name.begin(), name.end(), '/', '_');
-        dir_ =
-            fs::temp_directory_path() / ("fastrt_bad_" + std::to_string(::getpid()) + "_" + name);
-        fs::remove_all(dir_);
-        fs::create_directories(dir_ / "out");
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    fs::path dir_;
-};
+class BadSceneCli : public testing::BadInputCli {};
 
 TEST_P(BadSceneCli, ExitsWithTheOneLineMessageAndWritesNothing) {
     const BadFile& bad = GetParam();
-    const std::string cmd =
-        "cd " + quoted(kBadDir.string()) + " && " + quoted(FASTRT_BINARY) + " " + quoted(bad.file) +
-        " -o " + quoted((dir_ / "out" / "o.png").string()) + " >" +
-        quoted((dir_ / "stdout").string()) + " 2>" + quoted((dir_ / "stderr").string());
     const auto t0 = std::chrono::steady_clock::now();
-    const int status = std::system(cmd.c_str());
+    const int status = run(kBadDir, bad.file);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-    ASSERT_TRUE(WIFEXITED(status)) << bad.file << ": status " << status;
-    EXPECT_EQ(WEXITSTATUS(status), 2) << bad.file;
-    const std::string err = read_file(dir_ / "stderr");
-    EXPECT_EQ(err, std::string(bad.message) + "\n") << bad.file;
-    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-    EXPECT_EQ(read_file(dir_ / "stdout"), "") << bad.file;
-    EXPECT_TRUE(fs::is_empty(dir_ / "out")) << bad.file << " left a file in the output folder";
+    expect_refused_with_one_line(status, bad);
     EXPECT_LT(seconds, 1.0 * time_scale()) << bad.file;
 }
 
-std::string test_name(const ::testing::TestParamInfo<BadFile>& info) {
-    std::string name = info.param.file;
-    for (char& c : name) {
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    }
-    return name;
-}
-
-INSTANTIATE_TEST_SUITE_P(File, BadSceneCli, ::testing::ValuesIn(kBadFiles), test_name);
+INSTANTIATE_TEST_SUITE_P(File, BadSceneCli, ::testing::ValuesIn(kBadFiles),
+                         testing::bad_input_test_name);
 
 // The table names every scene file in the folder (an .obj is reached through a .json), once.
 TEST(BadSceneCliTable, CoversTheFolder) {

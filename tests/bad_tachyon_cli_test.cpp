@@ -1,31 +1,24 @@
 // Every bad Tachyon scene in tests/bad_tachyon/, run through the real fastrt program: exit code
 // 2, exactly one line on stderr naming file:line:col, nothing on stdout, no output file. And
 // --lenient: a skippable keyword becomes a warning line and the render goes on.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "bad_input_cli.h"
 
 namespace fastrt {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct BadTachyon {
-    const char* file;     // in tests/bad_tachyon/, passed as is with that folder as the cwd
-    const char* message;  // the whole stderr, less its final newline
-};
+using testing::BadInput;
+using testing::slurp;
 
 // clang-format off
-const BadTachyon kBadTachyon[] = {
+const BadInput kBadTachyon[] = {
     {"binary_garbage.dat",
      "binary_garbage.dat:1:1: expected BEGIN_SCENE, got '\\x89PNG'"},
     {"nul_byte.dat",
@@ -87,64 +80,23 @@ const BadTachyon kBadTachyon[] = {
 
 const fs::path kDir = fs::path(FASTRT_SOURCE_DIR) / "tests" / "bad_tachyon";
 
-std::string quoted(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-class BadTachyonCli : public ::testing::TestWithParam<BadTachyon> {
+class BadTachyonCli : public testing::BadInputCli {
   protected:
-    void SetUp() override {
-        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-        std::replace(name.begin(), name.end(), '/', '_');
-        dir_ = fs::temp_directory_path() /
-               ("fastrt_badtachyon_" + std::to_string(::getpid()) + "_" + name);
-        fs::remove_all(dir_);
-        fs::create_directories(dir_ / "out");
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     int run(const std::string& file, const std::string& extra) {
-        const std::string cmd =
-            "cd " + quoted(kDir.string()) + " && " + quoted(FASTRT_BINARY) + " " + quoted(file) +
-            " " + extra + " -o " + quoted((dir_ / "out" / "o.png").string()) + " >" +
-            quoted((dir_ / "stdout").string()) + " 2>" + quoted((dir_ / "stderr").string());
-        return std::system(cmd.c_str());
+        return BadInputCli::run(kDir, file, extra);
     }
-    fs::path dir_;
 };
 
 TEST_P(BadTachyonCli, ExitsWithTheOneLineMessageAndWritesNothing) {
-    const BadTachyon& bad = GetParam();
-    const int status = run(bad.file, "");
-    ASSERT_TRUE(WIFEXITED(status)) << bad.file;
-    EXPECT_EQ(WEXITSTATUS(status), 2) << bad.file;
-    const std::string err = slurp(dir_ / "stderr");
-    EXPECT_EQ(err, std::string(bad.message) + "\n") << bad.file;
-    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-    EXPECT_EQ(slurp(dir_ / "stdout"), "") << bad.file;
-    EXPECT_TRUE(fs::is_empty(dir_ / "out")) << bad.file << " left a file in the output folder";
+    expect_refused_with_one_line(run(GetParam().file, ""), GetParam());
 }
 
-std::string test_name(const ::testing::TestParamInfo<BadTachyon>& info) {
-    std::string name = info.param.file;
-    for (char& c : name) {
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    }
-    return name;
-}
-
-INSTANTIATE_TEST_SUITE_P(File, BadTachyonCli, ::testing::ValuesIn(kBadTachyon), test_name);
+INSTANTIATE_TEST_SUITE_P(File, BadTachyonCli, ::testing::ValuesIn(kBadTachyon),
+                         testing::bad_input_test_name);
 
 TEST(BadTachyonFolder, EveryDatFileIsListed) {
     std::set<std::string> listed;
-    for (const BadTachyon& b : kBadTachyon) listed.insert(b.file);
+    for (const BadInput& b : kBadTachyon) listed.insert(b.file);
     for (const auto& entry : fs::directory_iterator(kDir)) {
         if (entry.path().extension() == ".dat") {
             EXPECT_EQ(listed.count(entry.path().filename().string()), 1u)

@@ -11,6 +11,7 @@
 #include "common/render/camera_model.h"
 #include "common/render/scene_plan.h"
 #include "common/scene/scene_loader.h"
+#include "scene_errors.h"
 #include "test_render.h"
 
 namespace fastrt {
@@ -384,18 +385,8 @@ TEST(RenderTachyonShapes, EachShapeAppearsWhereItShould) {
     }
 }
 
-Scene parse(const std::string& text) {
-    return parse_scene_json(text, "scene.json", "");
-}
-
-std::string parse_error(const std::string& text) {
-    try {
-        parse(text);
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    return "no error";
-}
+using testing::parse;
+using testing::parse_error;
 
 TEST(SceneLoaderTachyon, ShapesCameraAndColors) {
     const Scene s = parse(R"({

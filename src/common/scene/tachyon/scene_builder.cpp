@@ -300,8 +300,8 @@ CameraFault SceneBuilder::camera(const CameraKeywords& k) {
     const double fov =
         (std::atan(double(frustum[3])) - std::atan(double(frustum[2]))) * 180.0 / kPi;
     cam.fov_deg = static_cast<float>(std::clamp(fov, 0.001, 179.0));
-    // Tachyon's pixels sit half a pixel right of and above fastrt's: measured against
-    // tachyon-nox on its examples (balls at 16 spp: 26.5 dB unshifted, 34.7 dB shifted).
+    // Tachyon's pixels sit half a pixel right of and above fastrt's, as measured against
+    // tachyon-nox on its examples (docs/tachyon.md).
     cam.sample_offset_x = 0.5f;
     cam.sample_offset_y = -0.5f;
     return CameraFault::None;
