@@ -16,6 +16,20 @@ protocol::HelloMsg hello(std::uint64_t build, unsigned threads, unsigned cpus) {
     return h;
 }
 
+TEST(RankCheck, HelloCarriesTheRanksFactsAndFitsALongHostName) {
+    const protocol::HelloMsg h = make_hello(6, 4, 2, "fastrt 0.1.0 src:abc", "node7");
+    EXPECT_EQ(h.version, protocol::kVersion);
+    EXPECT_EQ(h.threads, 6u);
+    EXPECT_EQ(h.affinity_cpus, 4u);
+    EXPECT_EQ(h.node_workers, 2u);
+    EXPECT_STREQ(h.host, "node7");
+    EXPECT_EQ(h.build_hash, make_hello(1, 1, 1, "fastrt 0.1.0 src:abc", "x").build_hash);
+    EXPECT_NE(h.build_hash, make_hello(6, 4, 2, "fastrt 0.1.0 src:abd", "node7").build_hash);
+    const std::string long_host(200, 'h');
+    const protocol::HelloMsg cut = make_hello(1, 1, 1, "id", long_host);
+    EXPECT_EQ(std::string(cut.host), long_host.substr(0, sizeof cut.host - 1));
+}
+
 TEST(RankCheck, AnotherBuildIsRefusedNamingTheRank) {
     const std::vector<protocol::HelloMsg> same{hello(1, 2, 2), hello(1, 2, 2), hello(1, 2, 2)};
     EXPECT_NO_THROW(refuse_mismatched_ranks(same, "id"));

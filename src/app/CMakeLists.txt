@@ -1,6 +1,15 @@
-# What both programs share around the renderer: options, the render job, the run report, stop
-# signals, the local (threads-only) render loop.
-add_library(fastrt_app STATIC cli_options.cpp local_render.cpp render_job.cpp run_report.cpp
-                              stop_signals.cpp)
-target_link_libraries(fastrt_app PUBLIC fastrt_master fastrt_worker CLI11::CLI11
+# What both programs share around the renderer: options, the thread policy, the render job,
+# the --stats report, the stderr lines, stop signals, fastrt's local run.
+add_library(fastrt_app STATIC cli_options.cpp console_report.cpp local_render.cpp render_job.cpp
+                              run_report.cpp stop_signals.cpp thread_policy.cpp)
+target_link_libraries(fastrt_app PUBLIC fastrt_master fastrt_worker fastrt_protocol CLI11::CLI11
                                         nlohmann_json::nlohmann_json PRIVATE fastrt_warnings)
+
+# fastrt-mpi's rank roles, on top of fastrt_app and the MPI transport (src/mpi, added after
+# this folder: the link to fastrt_mpi resolves when the build is generated). Built where
+# src/mpi builds fastrt_mpi: the same MPI search.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_library(fastrt_app_mpi STATIC distributed_render.cpp)
+  target_link_libraries(fastrt_app_mpi PUBLIC fastrt_app fastrt_mpi PRIVATE fastrt_warnings)
+endif()

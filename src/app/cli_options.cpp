@@ -1,15 +1,14 @@
 #include "app/cli_options.h"
 
-#include <sched.h>
-
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 #include <type_traits>
 
+#include "app/exit_codes.h"
 #include "common/scene/scene_limits.h"
 
 namespace fastrt {
@@ -99,6 +98,19 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
     app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
 }
 
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* program,
+                                      bool speaking) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return speaking ? app.exit(e) : kExitOk;
+    } catch (const CLI::ParseError& e) {
+        if (speaking) std::fprintf(stderr, "%s: %s\n", program, e.what());
+        return kExitBadInput;
+    }
+    return std::nullopt;
+}
+
 RenderSettings effective_settings(const RenderSettings& scene_settings, const CliOptions& o) {
     RenderSettings s = scene_settings;
     if (!o.sampling.empty()) s.adaptive_aa = s.adaptive_shadows = (o.sampling == "adaptive");
@@ -140,18 +152,6 @@ std::string output_png_path(const CliOptions& o) {
     if (!o.output.empty()) return o.output;
     if (o.scene_path.empty()) return "default.png";
     return std::filesystem::path(o.scene_path).stem().string() + ".png";
-}
-
-int affinity_cpu_count() {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
-    const unsigned hw = std::thread::hardware_concurrency();
-    return hw > 0 ? static_cast<int>(hw) : 1;
-}
-
-int resolve_thread_count(const CliOptions& o) {
-    return o.threads > 0 ? o.threads : affinity_cpu_count();
 }
 
 std::string preview_png_path(const CliOptions& o) {

@@ -45,6 +45,13 @@ struct CliOptions {
 
 void add_cli_options(CLI::App& app, CliOptions& options);
 
+// Parses argv into the options bound to `app`. Returns the exit code when the program ends
+// here: 0 after --help, kExitBadInput after a parse error. Only a `speaking` process prints
+// (the help, or "<program>: <error>"): fastrt-mpi's ranks all parse the same argv and fail
+// alike, and rank 0 speaks for them.
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* program,
+                                      bool speaking = true);
+
 // The scene's settings with the command line's overrides applied, in that order:
 // --sampling first, then the individual switches.
 RenderSettings effective_settings(const RenderSettings& scene_settings, const CliOptions& options);
@@ -55,12 +62,6 @@ void apply_image_size(Scene& scene, const CliOptions& options);
 
 // Output PNG path: --output, else the scene file's stem (or "default") + ".png".
 std::string output_png_path(const CliOptions& options);
-
-// Threads to use: --threads, else the CPUs in this process's affinity mask.
-int resolve_thread_count(const CliOptions& options);
-
-// CPUs in this process's affinity mask (what the OS lets it run on).
-int affinity_cpu_count();
 
 // Where previews go: the output PNG's name with ".preview.png" for ".png".
 std::string preview_png_path(const CliOptions& options);

@@ -88,30 +88,6 @@ ImageError reference_error(const PreparedRender& job, const Image& rendered) {
                                : compare_linear(rendered, job.reference);
 }
 
-nlohmann::ordered_json reference_error_json(const CliOptions& opt, const PreparedRender& job,
-                                            const ImageError& e) {
-    nlohmann::ordered_json j;
-    j["reference"] = opt.reference_path;
-    j["space"] = job.reference_srgb8 ? "srgb8" : "linear";
-    j["rmse"] = e.rmse;
-    j["relative_mse"] = e.relative_mse;
-    if (std::isfinite(e.psnr_db)) {
-        j["psnr_db"] = e.psnr_db;
-    } else {
-        j["psnr_db"] = nullptr;  // identical images
-    }
-    return j;
-}
-
-void print_reference_error(const char* program, const CliOptions& opt, const PreparedRender& job,
-                           const ImageError& e, double seconds, std::uint64_t rays) {
-    std::fprintf(stderr,
-                 "%s: against %s (%s): RMSE %.6g, relative MSE %.6g, PSNR %.2f dB; %.3f s, %llu "
-                 "rays\n",
-                 program, opt.reference_path.c_str(), job.reference_srgb8 ? "8-bit sRGB" : "linear",
-                 e.rmse, e.relative_mse, e.psnr_db, seconds, static_cast<unsigned long long>(rays));
-}
-
 void write_images(const CliOptions& opt, const PreparedRender& job, const Film& film) {
     write_png(film.image(), job.png_path);
     if (!opt.exr_path.empty()) write_exr(film.image(), opt.exr_path);
@@ -137,64 +113,8 @@ void StreamedPng::finish_as_preview(const std::string& preview_path) {
     }
 }
 
-nlohmann::ordered_json stats_json(const CliOptions& opt, const PreparedRender& job,
-                                  const FrameJob& frame, int threads, double load_seconds,
-                                  double render_seconds, double wall_seconds,
-                                  const std::optional<ImageError>& error) {
-    RunReport report;
-    report.scene = job.scene_name;
-    report.width = job.scene.width;
-    report.height = job.scene.height;
-    report.threads = threads;
-    report.tile_rows = frame.options().tile_rows;
-    report.tile_cols = frame.options().tile_cols;
-    report.load_seconds = load_seconds;
-    report.render_seconds = render_seconds;
-    report.wall_seconds = wall_seconds;
-    report.settings = job.scene.settings;
-    report.rays = frame.rays();
-    nlohmann::ordered_json j = to_json(report);
-    if (error) j["error"] = reference_error_json(opt, job, *error);
-    j["tile_seconds"] = tile_timings_json(frame);
-    return j;
-}
-
-nlohmann::ordered_json tile_timings_json(const FrameJob& frame) {
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (const FrameJob::TileTiming& t : frame.timings()) {
-        list.push_back({t.tile.x0, t.tile.y0, t.tile.width, t.tile.height, t.seconds});
-    }
-    return list;
-}
-
 void write_text_file(const std::string& path, const std::string& text) {
     write_file_atomically(path, text);
-}
-
-void print_interrupted(const char* program, const CliOptions& opt, const FrameJob& frame) {
-    const std::string how =
-        opt.checkpoint_path.empty()
-            ? "nothing is kept (use --checkpoint FILE to make renders resumable)"
-            : "resume with the same command plus --resume (checkpoint " + opt.checkpoint_path + ")";
-    std::fprintf(stderr, "%s: stopped by %s after %zu of %zu tiles; preview in %s; %s\n", program,
-                 signal_name(stop_signal()), frame.done_tiles() + frame.resumed_tiles(),
-                 frame.todo().size() + frame.resumed_tiles(), frame.options().preview_path.c_str(),
-                 how.c_str());
-}
-
-int report_error(const char* program, const std::exception& e) {
-    // Input errors already name their file and place; others get the program's name.
-    if (dynamic_cast<const SceneError*>(&e) || dynamic_cast<const ImageIoError*>(&e) ||
-        dynamic_cast<const CheckpointError*>(&e)) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return kExitBadInput;
-    }
-    if (dynamic_cast<const std::invalid_argument*>(&e)) {
-        std::fprintf(stderr, "%s: %s\n", program, e.what());
-        return kExitBadInput;
-    }
-    std::fprintf(stderr, "%s: internal error: %s\n", program, e.what());
-    return kExitFailure;
 }
 
 }  // namespace fastrt

@@ -2,11 +2,10 @@
 // before any pixel is traced, and writing the results after.
 #pragma once
 
-#include <optional>
 #include <string>
 
 #include "app/cli_options.h"
-#include "app/run_report.h"
+#include "app/exit_codes.h"
 #include "common/image/film.h"
 #include "common/image/image_io.h"
 #include "common/image/image_metrics.h"
@@ -16,12 +15,6 @@
 #include "master/tile_scheduler.h"
 
 namespace fastrt {
-
-// Exit codes of both programs.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;      // internal error
-inline constexpr int kExitBadInput = 2;     // scene, options, output paths, checkpoint
-inline constexpr int kExitInterrupted = 3;  // signal: checkpoint flushed, resumable
 
 struct PreparedRender {
     Scene scene;  // validated; size overrides applied; `settings` are the effective settings
@@ -33,16 +26,6 @@ struct PreparedRender {
 
 // The render's error against --reference (rmse etc.; call only when a reference was given).
 ImageError reference_error(const PreparedRender& job, const Image& rendered);
-
-// {"reference", "space", "rmse", "relative_mse", "psnr_db"} for --stats; psnr_db is null when
-// the images are identical (infinite PSNR).
-nlohmann::ordered_json reference_error_json(const CliOptions& options, const PreparedRender& job,
-                                            const ImageError& error);
-
-// The last stderr line of a run with --reference.
-void print_reference_error(const char* program, const CliOptions& options,
-                           const PreparedRender& job, const ImageError& error, double seconds,
-                           std::uint64_t rays);
 
 // Loads the scene (or the default), applies the command line, and checks every output path
 // (image, float image, stats, heat map, checkpoint) before rendering. Throws SceneError,
@@ -85,24 +68,7 @@ class StreamedPng : public TileSink {
     RowAssembler rows_;
 };
 
-// The --stats report both programs write: the RunReport fields, the error against --reference
-// (when there is one) and the per-tile render seconds. Callers add their own fields.
-nlohmann::ordered_json stats_json(const CliOptions& options, const PreparedRender& job,
-                                  const FrameJob& frame, int threads, double load_seconds,
-                                  double render_seconds, double wall_seconds,
-                                  const std::optional<ImageError>& error);
-
-// The per-tile render seconds of a run, as [[x0, y0, width, height, seconds], ...] (the
-// scheduling simulator's measured cost profile: scripts/bench/row_costs_from_stats.py).
-nlohmann::ordered_json tile_timings_json(const FrameJob& frame);
-
 // Writes text to `path` through a temporary file and a rename.
 void write_text_file(const std::string& path, const std::string& text);
-
-// The line after a stop signal: how far the frame got, where the preview is, how to resume.
-void print_interrupted(const char* program, const CliOptions& options, const FrameJob& frame);
-
-// Prints `what` of an exception as the one error line and returns the exit code for it.
-int report_error(const char* program, const std::exception& e);
 
 }  // namespace fastrt

@@ -1,5 +1,8 @@
 #include "app/run_report.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace fastrt {
 
 nlohmann::ordered_json to_json(const RunReport& r) {
@@ -24,6 +27,83 @@ nlohmann::ordered_json to_json(const RunReport& r) {
     j["refined_pixels"] = r.rays.refined_pixels;
     j["rays_per_second"] = r.render_seconds > 0.0 ? double(r.rays.total()) / r.render_seconds : 0.0;
     return j;
+}
+
+nlohmann::ordered_json reference_error_json(const CliOptions& opt, const PreparedRender& job,
+                                            const ImageError& e) {
+    nlohmann::ordered_json j;
+    j["reference"] = opt.reference_path;
+    j["space"] = job.reference_srgb8 ? "srgb8" : "linear";
+    j["rmse"] = e.rmse;
+    j["relative_mse"] = e.relative_mse;
+    if (std::isfinite(e.psnr_db)) {
+        j["psnr_db"] = e.psnr_db;
+    } else {
+        j["psnr_db"] = nullptr;  // identical images
+    }
+    return j;
+}
+
+nlohmann::ordered_json stats_json(const CliOptions& opt, const PreparedRender& job,
+                                  const FrameJob& frame, int threads, double load_seconds,
+                                  double render_seconds, double wall_seconds,
+                                  const std::optional<ImageError>& error) {
+    RunReport report;
+    report.scene = job.scene_name;
+    report.width = job.scene.width;
+    report.height = job.scene.height;
+    report.threads = threads;
+    report.tile_rows = frame.options().tile_rows;
+    report.tile_cols = frame.options().tile_cols;
+    report.load_seconds = load_seconds;
+    report.render_seconds = render_seconds;
+    report.wall_seconds = wall_seconds;
+    report.settings = job.scene.settings;
+    report.rays = frame.rays();
+    nlohmann::ordered_json j = to_json(report);
+    if (error) j["error"] = reference_error_json(opt, job, *error);
+    j["tile_seconds"] = tile_timings_json(frame);
+    return j;
+}
+
+nlohmann::ordered_json tile_timings_json(const FrameJob& frame) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const FrameJob::TileTiming& t : frame.timings()) {
+        list.push_back({t.tile.x0, t.tile.y0, t.tile.width, t.tile.height, t.seconds});
+    }
+    return list;
+}
+
+void add_cluster_report(nlohmann::ordered_json& j, const ClusterReport& r) {
+    j["ranks"] = r.ranks;
+    j["setup_seconds"] = r.setup_seconds;
+    j["master_cpu_seconds"] = r.master_cpu_seconds;
+    j["master_cpu_seconds_during_frame"] = r.master_cpu_seconds_during_frame;
+    j["tiles"] = r.tiles;
+    j["tiles_resumed"] = r.tiles_resumed;
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    double max_busy = 0.0, sum_busy = 0.0;
+    for (std::size_t w = 0; w < r.workers.size(); ++w) {
+        const protocol::WorkerStatsMsg& s = r.workers[w];
+        const protocol::HelloMsg& hello = r.hellos.at(w + 1);
+        list.push_back({{"rank", w + 1},
+                        {"host", hello.host},
+                        {"threads", hello.threads},
+                        {"tiles", s.tiles},
+                        {"busy_seconds", s.busy_seconds},
+                        {"idle_seconds", s.idle_seconds},
+                        {"bytes_sent", s.bytes_sent},
+                        {"rays", s.rays.total()}});
+        max_busy = std::max(max_busy, s.busy_seconds);
+        sum_busy += s.busy_seconds;
+    }
+    const double mean_busy = r.workers.empty() ? 0.0 : sum_busy / r.workers.size();
+    j["workers"] = list;
+    j["load_imbalance"] = mean_busy > 0.0 ? max_busy / mean_busy : 1.0;
+    j["duplicates_issued"] = r.duplicates_issued;
+    j["duplicates_wasted"] = r.duplicates_wasted;
+    j["scene_bytes"] = r.scene_bytes;
+    j["broadcast_chunks"] = r.broadcast_chunks;
 }
 
 }  // namespace fastrt

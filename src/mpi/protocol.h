@@ -5,11 +5,13 @@
 //   1. MPI_Gather of HelloMsg from every rank to rank 0.
 //   2. MPI_Bcast of StartMsg from rank 0. status != kStartOk: every rank exits with `status`
 //      (rank 0 has printed the one-line reason).
-//   3. MPI_Bcast of StartMsg::scene_bytes bytes: the validated scene (scene_codec.h), with the
+//   3. MPI_Bcast of StartMsg::scene_bytes bytes, in chunks of at most StartMsg::chunk_bytes
+//      (MPI counts are int; mpi/chunk_plan.h): the validated scene (scene_codec.h), with the
 //      effective settings and image size already applied.
 // Work (point to point; worker w is rank w + 1):
 //   master -> worker  Tag::Assign   AssignMsg          a tile to render; tile_id < 0: stop
 //   worker -> master  Tag::Result   ResultHeader, then pixels (float RGB) and refined bytes
+//                                   (packed and checked by mpi/tile_message.h alone)
 //   worker -> master  Tag::Stats    WorkerStatsMsg     after the stop message, last message
 // A worker holds up to SchedulerOptions::max_in_flight_per_worker assignments, so the next
 // tile is already there when it finishes one. Rank 0 never renders when there are workers.
@@ -27,6 +29,13 @@ inline constexpr std::uint32_t kVersion = 1;
 
 enum class Tag : int { Assign = 101, Result = 102, Stats = 103 };
 
+// The int that MPI calls take for a tag.
+constexpr int tag(Tag t) {
+    return static_cast<int>(t);
+}
+
+inline constexpr int kMasterRank = 0;
+
 inline constexpr std::int32_t kStartOk = 0;
 
 struct HelloMsg {
@@ -40,7 +49,7 @@ struct HelloMsg {
 
 struct StartMsg {
     std::int32_t status = kStartOk;  // exit code for every rank when not kStartOk
-    std::int32_t reserved = 0;
+    std::uint32_t chunk_bytes = 0;   // the most bytes of the scene one MPI_Bcast carries
     std::uint64_t scene_bytes = 0;
 };
 

@@ -1,8 +1,22 @@
 #include "mpi/rank_check.h"
 
+#include <algorithm>
 #include <stdexcept>
 
+#include "common/base/hash.h"
+
 namespace fastrt {
+
+protocol::HelloMsg make_hello(int threads, int affinity_cpus, int node_workers,
+                              std::string_view build_id, std::string_view host) {
+    protocol::HelloMsg h;
+    h.threads = static_cast<std::uint32_t>(threads);
+    h.affinity_cpus = static_cast<std::uint32_t>(affinity_cpus);
+    h.node_workers = static_cast<std::uint32_t>(node_workers);
+    h.build_hash = hash_bytes(build_id.data(), build_id.size());
+    host.copy(h.host, std::min(host.size(), sizeof h.host - 1));
+    return h;
+}
 
 void refuse_mismatched_ranks(const std::vector<protocol::HelloMsg>& hellos,
                              std::string_view build_id) {

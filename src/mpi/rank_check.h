@@ -1,4 +1,4 @@
-// What rank 0 checks in the hellos every rank sends at start (mpi/protocol.h). Pure
+// The hello every rank sends at start (mpi/protocol.h) and what rank 0 checks in them. Pure
 // functions, so the refusals are unit-tested without MPI.
 #pragma once
 
@@ -9,6 +9,11 @@
 #include "mpi/protocol.h"
 
 namespace fastrt {
+
+// This rank's hello: its thread count, affinity CPUs, worker ranks on its node, the hash of
+// its build_id and its host name (cut to fit).
+protocol::HelloMsg make_hello(int threads, int affinity_cpus, int node_workers,
+                              std::string_view build_id, std::string_view host);
 
 // Throws std::invalid_argument naming the first rank that speaks another protocol version or
 // runs another build than rank 0 (hellos[0]); `build_id` is rank 0's, for the message.

@@ -1,0 +1,105 @@
+#include "app/console_report.h"
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "app/stop_signals.h"
+#include "common/codec/checkpoint.h"
+#include "common/render/scene_plan.h"
+#include "common/scene/scene_loader.h"
+
+namespace fastrt {
+
+void print_local_plan(const PreparedRender& job, const RenderContext& context, int threads,
+                      bool streamed) {
+    const RenderSettings& s = context.settings();
+    std::fprintf(stderr, "fastrt: %s, %dx%d, %d thread(s)\n%s\n", job.scene_name.c_str(),
+                 context.width(), context.height(), threads, context.plan().describe().c_str());
+    std::fprintf(stderr,
+                 "settings: aa %s (%d spp, threshold %g), shadows %s (%d samples), max depth %d, "
+                 "seed %llu\n",
+                 s.adaptive_aa ? "adaptive" : "jittered", s.aa_samples, s.aa_threshold,
+                 s.hard_shadows ? "hard" : (s.adaptive_shadows ? "adaptive" : "sampled"),
+                 s.shadow_samples, s.max_depth, static_cast<unsigned long long>(s.seed));
+    if (s.adaptive_aa) {
+        std::fprintf(stderr,
+                     "refinement: corners take %dx the light and AO samples; differences within "
+                     "%g sigma of their noise do not refine; a refined pixel's corners count as "
+                     "%g samples\n",
+                     s.corner_sample_factor, s.aa_noise_sigmas, s.aa_corner_weight);
+    }
+    std::fprintf(stderr, "output: %s\n",
+                 streamed ? "PNG encoded as the bands finish (no film)"
+                          : "whole film kept, images written at the end");
+}
+
+void print_local_summary(const PreparedRender& job, const FrameJob& frame, double render_seconds,
+                         double wall_seconds) {
+    const RayStats& rays = frame.rays();
+    std::fprintf(stderr,
+                 "fastrt: wrote %s (%dx%d) in %.2f s render, %.2f s total; %llu rays "
+                 "(%.2f M rays/s), %llu refined pixels\n",
+                 job.png_path.c_str(), job.scene.width, job.scene.height, render_seconds,
+                 wall_seconds, static_cast<unsigned long long>(rays.total()),
+                 render_seconds > 0.0 ? double(rays.total()) / render_seconds * 1e-6 : 0.0,
+                 static_cast<unsigned long long>(rays.refined_pixels));
+}
+
+void print_distributed_plan(const char* program, const PreparedRender& job, const FrameJob& frame,
+                            int ranks) {
+    std::fprintf(stderr, "%s: %s, %dx%d, %d rank(s), %zu tiles of %d rows to render%s\n", program,
+                 job.scene_name.c_str(), job.scene.width, job.scene.height, ranks,
+                 frame.todo().size(), frame.options().tile_rows,
+                 frame.resumed_tiles() > 0 ? " (resumed)" : "");
+    std::fprintf(stderr, "%s\n", make_scene_plan(job.scene, job.scene.settings).describe().c_str());
+}
+
+void print_distributed_summary(const char* program, const PreparedRender& job,
+                               const FrameJob& frame, double seconds) {
+    const RayStats& rays = frame.rays();
+    std::fprintf(stderr,
+                 "%s: wrote %s (%dx%d) in %.2f s; %llu rays (%.2f M rays/s), %zu tiles "
+                 "(%zu from the checkpoint)\n",
+                 program, job.png_path.c_str(), job.scene.width, job.scene.height, seconds,
+                 static_cast<unsigned long long>(rays.total()),
+                 seconds > 0 ? double(rays.total()) / seconds * 1e-6 : 0.0,
+                 frame.done_tiles() + frame.resumed_tiles(), frame.resumed_tiles());
+}
+
+void print_reference_error(const char* program, const CliOptions& opt, const PreparedRender& job,
+                           const ImageError& e, double seconds, std::uint64_t rays) {
+    std::fprintf(stderr,
+                 "%s: against %s (%s): RMSE %.6g, relative MSE %.6g, PSNR %.2f dB; %.3f s, %llu "
+                 "rays\n",
+                 program, opt.reference_path.c_str(), job.reference_srgb8 ? "8-bit sRGB" : "linear",
+                 e.rmse, e.relative_mse, e.psnr_db, seconds, static_cast<unsigned long long>(rays));
+}
+
+void print_interrupted(const char* program, const CliOptions& opt, const FrameJob& frame) {
+    const std::string how =
+        opt.checkpoint_path.empty()
+            ? "nothing is kept (use --checkpoint FILE to make renders resumable)"
+            : "resume with the same command plus --resume (checkpoint " + opt.checkpoint_path + ")";
+    std::fprintf(stderr, "%s: stopped by %s after %zu of %zu tiles; preview in %s; %s\n", program,
+                 signal_name(stop_signal()), frame.done_tiles() + frame.resumed_tiles(),
+                 frame.todo().size() + frame.resumed_tiles(), frame.options().preview_path.c_str(),
+                 how.c_str());
+}
+
+int report_error(const char* program, const std::exception& e) {
+    // Input errors already name their file and place; others get the program's name.
+    if (dynamic_cast<const SceneError*>(&e) || dynamic_cast<const ImageIoError*>(&e) ||
+        dynamic_cast<const CheckpointError*>(&e)) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return kExitBadInput;
+    }
+    if (dynamic_cast<const std::invalid_argument*>(&e)) {
+        std::fprintf(stderr, "%s: %s\n", program, e.what());
+        return kExitBadInput;
+    }
+    std::fprintf(stderr, "%s: internal error: %s\n", program, e.what());
+    return kExitFailure;
+}
+
+}  // namespace fastrt

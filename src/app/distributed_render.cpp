@@ -1,0 +1,184 @@
+#include "app/distributed_render.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/console_report.h"
+#include "app/local_render.h"
+#include "app/render_job.h"
+#include "app/run_report.h"
+#include "app/stop_signals.h"
+#include "app/thread_policy.h"
+#include "common/base/build_info.h"
+#include "common/codec/scene_codec.h"
+#include "common/render/render_context.h"
+#include "mpi/chunk_plan.h"
+#include "mpi/master_loop.h"
+#include "mpi/rank_check.h"
+#include "mpi/worker_loop.h"
+#include "worker/tile_renderer.h"
+
+namespace fastrt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr const char* kProgram = "fastrt-mpi";
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool interrupted() {
+    return stop_signal() != 0;
+}
+
+double cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec) +
+           double(u.ru_stime.tv_sec) + 1e-6 * double(u.ru_stime.tv_usec);
+}
+
+std::string host_name() {
+    char host[256] = {};
+    gethostname(host, sizeof host - 1);
+    return host;
+}
+
+// Rank 0's render, from the broadcast on: alone with threads, or as the master of the workers.
+MasterOutcome render_frame(const CliOptions& opt, const PreparedRender& job, FrameJob& frame,
+                           int ranks, int threads, double& frame_cpu_seconds) {
+    MasterOutcome outcome;
+    const double cpu_at_frame_start = cpu_seconds();
+    if (ranks == 1) {
+        const RenderContext context(job.scene, job.scene.settings);
+        TileRenderer renderer(context, threads);
+        const auto t0 = Clock::now();
+        outcome.complete = render_locally(frame, renderer, interrupted);
+        outcome.frame_seconds = seconds_since(t0);
+        frame.finish_progress();
+        if (outcome.complete) write_images(opt, job, frame.film());
+        return outcome;
+    }
+    return run_master_loop(MPI_COMM_WORLD, ranks - 1, frame, SchedulerOptions{}, interrupted,
+                           [&](double) {
+                               frame_cpu_seconds = cpu_seconds() - cpu_at_frame_start;
+                               write_images(opt, job, frame.film());
+                           });
+}
+
+int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
+               const std::vector<protocol::HelloMsg>& hellos, Clock::time_point t_start) {
+    protocol::StartMsg start;
+    std::vector<std::uint8_t> scene_bytes;
+    PreparedRender job;
+    std::unique_ptr<FrameJob> frame;
+    try {
+        refuse_mismatched_ranks(hellos, build_id());
+        const std::string warning = pinned_ranks_warning(hellos);
+        if (!warning.empty() && !opt.quiet)
+            std::fprintf(stderr, "%s: %s\n", kProgram, warning.c_str());
+        job = prepare_render(opt);
+        const std::uint64_t fingerprint =
+            render_fingerprint(job.scene, job.scene.settings, build_id());
+        const int workers = info.size - 1;
+        // Always with a film, never a StreamedPng: the workers' tiles arrive in any order, so
+        // rows could not be encoded as they come without holding most of the image anyway.
+        frame = std::make_unique<FrameJob>(
+            job.scene.width, job.scene.height, fingerprint, std::string(build_id()),
+            frame_job_options(
+                opt, default_tile_shape(job.scene.width, job.scene.height, std::max(1, workers))));
+        scene_bytes = encode_scene(job.scene);
+        start = mpi::start_message(scene_bytes.size());
+    } catch (const std::exception& e) {
+        start.status = report_error(kProgram, e);
+    }
+    mpi::send_start(MPI_COMM_WORLD, start, scene_bytes);
+    if (start.status != protocol::kStartOk) return start.status;
+    if (opt.verbose && !opt.quiet) print_distributed_plan(kProgram, job, *frame, info.size);
+    const double setup_seconds = seconds_since(t_start);
+
+    double frame_cpu_seconds = 0.0;
+    const MasterOutcome outcome =
+        render_frame(opt, job, *frame, info.size, threads, frame_cpu_seconds);
+    if (!outcome.complete) {
+        frame->flush_for_interruption();
+        print_interrupted(kProgram, opt, *frame);
+        std::fflush(stderr);
+        if (info.size > 1) mpi::abort_job(kExitInterrupted);
+        return kExitInterrupted;
+    }
+    std::optional<ImageError> error;
+    if (!opt.reference_path.empty()) error = reference_error(job, frame->film().image());
+    if (!opt.quiet) {
+        print_distributed_summary(kProgram, job, *frame, outcome.frame_seconds);
+        if (error) {
+            print_reference_error(kProgram, opt, job, *error, outcome.frame_seconds,
+                                  frame->rays().total());
+        }
+    }
+    if (!opt.stats_path.empty()) {
+        const int report_threads =
+            info.size == 1 ? threads : static_cast<int>(hellos.back().threads);
+        nlohmann::ordered_json j = stats_json(opt, job, *frame, report_threads, setup_seconds,
+                                              outcome.frame_seconds, seconds_since(t_start), error);
+        ClusterReport cluster;
+        cluster.ranks = info.size;
+        cluster.setup_seconds = setup_seconds;
+        cluster.master_cpu_seconds = cpu_seconds();
+        cluster.master_cpu_seconds_during_frame = frame_cpu_seconds;
+        cluster.tiles = frame->done_tiles() + frame->resumed_tiles();
+        cluster.tiles_resumed = frame->resumed_tiles();
+        cluster.hellos = hellos;
+        cluster.workers = outcome.workers;
+        cluster.duplicates_issued = outcome.duplicates_issued;
+        cluster.duplicates_wasted = outcome.duplicates_wasted;
+        cluster.scene_bytes = start.scene_bytes;
+        cluster.broadcast_chunks = mpi::ChunkPlan(start.scene_bytes, start.chunk_bytes).count();
+        add_cluster_report(j, cluster);
+        write_text_file(opt.stats_path, j.dump(2) + "\n");
+    }
+    return kExitOk;
+}
+
+int run_worker(const mpi::RankInfo& info, int threads) {
+    std::vector<std::uint8_t> bytes;
+    const protocol::StartMsg start = mpi::receive_start(MPI_COMM_WORLD, bytes);
+    if (start.status != protocol::kStartOk) return start.status;
+    const Scene scene = decode_scene(bytes);
+    const RenderContext context(scene, scene.settings);
+    TileRenderer renderer(context, threads);
+    run_worker_loop(MPI_COMM_WORLD, renderer, interrupted);
+    if (interrupted()) {
+        // The master flushes its checkpoint and ends the job with MPI_Abort; wait for that
+        // rather than race it, but never forever.
+        for (int i = 0; i < 600; ++i) usleep(100'000);
+        std::fprintf(stderr, "%s: rank %d: stopped by %s\n", kProgram, info.rank,
+                     signal_name(stop_signal()));
+        std::_Exit(kExitInterrupted);
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+int run_rank(const CliOptions& opt, const mpi::RankInfo& info, Clock::time_point t_start) {
+    install_stop_signal_handlers();
+    const int threads =
+        threads_per_rank(opt.threads, info.node_workers, current_thread_environment());
+    const protocol::HelloMsg hello =
+        make_hello(threads, affinity_cpu_count(), info.node_workers, build_id(), host_name());
+    const std::vector<protocol::HelloMsg> hellos = mpi::gather_hellos(MPI_COMM_WORLD, hello);
+    return info.rank == protocol::kMasterRank ? run_master(opt, info, threads, hellos, t_start)
+                                              : run_worker(info, threads);
+}
+
+}  // namespace fastrt

@@ -1,0 +1,94 @@
+#include "mpi/startup.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "mpi/chunk_plan.h"
+#include "mpi/mpi_util.h"
+
+namespace fastrt::mpi {
+
+bool init_funneled(int& argc, char**& argv, const char* program) {
+    int provided = 0;
+    if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
+        std::fprintf(stderr, "%s: MPI_Init_thread failed\n", program);
+        return false;
+    }
+    // MPI is called from the main thread only; render threads never touch it.
+    if (provided < MPI_THREAD_FUNNELED) {
+        std::fprintf(stderr, "%s: the MPI library offers no MPI_THREAD_FUNNELED\n", program);
+        abort_job(1);
+    }
+    MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+    return true;
+}
+
+RankInfo query_ranks(MPI_Comm comm) {
+    RankInfo info;
+    FASTRT_MPI_CALL(MPI_Comm_rank(comm, &info.rank));
+    FASTRT_MPI_CALL(MPI_Comm_size(comm, &info.size));
+    MPI_Comm node;
+    FASTRT_MPI_CALL(MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node));
+    int node_size = 1;
+    FASTRT_MPI_CALL(MPI_Comm_size(node, &node_size));
+    int is_master = info.rank == protocol::kMasterRank ? 1 : 0;
+    int masters_here = 0;
+    FASTRT_MPI_CALL(MPI_Allreduce(&is_master, &masters_here, 1, MPI_INT, MPI_SUM, node));
+    FASTRT_MPI_CALL(MPI_Comm_free(&node));
+    info.node_workers = node_size - masters_here;
+    return info;
+}
+
+std::vector<protocol::HelloMsg> gather_hellos(MPI_Comm comm, const protocol::HelloMsg& mine) {
+    int rank = 0, size = 1;
+    FASTRT_MPI_CALL(MPI_Comm_rank(comm, &rank));
+    FASTRT_MPI_CALL(MPI_Comm_size(comm, &size));
+    std::vector<protocol::HelloMsg> hellos(rank == protocol::kMasterRank ? size : 0);
+    FASTRT_MPI_CALL(MPI_Gather(&mine, sizeof mine, MPI_BYTE, hellos.data(), sizeof mine, MPI_BYTE,
+                               protocol::kMasterRank, comm));
+    return hellos;
+}
+
+protocol::StartMsg start_message(std::uint64_t scene_bytes) {
+    protocol::StartMsg start;
+    start.scene_bytes = scene_bytes;
+    start.chunk_bytes =
+        static_cast<std::uint32_t>(chunk_bytes_setting(std::getenv(kChunkBytesVariable)));
+    return start;
+}
+
+void send_start(MPI_Comm comm, const protocol::StartMsg& start,
+                const std::vector<std::uint8_t>& scene) {
+    protocol::StartMsg sent = start;
+    FASTRT_MPI_CALL(MPI_Bcast(&sent, sizeof sent, MPI_BYTE, protocol::kMasterRank, comm));
+    if (sent.status != protocol::kStartOk) return;
+    // MPI_Bcast takes a non-const buffer even at the root, which only reads it.
+    broadcast_bytes(comm, protocol::kMasterRank, const_cast<std::uint8_t*>(scene.data()),
+                    scene.size(), sent.chunk_bytes);
+}
+
+protocol::StartMsg receive_start(MPI_Comm comm, std::vector<std::uint8_t>& scene) {
+    protocol::StartMsg start;
+    FASTRT_MPI_CALL(MPI_Bcast(&start, sizeof start, MPI_BYTE, protocol::kMasterRank, comm));
+    if (start.status != protocol::kStartOk) return start;
+    scene.resize(start.scene_bytes);
+    broadcast_bytes(comm, protocol::kMasterRank, scene.data(), scene.size(), start.chunk_bytes);
+    return start;
+}
+
+void broadcast_bytes(MPI_Comm comm, int root, std::uint8_t* data, std::uint64_t size,
+                     std::uint64_t chunk_bytes) {
+    const ChunkPlan plan(size, chunk_bytes);
+    for (std::uint64_t i = 0; i < plan.count(); ++i) {
+        const Chunk c = plan.chunk(i);
+        FASTRT_MPI_CALL(MPI_Bcast(data + c.offset, c.bytes, MPI_BYTE, root, comm));
+    }
+}
+
+void abort_job(int code) {
+    std::fflush(stderr);
+    MPI_Abort(MPI_COMM_WORLD, code);
+    std::_Exit(code);  // MPI_Abort does not return; this only tells the compiler so
+}
+
+}  // namespace fastrt::mpi

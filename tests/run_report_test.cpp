@@ -1,0 +1,121 @@
+#include "app/run_report.h"
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace fastrt {
+namespace {
+
+std::vector<std::string> keys(const nlohmann::ordered_json& j) {
+    std::vector<std::string> out;
+    for (const auto& item : j.items()) out.push_back(item.key());
+    return out;
+}
+
+// The keys scripts and docs read (docs/cluster.md, scripts/bench): their order is the report's.
+const std::vector<std::string> kRunKeys{
+    "scene",     "width",          "height",         "threads",        "tile_rows",
+    "tile_cols", "load_seconds",   "render_seconds", "wall_seconds",   "settings",
+    "rays",      "shading_points", "refined_pixels", "rays_per_second"};
+
+TEST(RunReport, StatsJsonHasTheRunKeysThenTheTileSeconds) {
+    PreparedRender job;
+    job.scene_name = "s.json";
+    job.scene.width = 4;
+    job.scene.height = 4;
+    FrameJobOptions options;
+    options.tile_rows = 2;
+    options.progress = false;
+    FrameJob frame(4, 4, 1, "id", options);
+    TileResult tile;
+    tile.tile = frame.todo().front();
+    tile.pixels.assign(tile.tile.pixel_count(), Vec3(0.5f));
+    tile.refined.assign(tile.tile.pixel_count(), 0);
+    tile.stats.camera = 8;
+    frame.accept(tile, 0.25);
+
+    const nlohmann::ordered_json j =
+        stats_json(CliOptions{}, job, frame, 3, 0.1, 2.0, 2.5, std::nullopt);
+    std::vector<std::string> expected = kRunKeys;
+    expected.push_back("tile_seconds");
+    EXPECT_EQ(keys(j), expected);
+    EXPECT_EQ(j["threads"], 3);
+    EXPECT_EQ(j["rays"]["camera"], 8);
+    EXPECT_EQ(j["rays"]["total"], 8);
+    EXPECT_EQ(j["rays_per_second"], 4.0);
+    EXPECT_EQ(j["tile_seconds"].dump(), "[[0,0,4,2,0.25]]");
+    EXPECT_EQ(keys(j["settings"]).size(), j["settings"].size());
+    EXPECT_FALSE(j["settings"].empty());
+}
+
+TEST(RunReport, ReferenceErrorIsNullPsnrForIdenticalImages) {
+    PreparedRender job;
+    job.reference_srgb8 = true;
+    CliOptions options;
+    options.reference_path = "ref.png";
+    ImageError e;
+    e.rmse = 0.0;
+    e.relative_mse = 0.0;
+    e.psnr_db = std::numeric_limits<double>::infinity();
+    const nlohmann::ordered_json j = reference_error_json(options, job, e);
+    EXPECT_EQ(keys(j),
+              (std::vector<std::string>{"reference", "space", "rmse", "relative_mse", "psnr_db"}));
+    EXPECT_EQ(j["space"], "srgb8");
+    EXPECT_TRUE(j["psnr_db"].is_null());
+}
+
+protocol::HelloMsg hello(const char* host, unsigned threads) {
+    protocol::HelloMsg h;
+    h.threads = threads;
+    std::strcpy(h.host, host);
+    return h;
+}
+
+TEST(RunReport, ClusterReportListsWorkersAndTheirBalance) {
+    ClusterReport r;
+    r.ranks = 3;
+    r.tiles = 10;
+    r.tiles_resumed = 2;
+    r.hellos = {hello("a", 1), hello("b", 2), hello("c", 4)};
+    r.workers.resize(2);
+    r.workers[0].tiles = 3;
+    r.workers[0].busy_seconds = 1.0;
+    r.workers[1].tiles = 5;
+    r.workers[1].busy_seconds = 3.0;
+    r.workers[1].rays.shadow = 7;
+    r.duplicates_issued = 1;
+    r.scene_bytes = 1000;
+    r.broadcast_chunks = 4;
+    nlohmann::ordered_json j;
+    add_cluster_report(j, r);
+    EXPECT_EQ(keys(j),
+              (std::vector<std::string>{"ranks", "setup_seconds", "master_cpu_seconds",
+                                        "master_cpu_seconds_during_frame", "tiles", "tiles_resumed",
+                                        "workers", "load_imbalance", "duplicates_issued",
+                                        "duplicates_wasted", "scene_bytes", "broadcast_chunks"}));
+    ASSERT_EQ(j["workers"].size(), 2u);
+    EXPECT_EQ(keys(j["workers"][1]),
+              (std::vector<std::string>{"rank", "host", "threads", "tiles", "busy_seconds",
+                                        "idle_seconds", "bytes_sent", "rays"}));
+    EXPECT_EQ(j["workers"][1]["rank"], 2);
+    EXPECT_EQ(j["workers"][1]["host"], "c");
+    EXPECT_EQ(j["workers"][1]["threads"], 4);
+    EXPECT_EQ(j["workers"][1]["rays"], 7);
+    EXPECT_EQ(j["load_imbalance"], 1.5);  // max 3 over mean 2
+}
+
+TEST(RunReport, OneRankHasNoWorkersAndPerfectBalance) {
+    ClusterReport r;
+    r.hellos = {hello("a", 8)};
+    nlohmann::ordered_json j;
+    add_cluster_report(j, r);
+    EXPECT_TRUE(j["workers"].is_array());
+    EXPECT_TRUE(j["workers"].empty());
+    EXPECT_EQ(j["load_imbalance"], 1.0);
+}
+
+}  // namespace
+}  // namespace fastrt

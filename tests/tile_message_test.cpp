@@ -1,0 +1,89 @@
+#include "mpi/tile_message.h"
+
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+namespace fastrt::mpi {
+namespace {
+
+TileResult sample_result() {
+    TileResult r;
+    r.tile = Tile{8, 16, 3, 2};
+    for (std::size_t i = 0; i < r.tile.pixel_count(); ++i) {
+        r.pixels.push_back(Vec3(0.25f * i, 1.0f / (i + 1), -float(i)));
+        r.refined.push_back(static_cast<std::uint8_t>(i % 2));
+    }
+    r.stats.camera = 6;
+    r.stats.shadow = 11;
+    r.stats.refined_pixels = 3;
+    return r;
+}
+
+TEST(TileMessage, RoundTripKeepsEveryPartAndTheHeader) {
+    const TileResult r = sample_result();
+    const std::vector<std::uint8_t> buf = pack_tile_message(42, r, 0.125);
+    EXPECT_EQ(buf.size(), sizeof(protocol::ResultHeader) + 6 * (3 * sizeof(float) + 1));
+    const TileMessage m = unpack_tile_message(buf.data(), buf.size());
+    EXPECT_EQ(m.tile_id, 42);
+    EXPECT_EQ(m.render_seconds, 0.125);
+    EXPECT_EQ(m.result.tile.x0, 8);
+    EXPECT_EQ(m.result.tile.y0, 16);
+    EXPECT_EQ(m.result.tile.width, 3);
+    EXPECT_EQ(m.result.tile.height, 2);
+    EXPECT_EQ(m.result.stats.camera, 6u);
+    EXPECT_EQ(m.result.stats.shadow, 11u);
+    EXPECT_EQ(m.result.stats.refined_pixels, 3u);
+    ASSERT_EQ(m.result.pixels.size(), r.pixels.size());
+    EXPECT_EQ(std::memcmp(m.result.pixels.data(), r.pixels.data(), r.pixels.size() * sizeof(Vec3)),
+              0);
+    EXPECT_EQ(m.result.refined, r.refined);
+}
+
+TEST(TileMessage, EmptyTileRoundTrips) {
+    TileResult r;
+    r.tile = Tile{0, 0, 0, 5};
+    const std::vector<std::uint8_t> buf = pack_tile_message(1, r, 0.0);
+    const TileMessage m = unpack_tile_message(buf.data(), buf.size());
+    EXPECT_EQ(m.result.tile.height, 5);
+    EXPECT_TRUE(m.result.pixels.empty());
+}
+
+void expect_refused(const std::vector<std::uint8_t>& buf, const char* words) {
+    try {
+        unpack_tile_message(buf.data(), buf.size());
+        ADD_FAILURE() << "accepted a message of " << buf.size() << " bytes";
+    } catch (const TileMessageError& e) {
+        EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+}
+
+TEST(TileMessage, ShortOrMisSizedBuffersAreRefusedWithAClearError) {
+    const std::vector<std::uint8_t> buf = pack_tile_message(7, sample_result(), 1.0);
+    expect_refused({}, "short result message");
+    expect_refused(std::vector<std::uint8_t>(buf.begin(), buf.begin() + 10), "short");
+    expect_refused(std::vector<std::uint8_t>(buf.begin(), buf.end() - 1), "does not match");
+    std::vector<std::uint8_t> longer = buf;
+    longer.push_back(0);
+    expect_refused(longer, "does not match its tile");
+}
+
+TEST(TileMessage, CorruptTileSizesAreRefusedNotTrusted) {
+    std::vector<std::uint8_t> buf = pack_tile_message(7, sample_result(), 1.0);
+    protocol::ResultHeader header;
+    std::memcpy(&header, buf.data(), sizeof header);
+    for (const Tile& bad : {Tile{0, 0, -3, -2}, Tile{0, 0, 1 << 30, 1 << 30}, Tile{0, 0, 3, 3}}) {
+        header.tile = bad;
+        std::memcpy(buf.data(), &header, sizeof header);
+        expect_refused(buf, "does not match its tile");
+    }
+}
+
+TEST(TileMessage, PartsThatDoNotFitTheTileAreNotPacked) {
+    TileResult r = sample_result();
+    r.refined.pop_back();
+    EXPECT_THROW(pack_tile_message(1, r, 0.0), TileMessageError);
+}
+
+}  // namespace
+}  // namespace fastrt::mpi
