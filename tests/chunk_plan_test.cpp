@@ -68,9 +68,10 @@ TEST(ChunkPlan, ChunkSizeOutsideOneToTheLimitIsRefused) {
 
 TEST(ChunkPlan, SettingFromTheEnvironment) {
     EXPECT_EQ(chunk_bytes_setting(nullptr), kMaxChunkBytes);
+    EXPECT_EQ(chunk_bytes_setting(""), kMaxChunkBytes);
     EXPECT_EQ(chunk_bytes_setting("300"), 300u);
     EXPECT_EQ(chunk_bytes_setting("1073741824"), kMaxChunkBytes);
-    for (const char* bad : {"", "0", "-5", "12k", " 7", "1073741825", "99999999999999999999999"}) {
+    for (const char* bad : {"0", "-5", "12k", " 7", "1073741825", "99999999999999999999999"}) {
         try {
             chunk_bytes_setting(bad);
             ADD_FAILURE() << "accepted '" << bad << "'";

@@ -3,13 +3,10 @@
 #include <unistd.h>
 
 #include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
-#include "app/stop_signals.h"
-#include "common/codec/checkpoint.h"
 #include "common/codec/scene_codec.h"
 #include "common/image/image_io.h"
 #include "common/scene/scene_loader.h"

@@ -75,35 +75,37 @@ nlohmann::ordered_json tile_timings_json(const FrameJob& frame) {
 }
 
 void add_cluster_report(nlohmann::ordered_json& j, const ClusterReport& r) {
-    j["ranks"] = r.ranks;
-    j["setup_seconds"] = r.setup_seconds;
-    j["master_cpu_seconds"] = r.master_cpu_seconds;
-    j["master_cpu_seconds_during_frame"] = r.master_cpu_seconds_during_frame;
-    j["tiles"] = r.tiles;
-    j["tiles_resumed"] = r.tiles_resumed;
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    nlohmann::ordered_json workers = nlohmann::ordered_json::array();
     double max_busy = 0.0, sum_busy = 0.0;
     for (std::size_t w = 0; w < r.workers.size(); ++w) {
         const protocol::WorkerStatsMsg& s = r.workers[w];
         const protocol::HelloMsg& hello = r.hellos.at(w + 1);
-        list.push_back({{"rank", w + 1},
-                        {"host", hello.host},
-                        {"threads", hello.threads},
-                        {"tiles", s.tiles},
-                        {"busy_seconds", s.busy_seconds},
-                        {"idle_seconds", s.idle_seconds},
-                        {"bytes_sent", s.bytes_sent},
-                        {"rays", s.rays.total()}});
+        workers.push_back({{"rank", w + 1},
+                           {"host", hello.host},
+                           {"threads", hello.threads},
+                           {"tiles", s.tiles},
+                           {"busy_seconds", s.busy_seconds},
+                           {"idle_seconds", s.idle_seconds},
+                           {"bytes_sent", s.bytes_sent},
+                           {"rays", s.rays.total()}});
         max_busy = std::max(max_busy, s.busy_seconds);
         sum_busy += s.busy_seconds;
     }
     const double mean_busy = r.workers.empty() ? 0.0 : sum_busy / r.workers.size();
-    j["workers"] = list;
-    j["load_imbalance"] = mean_busy > 0.0 ? max_busy / mean_busy : 1.0;
-    j["duplicates_issued"] = r.duplicates_issued;
-    j["duplicates_wasted"] = r.duplicates_wasted;
-    j["scene_bytes"] = r.scene_bytes;
-    j["broadcast_chunks"] = r.broadcast_chunks;
+    // An ordered_json keeps the order of update's argument: the keys' order is the report's.
+    j.update(nlohmann::ordered_json{
+        {"ranks", r.ranks},
+        {"setup_seconds", r.setup_seconds},
+        {"master_cpu_seconds", r.master_cpu_seconds},
+        {"master_cpu_seconds_during_frame", r.master_cpu_seconds_during_frame},
+        {"tiles", r.tiles},
+        {"tiles_resumed", r.tiles_resumed},
+        {"workers", workers},
+        {"load_imbalance", mean_busy > 0.0 ? max_busy / mean_busy : 1.0},
+        {"duplicates_issued", r.duplicates_issued},
+        {"duplicates_wasted", r.duplicates_wasted},
+        {"scene_bytes", r.scene_bytes},
+        {"broadcast_chunks", r.broadcast_chunks}});
 }
 
 }  // namespace fastrt

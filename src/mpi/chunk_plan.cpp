@@ -29,7 +29,7 @@ Chunk ChunkPlan::chunk(std::uint64_t index) const {
 }
 
 std::uint64_t chunk_bytes_setting(const char* value) {
-    if (value == nullptr) return kMaxChunkBytes;
+    if (value == nullptr || *value == '\0') return kMaxChunkBytes;
     const std::string text(value);
     char* end = nullptr;
     errno = 0;

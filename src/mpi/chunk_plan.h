@@ -36,7 +36,7 @@ class ChunkPlan {
 };
 
 // The chunk size that kChunkBytesVariable's value asks for: kMaxChunkBytes when unset
-// (nullptr). Throws std::invalid_argument naming the variable for anything but a whole
+// (nullptr) or empty. Throws std::invalid_argument naming the variable for anything but a whole
 // number from 1 to kMaxChunkBytes.
 std::uint64_t chunk_bytes_setting(const char* value);
 

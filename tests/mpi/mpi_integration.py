@@ -96,6 +96,41 @@ END_SCENE
 """
 
 
+def case_chunked_broadcast(build, work):
+    """The scene broadcast in chunks of a few hundred bytes (FASTRT_MPI_CHUNK_BYTES, a
+    diagnostic): many MPI_Bcast calls, a partial last chunk, and fastrt's bits."""
+    import json
+    mpi = os.path.join(build, "fastrt-mpi")
+    dat = os.path.join(work, "t.dat")
+    with open(dat, "w") as f:
+        f.write(TACHYON_SCENE)
+    for scene, name in [([], "default"), ([dat], "tachyon")]:
+        base = scene + ["--width", "64", "--height", "48", "-q"]
+        ref = reference(build, work, base, "ref_" + name)
+        exr = os.path.join(work, name + ".exr")
+        stats = os.path.join(work, name + ".json")
+        env = dict(ENV, FASTRT_MPI_CHUNK_BYTES="300")
+        r = subprocess.run(mpirun(3) + ["-x", "FASTRT_MPI_CHUNK_BYTES", mpi] + base +
+                           ["--threads", "1", "-o", os.path.join(work, name + ".png"), "--exr",
+                            exr, "--stats", stats], env=env, capture_output=True, text=True,
+                           timeout=120)
+        check(r.returncode == 0, f"{name}: exit {r.returncode}: {r.stderr}")
+        check(same_file(exr, ref), f"{name}: chunked broadcast gave another image than fastrt's")
+        with open(stats) as f:
+            s = json.load(f)
+        expected = (s["scene_bytes"] + 299) // 300
+        check(s["broadcast_chunks"] == expected and expected >= 2,
+              f"{name}: {s['broadcast_chunks']} chunks for {s['scene_bytes']} bytes")
+    # A malformed value is refused on rank 0 with one line, exit 2 on every rank.
+    env = dict(ENV, FASTRT_MPI_CHUNK_BYTES="lots")
+    r = subprocess.run(mpirun(2) + ["-x", "FASTRT_MPI_CHUNK_BYTES", mpi, "-q", "-o",
+                                    os.path.join(work, "never.png")], env=env,
+                       capture_output=True, text=True, timeout=60)
+    check(r.returncode == 2, f"malformed chunk size: exit {r.returncode}: {r.stderr}")
+    check("FASTRT_MPI_CHUNK_BYTES" in r.stderr, f"no message naming the variable: {r.stderr!r}")
+    check(not os.path.exists(os.path.join(work, "never.png")), "an output file was written")
+
+
 def case_bad_scene(build, work):
     """A bad scene: the same one line as fastrt, exit 2 from every rank, quickly, no output."""
     scene = os.path.join(work, "bad.json")
