@@ -40,6 +40,14 @@ TEST(TileMessage, RoundTripKeepsEveryPartAndTheHeader) {
     EXPECT_EQ(m.result.refined, r.refined);
 }
 
+TEST(TileMessage, SizeOfAHugeTileIsComputedWithoutPackingIt) {
+    EXPECT_EQ(tile_message_bytes(Tile{0, 0, 3, 2}),
+              pack_tile_message(0, sample_result(), 0.0).size());
+    // The largest image (kMaxImagePixels) in one tile: over what one MPI call can carry.
+    EXPECT_GT(tile_message_bytes(Tile{0, 0, 16384, 16384}), kMaxTileMessageBytes);
+    EXPECT_LT(tile_message_bytes(Tile{0, 0, 4096, 4096}), kMaxTileMessageBytes);
+}
+
 TEST(TileMessage, EmptyTileRoundTrips) {
     TileResult r;
     r.tile = Tile{0, 0, 0, 5};

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@
 #include "mpi/chunk_plan.h"
 #include "mpi/master_loop.h"
 #include "mpi/rank_check.h"
+#include "mpi/tile_message.h"
 #include "mpi/worker_loop.h"
 #include "worker/tile_renderer.h"
 
@@ -51,6 +53,18 @@ std::string host_name() {
     char host[256] = {};
     gethostname(host, sizeof host - 1);
     return host;
+}
+
+// Before any rendering: a tile whose result could not travel in one message would end the job
+// at its first send.
+void refuse_oversized_tiles(const std::vector<Tile>& tiles) {
+    for (const Tile& t : tiles) {
+        if (mpi::tile_message_bytes(t) > mpi::kMaxTileMessageBytes) {
+            throw std::invalid_argument(
+                "tiles of " + std::to_string(t.width) + "x" + std::to_string(t.height) +
+                " pixels are too large to send between ranks; use a smaller --tile-rows");
+        }
+    }
 }
 
 // Rank 0's render, from the broadcast on: alone with threads, or as the master of the workers.
@@ -96,6 +110,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
             job.scene.width, job.scene.height, fingerprint, std::string(build_id()),
             frame_job_options(
                 opt, default_tile_shape(job.scene.width, job.scene.height, std::max(1, workers))));
+        if (workers > 0) refuse_oversized_tiles(frame->todo());
         scene_bytes = encode_scene(job.scene);
         start = mpi::start_message(scene_bytes.size());
     } catch (const std::exception& e) {

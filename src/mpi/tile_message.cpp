@@ -12,6 +12,10 @@ std::size_t result_bytes_per_pixel() {
     return bytes;
 }
 
+std::size_t tile_message_bytes(const Tile& tile) {
+    return sizeof(protocol::ResultHeader) + tile.pixel_count() * result_bytes_per_pixel();
+}
+
 std::vector<std::uint8_t> pack_tile_message(std::int32_t tile_id, const TileResult& r,
                                             double render_seconds) {
     protocol::ResultHeader header;
@@ -26,7 +30,7 @@ std::vector<std::uint8_t> pack_tile_message(std::int32_t tile_id, const TileResu
                                    " elements for a tile of " + std::to_string(n) + " pixels");
         }
     });
-    std::vector<std::uint8_t> buf(sizeof header + n * result_bytes_per_pixel());
+    std::vector<std::uint8_t> buf(tile_message_bytes(r.tile));
     std::memcpy(buf.data(), &header, sizeof header);
     std::size_t at = sizeof header;
     for_each_result_part(r, [&](const auto& part) {

@@ -3,6 +3,7 @@
 // for the worker and the master loops alike; plain bytes, no MPI.
 #pragma once
 
+#include <climits>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -36,6 +37,12 @@ void for_each_result_part(Result& result, Visit&& visit) {
 
 // Bytes per pixel over all parts.
 std::size_t result_bytes_per_pixel();
+
+// The size of the message for `tile`'s result, header included.
+std::size_t tile_message_bytes(const Tile& tile);
+
+// A result travels as one message, and MPI counts are int.
+inline constexpr std::size_t kMaxTileMessageBytes = INT_MAX;
 
 // One buffer, one message per tile. Throws TileMessageError when a part does not hold one
 // element per pixel of result.tile.
