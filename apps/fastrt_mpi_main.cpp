@@ -1,8 +1,6 @@
 // fastrt-mpi: one image across MPI ranks. Rank 0 is the master (loads the scene, hands out
 // scanline tiles, gathers the image, checkpoints); every other rank is a threaded worker.
 // With one rank, that rank renders everything with threads, exactly like fastrt.
-#include <mpi.h>
-
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -18,7 +16,7 @@ constexpr const char* kProgram = "fastrt-mpi";
 
 int run(int argc, char** argv, std::chrono::steady_clock::time_point t_start) {
     using namespace fastrt;
-    const mpi::RankInfo info = mpi::query_ranks(MPI_COMM_WORLD);
+    const mpi::RankInfo info = mpi::query_ranks();
     CLI::App app("fastrt-mpi: a fast adaptive ray tracer across MPI ranks", kProgram);
     CliOptions options;
     add_cli_options(app, options);
@@ -40,12 +38,10 @@ int main(int argc, char** argv) {
     try {
         code = run(argc, argv, t_start);
     } catch (const std::exception& e) {
-        int rank = 0;
-        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-        std::fprintf(stderr, "%s: rank %d: %s\n", kProgram, rank, e.what());
+        std::fprintf(stderr, "%s: rank %d: %s\n", kProgram, mpi::world_rank(), e.what());
         // Another rank may be waiting on this one: end the whole job.
         mpi::abort_job(kExitFailure);
     }
-    MPI_Finalize();
+    mpi::finalize();
     return code;
 }

@@ -5,9 +5,10 @@ add_library(fastrt_app STATIC cli_options.cpp console_report.cpp local_render.cp
 target_link_libraries(fastrt_app PUBLIC fastrt_master fastrt_worker fastrt_protocol CLI11::CLI11
                                         nlohmann_json::nlohmann_json PRIVATE fastrt_warnings)
 
-# fastrt-mpi's rank roles, on top of fastrt_app and the MPI transport (src/mpi, added after
-# this folder: the link to fastrt_mpi resolves when the build is generated). Built where
-# src/mpi builds fastrt_mpi: the same MPI search.
+# fastrt-mpi's rank roles, on top of fastrt_app and src/mpi's start-up and loops (whose headers
+# include no mpi.h). A library of its own so that fastrt links no MPI. src/mpi is added after
+# this folder: the link to fastrt_mpi resolves when the build is generated; the same MPI
+# search decides that both exist.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
   add_library(fastrt_app_mpi STATIC distributed_render.cpp)

@@ -82,11 +82,10 @@ MasterOutcome render_frame(const CliOptions& opt, const PreparedRender& job, Fra
         if (outcome.complete) write_images(opt, job, frame.film());
         return outcome;
     }
-    return run_master_loop(MPI_COMM_WORLD, ranks - 1, frame, SchedulerOptions{}, interrupted,
-                           [&](double) {
-                               frame_cpu_seconds = cpu_seconds() - cpu_at_frame_start;
-                               write_images(opt, job, frame.film());
-                           });
+    return run_master_loop(ranks - 1, frame, SchedulerOptions{}, interrupted, [&](double) {
+        frame_cpu_seconds = cpu_seconds() - cpu_at_frame_start;
+        write_images(opt, job, frame.film());
+    });
 }
 
 int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
@@ -116,7 +115,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     } catch (const std::exception& e) {
         start.status = report_error(kProgram, e);
     }
-    mpi::send_start(MPI_COMM_WORLD, start, scene_bytes);
+    mpi::send_start(start, scene_bytes);
     if (start.status != protocol::kStartOk) return start.status;
     if (opt.verbose && !opt.quiet) print_distributed_plan(kProgram, job, *frame, info.size);
     const double setup_seconds = seconds_since(t_start);
@@ -166,12 +165,12 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
 
 int run_worker(const mpi::RankInfo& info, int threads) {
     std::vector<std::uint8_t> bytes;
-    const protocol::StartMsg start = mpi::receive_start(MPI_COMM_WORLD, bytes);
+    const protocol::StartMsg start = mpi::receive_start(bytes);
     if (start.status != protocol::kStartOk) return start.status;
     const Scene scene = decode_scene(bytes);
     const RenderContext context(scene, scene.settings);
     TileRenderer renderer(context, threads);
-    run_worker_loop(MPI_COMM_WORLD, renderer, interrupted);
+    run_worker_loop(renderer, interrupted);
     if (interrupted()) {
         // The master flushes its checkpoint and ends the job with MPI_Abort; wait for that
         // rather than race it, but never forever.
@@ -191,7 +190,7 @@ int run_rank(const CliOptions& opt, const mpi::RankInfo& info, Clock::time_point
         threads_per_rank(opt.threads, info.node_workers, current_thread_environment());
     const protocol::HelloMsg hello =
         make_hello(threads, affinity_cpu_count(), info.node_workers, build_id(), host_name());
-    const std::vector<protocol::HelloMsg> hellos = mpi::gather_hellos(MPI_COMM_WORLD, hello);
+    const std::vector<protocol::HelloMsg> hellos = mpi::gather_hellos(hello);
     return info.rank == protocol::kMasterRank ? run_master(opt, info, threads, hellos, t_start)
                                               : run_worker(info, threads);
 }

@@ -10,7 +10,7 @@
 
 namespace fastrt {
 
-// Runs this rank's part of the job on MPI_COMM_WORLD from the hello gather on; returns its
+// Runs this rank's part of the job from the hello gather on; returns its
 // exit code. Ends the whole job (MPI_Abort) when it cannot end cleanly: the master after a
 // stop signal, a worker that the master's abort has not reached.
 int run_rank(const CliOptions& options, const mpi::RankInfo& info,

@@ -1,7 +1,7 @@
 # The protocol between master and worker ranks. fastrt_protocol is plain data and logic with no
 # MPI (always built, unit-tested): the hello checks, the chunk plan of large broadcasts, the
-# tile result message. fastrt_mpi is every file that includes mpi.h, built only where MPI is
-# found.
+# tile result message. fastrt_mpi is every file that includes mpi.h (its public headers do
+# not: callers above see no MPI), built only where MPI is found.
 add_library(fastrt_protocol STATIC chunk_plan.cpp rank_check.cpp tile_message.cpp)
 target_link_libraries(fastrt_protocol PUBLIC fastrt_tile PRIVATE fastrt_warnings fastrt_opt)
 

@@ -19,11 +19,11 @@ void send_assignment(MPI_Comm comm, int worker, std::int32_t tile_id, const Tile
 
 }  // namespace
 
-MasterOutcome run_master_loop(MPI_Comm comm, int workers, FrameJob& job,
-                              const SchedulerOptions& options,
+MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions& options,
                               const std::function<bool()>& interrupted,
                               const std::function<void(double)>& on_frame_complete) {
     using Clock = std::chrono::steady_clock;
+    const MPI_Comm comm = MPI_COMM_WORLD;
     const auto t0 = Clock::now();
     auto now = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
 

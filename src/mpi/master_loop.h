@@ -3,8 +3,6 @@
 // and never spins: every wait sleeps between probes (design invariant 5).
 #pragma once
 
-#include <mpi.h>
-
 #include <functional>
 #include <vector>
 
@@ -22,12 +20,11 @@ struct MasterOutcome {
     double frame_seconds = 0.0;  // from the first assignment to the last tile
 };
 
-// Runs the frame with `workers` = world size - 1 worker ranks. `on_frame_complete` runs as
-// soon as the last tile is in (the image can be written while stragglers drain); then the
-// loop stops every worker and waits for its stats. Returns early, incomplete, when
-// `interrupted()` turns true.
-MasterOutcome run_master_loop(MPI_Comm comm, int workers, FrameJob& job,
-                              const SchedulerOptions& options,
+// Runs the frame on MPI_COMM_WORLD with `workers` = world size - 1 worker ranks.
+// `on_frame_complete` runs as soon as the last tile is in (the image can be written while
+// stragglers drain); then the loop stops every worker and waits for its stats. Returns early,
+// incomplete, when `interrupted()` turns true.
+MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions& options,
                               const std::function<bool()>& interrupted,
                               const std::function<void(double frame_seconds)>& on_frame_complete);
 

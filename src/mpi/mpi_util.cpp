@@ -2,6 +2,8 @@
 
 #include <time.h>
 
+#include "mpi/chunk_plan.h"
+
 namespace fastrt::mpi {
 namespace {
 
@@ -50,6 +52,15 @@ int message_bytes(const MPI_Status& status) {
     int count = 0;
     FASTRT_MPI_CALL(MPI_Get_count(&status, MPI_BYTE, &count));
     return count;
+}
+
+void broadcast_bytes(MPI_Comm comm, int root, std::uint8_t* data, std::uint64_t size,
+                     std::uint64_t chunk_bytes) {
+    const ChunkPlan plan(size, chunk_bytes);
+    for (std::uint64_t i = 0; i < plan.count(); ++i) {
+        const Chunk c = plan.chunk(i);
+        FASTRT_MPI_CALL(MPI_Bcast(data + c.offset, c.bytes, MPI_BYTE, root, comm));
+    }
 }
 
 }  // namespace fastrt::mpi

@@ -1,9 +1,11 @@
-// MPI plumbing shared by the master and the worker loops: checked calls that name the call
-// and MPI's own error string, and waits that sleep instead of spinning a core.
+// MPI plumbing inside src/mpi (the only header with mpi.h): checked calls that name the call
+// and MPI's own error string, waits that sleep instead of spinning a core, broadcasts of any
+// size.
 #pragma once
 
 #include <mpi.h>
 
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -32,5 +34,10 @@ bool wait_for_request(MPI_Request& request, const std::function<bool()>& interru
 
 // Number of bytes in a probed message.
 int message_bytes(const MPI_Status& status);
+
+// MPI_Bcast of `size` bytes from `root` in chunks of at most `chunk_bytes` (mpi/chunk_plan.h),
+// so that no count passes INT_MAX. Every rank passes the same size and chunk.
+void broadcast_bytes(MPI_Comm comm, int root, std::uint8_t* data, std::uint64_t size,
+                     std::uint64_t chunk_bytes);
 
 }  // namespace fastrt::mpi

@@ -1,5 +1,7 @@
 #include "mpi/startup.h"
 
+#include <mpi.h>
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -17,13 +19,14 @@ bool init_funneled(int& argc, char**& argv, const char* program) {
     // MPI is called from the main thread only; render threads never touch it.
     if (provided < MPI_THREAD_FUNNELED) {
         std::fprintf(stderr, "%s: the MPI library offers no MPI_THREAD_FUNNELED\n", program);
-        abort_job(1);
+        abort_job(1);  // kExitFailure (app/exit_codes.h, above this layer)
     }
     MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
     return true;
 }
 
-RankInfo query_ranks(MPI_Comm comm) {
+RankInfo query_ranks() {
+    const MPI_Comm comm = MPI_COMM_WORLD;
     RankInfo info;
     FASTRT_MPI_CALL(MPI_Comm_rank(comm, &info.rank));
     FASTRT_MPI_CALL(MPI_Comm_size(comm, &info.size));
@@ -39,7 +42,8 @@ RankInfo query_ranks(MPI_Comm comm) {
     return info;
 }
 
-std::vector<protocol::HelloMsg> gather_hellos(MPI_Comm comm, const protocol::HelloMsg& mine) {
+std::vector<protocol::HelloMsg> gather_hellos(const protocol::HelloMsg& mine) {
+    const MPI_Comm comm = MPI_COMM_WORLD;
     int rank = 0, size = 1;
     FASTRT_MPI_CALL(MPI_Comm_rank(comm, &rank));
     FASTRT_MPI_CALL(MPI_Comm_size(comm, &size));
@@ -57,8 +61,8 @@ protocol::StartMsg start_message(std::uint64_t scene_bytes) {
     return start;
 }
 
-void send_start(MPI_Comm comm, const protocol::StartMsg& start,
-                const std::vector<std::uint8_t>& scene) {
+void send_start(const protocol::StartMsg& start, const std::vector<std::uint8_t>& scene) {
+    const MPI_Comm comm = MPI_COMM_WORLD;
     protocol::StartMsg sent = start;
     FASTRT_MPI_CALL(MPI_Bcast(&sent, sizeof sent, MPI_BYTE, protocol::kMasterRank, comm));
     if (sent.status != protocol::kStartOk) return;
@@ -67,7 +71,8 @@ void send_start(MPI_Comm comm, const protocol::StartMsg& start,
                     scene.size(), sent.chunk_bytes);
 }
 
-protocol::StartMsg receive_start(MPI_Comm comm, std::vector<std::uint8_t>& scene) {
+protocol::StartMsg receive_start(std::vector<std::uint8_t>& scene) {
+    const MPI_Comm comm = MPI_COMM_WORLD;
     protocol::StartMsg start;
     FASTRT_MPI_CALL(MPI_Bcast(&start, sizeof start, MPI_BYTE, protocol::kMasterRank, comm));
     if (start.status != protocol::kStartOk) return start;
@@ -76,13 +81,14 @@ protocol::StartMsg receive_start(MPI_Comm comm, std::vector<std::uint8_t>& scene
     return start;
 }
 
-void broadcast_bytes(MPI_Comm comm, int root, std::uint8_t* data, std::uint64_t size,
-                     std::uint64_t chunk_bytes) {
-    const ChunkPlan plan(size, chunk_bytes);
-    for (std::uint64_t i = 0; i < plan.count(); ++i) {
-        const Chunk c = plan.chunk(i);
-        FASTRT_MPI_CALL(MPI_Bcast(data + c.offset, c.bytes, MPI_BYTE, root, comm));
-    }
+void finalize() {
+    MPI_Finalize();
+}
+
+int world_rank() {
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    return rank;
 }
 
 void abort_job(int code) {

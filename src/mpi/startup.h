@@ -1,10 +1,9 @@
-// The start-up collectives of fastrt-mpi (mpi/protocol.h, steps 1 to 3), on one communicator
-// in this order on every rank: the hello gather, the start broadcast, the scene broadcast in
-// chunks. What the ranks do with them (check the hellos, load or decode the scene) is the
-// caller's.
+// fastrt-mpi's start and end on MPI_COMM_WORLD: MPI's initialization, the ranks, the start-up
+// collectives of mpi/protocol.h (steps 1 to 3, in this order on every rank: the hello gather,
+// the start broadcast, the scene broadcast in chunks), the abort. What the ranks do with them
+// (check the hellos, load or decode the scene) is the caller's. Like the loops' headers, this
+// one includes no mpi.h: MPI stays inside src/mpi.
 #pragma once
-
-#include <mpi.h>
 
 #include <cstdint>
 #include <vector>
@@ -19,16 +18,22 @@ namespace fastrt::mpi {
 // MPI_THREAD_FUNNELED.
 bool init_funneled(int& argc, char**& argv, const char* program);
 
+// MPI_Finalize, at a clean end.
+void finalize();
+
+// This process's rank in MPI_COMM_WORLD (0 when it cannot be asked).
+int world_rank();
+
 struct RankInfo {
     int rank = 0;
     int size = 1;
     int node_workers = 0;  // worker ranks on this rank's node (rank 0 renders only alone)
 };
 
-RankInfo query_ranks(MPI_Comm comm);
+RankInfo query_ranks();
 
 // Step 1. Rank 0 gets every rank's hello, index = rank; the others get an empty vector.
-std::vector<protocol::HelloMsg> gather_hellos(MPI_Comm comm, const protocol::HelloMsg& mine);
+std::vector<protocol::HelloMsg> gather_hellos(const protocol::HelloMsg& mine);
 
 // Rank 0's start message for an encoded scene of `scene_bytes` bytes, with the chunk size of
 // the scene broadcast (kMaxChunkBytes, or kChunkBytesVariable's value). Throws
@@ -36,17 +41,11 @@ std::vector<protocol::HelloMsg> gather_hellos(MPI_Comm comm, const protocol::Hel
 protocol::StartMsg start_message(std::uint64_t scene_bytes);
 
 // Steps 2 and 3 on rank 0: `start`, then, when its status is kStartOk, the scene.
-void send_start(MPI_Comm comm, const protocol::StartMsg& start,
-                const std::vector<std::uint8_t>& scene);
+void send_start(const protocol::StartMsg& start, const std::vector<std::uint8_t>& scene);
 
 // Steps 2 and 3 on every other rank: the start message, and the scene in `scene` when its
 // status is kStartOk.
-protocol::StartMsg receive_start(MPI_Comm comm, std::vector<std::uint8_t>& scene);
-
-// MPI_Bcast of `size` bytes from `root` in chunks of at most `chunk_bytes` (ChunkPlan), so that
-// no count passes INT_MAX. Every rank passes the same size and chunk.
-void broadcast_bytes(MPI_Comm comm, int root, std::uint8_t* data, std::uint64_t size,
-                     std::uint64_t chunk_bytes);
+protocol::StartMsg receive_start(std::vector<std::uint8_t>& scene);
 
 // Ends every rank of the job with `code` (MPI_Abort); for when a rank cannot go on or must not
 // wait for the others.

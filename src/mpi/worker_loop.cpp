@@ -23,8 +23,9 @@ struct PendingSend {
 
 }  // namespace
 
-protocol::WorkerStatsMsg run_worker_loop(MPI_Comm comm, TileRenderer& renderer,
+protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
                                          const std::function<bool()>& interrupted) {
+    const MPI_Comm comm = MPI_COMM_WORLD;
     protocol::WorkerStatsMsg stats;
     std::deque<protocol::AssignMsg> queue;
     std::deque<PendingSend> sends;

@@ -3,8 +3,6 @@
 // happen on the calling thread, between tiles (MPI_THREAD_FUNNELED is enough).
 #pragma once
 
-#include <mpi.h>
-
 #include <functional>
 
 #include "mpi/protocol.h"
@@ -12,10 +10,10 @@
 
 namespace fastrt {
 
-// Runs until the master's stop message, then sends this worker's stats and returns them.
-// When `interrupted()` turns true the loop finishes and sends the tile in hand, takes no more
-// work and returns early; the master decides how the job ends.
-protocol::WorkerStatsMsg run_worker_loop(MPI_Comm comm, TileRenderer& renderer,
+// Runs on MPI_COMM_WORLD until the master's stop message, then sends this worker's stats and
+// returns them. When `interrupted()` turns true the loop finishes and sends the tile in hand, takes
+// no more work and returns early; the master decides how the job ends.
+protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
                                          const std::function<bool()>& interrupted);
 
 }  // namespace fastrt
