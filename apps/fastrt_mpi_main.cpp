@@ -12,17 +12,15 @@
 
 namespace {
 
-constexpr const char* kProgram = "fastrt-mpi";
-
 int run(int argc, char** argv, std::chrono::steady_clock::time_point t_start) {
     using namespace fastrt;
     const mpi::RankInfo info = mpi::query_ranks();
-    CLI::App app("fastrt-mpi: a fast adaptive ray tracer across MPI ranks", kProgram);
+    CLI::App app("fastrt-mpi: a fast adaptive ray tracer across MPI ranks", kMpiProgram);
     CliOptions options;
     add_cli_options(app, options);
     // Every rank parses the same argv and fails alike; rank 0 speaks for them.
     if (const std::optional<int> code =
-            parse_command_line(app, argc, argv, kProgram, info.rank == 0)) {
+            parse_command_line(app, argc, argv, kMpiProgram, info.rank == 0)) {
         return *code;
     }
     return run_rank(options, info, t_start);
@@ -33,12 +31,12 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point t_start) {
 int main(int argc, char** argv) {
     using namespace fastrt;
     const auto t_start = std::chrono::steady_clock::now();
-    if (!mpi::init_funneled(argc, argv, kProgram)) return kExitFailure;
+    if (!mpi::init_funneled(argc, argv, kMpiProgram)) return kExitFailure;
     int code = kExitOk;
     try {
         code = run(argc, argv, t_start);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: rank %d: %s\n", kProgram, mpi::world_rank(), e.what());
+        std::fprintf(stderr, "%s: rank %d: %s\n", kMpiProgram, mpi::world_rank(), e.what());
         // Another rank may be waiting on this one: end the whole job.
         mpi::abort_job(kExitFailure);
     }

@@ -32,7 +32,6 @@ namespace fastrt {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr const char* kProgram = "fastrt-mpi";
 
 double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -98,7 +97,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         refuse_mismatched_ranks(hellos, build_id());
         const std::string warning = pinned_ranks_warning(hellos);
         if (!warning.empty() && !opt.quiet)
-            std::fprintf(stderr, "%s: %s\n", kProgram, warning.c_str());
+            std::fprintf(stderr, "%s: %s\n", kMpiProgram, warning.c_str());
         job = prepare_render(opt);
         const std::uint64_t fingerprint =
             render_fingerprint(job.scene, job.scene.settings, build_id());
@@ -113,11 +112,11 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         scene_bytes = encode_scene(job.scene);
         start = mpi::start_message(scene_bytes.size());
     } catch (const std::exception& e) {
-        start.status = report_error(kProgram, e);
+        start.status = report_error(kMpiProgram, e);
     }
     mpi::send_start(start, scene_bytes);
     if (start.status != protocol::kStartOk) return start.status;
-    if (opt.verbose && !opt.quiet) print_distributed_plan(kProgram, job, *frame, info.size);
+    if (opt.verbose && !opt.quiet) print_distributed_plan(kMpiProgram, job, *frame, info.size);
     const double setup_seconds = seconds_since(t_start);
 
     double frame_cpu_seconds = 0.0;
@@ -125,7 +124,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         render_frame(opt, job, *frame, info.size, threads, frame_cpu_seconds);
     if (!outcome.complete) {
         frame->flush_for_interruption();
-        print_interrupted(kProgram, opt, *frame);
+        print_interrupted(kMpiProgram, opt, *frame);
         std::fflush(stderr);
         if (info.size > 1) mpi::abort_job(kExitInterrupted);
         return kExitInterrupted;
@@ -133,9 +132,9 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     std::optional<ImageError> error;
     if (!opt.reference_path.empty()) error = reference_error(job, frame->film().image());
     if (!opt.quiet) {
-        print_distributed_summary(kProgram, job, *frame, outcome.frame_seconds);
+        print_distributed_summary(kMpiProgram, job, *frame, outcome.frame_seconds);
         if (error) {
-            print_reference_error(kProgram, opt, job, *error, outcome.frame_seconds,
+            print_reference_error(kMpiProgram, opt, job, *error, outcome.frame_seconds,
                                   frame->rays().total());
         }
     }
@@ -175,7 +174,7 @@ int run_worker(const mpi::RankInfo& info, int threads) {
         // The master flushes its checkpoint and ends the job with MPI_Abort; wait for that
         // rather than race it, but never forever.
         for (int i = 0; i < 600; ++i) usleep(100'000);
-        std::fprintf(stderr, "%s: rank %d: stopped by %s\n", kProgram, info.rank,
+        std::fprintf(stderr, "%s: rank %d: stopped by %s\n", kMpiProgram, info.rank,
                      signal_name(stop_signal()));
         std::_Exit(kExitInterrupted);
     }

@@ -10,6 +10,9 @@
 
 namespace fastrt {
 
+// The program's name in its messages.
+inline constexpr const char* kMpiProgram = "fastrt-mpi";
+
 // Runs this rank's part of the job from the hello gather on; returns its
 // exit code. Ends the whole job (MPI_Abort) when it cannot end cleanly: the master after a
 // stop signal, a worker that the master's abort has not reached.
