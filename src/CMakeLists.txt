@@ -4,5 +4,5 @@
 add_subdirectory(common)
 add_subdirectory(master)
 add_subdirectory(worker)
-add_subdirectory(app)
 add_subdirectory(mpi)
+add_subdirectory(app)

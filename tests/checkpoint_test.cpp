@@ -1,7 +1,7 @@
-// The checkpoint file (design invariant 6): tiles read back bit-exact, a torn or corrupt record
-// ends the readable part without losing the records before it, resume truncates and appends,
-// and a checkpoint of another render is refused with one clear line. Also the resumed job's
-// tiles (tiles_for_missing_rows).
+// The checkpoint file (invariant 6, docs/architecture.md): tiles read back bit-exact, a torn or
+// corrupt record ends the readable part without losing the records before it, resume truncates and
+// appends, and a checkpoint of another render is refused with one clear line. Also the resumed
+// job's tiles (tiles_for_missing_rows).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

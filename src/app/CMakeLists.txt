@@ -6,11 +6,9 @@ target_link_libraries(fastrt_app PUBLIC fastrt_master fastrt_worker fastrt_proto
                                         nlohmann_json::nlohmann_json PRIVATE fastrt_warnings)
 
 # fastrt-mpi's rank roles, on top of fastrt_app and src/mpi's start-up and loops (whose headers
-# include no mpi.h). A library of its own so that fastrt links no MPI. src/mpi is added after
-# this folder: the link to fastrt_mpi resolves when the build is generated; the same MPI
-# search decides that both exist.
-find_package(MPI COMPONENTS CXX QUIET)
-if(MPI_CXX_FOUND)
+# include no mpi.h). A library of its own so that fastrt links no MPI; it exists where
+# fastrt_mpi does.
+if(TARGET fastrt_mpi)
   add_library(fastrt_app_mpi STATIC distributed_render.cpp)
   target_link_libraries(fastrt_app_mpi PUBLIC fastrt_app fastrt_mpi PRIVATE fastrt_warnings)
 endif()

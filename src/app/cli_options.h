@@ -30,7 +30,7 @@ struct CliOptions {
     bool lenient = false;  // Tachyon scenes: skip unsupported keywords with a warning
     bool quiet = false;
 
-    // Resumable rendering (design invariant 6).
+    // Resumable rendering (invariant 6, docs/architecture.md).
     std::string checkpoint_path;       // append each finished tile here
     bool resume = false;               // render only the tiles the checkpoint lacks
     bool hard_shadows = false;         // --hard-shadows: area lights act as points

@@ -1,6 +1,6 @@
 // The master side of the fastrt-mpi protocol (mpi/protocol.h): hands tiles out through a
 // TileScheduler, feeds results to the FrameJob, collects the workers' stats. Renders nothing
-// and never spins: every wait sleeps between probes (design invariant 5).
+// and never spins: every wait sleeps between probes (invariant 5, docs/architecture.md).
 #pragma once
 
 #include <functional>

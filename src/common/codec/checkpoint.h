@@ -1,5 +1,6 @@
-// The checkpoint file (design invariant 6): finished tiles are appended as they arrive, so a
-// killed or timed-out job resumes with only the missing tiles and ends with the same bits.
+// The checkpoint file (invariant 6, docs/architecture.md): finished tiles are appended as they
+// arrive, so a killed or timed-out job resumes with only the missing tiles and ends with the same
+// bits.
 //
 // Format (all little-endian; the field lists are CheckpointHeader and TileResult in
 // wire_fields.h):

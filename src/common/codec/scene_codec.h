@@ -1,5 +1,6 @@
 // The scene as bytes: rank 0 loads and validates the scene once and broadcasts this encoding
-// (design invariant 3), so workers need no shared file system; meshes travel as data.
+// (invariant 3, docs/architecture.md), so workers need no shared file system; meshes travel as
+// data.
 //
 // Format (all little-endian): "FRTS", format version u32, then every Scene field as the lists
 // of wire_fields.h give them (declaration order). Floats are their IEEE bits (u32), so a round trip
