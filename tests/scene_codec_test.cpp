@@ -158,12 +158,29 @@ std::string decode_error(const std::vector<std::uint8_t>& bytes) {
     return "no error";
 }
 
-// Byte offset of the material count: magic, version, size, camera, background, ambient, settings.
-// magic, version, size, camera (40 + projection, frustum and sample offset 26), background (12 +
-// gradient 45), ambient 12, fog 26, ambient occlusion 24, settings 43.
-constexpr std::size_t kSettingsBytes = 43;
-constexpr std::size_t kMaterialCountOffset =
-    4 + 4 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
+// The settings block's size, counted from the setting types (independently of wire::Sizer).
+std::size_t wire_size(bool) {
+    return 1;
+}
+std::size_t wire_size(int) {
+    return 4;
+}
+std::size_t wire_size(float) {
+    return 4;
+}
+std::size_t wire_size(std::uint64_t) {
+    return 8;
+}
+const std::size_t kSettingsBytes = [] {
+    std::size_t n = 0;
+    for_each_setting([&](const auto& f) { n += wire_size(RenderSettings{}.*f.member); });
+    return n;
+}();
+// Byte offset of the material count: magic 4, version 4, schema id 8, size 8, camera (40 +
+// projection, frustum and sample offset 26), background (12 + gradient 45), ambient 12, fog 26,
+// ambient occlusion 24, settings.
+const std::size_t kMaterialCountOffset =
+    4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));
@@ -191,13 +208,35 @@ TEST(SceneCodec, RoundTripOfDefaultAndEmptyScenes) {
     wire::expect_same_fields(one, decode_scene(encode_scene(one)));
 }
 
-TEST(SceneCodec, EncodingIsPinned) {
-    // The bytes of the rich scene as kSceneCodecVersion 4 writes them. A change here changes
-    // the format: bump the version so that mixed builds refuse each other.
-    const std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
-    EXPECT_EQ(bytes.size(), 1295u);
-    EXPECT_EQ(hash_bytes(bytes.data(), bytes.size()), 0xeb970b4a86d78241ull)
-        << std::hex << hash_bytes(bytes.data(), bytes.size());
+TEST(SceneCodec, HeaderCarriesTheSchemaOfTheFieldLists) {
+    // The schema id follows the version; bytes with another id (a build whose field lists
+    // differ) are refused with one line, whatever their version says.
+    std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
+    std::uint64_t id = 0;
+    for (int i = 0; i < 8; ++i) id |= std::uint64_t{bytes.at(8 + i)} << (8 * i);
+    EXPECT_EQ(id, wire::schema_id<Scene>());
+    bytes[8] ^= 1;
+    const std::string error = decode_error(bytes);
+    EXPECT_EQ(error.rfind("scene data: written with other field lists (schema ", 0), 0u) << error;
+    EXPECT_NE(error.find("all ranks must run the same build"), std::string::npos) << error;
+}
+
+TEST(SceneCodec, SchemaNamesEveryFieldAndSettingInOrder) {
+    // What the id hashes: each field's name and type, nested structs and list items included,
+    // so adding, removing, retyping or reordering a field or a setting changes it.
+    const std::string text = wire::schema_text<Scene>();
+    std::size_t at = 0;
+    for_each_setting([&](const auto& f) {
+        const std::size_t found = text.find(std::string(f.key) + " ", at);
+        ASSERT_NE(found, std::string::npos) << f.key << " is not in the schema after " << at;
+        at = found;
+    });
+    for (const char* name :
+         {"materials", "lights", "spheres", "meshes", "positions", "triangles"}) {
+        EXPECT_NE(text.find(std::string(name) + " list"), std::string::npos) << name;
+    }
+    EXPECT_NE(wire::schema_id<Scene>(), wire::schema_id<Material>());
+    EXPECT_NE(wire::schema_id<Sphere>(), wire::schema_id<Ring>());
 }
 
 TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
@@ -210,8 +249,8 @@ TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     EXPECT_EQ(wire::shape<Ring>().min_bytes, 2u * 12 + 2 * 4 + 4);
     EXPECT_EQ(wire::shape<RenderSettings>().min_bytes, kSettingsBytes);
     const Scene empty;  // every list empty
-    EXPECT_EQ(encode_scene(empty).size(), 8 + wire::shape<Scene>().min_bytes);
-    EXPECT_EQ(wire::shape<Scene>().min_bytes, kMaterialCountOffset - 8 + 8 * 4);
+    EXPECT_EQ(encode_scene(empty).size(), 16 + wire::shape<Scene>().min_bytes);
+    EXPECT_EQ(wire::shape<Scene>().min_bytes, kMaterialCountOffset - 16 + 8 * 4);
 }
 
 TEST(SceneCodec, ComparatorSeesASingleBit) {
@@ -287,9 +326,9 @@ TEST(SceneCodec, BadMagicVersionAndTrailingBytes) {
     EXPECT_EQ(decode_error(magic), "scene data: bad magic (not an encoded fastrt scene)");
     std::vector<std::uint8_t> version = bytes;
     put_u32(version, 4, 99);
-    EXPECT_EQ(decode_error(version),
-              "scene data: format version 99, this build reads version 4 (all ranks must run "
-              "the same build)");
+    EXPECT_EQ(decode_error(version), "scene data: format version 99, this build reads version " +
+                                         std::to_string(kSceneCodecVersion) +
+                                         " (all ranks must run the same build)");
     bytes.push_back(0);
     EXPECT_EQ(decode_error(bytes), "scene data: 1 trailing bytes at byte " +
                                        std::to_string(bytes.size() - 1) + " of " +

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/base/hash.h"
 #include "common/codec/byte_stream.h"
 #include "common/codec/wire_fields.h"
 
@@ -85,6 +86,91 @@ const WireShape& shape() {
         return sizer.shape();
     }();
     return the_shape;
+}
+
+// The shape of a field list as text: every part's name and wire type in order, nested structs
+// and list items included. Its hash is the encoding's schema id (schema_id<T>()): bytes written
+// by a build whose lists differ are refused although no version number was bumped, so a new
+// field or setting needs nothing here.
+class SchemaText {
+  public:
+    template <class... Parts>
+    void operator()(const Parts&... parts) {
+        (take(parts), ...);
+    }
+
+    void value(bool) { add("b"); }
+    void value(int) { add("i32"); }
+    void value(std::uint32_t) { add("u32"); }
+    void value(std::uint64_t) { add("u64"); }
+    void value(float) { add("f32"); }
+    void value(const Vec3&) { add("vec3"); }
+    void value(const UVec3&) { add("uvec3"); }
+    void value(const std::string&) { add("str"); }
+    template <class T>
+    void value(const T& x) {
+        add("{");
+        visit_fields(x, *this);
+        add("}");
+    }
+
+    const std::string& text() const { return text_; }
+
+  private:
+    template <class T>
+    void take(const Field<T>& f) {
+        add(f.name);
+        value(f.value);
+    }
+    template <class T>
+    void take(const SettingPart<T>& s) {
+        add(s.field.key);
+        value(s.value);
+    }
+    template <class Enum>
+    void take(const EnumField<Enum>& e) {
+        add(e.name);
+        add("enum<=" + std::to_string(static_cast<int>(e.last)));
+    }
+    template <class Index>
+    void take(const MaterialField<Index>&) {
+        add("material");
+    }
+    template <class Items, class Check>
+    void take(const ListField<Items, Check>& l) {
+        add(l.name);
+        add("list");
+        value(typename std::remove_const_t<Items>::value_type{});
+    }
+    template <class Error>
+    void take(const Requirement<Error>&) {}
+    template <class Pixels, class Mask>
+    void take(const PixelsField<Pixels, Mask>&) {
+        add("pixels");
+    }
+
+    void add(const std::string& word) {
+        text_ += word;
+        text_ += ' ';
+    }
+
+    std::string text_;
+};
+
+template <class T>
+std::string schema_text() {
+    SchemaText schema;
+    schema.value(T{});
+    return schema.text();
+}
+
+template <class T>
+std::uint64_t schema_id() {
+    static const std::uint64_t id = [] {
+        const std::string text = schema_text<T>();
+        return hash_bytes(text.data(), text.size(), 0x5343484d41303031ull);  // "SCHMA001"
+    }();
+    return id;
 }
 
 // Whether T is a struct with a list in wire_fields.h (rather than a Vec3 or a number).

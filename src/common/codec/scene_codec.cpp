@@ -1,5 +1,6 @@
 #include "common/codec/scene_codec.h"
 
+#include <cstdio>
 #include <cstring>
 
 #include "common/base/hash.h"
@@ -9,8 +10,8 @@ namespace fastrt {
 
 // Tripwires: a field added to one of these structs must be added to its list in wire_fields.h
 // (and so to the encoding and the fingerprint), or a resumed render could silently mix images made
-// with different settings. The sizes are those of the x86-64 and AArch64 ABIs.
-static_assert(sizeof(RenderSettings) == 48, "RenderSettings changed: update wire_fields.h");
+// with different settings. The sizes are those of the x86-64 and AArch64 ABIs. RenderSettings has
+// its own, beside its list (render_settings.h).
 static_assert(sizeof(Camera) == 68, "Camera changed: update wire_fields.h");
 static_assert(sizeof(Light) == 100, "Light changed: update wire_fields.h");
 static_assert(sizeof(Sphere) == 20, "Sphere changed: update wire_fields.h");
@@ -26,12 +27,19 @@ namespace {
 
 constexpr char kMagic[4] = {'F', 'R', 'T', 'S'};
 
+std::string hex_text(std::uint64_t v) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+    return text;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene) {
     ByteWriter w;
     w.raw(kMagic, sizeof kMagic);
     w.u32(kSceneCodecVersion);
+    w.u64(wire::schema_id<Scene>());
     wire::Writer(w).value(scene);
     return w.take();
 }
@@ -47,6 +55,13 @@ Scene decode_scene(const std::uint8_t* data, std::size_t size) {
         throw SceneCodecError("scene data: format version " + std::to_string(version) +
                               ", this build reads version " + std::to_string(kSceneCodecVersion) +
                               " (all ranks must run the same build)");
+    }
+    const std::uint64_t schema = r.u64();
+    if (schema != wire::schema_id<Scene>()) {
+        throw SceneCodecError("scene data: written with other field lists (schema " +
+                              hex_text(schema) + ", this build's " +
+                              hex_text(wire::schema_id<Scene>()) +
+                              "; all ranks must run the same build)");
     }
 
     Scene scene;

@@ -2,11 +2,12 @@
 // (invariant 3, docs/architecture.md), so workers need no shared file system; meshes travel as
 // data.
 //
-// Format (all little-endian): "FRTS", format version u32, then every Scene field as the lists
-// of wire_fields.h give them (declaration order). Floats are their IEEE bits (u32), so a round trip
-// is bit-exact; ints are i32, bools u8, counts and string lengths u32. Decoding checks every length
-// against the bytes left before allocating, so a corrupt message throws SceneCodecError instead of
-// crashing or allocating gigabytes.
+// Format (all little-endian): "FRTS", format version u32, the schema id u64 (a hash of the
+// field lists' names and types: bytes from a build with other lists are refused), then every
+// Scene field as the lists of wire_fields.h give them (declaration order). Floats are their IEEE
+// bits (u32), so a round trip is bit-exact; ints are i32, bools u8, counts and string lengths u32.
+// Decoding checks every length against the bytes left before allocating, so a corrupt message
+// throws SceneCodecError instead of crashing or allocating gigabytes.
 #pragma once
 
 #include <cstddef>
@@ -21,7 +22,8 @@
 
 namespace fastrt {
 
-constexpr std::uint32_t kSceneCodecVersion = 4;
+// 5: the header carries the schema id of the field lists (wire::schema_id<Scene>()).
+constexpr std::uint32_t kSceneCodecVersion = 5;
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene);
 

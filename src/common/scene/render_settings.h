@@ -35,6 +35,10 @@ struct RenderSettings {
     std::uint64_t seed = 1;  // keys the counter-based random numbers
 };
 
+// Tripwire: a field added above needs its row in for_each_setting below (then update the size;
+// the sizes are those of the x86-64 and AArch64 ABIs).
+static_assert(sizeof(RenderSettings) == 48, "RenderSettings changed: add its for_each_setting row");
+
 // Bounds shared with the Tachyon reader, which maps its own keywords onto these fields.
 inline constexpr int kSampleCountLimit = 1024;  // aa_samples, shadow_samples
 inline constexpr int kBounceLimit = 64;         // max_depth
