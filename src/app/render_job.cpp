@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
+#include "app/output_paths.h"
 #include "common/codec/scene_codec.h"
 #include "common/image/image_io.h"
 #include "common/scene/scene_loader.h"
@@ -27,8 +30,10 @@ PreparedRender prepare_render(const CliOptions& opt) {
         throw std::invalid_argument("--resume needs --checkpoint FILE");
     }
     PreparedRender job;
+    std::vector<std::string> scene_files;
     SceneLoadOptions load_options;
     load_options.lenient = opt.lenient;
+    load_options.files_read = &scene_files;
     if (!opt.quiet) {
         load_options.warn = [](const std::string& message) {
             std::fprintf(stderr, "%s\n", message.c_str());
@@ -45,6 +50,8 @@ PreparedRender prepare_render(const CliOptions& opt) {
     require_extension(job.png_path, ".png");
     if (!opt.heatmap_path.empty()) require_extension(opt.heatmap_path, ".png");
     if (!opt.exr_path.empty()) require_extension(opt.exr_path, ".exr");
+    // Before the first probe file: check_output_writable creates and removes files too.
+    check_distinct_paths(opt, scene_files);
     check_output_writable(job.png_path);
     if (!opt.reference_path.empty()) {
         job.reference = read_image(opt.reference_path);

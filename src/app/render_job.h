@@ -28,7 +28,8 @@ struct PreparedRender {
 ImageError reference_error(const PreparedRender& job, const Image& rendered);
 
 // Loads the scene (or the default), applies the command line, and checks every output path
-// (image, float image, stats, heat map, checkpoint) before rendering. Throws SceneError,
+// (image, float image, stats, heat map, checkpoint) before rendering: each writable, and no
+// two of the run's files, inputs included, the same file (app/output_paths.h). Throws SceneError,
 // ImageIoError or std::invalid_argument with a one-line message.
 PreparedRender prepare_render(const CliOptions& options);
 

@@ -146,6 +146,19 @@ def case_bad_scene(build, work):
     check(not os.path.exists(out), "an output file was written")
     r = run(mpirun(2) + [os.path.join(build, "fastrt-mpi"), "--spp", "0"], timeout=60)
     check(r.returncode == 2, f"bad option: exit {r.returncode}")
+    # Two options that name one file (docs/robustness.md, "Paths"): refused on rank 0 by the
+    # same check as fastrt's, before anything is written.
+    good = os.path.join(work, "good.json")
+    text = '{"image": {"width": 16, "height": 12}}\n'
+    with open(good, "w") as f:
+        f.write(text)
+    r = run(mpirun(2) + [os.path.join(build, "fastrt-mpi"), good, "-q", "--checkpoint", good,
+                         "-o", out], timeout=60)
+    check(r.returncode == 2, f"clash: exit {r.returncode}, expected 2: {r.stderr}")
+    check("--checkpoint and the scene file name the same file" in r.stderr, f"clash: {r.stderr!r}")
+    with open(good) as f:
+        check(f.read() == text, "the scene was overwritten")
+    check(not os.path.exists(out), "an output file was written")
 
 
 def wait_for_tiles(ck, min_bytes, proc, timeout=60):

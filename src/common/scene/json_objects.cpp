@@ -232,6 +232,7 @@ Mesh read_mesh_file(const JsonCursor& c, const LoadContext& ctx) {
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) c.fail("cannot open " + in_quotes(file));
+    if (ctx.files_read) ctx.files_read->push_back(path);
     try {
         return read_obj_mesh(in);
     } catch (const ObjError& e) {

@@ -336,7 +336,8 @@ AmbientOcclusion read_ambient_occlusion(const JsonCursor& c) {
 
 // ---- the whole scene ----
 
-Scene read_scene(const JsonCursor& root, const std::string& base_dir) {
+Scene read_scene(const JsonCursor& root, const std::string& base_dir,
+                 std::vector<std::string>* files_read) {
     root.expect_object();
     root.check_keys({"image", "camera", "background", "background_gradient", "ambient", "fog",
                      "ambient_occlusion", "sampling", "materials", "lights", "objects", "comment"});
@@ -359,7 +360,7 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir) {
         for (const JsonCursor& light : c->elements()) scene.lights.push_back(read_light(light));
     }
     if (auto c = root.find("objects")) {
-        const LoadContext ctx{base_dir, &scene.materials};
+        const LoadContext ctx{base_dir, &scene.materials, files_read};
         for (const JsonCursor& object : c->elements()) read_object(object, ctx, scene);
     }
     return scene;
@@ -368,9 +369,9 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir) {
 }  // namespace json_scene
 
 Scene parse_scene_json(std::string_view text, const std::string& source_name,
-                       const std::string& base_dir) {
+                       const std::string& base_dir, std::vector<std::string>* files_read) {
     const Json document = parse_json_document(text, source_name);
-    return json_scene::read_scene(JsonCursor(document, source_name), base_dir);
+    return json_scene::read_scene(JsonCursor(document, source_name), base_dir, files_read);
 }
 
 }  // namespace fastrt

@@ -34,6 +34,7 @@ std::uint32_t read_material_ref(const JsonCursor& object, const std::vector<Mate
 struct LoadContext {
     std::string base_dir;
     const std::vector<Material>* materials;
+    std::vector<std::string>* files_read = nullptr;  // SceneLoadOptions::files_read
 };
 
 // One element of "objects", appended to the scene.

@@ -43,7 +43,9 @@ Scene load_scene_file(const std::string& path, const SceneLoadOptions& options) 
     if (ext == ".dat") return load_scene_tachyon_file(path, options);
     if (ext != ".json") throw SceneError(path + ": unknown scene format (expected .json or .dat)");
     const std::string text = read_scene_text(path, path + ": ", " scene file");
-    return parse_scene_json(text, path, std::filesystem::path(path).parent_path().string());
+    if (options.files_read) options.files_read->push_back(path);
+    return parse_scene_json(text, path, std::filesystem::path(path).parent_path().string(),
+                            options.files_read);
 }
 
 Scene load_default_scene() {

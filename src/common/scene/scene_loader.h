@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "common/scene/scene.h"
 
@@ -21,9 +22,13 @@ class SceneError : public std::runtime_error {
 // keyword outside fastrt's subset whose grammar is known is skipped with a warning instead of
 // being an error. Warnings are one line each ("file:line:col: warning: ..."), handed to `warn`
 // (dropped when it is empty); the library never prints.
+// `files_read`, when set, collects the path of every file the load read (the scene file, then
+// its mesh and INCLUDE files, as resolved against the scene's folder), so that the caller can
+// refuse outputs that would overwrite one of them.
 struct SceneLoadOptions {
     bool lenient = false;
     std::function<void(const std::string&)> warn;
+    std::vector<std::string>* files_read = nullptr;
 };
 
 // Loads a scene file; the format is chosen by extension (.json, or .dat for Tachyon's scene
@@ -38,9 +43,9 @@ std::string read_scene_text(const std::string& path, const std::string& error_pr
                             const std::string& what = "");
 
 // Parses JSON scene text. `source_name` is used in error messages; `base_dir` resolves
-// relative mesh file paths.
+// relative mesh file paths; the mesh files read are appended to `files_read` when it is set.
 Scene parse_scene_json(std::string_view text, const std::string& source_name,
-                       const std::string& base_dir);
+                       const std::string& base_dir, std::vector<std::string>* files_read = nullptr);
 
 // The bundled default scene (scenes/default.json compiled into the program).
 Scene load_default_scene();

@@ -184,6 +184,7 @@ void read_include(Reader& r) {
     } catch (const SceneError& e) {
         outer.fail(name.offset, "INCLUDE '" + shown(name.text) + "': " + e.what());
     }
+    if (r.files_read) r.files_read->push_back(file);
     TokenCursor inner(text, file, r.diagnostics);
     const std::string outer_dir = r.base_dir;
     r.in = &inner;

@@ -25,9 +25,10 @@ struct Reader {
 
     SceneBuilder builder;
     Diagnostics diagnostics;
-    TokenCursor* in = nullptr;               // the file being read; an INCLUDE swaps in its own
-    std::string base_dir;                    // INCLUDE paths are relative to it
-    std::vector<std::string> include_stack;  // canonical paths of the files being read
+    TokenCursor* in = nullptr;  // the file being read; an INCLUDE swaps in its own
+    std::string base_dir;       // INCLUDE paths are relative to it
+    std::vector<std::string>* files_read = nullptr;     // SceneLoadOptions::files_read
+    std::vector<std::string> include_stack;             // canonical paths of the files being read
     std::unordered_map<std::string, Texture> textures;  // TEXDEF and TEXALIAS names
     CameraKeywords camera;
     // Where VIEWDIR and UPDIR were last given, for the camera's errors (in the file being read

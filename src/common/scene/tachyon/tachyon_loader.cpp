@@ -14,12 +14,14 @@ Scene parse_scene_tachyon(std::string_view text, const std::string& source_name,
     Scene scene;
     tachyon::Reader reader(scene, options);
     reader.base_dir = base_dir;
+    reader.files_read = options.files_read;
     tachyon::read_scene(reader, text, source_name);
     return scene;
 }
 
 Scene load_scene_tachyon_file(const std::string& path, const SceneLoadOptions& options) {
     const std::string text = read_scene_text(path, path + ": ");
+    if (options.files_read) options.files_read->push_back(path);
     return parse_scene_tachyon(text, path, std::filesystem::path(path).parent_path().string(),
                                options);
 }

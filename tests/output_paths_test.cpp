@@ -1,0 +1,205 @@
+// The run's files must be distinct (src/app/output_paths.h): every pair of roles, the ways one
+// file has several names (., .., symbolic and hard links), the derived names (preview,
+// temporary, probe), and the scene loaders' list of the files they read.
+#include "app/output_paths.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/base/file_io.h"
+#include "common/scene/scene_loader.h"
+#include "temp_folder_test.h"
+
+namespace fastrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr long kPid = 4242;
+
+class OutputPaths : public testing::TempFolderTest {
+  protected:
+    OutputPaths() : TempFolderTest("fastrt_paths_") {}
+    std::string touch(const std::string& name, const std::string& text = "x") const {
+        fs::create_directories(fs::path(file(name)).parent_path());
+        std::ofstream(file(name)) << text;
+        return file(name);
+    }
+};
+
+// One of each role the command line and the scene can give, all distinct.
+std::vector<RunPath> every_role(const std::string& dir) {
+    return {{"the scene file", dir + "/scene.json", false},
+            {"a file the scene reads", dir + "/mesh.obj", false},
+            {"a file the scene reads", dir + "/part.inc", false},
+            {"--reference", dir + "/ref.exr", false},
+            {"-o", dir + "/out.png", true},
+            {"the preview", dir + "/out.preview.png", true},
+            {"--exr", dir + "/out.exr", true},
+            {"--stats", dir + "/stats.json", true},
+            {"--heatmap", dir + "/heat.png", true},
+            {"--checkpoint", dir + "/run.ckpt", true}};
+}
+
+TEST_F(OutputPaths, DistinctPathsPass) {
+    EXPECT_FALSE(find_path_clash(every_role(dir_.string()), kPid));
+}
+
+TEST_F(OutputPaths, EveryPairOfRolesWithAnOutputClashes) {
+    const std::vector<RunPath> base = every_role(dir_.string());
+    for (std::size_t i = 0; i < base.size(); ++i) {
+        for (std::size_t j = i + 1; j < base.size(); ++j) {
+            std::vector<RunPath> paths = base;
+            paths[j].path = paths[i].path;
+            const auto clash = find_path_clash(paths, kPid);
+            const std::string pair = base[i].role + " / " + base[j].role;
+            if (!base[i].output && !base[j].output) {
+                EXPECT_FALSE(clash) << "two inputs may share a file: " << pair;
+                continue;
+            }
+            ASSERT_TRUE(clash) << pair;
+            EXPECT_EQ(clash->first.role, base[i].role) << pair;
+            EXPECT_EQ(clash->second.role, base[j].role) << pair;
+        }
+    }
+}
+
+TEST_F(OutputPaths, TheSameNameWrittenDifferently) {
+    EXPECT_TRUE(same_file("a.png", "./a.png"));
+    EXPECT_TRUE(same_file("a.png", fs::absolute("a.png").string()));
+    EXPECT_TRUE(same_file(file("a.png"), dir_.string() + "/./a.png"));
+    EXPECT_TRUE(same_file(file("a.png"), dir_.string() + "//a.png"));
+    EXPECT_FALSE(same_file(file("a.png"), file("b.png")));
+    EXPECT_FALSE(same_file(file("a.png"), file("a.png.tmp")));
+}
+
+TEST_F(OutputPaths, DotDotIsResolved) {
+    // With and without the folder existing: a path not yet written compares too.
+    EXPECT_TRUE(same_file(file("out.png"), dir_.string() + "/nosuch/../out.png"));
+    fs::create_directories(dir_ / "sub");
+    EXPECT_TRUE(same_file(file("out.png"), dir_.string() + "/sub/../out.png"));
+    touch("out.png");
+    EXPECT_TRUE(same_file(file("out.png"), dir_.string() + "/sub/../out.png"));
+}
+
+TEST_F(OutputPaths, DotDotThroughASymlinkGoesWhereTheLinkPoints) {
+    fs::create_directories(dir_ / "real" / "inner");
+    fs::create_directory_symlink(dir_ / "real" / "inner", dir_ / "link");
+    // link/.. is real/, not the test folder: the file system's answer, not the lexical one.
+    EXPECT_TRUE(same_file(dir_.string() + "/link/../x.png", file("real/x.png")));
+    EXPECT_FALSE(same_file(dir_.string() + "/link/../x.png", file("x.png")));
+}
+
+TEST_F(OutputPaths, SymbolicLinkIsItsTarget) {
+    const std::string scene = touch("scene.json");
+    fs::create_symlink(scene, file("link.json"));
+    EXPECT_TRUE(same_file(scene, file("link.json")));
+    // A dangling link names the file it would create.
+    fs::create_symlink(file("later.png"), file("dangling.png"));
+    EXPECT_TRUE(same_file(file("later.png"), file("dangling.png")));
+}
+
+TEST_F(OutputPaths, HardLinkIsTheSameFile) {
+    const std::string scene = touch("scene.json");
+    fs::create_hard_link(scene, file("hard.json"));
+    EXPECT_TRUE(same_file(scene, file("hard.json")));
+    const auto clash = find_path_clash(
+        {{"the scene file", scene, false}, {"--stats", file("hard.json"), true}}, kPid);
+    ASSERT_TRUE(clash);
+    EXPECT_EQ(path_clash_message(*clash), "--stats and the scene file name the same file '" +
+                                              file("hard.json") + "' and '" + scene +
+                                              "'; give each output its own file");
+}
+
+TEST_F(OutputPaths, TemporaryAndProbeNamesAreOutputsToo) {
+    const std::string out = file("out.png");
+    EXPECT_EQ(temporary_path(out), out + ".tmp-" + std::to_string(::getpid()));
+    for (const std::string suffix : {".tmp-", ".probe-"}) {
+        const auto clash = find_path_clash({{"the scene file", file("scene.json"), false},
+                                            {"-o", out, true},
+                                            {"--stats", out + suffix + std::to_string(kPid), true}},
+                                           kPid);
+        ASSERT_TRUE(clash) << suffix;
+        EXPECT_EQ(clash->second.role, "--stats");
+        EXPECT_NE(clash->first.role.find("of -o"), std::string::npos) << clash->first.role;
+        // Another process's temporary name is not ours.
+        EXPECT_FALSE(
+            find_path_clash({{"-o", out, true}, {"--stats", out + suffix + "1", true}}, kPid));
+    }
+    // An input under an output's temporary name would be replaced by the rename.
+    EXPECT_TRUE(
+        find_path_clash({{"the scene file", out + ".tmp-42", false}, {"-o", out, true}}, 42));
+}
+
+TEST_F(OutputPaths, RunPathsNameThePreviewAndTheDefaultOutput) {
+    CliOptions opt;
+    opt.scene_path = "scenes/a.json";
+    opt.checkpoint_path = "a.preview.png";
+    auto clash = find_path_clash(run_paths(opt, {opt.scene_path}), kPid);
+    ASSERT_TRUE(clash);
+    EXPECT_EQ(path_clash_message(*clash),
+              "the preview and --checkpoint name the same file 'a.preview.png'; give each output "
+              "its own file");
+    opt.checkpoint_path = "./a.png";
+    clash = find_path_clash(run_paths(opt, {opt.scene_path}), kPid);
+    ASSERT_TRUE(clash);
+    EXPECT_EQ(path_clash_message(*clash),
+              "the default output and --checkpoint name the same file 'a.png' and './a.png'; give "
+              "each output its own file");
+    opt.checkpoint_path = "a.ckpt";
+    opt.stats_path = "scenes/a.json";
+    clash = find_path_clash(run_paths(opt, {opt.scene_path}), kPid);
+    ASSERT_TRUE(clash);
+    EXPECT_EQ(path_clash_message(*clash),
+              "--stats and the scene file name the same file 'scenes/a.json'; give each output "
+              "its own file");
+    opt.stats_path.clear();
+    opt.reference_path = opt.scene_path;  // a strange reference, but reading twice harms nothing
+    EXPECT_FALSE(find_path_clash(run_paths(opt, {opt.scene_path}), kPid));
+}
+
+TEST_F(OutputPaths, CheckpointWithResumeIsNoClashWithItself) {
+    CliOptions opt;
+    opt.checkpoint_path = "run.ckpt";
+    opt.resume = true;
+    EXPECT_NO_THROW(check_distinct_paths(opt, {}));
+}
+
+TEST_F(OutputPaths, JsonLoaderListsTheSceneAndItsMeshes) {
+    touch("m/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const std::string scene =
+        touch("scene.json", R"({"objects": [{"type": "mesh", "file": "m/tri.obj"}]})");
+    std::vector<std::string> files;
+    SceneLoadOptions options;
+    options.files_read = &files;
+    load_scene_file(scene, options);
+    ASSERT_EQ(files.size(), 2u);
+    EXPECT_EQ(files[0], scene);
+    EXPECT_TRUE(same_file(files[1], file("m/tri.obj"))) << files[1];
+}
+
+TEST_F(OutputPaths, TachyonLoaderListsTheSceneAndItsIncludes) {
+    const std::string white =
+        "TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 COLOR 1 1 1 TEXFUNC 0\n";
+    const std::string scene =
+        touch("main.dat", "BEGIN_SCENE\nRESOLUTION 20 10\nINCLUDE sub/part.dat\nEND_SCENE\n");
+    touch("sub/part.dat", "INCLUDE more.inc\n");
+    touch("sub/more.inc", "SPHERE CENTER 0 0 0 RAD 2 " + white);
+    std::vector<std::string> files;
+    SceneLoadOptions options;
+    options.files_read = &files;
+    load_scene_file(scene, options);
+    ASSERT_EQ(files.size(), 3u);
+    EXPECT_EQ(files[0], scene);
+    EXPECT_TRUE(same_file(files[1], file("sub/part.dat"))) << files[1];
+    EXPECT_TRUE(same_file(files[2], file("sub/more.inc"))) << files[2];
+}
+
+}  // namespace
+}  // namespace fastrt
