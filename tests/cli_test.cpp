@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/image/image_io.h"
+#include "run_command.h"
 
 namespace fastrt {
 namespace {
@@ -32,16 +33,9 @@ struct CliResult {
 
 // Runs a shell command line; `prefix` goes before the program (shell settings such as ulimit).
 CliResult run_fastrt(const std::string& args, const std::string& prefix = "") {
-    const std::string cmd = prefix + std::string(FASTRT_BINARY) + " " + args + " 2>&1";
-    CliResult r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    const testing::CommandResult c =
+        testing::run_command(prefix + std::string(FASTRT_BINARY) + " " + args + " 2>&1");
+    return CliResult{c.exit_code, c.output};
 }
 
 class Cli : public ::testing::Test {

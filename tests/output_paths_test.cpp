@@ -31,6 +31,13 @@ class OutputPaths : public testing::TempFolderTest {
         std::ofstream(file(name)) << text;
         return file(name);
     }
+    static std::vector<std::string> files_read_by(const std::string& scene) {
+        std::vector<std::string> files;
+        SceneLoadOptions options;
+        options.files_read = &files;
+        load_scene_file(scene, options);
+        return files;
+    }
 };
 
 // One of each role the command line and the scene can give, all distinct.
@@ -137,31 +144,30 @@ TEST_F(OutputPaths, TemporaryAndProbeNamesAreOutputsToo) {
         find_path_clash({{"the scene file", out + ".tmp-42", false}, {"-o", out, true}}, 42));
 }
 
+// The message for the options' run, or "" when nothing clashes.
+std::string clash_message(const CliOptions& opt) {
+    const auto clash = find_path_clash(run_paths(opt, {opt.scene_path}), kPid);
+    return clash ? path_clash_message(*clash) : "";
+}
+
 TEST_F(OutputPaths, RunPathsNameThePreviewAndTheDefaultOutput) {
     CliOptions opt;
     opt.scene_path = "scenes/a.json";
+    const std::string tail = "; give each output its own file";
     opt.checkpoint_path = "a.preview.png";
-    auto clash = find_path_clash(run_paths(opt, {opt.scene_path}), kPid);
-    ASSERT_TRUE(clash);
-    EXPECT_EQ(path_clash_message(*clash),
-              "the preview and --checkpoint name the same file 'a.preview.png'; give each output "
-              "its own file");
+    EXPECT_EQ(clash_message(opt),
+              "the preview and --checkpoint name the same file 'a.preview.png'" + tail);
     opt.checkpoint_path = "./a.png";
-    clash = find_path_clash(run_paths(opt, {opt.scene_path}), kPid);
-    ASSERT_TRUE(clash);
-    EXPECT_EQ(path_clash_message(*clash),
-              "the default output and --checkpoint name the same file 'a.png' and './a.png'; give "
-              "each output its own file");
+    EXPECT_EQ(
+        clash_message(opt),
+        "the default output and --checkpoint name the same file 'a.png' and './a.png'" + tail);
     opt.checkpoint_path = "a.ckpt";
     opt.stats_path = "scenes/a.json";
-    clash = find_path_clash(run_paths(opt, {opt.scene_path}), kPid);
-    ASSERT_TRUE(clash);
-    EXPECT_EQ(path_clash_message(*clash),
-              "--stats and the scene file name the same file 'scenes/a.json'; give each output "
-              "its own file");
+    EXPECT_EQ(clash_message(opt),
+              "--stats and the scene file name the same file 'scenes/a.json'" + tail);
     opt.stats_path.clear();
     opt.reference_path = opt.scene_path;  // a strange reference, but reading twice harms nothing
-    EXPECT_FALSE(find_path_clash(run_paths(opt, {opt.scene_path}), kPid));
+    EXPECT_EQ(clash_message(opt), "");
 }
 
 TEST_F(OutputPaths, CheckpointWithResumeIsNoClashWithItself) {
@@ -175,10 +181,7 @@ TEST_F(OutputPaths, JsonLoaderListsTheSceneAndItsMeshes) {
     touch("m/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     const std::string scene =
         touch("scene.json", R"({"objects": [{"type": "mesh", "file": "m/tri.obj"}]})");
-    std::vector<std::string> files;
-    SceneLoadOptions options;
-    options.files_read = &files;
-    load_scene_file(scene, options);
+    const std::vector<std::string> files = files_read_by(scene);
     ASSERT_EQ(files.size(), 2u);
     EXPECT_EQ(files[0], scene);
     EXPECT_TRUE(same_file(files[1], file("m/tri.obj"))) << files[1];
@@ -191,10 +194,7 @@ TEST_F(OutputPaths, TachyonLoaderListsTheSceneAndItsIncludes) {
         touch("main.dat", "BEGIN_SCENE\nRESOLUTION 20 10\nINCLUDE sub/part.dat\nEND_SCENE\n");
     touch("sub/part.dat", "INCLUDE more.inc\n");
     touch("sub/more.inc", "SPHERE CENTER 0 0 0 RAD 2 " + white);
-    std::vector<std::string> files;
-    SceneLoadOptions options;
-    options.files_read = &files;
-    load_scene_file(scene, options);
+    const std::vector<std::string> files = files_read_by(scene);
     ASSERT_EQ(files.size(), 3u);
     EXPECT_EQ(files[0], scene);
     EXPECT_TRUE(same_file(files[1], file("sub/part.dat"))) << files[1];

@@ -1,10 +1,8 @@
 // fastrt refuses command lines whose files clash (docs/robustness.md, "Paths"): each exits 2
 // with one line on stderr before anything is written, and every file already there keeps its
 // bytes. A legitimate --checkpoint FILE --resume still works.
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -13,17 +11,13 @@
 
 #include <gtest/gtest.h>
 
+#include "run_command.h"
 #include "temp_folder_test.h"
 
 namespace fastrt {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ProgramRun {
-    int exit_code = -1;
-    std::string err;  // stderr alone
-};
 
 std::string read_bytes(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -69,18 +63,10 @@ class PathClashCli : public testing::TempFolderTest {
     }
 
     // Runs fastrt in the test folder, so that relative paths are relative to it.
-    ProgramRun run_here(const std::string& args) const {
-        const std::string cmd = "cd '" + dir_.string() + "' && " + std::string(FASTRT_BINARY) +
-                                " " + args + " 2>&1 >/dev/null";
-        ProgramRun r;
-        FILE* pipe = popen(cmd.c_str(), "r");
-        if (pipe == nullptr) return r;
-        char buf[4096];
-        std::size_t n;
-        while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.err.append(buf, n);
-        const int status = pclose(pipe);
-        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        return r;
+    // `output` is stderr alone.
+    testing::CommandResult run_here(const std::string& args) const {
+        return testing::run_command("cd '" + dir_.string() + "' && " + std::string(FASTRT_BINARY) +
+                                    " " + args + " 2>&1 >/dev/null");
     }
 
     // `args` must be refused with one line that names both roles and `shown`.
@@ -88,12 +74,13 @@ class PathClashCli : public testing::TempFolderTest {
                         const std::string& shown) const {
         SCOPED_TRACE(args);
         const auto before = snapshot();
-        const ProgramRun r = run_here(args + " -q --threads 1");
-        EXPECT_EQ(r.exit_code, 2) << r.err;
-        ASSERT_FALSE(r.err.empty());
-        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
-        EXPECT_EQ(r.err.rfind("fastrt: " + roles + " name the same file " + shown, 0), 0u) << r.err;
-        EXPECT_NE(r.err.find("; give each output its own file"), std::string::npos) << r.err;
+        const testing::CommandResult r = run_here(args + " -q --threads 1");
+        EXPECT_EQ(r.exit_code, 2) << r.output;
+        ASSERT_FALSE(r.output.empty());
+        EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "not one line: " << r.output;
+        EXPECT_EQ(r.output.rfind("fastrt: " + roles + " name the same file " + shown, 0), 0u)
+            << r.output;
+        EXPECT_NE(r.output.find("; give each output its own file"), std::string::npos) << r.output;
         EXPECT_EQ(snapshot(), before) << "a file changed, appeared or went";
     }
 };
@@ -151,8 +138,8 @@ TEST_F(PathClashCli, CheckpointWithResumeStillWorks) {
     ASSERT_EQ(run_here(args).exit_code, 0);
     const std::string first = read_bytes(dir_ / "out.png");
     fs::remove(dir_ / "out.png");
-    const ProgramRun resumed = run_here(args + " --resume --stats stats.json");
-    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    const testing::CommandResult resumed = run_here(args + " --resume --stats stats.json");
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
     EXPECT_EQ(read_bytes(dir_ / "out.png"), first);
     EXPECT_TRUE(fs::exists(dir_ / "stats.json"));
 }
