@@ -1,5 +1,6 @@
-// Every file a run reads or writes, checked to be distinct before anything is written (issue
-// 18): an output that names an input, or another output, would destroy data with exit 0.
+// Every file a run reads or writes, checked to be distinct before anything is written
+// (docs/robustness.md, "Paths"): an output that names an input, or another output, would
+// destroy data.
 #pragma once
 
 #include <optional>
