@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <limits>
 #include <stdexcept>
 #include <type_traits>
 
@@ -34,17 +32,9 @@ void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<T>& f) 
     CLI::Option* option = app.add_option_function<T>(
         f.flag, [&o, f](const T& v) { remember(o, f.member, f.key, v); }, f.help);
     if (f.choice_count > 0) {
-        option->check(CLI::Validator(
-            [f](std::string& text) -> std::string {
-                char* end = nullptr;
-                const double v = std::strtod(text.c_str(), &end);
-                if (end == text.c_str() || *end != '\0' || !f.accepts(v)) {
-                    return "must be " + f.range_text() + ", got " + text;
-                }
-                return "";
-            },
-            f.range_text()));
-    } else if (f.min > 0 || f.max < std::numeric_limits<double>::infinity()) {
+        option->check(
+            CLI::IsMember(std::vector<T>(f.choices.begin(), f.choices.begin() + f.choice_count)));
+    } else if (f.min > 0 || f.max < Bounds::kInf) {
         option->check(CLI::Range(static_cast<T>(f.min), static_cast<T>(f.max)));
     } else if (!std::is_unsigned_v<T>) {
         option->check(CLI::NonNegativeNumber);

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/base/file_io.h"
+
 namespace fastrt {
 namespace {
 
@@ -66,13 +68,11 @@ bool same_file(const std::string& a, const std::string& b) {
 
 std::optional<PathClash> find_path_clash(const std::vector<RunPath>& paths, long pid) {
     std::vector<RunPath> all;
-    const std::string suffix = "-" + std::to_string(pid);
     for (const RunPath& p : paths) {
         all.push_back(p);
         if (!p.output) continue;
-        // Mirrors temporary_path (base/file_io.h) and check_output_writable (image/image_io.h).
-        all.push_back({"the temporary file of " + p.role, p.path + ".tmp" + suffix, true});
-        all.push_back({"the probe file of " + p.role, p.path + ".probe" + suffix, true});
+        all.push_back({"the temporary file of " + p.role, temporary_path(p.path, pid), true});
+        all.push_back({"the probe file of " + p.role, probe_path(p.path, pid), true});
     }
     std::vector<FileIdentity> ids;
     ids.reserve(all.size());

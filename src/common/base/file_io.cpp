@@ -19,7 +19,15 @@ std::string lower_extension(const std::string& path) {
 }
 
 std::string temporary_path(const std::string& path) {
-    return path + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
+    return temporary_path(path, static_cast<long>(::getpid()));
+}
+
+std::string temporary_path(const std::string& path, long pid) {
+    return path + ".tmp-" + std::to_string(pid);
+}
+
+std::string probe_path(const std::string& path, long pid) {
+    return path + ".probe-" + std::to_string(pid);
 }
 
 void check_not_special(const std::string& path) {

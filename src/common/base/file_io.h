@@ -18,8 +18,13 @@ class FileError : public std::runtime_error {
 // The extension of `path` with its dot, lower-cased: "scene.DAT" -> ".dat"; "" when none.
 std::string lower_extension(const std::string& path);
 
-// "<path>.tmp-<pid>": where an output is written before it is renamed onto `path`.
+// "<path>.tmp-<pid>": where an output is written before it is renamed onto `path` (pid: this
+// process's unless given).
 std::string temporary_path(const std::string& path);
+std::string temporary_path(const std::string& path, long pid);
+
+// "<path>.probe-<pid>": the empty file that checks an output's folder is writable.
+std::string probe_path(const std::string& path, long pid);
 
 // Throws FileError when `path` exists and is neither a regular file nor a directory: renaming
 // onto a device, FIFO or socket (say /dev/null) would replace it by a regular file.

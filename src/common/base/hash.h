@@ -3,8 +3,11 @@
 // setting), not against an adversary.
 #pragma once
 
+#include <cinttypes>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <string>
 
 #include "common/base/random.h"
 
@@ -54,6 +57,13 @@ inline std::uint64_t hash_bytes(const void* data, std::size_t size, std::uint64_
     std::uint64_t h = seed;
     for (int k = 0; k < 4; ++k) h = mix64(h ^ lane[k]);
     return mix64(h);
+}
+
+// "0x0123456789abcdef": how messages show a hash or fingerprint.
+inline std::string hex64(std::uint64_t v) {
+    char text[19];
+    std::snprintf(text, sizeof text, "0x%016" PRIx64, v);
+    return text;
 }
 
 }  // namespace fastrt

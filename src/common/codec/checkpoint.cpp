@@ -40,12 +40,6 @@ std::size_t record_fixed_bytes() {
     throw CheckpointError(path + ": " + what + " (" + std::strerror(errno) + ")");
 }
 
-std::string hex64(std::uint64_t v) {
-    char buf[19];
-    std::snprintf(buf, sizeof buf, "0x%016" PRIx64, v);
-    return buf;
-}
-
 // Reads up to `n` bytes, fewer only at end of file.
 std::size_t read_up_to(int fd, const std::string& path, std::uint8_t* buf, std::size_t n) {
     std::size_t done = 0;

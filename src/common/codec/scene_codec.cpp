@@ -1,6 +1,5 @@
 #include "common/codec/scene_codec.h"
 
-#include <cstdio>
 #include <cstring>
 
 #include "common/base/hash.h"
@@ -26,12 +25,6 @@ static_assert(sizeof(AmbientOcclusion) == 24, "AmbientOcclusion changed: update 
 namespace {
 
 constexpr char kMagic[4] = {'F', 'R', 'T', 'S'};
-
-std::string hex_text(std::uint64_t v) {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-    return text;
-}
 
 }  // namespace
 
@@ -59,8 +52,7 @@ Scene decode_scene(const std::uint8_t* data, std::size_t size) {
     const std::uint64_t schema = r.u64();
     if (schema != wire::schema_id<Scene>()) {
         throw SceneCodecError("scene data: written with other field lists (schema " +
-                              hex_text(schema) + ", this build's " +
-                              hex_text(wire::schema_id<Scene>()) +
+                              hex64(schema) + ", this build's " + hex64(wire::schema_id<Scene>()) +
                               "; all ranks must run the same build)");
     }
 

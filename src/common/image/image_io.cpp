@@ -365,7 +365,7 @@ void check_output_writable(const std::string& path) {
     if (!fs::exists(status)) fail(path, "folder '" + folder.string() + "' does not exist");
     if (!fs::is_directory(status)) fail(path, "'" + folder.string() + "' is not a folder");
 
-    const std::string probe = path + ".probe-" + std::to_string(static_cast<long>(::getpid()));
+    const std::string probe = probe_path(path, static_cast<long>(::getpid()));
     std::FILE* file = std::fopen(probe.c_str(), "wx");  // exclusive: never clobbers a file
     if (!file && errno == EEXIST) {
         // A stale probe from a crashed run with the same pid: it is ours to replace.

@@ -134,14 +134,13 @@ void read_setting(const JsonCursor& c, const SettingField<bool>& f, RenderSettin
     s.*f.member = c.boolean();
 }
 void read_setting(const JsonCursor& c, const SettingField<int>& f, RenderSettings& s) {
-    s.*f.member = read_int(c, static_cast<int>(f.min), static_cast<int>(f.max));
+    s.*f.member = static_cast<int>(c.integer(f.bounds()));
     if (!f.accepts(s.*f.member)) {
         c.fail("must be " + f.range_text() + ", got " + std::to_string(s.*f.member));
     }
 }
 void read_setting(const JsonCursor& c, const SettingField<float>& f, RenderSettings& s) {
-    s.*f.member =
-        read_float(c, std::isinf(f.max) ? Bounds::at_least(f.min) : Bounds::closed(f.min, f.max));
+    s.*f.member = read_float(c, f.bounds());
 }
 void read_setting(const JsonCursor& c, const SettingField<std::uint64_t>& f, RenderSettings& s) {
     s.*f.member = c.unsigned_integer();

@@ -12,6 +12,8 @@
 #include <limits>
 #include <string>
 
+#include "common/scene/value_bounds.h"
+
 namespace fastrt {
 
 struct RenderSettings {
@@ -56,8 +58,13 @@ struct SettingField {
     std::array<int, 3> choices{};
     const char* help = "";
 
+    // [min, max], or >= min where max is infinite: the interval the readers check.
+    Bounds bounds() const {
+        return max == Bounds::kInf ? Bounds::at_least(min) : Bounds::closed(min, max);
+    }
+
     bool accepts(double v) const {
-        if (!(v >= min && v <= max)) return false;
+        if (!bounds().contains(v)) return false;
         if (choice_count == 0) return true;
         for (int i = 0; i < choice_count; ++i) {
             if (v == choices[static_cast<std::size_t>(i)]) return true;
@@ -67,22 +74,14 @@ struct SettingField {
 
     // "[1, 16]", ">= 0" or "4, 5 or 9", for messages.
     std::string range_text() const {
-        if (choice_count > 0) {
-            std::string text;
-            for (int i = 0; i < choice_count; ++i) {
-                if (i > 0) text += i + 1 == choice_count ? " or " : ", ";
-                text += std::to_string(choices[static_cast<std::size_t>(i)]);
-            }
-            return text;
+        if (choice_count == 0 && max == Bounds::kInf) return ">= " + format_number(min);
+        if (choice_count == 0) return "[" + format_number(min) + ", " + format_number(max) + "]";
+        std::string text;
+        for (int i = 0; i < choice_count; ++i) {
+            if (i > 0) text += i + 1 == choice_count ? " or " : ", ";
+            text += std::to_string(choices[static_cast<std::size_t>(i)]);
         }
-        if (max == std::numeric_limits<double>::infinity()) return ">= " + number_text(min);
-        return "[" + number_text(min) + ", " + number_text(max) + "]";
-    }
-
-  private:
-    static std::string number_text(double v) {
-        std::string text = std::to_string(v);  // bounds are whole numbers: drop ".000000"
-        return text.substr(0, text.find('.'));
+        return text;
     }
 };
 
