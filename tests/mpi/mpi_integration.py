@@ -287,6 +287,61 @@ def case_foreign_checkpoint(build, work):
     check(r.returncode == 0, f"matching resume failed: {r.stderr}")
 
 
+def case_straggler(build, work):
+    """A worker that stops dead mid-frame (SIGSTOP: a node paused by its hypervisor or swapping)
+    while holding tiles: the master gives its tiles to the other worker, so the frame, and its
+    PNG, is complete while the straggler is still stopped. Without the re-issue the frame could
+    not end before the straggler resumes. Same bits as fastrt."""
+    args = ["--width", "200", "--height", "150", "--sampling", "naive", "--spp", "16",
+            "--shadow-samples", "16", "--threads", "1", "--tile-rows", "2", "-q"]
+    ref = reference(build, work, args)
+    ck = os.path.join(work, "ck.bin")
+    png = os.path.join(work, "out.png")
+    exr = os.path.join(work, "out.exr")
+    stats = os.path.join(work, "s.json")
+    mpi = os.path.join(build, "fastrt-mpi")
+    proc = subprocess.Popen(mpirun(3) + [mpi] + args + ["--checkpoint", ck, "-o", png, "--exr",
+                                                        exr, "--stats", stats],
+                            env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    ranks = {}
+    for _ in range(200):
+        ranks = rank_pids(proc.pid)
+        if len(ranks) == 3:
+            break
+        time.sleep(0.05)
+    check(2 in ranks, f"rank 2 not found among {ranks}")
+    wait_for_tiles(ck, 30_000, proc)  # a few tiles of 200x2 pixels (~5 KB each) are in
+    os.kill(ranks[2], signal.SIGSTOP)
+    stopped_at = time.time()
+    stop_for = 30.0  # the straggler resumes after this, or once the PNG is there
+    png_after = None
+    try:
+        while time.time() - stopped_at < stop_for:
+            if os.path.exists(png):
+                png_after = time.time() - stopped_at
+                break
+            check(proc.poll() is None, "the job ended while a worker was stopped")
+            time.sleep(0.02)
+    finally:
+        os.kill(ranks[2], signal.SIGCONT)
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        raise Fail("the job hung after the straggler resumed")
+    check(png_after is not None,
+          f"no PNG within {stop_for} s of stopping a worker: its tiles were not re-issued")
+    check(proc.returncode == 0, f"exit {proc.returncode}: {err}")
+    check(same_file(exr, ref), "the image differs from fastrt's")
+    import json
+    with open(stats) as f:
+        s = json.load(f)
+    check(s["duplicates_issued"] >= 1, f"no duplicate issued: {s['duplicates_issued']}")
+    print(f"straggler: PNG complete {png_after:.2f} s after the worker stopped; "
+          f"duplicates issued {s['duplicates_issued']}, wasted {s['duplicates_wasted']}; "
+          f"tiles by rank {[w['tiles'] for w in s['workers']]}")
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
