@@ -4,7 +4,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/exit_codes.h"
 #include "app/stop_signals.h"
+#include "common/base/stop_request.h"
 #include "common/codec/checkpoint.h"
 #include "common/render/scene_plan.h"
 #include "common/scene/scene_loader.h"
@@ -88,6 +90,15 @@ void print_interrupted(const char* program, const CliOptions& opt, const FrameJo
 }
 
 int report_error(const char* program, const std::exception& e) {
+    // A stop before the first tile: nothing was rendered, no output was created, and a
+    // checkpoint being resumed was only read, so the same command with --resume continues it.
+    if (const auto* stop = dynamic_cast<const StopRequested*>(&e)) {
+        std::fprintf(stderr,
+                     "%s: stopped by %s before rendering; nothing written, any checkpoint is "
+                     "unchanged\n",
+                     program, signal_name(stop->signal()));
+        return kExitInterrupted;
+    }
     // Input errors already name their file and place; others get the program's name.
     if (dynamic_cast<const SceneError*>(&e) || dynamic_cast<const ImageIoError*>(&e) ||
         dynamic_cast<const CheckpointError*>(&e)) {

@@ -19,6 +19,7 @@
 #include "app/stop_signals.h"
 #include "app/thread_policy.h"
 #include "common/base/build_info.h"
+#include "common/base/stop_request.h"
 #include "common/codec/scene_codec.h"
 #include "common/render/render_context.h"
 #include "mpi/chunk_plan.h"
@@ -120,8 +121,12 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     const double setup_seconds = seconds_since(t_start);
 
     double frame_cpu_seconds = 0.0;
-    const MasterOutcome outcome =
-        render_frame(opt, job, *frame, info.size, threads, frame_cpu_seconds);
+    MasterOutcome outcome;
+    try {
+        outcome = render_frame(opt, job, *frame, info.size, threads, frame_cpu_seconds);
+    } catch (const StopRequested&) {
+        outcome.complete = false;  // stopped while building the BVH, before the first tile
+    }
     if (!outcome.complete) {
         frame->flush_for_interruption();
         print_interrupted(kMpiProgram, opt, *frame);
@@ -166,10 +171,15 @@ int run_worker(const mpi::RankInfo& info, int threads) {
     std::vector<std::uint8_t> bytes;
     const protocol::StartMsg start = mpi::receive_start(bytes);
     if (start.status != protocol::kStartOk) return start.status;
-    const Scene scene = decode_scene(bytes);
-    const RenderContext context(scene, scene.settings);
-    TileRenderer renderer(context, threads);
-    run_worker_loop(renderer, interrupted);
+    try {
+        const Scene scene = decode_scene(bytes);
+        const RenderContext context(scene, scene.settings);
+        TileRenderer renderer(context, threads);
+        run_worker_loop(renderer, interrupted);
+    } catch (const StopRequested&) {
+        // Stopped while decoding, building the BVH or inside a tile: the tile is simply not
+        // sent, and the master (which got the signal too) ends the job as below.
+    }
     if (interrupted()) {
         // The master flushes its checkpoint and ends the job with MPI_Abort; wait for that
         // rather than race it, but never forever.

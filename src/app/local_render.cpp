@@ -9,6 +9,7 @@
 #include "app/stop_signals.h"
 #include "app/thread_policy.h"
 #include "common/base/build_info.h"
+#include "common/base/stop_request.h"
 #include "common/codec/scene_codec.h"
 #include "common/render/render_context.h"
 
@@ -28,8 +29,14 @@ bool render_locally(FrameJob& job, TileRenderer& renderer,
     for (const Tile& tile : job.todo()) {
         if (interrupted()) return false;
         const auto t0 = Clock::now();
-        const TileResult result = renderer.render(tile);
-        job.accept(result, seconds_since(t0));
+        try {
+            const TileResult result = renderer.render(tile);
+            job.accept(result, seconds_since(t0));
+        } catch (const StopRequested&) {
+            // The tile was abandoned inside: it is not counted done, so the checkpoint and
+            // --resume stay exact.
+            return false;
+        }
     }
     return true;
 }
@@ -44,6 +51,8 @@ int run_local(const CliOptions& opt) {
     const int width = job.scene.width;
     const int height = job.scene.height;
     const std::uint64_t fingerprint = render_fingerprint(job.scene, job.scene.settings, build_id());
+    // Before any output or checkpoint is opened: a stop during the BVH build leaves nothing.
+    const RenderContext context(job.scene, job.scene.settings);
     // The PNG alone is encoded as the bands finish; anything else that needs the whole image
     // (EXR, reference, heat map, previews, checkpoints) keeps the film.
     std::optional<StreamedPng> stream;
@@ -51,7 +60,6 @@ int run_local(const CliOptions& opt) {
     FrameJob frame(width, height, fingerprint, std::string(build_id()),
                    frame_job_options(opt, default_tile_shape(width, height, 1)),
                    stream ? &*stream : nullptr);
-    const RenderContext context(job.scene, job.scene.settings);
     const double load_seconds = seconds_since(t_start);
     if (opt.verbose && !opt.quiet) print_local_plan(job, context, threads, stream.has_value());
 

@@ -3,13 +3,13 @@
 #include <csignal>
 #include <initializer_list>
 
+#include "common/base/stop_request.h"
+
 namespace fastrt {
 namespace {
 
-volatile std::sig_atomic_t g_stop_signal = 0;
-
 extern "C" void on_stop_signal(int signal) {
-    if (g_stop_signal == 0) g_stop_signal = signal;
+    request_stop(signal);
 }
 
 }  // namespace
@@ -23,7 +23,7 @@ void install_stop_signal_handlers() {
 }
 
 int stop_signal() {
-    return g_stop_signal;
+    return stop_request_signal();
 }
 
 const char* signal_name(int signal) {

@@ -1,5 +1,6 @@
 // SIGTERM, SIGINT and SIGUSR1 (what SLURM sends before a time limit) ask for a clean stop:
-// the handler only records the signal; the render loops check it between tiles.
+// the handler only records the request (common/base/stop_request.h); loading, encoding and
+// rendering poll it and throw StopRequested, which the programs turn into exit 3.
 #pragma once
 
 namespace fastrt {

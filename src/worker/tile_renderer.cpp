@@ -9,6 +9,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 
+#include "common/base/stop_request.h"
+
 namespace fastrt {
 namespace {
 
@@ -44,6 +46,9 @@ RayStats for_each_row(int rows, std::atomic<std::uint64_t>& handoff, const Body&
 TileRenderer::TileRenderer(const RenderContext& context, int threads)
     : context_(context), threads_(threads < 1 ? 1 : threads), arena_(threads_) {}
 
+// A stop request is polled before every pixel (a pixel is bounded by the integrator's ray
+// budget), so even a tile that would take minutes ends within a pixel's time; the exception
+// leaves through TBB, which cancels the tile's other rows.
 TileResult TileRenderer::render(const Tile& tile, const ProgressFn& progress) {
     TileResult out;
     out.tile = tile;
@@ -66,6 +71,7 @@ void TileRenderer::render_jittered(const Tile& tile, TileResult& out, const Prog
     out.stats += for_each_row(tile.height, handoff, [&](int row, RayStats& stats) {
         const std::size_t base = static_cast<std::size_t>(row) * tile.width;
         for (int x = 0; x < tile.width; ++x) {
+            throw_if_stop_requested();
             out.pixels[base + x] = sampler.jittered(tile.x0 + x, tile.y0 + row, false, stats);
         }
         if (progress) progress(static_cast<std::uint64_t>(tile.width));
@@ -83,6 +89,7 @@ void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const Prog
     std::vector<AdaptiveSampler::Corner> corners(static_cast<std::size_t>(cw) * ch);
     out.stats += for_each_row(ch, handoff, [&](int row, RayStats& stats) {
         for (int x = 0; x < cw; ++x) {
+            throw_if_stop_requested();
             corners[static_cast<std::size_t>(row) * cw + x] =
                 sampler.corner(tile.x0 + x, tile.y0 + row, stats);
         }
@@ -91,6 +98,7 @@ void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const Prog
     const float noise_sigmas = context_.settings().aa_noise_sigmas;
     out.stats += for_each_row(tile.height, handoff, [&](int row, RayStats& stats) {
         for (int x = 0; x < tile.width; ++x) {
+            throw_if_stop_requested();
             const std::size_t i = static_cast<std::size_t>(row) * cw + x;
             const AdaptiveSampler::Corner* q[4] = {&corners[i], &corners[i + 1], &corners[i + cw],
                                                    &corners[i + cw + 1]};

@@ -1,6 +1,7 @@
 // Renders one tile with local threads that pull work dynamically (TBB work stealing over
 // rows). The colours come from AdaptiveSampler; this class only decides what runs where, so
-// any thread count gives the same bits.
+// any thread count gives the same bits. A stop request (common/base/stop_request.h) ends a
+// tile between pixels with StopRequested; the abandoned tile has no result.
 #pragma once
 
 #include <atomic>

@@ -183,11 +183,14 @@ void CheckpointWriter::close() {
 // ---- reader ----
 
 CheckpointContents read_checkpoint(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: a FIFO must not block the open; it is refused by the fstat below (for a
+    // regular file the flag changes nothing).
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) fail_errno(path, "cannot open checkpoint");
     FdGuard guard{fd};
     struct stat st {};
     if (::fstat(fd, &st) != 0) fail_errno(path, "cannot stat checkpoint");
+    if (!S_ISREG(st.st_mode)) throw CheckpointError(path + ": is not a regular file");
     const std::uint64_t file_size = static_cast<std::uint64_t>(st.st_size);
     const std::string not_checkpoint = path + ": not a fastrt checkpoint";
 

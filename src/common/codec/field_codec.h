@@ -12,10 +12,15 @@
 #include <vector>
 
 #include "common/base/hash.h"
+#include "common/base/stop_request.h"
 #include "common/codec/byte_stream.h"
 #include "common/codec/wire_fields.h"
 
 namespace fastrt::wire {
+
+// List items (vertices, triangles, objects) encoded or decoded between polls for a stop
+// request; a power of two, minus one.
+inline constexpr std::size_t kItemsPerStopPoll = 4095;
 
 // How a value looks on the wire: its smallest encoding and whether every value takes that much.
 struct WireShape {
@@ -215,7 +220,12 @@ class Writer {
     template <class Items, class Check>
     void take(const ListField<Items, Check>& l) {
         out_.count(l.items.size(), l.count_name);
-        for (const auto& x : l.items) value(x);
+        // A scene of millions of vertices takes a while to encode: poll for a stop request.
+        std::size_t i = 0;
+        for (const auto& x : l.items) {
+            if ((++i & kItemsPerStopPoll) == 0) throw_if_stop_requested();
+            value(x);
+        }
     }
     template <class Error>
     void take(const Requirement<Error>&) {}
@@ -313,6 +323,7 @@ class Reader {
         if (!count_error.empty()) in_.fail(count_error);
         l.items.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
+            if ((i & kItemsPerStopPoll) == kItemsPerStopPoll) throw_if_stop_requested();
             // Items that vary in size are named one by one ("meshes[2]"); for the others the
             // count check has already found their bytes.
             if (kStructs && !item_shape.fixed) {

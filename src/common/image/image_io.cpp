@@ -117,6 +117,10 @@ bool png_write_end_checked(png_structp png) {
 void check_readable(const std::string& path) {
     std::error_code ec;
     if (fs::is_directory(path, ec)) fail(path, "cannot read (Is a directory)");
+    // Opening a FIFO blocks until a writer comes, and a device may never end: refuse them
+    // before any open.
+    const fs::file_status status = fs::status(path, ec);
+    if (fs::exists(status) && !fs::is_regular_file(status)) fail(path, "is not a regular file");
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file) fail(path, "cannot read (" + errno_text(errno) + ")");
     std::fclose(file);

@@ -6,7 +6,9 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
+#include "common/base/stop_request.h"
 #include "common/render/cylinder_intersection.h"
 #include "common/render/ring_intersection.h"
 #include "common/render/sphere_intersection.h"
@@ -20,6 +22,12 @@ void throw_on_embree_error(RTCDevice device, const char* what) {
         throw std::runtime_error(std::string("Embree: ") + what + " failed (error " +
                                  std::to_string(static_cast<int>(err)) + ")");
     }
+}
+
+// Embree calls this from its build threads; false cancels the build, so a stop request ends
+// the BVH build of a big mesh at once instead of after it.
+bool continue_build(void*, double) {
+    return !stop_requested();
 }
 
 void init_rayhit(const Ray& ray, float t_max, RTCRayHit& rh) {
@@ -273,9 +281,16 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
         if (geometries_.size() <= id) geometries_.resize(id + 1);
         geometries_[id] = GeometryRef{GeometryKind::Mesh, static_cast<std::uint32_t>(m)};
     }
+    rtcSetSceneProgressMonitorFunction(rtc_scene_, continue_build, nullptr);
     g_build_handoff.fetch_add(1, std::memory_order_release);
     rtcCommitScene(rtc_scene_);
     g_build_handoff.load(std::memory_order_acquire);
+    if (stop_requested()) {
+        // The constructor does not finish, so the destructor will not release these.
+        rtcReleaseScene(std::exchange(rtc_scene_, nullptr));
+        rtcReleaseDevice(std::exchange(device_, nullptr));
+        throw StopRequested(stop_request_signal());
+    }
     throw_on_embree_error(device_, "building the scene");
 }
 

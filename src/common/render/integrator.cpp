@@ -108,7 +108,8 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
 
 Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats,
                           Vec3* variance) const {
-    return trace(ray, 0, 1.0f, 0, key, stats, variance);
+    int rays_left = kMaxSecondaryRaysPerCameraRay;
+    return trace(ray, 0, 1.0f, 0, key, stats, variance, rays_left);
 }
 
 int Integrator::sample_count(int samples, const PathKey& key) const {
@@ -140,7 +141,7 @@ Vec3 Integrator::apply_fog(Vec3 color, float weight) const {
 }
 
 Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
-                       const PathKey& key, RayStats& stats, Vec3* variance) const {
+                       const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left) const {
     Hit hit;
     if (!accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit)) {
         // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
@@ -209,7 +210,10 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     const float kr = mat.reflect + mat.transmit * fresnel;
     const float kt = mat.transmit * (1.0f - fresnel);
 
-    if (kr > 0.0f && path_weight * kr >= kMinPathWeight) {
+    // The budget is spent depth first in a fixed order (reflection before transmission), so
+    // which branches it cuts depends only on the path: the same bits for any thread count.
+    if (kr > 0.0f && path_weight * kr >= kMinPathWeight && rays_left > 0) {
+        --rays_left;
         // Mirror about the shading normal, so smooth meshes reflect smoothly (as Tachyon's
         // STRI do); where that would send the ray into the surface, about the geometric one.
         // Where the two normals agree (spheres, planes, flat meshes) this is the same ray.
@@ -221,17 +225,18 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         ++stats.secondary;
         Vec3 child_var(0.0f);
         color += kr * trace(r, depth + 1, path_weight * kr, child_vertex(vertex, 0), key, stats,
-                            var_out ? &child_var : nullptr);
+                            var_out ? &child_var : nullptr, rays_left);
         var += (kr * kr) * child_var;
     }
-    if (kt > 0.0f && path_weight * kt >= kMinPathWeight) {
+    if (kt > 0.0f && path_weight * kt >= kMinPathWeight && rays_left > 0) {
+        --rays_left;
         const Vec3 dir =
             glm::normalize(eta * ray.dir + (eta * cos_i - cos_t) * sp.geometric_normal);
         const Ray r{offset_ray_origin(sp.position, -sp.geometric_normal), dir};
         ++stats.secondary;
         Vec3 child_var(0.0f);
         color += kt * trace(r, depth + 1, path_weight * kt, child_vertex(vertex, 1), key, stats,
-                            var_out ? &child_var : nullptr);
+                            var_out ? &child_var : nullptr, rays_left);
         var += (kt * kt) * child_var;
     }
     return finish(color);

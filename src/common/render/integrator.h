@@ -17,6 +17,12 @@
 
 namespace fastrt {
 
+// The most reflection and refraction rays one camera ray may spawn, over its whole tree.
+// Where path weights do not fall (a surface that both reflects and transmits fully), the tree
+// would double at every bounce up to max_depth 64; beyond the budget further branches are not
+// traced (they add nothing). Ordinary scenes stay far below it (max_depth 5: at most 62).
+inline constexpr int kMaxSecondaryRaysPerCameraRay = 4096;
+
 class Integrator {
   public:
     Integrator(const Scene& scene, const Accel& accel, const ScenePlan& plan,
@@ -45,8 +51,9 @@ class Integrator {
         float cos_h_cutoff;  // no highlight where cos(n, h) is at or below this
     };
 
+    // `rays_left`: what is left of the camera ray's kMaxSecondaryRaysPerCameraRay.
     Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
-               const PathKey& key, RayStats& stats, Vec3* variance) const;
+               const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left) const;
     Vec3 direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
                       const PathKey& key, RayStats& stats, Vec3* variance) const;
     Vec3 area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,

@@ -5,6 +5,7 @@
 #include <cfloat>
 #include <cmath>
 
+#include "common/base/stop_request.h"
 #include "common/scene/scene_loader.h"
 
 namespace fastrt {
@@ -133,6 +134,8 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
 
     // Places `value` where the parser is (root, next array element, or current key).
     Json* insert(Json value) {
+        // A big document takes seconds to parse: poll for a stop request as the values come.
+        if ((++values_ & kValuesPerStopPoll) == 0) throw_if_stop_requested();
         if (stack_.empty()) {
             root_ = std::move(value);
             return &root_;
@@ -167,8 +170,11 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
         return true;
     }
 
+    static constexpr std::size_t kValuesPerStopPoll = 4095;  // a power of two, minus one
+
     std::string_view text_;
     const std::string& source_;
+    std::size_t values_ = 0;
     Json root_;
     std::vector<Frame> stack_;
 };
@@ -274,6 +280,7 @@ std::vector<JsonCursor> JsonCursor::elements() const {
     std::vector<JsonCursor> out;
     out.reserve(node_->size());
     for (std::size_t i = 0; i < node_->size(); ++i) {
+        if ((i & 4095) == 4095) throw_if_stop_requested();  // arrays of a million vertices
         out.push_back(child((*node_)[i], join_index(path_, i)));
     }
     return out;
@@ -310,6 +317,7 @@ void JsonCursor::check_keys(const std::vector<std::string>& allowed) const {
 }
 
 double JsonCursor::number(const Bounds& bounds) const {
+    throw_if_stop_requested();  // every vertex of an inline mesh comes through here
     if (!node_->is_number()) fail_type("a number");
     const double value = node_->get<double>();
     if (!std::isfinite(value)) fail("must be finite");
@@ -320,6 +328,7 @@ double JsonCursor::number(const Bounds& bounds) const {
 }
 
 std::int64_t JsonCursor::integer(const Bounds& bounds) const {
+    throw_if_stop_requested();  // and every index
     if (!node_->is_number()) fail_type("an integer");
     const double value = node_->get<double>();
     if (!std::isfinite(value)) fail("must be finite");

@@ -2,20 +2,66 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
+#include <istream>
 #include <map>
 #include <sstream>
+#include <streambuf>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <tiny_obj_loader.h>
 
+#include "common/base/stop_request.h"
+
 namespace fastrt {
 
 namespace {
 
 using Corner = tinyobj::index_t;
+
+// Loops over every line, face or corner of a file poll for a stop request this often.
+constexpr std::size_t kItemsPerStopPoll = 4096;
+
+void poll_stop(std::size_t item) {
+    if (item % kItemsPerStopPoll == 0) throw_if_stop_requested();
+}
+
+// Hands the text to tinyobjloader in windows and polls for a stop request before each: the
+// parse of a million-vertex file takes seconds and offers no other place to stop. The
+// exception leaves through tinyobjloader's reads (it calls sbumpc directly; peek goes through
+// the istream, which rethrows it when badbit is in its exception mask).
+class StopPollingBuffer final : public std::streambuf {
+  public:
+    explicit StopPollingBuffer(std::string& text) : text_(text) {}
+
+  protected:
+    int_type underflow() override {
+        if (gptr() < egptr()) return traits_type::to_int_type(*gptr());
+        throw_if_stop_requested();
+        if (next_ >= text_.size()) return traits_type::eof();
+        const std::size_t n = std::min(kWindowBytes, text_.size() - next_);
+        char* begin = text_.data() + next_;
+        setg(begin, begin, begin + n);
+        next_ += n;
+        return traits_type::to_int_type(*gptr());
+    }
+
+  private:
+    static constexpr std::size_t kWindowBytes = std::size_t{1} << 16;
+    std::string& text_;
+    std::size_t next_ = 0;
+};
+
+std::string read_all(std::istream& in) {
+    std::string text;
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+        throw_if_stop_requested();
+        text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    }
+    return text;
+}
 
 std::string first_line(const std::string& text) {
     const std::string line = text.substr(0, text.find('\n'));
@@ -39,6 +85,7 @@ std::vector<Corner> collect_corners(const tinyobj::attrib_t& attrib,
         std::size_t offset = 0;
         for (const unsigned char face_size : shape.mesh.num_face_vertices) {
             const std::size_t triangle = corners.size() / 3 + 1;
+            poll_stop(triangle);
             if (face_size != 3) {
                 throw ObjError("a face has " + std::to_string(face_size) +
                                " vertices (at least 3 are needed)");
@@ -93,6 +140,7 @@ Mesh mesh_with_normals(const tinyobj::attrib_t& attrib, const std::vector<Corner
     std::map<std::pair<int, int>, unsigned> vertex_of;
     std::vector<unsigned> indices;
     for (const Corner& c : corners) {
+        poll_stop(indices.size());
         const auto key = std::make_pair(c.vertex_index, c.normal_index);
         auto [it, inserted] = vertex_of.emplace(key, static_cast<unsigned>(mesh.positions.size()));
         if (inserted) {
@@ -113,6 +161,7 @@ void check_face_index_sizes(const std::string& text) {
     std::istringstream lines(text);
     std::string line;
     for (std::size_t number = 1; std::getline(lines, line); ++number) {
+        poll_stop(number);
         const std::size_t start = line.find_first_not_of(" \t");
         if (start == std::string::npos || line[start] != 'f' || start + 1 >= line.size() ||
             (line[start + 1] != ' ' && line[start + 1] != '\t')) {
@@ -137,9 +186,11 @@ void check_face_index_sizes(const std::string& text) {
 }  // namespace
 
 Mesh read_obj_mesh(std::istream& in) {
-    const std::string text(std::istreambuf_iterator<char>(in), {});
+    std::string text = read_all(in);
     check_face_index_sizes(text);
-    std::istringstream text_in(text);
+    StopPollingBuffer buffer(text);
+    std::istream text_in(&buffer);
+    text_in.exceptions(std::ios::badbit);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
@@ -150,6 +201,7 @@ Mesh read_obj_mesh(std::istream& in) {
                           false)) {
         throw ObjError(first_line(error));
     }
+    throw_if_stop_requested();
     for (std::size_t i = 0; i < attrib.vertices.size(); ++i) {
         if (!std::isfinite(attrib.vertices[i])) {
             throw ObjError("vertex " + std::to_string(i / 3 + 1) + " is not finite");

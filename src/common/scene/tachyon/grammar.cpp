@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "common/base/stop_request.h"
+
 namespace fastrt::tachyon {
 
 namespace {
@@ -139,6 +141,7 @@ const Keyword* find_keyword(std::string_view token) {
 bool read_blocks(Reader& r, bool top) {
     TokenCursor& in = *r.in;
     while (true) {
+        throw_if_stop_requested();
         const TachyonToken t = in.next();
         if (t.end()) return false;
         if (keyword_is(t.text, "END_SCENE")) return true;
@@ -178,11 +181,26 @@ void read_include(Reader& r) {
     if (r.include_stack.size() >= static_cast<std::size_t>(kMaxIncludeDepth)) {
         outer.fail(name.offset, "INCLUDE nested deeper than " + std::to_string(kMaxIncludeDepth));
     }
+    // A file may INCLUDE the same small file many times, and each of those may do the same:
+    // 40 files of 4 KB can ask for 2^39 objects. Bound the expansion in all, not per file.
+    if (r.includes_expanded >= kMaxIncludeExpansions) {
+        outer.fail(name.offset, "INCLUDE '" + shown(name.text) + "': more than " +
+                                    std::to_string(kMaxIncludeExpansions) +
+                                    " INCLUDEs expanded in all (each file counts every time)");
+    }
     std::string text;
     try {
         text = read_scene_text(file, "");
     } catch (const SceneError& e) {
         outer.fail(name.offset, "INCLUDE '" + shown(name.text) + "': " + e.what());
+    }
+    ++r.includes_expanded;
+    r.included_bytes += text.size();
+    if (r.included_bytes > kMaxIncludedBytes) {
+        outer.fail(name.offset, "INCLUDE '" + shown(name.text) +
+                                    "': the INCLUDEd files add up to " + "more than " +
+                                    std::to_string(kMaxIncludedBytes >> 20) +
+                                    " MiB (each file counts every time)");
     }
     if (r.files_read) r.files_read->push_back(file);
     TokenCursor inner(text, file, r.diagnostics);

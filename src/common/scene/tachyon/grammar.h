@@ -19,6 +19,10 @@
 
 namespace fastrt::tachyon {
 
+// What INCLUDE may expand in one load, counting a file again each time it is included.
+inline constexpr std::size_t kMaxIncludeExpansions = 4096;
+inline constexpr std::uint64_t kMaxIncludedBytes = std::uint64_t{256} << 20;
+
 // Everything one load reads into, across INCLUDEd files.
 struct Reader {
     Reader(Scene& scene, const SceneLoadOptions& options) : builder(scene), diagnostics(options) {}
@@ -29,6 +33,8 @@ struct Reader {
     std::string base_dir;       // INCLUDE paths are relative to it
     std::vector<std::string>* files_read = nullptr;     // SceneLoadOptions::files_read
     std::vector<std::string> include_stack;             // canonical paths of the files being read
+    std::size_t includes_expanded = 0;                  // INCLUDEs read so far, each time counted
+    std::uint64_t included_bytes = 0;                   // their text, each time counted
     std::unordered_map<std::string, Texture> textures;  // TEXDEF and TEXALIAS names
     CameraKeywords camera;
     // Where VIEWDIR and UPDIR were last given, for the camera's errors (in the file being read

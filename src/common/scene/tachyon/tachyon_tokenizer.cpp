@@ -1,5 +1,7 @@
 #include "common/scene/tachyon/tachyon_tokenizer.h"
 
+#include "common/base/stop_request.h"
+
 namespace fastrt {
 
 namespace {
@@ -38,6 +40,8 @@ void TachyonTokenizer::skip_space_and_comments() {
 }
 
 TachyonToken TachyonTokenizer::next() {
+    // One block can hold millions of numbers (a VERTEXARRAY): poll for a stop between tokens.
+    if ((++tokens_ & kTokensPerStopPoll) == 0) throw_if_stop_requested();
     skip_space_and_comments();
     const std::size_t start = pos_;
     const std::size_t n = text_.size();

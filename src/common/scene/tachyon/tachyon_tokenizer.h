@@ -35,6 +35,8 @@ class TachyonTokenizer {
     std::string_view text_;
     const std::string* source_;
     std::size_t pos_ = 0;
+    static constexpr std::size_t kTokensPerStopPoll = 4095;  // a power of two, minus one
+    std::size_t tokens_ = 0;
     // Line cache so that many warnings in one big file stay linear.
     mutable std::size_t cache_offset_ = 0;
     mutable std::size_t cache_line_ = 1;
