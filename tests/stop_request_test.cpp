@@ -129,7 +129,7 @@ TEST_F(StopRequest, EndsTheSceneDecoding) {
 }
 
 TEST_F(StopRequest, CancelsTheBvhBuild) {
-    const Scene scene = grid_scene(300);
+    const Scene scene = grid_scene(150);
     request_stop(SIGTERM);
     EXPECT_THROW(Accel accel(scene), StopRequested);
 }

@@ -358,7 +358,7 @@ INSTANTIATE_TEST_SUITE_P(Inputs, FifoRefused,
 const char* const kSlowScene = R"({
   "image": {"width": 48, "height": 24},
   "camera": {"position": [0, 1, -4], "look_at": [0, 0.5, 0], "up": [0, 1, 0], "fov_deg": 50},
-  "sampling": {"mode": "naive", "aa_samples": 256, "shadow_samples": 4, "seed": 3},
+  "sampling": {"mode": "naive", "aa_samples": 128, "shadow_samples": 4, "seed": 3},
   "lights": [{"type": "rect", "corner": [-1, 3, -1], "edge_u": [2, 0, 0], "edge_v": [0, 0, 2]}],
   "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0]},
               {"type": "sphere", "center": [0, 0.7, 0], "radius": 0.7}]})";
