@@ -96,7 +96,8 @@ struct BigMeshCleanup : ::testing::Environment {
                        ec);
     }
 };
-[[maybe_unused]] const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new BigMeshCleanup);
+[[maybe_unused]] const auto* const kCleanup =
+    ::testing::AddGlobalTestEnvironment(new BigMeshCleanup);
 
 // Bytes the process has read so far (/proc/PID/io rchar), or 0.
 std::uint64_t bytes_read(pid_t pid) {
