@@ -342,6 +342,40 @@ def case_straggler(build, work):
           f"tiles by rank {[w['tiles'] for w in s['workers']]}")
 
 
+def case_mpirun_sigterm_exit(build, work):
+    """SIGTERM to mpirun itself: the ranks checkpoint and stop with 3, but Open MPI's mpirun
+    reports 1 for a job it was told to terminate, whatever the ranks returned. The job script
+    (scripts/slurm/fastrt.sbatch with LAUNCHER=mpirun, run here as a plain script) maps a
+    non-zero status after a signal it forwarded to the documented 3; the resubmission resumes
+    to the bits of an uninterrupted render."""
+    ref = reference(build, work, SLOW)
+    out = os.path.join(work, "out")
+    env = dict(ENV, LAUNCHER="mpirun", LAUNCHER_OPTS="--oversubscribe", SLURM_NTASKS="3",
+               SLURM_JOB_NAME="term", FASTRT_BIN=build, OUTPUT=out, EXR="1",
+               FASTRT_OPTS=" ".join(SLOW))
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
+                          "slurm", "fastrt.sbatch")
+    ck = os.path.join(out, "term-default.ckpt")
+    proc = subprocess.Popen(["bash", script], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    wait_for_tiles(ck, 100_000, proc)
+    proc.send_signal(signal.SIGTERM)
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        raise Fail("the job script hung after SIGTERM")
+    check("stopped by SIGTERM" in err, f"the master did not report the stop: {err!r}")
+    check("mpirun exit code 1" in err, f"mpirun's own exit code changed (docs): {err!r}")
+    check(proc.returncode == 3, f"job script exit {proc.returncode}, expected 3: {err!r}")
+    check(os.path.getsize(ck) >= 100_000, "the checkpoint was not kept")
+    r = subprocess.run(["bash", script], env=env, capture_output=True, text=True, timeout=120)
+    check(r.returncode == 0, f"resubmission: exit {r.returncode}: {r.stderr}")
+    exrs = [f for f in os.listdir(out) if f.endswith(".exr")]
+    check(len(exrs) == 1, f"expected one EXR, found {exrs}")
+    check(same_file(os.path.join(out, exrs[0]), ref), "the resumed image differs")
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
