@@ -376,6 +376,64 @@ def case_mpirun_sigterm_exit(build, work):
     check(same_file(os.path.join(out, exrs[0]), ref), "the resumed image differs")
 
 
+def case_stop_while_loading(build, work):
+    """SIGTERM to rank 0 while it loads a large mesh and the workers wait in the start
+    broadcast: every rank ends, the job exits 3 within seconds, nothing is written."""
+    obj = os.path.join(work, "big.obj")
+    n = 400  # a (n+1)^2-vertex grid: 160,801 vertices, 320,000 triangles
+    with open(obj, "w") as f:
+        f.write("".join(f"v {i / n} {j / n} 0\n" for i in range(n + 1) for j in range(n + 1)))
+        f.write("".join(f"f {i * (n + 1) + j + 1} {i * (n + 1) + j + 2} {(i + 1) * (n + 1) + j + 1}\n"
+                        f"f {i * (n + 1) + j + 2} {(i + 1) * (n + 1) + j + 2} {(i + 1) * (n + 1) + j + 1}\n"
+                        for i in range(n) for j in range(n)))
+    scene = os.path.join(work, "big.json")
+    meshes = ",".join(f'{{"type": "mesh", "file": "big.obj", "material": "m", '
+                      f'"transform": {{"translate": [0, 0, {-k}]}}}}' for k in range(40))
+    with open(scene, "w") as f:
+        f.write('{"camera": {"position": [0.5, 0.5, 3], "look_at": [0.5, 0.5, 0]},'
+                '"materials": {"m": {"diffuse": [0.8, 0.8, 0.8]}},'
+                f'"objects": [{meshes}],'
+                '"lights": [{"type": "point", "position": [0, 0, 5], "color": [1, 1, 1]}]}')
+    png = os.path.join(work, "out.png")
+    proc = subprocess.Popen(mpirun(3) + [os.path.join(build, "fastrt-mpi"), scene, "-o", png,
+                                         "-q"],
+                            env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    ranks = {}
+    for _ in range(200):
+        ranks = rank_pids(proc.pid)
+        if len(ranks) == 3:
+            break
+        time.sleep(0.05)
+    check(0 in ranks, f"rank 0 not found among {ranks}")
+    # In the load: rank 0 has read a few mesh files (each about 9 MB).
+    t0 = time.time()
+    while time.time() - t0 < 60:
+        try:
+            with open(f"/proc/{ranks[0]}/io") as f:
+                rchar = int(next(l for l in f if l.startswith("rchar")).split()[1])
+        except OSError:
+            rchar = 0  # rank 0 has ended: the poll below says how
+        if rchar > 30_000_000:
+            break
+        if proc.poll() is not None:
+            raise Fail(f"the job ended before it could be interrupted: {proc.communicate()[1]!r}")
+        time.sleep(0.01)
+    os.kill(ranks[0], signal.SIGTERM)
+    sent = time.time()
+    try:
+        _, err = proc.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        raise Fail("the job hung after rank 0 was stopped while loading")
+    took = time.time() - sent
+    check(proc.returncode == 3, f"exit {proc.returncode}, expected 3: {err!r}")
+    check("stopped by SIGTERM" in err, f"no stop message: {err!r}")
+    check(not os.listdir(work) or not any(f.startswith("out") for f in os.listdir(work)),
+          f"an output was written: {os.listdir(work)}")
+    check(took < 10, f"the job took {took:.1f} s to end")
+    print(f"stop while loading: job ended {took:.2f} s after SIGTERM to rank 0")
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
