@@ -8,6 +8,7 @@
 #include "app/cli_options.h"
 #include "app/distributed_render.h"
 #include "app/exit_codes.h"
+#include "common/base/message_text.h"
 #include "mpi/startup.h"
 
 namespace {
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
     try {
         code = run(argc, argv, t_start);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: rank %d: %s\n", kMpiProgram, mpi::world_rank(), e.what());
+        std::fprintf(stderr, "%s: rank %d: %s\n", kMpiProgram, mpi::world_rank(),
+                     fastrt::one_line(e.what()).c_str());
         // Another rank may be waiting on this one: end the whole job.
         mpi::abort_job(kExitFailure);
     }

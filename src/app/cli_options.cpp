@@ -4,9 +4,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include "app/exit_codes.h"
+#include "common/base/message_text.h"
 #include "common/scene/scene_limits.h"
 
 namespace fastrt {
@@ -39,6 +42,36 @@ void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<T>& f) 
     } else if (!std::is_unsigned_v<T>) {
         option->check(CLI::NonNegativeNumber);
     }
+}
+
+// CLI11's messages quote option values as given. Each argument that is not already short and
+// printable is shown as printable() writes it (escaped, cut), so that a value can neither break
+// the message into lines, nor drive the terminal, nor make it echo a megabyte; whatever else the
+// message holds is made one line.
+std::string with_arguments_quoted(const std::string& message, int argc, char** argv) {
+    std::vector<std::string_view> hostile;
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg(argv[i]);
+        if (!arg.empty() && printable(arg) != arg) hostile.push_back(arg);
+    }
+    // Longest first: an argument that contains another is replaced whole.
+    std::sort(hostile.begin(), hostile.end(),
+              [](std::string_view a, std::string_view b) { return a.size() > b.size(); });
+    std::string out;
+    std::string plain;
+    for (std::size_t i = 0; i < message.size();) {
+        const auto it = std::find_if(hostile.begin(), hostile.end(), [&](std::string_view arg) {
+            return message.compare(i, arg.size(), arg) == 0;
+        });
+        if (it == hostile.end()) {
+            plain += message[i++];
+            continue;
+        }
+        out += one_line(plain) + printable(*it);
+        plain.clear();
+        i += it->size();
+    }
+    return out + one_line(plain);
 }
 
 }  // namespace
@@ -95,7 +128,10 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, cons
     } catch (const CLI::CallForHelp& e) {
         return speaking ? app.exit(e) : kExitOk;
     } catch (const CLI::ParseError& e) {
-        if (speaking) std::fprintf(stderr, "%s: %s\n", program, e.what());
+        if (speaking) {
+            std::fprintf(stderr, "%s: %s\n", program,
+                         with_arguments_quoted(e.what(), argc, argv).c_str());
+        }
         return kExitBadInput;
     }
     return std::nullopt;

@@ -5,17 +5,28 @@
 #include <string>
 
 #include "app/stop_signals.h"
+#include "common/base/message_text.h"
 #include "common/codec/checkpoint.h"
 #include "common/render/scene_plan.h"
 #include "common/scene/scene_loader.h"
 
 namespace fastrt {
 
+namespace {
+
+// File names from the command line, shown escaped.
+std::string shown_path(const std::string& path) {
+    return printable(path, kMaxQuotedPathChars);
+}
+
+}  // namespace
+
 void print_local_plan(const PreparedRender& job, const RenderContext& context, int threads,
                       bool streamed) {
     const RenderSettings& s = context.settings();
-    std::fprintf(stderr, "fastrt: %s, %dx%d, %d thread(s)\n%s\n", job.scene_name.c_str(),
-                 context.width(), context.height(), threads, context.plan().describe().c_str());
+    std::fprintf(stderr, "fastrt: %s, %dx%d, %d thread(s)\n%s\n",
+                 shown_path(job.scene_name).c_str(), context.width(), context.height(), threads,
+                 context.plan().describe().c_str());
     std::fprintf(stderr,
                  "settings: aa %s (%d spp, threshold %g), shadows %s (%d samples), max depth %d, "
                  "seed %llu\n",
@@ -40,8 +51,8 @@ void print_local_summary(const PreparedRender& job, const FrameJob& frame, doubl
     std::fprintf(stderr,
                  "fastrt: wrote %s (%dx%d) in %.2f s render, %.2f s total; %llu rays "
                  "(%.2f M rays/s), %llu refined pixels\n",
-                 job.png_path.c_str(), job.scene.width, job.scene.height, render_seconds,
-                 wall_seconds, static_cast<unsigned long long>(rays.total()),
+                 shown_path(job.png_path).c_str(), job.scene.width, job.scene.height,
+                 render_seconds, wall_seconds, static_cast<unsigned long long>(rays.total()),
                  render_seconds > 0.0 ? double(rays.total()) / render_seconds * 1e-6 : 0.0,
                  static_cast<unsigned long long>(rays.refined_pixels));
 }
@@ -49,7 +60,7 @@ void print_local_summary(const PreparedRender& job, const FrameJob& frame, doubl
 void print_distributed_plan(const char* program, const PreparedRender& job, const FrameJob& frame,
                             int ranks) {
     std::fprintf(stderr, "%s: %s, %dx%d, %d rank(s), %zu tiles of %d rows to render%s\n", program,
-                 job.scene_name.c_str(), job.scene.width, job.scene.height, ranks,
+                 shown_path(job.scene_name).c_str(), job.scene.width, job.scene.height, ranks,
                  frame.todo().size(), frame.options().tile_rows,
                  frame.resumed_tiles() > 0 ? " (resumed)" : "");
     std::fprintf(stderr, "%s\n", make_scene_plan(job.scene, job.scene.settings).describe().c_str());
@@ -61,8 +72,8 @@ void print_distributed_summary(const char* program, const PreparedRender& job,
     std::fprintf(stderr,
                  "%s: wrote %s (%dx%d) in %.2f s; %llu rays (%.2f M rays/s), %zu tiles "
                  "(%zu from the checkpoint)\n",
-                 program, job.png_path.c_str(), job.scene.width, job.scene.height, seconds,
-                 static_cast<unsigned long long>(rays.total()),
+                 program, shown_path(job.png_path).c_str(), job.scene.width, job.scene.height,
+                 seconds, static_cast<unsigned long long>(rays.total()),
                  seconds > 0 ? double(rays.total()) / seconds * 1e-6 : 0.0,
                  frame.done_tiles() + frame.resumed_tiles(), frame.resumed_tiles());
 }
@@ -72,33 +83,37 @@ void print_reference_error(const char* program, const CliOptions& opt, const Pre
     std::fprintf(stderr,
                  "%s: against %s (%s): RMSE %.6g, relative MSE %.6g, PSNR %.2f dB; %.3f s, %llu "
                  "rays\n",
-                 program, opt.reference_path.c_str(), job.reference_srgb8 ? "8-bit sRGB" : "linear",
-                 e.rmse, e.relative_mse, e.psnr_db, seconds, static_cast<unsigned long long>(rays));
+                 program, shown_path(opt.reference_path).c_str(),
+                 job.reference_srgb8 ? "8-bit sRGB" : "linear", e.rmse, e.relative_mse, e.psnr_db,
+                 seconds, static_cast<unsigned long long>(rays));
 }
 
 void print_interrupted(const char* program, const CliOptions& opt, const FrameJob& frame) {
     const std::string how =
         opt.checkpoint_path.empty()
             ? "nothing is kept (use --checkpoint FILE to make renders resumable)"
-            : "resume with the same command plus --resume (checkpoint " + opt.checkpoint_path + ")";
+            : "resume with the same command plus --resume (checkpoint " +
+                  shown_path(opt.checkpoint_path) + ")";
     std::fprintf(stderr, "%s: stopped by %s after %zu of %zu tiles; preview in %s; %s\n", program,
                  signal_name(stop_signal()), frame.done_tiles() + frame.resumed_tiles(),
-                 frame.todo().size() + frame.resumed_tiles(), frame.options().preview_path.c_str(),
-                 how.c_str());
+                 frame.todo().size() + frame.resumed_tiles(),
+                 shown_path(frame.options().preview_path).c_str(), how.c_str());
 }
 
 int report_error(const char* program, const std::exception& e) {
+    // Messages quote their inputs escaped already; one_line() is the net for any that does not.
+    const std::string message = one_line(e.what());
     // Input errors already name their file and place; others get the program's name.
     if (dynamic_cast<const SceneError*>(&e) || dynamic_cast<const ImageIoError*>(&e) ||
         dynamic_cast<const CheckpointError*>(&e)) {
-        std::fprintf(stderr, "%s\n", e.what());
+        std::fprintf(stderr, "%s\n", message.c_str());
         return kExitBadInput;
     }
     if (dynamic_cast<const std::invalid_argument*>(&e)) {
-        std::fprintf(stderr, "%s: %s\n", program, e.what());
+        std::fprintf(stderr, "%s: %s\n", program, message.c_str());
         return kExitBadInput;
     }
-    std::fprintf(stderr, "%s: internal error: %s\n", program, e.what());
+    std::fprintf(stderr, "%s: internal error: %s\n", program, message.c_str());
     return kExitFailure;
 }
 

@@ -19,6 +19,7 @@
 #include "app/stop_signals.h"
 #include "app/thread_policy.h"
 #include "common/base/build_info.h"
+#include "common/base/message_text.h"
 #include "common/codec/scene_codec.h"
 #include "common/render/render_context.h"
 #include "mpi/chunk_plan.h"
@@ -97,7 +98,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         refuse_mismatched_ranks(hellos, build_id());
         const std::string warning = pinned_ranks_warning(hellos);
         if (!warning.empty() && !opt.quiet)
-            std::fprintf(stderr, "%s: %s\n", kMpiProgram, warning.c_str());
+            std::fprintf(stderr, "%s: %s\n", kMpiProgram, one_line(warning).c_str());
         job = prepare_render(opt);
         const std::uint64_t fingerprint =
             render_fingerprint(job.scene, job.scene.settings, build_id());

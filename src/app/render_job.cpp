@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/output_paths.h"
+#include "common/base/message_text.h"
 #include "common/codec/scene_codec.h"
 #include "common/image/image_io.h"
 #include "common/scene/scene_loader.h"
@@ -19,7 +20,8 @@ namespace {
 
 void require_extension(const std::string& path, const char* ext) {
     if (lower_extension(path) != ext) {
-        throw FileError(path + ": unsupported output format (expected " + ext + ")");
+        throw FileError(printable(path, kMaxQuotedPathChars) +
+                        ": unsupported output format (expected " + ext + ")");
     }
 }
 
@@ -36,7 +38,7 @@ PreparedRender prepare_render(const CliOptions& opt) {
     load_options.files_read = &scene_files;
     if (!opt.quiet) {
         load_options.warn = [](const std::string& message) {
-            std::fprintf(stderr, "%s\n", message.c_str());
+            std::fprintf(stderr, "%s\n", one_line(message).c_str());
         };
     }
     job.scene = opt.scene_path.empty() ? load_default_scene()
@@ -57,10 +59,11 @@ PreparedRender prepare_render(const CliOptions& opt) {
         job.reference = read_image(opt.reference_path);
         job.reference_srgb8 = lower_extension(opt.reference_path) == ".png";
         if (job.reference.width != job.scene.width || job.reference.height != job.scene.height) {
-            throw ImageIoError(
-                opt.reference_path + ": reference is " + std::to_string(job.reference.width) + "x" +
-                std::to_string(job.reference.height) + ", the render is " +
-                std::to_string(job.scene.width) + "x" + std::to_string(job.scene.height));
+            throw ImageIoError(printable(opt.reference_path, kMaxQuotedPathChars) +
+                               ": reference is " + std::to_string(job.reference.width) + "x" +
+                               std::to_string(job.reference.height) + ", the render is " +
+                               std::to_string(job.scene.width) + "x" +
+                               std::to_string(job.scene.height));
         }
     }
     for (const std::string* p :
@@ -112,7 +115,7 @@ void StreamedPng::finish_as_preview(const std::string& preview_path) {
         rows_.flush_partial();
         writer_.finish_as(preview_path);
     } catch (const ImageIoError& e) {
-        std::fprintf(stderr, "\nfastrt: warning: %s\n", e.what());
+        std::fprintf(stderr, "\nfastrt: warning: %s\n", one_line(e.what()).c_str());
         writer_.abandon();
     }
 }

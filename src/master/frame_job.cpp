@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/base/message_text.h"
 #include "common/image/image_io.h"
 
 namespace fastrt {
@@ -88,7 +89,7 @@ void FrameJob::write_preview() {
         write_png(film_->image(), options_.preview_path);
     } catch (const ImageIoError& e) {
         // A preview is a convenience: report it and keep rendering.
-        std::fprintf(stderr, "\nfastrt: warning: %s\n", e.what());
+        std::fprintf(stderr, "\nfastrt: warning: %s\n", one_line(e.what()).c_str());
     }
 }
 

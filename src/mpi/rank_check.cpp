@@ -1,9 +1,12 @@
 #include "mpi/rank_check.h"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
+#include <string_view>
 
 #include "common/base/hash.h"
+#include "common/base/message_text.h"
 
 namespace fastrt {
 
@@ -21,7 +24,10 @@ protocol::HelloMsg make_hello(int threads, int affinity_cpus, int node_workers,
 void refuse_mismatched_ranks(const std::vector<protocol::HelloMsg>& hellos,
                              std::string_view build_id) {
     for (std::size_t r = 1; r < hellos.size(); ++r) {
-        const std::string who = "rank " + std::to_string(r) + " on " + hellos[r].host;
+        // The host name arrives from the worker: bounded by its array, and escaped.
+        const std::string_view host(hellos[r].host,
+                                    ::strnlen(hellos[r].host, sizeof hellos[r].host));
+        const std::string who = "rank " + std::to_string(r) + " on " + printable(host);
         if (hellos[r].version != protocol::kVersion) {
             throw std::invalid_argument(who + " speaks protocol " +
                                         std::to_string(hellos[r].version) + ", rank 0 speaks " +

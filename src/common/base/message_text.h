@@ -11,6 +11,8 @@ namespace fastrt {
 
 // The longest quoted token a message shows (longer ones end in "...").
 inline constexpr std::size_t kMaxQuotedChars = 64;
+// File names are shown whole up to PATH_MAX: a cut name would not say which file is meant.
+inline constexpr std::size_t kMaxQuotedPathChars = 4096;
 
 // `text` with every control byte (C0, DEL, the UTF-8 encoded C1 range) and every byte that is
 // not part of well-formed UTF-8 written as an escape (\n, \r, \t, \\, \xHH), and cut after

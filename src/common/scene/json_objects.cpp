@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/base/message_text.h"
 #include "common/scene/json_scene_parts.h"
 #include "common/scene/obj_mesh.h"
 #include "common/scene/scene_loader.h"
@@ -228,15 +229,15 @@ Mesh read_mesh_file(const JsonCursor& c, const LoadContext& ctx) {
     std::error_code error;
     const std::filesystem::file_status status = std::filesystem::status(path, error);
     if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-        c.fail(in_quotes(file) + " is not a regular file");
+        c.fail(quote_text(file, kMaxQuotedPathChars) + " is not a regular file");
     }
     std::ifstream in(path, std::ios::binary);
-    if (!in) c.fail("cannot open " + in_quotes(file));
+    if (!in) c.fail("cannot open " + quote_text(file, kMaxQuotedPathChars));
     if (ctx.files_read) ctx.files_read->push_back(path);
     try {
         return read_obj_mesh(in);
     } catch (const ObjError& e) {
-        c.fail(in_quotes(file) + ": " + e.what());
+        c.fail(quote_text(file, kMaxQuotedPathChars) + ": " + e.what());
     }
 }
 

@@ -5,14 +5,18 @@
 #include <cfloat>
 #include <cmath>
 
+#include "common/base/message_text.h"
 #include "common/scene/scene_loader.h"
 
 namespace fastrt {
 
 namespace {
 
+// Keys come from the file: escaped and cut here, so that every message showing a path is one
+// printable line.
 std::string join_key(const std::string& path, std::string_view key) {
-    return path.empty() ? std::string(key) : path + "." + std::string(key);
+    const std::string shown = printable(key);
+    return path.empty() ? shown : path + "." + shown;
 }
 
 std::string join_index(const std::string& path, std::size_t index) {
@@ -20,22 +24,36 @@ std::string join_index(const std::string& path, std::size_t index) {
 }
 
 std::string place(const std::string& source, const std::string& path) {
-    return path.empty() ? source + ": " : source + ": " + path + ": ";
+    const std::string file = printable(source, kMaxQuotedPathChars);
+    return path.empty() ? file + ": " : file + ": " + path + ": ";
 }
 
+// Material names among the candidates come from the file.
 std::string join_names(const std::vector<std::string>& names) {
     std::string out;
-    for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+    for (const std::string& name : names) out += (out.empty() ? "" : ", ") + printable(name);
     return out;
 }
 
 // nlohmann's what() is "[json.exception.parse_error.101] parse error at line 1, column 5: <tail>";
-// the place is reported separately, so keep only the tail.
+// the place is reported separately, so keep only the tail. The tail quotes the bytes of the
+// token being read ("; last read: '<token>'", then maybe "; expected <what>"), raw but for
+// control bytes below 0x20: that token is escaped and cut, since it can be a whole string
+// literal of the file.
 std::string parse_error_tail(const std::string& what) {
     std::size_t start = what.find("parse error");
     if (start != std::string::npos) start = what.find(": ", start);
     if (start == std::string::npos) start = what.find("] ");
-    return start == std::string::npos ? what : what.substr(start + 2);
+    const std::string tail = start == std::string::npos ? what : what.substr(start + 2);
+    const std::string opening = "; last read: '";
+    const std::size_t token_start = tail.find(opening);
+    if (token_start == std::string::npos) return one_line(tail);
+    const std::size_t first = token_start + opening.size();
+    std::size_t last = tail.rfind("'; expected ");
+    if (last == std::string::npos || last < first) last = tail.rfind('\'');
+    if (last == std::string::npos || last < first) return one_line(tail);
+    return one_line(tail.substr(0, first)) + printable(tail.substr(first, last - first)) +
+           one_line(tail.substr(last));
 }
 
 // Byte offset of the bracket that opens a container nested deeper than `max_depth`, skipping
@@ -69,9 +87,15 @@ std::size_t offset_of_excess_nesting(std::string_view text, int max_depth) {
 // overflowing numbers are reported by path and syntax errors by line and column.
 class DomBuilder final : public nlohmann::json_sax<Json> {
   public:
-    DomBuilder(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+    DomBuilder(std::string_view text, const std::string& source)
+        : text_(text), source_(source), first_nul_(text.find('\0')) {}
 
-    Json take() { return std::move(root_); }
+    // nlohmann takes a NUL outside a string for the end of the input and ignores what follows;
+    // a NUL anywhere is an error at its place.
+    Json take() {
+        if (first_nul_ != std::string_view::npos) fail_at(first_nul_, kNulByteMessage);
+        return std::move(root_);
+    }
 
     bool null() override { return add(nullptr); }
     bool boolean(bool value) override { return add(value); }
@@ -96,7 +120,10 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
                      const nlohmann::detail::exception& error) override {
         // 406: a number literal too large for a double (1e999); the lexer never yields inf.
         if (error.id == 406) fail(path_to_pending(), "must be finite");
-        fail_at(position == 0 ? 0 : position - 1, parse_error_tail(error.what()));
+        const std::size_t offset = position == 0 ? 0 : position - 1;
+        // At or past a NUL, the parser has seen an early end of input or a control character.
+        if (offset >= first_nul_) fail_at(first_nul_, kNulByteMessage);
+        fail_at(offset, parse_error_tail(error.what()));
     }
 
   private:
@@ -112,8 +139,8 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
 
     [[noreturn]] void fail_at(std::size_t offset, const std::string& message) const {
         const auto [line, column] = line_and_column(text_, offset);
-        throw SceneError(source_ + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                         ": " + message);
+        throw SceneError(printable(source_, kMaxQuotedPathChars) + ":" + std::to_string(line) +
+                         ":" + std::to_string(column) + ": " + message);
     }
 
     // The path of the value the parser is about to deliver.
@@ -167,8 +194,11 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
         return true;
     }
 
+    static constexpr const char* kNulByteMessage = "NUL byte in the file";
+
     std::string_view text_;
     const std::string& source_;
+    std::size_t first_nul_;  // npos: none
     Json root_;
     std::vector<Frame> stack_;
 };
@@ -215,19 +245,20 @@ std::string format_vec3(Vec3 v) {
     return "[" + format_float(v.x) + ", " + format_float(v.y) + ", " + format_float(v.z) + "]";
 }
 
-std::string in_quotes(std::string_view s) {
-    return "\"" + std::string(s) + "\"";
-}
-
 std::optional<std::string> nearest_name(std::string_view word,
                                         const std::vector<std::string>& candidates) {
     std::optional<std::string> best;
     std::size_t best_distance = 0;
     for (const std::string& candidate : candidates) {
-        const std::size_t distance = edit_distance(word, candidate);
         // A plausible typo changes at most 3 characters and at most half of the name.
         const std::size_t limit =
             std::min<std::size_t>(3, std::max<std::size_t>(1, candidate.size() / 2));
+        // The distance is at least the difference in length: a long name from the file costs
+        // no table against short candidates.
+        const std::size_t longer = std::max(word.size(), candidate.size());
+        const std::size_t shorter = std::min(word.size(), candidate.size());
+        if (longer - shorter > limit) continue;
+        const std::size_t distance = edit_distance(word, candidate);
         if (distance <= limit && (!best || distance < best_distance)) {
             best = candidate;
             best_distance = distance;
@@ -238,9 +269,9 @@ std::optional<std::string> nearest_name(std::string_view word,
 
 std::string unknown_name_message(std::string_view what, std::string_view name,
                                  const std::vector<std::string>& candidates) {
-    std::string message = "unknown " + std::string(what) + " " + in_quotes(name);
+    std::string message = "unknown " + std::string(what) + " " + quote_text(name);
     if (const auto suggestion = nearest_name(name, candidates)) {
-        message += "; did you mean " + in_quotes(*suggestion) + "?";
+        message += "; did you mean " + quote_text(*suggestion) + "?";
     } else if (!candidates.empty()) {
         message += " (expected one of: " + join_names(candidates) + ")";
     }
@@ -297,14 +328,14 @@ std::optional<JsonCursor> JsonCursor::find(std::string_view key) const {
 
 JsonCursor JsonCursor::require(std::string_view key) const {
     if (auto member = find(key)) return *member;
-    fail("missing required field " + in_quotes(key));
+    fail("missing required field " + quote_text(key));
 }
 
 void JsonCursor::check_keys(const std::vector<std::string>& allowed) const {
     for (const auto& [key, member] : members()) {
         if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
         const auto suggestion = nearest_name(key, allowed);
-        member.fail(suggestion ? "unknown key; did you mean " + in_quotes(*suggestion) + "?"
+        member.fail(suggestion ? "unknown key; did you mean " + quote_text(*suggestion) + "?"
                                : "unknown key (expected one of: " + join_names(allowed) + ")");
     }
 }

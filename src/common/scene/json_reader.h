@@ -26,9 +26,10 @@ using Json = nlohmann::ordered_json;
 inline constexpr int kMaxJsonDepth = 64;
 
 // Parses `text` as one JSON document. Throws SceneError:
-//   "<source>:<line>:<col>: <what>"            for syntax errors and nesting deeper than
-//                                               kMaxJsonDepth (line and column are 1-based;
-//                                               the column counts bytes);
+//   "<source>:<line>:<col>: <what>"            for syntax errors, nesting deeper than
+//                                               kMaxJsonDepth and a NUL byte anywhere ("NUL
+//                                               byte in the file"; line and column are
+//                                               1-based; the column counts bytes);
 //   "<source>: <path>: duplicate key \"k\""    for a key repeated in one object;
 //   "<source>: <path>: must be finite"         for a number too large for a double (1e999).
 Json parse_json_document(std::string_view text, const std::string& source);
@@ -38,8 +39,7 @@ Json parse_json_document(std::string_view text, const std::string& source);
 std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t offset);
 
 // format_number, format_float and Bounds are in value_bounds.h.
-std::string format_vec3(Vec3 v);            // "[1, 0, 0.5]"
-std::string in_quotes(std::string_view s);  // "\"s\"" (no escaping)
+std::string format_vec3(Vec3 v);  // "[1, 0, 0.5]"
 
 // The candidate nearest to `word` by edit distance (case-insensitive, a transposition counts
 // as one edit), or nothing when none is close enough to be a plausible typo.
@@ -52,7 +52,8 @@ std::string unknown_name_message(std::string_view what, std::string_view name,
                                  const std::vector<std::string>& candidates);
 
 // A position in a parsed document: the node, the file it came from and its JSON path. Cheap to
-// copy; the document and the source name must outlive it.
+// copy; the document and the source name must outlive it. Keys in the path, the source name
+// and every name a message quotes are escaped (message_text.h): a message is one printable line.
 class JsonCursor {
   public:
     JsonCursor(const Json& node, const std::string& source) : node_(&node), source_(&source) {}

@@ -11,15 +11,32 @@
 
 #include <tiny_obj_loader.h>
 
+#include "common/base/message_text.h"
+
 namespace fastrt {
 
 namespace {
 
 using Corner = tinyobj::index_t;
 
+constexpr std::size_t kMaxObjMessageChars = 200;
+
+// tinyobjloader's messages can quote the file's bytes: one escaped line, of bounded length.
 std::string first_line(const std::string& text) {
     const std::string line = text.substr(0, text.find('\n'));
-    return line.empty() ? "cannot parse the file" : line;
+    return line.empty() ? "cannot parse the file" : printable(line, kMaxObjMessageChars);
+}
+
+// tinyobjloader reads lines with getline and parses them as C strings, so whatever follows a
+// NUL on its line is silently dropped. Refuse a NUL anywhere, at its place.
+void check_no_nul(const std::string& text) {
+    const std::size_t nul = text.find('\0');
+    if (nul == std::string::npos) return;
+    const std::size_t line_start = text.rfind('\n', nul);
+    const std::size_t column = line_start == std::string::npos ? nul + 1 : nul - line_start;
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
+    throw ObjError("line " + std::to_string(line) + ", column " + std::to_string(column) +
+                   ": NUL byte in the file");
 }
 
 Vec3 read_triple(const std::vector<tinyobj::real_t>& values, int index) {
@@ -138,6 +155,7 @@ void check_face_index_sizes(const std::string& text) {
 
 Mesh read_obj_mesh(std::istream& in) {
     const std::string text(std::istreambuf_iterator<char>(in), {});
+    check_no_nul(text);
     check_face_index_sizes(text);
     std::istringstream text_in(text);
     tinyobj::attrib_t attrib;

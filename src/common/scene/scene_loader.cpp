@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "common/base/file_io.h"
+#include "common/base/message_text.h"
 #include "common/scene/default_scene.h"
 #include "common/scene/tachyon/tachyon_loader.h"
 
@@ -41,8 +42,11 @@ std::string read_scene_text(const std::string& path, const std::string& error_pr
 Scene load_scene_file(const std::string& path, const SceneLoadOptions& options) {
     const std::string ext = lower_extension(path);
     if (ext == ".dat") return load_scene_tachyon_file(path, options);
-    if (ext != ".json") throw SceneError(path + ": unknown scene format (expected .json or .dat)");
-    const std::string text = read_scene_text(path, path + ": ", " scene file");
+    const std::string shown_path = printable(path, kMaxQuotedPathChars);
+    if (ext != ".json") {
+        throw SceneError(shown_path + ": unknown scene format (expected .json or .dat)");
+    }
+    const std::string text = read_scene_text(path, shown_path + ": ", " scene file");
     if (options.files_read) options.files_read->push_back(path);
     return parse_scene_json(text, path, std::filesystem::path(path).parent_path().string(),
                             options.files_read);

@@ -146,7 +146,7 @@ bool read_blocks(Reader& r, bool top) {
             in.fail(t.offset, top ? "BEGIN_SCENE twice" : "BEGIN_SCENE in an included file");
         }
         const Keyword* k = find_keyword(t.text);
-        if (!k) in.fail(t.offset, "unknown keyword '" + std::string(t.text) + "'");
+        if (!k) in.fail(t.offset, "unknown keyword '" + shown(t.text) + "'");
         if (k->unsupported_because && (k->lenient_warns || !in.lenient())) {
             in.unsupported(t.offset, k->name, k->unsupported_because, k->lenient_does);
         }
@@ -191,6 +191,7 @@ void read_include(Reader& r) {
     r.base_dir = path.parent_path().string();
     r.include_stack.push_back(key);
     read_blocks(r, false);
+    inner.finish();
     r.include_stack.pop_back();
     r.base_dir = outer_dir;
     r.in = &outer;
@@ -214,6 +215,7 @@ void read_scene(Reader& r, std::string_view text, const std::string& source) {
     }
     read_resolution(r);
     if (!read_blocks(r, true)) in.fail(in.offset(), "unexpected end of file, expected END_SCENE");
+    in.finish();
     finish_camera(r);
     r.diagnostics.report_hidden(source);
     r.in = nullptr;

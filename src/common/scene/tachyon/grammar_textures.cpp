@@ -153,7 +153,7 @@ void read_texdef(Reader& r) {
 
 void read_texalias(Reader& r) {
     const TachyonToken name = r.in->need("a texture name after TEXALIAS");
-    const TachyonToken old = r.in->need("a texture name after TEXALIAS ", name.text);
+    const TachyonToken old = r.in->need("a texture name after TEXALIAS ", shown(name.text));
     define_texture(r, name, find_texture(r, old).texture);
 }
 

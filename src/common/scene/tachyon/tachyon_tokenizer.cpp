@@ -1,5 +1,7 @@
 #include "common/scene/tachyon/tachyon_tokenizer.h"
 
+#include "common/base/message_text.h"
+
 namespace fastrt {
 
 namespace {
@@ -66,7 +68,7 @@ std::string TachyonTokenizer::where(std::size_t offset) const {
         }
     }
     cache_offset_ = offset;
-    return *source_ + ":" + std::to_string(cache_line_) + ":" +
+    return printable(*source_, kMaxQuotedPathChars) + ":" + std::to_string(cache_line_) + ":" +
            std::to_string(offset - cache_line_start_ + 1);
 }
 

@@ -1,16 +1,21 @@
 #include "common/scene/tachyon/token_cursor.h"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <system_error>
+
+#include "common/base/message_text.h"
 
 namespace fastrt::tachyon {
 
 namespace {
 
 constexpr long long kMaxWarnings = 20;
+
+constexpr const char* kNulByteMessage = "NUL byte in the file";
+
+// Tokens are short in messages: a file named by INCLUDE may be anything (/etc/passwd).
+constexpr std::size_t kMaxShownChars = 40;
 
 // from_chars does not take the leading '+' that Tachyon's files may have.
 const char* skip_plus(const char* first, const char* last) {
@@ -20,31 +25,41 @@ const char* skip_plus(const char* first, const char* last) {
 }  // namespace
 
 std::string shown(std::string_view token) {
-    std::string out;
-    const std::size_t n = std::min<std::size_t>(token.size(), 40);
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto c = static_cast<unsigned char>(token[i]);
-        if (c >= 0x20 && c < 0x7f) {
-            out += static_cast<char>(c);
-        } else {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02X", c);
-            out += buf;
-        }
-    }
-    if (token.size() > n) out += "...";
-    return out;
+    return printable(token, kMaxShownChars);
 }
 
 void Diagnostics::report_hidden(const std::string& source) const {
     if (warnings > kMaxWarnings && options.warn) {
-        options.warn(source + ": warning: " + std::to_string(warnings - kMaxWarnings) +
-                     " more warnings not shown");
+        options.warn(printable(source, kMaxQuotedPathChars) + ": warning: " +
+                     std::to_string(warnings - kMaxWarnings) + " more warnings not shown");
     }
 }
 
 TokenCursor::TokenCursor(std::string_view text, const std::string& source, Diagnostics& diagnostics)
-    : tokens_(text, source), size_(text.size()), diagnostics_(&diagnostics) {}
+    : tokens_(text, source),
+      size_(text.size()),
+      first_nul_(text.find('\0')),
+      diagnostics_(&diagnostics) {}
+
+TachyonToken TokenCursor::next() {
+    const TachyonToken t = tokens_.next();
+    check_nul();
+    return t;
+}
+
+TachyonToken TokenCursor::peek() {
+    const TachyonToken t = tokens_.peek();
+    if (t.offset + t.text.size() > first_nul_) fail(first_nul_, kNulByteMessage);
+    return t;
+}
+
+void TokenCursor::finish() const {
+    if (first_nul_ != std::string_view::npos) fail(first_nul_, kNulByteMessage);
+}
+
+void TokenCursor::check_nul() const {
+    if (offset() > first_nul_) fail(first_nul_, kNulByteMessage);
+}
 
 void TokenCursor::fail(std::size_t offset, const std::string& message) const {
     throw SceneError(tokens_.where(offset) + ": " + message);
@@ -61,7 +76,7 @@ void TokenCursor::unsupported(std::size_t offset, std::string_view keyword, std:
     for (char& c : upper) {
         if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
     }
-    const std::string what = "unsupported keyword '" + upper + "' (" + std::string(why);
+    const std::string what = "unsupported keyword '" + shown(upper) + "' (" + std::string(why);
     if (!lenient()) fail(offset, what + "; --lenient " + std::string(lenient_does) + ")");
     warn(offset, what + "): " + std::string(lenient_does));
 }
@@ -73,7 +88,7 @@ bool TokenCursor::degenerate(std::size_t offset, const std::string& message) {
 }
 
 TachyonToken TokenCursor::need(std::string_view what, std::string_view more) {
-    const TachyonToken t = tokens_.next();
+    const TachyonToken t = next();
     if (t.end()) {
         fail(t.offset, "unexpected end of file, expected " + std::string(what) + std::string(more));
     }

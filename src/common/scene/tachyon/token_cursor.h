@@ -31,8 +31,13 @@ class TokenCursor {
     // `text`, `source` and `diagnostics` must outlive the cursor.
     TokenCursor(std::string_view text, const std::string& source, Diagnostics& diagnostics);
 
-    TachyonToken next() { return tokens_.next(); }
-    TachyonToken peek() { return tokens_.peek(); }
+    // A NUL byte is an error at its place ("NUL byte in the file") as soon as reading reaches
+    // it, so that the first problem in the file is the one reported: the tokenizer would take
+    // it into a token, and a comment or the text after END_SCENE would hide it.
+    TachyonToken next();
+    TachyonToken peek();
+    // After the last token a file's reader needs: a NUL in the rest is an error too.
+    void finish() const;
     std::size_t offset() const { return tokens_.offset(); }
     // Bytes not yet read: a bound on how many values can still follow.
     std::size_t remaining() const { return size_ > offset() ? size_ - offset() : 0; }
@@ -76,15 +81,18 @@ class TokenCursor {
     void set_range_checks(bool on) { range_checks_ = on; }
 
   private:
+    void check_nul() const;
+
     TachyonTokenizer tokens_;
     std::size_t size_;
+    std::size_t first_nul_;  // npos: none
     Diagnostics* diagnostics_;
     std::size_t last_offset_ = 0;
     bool range_checks_ = true;
 };
 
-// A token as messages show it: at most 40 bytes, control and non-ASCII bytes as \xNN, so that
-// a message stays one printable line whatever the file holds.
+// A token as messages show it: printable() (message_text.h), cut after 40 characters, so that
+// a message stays one short printable line whatever the file holds.
 std::string shown(std::string_view token);
 
 }  // namespace fastrt::tachyon
