@@ -45,6 +45,34 @@ inline std::string bad_input_test_name(const ::testing::TestParamInfo<BadInput>&
     return name;
 }
 
+// Whether `text` is one line a terminal shows as it is: no byte below 0x20 but a final newline,
+// no DEL, only well-formed UTF-8 and no C1 control (U+0080..U+009F). Written apart from
+// message_text.h, so that it checks that code rather than repeats it.
+inline ::testing::AssertionResult is_one_printable_line(const std::string& text) {
+    const std::size_t n = !text.empty() && text.back() == '\n' ? text.size() - 1 : text.size();
+    for (std::size_t i = 0; i < n;) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x20 || c == 0x7F) {
+            return ::testing::AssertionFailure() << "control byte " << int(c) << " at " << i;
+        }
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        const std::size_t len = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
+        bool ok = len != 0 && c <= 0xF4 && i + len <= n;
+        for (std::size_t k = 1; ok && k < len; ++k) {
+            ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+        }
+        if (ok && len == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0) {
+            return ::testing::AssertionFailure() << "C1 control at " << i;
+        }
+        if (!ok) return ::testing::AssertionFailure() << "ill-formed UTF-8 at " << i;
+        i += len;
+    }
+    return ::testing::AssertionSuccess();
+}
+
 // A fresh folder per test: out/ for the image, and the program's stdout and stderr.
 class BadInputCli : public ::testing::TestWithParam<BadInput> {
   protected:
@@ -74,6 +102,7 @@ class BadInputCli : public ::testing::TestWithParam<BadInput> {
         const std::string err = slurp(dir_ / "stderr");
         EXPECT_EQ(err, std::string(bad.message) + "\n") << bad.file;
         EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+        EXPECT_TRUE(is_one_printable_line(err)) << bad.file;
         EXPECT_EQ(slurp(dir_ / "stdout"), "") << bad.file;
         EXPECT_TRUE(fs::is_empty(dir_ / "out")) << bad.file << " left a file in the output folder";
     }
