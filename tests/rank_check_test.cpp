@@ -48,6 +48,27 @@ TEST(RankCheck, AnotherBuildIsRefusedNamingTheRank) {
     EXPECT_THROW(refuse_mismatched_ranks(old, "id"), std::invalid_argument);
 }
 
+// A worker's host name is relayed by rank 0: escaped, and read no further than its array even
+// when a hello arrives without its terminating NUL.
+TEST(RankCheck, AWorkersHostNameIsShownEscaped) {
+    std::vector<protocol::HelloMsg> mixed{hello(1, 2, 2), hello(2, 2, 2)};
+    std::strcpy(mixed[1].host, "\x1b]0;title\x07node\n8");
+    try {
+        refuse_mismatched_ranks(mixed, "id");
+        FAIL() << "a mixed build was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_EQ(std::string(e.what()).substr(0, 34), "rank 1 on \\x1B]0;title\\x07node\\n8 ");
+    }
+    std::memset(mixed[1].host, 'h', sizeof mixed[1].host);
+    try {
+        refuse_mismatched_ranks(mixed, "id");
+        FAIL() << "a mixed build was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find(" runs another build"), std::string::npos);
+        EXPECT_LT(std::string(e.what()).size(), 200u);
+    }
+}
+
 TEST(RankCheck, PinnedWorkersGetOneWarningThatNamesTheFix) {
     // Rank 0 renders nothing when there are workers: its own mask does not matter.
     EXPECT_EQ(pinned_ranks_warning({hello(1, 2, 1), hello(1, 2, 2)}), "");

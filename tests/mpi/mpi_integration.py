@@ -144,6 +144,27 @@ def case_bad_scene(build, work):
     check(r.returncode == 2, f"exit {r.returncode}, expected 2: {r.stderr}")
     check(single.stderr.strip() in r.stderr, f"message differs: {r.stderr!r} vs {single.stderr!r}")
     check(not os.path.exists(out), "an output file was written")
+    # A NUL byte, and a key that would drive the terminal (docs/robustness.md, classes 6, 7):
+    # the same one escaped line as fastrt, printable, from rank 0 only.
+    for name, text in [("nul.json", b'{"image": {"width": 8, "height": 8}}\n\x00 garbage\n'),
+                       ("esc.json", b'{"\\u001b]0;title\\u0007": 1}\n')]:
+        scene = os.path.join(work, name)
+        with open(scene, "wb") as f:
+            f.write(text)
+        single = run([os.path.join(build, "fastrt"), scene, "-o", out])
+        check(single.returncode == 2, f"{name}: fastrt exit {single.returncode}")
+        r = run(mpirun(3) + [os.path.join(build, "fastrt-mpi"), scene, "-o", out], timeout=60)
+        check(r.returncode == 2, f"{name}: exit {r.returncode}, expected 2: {r.stderr!r}")
+        check(r.stderr.count(single.stderr) == 1, f"{name}: {r.stderr!r} vs {single.stderr!r}")
+        line = single.stderr.rstrip("\n")
+        check(("NUL byte in the file" in line) if name == "nul.json" else ("\\x1B]0;title" in line),
+              f"{name}: {line!r}")
+        check(all(0x20 <= ord(c) != 0x7F for c in line), f"{name}: control byte in {line!r}")
+        check(not os.path.exists(out), f"{name}: an output file was written")
+    r = run(mpirun(2) + [os.path.join(build, "fastrt-mpi"), "--sampling", "ad\x1b[2Japtive"],
+            timeout=60)
+    check(r.returncode == 2, f"bad option value: exit {r.returncode}")
+    check("ad\\x1B[2Japtive" in r.stderr and "\x1b" not in r.stderr, f"option: {r.stderr!r}")
     r = run(mpirun(2) + [os.path.join(build, "fastrt-mpi"), "--spp", "0"], timeout=60)
     check(r.returncode == 2, f"bad option: exit {r.returncode}")
     # Two options that name one file (docs/robustness.md, "Paths"): refused on rank 0 by the
