@@ -1,6 +1,7 @@
 #include "app/console_report.h"
 
 #include <cstdio>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -97,6 +98,16 @@ int report_error(const char* program, const std::exception& e) {
     if (dynamic_cast<const std::invalid_argument*>(&e)) {
         std::fprintf(stderr, "%s: %s\n", program, e.what());
         return kExitBadInput;
+    }
+    // Loading and reading a reference turn bad_alloc into an input error naming the file; one
+    // that gets here came later (the film, the BVH, the encoder), for a scene that was valid but
+    // is too big for this machine: not the input's fault, nor a bug, so exit 1 and say so.
+    if (dynamic_cast<const std::bad_alloc*>(&e)) {
+        std::fprintf(stderr,
+                     "%s: out of memory while rendering (the scene is valid but too big "
+                     "for the memory this process may use)\n",
+                     program);
+        return kExitFailure;
     }
     std::fprintf(stderr, "%s: internal error: %s\n", program, e.what());
     return kExitFailure;

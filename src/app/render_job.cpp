@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/output_paths.h"
+#include "common/base/input_limits.h"
 #include "common/codec/scene_codec.h"
 #include "common/image/image_io.h"
 #include "common/scene/scene_loader.h"
@@ -21,6 +22,21 @@ void require_extension(const std::string& path, const char* ext) {
     if (lower_extension(path) != ext) {
         throw FileError(path + ": unsupported output format (expected " + ext + ")");
     }
+}
+
+// The reference's size comes from its header, so that a file claiming a huge image is refused
+// for not matching the render before a pixel of it is allocated.
+Image read_reference(const std::string& path, const Scene& scene) {
+    if (const auto excess = file_size_excess(path, kMaxReferenceBytes, "a reference image")) {
+        throw ImageIoError(path + ": " + *excess);
+    }
+    const ImageSize claimed = read_image_size(path);
+    if (claimed.width != scene.width || claimed.height != scene.height) {
+        throw ImageIoError(path + ": reference is " + std::to_string(claimed.width) + "x" +
+                           std::to_string(claimed.height) + ", the render is " +
+                           std::to_string(scene.width) + "x" + std::to_string(scene.height));
+    }
+    return read_image(path);
 }
 
 }  // namespace
@@ -54,14 +70,8 @@ PreparedRender prepare_render(const CliOptions& opt) {
     check_distinct_paths(opt, scene_files);
     check_output_writable(job.png_path);
     if (!opt.reference_path.empty()) {
-        job.reference = read_image(opt.reference_path);
+        job.reference = read_reference(opt.reference_path, job.scene);
         job.reference_srgb8 = lower_extension(opt.reference_path) == ".png";
-        if (job.reference.width != job.scene.width || job.reference.height != job.scene.height) {
-            throw ImageIoError(
-                opt.reference_path + ": reference is " + std::to_string(job.reference.width) + "x" +
-                std::to_string(job.reference.height) + ", the render is " +
-                std::to_string(job.scene.width) + "x" + std::to_string(job.scene.height));
-        }
     }
     for (const std::string* p :
          {&opt.exr_path, &opt.stats_path, &opt.heatmap_path, &opt.checkpoint_path}) {

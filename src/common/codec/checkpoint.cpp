@@ -8,8 +8,10 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <new>
 
 #include "common/base/hash.h"
+#include "common/base/input_limits.h"
 #include "common/codec/field_codec.h"
 
 namespace fastrt {
@@ -189,6 +191,11 @@ CheckpointContents read_checkpoint(const std::string& path) {
     struct stat st {};
     if (::fstat(fd, &st) != 0) fail_errno(path, "cannot stat checkpoint");
     const std::uint64_t file_size = static_cast<std::uint64_t>(st.st_size);
+    if (file_size > kMaxCheckpointBytes) {
+        throw CheckpointError(path + ": is " + std::to_string(file_size) +
+                              " bytes, more than the " + byte_limit_text(kMaxCheckpointBytes) +
+                              " limit for a checkpoint");
+    }
     const std::string not_checkpoint = path + ": not a fastrt checkpoint";
 
     // The header, read whole: a build id is short, so this over-reads only a few kilobytes.
@@ -229,40 +236,45 @@ CheckpointContents read_checkpoint(const std::string& path) {
 
     // The records, until the end of the file or the first bad one.
     const std::size_t fixed_bytes = record_fixed_bytes();
-    while (out.valid_bytes < file_size) {
-        const std::uint64_t left = file_size - out.valid_bytes;
-        if (left < fixed_bytes + kChecksumBytes) break;
-        buf.resize(fixed_bytes);
-        if (read_up_to(fd, path, buf.data(), buf.size()) != buf.size()) break;
-        TileResult t;
-        std::uint64_t count = 0;
-        {
-            ByteReader r(buf.data(), buf.size());
-            if (r.u32() != kRecordMagic) break;
-            wire::Reader head(r);
-            head.value(t);
-            count = head.pixel_count();
-        }
-        // Checked before allocating: a corrupt count must not ask for gigabytes.
-        if (!tile_inside(t.tile, out.width, out.height) || count != t.tile.pixel_count() ||
-            count > (left - fixed_bytes - kChecksumBytes) / kBytesPerPixel) {
-            break;
-        }
-        const std::size_t record_bytes = fixed_bytes + count * kBytesPerPixel + kChecksumBytes;
-        buf.resize(record_bytes);
-        const std::size_t rest = record_bytes - fixed_bytes;
-        if (read_up_to(fd, path, buf.data() + fixed_bytes, rest) != rest) break;
+    try {
+        while (out.valid_bytes < file_size) {
+            const std::uint64_t left = file_size - out.valid_bytes;
+            if (left < fixed_bytes + kChecksumBytes) break;
+            buf.resize(fixed_bytes);
+            if (read_up_to(fd, path, buf.data(), buf.size()) != buf.size()) break;
+            TileResult t;
+            std::uint64_t count = 0;
+            {
+                ByteReader r(buf.data(), buf.size());
+                if (r.u32() != kRecordMagic) break;
+                wire::Reader head(r);
+                head.value(t);
+                count = head.pixel_count();
+            }
+            // Checked before allocating: a corrupt count must not ask for gigabytes.
+            if (!tile_inside(t.tile, out.width, out.height) || count != t.tile.pixel_count() ||
+                count > (left - fixed_bytes - kChecksumBytes) / kBytesPerPixel) {
+                break;
+            }
+            const std::size_t record_bytes = fixed_bytes + count * kBytesPerPixel + kChecksumBytes;
+            buf.resize(record_bytes);
+            const std::size_t rest = record_bytes - fixed_bytes;
+            if (read_up_to(fd, path, buf.data() + fixed_bytes, rest) != rest) break;
 
-        // The rest of the pixels part (wire::Writer), then the checksum.
-        ByteReader r(buf.data() + fixed_bytes, rest);
-        t.pixels.resize(count);
-        for (Vec3& p : t.pixels) p = r.vec3();
-        const std::uint8_t* mask = r.raw(count);
-        t.refined.assign(mask, mask + count);
-        if (r.u64() != hash_of(buf, record_bytes - kChecksumBytes)) break;
+            // The rest of the pixels part (wire::Writer), then the checksum.
+            ByteReader r(buf.data() + fixed_bytes, rest);
+            t.pixels.resize(count);
+            for (Vec3& p : t.pixels) p = r.vec3();
+            const std::uint8_t* mask = r.raw(count);
+            t.refined.assign(mask, mask + count);
+            if (r.u64() != hash_of(buf, record_bytes - kChecksumBytes)) break;
 
-        out.tiles.push_back(std::move(t));
-        out.valid_bytes += record_bytes;
+            out.tiles.push_back(std::move(t));
+            out.valid_bytes += record_bytes;
+        }
+    } catch (const std::bad_alloc&) {
+        throw CheckpointError(path + ": out of memory at tile record " +
+                              std::to_string(out.tiles.size() + 1));
     }
     out.truncated_tail = out.valid_bytes < file_size;
     return out;

@@ -17,9 +17,12 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <new>
 #include <system_error>
 #include <utility>
 #include <vector>
+
+#include "common/base/input_limits.h"
 
 namespace fastrt {
 namespace {
@@ -111,6 +114,76 @@ bool png_write_end_checked(png_structp png) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_write_end(png, nullptr);
     return true;
+}
+
+std::string size_text(std::int64_t width, std::int64_t height) {
+    return std::to_string(width) + "x" + std::to_string(height);
+}
+
+// Before any pixel buffer is allocated: a header is a few bytes and may claim anything.
+void check_decodable_size(const std::string& path, std::int64_t width, std::int64_t height) {
+    if (width <= 0 || height <= 0) fail(path, "image is " + size_text(width, height) + ", empty");
+    if (width > kMaxImageSide || height > kMaxImageSide || width * height > kMaxImagePixels) {
+        fail(path, "image is " + size_text(width, height) + ", more than fastrt reads (" +
+                       std::to_string(kMaxImageSide) + " a side, " +
+                       std::to_string(kMaxImagePixels) + " pixels)");
+    }
+}
+
+[[noreturn]] void fail_out_of_memory(const std::string& path, std::int64_t width,
+                                     std::int64_t height) {
+    fail(path, "out of memory decoding a " + size_text(width, height) + " image");
+}
+
+// OpenEXR sizes its line buffers and offset tables from the data window as soon as a file is
+// opened, so the window is read here by hand first. Layout: magic 76 2f 31 01, a version word,
+// then attributes (name NUL, type NUL, int32 size, value) up to an empty name; for a multi-part
+// file the first part's header comes first.
+ImageSize read_exr_data_window(const std::string& path) {
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (!file) fail(path, "cannot read (" + errno_text(errno) + ")");
+    struct Closer {
+        std::FILE* f;
+        ~Closer() { std::fclose(f); }
+    } closer{file};
+    const auto malformed = [&path](const char* why) {
+        fail(path, std::string("cannot read EXR (") + why + ")");
+    };
+    unsigned char start[8];
+    if (std::fread(start, 1, 8, file) != 8) malformed("file too short");
+    if (start[0] != 0x76 || start[1] != 0x2f || start[2] != 0x31 || start[3] != 0x01) {
+        malformed("not an OpenEXR file");
+    }
+    const auto read_name = [&](std::string& out) {
+        out.clear();
+        for (int c = std::fgetc(file); c != 0; c = std::fgetc(file)) {
+            if (c == EOF || out.size() >= 255) malformed("bad header");
+            out += static_cast<char>(c);
+        }
+    };
+    const auto read_int32 = [&]() {
+        unsigned char b[4];
+        if (std::fread(b, 1, 4, file) != 4) malformed("bad header");
+        const std::uint32_t u = b[0] | (b[1] << 8) | (b[2] << 16) | (std::uint32_t{b[3]} << 24);
+        return static_cast<std::int32_t>(u);
+    };
+    std::string name;
+    std::string type;
+    while (true) {
+        read_name(name);
+        if (name.empty()) malformed("no data window in the header");
+        read_name(type);
+        const std::int32_t size = read_int32();
+        if (size < 0) malformed("bad header");
+        if (name == "dataWindow" && type == "box2i" && size == 16) {
+            const std::int64_t min_x = read_int32();
+            const std::int64_t min_y = read_int32();
+            const std::int64_t max_x = read_int32();
+            const std::int64_t max_y = read_int32();
+            return {max_x - min_x + 1, max_y - min_y + 1};
+        }
+        if (std::fseek(file, size, SEEK_CUR) != 0) malformed("bad header");
+    }
 }
 
 // Reading a missing or unreadable file gives the same message for both formats.
@@ -388,16 +461,25 @@ Image read_png(const std::string& path, DisplayEncoding encoding) {
         png_image_free(&png);
         fail(path, "cannot read PNG (" + message + ")");
     }
-    if (static_cast<unsigned long long>(png.width) * png.height > (1ULL << 31)) {
-        const std::string size = std::to_string(png.width) + "x" + std::to_string(png.height);
+    try {
+        check_decodable_size(path, png.width, png.height);
+    } catch (const ImageIoError&) {
         png_image_free(&png);
-        fail(path, "unsupported PNG size " + size);
+        throw;
     }
     png.format = PNG_FORMAT_RGB;
     const int width = static_cast<int>(png.width);
     const int height = static_cast<int>(png.height);
-    // Zero-filled: with no background colour libpng composites alpha onto the buffer (black).
-    std::vector<png_byte> rgb(PNG_IMAGE_SIZE(png), 0);
+    std::vector<png_byte> rgb;
+    Image image;
+    try {
+        // Zero-filled: with no background colour libpng composites alpha onto the buffer (black).
+        rgb.assign(PNG_IMAGE_SIZE(png), 0);
+        image = Image(width, height);
+    } catch (const std::bad_alloc&) {
+        png_image_free(&png);
+        fail_out_of_memory(path, width, height);
+    }
     const png_int_32 stride = static_cast<png_int_32>(PNG_IMAGE_ROW_STRIDE(png));
     if (!png_image_finish_read(&png, nullptr, rgb.data(), stride, nullptr)) {
         const std::string message = png.message;
@@ -409,7 +491,6 @@ Image read_png(const std::string& path, DisplayEncoding encoding) {
     for (int i = 0; i < 256; ++i) direct[i] = static_cast<float>(i) / 255.0f;
     const std::array<float, 256>& lut =
         encoding == DisplayEncoding::Srgb ? srgb8_to_linear_table() : direct;
-    Image image(width, height);
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
         image.pixels[i] = Vec3(lut[rgb[3 * i + 0]], lut[rgb[3 * i + 1]], lut[rgb[3 * i + 2]]);
     }
@@ -418,16 +499,14 @@ Image read_png(const std::string& path, DisplayEncoding encoding) {
 
 Image read_exr(const std::string& path) {
     check_readable(path);
+    const ImageSize claimed = read_exr_data_window(path);
+    check_decodable_size(path, claimed.width, claimed.height);
     try {
         Imf::InputFile file(path.c_str());
         const Imath::Box2i window = file.header().dataWindow();
         const long long width = static_cast<long long>(window.max.x) - window.min.x + 1;
         const long long height = static_cast<long long>(window.max.y) - window.min.y + 1;
-        if (width <= 0 || height <= 0 || width > (1 << 20) || height > (1 << 20) ||
-            width * height > (1LL << 31)) {
-            fail(path,
-                 "unsupported EXR size " + std::to_string(width) + "x" + std::to_string(height));
-        }
+        check_decodable_size(path, width, height);
         Image image(static_cast<int>(width), static_cast<int>(height));
         char* base = reinterpret_cast<char*>(image.pixels.data());
         const std::size_t x_stride = sizeof(Vec3);
@@ -444,9 +523,32 @@ Image read_exr(const std::string& path) {
         return image;
     } catch (const ImageIoError&) {
         throw;
+    } catch (const std::bad_alloc&) {
+        fail_out_of_memory(path, claimed.width, claimed.height);
     } catch (const std::exception& e) {
         fail(path, "cannot read EXR (" + one_line(e.what()) + ")");
     }
+}
+
+ImageSize read_image_size(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".exr") {
+        check_readable(path);
+        return read_exr_data_window(path);
+    }
+    if (ext != ".png") fail(path, "unknown image format (expected .png or .exr)");
+    check_readable(path);
+    png_image png;
+    std::memset(&png, 0, sizeof(png));
+    png.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&png, path.c_str())) {
+        const std::string message = png.message;
+        png_image_free(&png);
+        fail(path, "cannot read PNG (" + message + ")");
+    }
+    const ImageSize size{png.width, png.height};
+    png_image_free(&png);
+    return size;
 }
 
 Image read_image(const std::string& path, DisplayEncoding encoding) {

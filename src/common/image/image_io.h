@@ -120,6 +120,20 @@ bool is_supported_image_path(const std::string& path);
 // look at the extension: see is_supported_image_path.
 void check_output_writable(const std::string& path);
 
+// The width and height an image file's header claims (.png or .exr, as read_image), read
+// without decoding or allocating any pixel; nothing is checked against the limits. Throws
+// ImageIoError as read_image does for a missing, unreadable or malformed file.
+struct ImageSize {
+    std::int64_t width = 0;
+    std::int64_t height = 0;
+};
+ImageSize read_image_size(const std::string& path);
+
+// The readers below check the header's size against kMaxImageSide and kMaxImagePixels
+// (common/base/input_limits.h) before they allocate anything: "<path>: image is 37800x37800,
+// more than fastrt reads (65536 a side, 268435456 pixels)"; running out of memory while
+// decoding is "<path>: out of memory decoding a WxH image".
+
 // Any PNG (grey, palette, 16-bit, with alpha...) converted by libpng to 8-bit sRGB RGB and
 // decoded to linear floats (the inverse of `encoding`). Alpha is composited onto black.
 Image read_png(const std::string& path, DisplayEncoding encoding = DisplayEncoding::Srgb);

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <optional>
 #include <utility>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/base/input_limits.h"
 #include "common/scene/json_scene_parts.h"
 #include "common/scene/obj_mesh.h"
 #include "common/scene/scene_loader.h"
@@ -230,6 +232,9 @@ Mesh read_mesh_file(const JsonCursor& c, const LoadContext& ctx) {
     if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
         c.fail(in_quotes(file) + " is not a regular file");
     }
+    if (const auto excess = file_size_excess(path, kMaxObjMeshBytes, "an OBJ mesh")) {
+        c.fail(in_quotes(file) + " " + *excess);
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) c.fail("cannot open " + in_quotes(file));
     if (ctx.files_read) ctx.files_read->push_back(path);
@@ -237,6 +242,8 @@ Mesh read_mesh_file(const JsonCursor& c, const LoadContext& ctx) {
         return read_obj_mesh(in);
     } catch (const ObjError& e) {
         c.fail(in_quotes(file) + ": " + e.what());
+    } catch (const std::bad_alloc&) {
+        c.fail(in_quotes(file) + ": out of memory reading the mesh");
     }
 }
 

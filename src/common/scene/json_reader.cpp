@@ -4,7 +4,9 @@
 #include <cctype>
 #include <cfloat>
 #include <cmath>
+#include <unordered_set>
 
+#include "common/base/message_text.h"
 #include "common/scene/scene_loader.h"
 
 namespace fastrt {
@@ -23,9 +25,12 @@ std::string place(const std::string& source, const std::string& path) {
     return path.empty() ? source + ": " : source + ": " + path + ": ";
 }
 
+// At most kMaxListedNames of them: a scene may define tens of thousands of materials.
 std::string join_names(const std::vector<std::string>& names) {
     std::string out;
-    for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+    const std::size_t shown = std::min(names.size(), kMaxListedNames);
+    for (std::size_t i = 0; i < shown; ++i) out += (i == 0 ? "" : ", ") + printable(names[i]);
+    if (shown < names.size()) out += " and " + std::to_string(names.size() - shown) + " more";
     return out;
 }
 
@@ -88,7 +93,7 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
     bool key(string_t& name) override {
         Frame& top = stack_.back();
         top.key = name;
-        if (top.node->contains(name)) fail(path_to_pending(), "duplicate key");
+        if (has_key(top, name)) fail(path_to_pending(), "duplicate key");
         return true;
     }
 
@@ -104,7 +109,26 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
         Json* node;
         std::string key;        // objects: the key of the member being read
         std::size_t count = 0;  // arrays: elements added so far
+        // Objects with many members: their keys, so that finding a duplicate is not linear
+        // (nlohmann's ordered map searches its vector; 80,000 materials made that quadratic).
+        std::unordered_set<std::string> keys;
     };
+
+    static constexpr std::size_t kLinearKeySearch = 16;
+
+    static bool has_key(Frame& frame, const std::string& name) {
+        const Json::object_t& members = frame.node->get_ref<const Json::object_t&>();
+        if (members.size() < kLinearKeySearch) {
+            for (const auto& member : members) {
+                if (member.first == name) return true;
+            }
+            return false;
+        }
+        if (frame.keys.empty()) {
+            for (const auto& member : members) frame.keys.insert(member.first);
+        }
+        return !frame.keys.insert(name).second;
+    }
 
     [[noreturn]] void fail(const std::string& path, const std::string& message) const {
         throw SceneError(place(source_, path) + message);
@@ -143,9 +167,11 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
             ++top.count;
             return &top.node->back();
         }
-        Json& slot = (*top.node)[top.key];
-        slot = std::move(value);
-        return &slot;
+        // The key is new (key() checked): append without the ordered map's linear search.
+        auto& members =
+            static_cast<Json::object_t::Container&>(top.node->get_ref<Json::object_t&>());
+        members.emplace_back(top.key, std::move(value));
+        return &members.back().second;
     }
 
     bool add(Json value) {
@@ -158,7 +184,7 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
             fail_at(offset_of_excess_nesting(text_, kMaxJsonDepth),
                     "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
         }
-        stack_.push_back({insert(std::move(container)), {}, 0});
+        stack_.push_back({insert(std::move(container)), {}, 0, {}});
         return true;
     }
 
@@ -173,23 +199,44 @@ class DomBuilder final : public nlohmann::json_sax<Json> {
     std::vector<Frame> stack_;
 };
 
-// Optimal string alignment distance on lower-cased text (a swap of neighbours is one edit).
-std::size_t edit_distance(std::string_view a, std::string_view b) {
+// Optimal string alignment distance on lower-cased text (a swap of neighbours is one edit), or
+// limit + 1 when it is larger than `limit`. Only cells within `limit` of the diagonal can hold a
+// distance <= limit, so only those are computed, and two rows whose cells all exceed the limit
+// end it: O(|a| * limit) time and O(|b|) memory, whatever the names' lengths.
+std::size_t bounded_edit_distance(std::string_view a, std::string_view b, std::size_t limit) {
+    const std::size_t n = a.size();
+    const std::size_t m = b.size();
+    const std::size_t far = limit + 1;
+    if ((n > m ? n - m : m - n) > limit) return far;
     const auto lower = [](char c) { return std::tolower(static_cast<unsigned char>(c)); };
-    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        for (std::size_t j = 1; j <= b.size(); ++j) {
+    // Rows i - 2, i - 1 and i; cells outside the band hold `far`.
+    std::vector<std::size_t> before(m + 1, far), prev(m + 1, far), row(m + 1, far);
+    for (std::size_t j = 0; j <= std::min(m, limit); ++j) prev[j] = j;
+    std::size_t prev_min = 0;
+    for (std::size_t i = 1; i <= n; ++i) {
+        const std::size_t lo = i > limit ? i - limit : 1;
+        const std::size_t hi = std::min(m, i + limit);
+        row[0] = i <= limit ? i : far;
+        if (lo > 1) row[lo - 1] = far;
+        std::size_t row_min = row[0];
+        for (std::size_t j = lo; j <= hi; ++j) {
             const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+            std::size_t d = std::min({prev[j] + 1, row[j - 1] + 1, prev[j - 1] + cost});
             if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
                 lower(a[i - 2]) == lower(b[j - 1])) {
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+                d = std::min(d, before[j - 2] + 1);
             }
+            row[j] = std::min(d, far);
+            row_min = std::min(row_min, row[j]);
         }
+        if (hi < m) row[hi + 1] = far;
+        // A transposition jumps from row i - 2 to row i, so it takes two rows over the limit.
+        if (row_min > limit && prev_min > limit) return far;
+        prev_min = row_min;
+        std::swap(before, prev);
+        std::swap(prev, row);
     }
-    return d[a.size()][b.size()];
+    return std::min(prev[m], far);
 }
 
 }  // namespace
@@ -221,13 +268,14 @@ std::string in_quotes(std::string_view s) {
 
 std::optional<std::string> nearest_name(std::string_view word,
                                         const std::vector<std::string>& candidates) {
+    if (word.size() > kMaxSuggestedNameChars) return std::nullopt;
     std::optional<std::string> best;
     std::size_t best_distance = 0;
     for (const std::string& candidate : candidates) {
-        const std::size_t distance = edit_distance(word, candidate);
         // A plausible typo changes at most 3 characters and at most half of the name.
         const std::size_t limit =
             std::min<std::size_t>(3, std::max<std::size_t>(1, candidate.size() / 2));
+        const std::size_t distance = bounded_edit_distance(word, candidate, limit);
         if (distance <= limit && (!best || distance < best_distance)) {
             best = candidate;
             best_distance = distance;
@@ -238,9 +286,9 @@ std::optional<std::string> nearest_name(std::string_view word,
 
 std::string unknown_name_message(std::string_view what, std::string_view name,
                                  const std::vector<std::string>& candidates) {
-    std::string message = "unknown " + std::string(what) + " " + in_quotes(name);
+    std::string message = "unknown " + std::string(what) + " " + quote_text(name);
     if (const auto suggestion = nearest_name(name, candidates)) {
-        message += "; did you mean " + in_quotes(*suggestion) + "?";
+        message += "; did you mean " + quote_text(*suggestion) + "?";
     } else if (!candidates.empty()) {
         message += " (expected one of: " + join_names(candidates) + ")";
     }

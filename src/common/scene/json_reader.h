@@ -41,8 +41,16 @@ std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::
 std::string format_vec3(Vec3 v);            // "[1, 0, 0.5]"
 std::string in_quotes(std::string_view s);  // "\"s\"" (no escaping)
 
+// Longer names get no suggestion (a plausible typo of a long name is rare, and the search must
+// cost little whatever an input holds).
+inline constexpr std::size_t kMaxSuggestedNameChars = 64;
+// The most valid names an "expected one of" list shows.
+inline constexpr std::size_t kMaxListedNames = 16;
+
 // The candidate nearest to `word` by edit distance (case-insensitive, a transposition counts
-// as one edit), or nothing when none is close enough to be a plausible typo.
+// as one edit), or nothing when none is close enough to be a plausible typo. Costs
+// O(candidates x |word|): only candidates whose length is within the allowed distance are
+// compared, each over the band of cells that can stay within it.
 std::optional<std::string> nearest_name(std::string_view word,
                                         const std::vector<std::string>& candidates);
 

@@ -196,15 +196,21 @@ std::vector<Material> read_materials(const std::optional<JsonCursor>& c) {
     return materials;
 }
 
-std::uint32_t read_material_ref(const JsonCursor& object, const std::vector<Material>& materials) {
+MaterialNames::MaterialNames(const std::vector<Material>& list) : materials(list) {
+    index.reserve(list.size());
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        index.emplace(list[i].name, static_cast<std::uint32_t>(i));
+    }
+}
+
+std::uint32_t read_material_ref(const JsonCursor& object, const MaterialNames& materials) {
     const std::optional<JsonCursor> c = object.find("material");
     if (!c) return 0;
     const std::string name = c->string();
-    for (std::size_t i = 0; i < materials.size(); ++i) {
-        if (materials[i].name == name) return static_cast<std::uint32_t>(i);
-    }
+    const auto it = materials.index.find(name);
+    if (it != materials.index.end()) return it->second;
     std::vector<std::string> names;
-    for (const Material& m : materials) names.push_back(m.name);
+    for (const Material& m : materials.materials) names.push_back(m.name);
     c->fail(unknown_name_message("material", name, names));
 }
 
@@ -359,7 +365,8 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
         for (const JsonCursor& light : c->elements()) scene.lights.push_back(read_light(light));
     }
     if (auto c = root.find("objects")) {
-        const LoadContext ctx{base_dir, &scene.materials, files_read};
+        const MaterialNames materials(scene.materials);
+        const LoadContext ctx{base_dir, &materials, files_read};
         for (const JsonCursor& object : c->elements()) read_object(object, ctx, scene);
     }
     return scene;

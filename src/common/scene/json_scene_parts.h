@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "common/scene/json_reader.h"
@@ -27,13 +28,20 @@ bool parallel(Vec3 a, Vec3 b);
 // Index of the string at `c` in `names`; an unknown name fails with the nearest suggestion.
 std::size_t read_enum(const JsonCursor& c, std::string_view what,
                       const std::vector<std::string>& names);
+// The scene's materials and their indices by name: a scene may define tens of thousands, and
+// every object names one.
+struct MaterialNames {
+    explicit MaterialNames(const std::vector<Material>& list);
+    const std::vector<Material>& materials;
+    std::unordered_map<std::string, std::uint32_t> index;
+};
 // The index of the material named at `object.material`, or 0 when there is no such key.
-std::uint32_t read_material_ref(const JsonCursor& object, const std::vector<Material>& materials);
+std::uint32_t read_material_ref(const JsonCursor& object, const MaterialNames& materials);
 
 // Where mesh files named in the scene are looked up.
 struct LoadContext {
     std::string base_dir;
-    const std::vector<Material>* materials;
+    const MaterialNames* materials;
     std::vector<std::string>* files_read = nullptr;  // SceneLoadOptions::files_read
 };
 

@@ -7,45 +7,82 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <new>
 
 #include "common/base/file_io.h"
+#include "common/base/input_limits.h"
 #include "common/scene/default_scene.h"
 #include "common/scene/tachyon/tachyon_loader.h"
 
 namespace fastrt {
 
 std::string read_scene_text(const std::string& path, const std::string& error_prefix,
+                            std::uint64_t max_bytes, const std::string& kind,
                             const std::string& what) {
     struct stat st {};
     if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
         throw SceneError(error_prefix + "is not a regular file");
+    }
+    if (const auto excess = file_size_excess(path, max_bytes, kind)) {
+        throw SceneError(error_prefix + *excess);
     }
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file) {
         throw SceneError(error_prefix + "cannot open" + what + " (" + std::strerror(errno) + ")");
     }
     std::string text;
-    if (st.st_size > 0) text.reserve(static_cast<std::size_t>(st.st_size));
-    char buffer[65536];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
+    bool too_long = false;
+    try {
+        if (st.st_size > 0) text.reserve(static_cast<std::size_t>(st.st_size));
+        char buffer[65536];
+        std::size_t n;
+        while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) {
+            if (text.size() + n > max_bytes) {
+                too_long = true;
+                break;
+            }
+            text.append(buffer, n);
+        }
+    } catch (const std::bad_alloc&) {
+        std::fclose(file);
+        throw SceneError(error_prefix + "out of memory reading it (" + std::to_string(st.st_size) +
+                         " bytes)");
+    }
     const bool failed = std::ferror(file) != 0;
     const int error = errno;
     std::fclose(file);
+    if (too_long) {
+        throw SceneError(error_prefix + "grew past the " + byte_limit_text(max_bytes) +
+                         " limit for " + kind + " while it was read");
+    }
     if (failed) {
         throw SceneError(error_prefix + "cannot read" + what + " (" + std::strerror(error) + ")");
     }
     return text;
 }
 
-Scene load_scene_file(const std::string& path, const SceneLoadOptions& options) {
+namespace {
+
+Scene load_by_format(const std::string& path, const SceneLoadOptions& options) {
     const std::string ext = lower_extension(path);
     if (ext == ".dat") return load_scene_tachyon_file(path, options);
     if (ext != ".json") throw SceneError(path + ": unknown scene format (expected .json or .dat)");
-    const std::string text = read_scene_text(path, path + ": ", " scene file");
+    const std::string text =
+        read_scene_text(path, path + ": ", kMaxJsonSceneBytes, "a JSON scene", " scene file");
     if (options.files_read) options.files_read->push_back(path);
     return parse_scene_json(text, path, std::filesystem::path(path).parent_path().string(),
                             options.files_read);
+}
+
+}  // namespace
+
+Scene load_scene_file(const std::string& path, const SceneLoadOptions& options) {
+    // Whatever the loader holds is the scene's: running out of memory is the input's size.
+    try {
+        return load_by_format(path, options);
+    } catch (const std::bad_alloc&) {
+        throw SceneError(path + ": out of memory loading the scene");
+    }
 }
 
 Scene load_default_scene() {

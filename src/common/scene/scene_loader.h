@@ -3,6 +3,7 @@
 // for values. Library code throws; only main() decides how to exit.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -33,13 +34,18 @@ struct SceneLoadOptions {
 
 // Loads a scene file; the format is chosen by extension (.json, or .dat for Tachyon's scene
 // language, case-insensitive). Mesh and include files named inside are resolved relative to
-// the scene file's folder.
+// the scene file's folder. A std::bad_alloc while loading becomes the SceneError "<path>: out
+// of memory loading the scene" (the input asked for more than the machine has).
 Scene load_scene_file(const std::string& path, const SceneLoadOptions& options = {});
 
-// The whole of a scene (or included) file. Errors are SceneErrors of one line:
-// "<error_prefix>is not a regular file" (a directory, FIFO or device), "<error_prefix>cannot
-// open<what> (reason)" and "<error_prefix>cannot read<what> (reason)".
+// The whole of a scene (or included) file of at most `max_bytes` (input_limits.h; `kind` names
+// it in the error, "a JSON scene"). Errors are SceneErrors of one line: "<error_prefix>is not a
+// regular file" (a directory, FIFO or device), "<error_prefix>is N bytes, more than the 4 GiB
+// limit for <kind>" (from stat, before a byte is read; a file that grows while it is read is
+// cut off the same way), "<error_prefix>cannot open<what> (reason)", "<error_prefix>cannot
+// read<what> (reason)" and "<error_prefix>out of memory reading it (N bytes)".
 std::string read_scene_text(const std::string& path, const std::string& error_prefix,
+                            std::uint64_t max_bytes, const std::string& kind,
                             const std::string& what = "");
 
 // Parses JSON scene text. `source_name` is used in error messages; `base_dir` resolves

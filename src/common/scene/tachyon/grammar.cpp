@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "common/base/input_limits.h"
+
 namespace fastrt::tachyon {
 
 namespace {
@@ -180,7 +182,7 @@ void read_include(Reader& r) {
     }
     std::string text;
     try {
-        text = read_scene_text(file, "");
+        text = read_scene_text(file, "", kMaxTachyonFileBytes, "a Tachyon file");
     } catch (const SceneError& e) {
         outer.fail(name.offset, "INCLUDE '" + shown(name.text) + "': " + e.what());
     }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "common/base/input_limits.h"
 #include "common/scene/tachyon/grammar.h"
 
 namespace fastrt {
@@ -20,7 +21,8 @@ Scene parse_scene_tachyon(std::string_view text, const std::string& source_name,
 }
 
 Scene load_scene_tachyon_file(const std::string& path, const SceneLoadOptions& options) {
-    const std::string text = read_scene_text(path, path + ": ");
+    const std::string text =
+        read_scene_text(path, path + ": ", kMaxTachyonFileBytes, "a Tachyon file");
     if (options.files_read) options.files_read->push_back(path);
     return parse_scene_tachyon(text, path, std::filesystem::path(path).parent_path().string(),
                                options);
