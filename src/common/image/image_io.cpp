@@ -18,6 +18,7 @@
 #include <exception>
 #include <filesystem>
 #include <new>
+#include <optional>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -128,6 +129,21 @@ void check_decodable_size(const std::string& path, std::int64_t width, std::int6
                        std::to_string(kMaxImageSide) + " a side, " +
                        std::to_string(kMaxImagePixels) + " pixels)");
     }
+}
+
+// The fewest bytes a PNG of this size can take: its rows at 1 bit a pixel with their filter
+// bytes, deflated at zlib's best ratio (1032:1), plus the signature and the IHDR and IEND
+// chunks. A header that claims more than the file can hold is refused before decoding.
+std::uint64_t png_min_file_bytes(std::int64_t width, std::int64_t height) {
+    const auto raw = static_cast<std::uint64_t>(height) * (1 + (width + 7) / 8);
+    return 8 + 25 + 12 + raw / 1032;
+}
+
+std::optional<std::uint64_t> file_size(const std::string& path) {
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (ec) return std::nullopt;
+    return static_cast<std::uint64_t>(size);
 }
 
 [[noreturn]] void fail_out_of_memory(const std::string& path, std::int64_t width,
@@ -470,12 +486,17 @@ Image read_png(const std::string& path, DisplayEncoding encoding) {
     png.format = PNG_FORMAT_RGB;
     const int width = static_cast<int>(png.width);
     const int height = static_cast<int>(png.height);
+    if (const auto bytes = file_size(path); bytes && *bytes < png_min_file_bytes(width, height)) {
+        png_image_free(&png);
+        fail(path, "cannot read PNG (" + std::to_string(*bytes) + " bytes cannot hold a " +
+                       size_text(width, height) + " image)");
+    }
     std::vector<png_byte> rgb;
     Image image;
     try {
+        image = Image(width, height);  // the larger buffer first: it fails sooner
         // Zero-filled: with no background colour libpng composites alpha onto the buffer (black).
         rgb.assign(PNG_IMAGE_SIZE(png), 0);
-        image = Image(width, height);
     } catch (const std::bad_alloc&) {
         png_image_free(&png);
         fail_out_of_memory(path, width, height);

@@ -148,7 +148,7 @@ bool read_blocks(Reader& r, bool top) {
             in.fail(t.offset, top ? "BEGIN_SCENE twice" : "BEGIN_SCENE in an included file");
         }
         const Keyword* k = find_keyword(t.text);
-        if (!k) in.fail(t.offset, "unknown keyword '" + std::string(t.text) + "'");
+        if (!k) in.fail(t.offset, "unknown keyword '" + shown(t.text) + "'");
         if (k->unsupported_because && (k->lenient_warns || !in.lenient())) {
             in.unsupported(t.offset, k->name, k->unsupported_because, k->lenient_does);
         }
