@@ -488,6 +488,26 @@ TEST(OutOfMemoryCli, OutOfMemoryDecodingAReferenceNamesItWithExit2) {
     r.expect_one_line(status, 2, "ref.png: out of memory decoding a 16384x16384 image");
 }
 
+// Within its size limit, a sparse 3 GiB Tachyon file (top level or INCLUDE) cannot even be
+// buffered in a 1 GiB address space: the file's error, not an internal one.
+TEST(OutOfMemoryCli, OutOfMemoryBufferingATachyonFileNamesIt) {
+    if (kSanitized) GTEST_SKIP() << "sanitizers need more address space than the limit";
+    const SizeRun r;
+    write_sparse(r.dir() / "big.dat", 3 * kGiBytes);
+    const int status = r.run("big.dat");
+    r.expect_one_line(status, 2, "big.dat: out of memory reading it (3221225472 bytes)");
+}
+
+TEST(OutOfMemoryCli, OutOfMemoryBufferingAnIncludeNamesIt) {
+    if (kSanitized) GTEST_SKIP() << "sanitizers need more address space than the limit";
+    const SizeRun r;
+    write_sparse(r.dir() / "big.inc", 3 * kGiBytes);
+    write_file(r.dir() / "s.dat", kTachyonHead + "INCLUDE big.inc\nEND_SCENE\n");
+    const int status = r.run("s.dat");
+    r.expect_one_line(status, 2,
+                      "s.dat:3:9: INCLUDE 'big.inc': out of memory reading it (3221225472 bytes)");
+}
+
 TEST(OutOfMemoryCli, OutOfMemoryRenderingAValidSceneIsExit1) {
     if (kSanitized) GTEST_SKIP() << "sanitizers need more address space than the limit";
     const SizeRun r;
