@@ -1,13 +1,14 @@
 #include "app/console_report.h"
 
 #include <cstdio>
+#include <new>
 #include <stdexcept>
 #include <string>
 
 #include "app/exit_codes.h"
 #include "app/stop_signals.h"
-#include "common/base/stop_request.h"
 #include "common/base/message_text.h"
+#include "common/base/stop_request.h"
 #include "common/codec/checkpoint.h"
 #include "common/render/scene_plan.h"
 #include "common/scene/scene_loader.h"
@@ -123,6 +124,16 @@ int report_error(const char* program, const std::exception& e) {
     if (dynamic_cast<const std::invalid_argument*>(&e)) {
         std::fprintf(stderr, "%s: %s\n", program, message.c_str());
         return kExitBadInput;
+    }
+    // Loading and reading a reference turn bad_alloc into an input error naming the file; one
+    // that gets here came later (the film, the BVH, the encoder), for a scene that was valid but
+    // is too big for this machine: not the input's fault, nor a bug, so exit 1 and say so.
+    if (dynamic_cast<const std::bad_alloc*>(&e)) {
+        std::fprintf(stderr,
+                     "%s: out of memory while rendering (the scene is valid but too big "
+                     "for the memory this process may use)\n",
+                     program);
+        return kExitFailure;
     }
     std::fprintf(stderr, "%s: internal error: %s\n", program, message.c_str());
     return kExitFailure;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "common/base/input_limits.h"
 #include "common/base/stop_request.h"
 
 namespace fastrt::tachyon {
@@ -190,7 +191,7 @@ void read_include(Reader& r) {
     }
     std::string text;
     try {
-        text = read_scene_text(file, "");
+        text = read_scene_text(file, "", kMaxTachyonFileBytes, "a Tachyon file");
     } catch (const SceneError& e) {
         outer.fail(name.offset, "INCLUDE '" + shown(name.text) + "': " + e.what());
     }
