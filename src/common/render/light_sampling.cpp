@@ -3,6 +3,8 @@
 #include <cmath>
 #include <initializer_list>
 
+#include "common/scene/radiometric_limits.h"
+
 namespace fastrt {
 
 void orthonormal_basis(Vec3 w, Vec3& u, Vec3& v) {
@@ -59,7 +61,11 @@ float light_attenuation(const Light& light, float d) {
     if (!has_attenuation(light)) return 1.0f;
     const Vec3& k = light.attenuation;
     const float denom = k.x + (k.y + k.z * d) * d;
-    return denom > 0.0f ? 1.0f / denom : 0.0f;
+    // A light touching a surface (d -> 0 with no constant term), or a tiny constant term, would
+    // give any gain up to infinity: the gain is at most kMaxAttenuationGain, which the other
+    // radiometric limits assume (radiometric_limits.h).
+    constexpr float kMinDenominator = 1.0f / kMaxAttenuationGain;
+    return denom > kMinDenominator ? 1.0f / denom : kMaxAttenuationGain;
 }
 
 float spot_factor(const Light& light, Vec3 p) {

@@ -10,8 +10,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/scene/coordinate_limits.h"
 #include "common/scene/json_scene_parts.h"
 #include "common/scene/obj_mesh.h"
+#include "common/scene/radiometric_limits.h"
 #include "common/scene/scene_loader.h"
 
 namespace fastrt::json_scene {
@@ -40,7 +42,7 @@ Vec3 read_scale(const JsonCursor& c) {
         if (s == 0.0f) c.fail("must be non-zero, got 0");
         return Vec3(s);
     }
-    const Vec3 s = c.vec3();
+    const Vec3 s = c.vec3(coordinate_bounds());
     const std::vector<JsonCursor> e = c.elements();
     for (int i = 0; i < 3; ++i) {
         if (s[i] == 0.0f) e[static_cast<std::size_t>(i)].fail("must be non-zero, got 0");
@@ -53,8 +55,27 @@ Transform read_transform(const JsonCursor& c) {
     Transform t;
     if (auto s = c.find("scale")) t.scale = read_scale(*s);
     if (auto r = c.find("rotate_deg")) t.rotate_deg = r->vec3();
-    if (auto p = c.find("translate")) t.translate = p->vec3();
+    if (auto p = c.find("translate")) t.translate = read_point(*p);
     return t;
+}
+
+// A scale and a translation within range can still carry a point beyond it: the result is
+// checked, at the transform.
+void check_transformed(const JsonCursor& transform, std::string_view what, Vec3 p) {
+    if (!within_coordinate_range(p)) {
+        transform.fail("puts " + std::string(what) + " at " + format_vec3(p) +
+                       ", beyond the usable range " + coordinate_bounds().describe().substr(3));
+    }
+}
+
+void check_mesh_range(const JsonCursor& at, const Mesh& mesh, std::string_view prefix) {
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        if (!within_coordinate_range(mesh.positions[i])) {
+            at.fail(std::string(prefix) + "vertex " + std::to_string(i + 1) + " lies at " +
+                    format_vec3(mesh.positions[i]) + ", beyond the usable range " +
+                    coordinate_bounds().describe().substr(3));
+        }
+    }
 }
 
 // Moves a mesh to world space. Normals go through the inverse transpose; a mirroring transform
@@ -74,8 +95,8 @@ void apply_transform(const Transform& t, Mesh& mesh) {
 void read_sphere(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     c.check_keys({"type", "center", "radius", "material", "transform"});
     Sphere sphere;
-    sphere.center = c.require("center").vec3();
-    sphere.radius = read_float(c.require("radius"), Bounds::at_least(0));
+    sphere.center = read_point(c.require("center"));
+    sphere.radius = read_size(c.require("radius"));
     sphere.material = read_material_ref(c, *ctx.materials);
     if (auto tc = c.find("transform")) {
         const Transform t = read_transform(*tc);
@@ -85,6 +106,11 @@ void read_sphere(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
         }
         sphere.center = t.apply_to_point(sphere.center);
         sphere.radius *= std::fabs(t.scale.x);
+        check_transformed(*tc, "the centre", sphere.center);
+        if (!size_bounds().contains(sphere.radius)) {
+            tc->fail("makes the radius " + format_float(sphere.radius) +
+                     ", beyond the usable range " + size_bounds().describe().substr(3));
+        }
     }
     scene.spheres.push_back(sphere);
 }
@@ -92,7 +118,7 @@ void read_sphere(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
 void read_plane(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     c.check_keys({"type", "point", "normal", "material"});
     Plane plane;
-    plane.point = c.require("point").vec3();
+    plane.point = read_point(c.require("point"));
     plane.normal = read_direction(c.require("normal"));
     plane.material = read_material_ref(c, *ctx.materials);
     scene.planes.push_back(plane);
@@ -101,9 +127,9 @@ void read_plane(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
 void read_cylinder(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     c.check_keys({"type", "base", "axis", "radius", "material"});
     Cylinder cylinder;
-    cylinder.base = c.require("base").vec3();
+    cylinder.base = read_point(c.require("base"));
     cylinder.axis = read_nonzero_vec3(c.require("axis"));
-    cylinder.radius = read_float(c.require("radius"), Bounds::at_least(0));
+    cylinder.radius = read_size(c.require("radius"));
     cylinder.material = read_material_ref(c, *ctx.materials);
     scene.cylinders.push_back(cylinder);
 }
@@ -111,9 +137,9 @@ void read_cylinder(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
 void read_infinite_cylinder(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     c.check_keys({"type", "point", "axis", "radius", "material"});
     InfiniteCylinder cylinder;
-    cylinder.point = c.require("point").vec3();
+    cylinder.point = read_point(c.require("point"));
     cylinder.axis = read_direction(c.require("axis"));
-    cylinder.radius = read_float(c.require("radius"), Bounds::at_least(0));
+    cylinder.radius = read_size(c.require("radius"));
     cylinder.material = read_material_ref(c, *ctx.materials);
     scene.infinite_cylinders.push_back(cylinder);
 }
@@ -121,11 +147,11 @@ void read_infinite_cylinder(const JsonCursor& c, const LoadContext& ctx, Scene& 
 void read_ring(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     c.check_keys({"type", "center", "normal", "inner", "outer", "material"});
     Ring ring;
-    ring.center = c.require("center").vec3();
+    ring.center = read_point(c.require("center"));
     ring.normal = read_direction(c.require("normal"));
-    if (auto i = c.find("inner")) ring.inner = read_float(*i, Bounds::at_least(0));
+    if (auto i = c.find("inner")) ring.inner = read_size(*i);
     const JsonCursor outer = c.require("outer");
-    ring.outer = read_float(outer, Bounds::at_least(0));
+    ring.outer = read_size(outer);
     if (ring.outer < ring.inner) {
         outer.fail("must be >= inner (" + format_number(ring.inner) + "), got " +
                    format_number(ring.outer));
@@ -136,7 +162,7 @@ void read_ring(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
 
 std::vector<Vec3> read_points(const JsonCursor& c) {
     std::vector<Vec3> points;
-    for (const JsonCursor& e : c.elements()) points.push_back(e.vec3());
+    for (const JsonCursor& e : c.elements()) points.push_back(read_point(e));
     return points;
 }
 
@@ -150,7 +176,10 @@ void read_triangle(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     }
     mesh.triangles.emplace_back(0, 1, 2);
     mesh.material = read_material_ref(c, *ctx.materials);
-    if (auto t = c.find("transform")) apply_transform(read_transform(*t), mesh);
+    if (auto t = c.find("transform")) {
+        apply_transform(read_transform(*t), mesh);
+        check_mesh_range(*t, mesh, "");
+    }
     scene.meshes.push_back(std::move(mesh));
 }
 
@@ -206,7 +235,9 @@ Mesh read_inline_mesh(const JsonCursor& c) {
         }
     }
     if (auto colors = c.find("colors")) {
-        for (const JsonCursor& col : colors->elements()) mesh.colors.push_back(read_color(col));
+        for (const JsonCursor& col : colors->elements()) {
+            mesh.colors.push_back(read_color(col, kMaxReflectance));
+        }
         if (mesh.colors.size() != mesh.positions.size()) {
             colors->fail("expected " + std::to_string(mesh.positions.size()) +
                          " colors (one per position), got " + std::to_string(mesh.colors.size()));
@@ -233,11 +264,14 @@ Mesh read_mesh_file(const JsonCursor& c, const LoadContext& ctx) {
     std::ifstream in(path, std::ios::binary);
     if (!in) c.fail("cannot open " + in_quotes(file));
     if (ctx.files_read) ctx.files_read->push_back(path);
+    Mesh mesh;
     try {
-        return read_obj_mesh(in);
+        mesh = read_obj_mesh(in);
     } catch (const ObjError& e) {
         c.fail(in_quotes(file) + ": " + e.what());
     }
+    check_mesh_range(c, mesh, in_quotes(file) + ": ");
+    return mesh;
 }
 
 void read_mesh(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
@@ -257,7 +291,10 @@ void read_mesh(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
         mesh = read_inline_mesh(c);
     }
     mesh.material = read_material_ref(c, *ctx.materials);
-    if (auto t = c.find("transform")) apply_transform(read_transform(*t), mesh);
+    if (auto t = c.find("transform")) {
+        apply_transform(read_transform(*t), mesh);
+        check_mesh_range(*t, mesh, "");
+    }
     scene.meshes.push_back(std::move(mesh));
 }
 

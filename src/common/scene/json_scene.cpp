@@ -7,7 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include "common/scene/coordinate_limits.h"
 #include "common/scene/json_scene_parts.h"
+#include "common/scene/radiometric_limits.h"
 #include "common/scene/scene_limits.h"
 #include "common/scene/scene_loader.h"
 
@@ -16,13 +18,21 @@ namespace json_scene {
 
 // ---- small value readers shared by the blocks ----
 
-Vec3 read_color(const JsonCursor& c) {
-    return c.vec3(Bounds::at_least(0));
+Vec3 read_color(const JsonCursor& c, double max) {
+    return c.vec3(Bounds::closed(0, max));
 }
 
-Vec3 read_color_or_grey(const JsonCursor& c) {
-    if (c.is_number()) return Vec3(static_cast<float>(c.number(Bounds::at_least(0))));
-    return read_color(c);
+Vec3 read_color_or_grey(const JsonCursor& c, double max) {
+    if (c.is_number()) return Vec3(static_cast<float>(c.number(Bounds::closed(0, max))));
+    return read_color(c, max);
+}
+
+Vec3 read_point(const JsonCursor& c) {
+    return c.vec3(coordinate_bounds());
+}
+
+float read_size(const JsonCursor& c) {
+    return read_float(c, size_bounds());
 }
 
 float read_float(const JsonCursor& c, const Bounds& bounds) {
@@ -34,7 +44,7 @@ int read_int(const JsonCursor& c, int lo, int hi) {
 }
 
 Vec3 read_nonzero_vec3(const JsonCursor& c) {
-    const Vec3 v = c.vec3();
+    const Vec3 v = c.vec3(coordinate_bounds());
     if (v == Vec3(0.0f)) c.fail("must be non-zero, got " + format_vec3(v));
     return v;
 }
@@ -107,8 +117,8 @@ void read_frustum(const JsonCursor& c, Camera& camera) {
 Camera read_camera(const JsonCursor& c) {
     c.check_keys({"position", "look_at", "up", "fov_deg", "projection", "frustum"});
     Camera camera;
-    if (auto p = c.find("position")) camera.position = p->vec3();
-    if (auto l = c.find("look_at")) camera.look_at = l->vec3();
+    if (auto p = c.find("position")) camera.position = read_point(*p);
+    if (auto l = c.find("look_at")) camera.look_at = read_point(*l);
     const std::optional<JsonCursor> up = c.find("up");
     if (up) camera.up = read_nonzero_vec3(*up);
     if (auto f = c.find("fov_deg")) camera.fov_deg = read_float(*f, Bounds::open(0, 180));
@@ -167,10 +177,10 @@ Material read_material(const JsonCursor& c, const std::string& name) {
     c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior"});
     Material m;
     m.name = name;
-    if (auto d = c.find("diffuse")) m.diffuse = read_color(*d);
+    if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
     m.ambient = m.diffuse;
-    if (auto a = c.find("ambient")) m.ambient = read_color(*a);
-    if (auto s = c.find("specular")) m.specular = read_color_or_grey(*s);
+    if (auto a = c.find("ambient")) m.ambient = read_color(*a, kMaxReflectance);
+    if (auto s = c.find("specular")) m.specular = read_color_or_grey(*s, kMaxReflectance);
     if (auto s = c.find("shininess")) m.shininess = read_float(*s, Bounds::greater_than(0));
     if (auto r = c.find("reflect")) m.reflect = read_float(*r, Bounds::closed(0, 1));
     if (auto t = c.find("transmit")) m.transmit = read_float(*t, Bounds::closed(0, 1));
@@ -244,7 +254,7 @@ Light read_light(const JsonCursor& c) {
         case LightType::Point:
             c.check_keys(
                 {"type", "position", "color", "intensity", "attenuation", "spot", "direction"});
-            light.position = c.require("position").vec3();
+            light.position = read_point(c.require("position"));
             break;
         case LightType::Directional:
             c.check_keys({"type", "direction", "color", "intensity"});
@@ -253,7 +263,7 @@ Light read_light(const JsonCursor& c) {
         case LightType::Rect: {
             c.check_keys(
                 {"type", "corner", "edge_u", "edge_v", "color", "intensity", "attenuation"});
-            light.corner = c.require("corner").vec3();
+            light.corner = read_point(c.require("corner"));
             light.edge_u = read_nonzero_vec3(c.require("edge_u"));
             const JsonCursor edge_v = c.require("edge_v");
             light.edge_v = read_nonzero_vec3(edge_v);
@@ -263,12 +273,20 @@ Light read_light(const JsonCursor& c) {
         case LightType::Sphere:
             c.check_keys({"type", "center", "radius", "color", "intensity", "attenuation", "spot",
                           "direction"});
-            light.position = c.require("center").vec3();
-            light.radius = read_float(c.require("radius"), Bounds::at_least(0));
+            light.position = read_point(c.require("center"));
+            light.radius = read_size(c.require("radius"));
             break;
     }
-    if (auto col = c.find("color")) light.color = read_color_or_grey(*col);
-    if (auto i = c.find("intensity")) light.color *= read_float(*i, Bounds::at_least(0));
+    if (auto col = c.find("color")) light.color = read_color_or_grey(*col, kMaxRadiance);
+    if (auto i = c.find("intensity")) {
+        light.color *= read_float(*i, Bounds::closed(0, kMaxRadiance));
+        // Either may carry the light's strength; their product is what is bounded.
+        const float radiance = max_component(light.color);
+        if (!(radiance <= kMaxRadiance)) {
+            i->fail("color times intensity must be <= " + format_number(kMaxRadiance) + ", got " +
+                    format_float(radiance));
+        }
+    }
     if (auto a = c.find("attenuation")) light.attenuation = read_attenuation(*a);
     if (type == LightType::Point || type == LightType::Sphere) {
         if (auto spot = c.find("spot")) {
@@ -292,7 +310,7 @@ Fog read_fog(const JsonCursor& c) {
     if (auto s = c.find("start")) fog.start = read_float(*s, Bounds::at_least(0));
     if (auto e = c.find("end")) fog.end = read_float(*e, Bounds::at_least(0));
     if (auto d = c.find("density")) fog.density = read_float(*d, Bounds::at_least(0));
-    if (auto col = c.find("color")) fog.color = read_color(*col);
+    if (auto col = c.find("color")) fog.color = read_color(*col, kMaxRadiance);
     if (fog.mode == FogMode::Linear && !(fog.end > fog.start)) {
         const auto e = c.find("end");
         (e ? *e : c)
@@ -311,8 +329,8 @@ BackgroundGradient read_background_gradient(const JsonCursor& c) {
     if (auto u = c.find("up")) g.up = read_direction(*u);
     if (auto t = c.find("top_value")) g.top_value = read_float(*t);
     if (auto b = c.find("bottom_value")) g.bottom_value = read_float(*b);
-    if (auto t = c.find("top_color")) g.top_color = read_color(*t);
-    if (auto b = c.find("bottom_color")) g.bottom_color = read_color(*b);
+    if (auto t = c.find("top_color")) g.top_color = read_color(*t, kMaxRadiance);
+    if (auto b = c.find("bottom_color")) g.bottom_color = read_color(*b, kMaxRadiance);
     if (g.top_value == g.bottom_value) {
         const auto t = c.find("top_value");
         (t ? *t : c).fail("must differ from bottom_value, both are " + format_number(g.top_value));
@@ -325,8 +343,10 @@ AmbientOcclusion read_ambient_occlusion(const JsonCursor& c) {
     c.check_keys({"samples", "color", "rescale_direct", "max_distance"});
     AmbientOcclusion ao;
     ao.samples = read_int(c.require("samples"), 0, kSampleCountLimit);
-    if (auto col = c.find("color")) ao.color = read_color_or_grey(*col);
-    if (auto r = c.find("rescale_direct")) ao.rescale_direct = read_float(*r, Bounds::at_least(0));
+    if (auto col = c.find("color")) ao.color = read_color_or_grey(*col, kMaxRadiance);
+    if (auto r = c.find("rescale_direct")) {
+        ao.rescale_direct = read_float(*r, Bounds::closed(0, kMaxRescaleDirect));
+    }
     if (auto m = c.find("max_distance")) {
         ao.max_distance = read_float(*m, Bounds::greater_than(0));
     }
@@ -344,8 +364,8 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
     if (auto c = root.find("comment")) c->string();
     if (auto c = root.find("image")) read_image(*c, scene);
     if (auto c = root.find("camera")) scene.camera = read_camera(*c);
-    if (auto c = root.find("background")) scene.background = read_color(*c);
-    if (auto c = root.find("ambient")) scene.ambient = read_color(*c);
+    if (auto c = root.find("background")) scene.background = read_color(*c, kMaxRadiance);
+    if (auto c = root.find("ambient")) scene.ambient = read_color(*c, kMaxRadiance);
     if (auto c = root.find("background_gradient")) {
         scene.background_gradient = read_background_gradient(*c);
     }
@@ -356,7 +376,12 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
     if (auto c = root.find("sampling")) scene.settings = read_sampling(*c);
     scene.materials = read_materials(root.find("materials"));
     if (auto c = root.find("lights")) {
-        for (const JsonCursor& light : c->elements()) scene.lights.push_back(read_light(light));
+        const std::vector<JsonCursor> lights = c->elements();
+        if (lights.size() > kMaxLights) {
+            c->fail("too many lights, got " + std::to_string(lights.size()) + " (max " +
+                    std::to_string(kMaxLights) + ")");
+        }
+        for (const JsonCursor& light : lights) scene.lights.push_back(read_light(light));
     }
     if (auto c = root.find("objects")) {
         const LoadContext ctx{base_dir, &scene.materials, files_read};

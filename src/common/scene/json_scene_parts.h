@@ -13,13 +13,17 @@
 
 namespace fastrt::json_scene {
 
-// A colour: [r, g, b], each finite and >= 0.
-Vec3 read_color(const JsonCursor& c);
+// A colour: [r, g, b], each in [0, max] (radiometric_limits.h).
+Vec3 read_color(const JsonCursor& c, double max);
 // A colour, or one number s meaning [s, s, s].
-Vec3 read_color_or_grey(const JsonCursor& c);
+Vec3 read_color_or_grey(const JsonCursor& c, double max);
+// A position: each coordinate within coordinate_bounds() (coordinate_limits.h).
+Vec3 read_point(const JsonCursor& c);
+// A radius or length within size_bounds().
+float read_size(const JsonCursor& c);
 float read_float(const JsonCursor& c, const Bounds& bounds = Bounds::any());
 int read_int(const JsonCursor& c, int lo, int hi);
-// A vector that must not be zero, as written.
+// A vector that must not be zero, as written; each component within coordinate_bounds().
 Vec3 read_nonzero_vec3(const JsonCursor& c);
 // A non-zero vector, normalised (in double precision, so tiny vectors survive).
 Vec3 read_direction(const JsonCursor& c);

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/scene/coordinate_limits.h"
+#include "common/scene/radiometric_limits.h"
 #include "common/scene/tachyon/grammar.h"
 
 namespace fastrt::tachyon {
@@ -21,6 +23,15 @@ bool positive_radius(TokenCursor& in, std::size_t at, const char* object, float 
                                  bounds_violation(positive, format_float(radius)));
 }
 
+// A radius or ring size beyond the coordinate range (coordinate_limits.h); negative ones are
+// degenerate objects, judged by the caller.
+void check_size(TokenCursor& in, const char* after, float size) {
+    if (size > kMaxCoordinate) {
+        in.fail(in.last_offset(),
+                std::string(after) + " " + bounds_violation(size_bounds(), format_float(size)));
+    }
+}
+
 // True when `v` is a direction; false when --lenient skips the object.
 bool non_zero(TokenCursor& in, std::size_t at, Vec3 v, const char* message) {
     return !is_zero(v) || in.degenerate(at, message);
@@ -30,6 +41,7 @@ bool non_zero(TokenCursor& in, std::size_t at, Vec3 v, const char* message) {
 std::pair<float, std::size_t> read_radius(TokenCursor& in, const char* object) {
     in.expect("RAD", object);
     const float radius = in.number("RAD");
+    check_size(in, "RAD", radius);
     return {radius, in.last_offset()};
 }
 
@@ -79,7 +91,7 @@ void read_triangle(Reader& r, TriangleKind kind, const char* object) {
         static const char* const kColours[] = {"C0", "C1", "C2"};
         for (int i = 0; i < 3; ++i) {
             in.expect(kColours[i], object);
-            c[i] = in.colour(kColours[i]);
+            c[i] = in.colour(kColours[i], kMaxReflectance);
         }
         const std::uint32_t material = r.builder.material(read_texture_body(r, true), true, {});
         r.builder.triangle(material, v, n, c);
@@ -143,9 +155,11 @@ void read_ring(Reader& r) {
     const auto [normal, normal_at] = read_keyword_vec3(in, "NORMAL", kIn);
     in.expect("INNER", kIn);
     const float inner = in.number("INNER");
+    check_size(in, "INNER", inner);
     const std::size_t inner_at = in.last_offset();
     in.expect("OUTER", kIn);
     const float outer = in.number("OUTER");
+    check_size(in, "OUTER", outer);
     const std::uint32_t material = read_material(r);
     if (!non_zero(in, normal_at, normal, "RING NORMAL must be non-zero")) return;
     if (!(inner >= 0.0f && inner < outer) &&
@@ -223,9 +237,13 @@ void read_vertex_array(Reader& r) {
         if (keyword_is(t.text, "END_VERTEXARRAY")) break;
         if (keyword_is(t.text, "COLORS")) {
             std::vector<Vec3> colours = read_vec3_array(in, count, "COLORS");
+            const Bounds bounds = Bounds::closed(0, kMaxReflectance);
             for (const Vec3& c : colours) {
-                if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f)
-                    in.fail(t.offset, "COLORS must be >= 0");
+                if (!bounds.contains(c.x) || !bounds.contains(c.y) || !bounds.contains(c.z)) {
+                    in.fail(t.offset, "COLORS must be " + bounds.describe() + ", got " +
+                                          format_float(c.x) + " " + format_float(c.y) + " " +
+                                          format_float(c.z));
+                }
             }
             vertices.set_colours(std::move(colours));
         } else if (keyword_is(t.text, "TEXTURE")) {

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "common/scene/coordinate_limits.h"
+#include "common/scene/radiometric_limits.h"
 #include "common/scene/scene_limits.h"
 #include "common/scene/tachyon/grammar.h"
 
@@ -86,6 +88,15 @@ void read_falloff(TokenCursor& in, SpotKeywords& spot) {
     }
 }
 
+// Direct light sums over the lights at every shading point: their number is bounded
+// (radiometric_limits.h). Reported at the light's COLOR.
+void check_light_count(Reader& r, const char* object) {
+    if (r.builder.scene().lights.size() >= kMaxLights) {
+        r.in->fail(r.in->last_offset(), std::string(object) + ": too many lights (max " +
+                                            std::to_string(kMaxLights) + ")");
+    }
+}
+
 // CENTER c RAD r [spot's DIRECTION and FALLOFF] [ATTENUATION ...] COLOR r g b.
 void read_light_block(Reader& r, bool spot) {
     TokenCursor& in = *r.in;
@@ -93,7 +104,7 @@ void read_light_block(Reader& r, bool spot) {
     LightKeywords light;
     light.center = in.keyword_vec3("CENTER", object);
     in.expect("RAD", object);
-    light.radius = in.number("RAD", Bounds::at_least(0));
+    light.radius = in.number("RAD", size_bounds());
     if (spot) {
         light.spot.emplace();
         light.spot->direction = read_direction(in, object);
@@ -108,7 +119,8 @@ void read_light_block(Reader& r, bool spot) {
         in.fail(t.offset, std::string("expected COLOR or ATTENUATION in ") + object + ", got '" +
                               shown(t.text) + "'");
     }
-    light.colour = in.colour("COLOR");
+    light.colour = in.colour("COLOR", kMaxRadiance);
+    check_light_count(r, object);
     r.builder.light(light);
 }
 
@@ -201,11 +213,13 @@ void read_directional_light(Reader& r) {
     TokenCursor& in = *r.in;
     const Vec3 direction = read_direction(in, "DIRECTIONAL_LIGHT");
     in.expect("COLOR", "DIRECTIONAL_LIGHT");
-    r.builder.directional_light(direction, in.colour("COLOR"));
+    const Vec3 colour = in.colour("COLOR", kMaxRadiance);
+    check_light_count(r, "DIRECTIONAL_LIGHT");
+    r.builder.directional_light(direction, colour);
 }
 
 void read_background(Reader& r) {
-    r.builder.scene().background = r.in->colour("BACKGROUND");
+    r.builder.scene().background = r.in->colour("BACKGROUND", kMaxRadiance);
 }
 
 void read_background_gradient(Reader& r) {
@@ -227,9 +241,9 @@ void read_background_gradient(Reader& r) {
                 "BOTTOMVAL must differ from TOPVAL, both are " + format_float(g.top_value));
     }
     in.expect("TOPCOLOR", kIn);
-    g.top_color = in.colour("TOPCOLOR");
+    g.top_color = in.colour("TOPCOLOR", kMaxRadiance);
     in.expect("BOTTOMCOLOR", kIn);
-    g.bottom_color = in.colour("BOTTOMCOLOR");
+    g.bottom_color = in.colour("BOTTOMCOLOR", kMaxRadiance);
 }
 
 // FOG LINEAR|EXP|EXP2|OFF START s END e DENSITY d COLOR r g b; SHADER_MODE's FOG_VMD, which
@@ -254,7 +268,7 @@ void read_fog(Reader& r) {
     in.expect("DENSITY", kIn);
     fog.density = in.number("DENSITY", Bounds::at_least(0));
     in.expect("COLOR", kIn);
-    fog.color = in.colour("COLOR");
+    fog.color = in.colour("COLOR", kMaxRadiance);
     fog.planar = planar;
 }
 
@@ -280,9 +294,9 @@ void read_shader_mode(Reader& r) {
         } else if (keyword_is(t.text, "AMBIENT_OCCLUSION")) {
             AmbientOcclusion& ao = scene.ambient_occlusion;
             in.expect("AMBIENT_COLOR", "AMBIENT_OCCLUSION");
-            ao.color = in.colour("AMBIENT_COLOR");
+            ao.color = in.colour("AMBIENT_COLOR", kMaxRadiance);
             in.expect("RESCALE_DIRECT", "AMBIENT_OCCLUSION");
-            ao.rescale_direct = in.number("RESCALE_DIRECT", Bounds::at_least(0));
+            ao.rescale_direct = in.number("RESCALE_DIRECT", Bounds::closed(0, kMaxRescaleDirect));
             in.expect("SAMPLES", "AMBIENT_OCCLUSION");
             ao.samples = static_cast<int>(in.integer("SAMPLES", 0, kMaxSamples));
         } else {
@@ -298,7 +312,7 @@ void read_sky_light(Reader& r) {
     in.expect("NUMSAMPLES", "SKY_LIGHT");
     ao.samples = static_cast<int>(in.integer("NUMSAMPLES", 0, kMaxSamples));
     in.expect("COLOR", "SKY_LIGHT");
-    ao.color = in.colour("COLOR");
+    ao.color = in.colour("COLOR", kMaxRadiance);
 }
 
 }  // namespace fastrt::tachyon

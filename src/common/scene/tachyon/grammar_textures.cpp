@@ -1,6 +1,8 @@
 // TEXTURE bodies, texture references, TEXDEF and TEXALIAS.
+#include <algorithm>
 #include <string>
 
+#include "common/scene/radiometric_limits.h"
 #include "common/scene/tachyon/grammar.h"
 
 namespace fastrt::tachyon {
@@ -81,13 +83,14 @@ void define_texture(Reader& r, const TachyonToken& name, const Texture& texture)
 // AMBIENT a DIFFUSE d SPECULAR s OPACITY o [TRANSMODE m] [OUTLINE o OUTLINE_WIDTH w]
 // [PHONG PLASTIC|METAL p PHONG_SIZE s] then COLOR r g b TEXFUNC n [...], or VCST.
 Texture read_texture_body(Reader& r, bool vcst) {
+    const Bounds kCoefficient = Bounds::closed(0, kMaxReflectance);
     TokenCursor& in = *r.in;
     Texture tex;
     if (vcst && keyword_is(in.peek().text, "TEXTURE")) in.next();  // optional here
     in.expect("AMBIENT", kTexture);
-    tex.ambient = in.number("AMBIENT", Bounds::at_least(0));
+    tex.ambient = in.number("AMBIENT", kCoefficient);
     in.expect("DIFFUSE", kTexture);
-    tex.diffuse = in.number("DIFFUSE", Bounds::at_least(0));
+    tex.diffuse = in.number("DIFFUSE", kCoefficient);
     in.expect("SPECULAR", kTexture);
     tex.specular = in.number("SPECULAR", Bounds::closed(0, 1));
     in.expect("OPACITY", kTexture);
@@ -112,7 +115,7 @@ Texture read_texture_body(Reader& r, bool vcst) {
             in.fail(kind.offset,
                     "expected PLASTIC or METAL after PHONG, got '" + shown(kind.text) + "'");
         }
-        tex.phong = in.number("PHONG", Bounds::at_least(0));
+        tex.phong = in.number("PHONG", kCoefficient);
         in.expect("PHONG_SIZE", kTexture);
         tex.phong_size = in.number("PHONG_SIZE", Bounds::at_least(0));
         t = in.need(next_what, " in TEXTURE");
@@ -126,7 +129,15 @@ Texture read_texture_body(Reader& r, bool vcst) {
     if (!keyword_is(t.text, "COLOR")) {
         in.fail(t.offset, "expected COLOR in TEXTURE, got '" + shown(t.text) + "'");
     }
-    tex.color = in.colour("COLOR");
+    tex.color = in.colour("COLOR", kMaxReflectance);
+    // The material's colours are coefficient x COLOR (scene_builder.cpp): bounded as a product.
+    const float coefficient = std::max({tex.ambient, tex.diffuse, tex.metal ? tex.phong : 0.0f});
+    const float largest = coefficient * max_component(tex.color);
+    if (!(largest <= kMaxReflectance)) {
+        in.fail(in.last_offset(), "COLOR times AMBIENT, DIFFUSE or PHONG must be <= " +
+                                      format_number(kMaxReflectance) + ", got " +
+                                      format_float(largest));
+    }
     in.expect("TEXFUNC", kTexture);
     const auto func = in.integer("TEXFUNC", 0, 10);
     if (func != 0) read_texfunc_parameters(in, func);

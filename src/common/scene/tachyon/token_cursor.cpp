@@ -1,10 +1,14 @@
 #include "common/scene/tachyon/token_cursor.h"
 
+#include "common/scene/coordinate_limits.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <system_error>
+
+#include "common/scene/coordinate_limits.h"
 
 namespace fastrt::tachyon {
 
@@ -143,23 +147,39 @@ long long TokenCursor::integer(const char* after, long long lo, long long hi) {
     return v;
 }
 
-Vec3 TokenCursor::vec3(const char* after) {
-    const float x = number(after);
-    const std::size_t at = last_offset_;
-    const float y = number(after);
-    const float z = number(after);
-    last_offset_ = at;
-    return Vec3(x, y, z);
+Vec3 TokenCursor::three_numbers(const char* after, std::size_t (&at)[3]) {
+    Vec3 v;
+    for (int i = 0; i < 3; ++i) {
+        v[i] = number(after);
+        at[i] = last_offset_;
+    }
+    last_offset_ = at[0];
+    return v;
 }
 
-Vec3 TokenCursor::colour(const char* after) {
-    const Vec3 c = vec3(after);
+Vec3 TokenCursor::vec3(const char* after) {
+    std::size_t at[3];
+    const Vec3 v = three_numbers(after, at);
+    // Positions, sizes and directions alike: beyond this range Embree loses geometry.
+    const Bounds range = coordinate_bounds();
+    for (int i = 0; i < 3; ++i) {
+        if (range_checks_ && !range.contains(v[i])) {
+            fail(at[i], std::string(after) + " " + bounds_violation(range, format_float(v[i])));
+        }
+    }
+    return v;
+}
+
+Vec3 TokenCursor::colour(const char* after, double max) {
+    std::size_t at[3];
+    const Vec3 c = three_numbers(after, at);
     // Always checked, also in a skipped object's texture.
-    if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f) {
+    const Bounds bounds = Bounds::closed(0, max);
+    if (!bounds.contains(c.x) || !bounds.contains(c.y) || !bounds.contains(c.z)) {
         fail(last_offset_,
              std::string(after) + " " +
-                 bounds_violation(Bounds::at_least(0), format_float(c.x) + " " + format_float(c.y) +
-                                                           " " + format_float(c.z)));
+                 bounds_violation(bounds, format_float(c.x) + " " + format_float(c.y) + " " +
+                                              format_float(c.z)));
     }
     return c;
 }

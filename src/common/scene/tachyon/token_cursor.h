@@ -62,9 +62,10 @@ class TokenCursor {
     float number(const char* after);
     float number(const char* after, const Bounds& bounds);
     long long integer(const char* after, long long lo, long long hi);
+    // Three numbers, each within coordinate_bounds() (coordinate_limits.h).
     Vec3 vec3(const char* after);
-    // Three numbers, each >= 0.
-    Vec3 colour(const char* after);
+    // Three numbers, each in [0, max] (radiometric_limits.h).
+    Vec3 colour(const char* after, double max);
     // `keyword` then three numbers.
     Vec3 keyword_vec3(const char* keyword, const char* in);
 
@@ -76,6 +77,9 @@ class TokenCursor {
     void set_range_checks(bool on) { range_checks_ = on; }
 
   private:
+    // Three numbers and where each began; last_offset() is the first's.
+    Vec3 three_numbers(const char* after, std::size_t (&at)[3]);
+
     TachyonTokenizer tokens_;
     std::size_t size_;
     Diagnostics* diagnostics_;
