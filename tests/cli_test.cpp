@@ -218,7 +218,7 @@ TEST_F(Cli, BadSceneIsOneLineExitTwoAndNoOutput) {
     const std::string out = path("never.png");
     const CliResult r = run_fastrt(scene + " -o " + out);
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_EQ(r.output, scene + ": objects[0].radius: must be >= 0, got -1\n");
+    EXPECT_EQ(r.output, scene + ": objects[0].radius: must be in [0, 1e+17], got -1\n");
     EXPECT_FALSE(fs::exists(out));
 }
 

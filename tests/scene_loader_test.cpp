@@ -247,7 +247,7 @@ TEST(SceneLoaderErrors, MissingRequiredField) {
 }
 
 TEST(SceneLoaderErrors, NegativeRadius) {
-    expect_bad_file("negative_radius.json", ": objects[3].radius: must be >= 0, got -1");
+    expect_bad_file("negative_radius.json", ": objects[3].radius: must be in [0, 1e+17], got -1");
 }
 
 TEST(SceneLoaderErrors, ZeroLengthNormal) {
@@ -331,7 +331,7 @@ TEST(SceneLoaderErrors, CameraGeometry) {
 TEST(SceneLoaderErrors, Ranges) {
     expect_bad_file("reflect_out_of_range.json",
                     ": materials.chrome.reflect: must be in [0, 1], got 1.5");
-    expect_bad_file("negative_color.json", ": background[1]: must be >= 0, got -0.5");
+    expect_bad_file("negative_color.json", ": background[1]: must be in [0, 1000000], got -0.5");
     expect_bad_file("too_many_samples.json",
                     ": sampling.aa_samples: must be in [1, 1024], got 5000");
     expect_bad_file("fractional_integer.json",
@@ -352,7 +352,7 @@ TEST(SceneLoaderErrors, Files) {
 TEST(SceneLoaderErrors, InlineSourceName) {
     EXPECT_EQ(
         parse_error(R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": -1}]})"),
-        "scene.json: objects[0].radius: must be >= 0, got -1");
+        "scene.json: objects[0].radius: must be in [0, 1e+17], got -1");
     EXPECT_EQ(parse_error("{\n  \"a\": 1,\n}"),
               "scene.json:3:1: syntax error while parsing object key - unexpected '}'; expected "
               "string literal");

@@ -432,13 +432,13 @@ TEST(SceneLoaderTachyon, ShapesCameraAndColors) {
 TEST(SceneLoaderTachyon, ErrorsNameThePath) {
     EXPECT_EQ(parse_error(R"({"objects": [{"type": "cylinder", "base": [0, 0, 0],
                                            "axis": [0, 1, 0], "radius": -1}]})"),
-              "scene.json: objects[0].radius: must be >= 0, got -1");
+              "scene.json: objects[0].radius: must be in [0, 1e+17], got -1");
     EXPECT_EQ(parse_error(R"({"objects": [{"type": "infinite_cylinder", "point": [0, 0, 0],
                                            "axis": [0, 0, 0], "radius": 1}]})"),
               "scene.json: objects[0].axis: must be non-zero, got [0, 0, 0]");
     EXPECT_EQ(parse_error(R"({"objects": [{"type": "ring", "center": [0, 0, 0],
                                            "normal": [0, 1, 0], "inner": -0.5, "outer": 1}]})"),
-              "scene.json: objects[0].inner: must be >= 0, got -0.5");
+              "scene.json: objects[0].inner: must be in [0, 1e+17], got -0.5");
     EXPECT_EQ(parse_error(R"({"objects": [{"type": "ring", "center": [0, 0, 0],
                                            "normal": [0, 1, 0]}]})"),
               "scene.json: objects[0]: missing required field \"outer\"");
