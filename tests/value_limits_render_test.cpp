@@ -171,9 +171,10 @@ std::vector<LimitScene> limit_scenes() {
              R"({"position": [0, 0, 0], "look_at": [0, -1, 1]})", kSun, kGrey,
              R"([{"type": "plane", "point": [1e17, -1e17, 1e17], "normal": [0, 1, 0], "material": "m"}])"),
          true},
+        // No ambient light: only the far light can light the sphere.
         {"FarLight", false,
-         json_scene(kCamera, R"([{"type": "point", "position": [0, 1e17, -1e17]}])", kGrey,
-                    kSphere),
+         json_scene(kCamera, R"([{"type": "point", "position": [0, 1e17, -1e17]}])", kGrey, kSphere,
+                    R"("ambient": [0, 0, 0],)"),
          true},
         {"CylinderAroundTheCamera", false,
          json_scene(
