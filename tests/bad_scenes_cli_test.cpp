@@ -240,6 +240,10 @@ const BadFile kBadFiles[] = {
      "range_transform_translate.json: objects[0].transform.translate[2]: must be in [-1e+17, 1e+17], got 1e+18"},
     {"range_triangle_vertex.json",
      "range_triangle_vertex.json: objects[1].vertices[1][0]: must be in [-1e+17, 1e+17], got 1e+20"},
+    {"range_camera_frustum.json",
+     "range_camera_frustum.json: camera.frustum[0]: must be in [-1e+17, 1e+17], got -3.4e+38"},
+    {"range_orthographic_frustum.json",
+     "range_orthographic_frustum.json: camera.frustum[2]: must be in [-1e+17, 1e+17], got -1e+18"},
 };
 // clang-format on
 

@@ -129,6 +129,12 @@ const BadInput kBadTachyon[] = {
      "range_triangle_vertex.dat:3:17: V1 must be in [-1e+17, 1e+17], got 1e+20"},
     {"range_vertexarray_coords.dat",
      "range_vertexarray_coords.dat:3:45: COORDS must be in [-1e+17, 1e+17], got 1e+20"},
+    {"range_camera_zoom.dat",
+     "range_camera_zoom.dat:3:13: ZOOM must be >= 1e-06, got 1e-30"},
+    {"range_camera_aspectratio.dat",
+     "range_camera_aspectratio.dat:3:51: ASPECTRATIO must be >= 1e-06, got 1e-07"},
+    {"range_camera_frustum.dat",
+     "range_camera_frustum.dat:3:103: FRUSTUM must be in [-1e+17, 1e+17], got -3.4e+38"},
 };
 // clang-format on
 

@@ -47,7 +47,7 @@ TEST_P(NonFinitePixel, IsAnInternalErrorAtTheFrame) {
         job.accept(tile_with(GetParam().pixel));
         FAIL() << "accepted " << GetParam().name;
     } catch (const std::logic_error& e) {
-        EXPECT_EQ(std::string(e.what()), "internal error: rendered pixel (1, 1) is not finite");
+        EXPECT_EQ(std::string(e.what()), "rendered pixel (1, 1) is not finite");
     }
     EXPECT_EQ(job.done_tiles(), 0u);
 }

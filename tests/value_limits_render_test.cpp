@@ -187,6 +187,42 @@ std::vector<LimitScene> limit_scenes() {
              kCamera, kSun, kGrey,
              R"([{"type": "ring", "center": [0, -1, 0], "normal": [0, 1, 0], "outer": 1e17, "material": "m"}])"),
          true},
+        // A grazing ray meets an unbounded surface arbitrarily far away; the shadow ray from
+        // there would start beyond Embree's range (which aborts). Far hits are not hits.
+        {"GrazingPlaneFromFarAbove", false,
+         json_scene(
+             R"({"position": [0, 1e17, 0], "look_at": [0, 1e17, 1]})", kSun, kGrey,
+             R"([{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"},)"
+             R"( {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "m"}])"),
+         true},
+        {"GrazingInfiniteCylinder", false,
+         json_scene(
+             R"({"position": [0, 0, 0], "look_at": [0, 0, 1]})", kSun, kGrey,
+             R"([{"type": "sphere", "center": [0, 0, 5], "radius": 1, "material": "m"},)"
+             R"( {"type": "infinite_cylinder", "point": [0, 0, 0], "axis": [0, 0, 1], "radius": 1e17, "material": "m"}])"),
+         true},
+        {"WidestOrthographicWindow", false,
+         json_scene(
+             R"({"position": [0, 0, -5], "look_at": [0, 0, 0], "projection": "orthographic", "frustum": [-1e17, 1e17, -1e17, 1e17]})",
+             kSun, kGrey,
+             R"([{"type": "plane", "point": [0, 0, 1e17], "normal": [0, 0, 1], "material": "m"}])"),
+         true},
+        {"WidestPerspectiveWindow", false,
+         json_scene(
+             R"({"position": [0, 0, -5], "look_at": [0, 0, 0], "frustum": [-1e17, 1e17, -1e17, 1e17]})",
+             kSun, kGrey,
+             R"([{"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "m"}])",
+             R"("background_gradient": {"mode": "sky_sphere", "top_color": [1, 1, 1]},)"),
+         true},
+        {"TachyonSmallestZoom", true,
+         "BEGIN_SCENE RESOLUTION 16 16\n"
+         "CAMERA PROJECTION ORTHOGRAPHIC ZOOM 2e-6 ASPECTRATIO 2e-6 ANTIALIASING 0 RAYDEPTH 4 "
+         "CENTER 0 0 -5 VIEWDIR 0 0 1 UPDIR 0 1 0 END_CAMERA\n"
+         "DIRECTIONAL_LIGHT DIRECTION 0 0 1 COLOR 1 1 1\n"
+         "PLANE CENTER 0 0 10 NORMAL 0 0 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 "
+         "COLOR 1 1 1 TEXFUNC 0\n"
+         "END_SCENE\n",
+         true},
         {"TachyonBrightest", true,
          "BEGIN_SCENE RESOLUTION 16 16\n"
          "CAMERA ZOOM 1 ASPECTRATIO 1 ANTIALIASING 0 RAYDEPTH 4 CENTER 0 1 -5 VIEWDIR 0 -0.2 1 "

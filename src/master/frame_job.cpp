@@ -85,8 +85,7 @@ FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string
 
 void FrameJob::accept(const TileResult& result, double render_seconds) {
     if (const long long bad = first_non_finite(result); bad >= 0) {
-        throw std::logic_error("internal error: rendered pixel " + pixel_place(result, bad) +
-                               " is not finite");
+        throw std::logic_error("rendered pixel " + pixel_place(result, bad) + " is not finite");
     }
     sink_->add_tile(result);
     timings_.push_back(TileTiming{result.tile, render_seconds});

@@ -10,6 +10,7 @@
 #include "common/render/cylinder_intersection.h"
 #include "common/render/ring_intersection.h"
 #include "common/render/sphere_intersection.h"
+#include "common/scene/coordinate_limits.h"
 
 namespace fastrt {
 namespace {
@@ -20,6 +21,32 @@ void throw_on_embree_error(RTCDevice device, const char* what) {
         throw std::runtime_error(std::string("Embree: ") + what + " failed (error " +
                                  std::to_string(static_cast<int>(err)) + ")");
     }
+}
+
+// Embree asserts (and aborts) on a ray whose origin or direction has a component beyond its
+// FLT_LARGE, 1.844e18, or that is NaN. Geometry in Embree lies within 3e17 of the camera
+// (coordinate_limits.h), so such a ray is traced against the analytic surfaces alone.
+constexpr float kEmbreeLargest = 1.844e18f;
+
+bool embree_takes(const Ray& ray) {
+    for (int i = 0; i < 3; ++i) {
+        if (!(std::fabs(ray.origin[i]) <= kEmbreeLargest &&
+              std::fabs(ray.dir[i]) <= kEmbreeLargest))
+            return false;
+    }
+    return true;
+}
+
+// Planes and infinite cylinders have no bounds: a grazing ray meets them arbitrarily far
+// away, and the shadow or reflection ray from there would start beyond Embree's range. They
+// are surfaces only within kMaxHitCoordinate of the camera on each axis.
+bool within_hit_range(glm::dvec3 p) {
+    return std::fabs(p.x) <= kMaxHitCoordinate && std::fabs(p.y) <= kMaxHitCoordinate &&
+           std::fabs(p.z) <= kMaxHitCoordinate;
+}
+
+glm::dvec3 point_at(const Ray& ray, double t) {
+    return glm::dvec3(ray.origin) + t * glm::dvec3(ray.dir);
 }
 
 void init_rayhit(const Ray& ray, float t_max, RTCRayHit& rh) {
@@ -368,7 +395,7 @@ void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const
 bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
     float best = t_max;
     bool found = false;
-    if (rtc_scene_ != nullptr) {
+    if (rtc_scene_ != nullptr && embree_takes(ray)) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         RTCRayHit rh;
@@ -382,7 +409,7 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
     }
     for (const Plane& plane : scene_.planes) {
         const float t = plane_t(plane, ray);
-        if (t > 0.0f && t < best) {
+        if (t > 0.0f && t < best && within_hit_range(point_at(ray, t))) {
             best = t;
             found = true;
             hit.t = t;
@@ -397,7 +424,7 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
     }
     for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
         const double t = infinite_cylinder_t(c, ray, best);
-        if (t < 0.0) continue;
+        if (t < 0.0 || !within_hit_range(point_at(ray, t))) continue;
         best = static_cast<float>(t);
         found = true;
         hit.t = best;
@@ -416,12 +443,13 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
 bool Accel::occluded(const Ray& ray, float t_max) const {
     for (const Plane& plane : scene_.planes) {
         const float t = plane_t(plane, ray);
-        if (t > 0.0f && t < t_max) return true;
+        if (t > 0.0f && t < t_max && within_hit_range(point_at(ray, t))) return true;
     }
     for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
-        if (infinite_cylinder_t(c, ray, t_max) >= 0.0) return true;
+        const double t = infinite_cylinder_t(c, ray, t_max);
+        if (t >= 0.0 && within_hit_range(point_at(ray, t))) return true;
     }
-    if (rtc_scene_ == nullptr) return false;
+    if (rtc_scene_ == nullptr || !embree_takes(ray)) return false;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRay r;

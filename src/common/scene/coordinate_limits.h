@@ -14,6 +14,10 @@
 namespace fastrt {
 
 inline constexpr double kMaxCoordinate = 1e17;
+// Planes and infinite cylinders, which have no bounds, are hit only within this of the camera
+// on each axis (Accel), so that every ray spawned from a hit starts inside Embree's range
+// (1.844e18; beyond it Embree aborts).
+inline constexpr double kMaxHitCoordinate = 1e18;
 
 // A coordinate of a position, or a component of an edge or axis vector.
 inline Bounds coordinate_bounds() {

@@ -100,10 +100,11 @@ void read_frustum(const JsonCursor& c, Camera& camera) {
                std::to_string(e.size()) + " elements");
     }
     camera.use_frustum = true;
-    camera.frustum_left = read_float(e[0]);
-    camera.frustum_right = read_float(e[1]);
-    camera.frustum_bottom = read_float(e[2]);
-    camera.frustum_top = read_float(e[3]);
+    // An image-plane window: at distance 1 (perspective) or in world units (orthographic).
+    camera.frustum_left = read_float(e[0], coordinate_bounds());
+    camera.frustum_right = read_float(e[1], coordinate_bounds());
+    camera.frustum_bottom = read_float(e[2], coordinate_bounds());
+    camera.frustum_top = read_float(e[3], coordinate_bounds());
     if (!(camera.frustum_left < camera.frustum_right)) {
         e[1].fail("right must be > left (" + format_number(camera.frustum_left) + "), got " +
                   format_number(camera.frustum_right));

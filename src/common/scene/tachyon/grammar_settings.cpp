@@ -42,11 +42,11 @@ Projection read_projection(TokenCursor& in) {
 
 // FRUSTUM left right bottom top.
 std::array<float, 4> read_frustum(TokenCursor& in) {
-    const float l = in.number("FRUSTUM");
+    const float l = in.number("FRUSTUM", coordinate_bounds());
     const std::size_t at = in.last_offset();
-    const float r = in.number("FRUSTUM");
-    const float b = in.number("FRUSTUM");
-    const float t = in.number("FRUSTUM");
+    const float r = in.number("FRUSTUM", coordinate_bounds());
+    const float b = in.number("FRUSTUM", coordinate_bounds());
+    const float t = in.number("FRUSTUM", coordinate_bounds());
     if (!(l < r) || !(b < t)) {
         in.fail(at, "FRUSTUM needs left < right and bottom < top, got " + format_float(l) + " " +
                         format_float(r) + " " + format_float(b) + " " + format_float(t));
@@ -157,6 +157,10 @@ void read_resolution(Reader& r) {
     r.builder.scene().height = static_cast<int>(h);
 }
 
+// The image-plane window is 65536 / ASPECTRATIO / ZOOM wide at most: with both at least 1e-6
+// it stays within the coordinate range (coordinate_limits.h), and its rays finite.
+const Bounds kWindowFactor = Bounds::at_least(1e-6);
+
 // Keywords in any order until END_CAMERA; the camera itself is built after END_SCENE.
 void read_camera(Reader& r) {
     TokenCursor& in = *r.in;
@@ -168,9 +172,9 @@ void read_camera(Reader& r) {
         if (keyword_is(t.text, "PROJECTION")) {
             camera.projection = read_projection(in);
         } else if (keyword_is(t.text, "ZOOM")) {
-            camera.zoom = in.number("ZOOM", Bounds::greater_than(0));
+            camera.zoom = in.number("ZOOM", kWindowFactor);
         } else if (keyword_is(t.text, "ASPECTRATIO")) {
-            camera.aspect = in.number("ASPECTRATIO", Bounds::greater_than(0));
+            camera.aspect = in.number("ASPECTRATIO", kWindowFactor);
         } else if (keyword_is(t.text, "ANTIALIASING")) {
             settings.aa_samples =
                 static_cast<int>(in.integer("ANTIALIASING", 0, kMaxSamples - 1)) + 1;
