@@ -244,6 +244,10 @@ const BadFile kBadFiles[] = {
      "range_camera_frustum.json: camera.frustum[0]: must be in [-1e+17, 1e+17], got -3.4e+38"},
     {"range_orthographic_frustum.json",
      "range_orthographic_frustum.json: camera.frustum[2]: must be in [-1e+17, 1e+17], got -1e+18"},
+    {"range_transform_sphere_centre.json",
+     "range_transform_sphere_centre.json: objects[0].transform: puts the centre at [0, 1.8e+17, 0], beyond the usable range [-1e+17, 1e+17]"},
+    {"range_transform_translate_mesh.json",
+     "range_transform_translate_mesh.json: objects[1].transform: vertex 3 lies at [1.8e+17, 1, 0], beyond the usable range [-1e+17, 1e+17]"},
 };
 // clang-format on
 
