@@ -323,7 +323,8 @@ TEST(TachyonLoader, RangeErrorsHaveTheJsonReadersShape) {
               "t.dat:3:68: SPECULAR must be in [0, 1], got -0.33333334");
     EXPECT_EQ(error_of(kHead + "BACKGROUND 1 -1 2e6\n"),
               "t.dat:3:12: BACKGROUND must be in [0, 1000000], got 1 -1 2000000");
-    EXPECT_EQ(error_of(kHead + "CAMERA ZOOM -0.1\n"), "t.dat:3:13: ZOOM must be >= 1e-06, got -0.1");
+    EXPECT_EQ(error_of(kHead + "CAMERA ZOOM -0.1\n"),
+              "t.dat:3:13: ZOOM must be >= 1e-06, got -0.1");
     EXPECT_EQ(error_of(kHead + "CAMERA ANTIALIASING +2000\n"),
               "t.dat:3:21: ANTIALIASING must be in [0, 1023], got 2000");
     EXPECT_EQ(error_of(kHead + "SPHERE CENTER 0 0 0 RAD -1234567 " + kWhite),
