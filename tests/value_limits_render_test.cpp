@@ -3,6 +3,7 @@
 // back finite (docs/robustness.md, classes 4 and 5). The refusals just beyond these values are
 // the corpus files value_* and range_* of tests/scenes/bad/ and tests/bad_tachyon/.
 #include <cmath>
+#include <fstream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "common/scene/radiometric_limits.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/tachyon/tachyon_loader.h"
+#include "run_command.h"
 #include "temp_folder_test.h"
 #include "test_render.h"
 
@@ -286,6 +288,28 @@ INSTANTIATE_TEST_SUITE_P(Scene, ValueLimitsRender, ::testing::ValuesIn(limit_sce
                          [](const ::testing::TestParamInfo<LimitScene>& p) {
                              return std::string(p.param.name);
                          });
+
+// The whole program on the heaviest accepted scene: it renders (exit 0) and its EXR, written
+// through the FrameJob and the film as any run's, holds finite values only.
+class ValueLimitsCli : public testing::TempFolderTest {
+  protected:
+    ValueLimitsCli() : TempFolderTest("fastrt_value_limits_cli_") {}
+};
+
+TEST_F(ValueLimitsCli, WorstCaseSceneWritesAFiniteExr) {
+    std::ofstream(file("worst.json")) << worst_case_scene();
+    const testing::CommandResult r =
+        testing::run_command(std::string(FASTRT_BINARY) + " --quiet " + file("worst.json") +
+                             " -o " + file("worst.png") + " --exr " + file("worst.exr") + " 2>&1");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Image exr = read_exr(file("worst.exr"));
+    int lit = 0;
+    for (const Vec3& p : exr.pixels) {
+        ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+        if (max_component(p) > 0.0f) ++lit;
+    }
+    EXPECT_GT(lit, 0);
+}
 
 // The attenuation gain is capped where the denominator c + l*d + q*d^2 vanishes; elsewhere it
 // is 1 / denominator to the bit.
