@@ -46,7 +46,7 @@ inline std::string bad_input_test_name(const ::testing::TestParamInfo<BadInput>&
 }
 
 // A fresh folder per test: out/ for the image, and the program's stdout and stderr.
-class BadInputCli : public ::testing::TestWithParam<BadInput> {
+class BadInputFolder : public ::testing::Test {
   protected:
     void SetUp() override {
         std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
@@ -57,16 +57,6 @@ class BadInputCli : public ::testing::TestWithParam<BadInput> {
         fs::create_directories(dir_ / "out");
     }
     void TearDown() override { fs::remove_all(dir_); }
-
-    // fastrt `file` `extra` -o out/o.png, run in `folder`; returns std::system's status.
-    int run(const fs::path& folder, const std::string& file, const std::string& extra = "") {
-        const std::string cmd = "cd " + shell_quoted(folder.string()) + " && " +
-                                shell_quoted(FASTRT_BINARY) + " " + shell_quoted(file) + " " +
-                                extra + " -o " + shell_quoted((dir_ / "out" / "o.png").string()) +
-                                " >" + shell_quoted((dir_ / "stdout").string()) + " 2>" +
-                                shell_quoted((dir_ / "stderr").string());
-        return std::system(cmd.c_str());
-    }
 
     void expect_refused_with_one_line(int status, const BadInput& bad) {
         ASSERT_TRUE(WIFEXITED(status)) << bad.file << ": status " << status;
@@ -79,6 +69,20 @@ class BadInputCli : public ::testing::TestWithParam<BadInput> {
     }
 
     fs::path dir_;
+};
+
+// One bad input file per test (the corpora's TEST_P).
+class BadInputCli : public BadInputFolder, public ::testing::WithParamInterface<BadInput> {
+  protected:
+    // fastrt `file` `extra` -o out/o.png, run in `folder`; returns std::system's status.
+    int run(const fs::path& folder, const std::string& file, const std::string& extra = "") {
+        const std::string cmd = "cd " + shell_quoted(folder.string()) + " && " +
+                                shell_quoted(FASTRT_BINARY) + " " + shell_quoted(file) + " " +
+                                extra + " -o " + shell_quoted((dir_ / "out" / "o.png").string()) +
+                                " >" + shell_quoted((dir_ / "stdout").string()) + " 2>" +
+                                shell_quoted((dir_ / "stderr").string());
+        return std::system(cmd.c_str());
+    }
 };
 
 }  // namespace fastrt::testing

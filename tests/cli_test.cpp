@@ -254,7 +254,7 @@ std::string file_bytes(const std::string& path) {
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// Names in the folder other than `keep`: leftovers such as "<out>.tmp-<pid>".
+// Names in the folder other than `keep`: leftovers such as ".<out>.<pid>.tmp".
 std::vector<std::string> others(const fs::path& dir, const std::vector<std::string>& keep) {
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(dir)) {
@@ -339,7 +339,7 @@ TEST_F(Cli, InterruptedStreamedRenderLeavesNoOutput) {
         ::_exit(127);
     }
     // The streamed PNG's temporary file exists from the start of the render.
-    const std::string tmp = out + ".tmp-" + std::to_string(pid);
+    const std::string tmp = temporary_path(out, pid);
     for (int i = 0; i < 2000 && !fs::exists(tmp); ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }

@@ -126,22 +126,47 @@ TEST_F(OutputPaths, HardLinkIsTheSameFile) {
 
 TEST_F(OutputPaths, TemporaryAndProbeNamesAreOutputsToo) {
     const std::string out = file("out.png");
-    EXPECT_EQ(temporary_path(out), out + ".tmp-" + std::to_string(::getpid()));
-    for (const std::string suffix : {".tmp-", ".probe-"}) {
-        const auto clash = find_path_clash({{"the scene file", file("scene.json"), false},
-                                            {"-o", out, true},
-                                            {"--stats", out + suffix + std::to_string(kPid), true}},
-                                           kPid);
+    EXPECT_EQ(temporary_path(out), file(".out.png." + std::to_string(::getpid()) + ".tmp"));
+    for (const std::string suffix : {".tmp", ".probe"}) {
+        const auto clash =
+            find_path_clash({{"the scene file", file("scene.json"), false},
+                             {"-o", out, true},
+                             {"--stats", file(".out.png." + std::to_string(kPid) + suffix), true}},
+                            kPid);
         ASSERT_TRUE(clash) << suffix;
         EXPECT_EQ(clash->second.role, "--stats");
         EXPECT_NE(clash->first.role.find("of -o"), std::string::npos) << clash->first.role;
         // Another process's temporary name is not ours.
-        EXPECT_FALSE(
-            find_path_clash({{"-o", out, true}, {"--stats", out + suffix + "1", true}}, kPid));
+        EXPECT_FALSE(find_path_clash(
+            {{"-o", out, true}, {"--stats", file(".out.png.1" + suffix), true}}, kPid));
     }
     // An input under an output's temporary name would be replaced by the rename.
-    EXPECT_TRUE(
-        find_path_clash({{"the scene file", out + ".tmp-42", false}, {"-o", out, true}}, 42));
+    EXPECT_TRUE(find_path_clash(
+        {{"the scene file", file(".out.png.42.tmp"), false}, {"-o", out, true}}, 42));
+}
+
+// Every legal output name (up to NAME_MAX, 255 bytes) has temporary and probe names that fit
+// too, and two long names that share their first bytes keep distinct temporaries.
+TEST_F(OutputPaths, TemporaryNamesFitNameMaxForAnyLegalName) {
+    const long big_pid = 4194304;  // Linux's largest pid_max
+    for (const std::size_t length : {5u, 200u, 201u, 252u, 255u}) {
+        const std::string name = std::string(length - 4, 'x') + ".png";
+        for (const std::string& p :
+             {temporary_path(file(name), big_pid), probe_path(file(name), big_pid)}) {
+            EXPECT_EQ(fs::path(p).parent_path(), dir_) << length;
+            EXPECT_LE(fs::path(p).filename().string().size(), 255u) << length;
+            EXPECT_EQ(fs::path(p).filename().string()[0], '.') << length;
+        }
+    }
+    const std::string a = std::string(240, 'a') + "1.png";
+    const std::string b = std::string(240, 'a') + "2.png";
+    EXPECT_NE(temporary_path(a, 7), temporary_path(b, 7));
+    EXPECT_FALSE(find_path_clash({{"-o", a, true}, {"--heatmap", b, true}}, 7));
+    // A cut never splits a UTF-8 character: 199 ASCII bytes, then 2-byte characters.
+    std::string utf8(199, 'u');
+    for (int i = 0; i < 20; ++i) utf8 += "\xc3\xa9";
+    const std::string tmp = fs::path(temporary_path(utf8 + ".png", 7)).filename().string();
+    EXPECT_EQ(tmp.substr(0, 201), "." + std::string(199, 'u') + "~");
 }
 
 // The message for the options' run, or "" when nothing clashes.

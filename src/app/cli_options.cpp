@@ -1,89 +1,160 @@
 #include "app/cli_options.h"
 
 #include <algorithm>
+#include <cfloat>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
-#include <type_traits>
 
 #include "app/exit_codes.h"
+#include "app/option_values.h"
+#include "common/base/message_text.h"
 #include "common/scene/scene_limits.h"
 
 namespace fastrt {
 
 namespace {
 
-template <typename T>
-void remember(CliOptions& o, T RenderSettings::*member, const char* key, T value) {
-    o.setting_values.*member = value;
+// `read` turns the option's text into its value; its std::invalid_argument becomes CLI11's
+// error, printed as "fastrt: <name>: <reason>" (parse_command_line).
+template <typename Read>
+CLI::Option* add_checked_option(CLI::App& app, const std::string& flags, const std::string& name,
+                                const std::string& help, const char* type_name, Read read) {
+    return app
+        .add_option_function<std::string>(
+            flags,
+            [name, read](const std::string& text) {
+                try {
+                    read(text);
+                } catch (const std::invalid_argument& e) {
+                    throw CLI::ValidationError(name, e.what());
+                }
+            },
+            help)
+        ->type_name(type_name);
+}
+
+void add_integer_option(CLI::App& app, const std::string& flag, int& target, const Bounds& bounds,
+                        const std::string& help) {
+    add_checked_option(app, flag, flag, help, "INT", [&target, bounds](const std::string& text) {
+        target = static_cast<int>(read_integer_option(text, bounds, INT_MAX));
+    });
+}
+
+// An empty name is refused here: "" would otherwise mean the default (or the bundled scene).
+void add_file_option(CLI::App& app, const std::string& flags, const std::string& name,
+                     std::string& target, const std::string& help) {
+    add_checked_option(app, flags, name, help, "FILE", [&target](const std::string& text) {
+        check_file_name_option(text);
+        target = text;
+    });
+}
+
+// One of a fixed set of words ("on"/"off", "naive"/"adaptive"); returns its index.
+std::size_t read_word(const std::string& text, const std::vector<std::string>& words) {
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        if (text == words[i]) return i;
+    }
+    throw std::invalid_argument("expected " + words[0] + " or " + words[1] + ", got " +
+                                quote_text(text));
+}
+
+void remember(CliOptions& o, const char* key) {
     o.settings_given.emplace_back(key);
 }
 
 // A bool setting is "on" or "off" on the command line.
 void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<bool>& f) {
-    app.add_option_function<std::string>(
-           f.flag, [&o, f](const std::string& v) { remember(o, f.member, f.key, v == "on"); },
-           f.help)
-        ->check(CLI::IsMember({"on", "off"}));
+    add_checked_option(app, f.flag, f.flag, f.help, "on|off", [&o, f](const std::string& text) {
+        o.setting_values.*f.member = read_word(text, {"on", "off"}) == 0;
+        remember(o, f.key);
+    });
 }
 
-template <typename T>
-void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<T>& f) {
-    CLI::Option* option = app.add_option_function<T>(
-        f.flag, [&o, f](const T& v) { remember(o, f.member, f.key, v); }, f.help);
-    if (f.choice_count > 0) {
-        option->check(
-            CLI::IsMember(std::vector<T>(f.choices.begin(), f.choices.begin() + f.choice_count)));
-    } else if (f.min > 0 || f.max < Bounds::kInf) {
-        option->check(CLI::Range(static_cast<T>(f.min), static_cast<T>(f.max)));
-    } else if (!std::is_unsigned_v<T>) {
-        option->check(CLI::NonNegativeNumber);
-    }
+// The numeric settings take the ranges the JSON loader checks (render_settings.h's field list).
+void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<int>& f) {
+    add_checked_option(app, f.flag, f.flag, f.help, "INT", [&o, f](const std::string& text) {
+        const auto v = static_cast<int>(read_integer_option(text, f.bounds(), INT_MAX));
+        if (!f.accepts(v)) {
+            throw std::invalid_argument("must be " + f.range_text() + ", got " + std::to_string(v));
+        }
+        o.setting_values.*f.member = v;
+        remember(o, f.key);
+    });
+}
+
+void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<float>& f) {
+    add_checked_option(app, f.flag, f.flag, f.help, "NUMBER", [&o, f](const std::string& text) {
+        o.setting_values.*f.member =
+            static_cast<float>(read_real_option(text, f.bounds(), FLT_MAX));
+        remember(o, f.key);
+    });
+}
+
+void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<std::uint64_t>& f) {
+    add_checked_option(app, f.flag, f.flag, f.help, "INT", [&o, f](const std::string& text) {
+        o.setting_values.*f.member = read_integer_option(text, f.bounds(), UINT64_MAX);
+        remember(o, f.key);
+    });
 }
 
 }  // namespace
 
 // The size limits are the scene loaders' (scene_limits.h): an override cannot ask for more than
-// a scene could.
+// a scene could. Every value goes through option_values.h: decimal only, finite, in range.
 void add_cli_options(CLI::App& app, CliOptions& o) {
-    app.add_option("scene", o.scene_path,
-                   "Scene file (.json, or Tachyon .dat); omitted: the bundled default scene");
+    add_checked_option(app, "scene", "scene",
+                       "Scene file (.json, or Tachyon .dat); omitted: the bundled default scene",
+                       "FILE", [&o](const std::string& text) {
+                           check_file_name_option(text);
+                           o.scene_path = text;
+                       });
     app.add_flag("--lenient", o.lenient,
                  "Tachyon scenes: skip unsupported keywords with a warning instead of failing");
-    app.add_option("-o,--output", o.output, "Output PNG (8-bit sRGB); default <scene>.png");
-    app.add_option("--exr", o.exr_path, "Also write the linear float image as OpenEXR");
-    app.add_option("--stats", o.stats_path, "Write a JSON report: times, rays by kind, threads");
-    app.add_option("--heatmap", o.heatmap_path, "Write the image with refined pixels in red");
-    app.add_option("--reference", o.reference_path,
-                   "Report RMSE, relative MSE and PSNR against this image (.exr: linear; "
-                   ".png: 8-bit sRGB)");
-    app.add_option("--width", o.width, "Override the scene's image width")
-        ->check(CLI::Range(std::int64_t{1}, kMaxImageSide));
-    app.add_option("--height", o.height, "Override the scene's image height")
-        ->check(CLI::Range(std::int64_t{1}, kMaxImageSide));
-    app.add_option("--threads", o.threads, "Render threads (1 = serial); default: all usable cores")
-        ->check(CLI::Range(1, 4096));
-    app.add_option("--tile-rows", o.tile_rows,
-                   "Rows per tile (default: chosen from the image and the workers)")
-        ->check(CLI::Range(std::int64_t{1}, kMaxImageSide));
-    app.add_option("--tile-cols", o.tile_cols, "Columns per tile (default: full-width bands)")
-        ->check(CLI::Range(std::int64_t{1}, kMaxImageSide));
-    app.add_option("--sampling", o.sampling,
-                   "naive (both adaptive parts off) or adaptive (both on)")
-        ->check(CLI::IsMember({"naive", "adaptive"}));
+    add_file_option(app, "-o,--output", "-o", o.output,
+                    "Output PNG (8-bit sRGB); default <scene>.png");
+    add_file_option(app, "--exr", "--exr", o.exr_path,
+                    "Also write the linear float image as OpenEXR");
+    add_file_option(app, "--stats", "--stats", o.stats_path,
+                    "Write a JSON report: times, rays by kind, threads");
+    add_file_option(app, "--heatmap", "--heatmap", o.heatmap_path,
+                    "Write the image with refined pixels in red");
+    add_file_option(app, "--reference", "--reference", o.reference_path,
+                    "Report RMSE, relative MSE and PSNR against this image (.exr: linear; "
+                    ".png: 8-bit sRGB)");
+    const Bounds side = Bounds::closed(1, static_cast<double>(kMaxImageSide));
+    add_integer_option(app, "--width", o.width, side, "Override the scene's image width");
+    add_integer_option(app, "--height", o.height, side, "Override the scene's image height");
+    add_integer_option(app, "--threads", o.threads, Bounds::closed(1, kMaxThreadsOption),
+                       "Render threads (1 = serial); default: all usable cores");
+    add_integer_option(app, "--tile-rows", o.tile_rows, side,
+                       "Rows per tile (default: chosen from the image and the workers)");
+    add_integer_option(app, "--tile-cols", o.tile_cols, side,
+                       "Columns per tile (default: full-width bands)");
+    add_checked_option(app, "--sampling", "--sampling",
+                       "naive (both adaptive parts off) or adaptive (both on)", "naive|adaptive",
+                       [&o](const std::string& text) {
+                           read_word(text, {"naive", "adaptive"});
+                           o.sampling = text;
+                       });
     app.add_flag("--hard-shadows", o.hard_shadows,
                  "Area lights act as points at their centres: one shadow ray, no penumbra");
     for_each_setting([&](const auto& f) {
         if (f.flag != nullptr) add_setting_option(app, o, f);
     });
-    app.add_option("--checkpoint", o.checkpoint_path,
-                   "Append every finished tile to this file, so an interrupted render can resume");
+    add_file_option(app, "--checkpoint", "--checkpoint", o.checkpoint_path,
+                    "Append every finished tile to this file, so an interrupted render can resume");
     app.add_flag(
         "--resume", o.resume,
         "Render only the tiles the --checkpoint file lacks (a missing file starts afresh)");
-    app.add_option("--preview-every", o.preview_every_seconds,
-                   "Rewrite <output>.preview.png with the tiles done so far every SECONDS")
-        ->check(CLI::NonNegativeNumber);
+    add_checked_option(app, "--preview-every", "--preview-every",
+                       "Rewrite <output>.preview.png with the tiles done so far every SECONDS",
+                       "SECONDS", [&o](const std::string& text) {
+                           o.preview_every_seconds =
+                               read_real_option(text, Bounds::at_least(0), DBL_MAX);
+                       });
     app.add_flag("-v,--verbose", o.verbose, "Print the scene plan and settings");
     app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
 }

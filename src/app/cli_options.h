@@ -14,6 +14,9 @@
 
 namespace fastrt {
 
+// The most --threads may ask for.
+inline constexpr int kMaxThreadsOption = 4096;
+
 struct CliOptions {
     std::string scene_path;      // empty: the bundled default scene
     std::string output;          // PNG; empty: <scene stem>.png in the current folder

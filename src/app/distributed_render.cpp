@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -67,8 +68,19 @@ void refuse_oversized_tiles(const std::vector<Tile>& tiles) {
 }
 
 // Rank 0's render, from the broadcast on: alone with threads, or as the master of the workers.
+// The images go to `outputs` as soon as the frame is complete (with workers: while they still
+// report), under their temporary names; a failure to write them is kept in `output_error`, so
+// that the workers are still served to their end.
 MasterOutcome render_frame(const CliOptions& opt, const PreparedRender& job, FrameJob& frame,
-                           int ranks, int threads, double& frame_cpu_seconds) {
+                           int ranks, int threads, double& frame_cpu_seconds,
+                           StagedOutputs& outputs, std::exception_ptr& output_error) {
+    auto stage = [&] {
+        try {
+            stage_images(opt, job, frame.film(), outputs);
+        } catch (const std::exception&) {
+            output_error = std::current_exception();
+        }
+    };
     MasterOutcome outcome;
     const double cpu_at_frame_start = cpu_seconds();
     if (ranks == 1) {
@@ -78,12 +90,12 @@ MasterOutcome render_frame(const CliOptions& opt, const PreparedRender& job, Fra
         outcome.complete = render_locally(frame, renderer, interrupted);
         outcome.frame_seconds = seconds_since(t0);
         frame.finish_progress();
-        if (outcome.complete) write_images(opt, job, frame.film());
+        if (outcome.complete) stage();
         return outcome;
     }
     return run_master_loop(ranks - 1, frame, SchedulerOptions{}, interrupted, [&](double) {
         frame_cpu_seconds = cpu_seconds() - cpu_at_frame_start;
-        write_images(opt, job, frame.film());
+        stage();
     });
 }
 
@@ -120,8 +132,10 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     const double setup_seconds = seconds_since(t_start);
 
     double frame_cpu_seconds = 0.0;
-    const MasterOutcome outcome =
-        render_frame(opt, job, *frame, info.size, threads, frame_cpu_seconds);
+    StagedOutputs outputs;
+    std::exception_ptr output_error;
+    const MasterOutcome outcome = render_frame(opt, job, *frame, info.size, threads,
+                                               frame_cpu_seconds, outputs, output_error);
     if (!outcome.complete) {
         frame->flush_for_interruption();
         print_interrupted(kMpiProgram, opt, *frame);
@@ -131,33 +145,41 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     }
     std::optional<ImageError> error;
     if (!opt.reference_path.empty()) error = reference_error(job, frame->film().image());
+    // Every worker has reported: an output error is rank 0's alone to report, as fastrt does.
+    try {
+        if (output_error) std::rethrow_exception(output_error);
+        if (!opt.stats_path.empty()) {
+            const int report_threads =
+                info.size == 1 ? threads : static_cast<int>(hellos.back().threads);
+            nlohmann::ordered_json j =
+                stats_json(opt, job, *frame, report_threads, setup_seconds, outcome.frame_seconds,
+                           seconds_since(t_start), error);
+            ClusterReport cluster;
+            cluster.ranks = info.size;
+            cluster.setup_seconds = setup_seconds;
+            cluster.master_cpu_seconds = cpu_seconds();
+            cluster.master_cpu_seconds_during_frame = frame_cpu_seconds;
+            cluster.tiles = frame->done_tiles() + frame->resumed_tiles();
+            cluster.tiles_resumed = frame->resumed_tiles();
+            cluster.hellos = hellos;
+            cluster.workers = outcome.workers;
+            cluster.duplicates_issued = outcome.duplicates_issued;
+            cluster.duplicates_wasted = outcome.duplicates_wasted;
+            cluster.scene_bytes = start.scene_bytes;
+            cluster.broadcast_chunks = mpi::ChunkPlan(start.scene_bytes, start.chunk_bytes).count();
+            add_cluster_report(j, cluster);
+            outputs.add_file(opt.stats_path, j.dump(2) + "\n");
+        }
+        outputs.commit();
+    } catch (const std::exception& e) {
+        return report_error(kMpiProgram, e);
+    }
     if (!opt.quiet) {
         print_distributed_summary(kMpiProgram, job, *frame, outcome.frame_seconds);
         if (error) {
             print_reference_error(kMpiProgram, opt, job, *error, outcome.frame_seconds,
                                   frame->rays().total());
         }
-    }
-    if (!opt.stats_path.empty()) {
-        const int report_threads =
-            info.size == 1 ? threads : static_cast<int>(hellos.back().threads);
-        nlohmann::ordered_json j = stats_json(opt, job, *frame, report_threads, setup_seconds,
-                                              outcome.frame_seconds, seconds_since(t_start), error);
-        ClusterReport cluster;
-        cluster.ranks = info.size;
-        cluster.setup_seconds = setup_seconds;
-        cluster.master_cpu_seconds = cpu_seconds();
-        cluster.master_cpu_seconds_during_frame = frame_cpu_seconds;
-        cluster.tiles = frame->done_tiles() + frame->resumed_tiles();
-        cluster.tiles_resumed = frame->resumed_tiles();
-        cluster.hellos = hellos;
-        cluster.workers = outcome.workers;
-        cluster.duplicates_issued = outcome.duplicates_issued;
-        cluster.duplicates_wasted = outcome.duplicates_wasted;
-        cluster.scene_bytes = start.scene_bytes;
-        cluster.broadcast_chunks = mpi::ChunkPlan(start.scene_bytes, start.chunk_bytes).count();
-        add_cluster_report(j, cluster);
-        write_text_file(opt.stats_path, j.dump(2) + "\n");
     }
     return kExitOk;
 }

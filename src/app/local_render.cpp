@@ -67,10 +67,13 @@ int run_local(const CliOptions& opt) {
         return kExitInterrupted;
     }
 
+    // Every output complete under its temporary name first, then all renamed: a failure on
+    // the way (a full disk) leaves none of them under its name.
+    StagedOutputs outputs;
     if (stream) {
-        stream->finish();
+        stream->finish(outputs);
     } else {
-        write_images(opt, job, frame.film());
+        stage_images(opt, job, frame.film(), outputs);
     }
     const double wall_seconds = seconds_since(t_start);
     std::optional<ImageError> error;
@@ -78,8 +81,9 @@ int run_local(const CliOptions& opt) {
     if (!opt.stats_path.empty()) {
         const nlohmann::ordered_json j =
             stats_json(opt, job, frame, threads, load_seconds, render_seconds, wall_seconds, error);
-        write_text_file(opt.stats_path, j.dump(2) + "\n");
+        outputs.add_file(opt.stats_path, j.dump(2) + "\n");
     }
+    outputs.commit();
     if (!opt.quiet) {
         print_local_summary(job, frame, render_seconds, wall_seconds);
         if (error) {

@@ -25,7 +25,7 @@ bool same_file(const std::string& a, const std::string& b);
 
 // The first pair of `paths` that name one file where at least one of the two is an output
 // (two inputs may share a file: reading twice destroys nothing). Each output brings its
-// temporary name and its writability probe ("<path>.tmp-<pid>", "<path>.probe-<pid>" for
+// temporary name and its writability probe (temporary_path and probe_path of file_io.h for
 // `pid`), since those are written, renamed and removed too.
 struct PathClash {
     RunPath first;

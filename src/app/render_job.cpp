@@ -92,10 +92,11 @@ ImageError reference_error(const PreparedRender& job, const Image& rendered) {
                                : compare_linear(rendered, job.reference);
 }
 
-void write_images(const CliOptions& opt, const PreparedRender& job, const Film& film) {
-    write_png(film.image(), job.png_path);
-    if (!opt.exr_path.empty()) write_exr(film.image(), opt.exr_path);
-    if (!opt.heatmap_path.empty()) write_png(film.refinement_heatmap(), opt.heatmap_path);
+void stage_images(const CliOptions& opt, const PreparedRender& job, const Film& film,
+                  StagedOutputs& outputs) {
+    stage_png(film.image(), job.png_path, outputs);
+    if (!opt.exr_path.empty()) stage_exr(film.image(), opt.exr_path, outputs);
+    if (!opt.heatmap_path.empty()) stage_png(film.refinement_heatmap(), opt.heatmap_path, outputs);
 }
 
 bool can_stream_png(const CliOptions& opt) {
@@ -115,10 +116,6 @@ void StreamedPng::finish_as_preview(const std::string& preview_path) {
         std::fprintf(stderr, "\nfastrt: warning: %s\n", e.what());
         writer_.abandon();
     }
-}
-
-void write_text_file(const std::string& path, const std::string& text) {
-    write_file_atomically(path, text);
 }
 
 }  // namespace fastrt

@@ -6,6 +6,7 @@
 
 #include "app/cli_options.h"
 #include "app/exit_codes.h"
+#include "common/base/staged_outputs.h"
 #include "common/image/film.h"
 #include "common/image/image_io.h"
 #include "common/image/image_metrics.h"
@@ -37,8 +38,10 @@ PreparedRender prepare_render(const CliOptions& options);
 // neither --tile-rows nor --tile-cols is given; --tile-rows alone means full-width bands.
 FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& default_shape);
 
-// PNG, then the optional EXR and heat map.
-void write_images(const CliOptions& options, const PreparedRender& job, const Film& film);
+// PNG, then the optional EXR and heat map, each complete under its temporary name in
+// `outputs`; the caller adds the stats and commits them all (docs/robustness.md, "Class 9").
+void stage_images(const CliOptions& options, const PreparedRender& job, const Film& film,
+                  StagedOutputs& outputs);
 
 // True when the PNG is the run's only use of the whole image, so that fastrt can encode it as
 // the rows arrive (StreamedPng) instead of holding the film to the end: no --exr, --reference,
@@ -48,7 +51,7 @@ bool can_stream_png(const CliOptions& options);
 
 // fastrt's PNG written while the frame renders: finished tiles go through a RowAssembler into
 // a PngStreamWriter, so only the band being assembled is held, not the 13-byte-a-pixel film.
-// The bytes are those write_images writes from the film. Until finish(), the output path is
+// The bytes are those stage_images writes from the film. Until finish(), the output path is
 // untouched; destroyed unfinished (an error), it leaves no file behind.
 class StreamedPng : public TileSink {
   public:
@@ -56,8 +59,8 @@ class StreamedPng : public TileSink {
 
     void add_tile(const TileResult& result) override { rows_.add_tile(result); }
 
-    // After the last tile: the PNG is complete and renamed onto its path.
-    void finish() { writer_.finish(); }
+    // After the last tile: the PNG is complete under its temporary name in `outputs`.
+    void finish(StagedOutputs& outputs) { writer_.finish_staged(outputs); }
 
     // An interrupted render: the rows done so far, black below, become the preview at
     // `preview_path` (the image the film path's preview shows); the output path stays
@@ -68,8 +71,5 @@ class StreamedPng : public TileSink {
     PngStreamWriter writer_;
     RowAssembler rows_;
 };
-
-// Writes text to `path` through a temporary file and a rename.
-void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace fastrt

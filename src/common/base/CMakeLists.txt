@@ -23,6 +23,6 @@ add_custom_command(
   COMMENT "Computing the build id"
   VERBATIM)
 
-add_library(fastrt_base STATIC file_io.cpp message_text.cpp ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
+add_library(fastrt_base STATIC file_io.cpp message_text.cpp staged_outputs.cpp ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
 target_include_directories(fastrt_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fastrt_base PUBLIC glm::glm PRIVATE fastrt_warnings fastrt_opt)

@@ -2,11 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+
+#include "common/base/hash.h"
 
 namespace fastrt {
 
@@ -22,12 +25,37 @@ std::string temporary_path(const std::string& path) {
     return temporary_path(path, static_cast<long>(::getpid()));
 }
 
+namespace {
+
+// The length of the longest prefix of `name` of at most `max_bytes` bytes that does not end in
+// the middle of a UTF-8 sequence (continuation bytes are 10xxxxxx).
+std::size_t utf8_prefix_length(const std::string& name, std::size_t max_bytes) {
+    std::size_t n = std::min(max_bytes, name.size());
+    while (n > 0 && n < name.size() && (static_cast<unsigned char>(name[n]) & 0xC0) == 0x80) --n;
+    return n;
+}
+
+// ".<name>.<pid><suffix>" beside `path`. At most 1 + 200 + 1 + 16 + 1 + 20 + 6 = 245 bytes.
+std::string sibling_name(const std::string& path, long pid, const char* suffix) {
+    const fs::path p(path);
+    std::string name = p.filename().string();
+    if (name.size() > kMaxKeptNameBytes) {
+        // The hash keeps two long names that share their first 200 bytes apart.
+        const std::uint64_t h = hash_bytes(name.data(), name.size());
+        name = name.substr(0, utf8_prefix_length(name, kMaxKeptNameBytes)) + "~" + hex64(h);
+    }
+    const std::string hidden = "." + name + "." + std::to_string(pid) + suffix;
+    return p.has_parent_path() ? (p.parent_path() / hidden).string() : hidden;
+}
+
+}  // namespace
+
 std::string temporary_path(const std::string& path, long pid) {
-    return path + ".tmp-" + std::to_string(pid);
+    return sibling_name(path, pid, ".tmp");
 }
 
 std::string probe_path(const std::string& path, long pid) {
-    return path + ".probe-" + std::to_string(pid);
+    return sibling_name(path, pid, ".probe");
 }
 
 void check_not_special(const std::string& path) {
@@ -54,7 +82,7 @@ void commit_temporary(const std::string& tmp, const std::string& path, int err) 
     }
 }
 
-void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
+std::string write_temporary_file(const std::string& path, const void* data, std::size_t size) {
     check_not_special(path);
     const std::string tmp = temporary_path(path);
     std::FILE* file = std::fopen(tmp.c_str(), "wb");
@@ -64,7 +92,15 @@ void write_file_atomically(const std::string& path, const void* data, std::size_
     if (size > 0 && std::fwrite(data, 1, size, file) != size) err = errno ? errno : EIO;
     const int close_err = flush_and_close(file);
     if (!err) err = close_err;
-    commit_temporary(tmp, path, err);
+    if (err) {
+        std::remove(tmp.c_str());
+        throw FileError(path + ": cannot write (" + std::strerror(err) + ")");
+    }
+    return tmp;
+}
+
+void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
+    commit_temporary(write_temporary_file(path, data, size), path, 0);
 }
 
 }  // namespace fastrt

@@ -18,12 +18,18 @@ class FileError : public std::runtime_error {
 // The extension of `path` with its dot, lower-cased: "scene.DAT" -> ".dat"; "" when none.
 std::string lower_extension(const std::string& path);
 
-// "<path>.tmp-<pid>": where an output is written before it is renamed onto `path` (pid: this
-// process's unless given).
+// The longest file name (one path component) the names below start from whole: a longer name is
+// cut to this many bytes (at a UTF-8 character boundary) and a hash of the whole name added, so
+// that a temporary or probe name fits NAME_MAX (255 bytes) for any legal output name.
+inline constexpr std::size_t kMaxKeptNameBytes = 200;
+
+// ".<name>.<pid>.tmp" in the folder of `path` (name: its file name, cut as above): where an
+// output is written before it is renamed onto `path` (pid: this process's unless given). Hidden
+// and in the same folder, so the rename stays within one file system.
 std::string temporary_path(const std::string& path);
 std::string temporary_path(const std::string& path, long pid);
 
-// "<path>.probe-<pid>": the empty file that checks an output's folder is writable.
+// ".<name>.<pid>.probe" likewise: the empty file that checks an output's folder is writable.
 std::string probe_path(const std::string& path, long pid);
 
 // Throws FileError when `path` exists and is neither a regular file nor a directory: renaming
@@ -39,8 +45,12 @@ int flush_and_close(std::FILE* file);
 // any error the temporary file is removed and FileError names `path`.
 void commit_temporary(const std::string& tmp, const std::string& path, int err);
 
-// Writes bytes to temporary_path(path), makes them durable and renames the file onto `path`;
-// on any failure nothing is left under either name and FileError names `path`.
+// Writes bytes to temporary_path(path) and makes them durable; returns that name. On failure
+// the temporary file is removed and FileError names `path` and the reason.
+std::string write_temporary_file(const std::string& path, const void* data, std::size_t size);
+
+// write_temporary_file, then the rename onto `path`; on any failure nothing is left under
+// either name and FileError names `path`.
 void write_file_atomically(const std::string& path, const void* data, std::size_t size);
 inline void write_file_atomically(const std::string& path, const std::string& text) {
     write_file_atomically(path, text.data(), text.size());

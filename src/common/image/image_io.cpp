@@ -256,7 +256,7 @@ void PngStreamWriter::finish() {
     finish_as(path_);
 }
 
-void PngStreamWriter::finish_as(const std::string& target) {
+void PngStreamWriter::complete(const std::string& target) {
     if (png_ == nullptr || rows_written_ != height_) {
         throw std::logic_error(path_ + ": PngStreamWriter::finish after " +
                                std::to_string(rows_written_) + " of " + std::to_string(height_) +
@@ -268,9 +268,17 @@ void PngStreamWriter::finish_as(const std::string& target) {
     std::FILE* file = std::exchange(png_->file, nullptr);
     delete std::exchange(png_, nullptr);
 
-    // As write_file_atomically: flush, make durable, close, rename; on failure remove.
+    // As write_temporary_file: flush, make durable, close; on failure remove.
     const int err = flush_and_close(file);
-    if (!err && target != path_) {
+    if (err) {
+        std::remove(tmp_.c_str());
+        fail(target, "cannot write (" + errno_text(err) + ")");
+    }
+}
+
+void PngStreamWriter::finish_as(const std::string& target) {
+    complete(target);
+    if (target != path_) {
         try {
             check_not_special(target);
         } catch (const FileError&) {
@@ -278,7 +286,12 @@ void PngStreamWriter::finish_as(const std::string& target) {
             throw;
         }
     }
-    commit_temporary(tmp_, target, err);
+    commit_temporary(tmp_, target, 0);
+}
+
+void PngStreamWriter::finish_staged(StagedOutputs& outputs) {
+    complete(path_);
+    outputs.add(tmp_, path_);
 }
 
 void PngStreamWriter::abandon() noexcept {
@@ -302,17 +315,24 @@ void PngStreamWriter::fail_and_close() {
     fail(path_, what);
 }
 
-void write_png(const Image& image, const std::string& path, DisplayEncoding encoding,
-               PngOptions options) {
+void stage_png(const Image& image, const std::string& path, StagedOutputs& outputs,
+               DisplayEncoding encoding, PngOptions options) {
     check_image_shape(image, path);
     PngStreamWriter out(path, image.width, image.height, encoding, options);
     for (int y = 0; y < image.height; ++y) {
         out.write_row(&image.pixels[static_cast<std::size_t>(y) * image.width]);
     }
-    out.finish();
+    out.finish_staged(outputs);
 }
 
-void write_exr(const Image& image, const std::string& path) {
+void write_png(const Image& image, const std::string& path, DisplayEncoding encoding,
+               PngOptions options) {
+    StagedOutputs outputs;
+    stage_png(image, path, outputs, encoding, options);
+    outputs.commit();
+}
+
+void stage_exr(const Image& image, const std::string& path, StagedOutputs& outputs) {
     check_image_shape(image, path);
     MemoryOStream stream(path);
     try {
@@ -336,7 +356,13 @@ void write_exr(const Image& image, const std::string& path) {
     } catch (const std::exception& e) {
         fail(path, "cannot encode EXR (" + one_line(e.what()) + ")");
     }
-    write_file_atomically(path, stream.data().data(), stream.data().size());
+    outputs.add_file(path, stream.data().data(), stream.data().size());
+}
+
+void write_exr(const Image& image, const std::string& path) {
+    StagedOutputs outputs;
+    stage_exr(image, path, outputs);
+    outputs.commit();
 }
 
 bool is_supported_image_path(const std::string& path) {
@@ -364,6 +390,15 @@ void check_output_writable(const std::string& path) {
     const fs::file_status status = fs::status(folder, ec);
     if (!fs::exists(status)) fail(path, "folder '" + folder.string() + "' does not exist");
     if (!fs::is_directory(status)) fail(path, "'" + folder.string() + "' is not a folder");
+
+    // Temporary and probe names are short whatever the output's (file_io.h), so only the final
+    // rename would fail on a name the folder cannot hold: after the render.
+    const long name_max = ::pathconf(folder.c_str(), _PC_NAME_MAX);
+    const std::size_t name_bytes = target.filename().string().size();
+    if (name_bytes > static_cast<std::size_t>(name_max > 0 ? name_max : 255)) {
+        fail(path, "file name is " + std::to_string(name_bytes) + " bytes, longer than the " +
+                       std::to_string(name_max > 0 ? name_max : 255) + " its folder allows");
+    }
 
     const std::string probe = probe_path(path, static_cast<long>(::getpid()));
     std::FILE* file = std::fopen(probe.c_str(), "wx");  // exclusive: never clobbers a file

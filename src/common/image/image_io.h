@@ -4,7 +4,8 @@
 // sRGB-encoded 8-bit values; EXR files hold the linear floats unchanged (channels R, G, B,
 // 32-bit FLOAT, ZIP compression).
 //
-// Writes are atomic at the file level: the data goes to "<path>.tmp-<pid>" in the same folder,
+// Writes are atomic at the file level: the data goes to temporary_path(path) (common/base/
+// file_io.h: ".<name>.<pid>.tmp" in the same folder),
 // is flushed to disk, and is then renamed onto <path>. A crash never leaves a partial image under
 // the final name; on failure the temporary file is removed. Consequences of the rename: a
 // symlink at <path> is replaced by a regular file (not written through), and a device, FIFO or
@@ -20,6 +21,7 @@
 #include <string>
 
 #include "common/base/file_io.h"
+#include "common/base/staged_outputs.h"
 #include "common/image/image.h"
 
 namespace fastrt {
@@ -59,7 +61,7 @@ struct PngOptions {
 };
 
 // Writes an 8-bit RGB PNG row by row as the rows become available, so that no whole image need
-// be held: the rows go to "<path>.tmp-<pid>" (see above), which finish() renames onto path. An
+// be held: the rows go to temporary_path(path) (see above), which finish() renames onto path. An
 // unfinished writer (an error, an exception, an interrupted render) removes its temporary file
 // when destroyed, so path never holds a partial image. Throws ImageIoError as write_png does;
 // after a throw the writer is closed and only its destructor may be called.
@@ -79,6 +81,8 @@ class PngStreamWriter {
     // `other_path` in the same file system (fastrt's preview of an interrupted render).
     void finish();
     void finish_as(const std::string& other_path);
+    // The same, but the rename is left to `outputs` (renamed with the run's other outputs).
+    void finish_staged(StagedOutputs& outputs);
 
     // Closes and removes the temporary file (what the destructor does when not finished).
     void abandon() noexcept;
@@ -86,6 +90,7 @@ class PngStreamWriter {
   private:
     struct Png;  // libpng's state, kept out of this header
     [[noreturn]] void fail_and_close();
+    void complete(const std::string& target);  // ends, flushes and closes; errors name target
 
     std::string path_;
     std::string tmp_;
@@ -105,6 +110,12 @@ void write_png(const Image& image, const std::string& path,
 // Linear float RGB OpenEXR: channels R, G, B as 32-bit FLOAT, bit-exact.
 void write_exr(const Image& image, const std::string& path);
 
+// write_png and write_exr without the rename: the complete file waits under its temporary name
+// in `outputs`, to be renamed with the run's other outputs (common/base/staged_outputs.h).
+void stage_png(const Image& image, const std::string& path, StagedOutputs& outputs,
+               DisplayEncoding encoding = DisplayEncoding::Srgb, PngOptions options = {});
+void stage_exr(const Image& image, const std::string& path, StagedOutputs& outputs);
+
 // Dispatch on the extension, case-insensitive: ".png" or ".exr". Any other extension throws
 // "<path>: unknown image format (expected .png or .exr)".
 void write_image(const Image& image, const std::string& path,
@@ -116,8 +127,9 @@ bool is_supported_image_path(const std::string& path);
 // Call before a long render so that a bad output path fails in the first second. Throws
 // ImageIoError if path is empty, names a directory or a device/FIFO/socket, if its folder does not
 // exist or is not a folder, or if a probe file cannot be created in that folder (the probe is
-// "<path>.probe-<pid>", removed at once). Never creates, opens or truncates path itself. Does not
-// look at the extension: see is_supported_image_path.
+// probe_path(path, pid), removed at once). Refuses a file name longer than the folder allows
+// (NAME_MAX, 255 bytes on Linux file systems), which no rename could create. Never creates, opens
+// or truncates path itself. Does not look at the extension: see is_supported_image_path.
 void check_output_writable(const std::string& path);
 
 // Any PNG (grey, palette, 16-bit, with alpha...) converted by libpng to 8-bit sRGB RGB and
