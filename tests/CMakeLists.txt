@@ -15,7 +15,8 @@ if(TARGET fastrt-mpi)
   find_package(Python3 COMPONENTS Interpreter QUIET)
   if(Python3_Interpreter_FOUND)
     foreach(case bits bad_scene sigterm_resume sigusr1_resume kill_worker_resume
-                 kill_master_resume foreign_checkpoint binding_warning chunked_broadcast)
+                 kill_master_resume foreign_checkpoint binding_warning chunked_broadcast
+                 disk_full)
       add_test(NAME mpi.${case}
                COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_integration.py
                        --build ${PROJECT_BINARY_DIR} ${case})

@@ -287,6 +287,30 @@ def case_foreign_checkpoint(build, work):
     check(r.returncode == 0, f"matching resume failed: {r.stderr}")
 
 
+def case_disk_full(build, work):
+    """An output that cannot be written (a full disk, simulated by a file size limit with SIGXFSZ
+    ignored): exit 2, one line naming the file and the reason, none of the outputs left and no
+    temporary file (docs/robustness.md, "Class 9"); with workers and with one rank."""
+    mpi = os.path.join(build, "fastrt-mpi")
+    # No shared-memory transport: its segment files would meet the size limit first.
+    for np, limit_kib, args, victim in [
+            (2, 8, ["--width", "64", "--height", "48", "--exr", "a.exr", "--heatmap", "h.png",
+                    "--stats", "s.json"], "a.exr"),
+            (1, 8, ["--width", "64", "--height", "48", "--exr", "a.exr"], "a.exr"),
+            (2, 1, ["--width", "8", "--height", "8", "--heatmap", "h.png", "--stats", "s.json"],
+             "s.json")]:
+        folder = os.path.join(work, f"np{np}_{victim}")
+        os.mkdir(folder)
+        inner = " ".join([mpi, "-q", "-o", "a.png"] + args)
+        r = run(mpirun(np) + ["--mca", "btl", "self,tcp", "sh", "-c",
+                              f"trap '' XFSZ; ulimit -f {limit_kib}; exec {inner}"],
+                timeout=60, cwd=folder)
+        check(r.returncode == 2, f"np {np} {victim}: exit {r.returncode}, expected 2: {r.stderr}")
+        ours = [line for line in r.stderr.splitlines() if line.startswith(victim)]
+        check(ours == [f"{victim}: cannot write (File too large)"], f"message: {r.stderr!r}")
+        check(os.listdir(folder) == [], f"np {np} {victim}: left {os.listdir(folder)}")
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
