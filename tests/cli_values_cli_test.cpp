@@ -143,7 +143,7 @@ std::vector<BadValue> out_of_range() {
 
 // Words, escaping, and the empty file names that used to mean "the default".
 std::vector<BadValue> words_and_names() {
-    return {
+    return std::vector<BadValue>{
         {"adaptive_aa_capitalised", "--adaptive-aa On",
          "fastrt: --adaptive-aa: expected on or off, got \"On\""},
         {"adaptive_shadows_empty", "--adaptive-shadows ''",
@@ -161,6 +161,11 @@ std::vector<BadValue> words_and_names() {
         {"empty_heatmap", "--heatmap ''", "fastrt: --heatmap: empty file name"},
         {"empty_checkpoint", "--checkpoint ''", "fastrt: --checkpoint: empty file name"},
         {"empty_reference", "--reference ''", "fastrt: --reference: empty file name"},
+        // A legal 252-byte output whose preview name (260 bytes) cannot exist, with previews
+        // asked for.
+        {"preview_name_too_long", "-o " + std::string(248, 'p') + ".png --preview-every 1",
+         std::string(248, 'p') +
+             ".preview.png: file name is 260 bytes, longer than the 255 its folder allows"},
     };
 }
 

@@ -67,6 +67,9 @@ PreparedRender prepare_render(const CliOptions& opt) {
          {&opt.exr_path, &opt.stats_path, &opt.heatmap_path, &opt.checkpoint_path}) {
         if (!p->empty()) check_output_writable(*p);
     }
+    // Periodic previews are asked for: one that could never be written (an output name so long
+    // that "<stem>.preview.png" passes NAME_MAX) is an error now, not a warning every period.
+    if (opt.preview_every_seconds > 0) check_output_writable(preview_png_path(opt));
     return job;
 }
 
