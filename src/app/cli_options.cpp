@@ -21,7 +21,7 @@ namespace {
 // error, printed as "fastrt: <name>: <reason>" (parse_command_line).
 template <typename Read>
 CLI::Option* add_checked_option(CLI::App& app, const std::string& flags, const std::string& name,
-                                const std::string& help, const char* type_name, Read read) {
+                                const std::string& help, const std::string& type_name, Read read) {
     return app
         .add_option_function<std::string>(
             flags,
@@ -38,9 +38,10 @@ CLI::Option* add_checked_option(CLI::App& app, const std::string& flags, const s
 
 void add_integer_option(CLI::App& app, const std::string& flag, int& target, const Bounds& bounds,
                         const std::string& help) {
-    add_checked_option(app, flag, flag, help, "INT", [&target, bounds](const std::string& text) {
-        target = static_cast<int>(read_integer_option(text, bounds, INT_MAX));
-    });
+    add_checked_option(app, flag, flag, help, "INT " + bounds.describe(),
+                       [&target, bounds](const std::string& text) {
+                           target = static_cast<int>(read_integer_option(text, bounds, INT_MAX));
+                       });
 }
 
 // An empty name is refused here: "" would otherwise mean the default (or the bundled scene).
@@ -61,6 +62,12 @@ std::size_t read_word(const std::string& text, const std::vector<std::string>& w
                                 quote_text(text));
 }
 
+// "in [1, 1024]", ">= 0" or "4, 5 or 9", for --help.
+template <typename T>
+std::string range_label(const SettingField<T>& f) {
+    return f.choice_count > 0 ? f.range_text() : f.bounds().describe();
+}
+
 void remember(CliOptions& o, const char* key) {
     o.settings_given.emplace_back(key);
 }
@@ -75,29 +82,33 @@ void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<bool>& 
 
 // The numeric settings take the ranges the JSON loader checks (render_settings.h's field list).
 void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<int>& f) {
-    add_checked_option(app, f.flag, f.flag, f.help, "INT", [&o, f](const std::string& text) {
-        const auto v = static_cast<int>(read_integer_option(text, f.bounds(), INT_MAX));
-        if (!f.accepts(v)) {
-            throw std::invalid_argument("must be " + f.range_text() + ", got " + std::to_string(v));
-        }
-        o.setting_values.*f.member = v;
-        remember(o, f.key);
-    });
+    add_checked_option(
+        app, f.flag, f.flag, f.help, "INT " + range_label(f), [&o, f](const std::string& text) {
+            const auto v = static_cast<int>(read_integer_option(text, f.bounds(), INT_MAX));
+            if (!f.accepts(v)) {
+                throw std::invalid_argument("must be " + f.range_text() + ", got " +
+                                            std::to_string(v));
+            }
+            o.setting_values.*f.member = v;
+            remember(o, f.key);
+        });
 }
 
 void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<float>& f) {
-    add_checked_option(app, f.flag, f.flag, f.help, "NUMBER", [&o, f](const std::string& text) {
-        o.setting_values.*f.member =
-            static_cast<float>(read_real_option(text, f.bounds(), FLT_MAX));
-        remember(o, f.key);
-    });
+    add_checked_option(app, f.flag, f.flag, f.help, "NUMBER " + range_label(f),
+                       [&o, f](const std::string& text) {
+                           o.setting_values.*f.member =
+                               static_cast<float>(read_real_option(text, f.bounds(), FLT_MAX));
+                           remember(o, f.key);
+                       });
 }
 
 void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<std::uint64_t>& f) {
-    add_checked_option(app, f.flag, f.flag, f.help, "INT", [&o, f](const std::string& text) {
-        o.setting_values.*f.member = read_integer_option(text, f.bounds(), UINT64_MAX);
-        remember(o, f.key);
-    });
+    add_checked_option(
+        app, f.flag, f.flag, f.help, "INT " + range_label(f), [&o, f](const std::string& text) {
+            o.setting_values.*f.member = read_integer_option(text, f.bounds(), UINT64_MAX);
+            remember(o, f.key);
+        });
 }
 
 }  // namespace
@@ -151,7 +162,7 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
         "Render only the tiles the --checkpoint file lacks (a missing file starts afresh)");
     add_checked_option(app, "--preview-every", "--preview-every",
                        "Rewrite <output>.preview.png with the tiles done so far every SECONDS",
-                       "SECONDS", [&o](const std::string& text) {
+                       "SECONDS >= 0", [&o](const std::string& text) {
                            o.preview_every_seconds =
                                read_real_option(text, Bounds::at_least(0), DBL_MAX);
                        });
