@@ -80,6 +80,9 @@ PreparedRender prepare_render(const CliOptions& opt) {
          {&opt.exr_path, &opt.stats_path, &opt.heatmap_path, &opt.checkpoint_path}) {
         if (!p->empty()) check_output_writable(*p);
     }
+    // Periodic previews are asked for: one that could never be written (an output name so long
+    // that "<stem>.preview.png" passes NAME_MAX) is an error now, not a warning every period.
+    if (opt.preview_every_seconds > 0) check_output_writable(preview_png_path(opt));
     return job;
 }
 
@@ -105,10 +108,11 @@ ImageError reference_error(const PreparedRender& job, const Image& rendered) {
                                : compare_linear(rendered, job.reference);
 }
 
-void write_images(const CliOptions& opt, const PreparedRender& job, const Film& film) {
-    write_png(film.image(), job.png_path);
-    if (!opt.exr_path.empty()) write_exr(film.image(), opt.exr_path);
-    if (!opt.heatmap_path.empty()) write_png(film.refinement_heatmap(), opt.heatmap_path);
+void stage_images(const CliOptions& opt, const PreparedRender& job, const Film& film,
+                  StagedOutputs& outputs) {
+    stage_png(film.image(), job.png_path, outputs);
+    if (!opt.exr_path.empty()) stage_exr(film.image(), opt.exr_path, outputs);
+    if (!opt.heatmap_path.empty()) stage_png(film.refinement_heatmap(), opt.heatmap_path, outputs);
 }
 
 bool can_stream_png(const CliOptions& opt) {
@@ -128,10 +132,6 @@ void StreamedPng::finish_as_preview(const std::string& preview_path) {
         std::fprintf(stderr, "\nfastrt: warning: %s\n", one_line(e.what()).c_str());
         writer_.abandon();
     }
-}
-
-void write_text_file(const std::string& path, const std::string& text) {
-    write_file_atomically(path, text);
 }
 
 }  // namespace fastrt
