@@ -310,12 +310,20 @@ def case_foreign_checkpoint(build, work):
 
 def case_straggler(build, work):
     """A worker that stops dead mid-frame (SIGSTOP: a node paused by its hypervisor or swapping)
-    while holding tiles: the master gives its tiles to the other worker, so the frame, and its
-    PNG, is complete while the straggler is still stopped. Without the re-issue the frame could
-    not end before the straggler resumes. Same bits as fastrt."""
+    while holding tiles: the master gives its tiles to the other worker, so every tile of the
+    frame is in (the checkpoint holds them all) while the straggler is still stopped. Without
+    the re-issue the frame could not end before the straggler resumes. The outputs are renamed
+    into place once every worker has reported (docs/robustness.md, class 9). Same bits as
+    fastrt."""
     args = ["--width", "200", "--height", "150", "--sampling", "naive", "--spp", "16",
             "--shadow-samples", "16", "--threads", "1", "--tile-rows", "2", "-q"]
     ref = reference(build, work, args)
+    # The size of the checkpoint of the whole frame (the same tiles: full-width 2-row bands).
+    full_ck = os.path.join(work, "full.bin")
+    r = run([os.path.join(build, "fastrt")] + args + ["--checkpoint", full_ck, "-o",
+                                                      os.path.join(work, "full.png")])
+    check(r.returncode == 0, f"fastrt failed: {r.stderr}")
+    full_size = os.path.getsize(full_ck)
     ck = os.path.join(work, "ck.bin")
     png = os.path.join(work, "out.png")
     exr = os.path.join(work, "out.exr")
@@ -334,11 +342,11 @@ def case_straggler(build, work):
     wait_for_tiles(ck, 30_000, proc)  # a few tiles of 200x2 pixels (~5 KB each) are in
     os.kill(ranks[2], signal.SIGSTOP)
     stopped_at = time.time()
-    stop_for = 30.0  # the straggler resumes after this, or once the PNG is there
+    stop_for = 30.0  # the straggler resumes after this, or once the frame is complete
     png_after = None
     try:
         while time.time() - stopped_at < stop_for:
-            if os.path.exists(png):
+            if os.path.getsize(ck) >= full_size:
                 png_after = time.time() - stopped_at
                 break
             check(proc.poll() is None, "the job ended while a worker was stopped")
@@ -351,14 +359,16 @@ def case_straggler(build, work):
         proc.kill()
         raise Fail("the job hung after the straggler resumed")
     check(png_after is not None,
-          f"no PNG within {stop_for} s of stopping a worker: its tiles were not re-issued")
+          f"the frame was not complete {stop_for} s after a worker stopped: its tiles were not "
+          "re-issued")
     check(proc.returncode == 0, f"exit {proc.returncode}: {err}")
     check(same_file(exr, ref), "the image differs from fastrt's")
     import json
     with open(stats) as f:
         s = json.load(f)
     check(s["duplicates_issued"] >= 1, f"no duplicate issued: {s['duplicates_issued']}")
-    print(f"straggler: PNG complete {png_after:.2f} s after the worker stopped; "
+    check(os.path.exists(png), "no PNG written")
+    print(f"straggler: every tile in {png_after:.2f} s after the worker stopped; "
           f"duplicates issued {s['duplicates_issued']}, wasted {s['duplicates_wasted']}; "
           f"tiles by rank {[w['tiles'] for w in s['workers']]}")
 

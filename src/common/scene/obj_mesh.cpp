@@ -12,8 +12,8 @@
 
 #include <tiny_obj_loader.h>
 
-#include "common/base/stop_request.h"
 #include "common/base/message_text.h"
+#include "common/base/stop_request.h"
 
 namespace fastrt {
 

@@ -1,7 +1,7 @@
 #include "common/scene/tachyon/tachyon_tokenizer.h"
 
-#include "common/base/stop_request.h"
 #include "common/base/message_text.h"
+#include "common/base/stop_request.h"
 
 namespace fastrt {
 
