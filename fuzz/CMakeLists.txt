@@ -37,7 +37,8 @@ if(FASTRT_FUZZ)
                         -fno-omit-frame-pointer -g)
   # Only the loaders and what they need, instrumented, tinyobjloader included.
   get_property(FASTRT_SCENE_SOURCES GLOBAL PROPERTY FASTRT_SCENE_SOURCES)
-  add_library(fastrt_fuzz_loaders STATIC ${FASTRT_SCENE_SOURCES}
+  get_property(FASTRT_BASE_SOURCES GLOBAL PROPERTY FASTRT_BASE_SOURCES)
+  add_library(fastrt_fuzz_loaders STATIC ${FASTRT_SCENE_SOURCES} ${FASTRT_BASE_SOURCES}
     tinyobj_impl.cpp
     fuzz_entry.cpp)
   target_include_directories(fastrt_fuzz_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)

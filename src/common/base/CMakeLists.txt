@@ -23,6 +23,12 @@ add_custom_command(
   COMMENT "Computing the build id"
   VERBATIM)
 
-add_library(fastrt_base STATIC file_io.cpp input_limits.cpp message_text.cpp staged_outputs.cpp stop_request.cpp ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
+set(FASTRT_BASE_SOURCES file_io.cpp input_limits.cpp message_text.cpp staged_outputs.cpp
+    stop_request.cpp)
+list(TRANSFORM FASTRT_BASE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+# The fuzz build compiles these itself, instrumented, with the loaders (fuzz/CMakeLists.txt).
+set_property(GLOBAL PROPERTY FASTRT_BASE_SOURCES ${FASTRT_BASE_SOURCES})
+add_library(fastrt_base STATIC ${FASTRT_BASE_SOURCES}
+                               ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
 target_include_directories(fastrt_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fastrt_base PUBLIC glm::glm PRIVATE fastrt_warnings fastrt_opt)
