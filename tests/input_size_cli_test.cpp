@@ -398,7 +398,9 @@ TEST_P(InputSizeCase, RefusedWithOneLineFastInBoundedMemory) {
     const int status = r.run(c.args);
     const double seconds = seconds_since(t0);
     r.expect_one_line(status, c.exit_code, c.message);
-    EXPECT_LT(seconds, 1.0 * time_scale());
+    // Wall time on a shared machine: each case costs at most 0.15 s of CPU; before the fixes the
+    // slowest took 18 s, so 2 s still tells the two apart.
+    EXPECT_LT(seconds, 2.0 * time_scale());
 }
 
 std::vector<const SizeCase*> case_pointers() {
