@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "file_bytes.h"
+
 namespace fastrt::testing {
 
 namespace fs = std::filesystem;
@@ -29,11 +31,6 @@ inline std::string shell_quoted(const std::string& s) {
     std::string out = "'";
     for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return out + "'";
-}
-
-inline std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // The parameter's file name as a test name: "bad_number.dat" -> "bad_number_dat".

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/image/image_io.h"
+#include "file_bytes.h"
 #include "run_command.h"
 
 namespace fastrt {
@@ -249,11 +250,6 @@ TEST_F(Cli, UnwritableOutputIsReportedBeforeRendering) {
     EXPECT_FALSE(fs::exists(path("ok.png")));
 }
 
-std::string file_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // Names in the folder other than `keep`: leftovers such as ".<out>.<pid>.tmp".
 std::vector<std::string> others(const fs::path& dir, const std::vector<std::string>& keep) {
     std::vector<std::string> names;
@@ -278,10 +274,10 @@ TEST_F(Cli, StreamedPngIsTheFilmPathsPng) {
     ASSERT_EQ(run_fastrt(common + "--tile-rows 1 --tile-cols 60 --threads 1 -o " + path("thin.png"))
                   .exit_code,
               0);
-    const std::string film = file_bytes(path("film.png"));
+    const std::string film = testing::slurp(path("film.png"));
     ASSERT_GT(film.size(), 100u);
     for (const char* name : {"stream.png", "stats.png", "narrow.png", "thin.png"}) {
-        EXPECT_EQ(file_bytes(path(name)), film) << name;
+        EXPECT_EQ(testing::slurp(path(name)), film) << name;
     }
     EXPECT_TRUE(others(dir_, {"film.png", "film.exr", "stream.png", "s.json", "stats.png",
                               "narrow.png", "thin.png"})
@@ -349,7 +345,7 @@ TEST_F(Cli, InterruptedStreamedRenderLeavesNoOutput) {
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     ASSERT_TRUE(WIFEXITED(status));
-    const std::string text = file_bytes(log);
+    const std::string text = testing::slurp(log);
     EXPECT_EQ(WEXITSTATUS(status), 3) << text;
     EXPECT_NE(text.find("stopped by SIGTERM"), std::string::npos) << text;
     EXPECT_FALSE(fs::exists(out));

@@ -26,17 +26,13 @@
 
 #include "common/base/file_io.h"
 #include "common/base/staged_outputs.h"
+#include "file_bytes.h"
 #include "temp_folder_test.h"
 
 namespace fastrt {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // One failing run: fastrt's arguments after the scene (outputs in the test folder), the output
 // that fails, and how.
@@ -159,7 +155,7 @@ TEST_P(OutputCommitCli, FailureLeavesNoOutput) {
     std::string blocker;
     const int status = run(f, blocker);
     ASSERT_TRUE(WIFEXITED(status)) << status;
-    const std::string err = read_bytes(file("err.txt"));
+    const std::string err = testing::slurp(file("err.txt"));
     EXPECT_EQ(WEXITSTATUS(status), 2) << err;
     const std::string reason = f.size_limit > 0 ? "File too large" : "Is a directory";
     EXPECT_EQ(err, std::string(f.victim) + ": cannot write (" + reason + ")\n");
@@ -186,7 +182,7 @@ TEST_F(OutputCommitRun, WithoutAFaultEveryOutputIsWritten) {
                     1 << 20};
     std::string blocker;
     const int status = run(all, blocker);
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_bytes(file("err.txt"));
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << testing::slurp(file("err.txt"));
     EXPECT_EQ(listing(), (std::set<std::string>{"err.txt", "a.png", "a.exr", "h.png", "s.json"}));
     EXPECT_LT(fs::file_size(file("a.png")), 8192u);  // the exr_disk_full limit passes the PNG
     EXPECT_GT(fs::file_size(file("a.exr")), 8192u);
@@ -230,7 +226,7 @@ TEST_F(StagedOutputsTest, CommitRenamesEveryOutput) {
     outputs.add_file(file("b.txt"), "second");
     outputs.commit();
     EXPECT_EQ(listing(), (std::set<std::string>{"a.txt", "b.txt"}));
-    EXPECT_EQ(read_bytes(file("b.txt")), "second");
+    EXPECT_EQ(testing::slurp(file("b.txt")), "second");
 }
 
 }  // namespace

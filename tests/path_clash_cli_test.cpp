@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "file_bytes.h"
 #include "run_command.h"
 #include "temp_folder_test.h"
 
@@ -18,11 +19,6 @@ namespace fastrt {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_bytes(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 class PathClashCli : public testing::TempFolderTest {
   protected:
@@ -57,7 +53,7 @@ class PathClashCli : public testing::TempFolderTest {
         std::map<std::string, std::string> files;
         for (const auto& entry : fs::recursive_directory_iterator(dir_)) {
             const std::string name = fs::relative(entry.path(), dir_).string();
-            files[name] = entry.is_regular_file() ? read_bytes(entry.path()) : "(not a file)";
+            files[name] = entry.is_regular_file() ? testing::slurp(entry.path()) : "(not a file)";
         }
         return files;
     }
@@ -136,11 +132,11 @@ TEST_F(PathClashCli, OtherNamesOfOneFile) {
 TEST_F(PathClashCli, CheckpointWithResumeStillWorks) {
     const std::string args = "scene.json -q --threads 1 --checkpoint run.ckpt -o out.png";
     ASSERT_EQ(run_here(args).exit_code, 0);
-    const std::string first = read_bytes(dir_ / "out.png");
+    const std::string first = testing::slurp(dir_ / "out.png");
     fs::remove(dir_ / "out.png");
     const testing::CommandResult resumed = run_here(args + " --resume --stats stats.json");
     ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-    EXPECT_EQ(read_bytes(dir_ / "out.png"), first);
+    EXPECT_EQ(testing::slurp(dir_ / "out.png"), first);
     EXPECT_TRUE(fs::exists(dir_ / "stats.json"));
 }
 

@@ -20,6 +20,7 @@
 #include "common/image/image_io.h"
 #include "common/image/row_assembler.h"
 #include "common/tile/tile.h"
+#include "file_bytes.h"
 #include "temp_folder_test.h"
 #include "test_images.h"
 
@@ -32,11 +33,6 @@ class PngStreamTest : public testing::TempFolderTest {
   protected:
     PngStreamTest() : TempFolderTest("fastrt_png_stream_") {}
 };
-
-std::string read_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 // The shared pattern with a NaN in the middle: the streamed bytes must match write_png's for
 // a NaN too.
@@ -75,7 +71,7 @@ TEST_F(PngStreamTest, RowsStreamedGiveTheBytesOfWritePng) {
             EXPECT_EQ(out.rows_written(), image.height);
             out.finish();
         }
-        EXPECT_EQ(read_bytes(file("streamed.png")), read_bytes(file("whole.png")));
+        EXPECT_EQ(testing::slurp(file("streamed.png")), testing::slurp(file("whole.png")));
     }
     EXPECT_EQ(listing(), (std::set<std::string>{"whole.png", "streamed.png"}));
 }
@@ -104,7 +100,7 @@ TEST_F(PngStreamTest, CompressionOptionsChangeTheFileNotThePixels) {
 TEST_F(PngStreamTest, UnfinishedWriterLeavesNoFile) {
     const Image image = make_pattern_with_nan(16, 8);
     write_png(image, file("out.png"));  // an older image under the name stays as it was
-    const std::string before = read_bytes(file("out.png"));
+    const std::string before = testing::slurp(file("out.png"));
     {
         PngStreamWriter out(file("out.png"), image.width, image.height);
         for (int y = 0; y < 3; ++y) out.write_row(&image.at(0, y));
@@ -112,7 +108,7 @@ TEST_F(PngStreamTest, UnfinishedWriterLeavesNoFile) {
         EXPECT_THROW(out.finish(), std::logic_error);  // 3 of 8 rows
     }
     EXPECT_EQ(listing(), (std::set<std::string>{"out.png"}));
-    EXPECT_EQ(read_bytes(file("out.png")), before);
+    EXPECT_EQ(testing::slurp(file("out.png")), before);
 
     PngStreamWriter out(file("new.png"), image.width, image.height);
     out.write_row(&image.at(0, 0));
@@ -129,7 +125,7 @@ TEST_F(PngStreamTest, FinishAsWritesAnotherName) {
     }
     write_png(image, file("whole.png"));
     EXPECT_EQ(listing(), (std::set<std::string>{"out.preview.png", "whole.png"}));
-    EXPECT_EQ(read_bytes(file("out.preview.png")), read_bytes(file("whole.png")));
+    EXPECT_EQ(testing::slurp(file("out.preview.png")), testing::slurp(file("whole.png")));
 }
 
 TEST_F(PngStreamTest, OpenErrorsNameThePath) {

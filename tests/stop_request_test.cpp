@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ray_tree_bomb.h"
+
 #include "common/base/stop_request.h"
 #include "common/codec/scene_codec.h"
 #include "common/render/accel.h"
@@ -142,20 +144,8 @@ TEST_F(StopRequest, EndsATileBetweenPixels) {
     EXPECT_THROW(renderer.render(Tile{0, 0, 8, 8}), StopRequested);
 }
 
-// A 1x1 image whose one pixel looks through two nested spheres that both reflect and transmit
-// fully, to max_depth 64: without a budget the ray tree grows about 1.6x per bounce.
-const char* const kRayTreeBomb = R"({
-  "image": {"width": 1, "height": 1},
-  "camera": {"position": [0, 0, 0], "look_at": [0, 0, 1], "up": [0, 1, 0], "fov_deg": 40},
-  "background": [0.2, 0.3, 0.4],
-  "sampling": {"max_depth": 64},
-  "materials": {"glass": {"diffuse": [0.1, 0.1, 0.1], "reflect": 1, "transmit": 1, "ior": 1.5}},
-  "lights": [{"type": "point", "position": [0, 0.5, 0]}],
-  "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "glass"},
-              {"type": "sphere", "center": [0, 0, 0], "radius": 2, "material": "glass"}]})";
-
 TEST(RayTreeBudget, BoundsTheRaysOfEveryCameraRay) {
-    const Scene scene = parse_scene_json(kRayTreeBomb, "bomb.json", "");
+    const Scene scene = parse_scene_json(testing::kRayTreeBomb, "bomb.json", "");
     const auto t0 = std::chrono::steady_clock::now();
     const testing::Render r = testing::render(scene, scene.settings, 1, 1);
     const double seconds =
@@ -169,7 +159,7 @@ TEST(RayTreeBudget, BoundsTheRaysOfEveryCameraRay) {
 }
 
 TEST(RayTreeBudget, CutsTheSameBranchesForAnyThreadCountAndTileShape) {
-    Scene scene = parse_scene_json(kRayTreeBomb, "bomb.json", "");
+    Scene scene = parse_scene_json(testing::kRayTreeBomb, "bomb.json", "");
     scene.width = 4;
     scene.height = 3;
     const testing::Render one = testing::render(scene, scene.settings, 1, 1);

@@ -24,6 +24,8 @@
 
 #include <gtest/gtest.h>
 
+#include "file_bytes.h"
+#include "ray_tree_bomb.h"
 #include "temp_folder_test.h"
 
 namespace fastrt {
@@ -35,11 +37,6 @@ using Clock = std::chrono::steady_clock;
 double time_scale() {
     const char* scale = std::getenv("FASTRT_TIME_SCALE");
     return scale != nullptr && std::atof(scale) > 0 ? std::atof(scale) : 1.0;
-}
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 const char* signal_text(int s) {
@@ -163,7 +160,7 @@ class StopSignalCli : public testing::TempFolderTest {
         if (::waitpid(pid, &status, 0) == pid && WIFEXITED(status))
             s.exit_code = WEXITSTATUS(status);
         s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-        s.log = slurp(file("log.txt"));
+        s.log = testing::slurp(file("log.txt"));
         return s;
     }
 
@@ -188,6 +185,21 @@ class StopSignalCli : public testing::TempFolderTest {
         std::size_t n = 0;
         for (char c : text) n += c == '\n';
         return n;
+    }
+
+    // Starts fastrt on `scene` (in the test folder), sends `signal` once the whole file has been
+    // read (it is parsing then), and checks the stop: exit 3 within a second, one line on
+    // stderr, nothing in the folder but the logs and `keep`.
+    void expect_stop_after_reading(const std::string& scene, int signal,
+                                   const std::set<std::string>& keep) {
+        const std::uintmax_t size = fs::file_size(file(scene));
+        const pid_t pid = start({file(scene), "-o", file("img.png")});
+        ASSERT_TRUE(wait_until(pid, [&] { return bytes_read(pid) >= size; }));
+        const Stopped s = stop(pid, signal);
+        EXPECT_EQ(s.exit_code, 3) << s.log;
+        EXPECT_LT(s.seconds, 1.0 * time_scale());
+        EXPECT_EQ(lines(s.log), 1u) << s.log;
+        EXPECT_TRUE(outputs(keep).empty());
     }
 };
 
@@ -227,14 +239,7 @@ TEST_F(StopSignalCli, JsonLoadOfABigInlineMeshStops) {
             out << (i ? "," : "") << i << "," << i + 1 << "," << i + n;
         out << "]}]}";
     }
-    const std::uintmax_t size = fs::file_size(file("inline.json"));
-    const pid_t pid = start({file("inline.json"), "-o", file("img.png")});
-    ASSERT_TRUE(wait_until(pid, [&] { return bytes_read(pid) >= size; }));
-    const Stopped s = stop(pid, SIGTERM);
-    EXPECT_EQ(s.exit_code, 3) << s.log;
-    EXPECT_LT(s.seconds, 1.0 * time_scale());
-    EXPECT_EQ(lines(s.log), 1u) << s.log;
-    EXPECT_TRUE(outputs({"inline.json"}).empty());
+    expect_stop_after_reading("inline.json", SIGTERM, {"inline.json"});
 }
 
 // A Tachyon file of 200k spheres: stopped in the tokenizer/grammar loop.
@@ -248,15 +253,8 @@ TEST_F(StopSignalCli, TachyonLoadStops) {
         }
         out << "END_SCENE\n";
     }
-    const std::uintmax_t size = fs::file_size(file("many.dat"));
-    const pid_t pid = start({file("many.dat"), "-o", file("img.png")});
-    ASSERT_TRUE(wait_until(pid, [&] { return bytes_read(pid) >= size; }));
-    const Stopped s = stop(pid, SIGINT);
     // It may have finished loading already (a fast machine): then it stops in the render.
-    EXPECT_EQ(s.exit_code, 3) << s.log;
-    EXPECT_LT(s.seconds, 1.0 * time_scale());
-    EXPECT_EQ(lines(s.log), 1u) << s.log;
-    EXPECT_TRUE(outputs({"many.dat", "img.preview.png"}).empty());
+    expect_stop_after_reading("many.dat", SIGINT, {"many.dat", "img.preview.png"});
 }
 
 // ---- bounded work ----
@@ -273,7 +271,7 @@ TEST_F(StopSignalCli, IncludeBombIsRefusedAtItsPlace) {
     const auto t0 = Clock::now();
     EXPECT_EQ(run({file("top.dat"), "-o", file("img.png")}), 2);
     EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0 * time_scale());
-    EXPECT_EQ(slurp(file("log.txt")),
+    EXPECT_EQ(testing::slurp(file("log.txt")),
               file("f38.dat") +
                   ":2:9: INCLUDE 'f39.dat': more than 4096 INCLUDEs expanded in all (each file "
                   "counts every time)\n");
@@ -281,18 +279,10 @@ TEST_F(StopSignalCli, IncludeBombIsRefusedAtItsPlace) {
 }
 
 TEST_F(StopSignalCli, DeepReflectTransmitPixelFinishes) {
-    std::ofstream(file("deep.json")) << R"({
-  "image": {"width": 1, "height": 1},
-  "camera": {"position": [0, 0, 0], "look_at": [0, 0, 1], "up": [0, 1, 0], "fov_deg": 40},
-  "background": [0.2, 0.3, 0.4],
-  "sampling": {"max_depth": 64},
-  "materials": {"glass": {"diffuse": [0.1, 0.1, 0.1], "reflect": 1, "transmit": 1, "ior": 1.5}},
-  "lights": [{"type": "point", "position": [0, 0.5, 0]}],
-  "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "glass"},
-              {"type": "sphere", "center": [0, 0, 0], "radius": 2, "material": "glass"}]})";
+    std::ofstream(file("deep.json")) << testing::kRayTreeBomb;
     const auto t0 = Clock::now();
     EXPECT_EQ(run({file("deep.json"), "-o", file("img.png"), "--quiet"}), 0)
-        << slurp(file("log.txt"));
+        << testing::slurp(file("log.txt"));
     EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0 * time_scale());
     EXPECT_TRUE(fs::exists(file("img.png")));
 }
@@ -344,7 +334,7 @@ TEST_P(FifoRefused, BeforeOpeningIt) {
         FAIL() << "fastrt blocked on the FIFO";
     }
     EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 1.0 * time_scale());
-    const std::string log = slurp(file("log.txt"));
+    const std::string log = testing::slurp(file("log.txt"));
     EXPECT_EQ(lines(log), 1u) << log;
     EXPECT_NE(log.find("is not a regular file"), std::string::npos) << log;
     EXPECT_FALSE(fs::exists(file("img.png")));
@@ -377,7 +367,7 @@ TEST_P(RenderStop, ResumesToTheSameBytes) {
         a.insert(a.end(), more.begin(), more.end());
         return a;
     };
-    ASSERT_EQ(run(with({"-o", file("whole.png")})), 0) << slurp(file("log.txt"));
+    ASSERT_EQ(run(with({"-o", file("whole.png")})), 0) << testing::slurp(file("log.txt"));
     const std::string ckpt = file("c.ckpt");
     const pid_t pid = start(with({"-o", file("img.png"), "--checkpoint", ckpt}));
     // The header, then the first tile record.
@@ -396,8 +386,8 @@ TEST_P(RenderStop, ResumesToTheSameBytes) {
         << s.log;
     EXPECT_FALSE(fs::exists(file("img.png")));
     ASSERT_EQ(run(with({"-o", file("img.png"), "--checkpoint", ckpt, "--resume"})), 0)
-        << slurp(file("log.txt"));
-    EXPECT_EQ(slurp(file("img.png")), slurp(file("whole.png")));
+        << testing::slurp(file("log.txt"));
+    EXPECT_EQ(testing::slurp(file("img.png")), testing::slurp(file("whole.png")));
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, RenderStop, ::testing::Values(SIGTERM, SIGINT, SIGUSR1),

@@ -213,6 +213,18 @@ def rank_pids(mpirun_pid):
     return out
 
 
+def wait_for_ranks(proc, n, timeout=10):
+    """{rank: pid} once mpirun has started n ranks (or what there is after `timeout` s)."""
+    ranks = {}
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        ranks = rank_pids(proc.pid)
+        if len(ranks) == n:
+            break
+        time.sleep(0.05)
+    return ranks
+
+
 def interrupted_then_resumed(build, work, how):
     ref = reference(build, work, SLOW)
     ck = os.path.join(work, "ck.bin")
@@ -227,12 +239,7 @@ def interrupted_then_resumed(build, work, how):
         # mpirun forwards SIGUSR1 (SLURM's time-limit warning) to every rank.
         proc.send_signal(signal.SIGTERM if how == "sigterm" else signal.SIGUSR1)
     else:
-        ranks = {}
-        for _ in range(100):
-            ranks = rank_pids(proc.pid)
-            if len(ranks) == 3:
-                break
-            time.sleep(0.05)
+        ranks = wait_for_ranks(proc, 3, timeout=5)
         victim = {"kill_worker": 2, "kill_master": 0}[how]
         check(victim in ranks, f"rank {victim} not found among {ranks}")
         os.kill(ranks[victim], signal.SIGKILL)
@@ -332,12 +339,7 @@ def case_straggler(build, work):
     proc = subprocess.Popen(mpirun(3) + [mpi] + args + ["--checkpoint", ck, "-o", png, "--exr",
                                                         exr, "--stats", stats],
                             env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    ranks = {}
-    for _ in range(200):
-        ranks = rank_pids(proc.pid)
-        if len(ranks) == 3:
-            break
-        time.sleep(0.05)
+    ranks = wait_for_ranks(proc, 3)
     check(2 in ranks, f"rank 2 not found among {ranks}")
     wait_for_tiles(ck, 30_000, proc)  # a few tiles of 200x2 pixels (~5 KB each) are in
     os.kill(ranks[2], signal.SIGSTOP)
@@ -429,12 +431,7 @@ def case_stop_while_loading(build, work):
     proc = subprocess.Popen(mpirun(3) + [os.path.join(build, "fastrt-mpi"), scene, "-o", png,
                                          "-q"],
                             env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    ranks = {}
-    for _ in range(200):
-        ranks = rank_pids(proc.pid)
-        if len(ranks) == 3:
-            break
-        time.sleep(0.05)
+    ranks = wait_for_ranks(proc, 3)
     check(0 in ranks, f"rank 0 not found among {ranks}")
     # In the load: rank 0 has read a few mesh files (each about 9 MB).
     t0 = time.time()

@@ -506,9 +506,12 @@ void check_output_writable(const std::string& path) {
     std::remove(probe.c_str());
 }
 
-Image read_png(const std::string& path, DisplayEncoding encoding) {
+namespace {
+
+// Opens `path` with libpng's simplified API and reads its header only (no pixels yet); the
+// caller frees `png`.
+void begin_png_read(const std::string& path, png_image& png) {
     check_readable(path);
-    png_image png;
     std::memset(&png, 0, sizeof(png));
     png.version = PNG_IMAGE_VERSION;
     if (!png_image_begin_read_from_file(&png, path.c_str())) {
@@ -516,6 +519,13 @@ Image read_png(const std::string& path, DisplayEncoding encoding) {
         png_image_free(&png);
         fail(path, "cannot read PNG (" + message + ")");
     }
+}
+
+}  // namespace
+
+Image read_png(const std::string& path, DisplayEncoding encoding) {
+    png_image png;
+    begin_png_read(path, png);
     try {
         check_decodable_size(path, png.width, png.height);
     } catch (const ImageIoError&) {
@@ -597,15 +607,8 @@ ImageSize read_image_size(const std::string& path) {
         return read_exr_data_window(path);
     }
     if (ext != ".png") fail(path, "unknown image format (expected .png or .exr)");
-    check_readable(path);
     png_image png;
-    std::memset(&png, 0, sizeof(png));
-    png.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&png, path.c_str())) {
-        const std::string message = png.message;
-        png_image_free(&png);
-        fail(path, "cannot read PNG (" + message + ")");
-    }
+    begin_png_read(path, png);
     const ImageSize size{png.width, png.height};
     png_image_free(&png);
     return size;

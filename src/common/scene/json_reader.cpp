@@ -281,17 +281,6 @@ Json parse_json_document(std::string_view text, const std::string& source) {
     return builder.take();
 }
 
-std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t offset) {
-    offset = std::min(offset, text.size());
-    const std::string_view before = text.substr(0, offset);
-    const std::size_t line =
-        1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
-    const std::size_t last_newline = before.rfind('\n');
-    const std::size_t column =
-        last_newline == std::string_view::npos ? offset + 1 : offset - last_newline;
-    return {line, column};
-}
-
 std::string format_vec3(Vec3 v) {
     return "[" + format_float(v.x) + ", " + format_float(v.y) + ", " + format_float(v.z) + "]";
 }

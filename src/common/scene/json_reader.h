@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/math.h"
+#include "common/scene/text_place.h"
 #include "common/scene/value_bounds.h"
 
 namespace fastrt {
@@ -33,10 +34,6 @@ inline constexpr int kMaxJsonDepth = 64;
 //   "<source>: <path>: duplicate key \"k\""    for a key repeated in one object;
 //   "<source>: <path>: must be finite"         for a number too large for a double (1e999).
 Json parse_json_document(std::string_view text, const std::string& source);
-
-// 1-based line and column (in bytes) of the byte at `offset`; an offset past the end is the
-// position just after the last byte.
-std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t offset);
 
 // format_number, format_float and Bounds are in value_bounds.h.
 std::string format_vec3(Vec3 v);  // "[1, 0, 0.5]"

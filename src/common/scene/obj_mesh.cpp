@@ -14,6 +14,7 @@
 
 #include "common/base/message_text.h"
 #include "common/base/stop_request.h"
+#include "common/scene/text_place.h"
 
 namespace fastrt {
 
@@ -77,9 +78,7 @@ std::string first_line(const std::string& text) {
 void check_no_nul(const std::string& text) {
     const std::size_t nul = text.find('\0');
     if (nul == std::string::npos) return;
-    const std::size_t line_start = text.rfind('\n', nul);
-    const std::size_t column = line_start == std::string::npos ? nul + 1 : nul - line_start;
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
+    const auto [line, column] = line_and_column(text, nul);
     throw ObjError("line " + std::to_string(line) + ", column " + std::to_string(column) +
                    ": NUL byte in the file");
 }
