@@ -99,8 +99,4 @@ std::string write_temporary_file(const std::string& path, const void* data, std:
     return tmp;
 }
 
-void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
-    commit_temporary(write_temporary_file(path, data, size), path, 0);
-}
-
 }  // namespace fastrt

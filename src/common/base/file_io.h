@@ -1,5 +1,6 @@
-// Files on disk: the one atomic write every output uses, and the extension test every format
-// dispatch uses. Errors are FileError with the path first ("out.png: cannot write (...)").
+// Files on disk: the temporary-then-rename write every output uses (StagedOutputs commits
+// them together), and the extension test every format dispatch uses. Errors are FileError with
+// the path first ("out.png: cannot write (...)").
 #pragma once
 
 #include <cstddef>
@@ -48,12 +49,5 @@ void commit_temporary(const std::string& tmp, const std::string& path, int err);
 // Writes bytes to temporary_path(path) and makes them durable; returns that name. On failure
 // the temporary file is removed and FileError names `path` and the reason.
 std::string write_temporary_file(const std::string& path, const void* data, std::size_t size);
-
-// write_temporary_file, then the rename onto `path`; on any failure nothing is left under
-// either name and FileError names `path`.
-void write_file_atomically(const std::string& path, const void* data, std::size_t size);
-inline void write_file_atomically(const std::string& path, const std::string& text) {
-    write_file_atomically(path, text.data(), text.size());
-}
 
 }  // namespace fastrt

@@ -216,7 +216,7 @@ void check_readable(const std::string& path) {
 }
 
 // An OpenEXR output stream into memory, so that file errors are handled (and reported with
-// errno) in one place, write_file_atomically. OutputFile's destructor writes the line offset
+// errno) in one place, write_temporary_file. OutputFile's destructor writes the line offset
 // table and swallows any exception, which a file-backed stream could not report.
 class MemoryOStream : public Imf::OStream {
   public:
