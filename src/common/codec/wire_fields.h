@@ -187,6 +187,11 @@ FieldsOf<Self, AmbientOcclusion> visit_fields(Self& ao, Visit&& v) {
       field("max_distance", ao.max_distance));
 }
 
+template <class Self, class Visit>
+FieldsOf<Self, ShaderMode> visit_fields(Self& m, Visit&& v) {
+    v(field("shadow_filter", m.shadow_filter));
+}
+
 // The settings' own list is for_each_setting (render_settings.h), with the ranges the reader
 // checks.
 template <class Self, class Visit>
@@ -263,7 +268,7 @@ FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
       list("planes", s.planes, "plane count"), list("meshes", s.meshes, "mesh count"),
       list("cylinders", s.cylinders, "cylinder count"),
       list("infinite cylinders", s.infinite_cylinders, "infinite cylinder count"),
-      list("rings", s.rings, "ring count"));
+      list("rings", s.rings, "ring count"), field("shader_mode", s.shader_mode));
 }
 
 // ---- the checkpoint ----

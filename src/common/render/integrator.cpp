@@ -16,6 +16,10 @@ constexpr float kMinPathWeight = 1.0f / 1024.0f;
 // samples themselves use axes 0-1 and 2-3).
 constexpr std::uint32_t kLightShuffleAxis = 0x10;
 constexpr std::uint32_t kAoShuffleAxis = 0x11;
+// Probes of the adaptive shadow test that let through the same fraction of light within this
+// tolerance count as agreeing (one transparent sheet over the whole light gives exactly equal
+// values; the tolerance only absorbs rounding of products of the same factors).
+constexpr float kProbeAgreement = 1e-4f;
 // A shadow ray stops just short of the light point so the light's own surface never blocks.
 constexpr float kShadowRayShortening = 1.0f - 1e-4f;
 
@@ -104,6 +108,8 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
     for (const Material& m : scene.materials) {
         highlight_cutoff_.push_back(highlight_cutoff(m.shininess));
     }
+    if (plan.transparent_shadows)
+        transmittance_ = std::make_unique<ShadowTransmittance>(scene, accel);
 }
 
 Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats,
@@ -251,7 +257,8 @@ float Integrator::ambient_visibility(const SurfacePoint& sp, std::uint64_t verte
     const std::uint64_t vertex_bits = mix64(vertex) & ~0xffffffffffffull;
     const std::uint64_t shuffle =
         random_bits(settings_.seed, key, vertex_bits ^ make_dimension(0, 0, 0, kAoShuffleAxis));
-    int open = 0;
+    // A sum of 0/1 terms without transparent shadows: the same bits as counting them.
+    float open = 0.0f;
     for (int k = 0; k < n; ++k) {
         const std::uint64_t d =
             vertex_bits ^ make_dimension(0, 0, static_cast<std::uint32_t>(k), 2);
@@ -262,31 +269,35 @@ float Integrator::ambient_visibility(const SurfacePoint& sp, std::uint64_t verte
         // blocked by the surface itself.
         if (glm::dot(dir, sp.geometric_normal) <= 0.0f) continue;
         const Ray ray{offset_ray_origin(sp.position, sp.geometric_normal), dir};
-        ++stats.ambient_occlusion;
-        if (!accel_.occluded(ray, ao.max_distance)) ++open;
+        open += unblocked(ray, ao.max_distance, stats.ambient_occlusion);
     }
     const float fn = static_cast<float>(n);
     if (variance && n > 1) {
         // Variance of the mean of n 0/1 terms (an overestimate for stratified directions),
         // with the estimate pulled half a sample towards the middle so that all-open or
         // all-blocked samples do not claim certainty.
-        const float p = (static_cast<float>(open) + 0.5f) / (fn + 1.0f);
+        const float p = (open + 0.5f) / (fn + 1.0f);
         *variance = p * (1.0f - p) / fn;
     }
-    return static_cast<float>(open) / fn;
+    return open / fn;
 }
 
-bool Integrator::visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const {
+float Integrator::unblocked(const Ray& ray, float t_max, std::uint64_t& rays) const {
+    if (transmittance_) return transmittance_->along(ray, t_max, rays);
+    ++rays;
+    return accel_.occluded(ray, t_max) ? 0.0f : 1.0f;
+}
+
+float Integrator::light_passing(const SurfacePoint& sp, Vec3 target, RayStats& stats) const {
     const Vec3 to_target = target - sp.position;
     const float dist = glm::length(to_target);
-    if (!(dist > 0.0f)) return true;
+    if (!(dist > 0.0f)) return 1.0f;
     const Vec3 dir = to_target / dist;
     // Leave from the side of the surface the light is on.
     const Vec3 side =
         glm::dot(dir, sp.geometric_normal) >= 0.0f ? sp.geometric_normal : -sp.geometric_normal;
     const Ray ray{offset_ray_origin(sp.position, side), dir};
-    ++stats.shadow;
-    return !accel_.occluded(ray, dist * kShadowRayShortening);
+    return unblocked(ray, dist * kShadowRayShortening, stats.shadow);
 }
 
 Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
@@ -302,9 +313,10 @@ Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::
             const Vec3 l = -light.direction;
             if (glm::dot(sp.normal, l) <= 0.0f) continue;
             const Ray ray{offset_ray_origin(sp.position, sp.geometric_normal), l};
-            ++stats.shadow;
-            if (accel_.occluded(ray, std::numeric_limits<float>::infinity())) continue;
-            sum += light.color * blinn_phong(surf, sp.normal, sp.to_viewer, l);
+            const float passed =
+                unblocked(ray, std::numeric_limits<float>::infinity(), stats.shadow);
+            if (!(passed > 0.0f)) continue;
+            sum += scaled(light.color, passed, blinn_phong(surf, sp.normal, sp.to_viewer, l));
             continue;
         }
         // Point light, a sphere light of radius 0, or (hard_shadows) an area light acting as
@@ -317,8 +329,9 @@ Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::
         if (glm::dot(sp.normal, l) <= 0.0f) continue;
         const float w = spot_factor(light, sp.position) * light_attenuation(light, dist);
         if (!(w > 0.0f)) continue;  // outside the cone: no shadow ray
-        if (!visible(sp, center, stats)) continue;
-        sum += scaled(light.color, w, blinn_phong(surf, sp.normal, sp.to_viewer, l));
+        const float passed = light_passing(sp, center, stats);
+        if (!(passed > 0.0f)) continue;
+        sum += scaled(light.color, w * passed, blinn_phong(surf, sp.normal, sp.to_viewer, l));
     }
     return sum;
 }
@@ -354,18 +367,25 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
         // corners in front vote; a light wholly behind the surface cannot light it. (Else the
         // surface itself would "block" those corners and every point where the light crosses
         // the horizon would look like a penumbra.)
+        // A probe sees a fraction of the light (0 or 1 without transparent shadows); the probes
+        // agree when those fractions are equal, as under one transparent sheet.
         int in_front = 0;
-        int seen = 0;
+        float least = 1.0f;
+        float most = 0.0f;
+        float passed_sum = 0.0f;
         std::array<Vec3, 9> probes;
         const int probe_count = light_probes(light, sp.position, settings_.shadow_probes, probes);
         for (int k = 0; k < probe_count; ++k) {
             const Vec3& c = probes[k];
             if (glm::dot(sp.geometric_normal, c - sp.position) <= 0.0f) continue;
             ++in_front;
-            seen += visible(sp, c, stats) ? 1 : 0;
+            const float passed = light_passing(sp, c, stats);
+            least = glm::min(least, passed);
+            most = glm::max(most, passed);
+            passed_sum += passed;
         }
-        if (seen == 0) return Vec3(0.0f);
-        if (seen == in_front) {
+        if (!(most > 0.0f)) return Vec3(0.0f);
+        if (most - least <= kProbeAgreement) {
             // Fully lit: average the response over the centres of the light's strata without
             // tracing any ray. Fixed points keep lit areas free of noise (noise would make
             // neighbouring corners differ and trigger needless refinement); n points instead
@@ -375,23 +395,28 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
             for (int k = 0; k < m; ++k) {
                 sum += response(sample_light_point(light, sp.position, stratum_centre(k, m)));
             }
-            return spot * (light.color * sum / static_cast<float>(m));
+            // Under a uniform filter every point of the light passes the same fraction.
+            const float passed = passed_sum / static_cast<float>(in_front);
+            const float scale = passed == 1.0f ? spot : spot * passed;
+            return scale * (light.color * sum / static_cast<float>(m));
         }
         // Mixed: the corner rays only decided that sampling is needed; they are not counted.
     }
     Vec3 sum(0.0f);
     Vec3 sum_sq(0.0f);
     Vec3 sum_unoccluded(0.0f);
-    int lit = 0;
+    float lit = 0.0f;  // the visible fraction's numerator: a count without transparency
     for (int k = 0; k < n; ++k) {
         const Vec3 q = sample_point(k);
         const Vec3 f = response(q);
         if (f == Vec3(0.0f)) continue;  // behind the surface: no ray needed
         sum_unoccluded += f;
-        if (visible(sp, q, stats)) {
-            sum += f;
-            sum_sq += f * f;
-            ++lit;
+        const float passed = light_passing(sp, q, stats);
+        if (passed > 0.0f) {
+            const Vec3 g = passed * f;  // exactly f when nothing transparent lies between
+            sum += g;
+            sum_sq += g * g;
+            lit += passed;
         }
     }
     if (variance && n > 1) {
@@ -402,7 +427,7 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
         const float fn = static_cast<float>(n);
         const Vec3 mean = sum / fn;
         const Vec3 s2 = glm::max(Vec3(0.0f), (sum_sq - fn * mean * mean) / (fn - 1.0f));
-        const float p = (static_cast<float>(lit) + 0.5f) / (fn + 1.0f);
+        const float p = (lit + 0.5f) / (fn + 1.0f);
         const Vec3 f_mean = sum_unoccluded / fn;
         const Vec3 floor = (p * (1.0f - p)) * (f_mean * f_mean);
         const Vec3 scale = spot * light.color;

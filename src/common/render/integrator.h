@@ -6,11 +6,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "common/base/random.h"
 #include "common/render/accel.h"
 #include "common/render/scene_plan.h"
+#include "common/render/shadow_transmittance.h"
 #include "common/scene/render_settings.h"
 #include "common/scene/scene.h"
 #include "common/tile/ray_stats.h"
@@ -61,8 +63,13 @@ class Integrator {
                     Vec3* variance) const;
     // Pixel corners take corner_sample_factor times the samples of other paths.
     int sample_count(int samples, const PathKey& key) const;
-    bool visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const;
-    // Fraction of the cosine-weighted hemisphere around the shading normal that is open.
+    // The fraction of light in [0, 1] reaching `sp` from `target`: 0 or 1 unless the plan has
+    // transparent_shadows.
+    float light_passing(const SurfacePoint& sp, Vec3 target, RayStats& stats) const;
+    // The same along `ray` with t in (0, t_max), counting the rays it traces in `rays`.
+    float unblocked(const Ray& ray, float t_max, std::uint64_t& rays) const;
+    // Fraction of the cosine-weighted hemisphere around the shading normal that is open
+    // (transparent surfaces letting part of it through).
     float ambient_visibility(const SurfacePoint& sp, std::uint64_t vertex, const PathKey& key,
                              RayStats& stats, float* variance) const;
     Vec3 background(const Ray& ray) const;
@@ -75,6 +82,7 @@ class Integrator {
     RenderSettings settings_;
     Vec3 view_dir_;                        // unit camera view direction (planar fog depth)
     std::vector<float> highlight_cutoff_;  // per material: highlight_cutoff(shininess)
+    std::unique_ptr<ShadowTransmittance> transmittance_;  // only with plan.transparent_shadows
 };
 
 }  // namespace fastrt

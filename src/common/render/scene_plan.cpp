@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common/render/light_sampling.h"
+#include "common/render/shadow_transmittance.h"
 
 namespace fastrt {
 
@@ -44,7 +45,9 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
         if (used[i] && (m.reflect > 0.0f || m.transmit > 0.0f)) plan.secondary_rays = true;
+        if (used[i] && passes_shadow_rays(m)) plan.transparent_shadows = true;
     }
+    plan.shadow_filter = scene.shader_mode.shadow_filter;
     plan.max_depth = plan.secondary_rays ? settings.max_depth : 0;
     plan.embree = !scene.spheres.empty() || !scene.meshes.empty() || !scene.cylinders.empty() ||
                   !scene.rings.empty();
@@ -84,6 +87,12 @@ std::string ScenePlan::describe() const {
         out << "plan: ambient occlusion: " << ao_samples << " rays per shading point\n";
     } else {
         out << "plan: ambient occlusion: off\n";
+    }
+    if (transparent_shadows) {
+        out << "plan: transparent shadows: "
+            << (shadow_filter ? "shadow and AO rays are scaled by each transparent surface"
+                              : "off (transparent surfaces cast no shadow)")
+            << "\n";
     }
     if (fog) out << "plan: fog: on the primary ray\n";
     if (background == BackgroundMode::SkySphere) {

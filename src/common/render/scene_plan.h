@@ -26,6 +26,11 @@ struct ScenePlan {
     int attenuated_lights = 0;       // positional lights with attenuation other than (1, 0, 0)
     bool ambient_occlusion = false;  // AO rays are traced at every shading point
     int ao_samples = 0;
+    // Some used material lets shadow and AO rays through (transmit > 1e-5): those rays walk
+    // the surfaces (ShadowTransmittance) instead of one occlusion query. shadow_filter is
+    // the scene's mode: scale by transmit (on) or ignore such surfaces (off).
+    bool transparent_shadows = false;
+    bool shadow_filter = true;
     bool fog = false;  // fog on the primary ray
     BackgroundMode background = BackgroundMode::Solid;
 

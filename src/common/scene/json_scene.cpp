@@ -360,13 +360,22 @@ AmbientOcclusion read_ambient_occlusion(const JsonCursor& c) {
     return ao;
 }
 
+ShaderMode read_shader_mode(const JsonCursor& c) {
+    c.expect_object();
+    c.check_keys({"shadow_filter"});
+    ShaderMode mode;
+    if (auto f = c.find("shadow_filter")) mode.shadow_filter = f->boolean();
+    return mode;
+}
+
 // ---- the whole scene ----
 
 Scene read_scene(const JsonCursor& root, const std::string& base_dir,
                  std::vector<std::string>* files_read) {
     root.expect_object();
     root.check_keys({"image", "camera", "background", "background_gradient", "ambient", "fog",
-                     "ambient_occlusion", "sampling", "materials", "lights", "objects", "comment"});
+                     "ambient_occlusion", "shader_mode", "sampling", "materials", "lights",
+                     "objects", "comment"});
     Scene scene;
     if (auto c = root.find("comment")) c->string();
     if (auto c = root.find("image")) read_image(*c, scene);
@@ -380,6 +389,7 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
     if (auto c = root.find("ambient_occlusion")) {
         scene.ambient_occlusion = read_ambient_occlusion(*c);
     }
+    if (auto c = root.find("shader_mode")) scene.shader_mode = read_shader_mode(*c);
     if (auto c = root.find("sampling")) scene.settings = read_sampling(*c);
     scene.materials = read_materials(root.find("materials"));
     if (auto c = root.find("lights")) {

@@ -178,6 +178,15 @@ struct AmbientOcclusion {
     bool enabled() const { return samples > 0; }
 };
 
+// Scene-wide shading modes (Tachyon's SHADER_MODE words).
+// shadow_filter: a shadow or AO ray passes a surface whose material has transmit > 1e-5
+// (Tachyon: opacity < 0.99999) scaled by its transmit at each crossing, as Tachyon's
+// SHADOW_FILTER_ON; off, such surfaces cast no shadow at all (SHADOW_FILTER_OFF). Surfaces
+// with transmit <= 1e-5 always block.
+struct ShaderMode {
+    bool shadow_filter = true;
+};
+
 struct Scene {
     int width = 800;  // image size in pixels
     int height = 600;
@@ -187,6 +196,7 @@ struct Scene {
     Vec3 ambient{0.1f, 0.1f, 0.1f};  // ambient light, multiplied by each material's ambient
     Fog fog;
     AmbientOcclusion ambient_occlusion;
+    ShaderMode shader_mode;
     RenderSettings settings;          // the scene's "sampling" block; the CLI may override
     std::vector<Material> materials;  // index 0 always exists (the default grey)
     std::vector<Light> lights;

@@ -286,10 +286,13 @@ void read_shader_mode(Reader& r) {
     while (true) {
         const TachyonToken t = in.need("END_SHADER_MODE");
         if (keyword_is(t.text, "END_SHADER_MODE")) return;
-        if (keyword_is(t.text, "SHADOW_FILTER_ON") || keyword_is(t.text, "SHADOW_FILTER_OFF") ||
-            keyword_is(t.text, "TRANS_ORIG") || keyword_is(t.text, "TRANS_RASTER3D") ||
+        if (keyword_is(t.text, "SHADOW_FILTER_ON") || keyword_is(t.text, "SHADOW_FILTER_OFF")) {
+            scene.shader_mode.shadow_filter = keyword_is(t.text, "SHADOW_FILTER_ON");
+            continue;
+        }
+        if (keyword_is(t.text, "TRANS_ORIG") || keyword_is(t.text, "TRANS_RASTER3D") ||
             keyword_is(t.text, "TRANS_VMD")) {
-            continue;  // transparency and shadow-filter modes: fastrt has one look
+            continue;  // transparency modes: fastrt has one look
         }
         if (keyword_is(t.text, "TRANS_MAX_SURFACES")) {
             in.integer("TRANS_MAX_SURFACES", 0, 1LL << 30);
