@@ -39,6 +39,13 @@ if(Python3_Interpreter_FOUND)
                    trypsin4pti=35)
   set_tests_properties(tachyon.compare_with_tachyon_nox
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+  # Scenes of our own for each Tachyon/VMD feature (tests/scenes/tachyon_features/, each with
+  # its PSNR floor in its first line), and their fastrt-JSON siblings, against tachyon-nox.
+  add_test(NAME tachyon.features
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tachyon_features.py
+                   --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/tachyon_features)
+  set_tests_properties(tachyon.features
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
 # The sources stay clang-format clean (.clang-format at the top).
