@@ -348,6 +348,20 @@ TEST(TachyonLoader, LenientSkipsExactly) {
     EXPECT_NE(error_of(kHead + "SCALARVOL MIN 0 0 0\n"), "(no error)");
 }
 
+TEST(TachyonLoader, LenientWarnsOncePerKeyword) {
+    // A VMD file repeats a construct per object: what fastrt does not honour is said once.
+    std::vector<std::string> warnings;
+    std::string body;
+    for (int i = 0; i < 3; ++i)
+        body += "SCALARVOL MIN 0 0 0 MAX 1 1 1 DIM 2 2 2 FILE v.raw " + kWhite;
+    body += "MGFFILE a.mgf\nMGFFILE b.mgf\n";
+    parse(body, true, &warnings);
+    ASSERT_EQ(warnings.size(), 2u);
+    EXPECT_EQ(warnings[0].rfind("t.dat:3:1: warning: unsupported keyword 'SCALARVOL'", 0), 0u)
+        << warnings[0];
+    EXPECT_NE(warnings[1].find("unsupported keyword 'MGFFILE'"), std::string::npos) << warnings[1];
+}
+
 TEST(TachyonLoader, LenientWarningsAreCapped) {
     std::vector<std::string> warnings;
     std::string body;

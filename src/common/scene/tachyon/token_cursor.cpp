@@ -72,6 +72,11 @@ void TokenCursor::warn(std::size_t offset, const std::string& message) {
     diagnostics_->options.warn(tokens_.where(offset) + ": warning: " + message);
 }
 
+void TokenCursor::warn_once(std::size_t offset, std::string_view key, const std::string& message) {
+    if (!diagnostics_->warned_once.emplace(key).second) return;
+    warn(offset, message);
+}
+
 void TokenCursor::unsupported(std::size_t offset, std::string_view keyword, std::string_view why,
                               std::string_view lenient_does) {
     std::string upper(keyword);
@@ -80,7 +85,7 @@ void TokenCursor::unsupported(std::size_t offset, std::string_view keyword, std:
     }
     const std::string what = "unsupported keyword '" + shown(upper) + "' (" + std::string(why);
     if (!lenient()) fail(offset, what + "; --lenient " + std::string(lenient_does) + ")");
-    warn(offset, what + "): " + std::string(lenient_does));
+    warn_once(offset, upper, what + "): " + std::string(lenient_does));
 }
 
 bool TokenCursor::degenerate(std::size_t offset, const std::string& message) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -24,6 +25,7 @@ struct Diagnostics {
 
     const SceneLoadOptions& options;
     long long warnings = 0;
+    std::set<std::string> warned_once;  // the keys of warn_once so far
 };
 
 class TokenCursor {
@@ -49,6 +51,9 @@ class TokenCursor {
     // At most a fixed number of lines (a VMD file can repeat one problem 100 000 times); the
     // rest are counted for Diagnostics::report_hidden.
     void warn(std::size_t offset, const std::string& message);
+    // The first time `key` (a keyword, upper case) is met in the whole load, warn(); after
+    // that nothing: a construct fastrt reads but does not honour is said once, not per object.
+    void warn_once(std::size_t offset, std::string_view key, const std::string& message);
     // A keyword outside the subset: an error, or with --lenient a warning; the caller then
     // reads (skips) exactly its tokens.
     void unsupported(std::size_t offset, std::string_view keyword, std::string_view why,
