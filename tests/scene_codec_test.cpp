@@ -137,6 +137,7 @@ Scene make_rich_scene() {
                              Vec3(0.1f, 0.2f, 0.3f),    Vec3(0.4f, 0.5f, 0.6f)};
     s.fog = {FogMode::Exp2, true, 1.5f, 40.0f, 0.07f, Vec3(0.5f, 0.6f, 0.7f)};
     s.ambient_occlusion = {12, Vec3(0.9f, 0.8f, 0.7f), 0.3f, 17.5f};
+    s.shader_mode.shadow_filter = false;
     s.settings.hard_shadows = true;
     s.materials[1].ambient = Vec3(0.01f, 0.02f, 0.03f);
     s.lights[0].attenuation = Vec3(1.0f, 0.2f, 0.05f);
@@ -178,9 +179,9 @@ const std::size_t kSettingsBytes = [] {
 }();
 // Byte offset of the material count: magic 4, version 4, schema id 8, size 8, camera (40 +
 // projection, frustum and sample offset 26), background (12 + gradient 45), ambient 12, fog 26,
-// ambient occlusion 24, settings.
+// ambient occlusion 24, shader mode 1, settings.
 const std::size_t kMaterialCountOffset =
-    4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
+    4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + 1 + kSettingsBytes;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));
