@@ -3,8 +3,8 @@
 namespace fastrt {
 namespace {
 
-// Light scaled below this is taken as blocked: it is under a fifth of an 8-bit sRGB step
-// even at full intensity, and stopping there bounds the walk through stacks of glass.
+// Light scaled below this is taken as blocked: it is under one 8-bit sRGB step even from a
+// light of intensity 1, and stopping there bounds the walk through stacks of glass.
 constexpr float kNegligibleTransmittance = 1.0f / 4096.0f;
 // Tachyon multiplies in every transparent surface along a shadow ray, however many there are
 // (TRANS_MAX_SURFACES only limits camera rays). A walk this long has passed nearly clear
