@@ -1,5 +1,7 @@
 // fastrt_compare: RMSE and PSNR between two PNG images on their 8-bit codes, for comparing
-// renders of other programs (fastrt itself has --reference). Prints one JSON object.
+// renders of other programs (fastrt itself has --reference). Prints one JSON object. libpng
+// decodes each file by its own colour chunks to 8-bit sRGB (Tachyon's gAMA 1.0 linear codes
+// included), so the codes compared are what a colour-managed viewer shows.
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -21,7 +23,7 @@ int main(int argc, char** argv) {
     app.add_option("reference", reference_path, "Reference PNG")->required();
     CLI11_PARSE(app, argc, argv);
     try {
-        // Direct both ways: compare the codes the files hold, whatever their encoding.
+        // Direct both ways: compare the sRGB codes libpng decoded, without a round trip.
         const Image test = read_png(test_path, DisplayEncoding::Direct);
         const Image reference = read_png(reference_path, DisplayEncoding::Direct);
         if (test.width != reference.width || test.height != reference.height) {
