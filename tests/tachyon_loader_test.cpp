@@ -398,7 +398,7 @@ const Refused kRefused[] = {
     {"engine.dat", "SCALARVOL", true},
     {"fisheye.dat", "FISHEYE", true},
     {"fog.dat", "TEXFUNC 7", true},
-    {"imagedef.dat", "IMAGEDEF", true},
+    {"imagedef.dat", "TEXFUNC 10", true},  // names an image no IMAGEDEF defines
     {"island.dat", "TEXFUNC 7", true},
     {"lame.dat", "TEXFUNC 9", true},
     {"lavablobs.dat", "TEXFUNC 7", true},

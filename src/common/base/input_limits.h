@@ -15,6 +15,10 @@ inline constexpr std::int64_t kMaxImageSide = 65536;
 // width x height: 2^28 pixels, 3.2 GiB of float film; bounds what a small input can allocate.
 inline constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 28;
 
+// Texels of one texture image (width x height x depth): 768 MiB of RGB, which a Tachyon
+// IMAGEDEF can only ask for with at least 1 GiB of hexadecimal text.
+inline constexpr std::int64_t kMaxTextureTexels = std::int64_t{1} << 28;
+
 inline constexpr std::uint64_t kGiB = std::uint64_t{1} << 30;
 
 // A JSON scene is held as a DOM of a few times its size; meshes belong in OBJ files.

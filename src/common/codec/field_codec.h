@@ -36,6 +36,7 @@ class Sizer {
     }
 
     void value(bool) { add(1); }
+    void value(std::uint8_t) { add(1); }
     void value(int) { add(4); }
     void value(std::uint32_t) { add(4); }
     void value(std::uint64_t) { add(8); }
@@ -105,6 +106,7 @@ class SchemaText {
     }
 
     void value(bool) { add("b"); }
+    void value(std::uint8_t) { add("u8"); }
     void value(int) { add("i32"); }
     void value(std::uint32_t) { add("u32"); }
     void value(std::uint64_t) { add("u64"); }
@@ -196,6 +198,7 @@ class Writer {
     }
 
     void value(bool x) { out_.boolean(x); }
+    void value(std::uint8_t x) { out_.u8(x); }
     void value(int x) { out_.i32(x); }
     void value(std::uint32_t x) { out_.u32(x); }
     void value(std::uint64_t x) { out_.u64(x); }
@@ -257,6 +260,7 @@ class Reader {
     }
 
     void value(bool& x) { x = in_.boolean(); }
+    void value(std::uint8_t& x) { x = in_.u8(); }
     void value(int& x) { x = in_.i32(); }
     void value(std::uint32_t& x) { x = in_.u32(); }
     void value(std::uint64_t& x) { x = in_.u64(); }

@@ -29,6 +29,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "common/base/input_limits.h"
 #include "common/scene/render_settings.h"
 #include "common/scene/scene.h"
 #include "common/tile/tile.h"
@@ -151,6 +152,30 @@ struct IndexesPositions : AnyItems {
     }
 };
 
+// An image's bytes: three per texel of the sides read before them.
+struct ThreeBytesPerTexel : AnyItems {
+    const TextureImage& image;
+
+    explicit ThreeBytesPerTexel(const TextureImage& i) : image(i) {}
+    std::string count_error(std::size_t n) const {
+        const std::uint64_t texels =
+            std::uint64_t(image.width) * std::uint64_t(image.height) * std::uint64_t(image.depth);
+        if (n == 3 * texels) return {};
+        return std::to_string(n) + " image bytes for " + std::to_string(texels) + " texels";
+    }
+};
+
+// Textures whose image is one of the scene's.
+struct IndexesImages : AnyItems {
+    const std::vector<TextureImage>& images;
+
+    explicit IndexesImages(const std::vector<TextureImage>& i) : images(i) {}
+    bool accepts(const TextureMap& t) const { return t.image < images.size(); }
+    std::string item_error() const {
+        return "texture image index out of range (" + std::to_string(images.size()) + " images)";
+    }
+};
+
 // ---- the scene ----
 
 template <class Self, class Visit>
@@ -198,7 +223,30 @@ template <class Self, class Visit>
 FieldsOf<Self, Material> visit_fields(Self& m, Visit&& v) {
     v(field("name", m.name), field("diffuse", m.diffuse), field("ambient", m.ambient),
       field("specular", m.specular), field("shininess", m.shininess), field("reflect", m.reflect),
-      field("transmit", m.transmit), field("ior", m.ior));
+      field("transmit", m.transmit), field("ior", m.ior), field("texture", m.texture));
+}
+
+// The sides are checked before the bytes are read (at most kMaxTextureTexels texels), the
+// byte count against them.
+template <class Self, class Visit>
+FieldsOf<Self, TextureImage> visit_fields(Self& i, Visit&& v) {
+    v(field("name", i.name), field("width", i.width), field("height", i.height),
+      field("depth", i.depth), require([&] {
+          const bool ok = i.width >= 1 && i.height >= 1 && i.depth >= 1 && i.width <= 65536 &&
+                          i.height <= 65536 && i.depth <= 65536 &&
+                          std::int64_t{i.width} * i.height * i.depth <= kMaxTextureTexels;
+          if (ok) return std::string();
+          return "invalid image size " + std::to_string(i.width) + "x" + std::to_string(i.height) +
+                 "x" + std::to_string(i.depth);
+      }),
+      list("rgb", i.rgb, "image byte count", ThreeBytesPerTexel(i)));
+}
+
+template <class Self, class Visit>
+FieldsOf<Self, TextureMap> visit_fields(Self& t, Visit&& v) {
+    v(enumeration("texture kind", t.kind, TextureKind::Volume), field("image", t.image),
+      field("center", t.center), field("offset", t.offset), field("scale", t.scale),
+      field("u_axis", t.u_axis), field("v_axis", t.v_axis), field("w_axis", t.w_axis));
 }
 
 template <class Self, class Visit>
@@ -258,7 +306,17 @@ FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
       field("camera", s.camera), field("background", s.background),
       field("background_gradient", s.background_gradient), field("ambient", s.ambient),
       field("fog", s.fog), field("ambient_occlusion", s.ambient_occlusion),
-      field("settings", s.settings), list("materials", s.materials, "material count"),
+      field("settings", s.settings), list("images", s.images, "image count"),
+      list("textures", s.textures, "texture count", IndexesImages(s.images)),
+      list("materials", s.materials, "material count"), require([&] {
+          for (const Material& m : s.materials) {
+              if (m.texture != kNoTexture && m.texture >= s.textures.size()) {
+                  return "material texture index " + std::to_string(m.texture) + " out of range (" +
+                         std::to_string(s.textures.size()) + " textures)";
+              }
+          }
+          return std::string();
+      }),
       list("lights", s.lights, "light count"), list("spheres", s.spheres, "sphere count"),
       list("planes", s.planes, "plane count"), list("meshes", s.meshes, "mesh count"),
       list("cylinders", s.cylinders, "cylinder count"),

@@ -7,6 +7,7 @@ add_library(fastrt_render STATIC
   integrator.cpp
   light_sampling.cpp
   render_context.cpp
-  scene_plan.cpp)
+  scene_plan.cpp
+  texture_lookup.cpp)
 target_link_libraries(fastrt_render PUBLIC fastrt_scene fastrt_tile fastrt_image embree
                                     PRIVATE fastrt_warnings fastrt_opt)

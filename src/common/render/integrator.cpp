@@ -5,6 +5,7 @@
 
 #include "common/render/light_sampling.h"
 #include "common/render/stratified.h"
+#include "common/render/texture_lookup.h"
 
 namespace fastrt {
 namespace {
@@ -154,6 +155,11 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     }
     ++stats.shading_points;
     const Material& mat = scene_.materials[hit.material];
+    if (plan_.textured_materials > 0 && mat.texture != kNoTexture) {
+        // The texture stands where Tachyon's COLOR would: it tints as a vertex colour does.
+        const TextureMap& texture = scene_.textures[mat.texture];
+        hit.color *= texture_colour(texture, scene_.images[texture.image], hit.position);
+    }
     // Variance of this point's sampled estimates (area lights, AO) and of its children's.
     Vec3 var(0.0f);
     Vec3* const var_out = variance ? &var : nullptr;

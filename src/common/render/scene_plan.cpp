@@ -44,6 +44,7 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
         if (used[i] && (m.reflect > 0.0f || m.transmit > 0.0f)) plan.secondary_rays = true;
+        if (used[i] && m.texture != kNoTexture) ++plan.textured_materials;
     }
     plan.max_depth = plan.secondary_rays ? settings.max_depth : 0;
     plan.embree = !scene.spheres.empty() || !scene.meshes.empty() || !scene.cylinders.empty() ||
@@ -86,6 +87,10 @@ std::string ScenePlan::describe() const {
         out << "plan: ambient occlusion: off\n";
     }
     if (fog) out << "plan: fog: on the primary ray\n";
+    if (textured_materials > 0) {
+        out << "plan: textures: " << textured_materials
+            << " textured material(s), looked up at each of their hits\n";
+    }
     if (background == BackgroundMode::SkySphere) {
         out << "plan: background: sky-sphere gradient (by ray direction)\n";
     } else if (background == BackgroundMode::SkyOrthoPlane) {

@@ -26,7 +26,8 @@ struct ScenePlan {
     int attenuated_lights = 0;       // positional lights with attenuation other than (1, 0, 0)
     bool ambient_occlusion = false;  // AO rays are traced at every shading point
     int ao_samples = 0;
-    bool fog = false;  // fog on the primary ray
+    bool fog = false;            // fog on the primary ray
+    int textured_materials = 0;  // used materials with a texture: looked up at their hits
     BackgroundMode background = BackgroundMode::Solid;
 
     // One line per decision, for --verbose.

@@ -13,6 +13,7 @@ set(FASTRT_SCENE_SOURCES
     tachyon/grammar.cpp
     tachyon/grammar_objects.cpp
     tachyon/grammar_settings.cpp
+    tachyon/grammar_images.cpp
     tachyon/grammar_textures.cpp
     tachyon/scene_builder.cpp
     tachyon/tachyon_loader.cpp

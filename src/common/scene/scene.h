@@ -36,6 +36,37 @@ struct Camera {
     float sample_offset_y = 0.0f;
 };
 
+inline constexpr std::uint32_t kNoTexture = 0xffffffffu;
+
+// An RGB image of width x height x depth texels (a 2-D image has depth 1), 8 bits a channel,
+// each code c meaning the linear value c / 255 (as Tachyon's IMAGEDEF); texel (x, y, z) starts
+// at byte ((z * height + y) * width + x) * 3. Sides are >= 1 and rgb holds exactly 3 bytes a
+// texel (the loaders and the decoder check it).
+struct TextureImage {
+    std::string name;
+    int width = 1;
+    int height = 1;
+    int depth = 1;
+    std::vector<std::uint8_t> rgb;
+};
+
+// How a texture colours a surface. Volume: the hit point p gives
+//   u = fract(dot(u_axis, p - center) * scale.x + offset.x), and v, w likewise with v_axis,
+//   w_axis and the y, z components (fract wraps into [0, 1): the image repeats),
+// and the colour is the image's trilinear interpolation at ((width-1) u, (height-1) v,
+// (depth-1) w), as Tachyon's TEXFUNC 10 (its ROTATE is `offset`). Issue 15 adds other kinds.
+enum class TextureKind : std::uint8_t { Volume };
+struct TextureMap {
+    TextureKind kind = TextureKind::Volume;
+    std::uint32_t image = 0;  // index into scene.images
+    Vec3 center{0.0f, 0.0f, 0.0f};
+    Vec3 offset{0.0f, 0.0f, 0.0f};
+    Vec3 scale{1.0f, 1.0f, 1.0f};
+    Vec3 u_axis{1.0f, 0.0f, 0.0f};
+    Vec3 v_axis{0.0f, 1.0f, 0.0f};
+    Vec3 w_axis{0.0f, 0.0f, 1.0f};
+};
+
 // Blinn-Phong plus Whitted-style mirror and dielectric terms. Colours are linear RGB.
 // Final colour = (1 - transmit) * local + kr * reflected + kt * refracted, where
 // kr = reflect + transmit * F and kt = transmit * (1 - F), F the Fresnel reflectance.
@@ -51,6 +82,10 @@ struct Material {
     float reflect = 0.0f;             // mirror weight in [0, 1]
     float transmit = 0.0f;            // transparency in [0, 1]
     float ior = 1.5f;                 // index of refraction (used when transmit > 0)
+    // An index into scene.textures, or kNoTexture. Where set, the texture's colour at the hit
+    // point multiplies diffuse and ambient (as a vertex colour does), so a textured material
+    // keeps only its coefficients there (Tachyon's texture replaces its COLOR).
+    std::uint32_t texture = kNoTexture;
 };
 
 enum class LightType : std::uint8_t { Point, Directional, Rect, Sphere };
@@ -187,8 +222,10 @@ struct Scene {
     Vec3 ambient{0.1f, 0.1f, 0.1f};  // ambient light, multiplied by each material's ambient
     Fog fog;
     AmbientOcclusion ambient_occlusion;
-    RenderSettings settings;          // the scene's "sampling" block; the CLI may override
-    std::vector<Material> materials;  // index 0 always exists (the default grey)
+    RenderSettings settings;           // the scene's "sampling" block; the CLI may override
+    std::vector<TextureImage> images;  // indexed by TextureMap::image
+    std::vector<TextureMap> textures;  // indexed by Material::texture
+    std::vector<Material> materials;   // index 0 always exists (the default grey)
     std::vector<Light> lights;
     std::vector<Sphere> spheres;
     std::vector<Plane> planes;

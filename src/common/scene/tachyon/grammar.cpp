@@ -29,22 +29,6 @@ void skip_scalarvol(Reader& r) {
     skip_texture_ref(r);
 }
 
-void skip_imagedef(Reader& r) {
-    TokenCursor& in = *r.in;
-    in.need("a texture name after IMAGEDEF");
-    in.expect("FORMAT", "IMAGEDEF");
-    in.expect("RGB24", "IMAGEDEF");
-    in.expect("RESOLUTION", "IMAGEDEF");
-    long long pixels = 1;
-    for (int i = 0; i < 3; ++i) {
-        pixels *= in.integer("RESOLUTION", 0, 1 << 16);
-        if (pixels > (1LL << 32)) in.fail(in.last_offset(), "IMAGEDEF RESOLUTION is too large");
-    }
-    in.expect("ENCODING", "IMAGEDEF");
-    in.expect("HEX", "IMAGEDEF");
-    for (long long i = 0; i < pixels; ++i) in.need("a hexadecimal colour in IMAGEDEF");
-}
-
 void skip_scape(Reader& r) {
     TokenCursor& in = *r.in;
     in.expect("RES", "SCAPE");
@@ -121,8 +105,8 @@ const Keyword kKeywords[] = {
     {"SHADER_MODE", read_shader_mode},
     {"SKY_LIGHT", read_sky_light},
     {"INCLUDE", read_include},
+    {"IMAGEDEF", read_imagedef},
     {"SCALARVOL", skip_scalarvol, "volume rendering is outside the subset"},
-    {"IMAGEDEF", skip_imagedef, "image textures are outside the subset"},
     {"SCAPE", skip_scape, "height-field landscapes are outside the subset"},
     {"TPOLYFILE", skip_tpolyfile, "external polygon files are outside the subset"},
     {"START_CLIPGROUP", skip_clipgroup, kNoClipPlanes,

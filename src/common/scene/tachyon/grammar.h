@@ -36,6 +36,7 @@ struct Reader {
     std::size_t includes_expanded = 0;                  // INCLUDEs read so far, each time counted
     std::uint64_t included_bytes = 0;                   // their text, each time counted
     std::unordered_map<std::string, Texture> textures;  // TEXDEF and TEXALIAS names
+    std::unordered_map<std::string, std::uint32_t> images;  // IMAGEDEF names: scene.images
     CameraKeywords camera;
     // Where VIEWDIR and UPDIR were last given, for the camera's errors (in the file being read
     // when the camera is built: the top one).
@@ -85,5 +86,12 @@ std::uint32_t read_material(Reader& r);
 void skip_texture_ref(Reader& r);
 void read_texdef(Reader& r);
 void read_texalias(Reader& r);
+
+// ---- grammar_images.cpp ----
+// IMAGEDEF name FORMAT RGB24 RESOLUTION x y z ENCODING HEX, then x*y*z hexadecimal colours.
+void read_imagedef(Reader& r);
+// TEXFUNC 10's parameters after the number: image name, CENTER, ROTATE, SCALE, UAXIS, VAXIS,
+// WAXIS; the scene.textures index, or with --lenient kNoTexture for an unknown image.
+std::uint32_t read_volume_texture(Reader& r);
 
 }  // namespace fastrt::tachyon

@@ -140,7 +140,11 @@ Texture read_texture_body(Reader& r, bool vcst) {
     }
     in.expect("TEXFUNC", kTexture);
     const auto func = in.integer("TEXFUNC", 0, 10);
-    if (func != 0) read_texfunc_parameters(in, func);
+    if (func == 10) {
+        tex.map = read_volume_texture(r);
+    } else if (func != 0) {
+        read_texfunc_parameters(in, func);
+    }
     return tex;
 }
 

@@ -80,6 +80,7 @@ SceneBuilder::MaterialKey SceneBuilder::key_of(const Material& m) {
                          m.reflect,   m.transmit,   m.ior,        0.0f,         0.0f};
     MaterialKey k;
     std::memcpy(k.bits.data(), f, sizeof f);
+    k.bits[13] = m.texture;
     return k;
 }
 
@@ -87,6 +88,8 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
     scene_.ambient = Vec3(1.0f);  // Tachyon has no ambient light colour: Ka alone scales it
     scene_.background = Vec3(0.0f);
     scene_.materials.clear();
+    scene_.textures.clear();
+    scene_.images.clear();
     // Sphere lights get our soft shadows (--hard-shadows gives Tachyon's point-light look).
     scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
     material(Texture{}, false, "default");
@@ -94,7 +97,9 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
 
 std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
                                      std::string_view name) {
-    const Vec3 base = vertex_coloured ? Vec3(1.0f) : t.color;
+    // A texture map or the vertices supply the colour (Tachyon's texture function replaces
+    // COLOR); the material keeps the coefficients.
+    const Vec3 base = vertex_coloured || t.map != kNoTexture ? Vec3(1.0f) : t.color;
     Material m;
     m.diffuse = t.diffuse * base;
     m.ambient = t.ambient * base;
@@ -103,6 +108,7 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.ior = 1.0f;
     m.specular = t.phong * (t.metal ? base : Vec3(1.0f));
     m.shininess = t.phong > 0.0f ? t.phong_size : 50.0f;
+    m.texture = t.map;
     const MaterialKey key = key_of(m);
     const auto it = materials_.find(key);
     if (it != materials_.end()) return it->second;
@@ -111,6 +117,23 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     scene_.materials.push_back(std::move(m));
     materials_.emplace(key, index);
     return index;
+}
+
+std::uint32_t SceneBuilder::texture_map(const TextureMap& map) {
+    // Every member is 32 bits wide or the one-byte kind: the bytes of the members, no padding.
+    std::string key(1, static_cast<char>(map.kind));
+    auto add = [&key](const auto& x) { key.append(reinterpret_cast<const char*>(&x), sizeof x); };
+    add(map.image);
+    add(map.center);
+    add(map.offset);
+    add(map.scale);
+    add(map.u_axis);
+    add(map.v_axis);
+    add(map.w_axis);
+    const auto index = static_cast<std::uint32_t>(scene_.textures.size());
+    const auto [it, added] = texture_maps_.emplace(std::move(key), index);
+    if (added) scene_.textures.push_back(map);
+    return it->second;
 }
 
 void SceneBuilder::sphere(Vec3 center, float radius, std::uint32_t material) {

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
@@ -28,6 +29,7 @@ struct Texture {
     float phong_size = 100.0f;
     bool metal = false;
     Vec3 color{1.0f, 1.0f, 1.0f};
+    std::uint32_t map = kNoTexture;  // TEXFUNC 10: its scene.textures entry, whose colour is C
 };
 
 // A CAMERA block's keywords; the defaults are Tachyon's.
@@ -93,6 +95,9 @@ class SceneBuilder {
     // The Material of a texture, one per distinct value; `name` names a new one (empty: a
     // generated "tachyonN"). A vertex-coloured texture's colour is the vertices'.
     std::uint32_t material(const Texture& texture, bool vertex_coloured, std::string_view name);
+    // The scene.textures index of a texture map, one per distinct value (VMD writes the same
+    // TEXFUNC 10 block on every primitive of a representation).
+    std::uint32_t texture_map(const TextureMap& map);
 
     // Geometry; directions need not be unit but must be non-zero, radii > 0.
     void sphere(Vec3 center, float radius, std::uint32_t material);
@@ -141,6 +146,7 @@ class SceneBuilder {
     Scene& scene_;
     std::unordered_map<MaterialKey, std::uint32_t, MaterialKeyHash> materials_;
     std::unordered_map<std::uint64_t, std::size_t> meshes_;
+    std::unordered_map<std::string, std::uint32_t> texture_maps_;  // by their bytes
 };
 
 }  // namespace fastrt::tachyon

@@ -1,0 +1,17 @@
+// The colour a texture gives a surface point (scene.h's TextureMap says how each kind maps a
+// point to the image). Pure functions of the scene's data: no state, no randomness.
+#pragma once
+
+#include "common/base/math.h"
+#include "common/scene/scene.h"
+
+namespace fastrt {
+
+// Linear RGB of `texture` (whose image is `image`) at world point `p`.
+Vec3 texture_colour(const TextureMap& texture, const TextureImage& image, Vec3 p);
+
+// The image's trilinear interpolation at texture coordinates (u, v, w), each clamped to
+// [0, 1]: texel centres at (i / (width - 1), ...), as Tachyon's volume lookup places them.
+Vec3 trilinear_texel(const TextureImage& image, float u, float v, float w);
+
+}  // namespace fastrt

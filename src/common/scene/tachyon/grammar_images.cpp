@@ -1,0 +1,133 @@
+// IMAGEDEF (an inline RGB image, 3-D for VMD's volume textures) and TEXFUNC 10, the volume
+// texture that maps a surface point into such an image.
+#include <cstdint>
+#include <string>
+
+#include "common/base/input_limits.h"
+#include "common/base/stop_request.h"
+#include "common/scene/tachyon/grammar.h"
+
+namespace fastrt::tachyon {
+
+namespace {
+
+constexpr const char* kImagedef = "IMAGEDEF";
+
+int hex_digit(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+// One colour of 1 to 4 hexadecimal digits a channel (3, 6, 9 or 12 in all), as 8-bit codes:
+// one digit is repeated (f = ff), more than two keep the two most significant, as Tachyon
+// converts them. False for any other text.
+bool parse_hex_colour(std::string_view text, std::uint8_t (&rgb)[3]) {
+    if (text.size() != 3 && text.size() != 6 && text.size() != 9 && text.size() != 12) {
+        return false;
+    }
+    const std::size_t digits = text.size() / 3;
+    for (std::size_t channel = 0; channel < 3; ++channel) {
+        unsigned value = 0;
+        for (std::size_t i = 0; i < digits; ++i) {
+            const int d = hex_digit(text[channel * digits + i]);
+            if (d < 0) return false;
+            value = value * 16 + static_cast<unsigned>(d);
+        }
+        if (digits == 1) value |= value << 4;
+        if (digits > 2) value >>= 4 * (digits - 2);
+        rgb[channel] = static_cast<std::uint8_t>(value);
+    }
+    return true;
+}
+
+}  // namespace
+
+void read_imagedef(Reader& r) {
+    TokenCursor& in = *r.in;
+    const TachyonToken name = in.need("an image name after IMAGEDEF");
+    in.expect("FORMAT", kImagedef);
+    const TachyonToken format = in.need("a format after FORMAT");
+    if (!keyword_is(format.text, "RGB24")) {
+        in.fail(format.offset,
+                "IMAGEDEF FORMAT must be RGB24 (the only format of Tachyon's scene files), got '" +
+                    shown(format.text) + "'");
+    }
+    in.expect("RESOLUTION", kImagedef);
+    TextureImage image;
+    image.name = std::string(name.text);
+    image.width = static_cast<int>(in.integer("RESOLUTION", 1, kMaxImageSide));
+    image.height = static_cast<int>(in.integer("RESOLUTION", 1, kMaxImageSide));
+    image.depth = static_cast<int>(in.integer("RESOLUTION", 1, kMaxImageSide));
+    const std::size_t resolution_at = in.last_offset();
+    const std::int64_t texels = std::int64_t{image.width} * image.height * image.depth;
+    if (texels > kMaxTextureTexels) {
+        in.fail(resolution_at, "IMAGEDEF RESOLUTION gives " + std::to_string(texels) +
+                                   " texels, more than the limit of " +
+                                   std::to_string(kMaxTextureTexels));
+    }
+    in.expect("ENCODING", kImagedef);
+    const TachyonToken encoding = in.need("an encoding after ENCODING");
+    if (!keyword_is(encoding.text, "HEX")) {
+        in.fail(encoding.offset,
+                "IMAGEDEF ENCODING must be HEX (the only encoding of Tachyon's scene files), got "
+                "'" +
+                    shown(encoding.text) + "'");
+    }
+    // Each texel takes at least 4 bytes (3 digits and a separator): a large RESOLUTION over a
+    // short file fails here, before anything is allocated for it.
+    if (static_cast<std::uint64_t>(texels) > in.remaining() / 4) {
+        in.fail(resolution_at, "IMAGEDEF RESOLUTION gives " + std::to_string(texels) +
+                                   " texels, but only " + std::to_string(in.remaining()) +
+                                   " bytes of the file follow (at least 4 a texel)");
+    }
+    image.rgb.resize(3 * static_cast<std::size_t>(texels));
+    for (std::int64_t i = 0; i < texels; ++i) {
+        if ((i & 0xffff) == 0xffff) throw_if_stop_requested();
+        const TachyonToken t = in.need("a hexadecimal colour in IMAGEDEF");
+        std::uint8_t rgb[3];
+        if (!parse_hex_colour(t.text, rgb)) {
+            in.fail(t.offset,
+                    "expected a colour of 3, 6, 9 or 12 hexadecimal digits in IMAGEDEF, got '" +
+                        shown(t.text) + "'");
+        }
+        for (std::size_t c = 0; c < 3; ++c) image.rgb[3 * static_cast<std::size_t>(i) + c] = rgb[c];
+    }
+    Scene& scene = r.builder.scene();
+    const auto index = static_cast<std::uint32_t>(scene.images.size());
+    // Tachyon keeps the first image of a name (its image table is looked up by name).
+    if (!r.images.emplace(image.name, index).second) {
+        in.warn(name.offset, "image '" + shown(name.text) +
+                                 "' is defined again; the first definition is kept, as Tachyon "
+                                 "does");
+        return;
+    }
+    scene.images.push_back(std::move(image));
+}
+
+std::uint32_t read_volume_texture(Reader& r) {
+    constexpr const char* kTexture = "TEXTURE";
+    TokenCursor& in = *r.in;
+    const TachyonToken name = in.need("an image name after TEXFUNC 10");
+    TextureMap map;
+    map.center = in.keyword_vec3("CENTER", kTexture);
+    map.offset = in.keyword_vec3("ROTATE", kTexture);  // Tachyon adds it after SCALE
+    map.scale = in.keyword_vec3("SCALE", kTexture);
+    map.u_axis = in.keyword_vec3("UAXIS", kTexture);
+    map.v_axis = in.keyword_vec3("VAXIS", kTexture);
+    map.w_axis = in.keyword_vec3("WAXIS", kTexture);
+    const auto it = r.images.find(std::string(name.text));
+    if (it == r.images.end()) {
+        // Tachyon would try to open a file of that name; fastrt reads images from IMAGEDEF only.
+        const std::string message = "TEXFUNC 10 names image '" + shown(name.text) +
+                                    "', which no IMAGEDEF before it defines";
+        if (!in.lenient()) in.fail(name.offset, message);
+        in.warn(name.offset, message + "; the plain COLOR is used");
+        return kNoTexture;
+    }
+    map.image = it->second;
+    return r.builder.texture_map(map);
+}
+
+}  // namespace fastrt::tachyon
