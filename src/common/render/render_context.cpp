@@ -28,6 +28,8 @@ void make_camera_relative(Scene& scene) {
     for (Mesh& m : scene.meshes) {
         for (Vec3& v : m.positions) v -= eye;
     }
+    // Texture maps are functions of the point: hit points arrive camera-relative.
+    for (TextureMap& t : scene.textures) t.center -= eye;
     for (Light& l : scene.lights) {
         l.position -= eye;
         l.corner -= eye;

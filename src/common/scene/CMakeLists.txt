@@ -8,6 +8,7 @@ set(FASTRT_SCENE_SOURCES
     json_objects.cpp
     json_reader.cpp
     json_scene.cpp
+    json_textures.cpp
     obj_mesh.cpp
     scene_loader.cpp
     tachyon/grammar.cpp

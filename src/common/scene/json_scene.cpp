@@ -174,8 +174,9 @@ RenderSettings read_sampling(const JsonCursor& c) {
 
 // ---- materials ----
 
-Material read_material(const JsonCursor& c, const std::string& name) {
-    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior"});
+Material read_material(const JsonCursor& c, const std::string& name, const NameIndex& textures) {
+    c.check_keys(
+        {"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior", "texture"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
@@ -186,18 +187,20 @@ Material read_material(const JsonCursor& c, const std::string& name) {
     if (auto r = c.find("reflect")) m.reflect = read_float(*r, Bounds::closed(0, 1));
     if (auto t = c.find("transmit")) m.transmit = read_float(*t, Bounds::closed(0, 1));
     if (auto i = c.find("ior")) m.ior = read_float(*i, Bounds::greater_than(0));
+    if (auto t = c.find("texture")) m.texture = read_texture_ref(*t, textures);
     return m;
 }
 
 // Material 0 is the built-in "default"; a user material of that name replaces it, and the
 // others follow in file order.
-std::vector<Material> read_materials(const std::optional<JsonCursor>& c) {
+std::vector<Material> read_materials(const std::optional<JsonCursor>& c,
+                                     const NameIndex& textures) {
     std::vector<Material> materials(1);
     materials[0].name = "default";
     if (!c) return materials;
     for (const auto& [name, definition] : c->members()) {
         definition.expect_object();
-        Material m = read_material(definition, name);
+        Material m = read_material(definition, name, textures);
         if (name == "default") {
             materials[0] = std::move(m);
         } else {
@@ -366,7 +369,8 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
                  std::vector<std::string>* files_read) {
     root.expect_object();
     root.check_keys({"image", "camera", "background", "background_gradient", "ambient", "fog",
-                     "ambient_occlusion", "sampling", "materials", "lights", "objects", "comment"});
+                     "ambient_occlusion", "sampling", "images", "textures", "materials", "lights",
+                     "objects", "comment"});
     Scene scene;
     if (auto c = root.find("comment")) c->string();
     if (auto c = root.find("image")) read_image(*c, scene);
@@ -381,7 +385,11 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
         scene.ambient_occlusion = read_ambient_occlusion(*c);
     }
     if (auto c = root.find("sampling")) scene.settings = read_sampling(*c);
-    scene.materials = read_materials(root.find("materials"));
+    NameIndex images;
+    NameIndex textures;
+    read_images(root.find("images"), base_dir, files_read, scene, images);
+    read_textures(root.find("textures"), images, scene, textures);
+    scene.materials = read_materials(root.find("materials"), textures);
     if (auto c = root.find("lights")) {
         const std::vector<JsonCursor> lights = c->elements();
         if (lights.size() > kMaxLights) {

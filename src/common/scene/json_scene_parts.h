@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -41,6 +42,19 @@ struct MaterialNames {
 };
 // The index of the material named at `object.material`, or 0 when there is no such key.
 std::uint32_t read_material_ref(const JsonCursor& object, const MaterialNames& materials);
+
+// ---- json_textures.cpp ----
+// Names of images or textures, and their indices.
+using NameIndex = std::unordered_map<std::string, std::uint32_t>;
+// "images": {name: {"size": [w, h, d], "rgb": [3 codes a texel] or "file": raw RGB bytes}}.
+void read_images(const std::optional<JsonCursor>& c, const std::string& base_dir,
+                 std::vector<std::string>* files_read, Scene& scene, NameIndex& names);
+// "textures": {name: {"type": "volume", "image": name, "center", "offset", "scale", "u_axis",
+// "v_axis", "w_axis"}}.
+void read_textures(const std::optional<JsonCursor>& c, const NameIndex& images, Scene& scene,
+                   NameIndex& names);
+// A material's "texture": the index of the texture it names.
+std::uint32_t read_texture_ref(const JsonCursor& c, const NameIndex& textures);
 
 // Where mesh files named in the scene are looked up.
 struct LoadContext {

@@ -1,0 +1,129 @@
+// The JSON scene's "images" (RGB volumes, inline or raw files) and "textures" (how a texture
+// maps a surface point into an image), and the names materials refer to them by.
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "common/base/input_limits.h"
+#include "common/base/message_text.h"
+#include "common/scene/json_scene_parts.h"
+
+namespace fastrt::json_scene {
+
+namespace {
+
+// A raw file of exactly 3 bytes a texel (R, G, B; x fastest, then y, then z). Its size is
+// checked before a byte is read.
+void read_raw_image(const JsonCursor& c, const std::string& base_dir,
+                    std::vector<std::string>* files_read, TextureImage& image) {
+    const std::string file = c.string();
+    std::filesystem::path path(file);
+    if (!base_dir.empty() && path.is_relative()) path = std::filesystem::path(base_dir) / path;
+    const std::string shown = quote_text(file, kMaxQuotedPathChars);
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (!std::filesystem::exists(status)) c.fail("cannot open " + shown);
+    if (!std::filesystem::is_regular_file(status)) c.fail(shown + " is not a regular file");
+    const std::uint64_t want = image.rgb.size();
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (error || size != want) {
+        c.fail(shown + " is " + std::to_string(error ? 0 : size) + " bytes, expected " +
+               std::to_string(want) + " (3 a texel)");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) c.fail("cannot open " + shown);
+    if (files_read) files_read->push_back(path.string());
+    in.read(reinterpret_cast<char*>(image.rgb.data()), static_cast<std::streamsize>(want));
+    if (!in) c.fail("cannot read " + shown);
+}
+
+TextureImage read_image(const JsonCursor& c, const std::string& name, const std::string& base_dir,
+                        std::vector<std::string>* files_read) {
+    c.expect_object();
+    c.check_keys({"size", "rgb", "file"});
+    TextureImage image;
+    image.name = name;
+    const JsonCursor size = c.require("size");
+    const std::vector<JsonCursor> sides = size.elements();
+    if (sides.size() != 3) size.fail("expected [width, height, depth]");
+    image.width = read_int(sides[0], 1, static_cast<int>(kMaxImageSide));
+    image.height = read_int(sides[1], 1, static_cast<int>(kMaxImageSide));
+    image.depth = read_int(sides[2], 1, static_cast<int>(kMaxImageSide));
+    const std::int64_t texels = std::int64_t{image.width} * image.height * image.depth;
+    if (texels > kMaxTextureTexels) {
+        size.fail("gives " + std::to_string(texels) + " texels, more than the limit of " +
+                  std::to_string(kMaxTextureTexels));
+    }
+    const std::optional<JsonCursor> rgb = c.find("rgb");
+    const std::optional<JsonCursor> file = c.find("file");
+    if (rgb.has_value() == file.has_value()) c.fail("needs exactly one of \"rgb\" and \"file\"");
+    if (rgb) {
+        // The count is checked before anything is allocated for the texels.
+        const std::vector<JsonCursor> codes = rgb->elements();
+        if (static_cast<std::uint64_t>(codes.size()) != 3 * static_cast<std::uint64_t>(texels)) {
+            rgb->fail("expected " + std::to_string(3 * texels) + " codes (3 a texel), got " +
+                      std::to_string(codes.size()));
+        }
+        image.rgb.reserve(codes.size());
+        for (const JsonCursor& code : codes) {
+            image.rgb.push_back(static_cast<std::uint8_t>(read_int(code, 0, 255)));
+        }
+    } else {
+        image.rgb.resize(3 * static_cast<std::size_t>(texels));
+        read_raw_image(*file, base_dir, files_read, image);
+    }
+    return image;
+}
+
+std::uint32_t index_of(const JsonCursor& c, std::string_view what,
+                       const std::unordered_map<std::string, std::uint32_t>& names) {
+    const std::string name = c.string();
+    const auto it = names.find(name);
+    if (it != names.end()) return it->second;
+    std::vector<std::string> known;
+    for (const auto& entry : names) known.push_back(entry.first);
+    std::sort(known.begin(), known.end());
+    c.fail(unknown_name_message(what, name, known));
+}
+
+}  // namespace
+
+void read_images(const std::optional<JsonCursor>& c, const std::string& base_dir,
+                 std::vector<std::string>* files_read, Scene& scene, NameIndex& names) {
+    if (!c) return;
+    for (const auto& [name, definition] : c->members()) {
+        names.emplace(name, static_cast<std::uint32_t>(scene.images.size()));
+        scene.images.push_back(read_image(definition, name, base_dir, files_read));
+    }
+}
+
+void read_textures(const std::optional<JsonCursor>& c, const NameIndex& images, Scene& scene,
+                   NameIndex& names) {
+    if (!c) return;
+    for (const auto& [name, t] : c->members()) {
+        t.expect_object();
+        t.check_keys({"type", "image", "center", "offset", "scale", "u_axis", "v_axis", "w_axis"});
+        TextureMap map;
+        read_enum(t.require("type"), "texture type", {"volume"});
+        map.image = index_of(t.require("image"), "image", images);
+        if (auto v = t.find("center")) map.center = read_point(*v);
+        if (auto v = t.find("offset")) map.offset = read_point(*v);
+        if (auto v = t.find("scale")) map.scale = read_point(*v);
+        if (auto v = t.find("u_axis")) map.u_axis = read_point(*v);
+        if (auto v = t.find("v_axis")) map.v_axis = read_point(*v);
+        if (auto v = t.find("w_axis")) map.w_axis = read_point(*v);
+        names.emplace(name, static_cast<std::uint32_t>(scene.textures.size()));
+        scene.textures.push_back(map);
+    }
+}
+
+std::uint32_t read_texture_ref(const JsonCursor& c, const NameIndex& textures) {
+    return index_of(c, "texture", textures);
+}
+
+}  // namespace fastrt::json_scene
