@@ -20,6 +20,18 @@ using BadFile = testing::BadInput;
 
 // clang-format off
 const BadFile kBadFiles[] = {
+    {"texture_unknown_name.json",
+     "texture_unknown_name.json: materials.m.texture: unknown texture \"voll\"; did you mean \"vol\"?"},
+    {"texture_unknown_image.json",
+     "texture_unknown_image.json: textures.t.image: unknown image \"vox\"; did you mean \"vol\"?"},
+    {"image_rgb_count.json",
+     "image_rgb_count.json: images.vol.rgb: expected 6 codes (3 a texel), got 5"},
+    {"image_code_range.json",
+     "image_code_range.json: images.vol.rgb[1]: must be in [0, 255], got 256"},
+    {"image_raw_file_size.json",
+     "image_raw_file_size.json: images.vol.file: \"image_raw_file_size.json\" is 77 bytes, expected 192 (3 a texel)"},
+    {"image_too_many_texels.json",
+     "image_too_many_texels.json: images.vol.size: gives 8589934592 texels, more than the limit of 268435456"},
     {"bad_sampling_mode.json",
      "bad_sampling_mode.json: sampling.mode: unknown sampling mode \"adaptiv\"; did you mean \"adaptive\"?"},
     {"zero_corner_sample_factor.json",

@@ -8,6 +8,7 @@
 #include "common/codec/scene_codec.h"
 #include "common/render/scene_plan.h"
 #include "common/render/texture_lookup.h"
+#include "common/scene/scene_loader.h"
 #include "common/scene/tachyon/tachyon_loader.h"
 #include "test_render.h"
 #include "wire_fields_compare.h"
@@ -147,6 +148,25 @@ TEST(VolumeTextureTachyon, BadInputIsOneLineAtItsPlace) {
         SCOPED_TRACE(c.body);
         EXPECT_EQ(error_of(c.body), c.error);
     }
+}
+
+// The feature scene's JSON sibling states the same image, texture and coefficients.
+TEST(VolumeTextureJson, FeatureSceneSiblingMatchesTheTachyonFile) {
+    const std::string dir = std::string(FASTRT_SOURCE_DIR) + "/tests/scenes/tachyon_features/";
+    const Scene dat = load_scene_file(dir + "volume_texture.dat");
+    const Scene json = load_scene_file(dir + "volume_texture.json");
+    ASSERT_EQ(json.images.size(), 1u);
+    ASSERT_EQ(dat.images.size(), 1u);
+    EXPECT_EQ(json.images[0].rgb, dat.images[0].rgb);
+    EXPECT_EQ(json.images[0].depth, 4);
+    ASSERT_EQ(json.textures.size(), 1u);
+    ASSERT_EQ(dat.textures.size(), 1u);
+    wire::expect_same_fields(json.textures[0], dat.textures[0]);
+    const Material& ball = json.materials[json.spheres[0].material];
+    EXPECT_EQ(ball.texture, 0u);
+    EXPECT_EQ(ball.diffuse, dat.materials[dat.spheres[0].material].diffuse);
+    const std::vector<std::uint8_t> bytes = encode_scene(json);
+    wire::expect_same_fields(decode_scene(bytes), json);
 }
 
 TEST(VolumeTextureCodec, ImagesTexturesAndTheMaterialIndexRoundTrip) {
