@@ -66,7 +66,7 @@ const BadInput kBadTachyon[] = {
     {"texfunc10_unknown_image.dat",
      "texfunc10_unknown_image.dat:5:14: TEXFUNC 10 names image '::VMDVolTex2', which no IMAGEDEF before it defines"},
     {"texfunc_marble.dat",
-     "texfunc_marble.dat:5:11: unsupported TEXFUNC 3 (marble texture; only TEXFUNC 0 is in the subset; --lenient uses the plain COLOR)"},
+     "texfunc_marble.dat:5:11: unsupported TEXFUNC 3 (marble texture; only TEXFUNC 0 and 10 are in the subset; --lenient uses the plain COLOR)"},
     {"truncated.dat",
      "truncated.dat:3:24: unexpected end of file, expected a number after RAD"},
     {"unknown_keyword.dat",

@@ -2,6 +2,8 @@
 // texture that maps a surface point into such an image.
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "common/base/input_limits.h"
 #include "common/base/stop_request.h"

@@ -24,13 +24,15 @@ const char* const kTexfuncNames[] = {"",
                                      "planar image",
                                      "volume image"};
 
-// TEXFUNC n > 0 and its parameters: an error, or with --lenient the plain COLOR.
+// TEXFUNC 1..9 and its parameters: an error, or with --lenient the plain COLOR (TEXFUNC 10 is
+// read_volume_texture's).
 void read_texfunc_parameters(TokenCursor& in, long long func) {
     const std::size_t at = in.last_offset();
     const std::string what = std::to_string(func) + " (" + kTexfuncNames[func] + " texture";
     if (!in.lenient()) {
-        in.fail(at, "unsupported TEXFUNC " + what +
-                        "; only TEXFUNC 0 is in the subset; --lenient uses the plain COLOR)");
+        in.fail(at,
+                "unsupported TEXFUNC " + what +
+                    "; only TEXFUNC 0 and 10 are in the subset; --lenient uses the plain COLOR)");
     }
     in.warn(at, "TEXFUNC " + what + ") replaced by its plain COLOR");
     if (func >= 7) in.need("an image name after TEXFUNC");
@@ -41,7 +43,6 @@ void read_texfunc_parameters(TokenCursor& in, long long func) {
         in.keyword_vec3("UAXIS", kTexture);
         in.keyword_vec3("VAXIS", kTexture);
     }
-    if (func == 10) in.keyword_vec3("WAXIS", kTexture);
 }
 
 // A texture reference: the texture and, for a named one, its name (a key of r.textures).
