@@ -178,9 +178,9 @@ const std::size_t kSettingsBytes = [] {
 }();
 // Byte offset of the material count: magic 4, version 4, schema id 8, size 8, camera (40 +
 // projection, frustum and sample offset 26), background (12 + gradient 45), ambient 12, fog 26,
-// ambient occlusion 24, settings.
-const std::size_t kMaterialCountOffset =
-    4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
+// ambient occlusion 24, settings, then the image and texture counts (4 each).
+const std::size_t kImageCountOffset = 4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
+const std::size_t kMaterialCountOffset = kImageCountOffset + 8;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));
@@ -241,7 +241,7 @@ TEST(SceneCodec, SchemaNamesEveryFieldAndSettingInOrder) {
 
 TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     // The bounds of the decoder's count checks: the fewest bytes an element can take.
-    EXPECT_EQ(wire::shape<Material>().min_bytes, 4u + 3 * 12 + 4 * 4);  // an empty name
+    EXPECT_EQ(wire::shape<Material>().min_bytes, 4u + 3 * 12 + 4 * 4 + 4);  // an empty name
     EXPECT_FALSE(wire::shape<Material>().fixed);
     EXPECT_EQ(wire::shape<Light>().min_bytes, 1u + 7 * 12 + 3 * 4);
     EXPECT_TRUE(wire::shape<Light>().fixed);
@@ -383,7 +383,7 @@ TEST(SceneCodec, InvalidEnumAndBoolThrow) {
     const Scene s = make_rich_scene();
     std::vector<std::uint8_t> bytes = encode_scene(s);
     std::vector<std::uint8_t> flag = bytes;
-    flag[kMaterialCountOffset - kSettingsBytes] = 2;  // adaptive_aa
+    flag[kImageCountOffset - kSettingsBytes] = 2;  // adaptive_aa
     EXPECT_NE(decode_error(flag).find("invalid boolean byte 2"), std::string::npos);
 
     // The first light's type byte follows the light count, after the materials.

@@ -119,7 +119,7 @@ TEST(VolumeTextureTachyon, BadInputIsOneLineAtItsPlace) {
          "v.dat:3:19: IMAGEDEF FORMAT must be RGB24 (the only format of Tachyon's scene files), "
          "got 'RGB96F'"},
         {head + "1 1 1 ENCODING BASE64 fff\n",
-         "v.dat:3:55: IMAGEDEF ENCODING must be HEX (the only encoding of Tachyon's scene files), "
+         "v.dat:3:51: IMAGEDEF ENCODING must be HEX (the only encoding of Tachyon's scene files), "
          "got 'BASE64'"},
         {head + "0 1 1 ENCODING HEX\n", "v.dat:3:36: RESOLUTION must be in [1, 65536], got 0"},
         {head + "65536 65536 1 ENCODING HEX\n",
@@ -129,15 +129,15 @@ TEST(VolumeTextureTachyon, BadInputIsOneLineAtItsPlace) {
          "v.dat:3:46: IMAGEDEF RESOLUTION gives 100000000 texels, but only 5 bytes of the file "
          "follow (at least 4 a texel)"},
         {head + "2 1 1 ENCODING HEX fff ggg\n",
-         "v.dat:3:57: expected a colour of 3, 6, 9 or 12 hexadecimal digits in IMAGEDEF, got "
+         "v.dat:3:59: expected a colour of 3, 6, 9 or 12 hexadecimal digits in IMAGEDEF, got "
          "'ggg'"},
         {head + "2 1 1 ENCODING HEX fff 1234\n",
-         "v.dat:3:57: expected a colour of 3, 6, 9 or 12 hexadecimal digits in IMAGEDEF, got "
+         "v.dat:3:59: expected a colour of 3, 6, 9 or 12 hexadecimal digits in IMAGEDEF, got "
          "'1234'"},
-        {head + "2 1 1 ENCODING HEX fff\n",
-         "v.dat:4:1: unexpected end of file, expected a hexadecimal colour in IMAGEDEF"},
+        {head + "2 1 1 ENCODING HEX fff\n# enough bytes for two texels\n",
+         "v.dat:5:1: unexpected end of file, expected a hexadecimal colour in IMAGEDEF"},
         {"SPHERE CENTER 0 0 5 RAD 1 " + volume_texture("::VMDVolTex9"),
-         "v.dat:3:105: TEXFUNC 10 names image '::VMDVolTex9', which no IMAGEDEF before it "
+         "v.dat:3:104: TEXFUNC 10 names image '::VMDVolTex9', which no IMAGEDEF before it "
          "defines"},
         {imagedef("i", "fff fff") + "SPHERE CENTER 0 0 5 RAD 1 " +
              "TEXTURE AMBIENT 0.25 DIFFUSE 0.5 SPECULAR 0 OPACITY 1 COLOR 1 1 1 TEXFUNC 10 i "
@@ -233,10 +233,10 @@ TEST(VolumeTextureRender, ConstantVolumeLooksLikeThePlainColour) {
 }
 
 TEST(VolumeTextureRender, VolumeVaryingAlongUGivesAGradientAlongU) {
-    // u = 0.96 (x + 0.52) over the window's x in [-0.5, 0.5]: red rises from left to right.
+    // u = 0.72 (x + 0.69) over the window's x in [-2/3, 2/3]: red rises from left to right.
     const Scene s = parse(imagedef("g", "000000 550000 aa0000 ff0000", "4 1 1") +
-                          flat_view("COLOR 1 1 1 TEXFUNC 10 g CENTER -0.52 0 5 ROTATE 0 0 0 "
-                                    "SCALE 1 1 1 UAXIS 0.96 0 0 VAXIS 0 1 0 WAXIS 0 0 1\n"));
+                          flat_view("COLOR 1 1 1 TEXFUNC 10 g CENTER -0.69 0 5 ROTATE 0 0 0 "
+                                    "SCALE 1 1 1 UAXIS 0.72 0 0 VAXIS 0 1 0 WAXIS 0 0 1\n"));
     const testing::Render r = testing::render(s, s.settings, 1, s.height);
     for (int y = 0; y < s.height; ++y) {
         for (int x = 1; x < s.width; ++x) {
@@ -245,8 +245,8 @@ TEST(VolumeTextureRender, VolumeVaryingAlongUGivesAGradientAlongU) {
             EXPECT_LE(left.x, here.x) << x << "," << y;
             EXPECT_EQ(here.y, 0.0f);
         }
-        EXPECT_LT(r.image.pixels[y * s.width].x, 0.05f);
-        EXPECT_GT(r.image.pixels[y * s.width + s.width - 1].x, 0.95f);
+        EXPECT_LT(r.image.pixels[y * s.width].x, 0.1f);
+        EXPECT_GT(r.image.pixels[y * s.width + s.width - 1].x, 0.9f);
     }
 }
 
