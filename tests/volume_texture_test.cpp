@@ -1,5 +1,6 @@
 // Volume textures (Tachyon's IMAGEDEF and TEXFUNC 10, and the JSON "images"/"textures"): what
 // the readers make of them, what they refuse, how the codec carries them, and how they shade.
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "common/render/texture_lookup.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/tachyon/tachyon_loader.h"
+#include "temp_folder_test.h"
 #include "test_render.h"
 #include "wire_fields_compare.h"
 
@@ -167,6 +169,35 @@ TEST(VolumeTextureJson, FeatureSceneSiblingMatchesTheTachyonFile) {
     EXPECT_EQ(ball.diffuse, dat.materials[dat.spheres[0].material].diffuse);
     const std::vector<std::uint8_t> bytes = encode_scene(json);
     wire::expect_same_fields(decode_scene(bytes), json);
+}
+
+class VolumeTextureJsonFile : public testing::TempFolderTest {
+  protected:
+    VolumeTextureJsonFile() : TempFolderTest("fastrt_voltex_") {}
+};
+
+// A raw image file is read relative to the scene's folder, 3 bytes a texel in file order, and
+// listed among the files read.
+TEST_F(VolumeTextureJsonFile, RawImageFileRelativeToTheScene) {
+    {
+        std::ofstream raw(file("v.raw"), std::ios::binary);
+        const char bytes[] = {1, 2, 3, 4, 5, 6};
+        raw.write(bytes, sizeof bytes);
+    }
+    const std::string text = R"({"images": {"v": {"size": [1, 2, 1], "file": "v.raw"}},
+        "textures": {"t": {"type": "volume", "image": "v", "w_axis": [0, 0, 2]}},
+        "materials": {"m": {"texture": "t"}}})";
+    std::vector<std::string> files;
+    const Scene s = parse_scene_json(text, "s.json", dir_.string(), &files);
+    ASSERT_EQ(s.images.size(), 1u);
+    EXPECT_EQ(s.images[0].rgb, (std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6}));
+    EXPECT_EQ(s.images[0].height, 2);
+    EXPECT_EQ(s.textures[0].w_axis, Vec3(0, 0, 2));
+    EXPECT_EQ(s.textures[0].u_axis, Vec3(1, 0, 0));  // the default
+    EXPECT_EQ(s.materials[1].texture, 0u);
+    EXPECT_EQ(s.materials[0].texture, kNoTexture);
+    ASSERT_EQ(files.size(), 1u);
+    EXPECT_EQ(files[0], file("v.raw"));
 }
 
 TEST(VolumeTextureCodec, ImagesTexturesAndTheMaterialIndexRoundTrip) {
