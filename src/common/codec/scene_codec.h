@@ -23,6 +23,7 @@
 namespace fastrt {
 
 // 5: the header carries the schema id of the field lists (wire::schema_id<Scene>()).
+// 6: the shader mode (shadow filter); texture images and texture maps; Material::texture.
 constexpr std::uint32_t kSceneCodecVersion = 6;
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene);

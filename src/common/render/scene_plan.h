@@ -31,7 +31,8 @@ struct ScenePlan {
     // the scene's mode: scale by transmit (on) or ignore such surfaces (off).
     bool transparent_shadows = false;
     bool shadow_filter = true;
-    bool fog = false;  // fog on the primary ray
+    bool fog = false;            // fog on the primary ray
+    int textured_materials = 0;  // used materials with a texture: looked up at their hits
     BackgroundMode background = BackgroundMode::Solid;
 
     // One line per decision, for --verbose.

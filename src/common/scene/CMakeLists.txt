@@ -8,11 +8,13 @@ set(FASTRT_SCENE_SOURCES
     json_objects.cpp
     json_reader.cpp
     json_scene.cpp
+    json_textures.cpp
     obj_mesh.cpp
     scene_loader.cpp
     tachyon/grammar.cpp
     tachyon/grammar_objects.cpp
     tachyon/grammar_settings.cpp
+    tachyon/grammar_images.cpp
     tachyon/grammar_textures.cpp
     tachyon/scene_builder.cpp
     tachyon/tachyon_loader.cpp
