@@ -161,7 +161,10 @@ FieldsOf<Self, Camera> visit_fields(Self& c, Visit&& v) {
       field("use_frustum", c.use_frustum), field("frustum_left", c.frustum_left),
       field("frustum_right", c.frustum_right), field("frustum_bottom", c.frustum_bottom),
       field("frustum_top", c.frustum_top), field("sample_offset_x", c.sample_offset_x),
-      field("sample_offset_y", c.sample_offset_y));
+      field("sample_offset_y", c.sample_offset_y), field("lens_radius", c.lens_radius),
+      field("focal_distance", c.focal_distance),
+      enumeration("lens shape", c.lens_shape, LensShape::Window),
+      enumeration("focus surface", c.focus_surface, FocusSurface::Plane));
 }
 
 template <class Self, class Visit>

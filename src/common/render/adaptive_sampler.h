@@ -18,6 +18,7 @@ class AdaptiveSampler {
 
     // Radiance through the image-plane corner (cx, cy), cx in [0, width], cy in [0, height],
     // and the standard deviation of its sampling noise in contrast units (contrast_noise).
+    // With a lens, the mean over corner_lens_samples lens points, its noise including theirs.
     struct Corner {
         Vec3 radiance;
         Vec3 contrast;
@@ -53,12 +54,20 @@ class AdaptiveSampler {
                                  const std::array<Vec3, 4>& corner_noise, float threshold,
                                  float noise_sigmas);
 
+    // Lens points per corner with depth of field: corner_sample_factor, at least 2 so that
+    // their spread can be measured (docs/sampling.md has the measurements).
+    static int corner_lens_samples(const RenderSettings& settings);
+
   private:
+    Vec3 through_lens(int cx, int cy, const PathKey& corner_key, RayStats& stats,
+                      Vec3& variance) const;
+
     const Integrator& integrator_;
     const CameraModel& camera_;
     RenderSettings settings_;
     int width_;
-    float corner_share_;  // corner_share of the settings, fixed for the render
+    float corner_share_;       // corner_share of the settings, fixed for the render
+    int corner_lens_samples_;  // 1 without a lens
 };
 
 }  // namespace fastrt

@@ -3,6 +3,23 @@
 #include <cmath>
 
 namespace fastrt {
+namespace {
+
+// Shirley and Chiu's concentric map of the unit square onto the unit disc: area-preserving and
+// continuous, so a stratified square stays stratified on the lens.
+Vec2 square_to_disc(Vec2 u) {
+    const float a = 2.0f * u.x - 1.0f;
+    const float b = 2.0f * u.y - 1.0f;
+    if (a == 0.0f && b == 0.0f) return Vec2(0.0f);
+    if (std::fabs(a) > std::fabs(b)) {
+        const float phi = 0.25f * kPi * (b / a);
+        return Vec2(a * std::cos(phi), a * std::sin(phi));
+    }
+    const float phi = 0.5f * kPi - 0.25f * kPi * (a / b);
+    return Vec2(b * std::cos(phi), b * std::sin(phi));
+}
+
+}  // namespace
 
 CameraModel::CameraModel(const Camera& camera, int image_width, int image_height)
     : origin_(camera.position),
@@ -18,6 +35,19 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
     const float aspect = static_cast<float>(image_width) / static_cast<float>(image_height);
     orthographic_ = camera.projection == Projection::Orthographic;
     windowed_ = camera.use_frustum || orthographic_;
+    if (camera.has_lens()) {
+        lens_ = true;
+        disc_lens_ = camera.lens_shape == LensShape::Disc;
+        focus_plane_ = camera.focus_surface == FocusSurface::Plane || orthographic_;
+        focal_distance_ = camera.focal_distance;
+        const float window_aspect = camera.use_frustum
+                                        ? (camera.frustum_right - camera.frustum_left) /
+                                              (camera.frustum_top - camera.frustum_bottom)
+                                        : aspect;
+        lens_up_ = up * camera.lens_radius;
+        lens_right_ =
+            right * (disc_lens_ ? camera.lens_radius : camera.lens_radius * window_aspect);
+    }
     if (!windowed_) {
         right_ = right * (half_height * aspect);
         up_ = up * half_height;
@@ -56,6 +86,18 @@ Ray CameraModel::generate(float x, float y) const {
     const float wy = top_ - span_y_ * (y * inv_height_);
     if (orthographic_) return Ray{origin_ + wx * right_ + wy * up_, forward_};
     return Ray{origin_, glm::normalize(forward_ + wx * right_ + wy * up_)};
+}
+
+Ray CameraModel::generate(float x, float y, Vec2 lens) const {
+    Ray ray = generate(x, y);
+    if (!lens_) return ray;
+    // The pinhole ray meets the surface in focus here; every lens point sees it there too.
+    const float t = focus_plane_ ? focal_distance_ / glm::dot(ray.dir, forward_) : focal_distance_;
+    const Vec3 focus = ray.origin + t * ray.dir;
+    const Vec2 p = disc_lens_ ? square_to_disc(lens) : 2.0f * lens - Vec2(1.0f);
+    ray.origin += p.x * lens_right_ + p.y * lens_up_;
+    ray.dir = glm::normalize(focus - ray.origin);
+    return ray;
 }
 
 }  // namespace fastrt

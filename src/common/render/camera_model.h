@@ -16,6 +16,13 @@ class CameraModel {
     // top-left pixel, (width, height) the bottom-right corner of the image.
     Ray generate(float x, float y) const;
 
+    // The same image-plane point seen through the lens at `lens`, a point of the unit square
+    // that the lens shape's area-preserving map spreads over the aperture (stratified samples
+    // stay stratified). Without a lens, generate(x, y).
+    Ray generate(float x, float y, Vec2 lens) const;
+
+    bool has_lens() const { return lens_; }
+
   private:
     Vec3 origin_;
     // Orthonormal. Without a window, right_ and up_ are pre-scaled to the half extents (the
@@ -31,6 +38,13 @@ class CameraModel {
     bool orthographic_ = false;
     float left_ = 0.0f, top_ = 0.0f;       // the window's top-left corner
     float span_x_ = 0.0f, span_y_ = 0.0f;  // right - left, top - bottom
+    // The thin lens (Camera::lens_radius > 0): its half extents along the unit right and up
+    // axes, and where it focuses.
+    bool lens_ = false;
+    bool disc_lens_ = true;
+    bool focus_plane_ = false;
+    float focal_distance_ = 1.0f;
+    Vec3 lens_right_{0.0f}, lens_up_{0.0f};
 };
 
 }  // namespace fastrt

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "common/render/adaptive_sampler.h"
 #include "common/render/light_sampling.h"
 
 namespace fastrt {
@@ -31,6 +32,9 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
     plan.ambient_occlusion = scene.ambient_occlusion.enabled();
     plan.ao_samples = plan.ambient_occlusion ? scene.ambient_occlusion.samples : 0;
     plan.fog = scene.fog.mode != FogMode::None;
+    plan.depth_of_field = scene.camera.has_lens();
+    plan.corner_lens_samples =
+        plan.depth_of_field ? AdaptiveSampler::corner_lens_samples(settings) : 1;
     plan.background = scene.background_gradient.mode;
 
     // Only materials that some object uses can spawn secondary rays.
@@ -86,6 +90,12 @@ std::string ScenePlan::describe() const {
         out << "plan: ambient occlusion: off\n";
     }
     if (fog) out << "plan: fog: on the primary ray\n";
+    if (depth_of_field) {
+        out << "plan: depth of field: thin lens"
+            << (adaptive_aa ? ", " + std::to_string(corner_lens_samples) + " lens points per corner"
+                            : std::string())
+            << "\n";
+    }
     if (background == BackgroundMode::SkySphere) {
         out << "plan: background: sky-sphere gradient (by ray direction)\n";
     } else if (background == BackgroundMode::SkyOrthoPlane) {

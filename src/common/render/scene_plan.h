@@ -26,7 +26,9 @@ struct ScenePlan {
     int attenuated_lights = 0;       // positional lights with attenuation other than (1, 0, 0)
     bool ambient_occlusion = false;  // AO rays are traced at every shading point
     int ao_samples = 0;
-    bool fog = false;  // fog on the primary ray
+    bool fog = false;             // fog on the primary ray
+    bool depth_of_field = false;  // camera rays start on a thin lens (Camera::has_lens)
+    int corner_lens_samples = 1;  // lens points per pixel corner (adaptive AA with a lens)
     BackgroundMode background = BackgroundMode::Solid;
 
     // One line per decision, for --verbose.

@@ -116,7 +116,8 @@ void read_frustum(const JsonCursor& c, Camera& camera) {
 }
 
 Camera read_camera(const JsonCursor& c) {
-    c.check_keys({"position", "look_at", "up", "fov_deg", "projection", "frustum"});
+    c.check_keys({"position", "look_at", "up", "fov_deg", "projection", "frustum", "lens_radius",
+                  "focal_distance", "lens_shape", "focus_surface"});
     Camera camera;
     if (auto p = c.find("position")) camera.position = read_point(*p);
     if (auto l = c.find("look_at")) camera.look_at = read_point(*l);
@@ -128,6 +129,17 @@ Camera read_camera(const JsonCursor& c) {
             static_cast<Projection>(read_enum(*p, "projection", {"perspective", "orthographic"}));
     }
     if (auto f = c.find("frustum")) read_frustum(*f, camera);
+    if (auto r = c.find("lens_radius")) camera.lens_radius = read_float(*r, size_bounds());
+    if (auto f = c.find("focal_distance")) {
+        camera.focal_distance = read_float(*f, Bounds{0.0, kMaxCoordinate, true, false});
+    }
+    if (auto s = c.find("lens_shape")) {
+        camera.lens_shape = static_cast<LensShape>(read_enum(*s, "lens_shape", {"disc", "window"}));
+    }
+    if (auto s = c.find("focus_surface")) {
+        camera.focus_surface =
+            static_cast<FocusSurface>(read_enum(*s, "focus_surface", {"sphere", "plane"}));
+    }
 
     const Vec3 view = camera.look_at - camera.position;
     if (view == Vec3(0.0f)) {

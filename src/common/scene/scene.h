@@ -13,6 +13,14 @@ namespace fastrt {
 
 enum class Projection : std::uint8_t { Perspective, Orthographic };
 
+// The thin lens's aperture: a disc of radius `lens_radius`, or (Tachyon 0.99) a rectangle with
+// the image window's proportions, `lens_radius` high from its centre to its top edge.
+enum class LensShape : std::uint8_t { Disc, Window };
+// Where the lens focuses: the points `focal_distance` along each pinhole ray from the eye
+// (Sphere, Tachyon's current camera), or the plane `focal_distance` in front of the eye along
+// the view direction (Plane, Tachyon 0.99 and a physical thin lens).
+enum class FocusSurface : std::uint8_t { Sphere, Plane };
+
 // Pinhole or orthographic camera. Without a frustum, `fov_deg` is the full vertical field of
 // view (perspective) and the image's aspect sets the width. With `use_frustum`, the image
 // plane is the window [left, right] x [bottom, top]: at distance 1 in front of the eye for
@@ -34,6 +42,16 @@ struct Camera {
     // reader expresses as (+0.5, -0.5).
     float sample_offset_x = 0.0f;
     float sample_offset_y = 0.0f;
+    // Depth of field: with lens_radius > 0 each camera ray starts at a point of the lens (in
+    // the plane through the eye spanned by the image's right and up axes, world units) and
+    // passes through the point in focus that the pinhole ray through its image-plane position
+    // meets (docs/scene-format.md). 0: a pinhole, today's rays to the bit.
+    float lens_radius = 0.0f;
+    float focal_distance = 1.0f;  // > 0, world units
+    LensShape lens_shape = LensShape::Disc;
+    FocusSurface focus_surface = FocusSurface::Sphere;
+
+    bool has_lens() const { return lens_radius > 0.0f; }
 };
 
 // Blinn-Phong plus Whitted-style mirror and dielectric terms. Colours are linear RGB.

@@ -17,18 +17,42 @@ namespace {
 constexpr int kMaxSamples = 1024;
 constexpr int kMaxTraceDepth = 64;
 
-// PROJECTION's argument; the unsupported ones are rendered as PERSPECTIVE.
-Projection read_projection(TokenCursor& in) {
+// PERSPECTIVE_DOF's lens, in either spelling (scene_builder.h, DofSpelling).
+void read_dof(TokenCursor& in, CameraKeywords& camera) {
+    const TachyonToken t = in.need("FOCALDIST or FOCALLENGTH after PERSPECTIVE_DOF");
+    if (keyword_is(t.text, "FOCALDIST")) {
+        camera.dof = DofSpelling::FocalDist;
+        camera.focal = in.number("FOCALDIST", Bounds{0.0, kMaxCoordinate, true, false});
+    } else if (keyword_is(t.text, "FOCALLENGTH")) {
+        camera.dof = DofSpelling::FocalLength;
+        camera.focal = in.number("FOCALLENGTH");
+        if (camera.focal != 1.0f) {
+            in.warn(in.last_offset(),
+                    "FOCALLENGTH is read as Tachyon 0.99 reads it: its camera setup resets it "
+                    "to 1, so the focal plane is the image plane at distance 1 (FOCALDIST "
+                    "sets a focal distance)");
+        }
+    } else {
+        in.fail(t.offset, "expected FOCALDIST or FOCALLENGTH after PERSPECTIVE_DOF, got '" +
+                              shown(t.text) + "'");
+    }
+    in.expect("APERTURE", "CAMERA");
+    camera.aperture = in.number("APERTURE", Bounds::closed(0.0, kMaxCoordinate));
+    if (camera.dof == DofSpelling::FocalDist && camera.aperture < 0.01f) {
+        in.warn(in.last_offset(),
+                "APERTURE (an f-number) below 0.01 is taken as 0.01, as "
+                "Tachyon does");
+    }
+}
+
+// PROJECTION's argument; FISHEYE is rendered as PERSPECTIVE.
+Projection read_projection(TokenCursor& in, CameraKeywords& camera) {
     const TachyonToken p = in.need("a projection after PROJECTION");
+    camera.dof = DofSpelling::None;
     if (keyword_is(p.text, "PERSPECTIVE")) return Projection::Perspective;
     if (keyword_is(p.text, "ORTHOGRAPHIC")) return Projection::Orthographic;
     if (keyword_is(p.text, "PERSPECTIVE_DOF")) {
-        in.unsupported(p.offset, p.text, "depth of field is outside the subset",
-                       "renders it as PERSPECTIVE");
-        in.expect("FOCALLENGTH", "CAMERA");
-        in.number("FOCALLENGTH");
-        in.expect("APERTURE", "CAMERA");
-        in.number("APERTURE");
+        read_dof(in, camera);
         return Projection::Perspective;
     }
     if (keyword_is(p.text, "FISHEYE")) {
@@ -170,7 +194,7 @@ void read_camera(Reader& r) {
         const TachyonToken t = in.need("END_CAMERA");
         if (keyword_is(t.text, "END_CAMERA")) return;
         if (keyword_is(t.text, "PROJECTION")) {
-            camera.projection = read_projection(in);
+            camera.projection = read_projection(in, camera);
         } else if (keyword_is(t.text, "ZOOM")) {
             camera.zoom = in.number("ZOOM", kWindowFactor);
         } else if (keyword_is(t.text, "ASPECTRATIO")) {

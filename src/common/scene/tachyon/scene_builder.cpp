@@ -304,6 +304,19 @@ CameraFault SceneBuilder::camera(const CameraKeywords& k) {
     // tachyon-nox on its examples (docs/tachyon.md).
     cam.sample_offset_x = 0.5f;
     cam.sample_offset_y = -0.5f;
+    if (k.dof == DofSpelling::FocalDist) {
+        cam.focal_distance = k.focal;
+        cam.lens_radius =
+            static_cast<float>(0.5 * double(k.focal) / std::max(0.01, double(k.aperture)));
+        cam.lens_shape = LensShape::Disc;
+        cam.focus_surface = FocusSurface::Sphere;
+    } else if (k.dof == DofSpelling::FocalLength) {
+        cam.focal_distance = 1.0f;
+        cam.lens_radius =
+            static_cast<float>(0.5 * double(k.aperture) * (double(frustum[3]) - frustum[2]));
+        cam.lens_shape = LensShape::Window;
+        cam.focus_surface = FocusSurface::Plane;
+    }
     return CameraFault::None;
 }
 

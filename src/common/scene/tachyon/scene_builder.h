@@ -31,8 +31,19 @@ struct Texture {
 };
 
 // A CAMERA block's keywords; the defaults are Tachyon's.
+// PERSPECTIVE_DOF's two spellings, which two Tachyons read with different lenses.
+//   FocalDist: VMD's exporter and Tachyon since 0.99.x: a disc of radius focal / (2 aperture),
+//     aperture an f-number (below 0.01 taken as 0.01), focused `focal` along each ray.
+//   FocalLength: Tachyon 0.99's parser (and tachyon-nox 0.99b6): a lens the shape of the image
+//     window, `aperture` times its size, focused on the image plane at distance 1 (its camera
+//     setup resets the focal length to 1 after reading it).
+enum class DofSpelling { None, FocalDist, FocalLength };
+
 struct CameraKeywords {
     Projection projection = Projection::Perspective;
+    DofSpelling dof = DofSpelling::None;
+    float focal = 1.0f;     // FocalDist: > 0
+    float aperture = 0.0f;  // >= 0
     Vec3 center{0.0f, 0.0f, 0.0f};
     Vec3 view{0.0f, 0.0f, 1.0f};
     Vec3 up{0.0f, 1.0f, 0.0f};
