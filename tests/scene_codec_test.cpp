@@ -57,6 +57,10 @@ Scene make_rich_scene() {
     s.camera.look_at = Vec3(0.3f, 0.7f, -0.0f);
     s.camera.up = Vec3(0.0f, 0.0f, 1.0f);
     s.camera.fov_deg = 37.123456f;
+    s.camera.lens_radius = 0.0625f;
+    s.camera.focal_distance = 3.5f;
+    s.camera.lens_shape = LensShape::Window;
+    s.camera.focus_surface = FocusSurface::Plane;
     s.background = Vec3(-0.0f, std::numeric_limits<float>::denorm_min(), 1e-30f);
     s.ambient = Vec3(0.05f, 0.06f, 0.07f);
     s.settings.adaptive_aa = false;
@@ -177,10 +181,10 @@ const std::size_t kSettingsBytes = [] {
     return n;
 }();
 // Byte offset of the material count: magic 4, version 4, schema id 8, size 8, camera (40 +
-// projection, frustum and sample offset 26), background (12 + gradient 45), ambient 12, fog 26,
-// ambient occlusion 24, settings.
+// projection, frustum and sample offset 26, thin lens 10), background (12 + gradient 45), ambient
+// 12, fog 26, ambient occlusion 24, settings.
 const std::size_t kMaterialCountOffset =
-    4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
+    4 + 4 + 8 + 8 + 76 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));

@@ -408,7 +408,6 @@ struct Refused {
 const Refused kRefused[] = {
     {"2balls.dat", "TEXFUNC 7", true},
     {"clipplanes.dat", "START_CLIPGROUP", true},
-    {"dnadof.dat", "PERSPECTIVE_DOF", true},
     {"engine.dat", "SCALARVOL", true},
     {"fisheye.dat", "FISHEYE", true},
     {"fog.dat", "TEXFUNC 7", true},

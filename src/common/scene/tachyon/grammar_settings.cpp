@@ -27,10 +27,10 @@ void read_dof(TokenCursor& in, CameraKeywords& camera) {
         camera.dof = DofSpelling::FocalLength;
         camera.focal = in.number("FOCALLENGTH");
         if (camera.focal != 1.0f) {
-            in.warn(in.last_offset(),
-                    "FOCALLENGTH is read as Tachyon 0.99 reads it: its camera setup resets it "
-                    "to 1, so the focal plane is the image plane at distance 1 (FOCALDIST "
-                    "sets a focal distance)");
+            in.warn_once(in.last_offset(), "FOCALLENGTH",
+                         "FOCALLENGTH is read as Tachyon 0.99 reads it: its camera setup resets it "
+                         "to 1, so the focal plane is the image plane at distance 1 (FOCALDIST "
+                         "sets a focal distance)");
         }
     } else {
         in.fail(t.offset, "expected FOCALDIST or FOCALLENGTH after PERSPECTIVE_DOF, got '" +
