@@ -180,7 +180,10 @@ TEST(DepthOfField, CornersReportLensNoise) {
     RayStats stats;
     const AdaptiveSampler::Corner soft = context.sampler().corner(edge, 12, stats);
     EXPECT_GT(max_component(soft.noise), 0.0f);
-    EXPECT_EQ(stats.corner, static_cast<std::uint64_t>(settings.corner_sample_factor));
+    EXPECT_EQ(stats.corner,
+              static_cast<std::uint64_t>(AdaptiveSampler::corner_lens_samples(settings)));
+    EXPECT_EQ(AdaptiveSampler::corner_lens_samples(settings),
+              settings.corner_sample_factor * settings.aa_samples / 4);
     const AdaptiveSampler::Corner flat = context.sampler().corner(12, 12, stats);
     EXPECT_EQ(max_component(flat.noise), 0.0f);
 }

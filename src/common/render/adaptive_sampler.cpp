@@ -40,7 +40,7 @@ AdaptiveSampler::AdaptiveSampler(const Integrator& integrator, const CameraModel
       corner_lens_samples_(camera.has_lens() ? corner_lens_samples(settings) : 1) {}
 
 int AdaptiveSampler::corner_lens_samples(const RenderSettings& settings) {
-    return std::max(2, settings.corner_sample_factor);
+    return std::max(2, settings.corner_sample_factor * settings.aa_samples / 4);
 }
 
 AdaptiveSampler::Corner AdaptiveSampler::corner(int cx, int cy, RayStats& stats) const {

@@ -54,8 +54,10 @@ class AdaptiveSampler {
                                  const std::array<Vec3, 4>& corner_noise, float threshold,
                                  float noise_sigmas);
 
-    // Lens points per corner with depth of field: corner_sample_factor, at least 2 so that
-    // their spread can be measured (docs/sampling.md has the measurements).
+    // Lens points per corner with depth of field: the area-light rule (corners take
+    // corner_sample_factor times a pixel's samples, here aa_samples) shared by the 4 pixels
+    // that meet at a corner, and at least 2 so that their spread can be measured
+    // (docs/sampling.md has the measurements).
     static int corner_lens_samples(const RenderSettings& settings);
 
   private:
