@@ -27,6 +27,9 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
       offset_y_(camera.sample_offset_y),
       inv_width_(1.0f / static_cast<float>(image_width)),
       inv_height_(1.0f / static_cast<float>(image_height)) {
+    // First and apart: arithmetic shared with the pinhole code could be contracted differently
+    // and change the bits of cameras without a lens.
+    if (camera.has_lens()) set_lens(camera, image_width, image_height);
     forward_ = glm::normalize(camera.look_at - camera.position);
     // Left-handed image axes: x to the right, y down the image; the world's up is up.
     const Vec3 right = glm::normalize(glm::cross(camera.up, forward_));
@@ -35,19 +38,6 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
     const float aspect = static_cast<float>(image_width) / static_cast<float>(image_height);
     orthographic_ = camera.projection == Projection::Orthographic;
     windowed_ = camera.use_frustum || orthographic_;
-    if (camera.has_lens()) {
-        lens_ = true;
-        disc_lens_ = camera.lens_shape == LensShape::Disc;
-        focus_plane_ = camera.focus_surface == FocusSurface::Plane || orthographic_;
-        focal_distance_ = camera.focal_distance;
-        const float window_aspect = camera.use_frustum
-                                        ? (camera.frustum_right - camera.frustum_left) /
-                                              (camera.frustum_top - camera.frustum_bottom)
-                                        : aspect;
-        lens_up_ = up * camera.lens_radius;
-        lens_right_ =
-            right * (disc_lens_ ? camera.lens_radius : camera.lens_radius * window_aspect);
-    }
     if (!windowed_) {
         right_ = right * (half_height * aspect);
         up_ = up * half_height;
@@ -70,6 +60,23 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
     top_ = t;
     span_x_ = r - l;
     span_y_ = t - b;
+}
+
+void CameraModel::set_lens(const Camera& camera, int image_width, int image_height) {
+    const Vec3 forward = glm::normalize(camera.look_at - camera.position);
+    const Vec3 right = glm::normalize(glm::cross(camera.up, forward));
+    const Vec3 up = glm::cross(forward, right);
+    const float window_aspect =
+        camera.use_frustum ? (camera.frustum_right - camera.frustum_left) /
+                                 (camera.frustum_top - camera.frustum_bottom)
+                           : static_cast<float>(image_width) / static_cast<float>(image_height);
+    lens_ = true;
+    disc_lens_ = camera.lens_shape == LensShape::Disc;
+    focus_plane_ = camera.focus_surface == FocusSurface::Plane ||
+                   camera.projection == Projection::Orthographic;
+    focal_distance_ = camera.focal_distance;
+    lens_up_ = up * camera.lens_radius;
+    lens_right_ = right * (disc_lens_ ? camera.lens_radius : camera.lens_radius * window_aspect);
 }
 
 Ray CameraModel::generate(float x, float y) const {

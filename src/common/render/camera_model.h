@@ -24,6 +24,8 @@ class CameraModel {
     bool has_lens() const { return lens_; }
 
   private:
+    void set_lens(const Camera& camera, int image_width, int image_height);
+
     Vec3 origin_;
     // Orthonormal. Without a window, right_ and up_ are pre-scaled to the half extents (the
     // original arithmetic, which images are compared against bit for bit); with one, unit.
