@@ -57,6 +57,10 @@ Scene make_rich_scene() {
     s.camera.look_at = Vec3(0.3f, 0.7f, -0.0f);
     s.camera.up = Vec3(0.0f, 0.0f, 1.0f);
     s.camera.fov_deg = 37.123456f;
+    s.camera.lens_radius = 0.0625f;
+    s.camera.focal_distance = 3.5f;
+    s.camera.lens_shape = LensShape::Window;
+    s.camera.focus_surface = FocusSurface::Plane;
     s.background = Vec3(-0.0f, std::numeric_limits<float>::denorm_min(), 1e-30f);
     s.ambient = Vec3(0.05f, 0.06f, 0.07f);
     s.settings.adaptive_aa = false;
@@ -178,10 +182,11 @@ const std::size_t kSettingsBytes = [] {
     return n;
 }();
 // Byte offset of the material count: magic 4, version 4, schema id 8, size 8, camera (40 +
-// projection, frustum and sample offset 26), background (12 + gradient 45), ambient 12, fog 26,
-// ambient occlusion 24, shader mode 1, settings, then the image and texture counts (4 each).
+// projection, frustum and sample offset 26, thin lens 10), background (12 + gradient 45), ambient
+// 12, fog 26, ambient occlusion 24, shader mode 1, settings, then the image and texture counts
+// (4 each).
 const std::size_t kImageCountOffset =
-    4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + 1 + kSettingsBytes;
+    4 + 4 + 8 + 8 + 76 + 12 + 45 + 12 + 26 + 24 + 1 + kSettingsBytes;
 const std::size_t kMaterialCountOffset = kImageCountOffset + 8;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
