@@ -358,7 +358,7 @@ TEST(TachyonLoader, LenientWarningsAreCapped) {
     EXPECT_EQ(warnings.back(), "t.dat: warning: 80 more warnings not shown");
 }
 
-TEST(TachyonLoader, LenientCameraAndClipGroups) {
+TEST(TachyonLoader, LenientCameraAndClipGroupsRead) {
     std::vector<std::string> warnings;
     const Scene s = parse(
         "CAMERA PROJECTION PERSPECTIVE_DOF FOCALLENGTH 2 APERTURE 0.1 ZOOM 1 ASPECTRATIO 1\n"
@@ -366,9 +366,11 @@ TEST(TachyonLoader, LenientCameraAndClipGroups) {
         "START_CLIPGROUP NUMPLANES 1 0 0 1 0\nSPHERE CENTER 0 0 5 RAD 1 " +
             kWhite + "END_CLIPGROUP\n",
         true, &warnings);
-    EXPECT_EQ(warnings.size(), 2u);
+    EXPECT_EQ(warnings.size(), 1u);  // the camera's; clip groups are in the subset
     EXPECT_EQ(s.camera.projection, Projection::Perspective);
-    EXPECT_EQ(s.spheres.size(), 1u);
+    ASSERT_EQ(s.spheres.size(), 1u);
+    ASSERT_EQ(s.clip_groups.size(), 1u);
+    EXPECT_EQ(s.materials[s.spheres[0].material].clip_group, 0u);
     EXPECT_NE(error_of(kHead + "CAMERA PROJECTION FISHEYE END_CAMERA END_SCENE"), "(no error)");
 }
 
@@ -393,7 +395,6 @@ struct Refused {
 // Everything else in the folder must parse as it is.
 const Refused kRefused[] = {
     {"2balls.dat", "TEXFUNC 7", true},
-    {"clipplanes.dat", "START_CLIPGROUP", true},
     {"dnadof.dat", "PERSPECTIVE_DOF", true},
     {"engine.dat", "SCALARVOL", true},
     {"fisheye.dat", "FISHEYE", true},

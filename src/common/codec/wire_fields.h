@@ -195,10 +195,31 @@ FieldsOf<Self, RenderSettings> visit_fields(Self& s, Visit&& v) {
 }
 
 template <class Self, class Visit>
+FieldsOf<Self, ClipPlane> visit_fields(Self& p, Visit&& v) {
+    v(field("normal", p.normal), field("distance", p.distance));
+}
+
+template <class Self, class Visit>
+FieldsOf<Self, ClipGroup> visit_fields(Self& g, Visit&& v) {
+    v(list("planes", g.planes, "clip plane count"));
+}
+
+template <class Self, class Visit>
 FieldsOf<Self, Material> visit_fields(Self& m, Visit&& v) {
     v(field("name", m.name), field("diffuse", m.diffuse), field("ambient", m.ambient),
       field("specular", m.specular), field("shininess", m.shininess), field("reflect", m.reflect),
-      field("transmit", m.transmit), field("ior", m.ior));
+      field("transmit", m.transmit), field("ior", m.ior), field("clip_group", m.clip_group));
+}
+
+// Every material's clip group is kNoClipGroup or an index into scene.clip_groups.
+inline std::string clip_group_error(const Scene& s) {
+    for (const Material& m : s.materials) {
+        if (m.clip_group != kNoClipGroup && m.clip_group >= s.clip_groups.size()) {
+            return "clip group index " + std::to_string(m.clip_group) + " out of range (" +
+                   std::to_string(s.clip_groups.size()) + " clip groups)";
+        }
+    }
+    return {};
 }
 
 template <class Self, class Visit>
@@ -248,7 +269,8 @@ FieldsOf<Self, Ring> visit_fields(Self& g, Visit&& v) {
       field("outer", g.outer), material(g.material));
 }
 
-// After the magic and the codec version. Materials come before everything that indexes them.
+// After the magic and the codec version. Materials come before everything that indexes them,
+// clip groups before the materials.
 template <class Self, class Visit>
 FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
     v(field("width", s.width), field("height", s.height), require([&] {
@@ -258,10 +280,11 @@ FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
       field("camera", s.camera), field("background", s.background),
       field("background_gradient", s.background_gradient), field("ambient", s.ambient),
       field("fog", s.fog), field("ambient_occlusion", s.ambient_occlusion),
-      field("settings", s.settings), list("materials", s.materials, "material count"),
-      list("lights", s.lights, "light count"), list("spheres", s.spheres, "sphere count"),
-      list("planes", s.planes, "plane count"), list("meshes", s.meshes, "mesh count"),
-      list("cylinders", s.cylinders, "cylinder count"),
+      field("settings", s.settings), list("clip groups", s.clip_groups, "clip group count"),
+      list("materials", s.materials, "material count"),
+      require([&] { return clip_group_error(s); }), list("lights", s.lights, "light count"),
+      list("spheres", s.spheres, "sphere count"), list("planes", s.planes, "plane count"),
+      list("meshes", s.meshes, "mesh count"), list("cylinders", s.cylinders, "cylinder count"),
       list("infinite cylinders", s.infinite_cylinders, "infinite cylinder count"),
       list("rings", s.rings, "ring count"));
 }

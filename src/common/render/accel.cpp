@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "common/base/stop_request.h"
+#include "common/render/clipping.h"
 #include "common/render/cylinder_intersection.h"
 #include "common/render/ring_intersection.h"
 #include "common/render/sphere_intersection.h"
@@ -180,9 +181,14 @@ glm::dvec3 circle_extent(const glm::dvec3& n, double radius) {
     return e * (1.0 + 1e-9);  // the unit normal is unit only to rounding
 }
 
+double sphere_hit_in(const Sphere& s, const glm::dvec3& org, const glm::dvec3& dir, double t_min,
+                     double t_max) {
+    return intersect_sphere(org, dir, glm::dvec3(s.center), s.radius, t_min, t_max);
+}
+
 double sphere_hit_t(const Sphere& s, RTCRayN* ray, unsigned n) {
-    return intersect_sphere(ray_org(ray, n), ray_dir(ray, n), glm::dvec3(s.center), s.radius,
-                            RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
+    return sphere_hit_in(s, ray_org(ray, n), ray_dir(ray, n), RTCRayN_tnear(ray, n, 0),
+                         RTCRayN_tfar(ray, n, 0));
 }
 
 // ---- finite open cylinders as Embree user geometry (cylinder_intersection.h) ----
@@ -210,11 +216,16 @@ void cylinder_bounds(const RTCBoundsFunctionArguments* args) {
     g_build_handoff.fetch_add(1, std::memory_order_release);
 }
 
-double cylinder_hit_t(const Cylinder& c, RTCRayN* ray, unsigned n) {
+double cylinder_hit_in(const Cylinder& c, const glm::dvec3& org, const glm::dvec3& dir,
+                       double t_min, double t_max) {
     const CylinderFrame f = cylinder_frame(c);
     if (!(f.length > 0.0)) return -1.0;
-    return intersect_cylinder(ray_org(ray, n), ray_dir(ray, n), f.base, f.axis, f.length, c.radius,
-                              RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
+    return intersect_cylinder(org, dir, f.base, f.axis, f.length, c.radius, t_min, t_max);
+}
+
+double cylinder_hit_t(const Cylinder& c, RTCRayN* ray, unsigned n) {
+    return cylinder_hit_in(c, ray_org(ray, n), ray_dir(ray, n), RTCRayN_tnear(ray, n, 0),
+                           RTCRayN_tfar(ray, n, 0));
 }
 
 // ---- rings as Embree user geometry (ring_intersection.h) ----
@@ -228,10 +239,15 @@ void ring_bounds(const RTCBoundsFunctionArguments* args) {
     g_build_handoff.fetch_add(1, std::memory_order_release);
 }
 
+double ring_hit_in(const Ring& r, const glm::dvec3& org, const glm::dvec3& dir, double t_min,
+                   double t_max) {
+    return intersect_ring(org, dir, glm::dvec3(r.center), glm::dvec3(r.normal), r.inner, r.outer,
+                          t_min, t_max);
+}
+
 double ring_hit_t(const Ring& r, RTCRayN* ray, unsigned n) {
-    return intersect_ring(ray_org(ray, n), ray_dir(ray, n), glm::dvec3(r.center),
-                          glm::dvec3(r.normal), r.inner, r.outer, RTCRayN_tnear(ray, n, 0),
-                          RTCRayN_tfar(ray, n, 0));
+    return ring_hit_in(r, ray_org(ray, n), ray_dir(ray, n), RTCRayN_tnear(ray, n, 0),
+                       RTCRayN_tfar(ray, n, 0));
 }
 
 // ---- infinite cylinders, analytic like planes ----
@@ -242,15 +258,47 @@ glm::dvec3 unit_axis(const InfiniteCylinder& c) {
     return glm::normalize(glm::dvec3(c.axis));
 }
 
-double infinite_cylinder_t(const InfiniteCylinder& c, const Ray& ray, float t_max) {
+double infinite_cylinder_t(const InfiniteCylinder& c, const Ray& ray, float t_max,
+                           double t_min = 0.0) {
     return intersect_cylinder(glm::dvec3(ray.origin), glm::dvec3(ray.dir), glm::dvec3(c.point),
-                              unit_axis(c), std::numeric_limits<double>::infinity(), c.radius, 0.0,
-                              t_max);
+                              unit_axis(c), std::numeric_limits<double>::infinity(), c.radius,
+                              t_min, t_max);
+}
+
+// ---- clip groups (clipping.h): only scenes with clipped materials install any of this ----
+
+template <class Primitive,
+          double (*HitIn)(const Primitive&, const glm::dvec3&, const glm::dvec3&, double, double)>
+double kept_hit_t(const Primitive& p, const RTCIntersectContext* context, RTCRayN* ray,
+                  unsigned n) {
+    const Scene& scene = *reinterpret_cast<const QueryContext*>(context)->scene;
+    return first_kept_t<Primitive, HitIn>(p, scene, ray_org(ray, n), ray_dir(ray, n),
+                                          RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
+}
+
+template <class Primitive,
+          double (*HitIn)(const Primitive&, const glm::dvec3&, const glm::dvec3&, double, double)>
+void clipped_user_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Primitive& p = primitive_of<Primitive>(args->geometryUserPtr, args->primID);
+    const double t = kept_hit_t<Primitive, HitIn>(p, args->context,
+                                                  RTCRayHitN_RayN(args->rayhit, args->N), args->N);
+    if (t >= 0.0) report_user_hit(args, t);
+}
+
+template <class Primitive,
+          double (*HitIn)(const Primitive&, const glm::dvec3&, const glm::dvec3&, double, double)>
+void clipped_user_occluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    const Primitive& p = primitive_of<Primitive>(args->geometryUserPtr, args->primID);
+    if (kept_hit_t<Primitive, HitIn>(p, args->context, args->ray, args->N) >= 0.0) {
+        RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
+    }
 }
 
 }  // namespace
 
-Accel::Accel(const Scene& scene) : scene_(scene) {
+Accel::Accel(const Scene& scene) : scene_(scene), clips_(scene_clips(scene)) {
     if (scene.spheres.empty() && scene.meshes.empty() && scene.cylinders.empty() &&
         scene.rings.empty()) {
         return;
@@ -265,22 +313,29 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
 
     // User geometry: Embree's own spheres (and its curves) intersect in single precision,
     // which turns a ground sphere of radius 1e6 into shadow acne (sphere_intersection.h).
+    // With clip groups, every user geometry takes the callbacks that skip clipped roots.
     if (!scene.spheres.empty()) {
         add_user_geometry(GeometryKind::Spheres, scene.spheres.size(),
                           const_cast<std::vector<Sphere>*>(&scene.spheres), sphere_bounds,
-                          user_intersect<Sphere, sphere_hit_t>,
-                          user_occluded<Sphere, sphere_hit_t>);
+                          clips_ ? clipped_user_intersect<Sphere, sphere_hit_in>
+                                 : user_intersect<Sphere, sphere_hit_t>,
+                          clips_ ? clipped_user_occluded<Sphere, sphere_hit_in>
+                                 : user_occluded<Sphere, sphere_hit_t>);
     }
     if (!scene.cylinders.empty()) {
         add_user_geometry(GeometryKind::Cylinders, scene.cylinders.size(),
                           const_cast<std::vector<Cylinder>*>(&scene.cylinders), cylinder_bounds,
-                          user_intersect<Cylinder, cylinder_hit_t>,
-                          user_occluded<Cylinder, cylinder_hit_t>);
+                          clips_ ? clipped_user_intersect<Cylinder, cylinder_hit_in>
+                                 : user_intersect<Cylinder, cylinder_hit_t>,
+                          clips_ ? clipped_user_occluded<Cylinder, cylinder_hit_in>
+                                 : user_occluded<Cylinder, cylinder_hit_t>);
     }
     if (!scene.rings.empty()) {
-        add_user_geometry(GeometryKind::Rings, scene.rings.size(),
-                          const_cast<std::vector<Ring>*>(&scene.rings), ring_bounds,
-                          user_intersect<Ring, ring_hit_t>, user_occluded<Ring, ring_hit_t>);
+        add_user_geometry(
+            GeometryKind::Rings, scene.rings.size(), const_cast<std::vector<Ring>*>(&scene.rings),
+            ring_bounds,
+            clips_ ? clipped_user_intersect<Ring, ring_hit_in> : user_intersect<Ring, ring_hit_t>,
+            clips_ ? clipped_user_occluded<Ring, ring_hit_in> : user_occluded<Ring, ring_hit_t>);
     }
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
@@ -301,6 +356,11 @@ Accel::Accel(const Scene& scene) : scene_(scene) {
             idx[3 * i + 0] = mesh.triangles[i].x;
             idx[3 * i + 1] = mesh.triangles[i].y;
             idx[3 * i + 2] = mesh.triangles[i].z;
+        }
+        if (const ClipGroup* group = clip_group_of(scene, mesh.material)) {
+            rtcSetGeometryUserData(geom, const_cast<ClipGroup*>(group));
+            rtcSetGeometryIntersectFilterFunction(geom, clip_filter);
+            rtcSetGeometryOccludedFilterFunction(geom, clip_filter);
         }
         rtcCommitGeometry(geom);
         const unsigned id = rtcAttachGeometry(rtc_scene_, geom);
@@ -411,11 +471,11 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
     float best = t_max;
     bool found = false;
     if (rtc_scene_ != nullptr && embree_takes(ray)) {
-        RTCIntersectContext context;
-        rtcInitIntersectContext(&context);
+        QueryContext context{{}, &scene_};
+        rtcInitIntersectContext(&context.embree);
         RTCRayHit rh;
         init_rayhit(ray, t_max, rh);
-        rtcIntersect1(rtc_scene_, &context, &rh);
+        rtcIntersect1(rtc_scene_, &context.embree, &rh);
         if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
             fill_embree_hit(rh, ray, hit);
             best = hit.t;
@@ -425,6 +485,7 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
     for (const Plane& plane : scene_.planes) {
         const float t = plane_t(plane, ray);
         if (t > 0.0f && t < best && within_hit_range(point_at(ray, t))) {
+            if (clips_ && clipped_at(plane.material, point_at(ray, t))) continue;
             best = t;
             found = true;
             hit.t = t;
@@ -438,7 +499,8 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
         }
     }
     for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
-        const double t = infinite_cylinder_t(c, ray, best);
+        const double t =
+            clips_ ? kept_infinite_cylinder_t(c, ray, best) : infinite_cylinder_t(c, ray, best);
         if (t < 0.0 || !within_hit_range(point_at(ray, t))) continue;
         best = static_cast<float>(t);
         found = true;
@@ -458,15 +520,19 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
 bool Accel::occluded(const Ray& ray, float t_max) const {
     for (const Plane& plane : scene_.planes) {
         const float t = plane_t(plane, ray);
-        if (t > 0.0f && t < t_max && within_hit_range(point_at(ray, t))) return true;
+        if (t > 0.0f && t < t_max && within_hit_range(point_at(ray, t))) {
+            if (clips_ && clipped_at(plane.material, point_at(ray, t))) continue;
+            return true;
+        }
     }
     for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
-        const double t = infinite_cylinder_t(c, ray, t_max);
+        const double t =
+            clips_ ? kept_infinite_cylinder_t(c, ray, t_max) : infinite_cylinder_t(c, ray, t_max);
         if (t >= 0.0 && within_hit_range(point_at(ray, t))) return true;
     }
     if (rtc_scene_ == nullptr || !embree_takes(ray)) return false;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    QueryContext context{{}, &scene_};
+    rtcInitIntersectContext(&context.embree);
     RTCRay r;
     r.org_x = ray.origin.x;
     r.org_y = ray.origin.y;
@@ -480,8 +546,23 @@ bool Accel::occluded(const Ray& ray, float t_max) const {
     r.mask = 0xffffffffu;
     r.id = 0;
     r.flags = 0;
-    rtcOccluded1(rtc_scene_, &context, &r);
+    rtcOccluded1(rtc_scene_, &context.embree, &r);
     return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+}
+
+bool Accel::clipped_at(std::uint32_t material, const glm::dvec3& p) const {
+    const ClipGroup* group = clip_group_of(scene_, material);
+    return group != nullptr && clipped_by(*group, p);
+}
+
+double Accel::kept_infinite_cylinder_t(const InfiniteCylinder& c, const Ray& ray,
+                                       float t_max) const {
+    double t = infinite_cylinder_t(c, ray, t_max);
+    for (int root = 0; root < kMaxRootsPerPrimitive && t >= 0.0; ++root) {
+        if (!clipped_at(c.material, point_at(ray, t))) return t;
+        t = infinite_cylinder_t(c, ray, t_max, t);
+    }
+    return -1.0;
 }
 
 }  // namespace fastrt

@@ -28,6 +28,13 @@ void make_camera_relative(Scene& scene) {
     for (Mesh& m : scene.meshes) {
         for (Vec3& v : m.positions) v -= eye;
     }
+    // n.p > d in the world is n.(p - eye) > d - n.eye around the camera.
+    for (ClipGroup& g : scene.clip_groups) {
+        for (ClipPlane& c : g.planes) {
+            c.distance = static_cast<float>(double(c.distance) -
+                                            glm::dot(glm::dvec3(c.normal), glm::dvec3(eye)));
+        }
+    }
     for (Light& l : scene.lights) {
         l.position -= eye;
         l.corner -= eye;

@@ -53,6 +53,15 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
     plan.adaptive_aa = settings.adaptive_aa;
     plan.adaptive_shadows = settings.adaptive_shadows && plan.soft_shadows;
     plan.shadow_probes = settings.shadow_probes;
+    std::vector<bool> clipping(scene.clip_groups.size(), false);
+    for (const Material& m : scene.materials) {
+        if (m.clip_group != kNoClipGroup) clipping[m.clip_group] = true;
+    }
+    for (std::size_t g = 0; g < clipping.size(); ++g) {
+        if (!clipping[g]) continue;
+        ++plan.clip_groups;
+        plan.clip_planes += static_cast<int>(scene.clip_groups[g].planes.size());
+    }
     return plan;
 }
 
@@ -86,6 +95,10 @@ std::string ScenePlan::describe() const {
         out << "plan: ambient occlusion: off\n";
     }
     if (fog) out << "plan: fog: on the primary ray\n";
+    if (clip_groups > 0) {
+        out << "plan: clip groups: " << clip_groups << " (" << clip_planes
+            << " plane(s)), clipped hits skipped in every query\n";
+    }
     if (background == BackgroundMode::SkySphere) {
         out << "plan: background: sky-sphere gradient (by ray direction)\n";
     } else if (background == BackgroundMode::SkyOrthoPlane) {

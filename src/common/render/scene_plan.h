@@ -28,6 +28,8 @@ struct ScenePlan {
     int ao_samples = 0;
     bool fog = false;  // fog on the primary ray
     BackgroundMode background = BackgroundMode::Solid;
+    int clip_groups = 0;  // groups some material uses: their hits are tested in every query
+    int clip_planes = 0;  // the planes of those groups
 
     // One line per decision, for --verbose.
     std::string describe() const;

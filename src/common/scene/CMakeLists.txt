@@ -11,6 +11,7 @@ set(FASTRT_SCENE_SOURCES
     obj_mesh.cpp
     scene_loader.cpp
     tachyon/grammar.cpp
+    tachyon/grammar_clip_groups.cpp
     tachyon/grammar_objects.cpp
     tachyon/grammar_settings.cpp
     tachyon/grammar_textures.cpp

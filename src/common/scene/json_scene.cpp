@@ -172,10 +172,40 @@ RenderSettings read_sampling(const JsonCursor& c) {
     return s;
 }
 
+// ---- clip groups ----
+
+// {"normal": [a, b, c], "distance": d}: removes the points with a x + b y + c z > d.
+ClipPlane read_clip_plane(const JsonCursor& c) {
+    c.check_keys({"normal", "distance"});
+    ClipPlane plane;
+    plane.normal = read_nonzero_vec3(c.require("normal"));
+    plane.distance = read_float(c.require("distance"));
+    return plane;
+}
+
+// "clip_groups": [{"planes": [plane, ...]}, ...]; materials name a group by its index.
+std::vector<ClipGroup> read_clip_groups(const JsonCursor& c) {
+    std::vector<ClipGroup> groups;
+    for (const JsonCursor& g : c.elements()) {
+        g.check_keys({"planes"});
+        const JsonCursor planes = g.require("planes");
+        const std::vector<JsonCursor> list = planes.elements();
+        if (list.empty() || list.size() > static_cast<std::size_t>(kMaxClipPlanes)) {
+            planes.fail("must hold 1 to " + std::to_string(kMaxClipPlanes) + " planes, got " +
+                        std::to_string(list.size()));
+        }
+        ClipGroup group;
+        for (const JsonCursor& p : list) group.planes.push_back(read_clip_plane(p));
+        groups.push_back(std::move(group));
+    }
+    return groups;
+}
+
 // ---- materials ----
 
-Material read_material(const JsonCursor& c, const std::string& name) {
-    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior"});
+Material read_material(const JsonCursor& c, const std::string& name, std::size_t clip_groups) {
+    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior",
+                  "clip_group"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
@@ -186,18 +216,23 @@ Material read_material(const JsonCursor& c, const std::string& name) {
     if (auto r = c.find("reflect")) m.reflect = read_float(*r, Bounds::closed(0, 1));
     if (auto t = c.find("transmit")) m.transmit = read_float(*t, Bounds::closed(0, 1));
     if (auto i = c.find("ior")) m.ior = read_float(*i, Bounds::greater_than(0));
+    if (auto g = c.find("clip_group")) {
+        if (clip_groups == 0) g->fail("names a clip group, but the scene has no \"clip_groups\"");
+        m.clip_group = static_cast<std::uint32_t>(
+            read_int(*g, 0, static_cast<int>(std::min<std::size_t>(clip_groups, 1u << 30)) - 1));
+    }
     return m;
 }
 
 // Material 0 is the built-in "default"; a user material of that name replaces it, and the
 // others follow in file order.
-std::vector<Material> read_materials(const std::optional<JsonCursor>& c) {
+std::vector<Material> read_materials(const std::optional<JsonCursor>& c, std::size_t clip_groups) {
     std::vector<Material> materials(1);
     materials[0].name = "default";
     if (!c) return materials;
     for (const auto& [name, definition] : c->members()) {
         definition.expect_object();
-        Material m = read_material(definition, name);
+        Material m = read_material(definition, name, clip_groups);
         if (name == "default") {
             materials[0] = std::move(m);
         } else {
@@ -366,7 +401,8 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
                  std::vector<std::string>* files_read) {
     root.expect_object();
     root.check_keys({"image", "camera", "background", "background_gradient", "ambient", "fog",
-                     "ambient_occlusion", "sampling", "materials", "lights", "objects", "comment"});
+                     "ambient_occlusion", "sampling", "clip_groups", "materials", "lights",
+                     "objects", "comment"});
     Scene scene;
     if (auto c = root.find("comment")) c->string();
     if (auto c = root.find("image")) read_image(*c, scene);
@@ -381,7 +417,8 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
         scene.ambient_occlusion = read_ambient_occlusion(*c);
     }
     if (auto c = root.find("sampling")) scene.settings = read_sampling(*c);
-    scene.materials = read_materials(root.find("materials"));
+    if (auto c = root.find("clip_groups")) scene.clip_groups = read_clip_groups(*c);
+    scene.materials = read_materials(root.find("materials"), scene.clip_groups.size());
     if (auto c = root.find("lights")) {
         const std::vector<JsonCursor> lights = c->elements();
         if (lights.size() > kMaxLights) {

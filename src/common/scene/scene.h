@@ -36,6 +36,26 @@ struct Camera {
     float sample_offset_y = 0.0f;
 };
 
+// A half-space that removes what lies beyond it: a point p is clipped when
+// dot(normal, p) > distance (Tachyon's clip plane a b c d; the normal need not be unit).
+struct ClipPlane {
+    Vec3 normal{0.0f, 0.0f, 1.0f};  // non-zero
+    float distance = 0.0f;
+};
+
+// A surface point is removed when any plane of its material's group clips it (Tachyon's
+// START_CLIPGROUP ... END_CLIPGROUP). Rays pass through removed parts and meet what lies
+// behind, the object's own far side included; removed parts cast no shadow and occlude no AO.
+struct ClipGroup {
+    std::vector<ClipPlane> planes;  // at least one, at most kMaxClipPlanes
+};
+
+// Every hit on a clipped material tests each plane of its group: bounded (VMD writes at most 6).
+inline constexpr int kMaxClipPlanes = 64;
+
+// Material::clip_group of a material that clips nothing.
+inline constexpr std::uint32_t kNoClipGroup = 0xffffffffu;
+
 // Blinn-Phong plus Whitted-style mirror and dielectric terms. Colours are linear RGB.
 // Final colour = (1 - transmit) * local + kr * reflected + kt * refracted, where
 // kr = reflect + transmit * F and kt = transmit * (1 - F), F the Fresnel reflectance.
@@ -51,6 +71,9 @@ struct Material {
     float reflect = 0.0f;             // mirror weight in [0, 1]
     float transmit = 0.0f;            // transparency in [0, 1]
     float ior = 1.5f;                 // index of refraction (used when transmit > 0)
+    // An index into scene.clip_groups, or kNoClipGroup. Part of the material so that clipping
+    // costs no memory per primitive.
+    std::uint32_t clip_group = kNoClipGroup;
 };
 
 enum class LightType : std::uint8_t { Point, Directional, Rect, Sphere };
@@ -187,8 +210,9 @@ struct Scene {
     Vec3 ambient{0.1f, 0.1f, 0.1f};  // ambient light, multiplied by each material's ambient
     Fog fog;
     AmbientOcclusion ambient_occlusion;
-    RenderSettings settings;          // the scene's "sampling" block; the CLI may override
-    std::vector<Material> materials;  // index 0 always exists (the default grey)
+    RenderSettings settings;             // the scene's "sampling" block; the CLI may override
+    std::vector<ClipGroup> clip_groups;  // indexed by Material::clip_group
+    std::vector<Material> materials;     // index 0 always exists (the default grey)
     std::vector<Light> lights;
     std::vector<Sphere> spheres;
     std::vector<Plane> planes;

@@ -67,18 +67,9 @@ void skip_tpolyfile(Reader& r) {
     skip_texture_ref(r);
 }
 
-void skip_clipgroup(Reader& r) {
-    TokenCursor& in = *r.in;
-    in.expect("NUMPLANES", "START_CLIPGROUP");
-    const auto n = in.integer("NUMPLANES", 0, 1LL << 20);
-    for (long long i = 0; i < 4 * n; ++i) in.number("NUMPLANES");
-}
-
 void skip_mgffile(Reader& r) {
     r.in->need("a file name after MGFFILE");
 }
-
-void skip_nothing(Reader&) {}
 
 void read_include(Reader& r);
 
@@ -91,10 +82,8 @@ struct Keyword {
     // saying what it does instead, then `read`.
     const char* unsupported_because = nullptr;
     const char* lenient_does = "skips it";
-    bool lenient_warns = true;  // END_CLIPGROUP: START_CLIPGROUP's warning covers it
+    bool lenient_warns = true;  // false: another keyword's warning covers it
 };
-
-constexpr const char* kNoClipPlanes = "clip planes are outside the subset";
 
 const Keyword kKeywords[] = {
     {"SPHERE", read_sphere},
@@ -121,13 +110,12 @@ const Keyword kKeywords[] = {
     {"SHADER_MODE", read_shader_mode},
     {"SKY_LIGHT", read_sky_light},
     {"INCLUDE", read_include},
+    {"START_CLIPGROUP", read_start_clipgroup},
+    {"END_CLIPGROUP", read_end_clipgroup},
     {"SCALARVOL", skip_scalarvol, "volume rendering is outside the subset"},
     {"IMAGEDEF", skip_imagedef, "image textures are outside the subset"},
     {"SCAPE", skip_scape, "height-field landscapes are outside the subset"},
     {"TPOLYFILE", skip_tpolyfile, "external polygon files are outside the subset"},
-    {"START_CLIPGROUP", skip_clipgroup, kNoClipPlanes,
-     "skips it and leaves the group's objects unclipped"},
-    {"END_CLIPGROUP", skip_nothing, kNoClipPlanes, "skips it", false},
     {"MGFFILE", skip_mgffile, "MGF files are outside the subset"},
 };
 
@@ -145,7 +133,10 @@ bool read_blocks(Reader& r, bool top) {
         throw_if_stop_requested();
         const TachyonToken t = in.next();
         if (t.end()) return false;
-        if (keyword_is(t.text, "END_SCENE")) return true;
+        if (keyword_is(t.text, "END_SCENE")) {
+            check_no_open_clip_group(r, t.offset, "END_SCENE");
+            return true;
+        }
         if (keyword_is(t.text, "BEGIN_SCENE")) {
             in.fail(t.offset, top ? "BEGIN_SCENE twice" : "BEGIN_SCENE in an included file");
         }
@@ -154,6 +145,7 @@ bool read_blocks(Reader& r, bool top) {
         if (k->unsupported_because && (k->lenient_warns || !in.lenient())) {
             in.unsupported(t.offset, k->name, k->unsupported_because, k->lenient_does);
         }
+        r.keyword_offset = t.offset;
         k->read(r);
     }
 }
@@ -209,7 +201,7 @@ void read_include(Reader& r) {
     r.in = &inner;
     r.base_dir = path.parent_path().string();
     r.include_stack.push_back(key);
-    read_blocks(r, false);
+    if (!read_blocks(r, false)) check_no_open_clip_group(r, inner.offset(), "end of file");
     inner.finish();
     r.include_stack.pop_back();
     r.base_dir = outer_dir;

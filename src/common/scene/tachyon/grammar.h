@@ -41,6 +41,11 @@ struct Reader {
     // when the camera is built: the top one).
     std::optional<std::size_t> view_offset;
     std::optional<std::size_t> up_offset;
+    std::size_t keyword_offset = 0;  // of the block being read, in the file being read
+    // The open clip group: the include depth (include_stack.size()) of the file that started
+    // it, 0 for none, and where its START_CLIPGROUP is in that file.
+    std::size_t clip_group_file = 0;
+    std::size_t clip_group_offset = 0;
 };
 
 // Reads the whole scene: BEGIN_SCENE RESOLUTION w h, blocks, END_SCENE.
@@ -75,6 +80,13 @@ void read_shader_mode(Reader& r);
 void read_sky_light(Reader& r);
 // After END_SCENE: the camera from everything CAMERA blocks said.
 void finish_camera(Reader& r);
+
+// ---- grammar_clip_groups.cpp ----
+void read_start_clipgroup(Reader& r);
+void read_end_clipgroup(Reader& r);
+// At END_SCENE or the end of a file (`end` names which, at `at`): refuses a clip group that
+// this file started and did not end.
+void check_no_open_clip_group(Reader& r, std::size_t at, const char* end);
 
 // ---- grammar_textures.cpp ----
 // AMBIENT ... OPACITY ... then COLOR and TEXFUNC, or VCST for the texture of a VCSTRI.

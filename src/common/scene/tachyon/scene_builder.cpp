@@ -80,6 +80,7 @@ SceneBuilder::MaterialKey SceneBuilder::key_of(const Material& m) {
                          m.reflect,   m.transmit,   m.ior,        0.0f,         0.0f};
     MaterialKey k;
     std::memcpy(k.bits.data(), f, sizeof f);
+    k.bits[13] = m.clip_group;
     return k;
 }
 
@@ -87,6 +88,7 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
     scene_.ambient = Vec3(1.0f);  // Tachyon has no ambient light colour: Ka alone scales it
     scene_.background = Vec3(0.0f);
     scene_.materials.clear();
+    scene_.clip_groups.clear();
     // Sphere lights get our soft shadows (--hard-shadows gives Tachyon's point-light look).
     scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
     material(Texture{}, false, "default");
@@ -103,6 +105,7 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.ior = 1.0f;
     m.specular = t.phong * (t.metal ? base : Vec3(1.0f));
     m.shininess = t.phong > 0.0f ? t.phong_size : 50.0f;
+    m.clip_group = clip_group_;
     const MaterialKey key = key_of(m);
     const auto it = materials_.find(key);
     if (it != materials_.end()) return it->second;
@@ -111,6 +114,15 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     scene_.materials.push_back(std::move(m));
     materials_.emplace(key, index);
     return index;
+}
+
+void SceneBuilder::begin_clip_group(std::vector<ClipPlane> planes) {
+    if (planes.empty()) {  // every plane was degenerate (--lenient): nothing is clipped
+        clip_group_ = kNoClipGroup;
+        return;
+    }
+    clip_group_ = static_cast<std::uint32_t>(scene_.clip_groups.size());
+    scene_.clip_groups.push_back(ClipGroup{std::move(planes)});
 }
 
 void SceneBuilder::sphere(Vec3 center, float radius, std::uint32_t material) {

@@ -90,9 +90,14 @@ class SceneBuilder {
     // The fields no builder call covers (resolution, background, fog, render settings).
     Scene& scene() { return scene_; }
 
-    // The Material of a texture, one per distinct value; `name` names a new one (empty: a
-    // generated "tachyonN"). A vertex-coloured texture's colour is the vertices'.
+    // The Material of a texture, one per distinct value and clip group; `name` names a new one
+    // (empty: a generated "tachyonN"). A vertex-coloured texture's colour is the vertices'.
     std::uint32_t material(const Texture& texture, bool vertex_coloured, std::string_view name);
+
+    // Tachyon's rt_clip_fv and rt_clip_off: the objects (the materials) made after
+    // begin_clip_group are clipped by its planes (each normal non-zero), until end_clip_group.
+    void begin_clip_group(std::vector<ClipPlane> planes);
+    void end_clip_group() { clip_group_ = kNoClipGroup; }
 
     // Geometry; directions need not be unit but must be non-zero, radii > 0.
     void sphere(Vec3 center, float radius, std::uint32_t material);
@@ -141,6 +146,7 @@ class SceneBuilder {
     Scene& scene_;
     std::unordered_map<MaterialKey, std::uint32_t, MaterialKeyHash> materials_;
     std::unordered_map<std::uint64_t, std::size_t> meshes_;
+    std::uint32_t clip_group_ = kNoClipGroup;  // of the materials made now
 };
 
 }  // namespace fastrt::tachyon

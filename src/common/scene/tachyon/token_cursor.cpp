@@ -63,6 +63,10 @@ void TokenCursor::check_nul() const {
     if (offset() > first_nul_) fail(first_nul_, kNulByteMessage);
 }
 
+std::string TokenCursor::where(std::size_t offset) const {
+    return tokens_.where(offset);
+}
+
 void TokenCursor::fail(std::size_t offset, const std::string& message) const {
     throw SceneError(tokens_.where(offset) + ": " + message);
 }

@@ -76,6 +76,8 @@ class TokenCursor {
 
     // Where the last value began (for a vector or colour: its first component).
     std::size_t last_offset() const { return last_offset_; }
+    // "file:line:col" of an offset in this file.
+    std::string where(std::size_t offset) const;
 
     // Numbers go unchecked against their Bounds while off: an unsupported object's texture is
     // read only to be skipped.
