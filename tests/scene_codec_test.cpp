@@ -81,6 +81,10 @@ Scene make_rich_scene() {
     glass.reflect = 0.1f;
     glass.transmit = 0.9f;
     glass.ior = 1.33f;
+    glass.clip_group = 1;
+    s.clip_groups.push_back(ClipGroup{{ClipPlane{Vec3(0.0f, 0.0f, -1.0f), 0.25f}}});
+    s.clip_groups.push_back(ClipGroup{
+        {ClipPlane{Vec3(1.0f, 2.0f, 3.0f), -1e-30f}, ClipPlane{Vec3(-0.5f, 0.0f, 1e-20f), 7.5f}}});
     Material unnamed;
     unnamed.name = "";
     unnamed.diffuse = Vec3(0.9f, 0.0f, 0.4f);

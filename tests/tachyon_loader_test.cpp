@@ -409,6 +409,7 @@ struct Refused {
 // Everything else in the folder must parse as it is.
 const Refused kRefused[] = {
     {"2balls.dat", "TEXFUNC 7", true},
+    {"clipplanes.dat", "TEXFUNC 7", true},  // its clip groups are read
     {"dnadof.dat", "PERSPECTIVE_DOF", true},
     {"engine.dat", "SCALARVOL", true},
     {"fisheye.dat", "FISHEYE", true},
