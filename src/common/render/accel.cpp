@@ -186,11 +186,6 @@ double sphere_hit_in(const Sphere& s, const glm::dvec3& org, const glm::dvec3& d
     return intersect_sphere(org, dir, glm::dvec3(s.center), s.radius, t_min, t_max);
 }
 
-double sphere_hit_t(const Sphere& s, RTCRayN* ray, unsigned n) {
-    return sphere_hit_in(s, ray_org(ray, n), ray_dir(ray, n), RTCRayN_tnear(ray, n, 0),
-                         RTCRayN_tfar(ray, n, 0));
-}
-
 // ---- finite open cylinders as Embree user geometry (cylinder_intersection.h) ----
 
 // The unit axis and length of a cylinder, in double.
@@ -223,11 +218,6 @@ double cylinder_hit_in(const Cylinder& c, const glm::dvec3& org, const glm::dvec
     return intersect_cylinder(org, dir, f.base, f.axis, f.length, c.radius, t_min, t_max);
 }
 
-double cylinder_hit_t(const Cylinder& c, RTCRayN* ray, unsigned n) {
-    return cylinder_hit_in(c, ray_org(ray, n), ray_dir(ray, n), RTCRayN_tnear(ray, n, 0),
-                           RTCRayN_tfar(ray, n, 0));
-}
-
 // ---- rings as Embree user geometry (ring_intersection.h) ----
 
 void ring_bounds(const RTCBoundsFunctionArguments* args) {
@@ -245,9 +235,12 @@ double ring_hit_in(const Ring& r, const glm::dvec3& org, const glm::dvec3& dir, 
                           t_min, t_max);
 }
 
-double ring_hit_t(const Ring& r, RTCRayN* ray, unsigned n) {
-    return ring_hit_in(r, ray_org(ray, n), ray_dir(ray, n), RTCRayN_tnear(ray, n, 0),
-                       RTCRayN_tfar(ray, n, 0));
+// The hit parameter of a user-geometry primitive within the Embree ray's [tnear, tfar].
+template <class Primitive,
+          double (*HitIn)(const Primitive&, const glm::dvec3&, const glm::dvec3&, double, double)>
+double ray_hit_t(const Primitive& p, RTCRayN* ray, unsigned n) {
+    return HitIn(p, ray_org(ray, n), ray_dir(ray, n), RTCRayN_tnear(ray, n, 0),
+                 RTCRayN_tfar(ray, n, 0));
 }
 
 // ---- infinite cylinders, analytic like planes ----
@@ -258,21 +251,59 @@ glm::dvec3 unit_axis(const InfiniteCylinder& c) {
     return glm::normalize(glm::dvec3(c.axis));
 }
 
+double infinite_cylinder_hit_in(const InfiniteCylinder& c, const glm::dvec3& org,
+                                const glm::dvec3& dir, double t_min, double t_max) {
+    return intersect_cylinder(org, dir, glm::dvec3(c.point), unit_axis(c),
+                              std::numeric_limits<double>::infinity(), c.radius, t_min, t_max);
+}
+
+// The first hit in (0, t_max), with clip groups the first one they keep.
 double infinite_cylinder_t(const InfiniteCylinder& c, const Ray& ray, float t_max,
-                           double t_min = 0.0) {
-    return intersect_cylinder(glm::dvec3(ray.origin), glm::dvec3(ray.dir), glm::dvec3(c.point),
-                              unit_axis(c), std::numeric_limits<double>::infinity(), c.radius,
-                              t_min, t_max);
+                           const Scene* clipping) {
+    const glm::dvec3 org(ray.origin), dir(ray.dir);
+    if (clipping == nullptr) return infinite_cylinder_hit_in(c, org, dir, 0.0, t_max);
+    return first_kept_t<InfiniteCylinder, infinite_cylinder_hit_in>(c, *clipping, org, dir, 0.0,
+                                                                    t_max);
 }
 
 // ---- clip groups (clipping.h): only scenes with clipped materials install any of this ----
 
+// In a scene with clip groups the user data of each user geometry is the Scene itself (whose
+// materials and clip groups the callbacks need); these adapt the other callbacks to it, so
+// that every query, present or future, sees clipped hits skipped without a special context.
+template <class Primitive>
+const std::vector<Primitive>& items_of(const Scene& s);
+template <>
+const std::vector<Sphere>& items_of<Sphere>(const Scene& s) {
+    return s.spheres;
+}
+template <>
+const std::vector<Cylinder>& items_of<Cylinder>(const Scene& s) {
+    return s.cylinders;
+}
+template <>
+const std::vector<Ring>& items_of<Ring>(const Scene& s) {
+    return s.rings;
+}
+
+const Scene& scene_of(void* user) {
+    return *static_cast<const Scene*>(user);
+}
+
+template <class Primitive, void (*Bounds)(const RTCBoundsFunctionArguments*)>
+void clipped_bounds(const RTCBoundsFunctionArguments* args) {
+    RTCBoundsFunctionArguments own = *args;
+    own.geometryUserPtr =
+        const_cast<std::vector<Primitive>*>(&items_of<Primitive>(scene_of(args->geometryUserPtr)));
+    Bounds(&own);
+}
+
 template <class Primitive,
           double (*HitIn)(const Primitive&, const glm::dvec3&, const glm::dvec3&, double, double)>
-double kept_hit_t(const Primitive& p, const RTCIntersectContext* context, RTCRayN* ray,
-                  unsigned n) {
-    const Scene& scene = *reinterpret_cast<const QueryContext*>(context)->scene;
-    return first_kept_t<Primitive, HitIn>(p, scene, ray_org(ray, n), ray_dir(ray, n),
+double kept_hit_t(void* user, unsigned prim_id, RTCRayN* ray, unsigned n) {
+    const Scene& scene = scene_of(user);
+    return first_kept_t<Primitive, HitIn>(items_of<Primitive>(scene)[prim_id], scene,
+                                          ray_org(ray, n), ray_dir(ray, n),
                                           RTCRayN_tnear(ray, n, 0), RTCRayN_tfar(ray, n, 0));
 }
 
@@ -280,8 +311,7 @@ template <class Primitive,
           double (*HitIn)(const Primitive&, const glm::dvec3&, const glm::dvec3&, double, double)>
 void clipped_user_intersect(const RTCIntersectFunctionNArguments* args) {
     if (!args->valid[0]) return;
-    const Primitive& p = primitive_of<Primitive>(args->geometryUserPtr, args->primID);
-    const double t = kept_hit_t<Primitive, HitIn>(p, args->context,
+    const double t = kept_hit_t<Primitive, HitIn>(args->geometryUserPtr, args->primID,
                                                   RTCRayHitN_RayN(args->rayhit, args->N), args->N);
     if (t >= 0.0) report_user_hit(args, t);
 }
@@ -290,10 +320,31 @@ template <class Primitive,
           double (*HitIn)(const Primitive&, const glm::dvec3&, const glm::dvec3&, double, double)>
 void clipped_user_occluded(const RTCOccludedFunctionNArguments* args) {
     if (!args->valid[0]) return;
-    const Primitive& p = primitive_of<Primitive>(args->geometryUserPtr, args->primID);
-    if (kept_hit_t<Primitive, HitIn>(p, args->context, args->ray, args->N) >= 0.0) {
+    if (kept_hit_t<Primitive, HitIn>(args->geometryUserPtr, args->primID, args->ray, args->N) >=
+        0.0) {
         RTCRayN_tfar(args->ray, args->N, 0) = -INFINITY;
     }
+}
+
+// The user data and callbacks of a kind of primitive: the plain ones, or with clip groups
+// the ones that skip clipped roots.
+struct UserCallbacks {
+    void* data;
+    RTCBoundsFunction bounds;
+    RTCIntersectFunctionN intersect;
+    RTCOccludedFunctionN occluded;
+};
+
+template <class Primitive, void (*Bounds)(const RTCBoundsFunctionArguments*),
+          double (*HitIn)(const Primitive&, const glm::dvec3&, const glm::dvec3&, double, double)>
+UserCallbacks callbacks_for(const Scene& scene, bool clips) {
+    if (clips) {
+        return {const_cast<Scene*>(&scene), clipped_bounds<Primitive, Bounds>,
+                clipped_user_intersect<Primitive, HitIn>, clipped_user_occluded<Primitive, HitIn>};
+    }
+    return {const_cast<std::vector<Primitive>*>(&items_of<Primitive>(scene)), Bounds,
+            user_intersect<Primitive, ray_hit_t<Primitive, HitIn>>,
+            user_occluded<Primitive, ray_hit_t<Primitive, HitIn>>};
 }
 
 }  // namespace
@@ -315,27 +366,20 @@ Accel::Accel(const Scene& scene) : scene_(scene), clips_(scene_clips(scene)) {
     // which turns a ground sphere of radius 1e6 into shadow acne (sphere_intersection.h).
     // With clip groups, every user geometry takes the callbacks that skip clipped roots.
     if (!scene.spheres.empty()) {
-        add_user_geometry(GeometryKind::Spheres, scene.spheres.size(),
-                          const_cast<std::vector<Sphere>*>(&scene.spheres), sphere_bounds,
-                          clips_ ? clipped_user_intersect<Sphere, sphere_hit_in>
-                                 : user_intersect<Sphere, sphere_hit_t>,
-                          clips_ ? clipped_user_occluded<Sphere, sphere_hit_in>
-                                 : user_occluded<Sphere, sphere_hit_t>);
+        const UserCallbacks c = callbacks_for<Sphere, sphere_bounds, sphere_hit_in>(scene, clips_);
+        add_user_geometry(GeometryKind::Spheres, scene.spheres.size(), c.data, c.bounds,
+                          c.intersect, c.occluded);
     }
     if (!scene.cylinders.empty()) {
-        add_user_geometry(GeometryKind::Cylinders, scene.cylinders.size(),
-                          const_cast<std::vector<Cylinder>*>(&scene.cylinders), cylinder_bounds,
-                          clips_ ? clipped_user_intersect<Cylinder, cylinder_hit_in>
-                                 : user_intersect<Cylinder, cylinder_hit_t>,
-                          clips_ ? clipped_user_occluded<Cylinder, cylinder_hit_in>
-                                 : user_occluded<Cylinder, cylinder_hit_t>);
+        const UserCallbacks c =
+            callbacks_for<Cylinder, cylinder_bounds, cylinder_hit_in>(scene, clips_);
+        add_user_geometry(GeometryKind::Cylinders, scene.cylinders.size(), c.data, c.bounds,
+                          c.intersect, c.occluded);
     }
     if (!scene.rings.empty()) {
-        add_user_geometry(
-            GeometryKind::Rings, scene.rings.size(), const_cast<std::vector<Ring>*>(&scene.rings),
-            ring_bounds,
-            clips_ ? clipped_user_intersect<Ring, ring_hit_in> : user_intersect<Ring, ring_hit_t>,
-            clips_ ? clipped_user_occluded<Ring, ring_hit_in> : user_occluded<Ring, ring_hit_t>);
+        const UserCallbacks c = callbacks_for<Ring, ring_bounds, ring_hit_in>(scene, clips_);
+        add_user_geometry(GeometryKind::Rings, scene.rings.size(), c.data, c.bounds, c.intersect,
+                          c.occluded);
     }
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
@@ -471,11 +515,11 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
     float best = t_max;
     bool found = false;
     if (rtc_scene_ != nullptr && embree_takes(ray)) {
-        QueryContext context{{}, &scene_};
-        rtcInitIntersectContext(&context.embree);
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
         RTCRayHit rh;
         init_rayhit(ray, t_max, rh);
-        rtcIntersect1(rtc_scene_, &context.embree, &rh);
+        rtcIntersect1(rtc_scene_, &context, &rh);
         if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
             fill_embree_hit(rh, ray, hit);
             best = hit.t;
@@ -485,7 +529,7 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
     for (const Plane& plane : scene_.planes) {
         const float t = plane_t(plane, ray);
         if (t > 0.0f && t < best && within_hit_range(point_at(ray, t))) {
-            if (clips_ && clipped_at(plane.material, point_at(ray, t))) continue;
+            if (clips_ && clipped_at(scene_, plane.material, point_at(ray, t))) continue;
             best = t;
             found = true;
             hit.t = t;
@@ -499,8 +543,7 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
         }
     }
     for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
-        const double t =
-            clips_ ? kept_infinite_cylinder_t(c, ray, best) : infinite_cylinder_t(c, ray, best);
+        const double t = infinite_cylinder_t(c, ray, best, clips_ ? &scene_ : nullptr);
         if (t < 0.0 || !within_hit_range(point_at(ray, t))) continue;
         best = static_cast<float>(t);
         found = true;
@@ -521,18 +564,17 @@ bool Accel::occluded(const Ray& ray, float t_max) const {
     for (const Plane& plane : scene_.planes) {
         const float t = plane_t(plane, ray);
         if (t > 0.0f && t < t_max && within_hit_range(point_at(ray, t))) {
-            if (clips_ && clipped_at(plane.material, point_at(ray, t))) continue;
+            if (clips_ && clipped_at(scene_, plane.material, point_at(ray, t))) continue;
             return true;
         }
     }
     for (const InfiniteCylinder& c : scene_.infinite_cylinders) {
-        const double t =
-            clips_ ? kept_infinite_cylinder_t(c, ray, t_max) : infinite_cylinder_t(c, ray, t_max);
+        const double t = infinite_cylinder_t(c, ray, t_max, clips_ ? &scene_ : nullptr);
         if (t >= 0.0 && within_hit_range(point_at(ray, t))) return true;
     }
     if (rtc_scene_ == nullptr || !embree_takes(ray)) return false;
-    QueryContext context{{}, &scene_};
-    rtcInitIntersectContext(&context.embree);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
     RTCRay r;
     r.org_x = ray.origin.x;
     r.org_y = ray.origin.y;
@@ -546,23 +588,8 @@ bool Accel::occluded(const Ray& ray, float t_max) const {
     r.mask = 0xffffffffu;
     r.id = 0;
     r.flags = 0;
-    rtcOccluded1(rtc_scene_, &context.embree, &r);
+    rtcOccluded1(rtc_scene_, &context, &r);
     return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
-}
-
-bool Accel::clipped_at(std::uint32_t material, const glm::dvec3& p) const {
-    const ClipGroup* group = clip_group_of(scene_, material);
-    return group != nullptr && clipped_by(*group, p);
-}
-
-double Accel::kept_infinite_cylinder_t(const InfiniteCylinder& c, const Ray& ray,
-                                       float t_max) const {
-    double t = infinite_cylinder_t(c, ray, t_max);
-    for (int root = 0; root < kMaxRootsPerPrimitive && t >= 0.0; ++root) {
-        if (!clipped_at(c.material, point_at(ray, t))) return t;
-        t = infinite_cylinder_t(c, ray, t_max, t);
-    }
-    return -1.0;
 }
 
 }  // namespace fastrt

@@ -42,9 +42,6 @@ class Accel {
                            RTCBoundsFunction bounds, RTCIntersectFunctionN intersect_fn,
                            RTCOccludedFunctionN occluded_fn);
     void fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const;
-    // Clip groups (clipping.h), tested only when clips_.
-    bool clipped_at(std::uint32_t material, const glm::dvec3& p) const;
-    double kept_infinite_cylinder_t(const InfiniteCylinder& c, const Ray& ray, float t_max) const;
 
     const Scene& scene_;
     bool clips_ = false;  // some material has a clip group

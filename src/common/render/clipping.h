@@ -27,6 +27,11 @@ inline const ClipGroup* clip_group_of(const Scene& scene, std::uint32_t material
     return g == kNoClipGroup ? nullptr : &scene.clip_groups[g];
 }
 
+inline bool clipped_at(const Scene& scene, std::uint32_t material, const glm::dvec3& p) {
+    const ClipGroup* group = clip_group_of(scene, material);
+    return group != nullptr && clipped_by(*group, p);
+}
+
 // Whether the scene clips anything at all: only then do the queries test hits.
 inline bool scene_clips(const Scene& scene) {
     for (const Material& m : scene.materials) {
@@ -37,13 +42,6 @@ inline bool scene_clips(const Scene& scene) {
 
 // Spheres and cylinders have two roots, rings one: a clipped near root leaves the far one.
 constexpr int kMaxRootsPerPrimitive = 2;
-
-// The query context of every ray: Embree's, then what the clipped callbacks need. Embree hands
-// the pointer given to rtcIntersect1/rtcOccluded1 to the callbacks unchanged.
-struct QueryContext {
-    RTCIntersectContext embree;
-    const Scene* scene;
-};
 
 // The first hit in (t_min, t_max) that its clip group keeps, or -1.
 template <class Primitive,
