@@ -38,7 +38,7 @@ const BadInput kBadTachyon[] = {
     {"clipgroup_zero_normal.dat",
      "clipgroup_zero_normal.dat:5:3: START_CLIPGROUP plane normal must be non-zero"},
     {"clipgroup_nested.dat",
-     "clipgroup_nested.dat:4:1: START_CLIPGROUP inside a clip group (END_CLIPGROUP the first one)"},
+     "clipgroup_nested.dat:4:1: START_CLIPGROUP inside an open clip group (END_CLIPGROUP the open one first)"},
     {"clipgroup_end_without_start.dat",
      "clipgroup_end_without_start.dat:4:1: END_CLIPGROUP without START_CLIPGROUP"},
     {"clipgroup_unended.dat",

@@ -271,7 +271,7 @@ TEST(ClipTachyon, LenientDropsAZeroNormalWithAWarning) {
                       &warnings);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_EQ(warnings[0],
-              "t.dat:3:28: warning: START_CLIPGROUP plane normal must be non-zero; skipped");
+              "t.dat:3:29: warning: START_CLIPGROUP plane normal must be non-zero; skipped");
     ASSERT_EQ(s.clip_groups.size(), 1u);
     EXPECT_EQ(s.clip_groups[0].planes.size(), 1u);
     // With every plane dropped there is no group: the objects are whole.

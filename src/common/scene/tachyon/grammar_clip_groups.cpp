@@ -16,7 +16,8 @@ void read_start_clipgroup(Reader& r) {
     TokenCursor& in = *r.in;
     const std::size_t start = r.keyword_offset;
     if (r.clip_group_file) {
-        in.fail(start, "START_CLIPGROUP inside a clip group (END_CLIPGROUP the first one)");
+        in.fail(start,
+                "START_CLIPGROUP inside an open clip group (END_CLIPGROUP the open one first)");
     }
     in.expect("NUMPLANES", "START_CLIPGROUP");
     const auto count = in.integer("NUMPLANES", 1, kMaxClipPlanes);
