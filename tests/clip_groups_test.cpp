@@ -313,7 +313,12 @@ TEST(ClipCodec, GroupsTravelAndABadIndexIsRefused) {
     EXPECT_EQ(back.materials[0].clip_group, kNoClipGroup);
 
     s.materials[1].clip_group = 3;
-    const std::string error = testing::scene_error_of([&] { decode_scene(encode_scene(s)); });
+    std::string error = "no error";
+    try {
+        decode_scene(encode_scene(s));
+    } catch (const std::exception& e) {  // SceneCodecError
+        error = e.what();
+    }
     EXPECT_NE(error.find("clip group index 3 out of range (1 clip groups)"), std::string::npos)
         << error;
 }

@@ -180,10 +180,10 @@ const std::size_t kSettingsBytes = [] {
     for_each_setting([&](const auto& f) { n += wire_size(RenderSettings{}.*f.member); });
     return n;
 }();
-// Byte offset of the material count: magic 4, version 4, schema id 8, size 8, camera (40 +
-// projection, frustum and sample offset 26), background (12 + gradient 45), ambient 12, fog 26,
-// ambient occlusion 24, settings.
-const std::size_t kMaterialCountOffset =
+// Byte offset of the clip group count (the material count follows the clip groups): magic 4,
+// version 4, schema id 8, size 8, camera (40 + projection, frustum and sample offset 26),
+// background (12 + gradient 45), ambient 12, fog 26, ambient occlusion 24, settings.
+const std::size_t kClipGroupCountOffset =
     4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
@@ -245,7 +245,7 @@ TEST(SceneCodec, SchemaNamesEveryFieldAndSettingInOrder) {
 
 TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     // The bounds of the decoder's count checks: the fewest bytes an element can take.
-    EXPECT_EQ(wire::shape<Material>().min_bytes, 4u + 3 * 12 + 4 * 4);  // an empty name
+    EXPECT_EQ(wire::shape<Material>().min_bytes, 4u + 3 * 12 + 5 * 4);  // an empty name
     EXPECT_FALSE(wire::shape<Material>().fixed);
     EXPECT_EQ(wire::shape<Light>().min_bytes, 1u + 7 * 12 + 3 * 4);
     EXPECT_TRUE(wire::shape<Light>().fixed);
@@ -254,7 +254,7 @@ TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     EXPECT_EQ(wire::shape<RenderSettings>().min_bytes, kSettingsBytes);
     const Scene empty;  // every list empty
     EXPECT_EQ(encode_scene(empty).size(), 16 + wire::shape<Scene>().min_bytes);
-    EXPECT_EQ(wire::shape<Scene>().min_bytes, kMaterialCountOffset - 16 + 8 * 4);
+    EXPECT_EQ(wire::shape<Scene>().min_bytes, kClipGroupCountOffset - 16 + 9 * 4);
 }
 
 TEST(SceneCodec, ComparatorSeesASingleBit) {
@@ -299,12 +299,12 @@ TEST(SceneCodec, TruncationMessageNamesThePlace) {
 
 TEST(SceneCodec, AbsurdCountThrowsWithoutAllocating) {
     std::vector<std::uint8_t> bytes = encode_scene(make_rich_scene());
-    put_u32(bytes, kMaterialCountOffset, 0xffffffffu);
+    put_u32(bytes, kClipGroupCountOffset, 0xffffffffu);
     EXPECT_EQ(decode_error(bytes), "scene data: count 4294967295 is larger than the " +
-                                       std::to_string(bytes.size() - kMaterialCountOffset - 4) +
+                                       std::to_string(bytes.size() - kClipGroupCountOffset - 4) +
                                        " remaining bytes can hold at byte " +
-                                       std::to_string(kMaterialCountOffset) + " of " +
-                                       std::to_string(bytes.size()) + " (in materials)");
+                                       std::to_string(kClipGroupCountOffset) + " of " +
+                                       std::to_string(bytes.size()) + " (in clip groups)");
 }
 
 TEST(SceneCodec, EveryCorruptWordThrowsOrDecodes) {
@@ -387,17 +387,18 @@ TEST(SceneCodec, InvalidEnumAndBoolThrow) {
     const Scene s = make_rich_scene();
     std::vector<std::uint8_t> bytes = encode_scene(s);
     std::vector<std::uint8_t> flag = bytes;
-    flag[kMaterialCountOffset - kSettingsBytes] = 2;  // adaptive_aa
+    flag[kClipGroupCountOffset - kSettingsBytes] = 2;  // adaptive_aa
     EXPECT_NE(decode_error(flag).find("invalid boolean byte 2"), std::string::npos);
 
-    // The first light's type byte follows the light count, after the materials.
+    // The first light's type byte follows the light count, after the clip groups and materials.
     Scene no_materials = s;
+    no_materials.clip_groups.clear();
     no_materials.materials.clear();
     no_materials.spheres.clear();
     no_materials.planes.clear();
     no_materials.meshes.clear();
     bytes = encode_scene(no_materials);
-    bytes[kMaterialCountOffset + 4 + 4] = 9;
+    bytes[kClipGroupCountOffset + 4 + 4 + 4] = 9;
     EXPECT_NE(decode_error(bytes).find("invalid light type 9"), std::string::npos);
 }
 
