@@ -23,8 +23,9 @@
 namespace fastrt {
 
 // 5: the header carries the schema id of the field lists (wire::schema_id<Scene>()).
-// 6: clip groups (Scene::clip_groups, Material::clip_group).
-constexpr std::uint32_t kSceneCodecVersion = 6;
+// 6: the shader mode (Scene::shader_mode).
+// 7: clip groups (Scene::clip_groups, Material::clip_group).
+constexpr std::uint32_t kSceneCodecVersion = 7;
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene);
 

@@ -187,6 +187,11 @@ FieldsOf<Self, AmbientOcclusion> visit_fields(Self& ao, Visit&& v) {
       field("max_distance", ao.max_distance));
 }
 
+template <class Self, class Visit>
+FieldsOf<Self, ShaderMode> visit_fields(Self& m, Visit&& v) {
+    v(field("shadow_filter", m.shadow_filter));
+}
+
 // The settings' own list is for_each_setting (render_settings.h), with the ranges the reader
 // checks.
 template <class Self, class Visit>
@@ -280,7 +285,8 @@ FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
       field("camera", s.camera), field("background", s.background),
       field("background_gradient", s.background_gradient), field("ambient", s.ambient),
       field("fog", s.fog), field("ambient_occlusion", s.ambient_occlusion),
-      field("settings", s.settings), list("clip groups", s.clip_groups, "clip group count"),
+      field("shader_mode", s.shader_mode), field("settings", s.settings),
+      list("clip groups", s.clip_groups, "clip group count"),
       list("materials", s.materials, "material count"),
       require([&] { return clip_group_error(s); }), list("lights", s.lights, "light count"),
       list("spheres", s.spheres, "sphere count"), list("planes", s.planes, "plane count"),
