@@ -23,8 +23,9 @@
 namespace fastrt {
 
 // 5: the header carries the schema id of the field lists (wire::schema_id<Scene>()).
-// 6: the shader mode (shadow filter); texture images and texture maps; Material::texture;
-// the camera's thin lens (depth of field).
+// 6: the shader mode (shadow filter, quality, transparency, outline); texture images and texture
+// maps, Material::texture; the camera's thin lens (depth of field); clip groups
+// (Scene::clip_groups, Material::clip_group).
 constexpr std::uint32_t kSceneCodecVersion = 6;
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene);

@@ -228,10 +228,21 @@ FieldsOf<Self, RenderSettings> visit_fields(Self& s, Visit&& v) {
 }
 
 template <class Self, class Visit>
+FieldsOf<Self, ClipPlane> visit_fields(Self& p, Visit&& v) {
+    v(field("normal", p.normal), field("distance", p.distance));
+}
+
+template <class Self, class Visit>
+FieldsOf<Self, ClipGroup> visit_fields(Self& g, Visit&& v) {
+    v(list("planes", g.planes, "clip plane count"));
+}
+
+template <class Self, class Visit>
 FieldsOf<Self, Material> visit_fields(Self& m, Visit&& v) {
     v(field("name", m.name), field("diffuse", m.diffuse), field("ambient", m.ambient),
       field("specular", m.specular), field("shininess", m.shininess), field("reflect", m.reflect),
-      field("transmit", m.transmit), field("ior", m.ior), field("texture", m.texture));
+      field("transmit", m.transmit), field("ior", m.ior), field("texture", m.texture),
+      field("clip_group", m.clip_group));
 }
 
 // The sides are checked before the bytes are read (at most kMaxTextureTexels texels), the
@@ -255,6 +266,22 @@ FieldsOf<Self, TextureMap> visit_fields(Self& t, Visit&& v) {
     v(enumeration("texture kind", t.kind, TextureKind::Volume), field("image", t.image),
       field("center", t.center), field("offset", t.offset), field("scale", t.scale),
       field("u_axis", t.u_axis), field("v_axis", t.v_axis), field("w_axis", t.w_axis));
+}
+
+// Every material's texture is kNoTexture or an index into scene.textures, and its clip group
+// kNoClipGroup or an index into scene.clip_groups.
+inline std::string material_index_error(const Scene& s) {
+    for (const Material& m : s.materials) {
+        if (m.texture != kNoTexture && m.texture >= s.textures.size()) {
+            return "material texture index " + std::to_string(m.texture) + " out of range (" +
+                   std::to_string(s.textures.size()) + " textures)";
+        }
+        if (m.clip_group != kNoClipGroup && m.clip_group >= s.clip_groups.size()) {
+            return "clip group index " + std::to_string(m.clip_group) + " out of range (" +
+                   std::to_string(s.clip_groups.size()) + " clip groups)";
+        }
+    }
+    return {};
 }
 
 template <class Self, class Visit>
@@ -304,7 +331,8 @@ FieldsOf<Self, Ring> visit_fields(Self& g, Visit&& v) {
       field("outer", g.outer), material(g.material));
 }
 
-// After the magic and the codec version. Materials come before everything that indexes them.
+// After the magic and the codec version. Materials come before everything that indexes them,
+// clip groups before the materials.
 template <class Self, class Visit>
 FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
     v(field("width", s.width), field("height", s.height), require([&] {
@@ -317,18 +345,11 @@ FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
       field("shader_mode", s.shader_mode), field("settings", s.settings),
       list("images", s.images, "image count"),
       list("textures", s.textures, "texture count", IndexesImages(s.images)),
-      list("materials", s.materials, "material count"), require([&] {
-          for (const Material& m : s.materials) {
-              if (m.texture != kNoTexture && m.texture >= s.textures.size()) {
-                  return "material texture index " + std::to_string(m.texture) + " out of range (" +
-                         std::to_string(s.textures.size()) + " textures)";
-              }
-          }
-          return std::string();
-      }),
-      list("lights", s.lights, "light count"), list("spheres", s.spheres, "sphere count"),
-      list("planes", s.planes, "plane count"), list("meshes", s.meshes, "mesh count"),
-      list("cylinders", s.cylinders, "cylinder count"),
+      list("clip groups", s.clip_groups, "clip group count"),
+      list("materials", s.materials, "material count"),
+      require([&] { return material_index_error(s); }), list("lights", s.lights, "light count"),
+      list("spheres", s.spheres, "sphere count"), list("planes", s.planes, "plane count"),
+      list("meshes", s.meshes, "mesh count"), list("cylinders", s.cylinders, "cylinder count"),
       list("infinite cylinders", s.infinite_cylinders, "infinite cylinder count"),
       list("rings", s.rings, "ring count"));
 }

@@ -44,6 +44,7 @@ class Accel {
     void fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const;
 
     const Scene& scene_;
+    bool clips_ = false;  // some material has a clip group
     RTCDevice device_ = nullptr;
     RTCScene rtc_scene_ = nullptr;
     std::vector<GeometryRef> geometries_;  // indexed by Embree geometry ID

@@ -30,6 +30,13 @@ void make_camera_relative(Scene& scene) {
     }
     // Texture maps are functions of the point: hit points arrive camera-relative.
     for (TextureMap& t : scene.textures) t.center -= eye;
+    // n.p > d in the world is n.(p - eye) > d - n.eye around the camera.
+    for (ClipGroup& g : scene.clip_groups) {
+        for (ClipPlane& c : g.planes) {
+            c.distance = static_cast<float>(double(c.distance) -
+                                            glm::dot(glm::dvec3(c.normal), glm::dvec3(eye)));
+        }
+    }
     for (Light& l : scene.lights) {
         l.position -= eye;
         l.corner -= eye;

@@ -36,6 +36,8 @@ struct ScenePlan {
     bool depth_of_field = false;  // camera rays start on a thin lens (Camera::has_lens)
     int corner_lens_samples = 1;  // lens points per pixel corner (adaptive AA with a lens)
     BackgroundMode background = BackgroundMode::Solid;
+    int clip_groups = 0;  // groups some material uses: their hits are tested in every query
+    int clip_planes = 0;  // the planes of those groups
 
     // One line per decision, for --verbose.
     std::string describe() const;

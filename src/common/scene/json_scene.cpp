@@ -184,11 +184,41 @@ RenderSettings read_sampling(const JsonCursor& c) {
     return s;
 }
 
+// ---- clip groups ----
+
+// {"normal": [a, b, c], "distance": d}: removes the points with a x + b y + c z > d.
+ClipPlane read_clip_plane(const JsonCursor& c) {
+    c.check_keys({"normal", "distance"});
+    ClipPlane plane;
+    plane.normal = read_nonzero_vec3(c.require("normal"));
+    plane.distance = read_float(c.require("distance"));
+    return plane;
+}
+
+// "clip_groups": [{"planes": [plane, ...]}, ...]; materials name a group by its index.
+std::vector<ClipGroup> read_clip_groups(const JsonCursor& c) {
+    std::vector<ClipGroup> groups;
+    for (const JsonCursor& g : c.elements()) {
+        g.check_keys({"planes"});
+        const JsonCursor planes = g.require("planes");
+        const std::vector<JsonCursor> list = planes.elements();
+        if (list.empty() || list.size() > static_cast<std::size_t>(kMaxClipPlanes)) {
+            planes.fail("must hold 1 to " + std::to_string(kMaxClipPlanes) + " planes, got " +
+                        std::to_string(list.size()));
+        }
+        ClipGroup group;
+        for (const JsonCursor& p : list) group.planes.push_back(read_clip_plane(p));
+        groups.push_back(std::move(group));
+    }
+    return groups;
+}
+
 // ---- materials ----
 
-Material read_material(const JsonCursor& c, const std::string& name, const NameIndex& textures) {
-    c.check_keys(
-        {"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior", "texture"});
+Material read_material(const JsonCursor& c, const std::string& name, const NameIndex& textures,
+                       std::size_t clip_groups) {
+    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior",
+                  "texture", "clip_group"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
@@ -200,19 +230,24 @@ Material read_material(const JsonCursor& c, const std::string& name, const NameI
     if (auto t = c.find("transmit")) m.transmit = read_float(*t, Bounds::closed(0, 1));
     if (auto i = c.find("ior")) m.ior = read_float(*i, Bounds::greater_than(0));
     if (auto t = c.find("texture")) m.texture = read_texture_ref(*t, textures);
+    if (auto g = c.find("clip_group")) {
+        if (clip_groups == 0) g->fail("names a clip group, but the scene has no \"clip_groups\"");
+        m.clip_group = static_cast<std::uint32_t>(
+            read_int(*g, 0, static_cast<int>(std::min<std::size_t>(clip_groups, 1u << 30)) - 1));
+    }
     return m;
 }
 
 // Material 0 is the built-in "default"; a user material of that name replaces it, and the
 // others follow in file order.
-std::vector<Material> read_materials(const std::optional<JsonCursor>& c,
-                                     const NameIndex& textures) {
+std::vector<Material> read_materials(const std::optional<JsonCursor>& c, const NameIndex& textures,
+                                     std::size_t clip_groups) {
     std::vector<Material> materials(1);
     materials[0].name = "default";
     if (!c) return materials;
     for (const auto& [name, definition] : c->members()) {
         definition.expect_object();
-        Material m = read_material(definition, name, textures);
+        Material m = read_material(definition, name, textures, clip_groups);
         if (name == "default") {
             materials[0] = std::move(m);
         } else {
@@ -390,7 +425,7 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
     root.expect_object();
     root.check_keys({"image", "camera", "background", "background_gradient", "ambient", "fog",
                      "ambient_occlusion", "shader_mode", "sampling", "images", "textures",
-                     "materials", "lights", "objects", "comment"});
+                     "clip_groups", "materials", "lights", "objects", "comment"});
     Scene scene;
     if (auto c = root.find("comment")) c->string();
     if (auto c = root.find("image")) read_image(*c, scene);
@@ -410,7 +445,8 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
     NameIndex textures;
     read_images(root.find("images"), base_dir, files_read, scene, images);
     read_textures(root.find("textures"), images, scene, textures);
-    scene.materials = read_materials(root.find("materials"), textures);
+    if (auto c = root.find("clip_groups")) scene.clip_groups = read_clip_groups(*c);
+    scene.materials = read_materials(root.find("materials"), textures, scene.clip_groups.size());
     if (auto c = root.find("lights")) {
         const std::vector<JsonCursor> lights = c->elements();
         if (lights.size() > kMaxLights) {

@@ -81,6 +81,7 @@ SceneBuilder::MaterialKey SceneBuilder::key_of(const Material& m) {
     MaterialKey k;
     std::memcpy(k.bits.data(), f, sizeof f);
     k.bits[13] = m.texture;
+    k.bits[14] = m.clip_group;
     return k;
 }
 
@@ -90,6 +91,7 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
     scene_.materials.clear();
     scene_.textures.clear();
     scene_.images.clear();
+    scene_.clip_groups.clear();
     // Sphere lights get our soft shadows (--hard-shadows gives Tachyon's point-light look).
     scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
     material(Texture{}, false, "default");
@@ -109,6 +111,7 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.specular = t.phong * (t.metal ? base : Vec3(1.0f));
     m.shininess = t.phong > 0.0f ? t.phong_size : 50.0f;
     m.texture = t.map;
+    m.clip_group = clip_group_;
     const MaterialKey key = key_of(m);
     const auto it = materials_.find(key);
     if (it != materials_.end()) return it->second;
@@ -134,6 +137,15 @@ std::uint32_t SceneBuilder::texture_map(const TextureMap& map) {
     const auto [it, added] = texture_maps_.emplace(std::move(key), index);
     if (added) scene_.textures.push_back(map);
     return it->second;
+}
+
+void SceneBuilder::begin_clip_group(std::vector<ClipPlane> planes) {
+    if (planes.empty()) {  // every plane was degenerate (--lenient): nothing is clipped
+        clip_group_ = kNoClipGroup;
+        return;
+    }
+    clip_group_ = static_cast<std::uint32_t>(scene_.clip_groups.size());
+    scene_.clip_groups.push_back(ClipGroup{std::move(planes)});
 }
 
 void SceneBuilder::sphere(Vec3 center, float radius, std::uint32_t material) {
