@@ -23,7 +23,7 @@
 namespace fastrt {
 
 // 5: the header carries the schema id of the field lists (wire::schema_id<Scene>()).
-constexpr std::uint32_t kSceneCodecVersion = 5;
+constexpr std::uint32_t kSceneCodecVersion = 6;
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene);
 

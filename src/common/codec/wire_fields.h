@@ -187,6 +187,18 @@ FieldsOf<Self, AmbientOcclusion> visit_fields(Self& ao, Visit&& v) {
       field("max_distance", ao.max_distance));
 }
 
+template <class Self, class Visit>
+FieldsOf<Self, ShaderMode> visit_fields(Self& m, Visit&& v) {
+    v(enumeration("shading quality", m.quality, ShadingQuality::Lowest),
+      enumeration("transparency model", m.transparency, TransparencyModel::Orig),
+      field("raster3d", m.raster3d), field("max_transparent_surfaces", m.max_transparent_surfaces),
+      require([&] {
+          return std::string(m.max_transparent_surfaces < 0
+                                 ? "negative maximum of transparent surfaces"
+                                 : "");
+      }));
+}
+
 // The settings' own list is for_each_setting (render_settings.h), with the ranges the reader
 // checks.
 template <class Self, class Visit>
@@ -198,7 +210,9 @@ template <class Self, class Visit>
 FieldsOf<Self, Material> visit_fields(Self& m, Visit&& v) {
     v(field("name", m.name), field("diffuse", m.diffuse), field("ambient", m.ambient),
       field("specular", m.specular), field("shininess", m.shininess), field("reflect", m.reflect),
-      field("transmit", m.transmit), field("ior", m.ior));
+      field("transmit", m.transmit), field("ior", m.ior), field("flat_color", m.flat_color),
+      field("outline", m.outline), field("outline_width", m.outline_width),
+      field("raster3d", m.raster3d));
 }
 
 template <class Self, class Visit>
@@ -258,7 +272,7 @@ FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
       field("camera", s.camera), field("background", s.background),
       field("background_gradient", s.background_gradient), field("ambient", s.ambient),
       field("fog", s.fog), field("ambient_occlusion", s.ambient_occlusion),
-      field("settings", s.settings), list("materials", s.materials, "material count"),
+      field("shader_mode", s.shader_mode), field("settings", s.settings), list("materials", s.materials, "material count"),
       list("lights", s.lights, "light count"), list("spheres", s.spheres, "sphere count"),
       list("planes", s.planes, "plane count"), list("meshes", s.meshes, "mesh count"),
       list("cylinders", s.cylinders, "cylinder count"),

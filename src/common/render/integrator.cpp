@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/render/light_sampling.h"
+#include "common/render/shading_modes.h"
 #include "common/render/stratified.h"
 
 namespace fastrt {
@@ -109,7 +110,8 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
 Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats,
                           Vec3* variance) const {
     int rays_left = kMaxSecondaryRaysPerCameraRay;
-    return trace(ray, 0, 1.0f, 0, key, stats, variance, rays_left);
+    return trace(ray, 0, 1.0f, 0, key, stats, variance, rays_left,
+                 plan_.max_transparent_surfaces);
 }
 
 int Integrator::sample_count(int samples, const PathKey& key) const {
@@ -141,9 +143,11 @@ Vec3 Integrator::apply_fog(Vec3 color, float weight) const {
 }
 
 Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
-                       const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left) const {
+                       const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left,
+                       int transparent_left) const {
     Hit hit;
     if (!accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit)) {
+        if (plan_.quality == ShadingQuality::Lowest) return Vec3(0.0f);
         // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
         // mode leaves it clear).
         if (depth == 0 && plan_.fog && !scene_.fog.planar) {
@@ -154,6 +158,9 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     }
     ++stats.shading_points;
     const Material& mat = scene_.materials[hit.material];
+    if (plan_.quality == ShadingQuality::Low || plan_.quality == ShadingQuality::Lowest) {
+        return flat_shade(mat, hit);
+    }
     // Variance of this point's sampled estimates (area lights, AO) and of its children's.
     Vec3 var(0.0f);
     Vec3* const var_out = variance ? &var : nullptr;
@@ -173,11 +180,37 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     sp.normal = front ? hit.shading_normal : -hit.shading_normal;
     sp.to_viewer = -ray.dir;
 
+    if (mat.transmit > 0.0f && transparent_left < 1) {
+        // Past TRANS_MAX_SURFACES a transparent surface is not there: the ray goes straight on
+        // (and, as in Tachyon, sees the background once the depth is spent).
+        if (depth >= plan_.max_depth || rays_left <= 0) return finish(background(ray));
+        --rays_left;
+        const Ray r{offset_ray_origin(sp.position, -sp.geometric_normal), ray.dir};
+        ++stats.secondary;
+        Vec3 child_var(0.0f);
+        const Vec3 c = trace(r, depth + 1, path_weight, child_vertex(vertex, 1), key, stats,
+                             var_out ? &child_var : nullptr, rays_left, transparent_left);
+        var += child_var;
+        return finish(c);
+    }
+    // Raster3D's opacity depends on the viewing angle; the other models use the material's.
+    float transmit = mat.transmit;
+    if (plan_.raster3d && transmit > 0.0f && (mat.raster3d || scene_.shader_mode.raster3d)) {
+        transmit = 1.0f - raster3d_opacity(1.0f - transmit, glm::dot(sp.normal, ray.dir));
+    }
+    // TRANS_VMD weights the surface's own colour by its opacity, TRANS_ORIG does not.
+    const float kd = plan_.transparency == TransparencyModel::Vmd ? 1.0f - transmit : 1.0f;
+
     Vec3 color(0.0f);
-    if (mat.transmit < 1.0f) {
+    if (kd > 0.0f) {
         // The vertex colour multiplies the diffuse and ambient reflectances (x 1 is exact).
-        const Surface surf{mat.diffuse * hit.color, mat.specular, mat.shininess,
-                           highlight_cutoff_[hit.material]};
+        Vec3 diffuse = mat.diffuse * hit.color;
+        // The outline scales all diffuse light, direct and AO, as Tachyon's shaders do.
+        if (plan_.outline && mat.outline > 0.0f) {
+            diffuse *= outline_factor(mat.outline, mat.outline_width,
+                                      glm::dot(sp.normal, ray.dir));
+        }
+        const Surface surf{diffuse, mat.specular, mat.shininess, highlight_cutoff_[hit.material]};
         Vec3 ambient = scene_.ambient * (mat.ambient * hit.color);
         Vec3 direct_var(0.0f);
         Vec3 direct = direct_light(sp, surf, vertex, key, stats, var_out ? &direct_var : nullptr);
@@ -193,11 +226,10 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
                        ambient_visibility(sp, vertex, key, stats, var_out ? &open_var : nullptr);
             direct_var += (ao_light * ao_light) * open_var;
         }
-        const float kd = 1.0f - mat.transmit;
         color += kd * (ambient + direct);
         var += (kd * kd) * direct_var;
     }
-    if (depth >= plan_.max_depth || (mat.reflect <= 0.0f && mat.transmit <= 0.0f)) {
+    if (depth >= plan_.max_depth || (mat.reflect <= 0.0f && transmit <= 0.0f)) {
         return finish(color);
     }
 
@@ -206,9 +238,9 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     float cos_t = 0.0f;
     const float cos_i = glm::dot(sp.to_viewer, sp.geometric_normal);
     const float eta = front ? 1.0f / mat.ior : mat.ior;
-    if (mat.transmit > 0.0f) fresnel = fresnel_dielectric(cos_i, eta, cos_t);
-    const float kr = mat.reflect + mat.transmit * fresnel;
-    const float kt = mat.transmit * (1.0f - fresnel);
+    if (transmit > 0.0f) fresnel = fresnel_dielectric(cos_i, eta, cos_t);
+    const float kr = mat.reflect + transmit * fresnel;
+    const float kt = transmit * (1.0f - fresnel);
 
     // The budget is spent depth first in a fixed order (reflection before transmission), so
     // which branches it cuts depends only on the path: the same bits for any thread count.
@@ -225,7 +257,7 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         ++stats.secondary;
         Vec3 child_var(0.0f);
         color += kr * trace(r, depth + 1, path_weight * kr, child_vertex(vertex, 0), key, stats,
-                            var_out ? &child_var : nullptr, rays_left);
+                            var_out ? &child_var : nullptr, rays_left, transparent_left);
         var += (kr * kr) * child_var;
     }
     if (kt > 0.0f && path_weight * kt >= kMinPathWeight && rays_left > 0) {
@@ -236,10 +268,15 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         ++stats.secondary;
         Vec3 child_var(0.0f);
         color += kt * trace(r, depth + 1, path_weight * kt, child_vertex(vertex, 1), key, stats,
-                            var_out ? &child_var : nullptr, rays_left);
+                            var_out ? &child_var : nullptr, rays_left, transparent_left - 1);
         var += (kt * kt) * child_var;
     }
     return finish(color);
+}
+
+Vec3 Integrator::flat_shade(const Material& mat, const Hit& hit) const {
+    if (plan_.quality == ShadingQuality::Lowest) return Vec3(1.0f);
+    return mat.flat_color * hit.color;
 }
 
 float Integrator::ambient_visibility(const SurfacePoint& sp, std::uint64_t vertex,
@@ -277,6 +314,7 @@ float Integrator::ambient_visibility(const SurfacePoint& sp, std::uint64_t verte
 }
 
 bool Integrator::visible(const SurfacePoint& sp, Vec3 target, RayStats& stats) const {
+    if (!plan_.shadow_rays) return true;  // Medium quality: lights are never blocked
     const Vec3 to_target = target - sp.position;
     const float dist = glm::length(to_target);
     if (!(dist > 0.0f)) return true;
@@ -301,9 +339,11 @@ Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::
         if (light.type == LightType::Directional) {
             const Vec3 l = -light.direction;
             if (glm::dot(sp.normal, l) <= 0.0f) continue;
-            const Ray ray{offset_ray_origin(sp.position, sp.geometric_normal), l};
-            ++stats.shadow;
-            if (accel_.occluded(ray, std::numeric_limits<float>::infinity())) continue;
+            if (plan_.shadow_rays) {
+                const Ray ray{offset_ray_origin(sp.position, sp.geometric_normal), l};
+                ++stats.shadow;
+                if (accel_.occluded(ray, std::numeric_limits<float>::infinity())) continue;
+            }
             sum += light.color * blinn_phong(surf, sp.normal, sp.to_viewer, l);
             continue;
         }

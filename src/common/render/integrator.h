@@ -52,8 +52,13 @@ class Integrator {
     };
 
     // `rays_left`: what is left of the camera ray's kMaxSecondaryRaysPerCameraRay.
+    // `transparent_left`: transparent surfaces this ray may still shade (Tachyon's
+    // TRANS_MAX_SURFACES); past them a transparent surface is passed through unshaded.
     Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
-               const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left) const;
+               const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left,
+               int transparent_left) const;
+    // The Low and Lowest quality levels' colour of a hit.
+    Vec3 flat_shade(const Material& mat, const Hit& hit) const;
     Vec3 direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
                       const PathKey& key, RayStats& stats, Vec3* variance) const;
     Vec3 area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,

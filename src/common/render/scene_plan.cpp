@@ -28,9 +28,15 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
             ++plan.spot_lights;
         if (has_attenuation(light)) ++plan.attenuated_lights;
     }
-    plan.ambient_occlusion = scene.ambient_occlusion.enabled();
+    const ShaderMode& mode = scene.shader_mode;
+    plan.quality = mode.quality;
+    const bool lit = mode.quality == ShadingQuality::Full || mode.quality == ShadingQuality::Medium;
+    plan.shadow_rays = mode.quality == ShadingQuality::Full;
+    plan.transparency = mode.transparency;
+    plan.max_transparent_surfaces = mode.max_transparent_surfaces;
+    plan.ambient_occlusion = scene.ambient_occlusion.enabled() && plan.shadow_rays;
     plan.ao_samples = plan.ambient_occlusion ? scene.ambient_occlusion.samples : 0;
-    plan.fog = scene.fog.mode != FogMode::None;
+    plan.fog = scene.fog.mode != FogMode::None && lit;
     plan.background = scene.background_gradient.mode;
 
     // Only materials that some object uses can spawn secondary rays.
@@ -43,7 +49,10 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
     for (const Ring& r : scene.rings) used[r.material] = true;
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
-        if (used[i] && (m.reflect > 0.0f || m.transmit > 0.0f)) plan.secondary_rays = true;
+        if (!used[i] || !lit) continue;
+        if (m.reflect > 0.0f || m.transmit > 0.0f) plan.secondary_rays = true;
+        if (m.transmit > 0.0f && (mode.raster3d || m.raster3d)) plan.raster3d = true;
+        if (m.outline > 0.0f) plan.outline = true;
     }
     plan.max_depth = plan.secondary_rays ? settings.max_depth : 0;
     plan.embree = !scene.spheres.empty() || !scene.meshes.empty() || !scene.cylinders.empty() ||
@@ -62,9 +71,12 @@ std::string ScenePlan::describe() const {
         << (adaptive_aa ? "adaptive (pixel-corner grid, refinement over threshold)"
                         : "jittered samples in every pixel")
         << "\n";
-    out << "plan: lights: " << point_lights << " point/directional (1 shadow ray each), "
-        << area_lights << " area\n";
-    if (soft_shadows) {
+    out << "plan: lights: " << point_lights << " point/directional ("
+        << (shadow_rays ? "1 shadow ray each" : "unshadowed") << "), " << area_lights
+        << " area\n";
+    if (!shadow_rays) {
+        out << "plan: shadows: off (shading quality below full: no shadow rays)\n";
+    } else if (soft_shadows) {
         out << "plan: soft shadows: "
             << (adaptive_shadows ? "adaptive (" + std::to_string(shadow_probes) +
                                        " probe rays, sampled when mixed)"
@@ -86,6 +98,25 @@ std::string ScenePlan::describe() const {
         out << "plan: ambient occlusion: off\n";
     }
     if (fog) out << "plan: fog: on the primary ray\n";
+    static constexpr const char* kQuality[] = {
+        "full", "medium (lighting without shadow or ambient-occlusion rays)",
+        "low (flat colours: no lighting, no secondary rays)",
+        "lowest (white where a ray hits, black elsewhere)"};
+    if (quality != ShadingQuality::Full) {
+        out << "plan: shading quality: " << kQuality[static_cast<int>(quality)] << "\n";
+    }
+    const bool limited = max_transparent_surfaces != ShaderMode::kUnlimitedTransparentSurfaces;
+    if (secondary_rays && (transparency != TransparencyModel::Vmd || raster3d || limited)) {
+        out << "plan: transparency: "
+            << (transparency == TransparencyModel::Vmd ? "VMD (surface colour scaled by opacity)"
+                                                       : "Tachyon (surface colour not scaled)")
+            << (raster3d ? ", Raster3D angle-dependent opacity" : "");
+        if (limited) {
+            out << ", at most " << max_transparent_surfaces << " transparent surface(s) a ray";
+        }
+        out << "\n";
+    }
+    if (outline) out << "plan: outline shading: on\n";
     if (background == BackgroundMode::SkySphere) {
         out << "plan: background: sky-sphere gradient (by ray direction)\n";
     } else if (background == BackgroundMode::SkyOrthoPlane) {

@@ -27,6 +27,15 @@ struct ScenePlan {
     bool ambient_occlusion = false;  // AO rays are traced at every shading point
     int ao_samples = 0;
     bool fog = false;  // fog on the primary ray
+    // Tachyon's quality level: Full and Medium light (Medium without shadow or AO rays); Low
+    // and Lowest show flat colours.
+    ShadingQuality quality = ShadingQuality::Full;
+    bool shadow_rays = true;  // Full only; otherwise every light is seen unblocked
+    TransparencyModel transparency = TransparencyModel::Vmd;
+    bool raster3d = false;  // the scene's mode or some used transparent material's
+    bool outline = false;   // some used material has an outline
+    // Transparent surfaces shaded along a ray, when a scene limits them (else unlimited).
+    int max_transparent_surfaces = ShaderMode::kUnlimitedTransparentSurfaces;
     BackgroundMode background = BackgroundMode::Solid;
 
     // One line per decision, for --verbose.

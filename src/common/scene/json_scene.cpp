@@ -175,7 +175,8 @@ RenderSettings read_sampling(const JsonCursor& c) {
 // ---- materials ----
 
 Material read_material(const JsonCursor& c, const std::string& name) {
-    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior"});
+    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior",
+                  "flat_color", "outline", "outline_width", "raster3d"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
@@ -186,6 +187,11 @@ Material read_material(const JsonCursor& c, const std::string& name) {
     if (auto r = c.find("reflect")) m.reflect = read_float(*r, Bounds::closed(0, 1));
     if (auto t = c.find("transmit")) m.transmit = read_float(*t, Bounds::closed(0, 1));
     if (auto i = c.find("ior")) m.ior = read_float(*i, Bounds::greater_than(0));
+    m.flat_color = m.diffuse;
+    if (auto f = c.find("flat_color")) m.flat_color = read_color(*f, kMaxReflectance);
+    if (auto o = c.find("outline")) m.outline = read_float(*o, Bounds::closed(0, kMaxOutline));
+    if (auto w = c.find("outline_width")) m.outline_width = read_float(*w, Bounds::closed(0, 1));
+    if (auto r = c.find("raster3d")) m.raster3d = r->boolean();
     return m;
 }
 
@@ -360,13 +366,34 @@ AmbientOcclusion read_ambient_occlusion(const JsonCursor& c) {
     return ao;
 }
 
+ShaderMode read_shader_mode(const JsonCursor& c) {
+    c.expect_object();
+    c.check_keys({"quality", "transparency", "raster3d", "max_transparent_surfaces"});
+    ShaderMode mode;
+    if (auto q = c.find("quality")) {
+        mode.quality = static_cast<ShadingQuality>(
+            read_enum(*q, "shading quality", {"full", "medium", "low", "lowest"}));
+    }
+    if (auto t = c.find("transparency")) {
+        mode.transparency =
+            static_cast<TransparencyModel>(read_enum(*t, "transparency model", {"vmd", "orig"}));
+    }
+    if (auto r = c.find("raster3d")) mode.raster3d = r->boolean();
+    if (auto m = c.find("max_transparent_surfaces")) {
+        mode.max_transparent_surfaces =
+            read_int(*m, 0, ShaderMode::kUnlimitedTransparentSurfaces);
+    }
+    return mode;
+}
+
 // ---- the whole scene ----
 
 Scene read_scene(const JsonCursor& root, const std::string& base_dir,
                  std::vector<std::string>* files_read) {
     root.expect_object();
     root.check_keys({"image", "camera", "background", "background_gradient", "ambient", "fog",
-                     "ambient_occlusion", "sampling", "materials", "lights", "objects", "comment"});
+                     "ambient_occlusion", "shader_mode", "sampling", "materials", "lights",
+                     "objects", "comment"});
     Scene scene;
     if (auto c = root.find("comment")) c->string();
     if (auto c = root.find("image")) read_image(*c, scene);
@@ -380,6 +407,7 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
     if (auto c = root.find("ambient_occlusion")) {
         scene.ambient_occlusion = read_ambient_occlusion(*c);
     }
+    if (auto c = root.find("shader_mode")) scene.shader_mode = read_shader_mode(*c);
     if (auto c = root.find("sampling")) scene.settings = read_sampling(*c);
     scene.materials = read_materials(root.find("materials"));
     if (auto c = root.find("lights")) {

@@ -19,6 +19,11 @@ inline constexpr double kMaxReflectance = 10;
 inline constexpr double kMaxRadiance = 1e6;
 // Ambient occlusion's factor on direct light.
 inline constexpr double kMaxRescaleDirect = 10;
+// A material's outline strength (Tachyon's OUTLINE; VMD's Goodsell material uses 4). The
+// outline factor on diffuse light lies in [1 - outline, 1], so its size is at most
+// kMaxOutline - 1 where that exceeds 1.
+inline constexpr double kMaxOutline = 4;
+inline constexpr double kMaxOutlineGain = kMaxOutline - 1 > 1 ? kMaxOutline - 1 : 1;
 // Lights in one scene (direct light is their sum at every shading point).
 inline constexpr std::size_t kMaxLights = 1024;
 // The attenuation 1 / (c + l*d + q*d^2) is at most this (the denominator is taken as at least
@@ -30,10 +35,12 @@ namespace radiometric_bound {
 // vertex colour, plus AO colour x diffuse x vertex colour) and direct light (lights x light x
 // attenuation x (diffuse x vertex colour + specular) x rescale); spot, cosine and highlight
 // factors are at most 1.
+// The outline factor scales the diffuse parts (AO and direct).
 inline constexpr double kLocal =
-    2 * kMaxRadiance * kMaxReflectance * kMaxReflectance +
+    (1 + kMaxOutlineGain) * kMaxRadiance * kMaxReflectance * kMaxReflectance +
     static_cast<double>(kMaxLights) * kMaxRadiance * kMaxAttenuationGain *
-        (kMaxReflectance * kMaxReflectance + kMaxReflectance) * kMaxRescaleDirect;
+        (kMaxOutlineGain * kMaxReflectance * kMaxReflectance + kMaxReflectance) *
+        kMaxRescaleDirect;
 // A node passes at most reflect + transmit <= 2 of its weight to its children, so the nodes at
 // depth k weigh at most 2^k in all: 2^(max_depth + 1) over the tree. Misses return at most
 // kMaxRadiance, below kLocal.

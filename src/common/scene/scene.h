@@ -51,6 +51,15 @@ struct Material {
     float reflect = 0.0f;             // mirror weight in [0, 1]
     float transmit = 0.0f;            // transparency in [0, 1]
     float ior = 1.5f;                 // index of refraction (used when transmit > 0)
+    // What the Low shading quality shows (Tachyon's texture colour); JSON defaults it to diffuse.
+    Vec3 flat_color{0.8f, 0.8f, 0.8f};
+    // Tachyon's OUTLINE: the diffuse light (direct and AO, not the highlight or the ambient
+    // term) is scaled by (1 - outline) + outline * (1 - s^((1 - outline_width) * 32)), s the
+    // squared sine of the angle between the shading normal and the ray. 0 = none.
+    float outline = 0.0f;
+    float outline_width = 0.0f;  // in [0, 1]
+    // Tachyon's TRANSMODE R3D: the opacity varies with the viewing angle (ShaderMode::raster3d).
+    bool raster3d = false;
 };
 
 enum class LightType : std::uint8_t { Point, Directional, Rect, Sphere };
@@ -178,6 +187,32 @@ struct AmbientOcclusion {
     bool enabled() const { return samples > 0; }
 };
 
+// Tachyon's SHADER_MODE quality levels: Full traces shadow and AO rays; Medium lights without
+// shadows or AO (and keeps outline, reflection and transmission); Low shows each hit's
+// flat_color (no lighting, no secondary rays, no fog); Lowest shows white where a ray hits
+// something and black where it does not.
+enum class ShadingQuality : std::uint8_t { Full, Medium, Low, Lowest };
+
+// How a transparent surface's own colour is weighted, for opacity a = 1 - transmit: Vmd
+// scales it by a (VMD's TRANS_VMD, fastrt's JSON default), Orig does not (Tachyon's default
+// TRANS_ORIG). Either way the transmitted ray carries 1 - a.
+enum class TransparencyModel : std::uint8_t { Vmd, Orig };
+
+// Scene-wide shading choices (Tachyon's SHADER_MODE block).
+struct ShaderMode {
+    ShadingQuality quality = ShadingQuality::Full;
+    TransparencyModel transparency = TransparencyModel::Vmd;
+    // Raster3D's angle-dependent opacity for every material (TRANS_RASTER3D): a becomes
+    // (1 + cos(pi * (1 - a) * cos_v))^2 / 4, cos_v the cosine between normal and ray, so a
+    // sphere is clear in its middle and opaque at its rim.
+    bool raster3d = false;
+    // Transparent surfaces shaded along one ray (through transmissions); further ones are
+    // passed straight through unshaded (Tachyon's TRANS_MAX_SURFACES).
+    int max_transparent_surfaces = kUnlimitedTransparentSurfaces;
+
+    static constexpr int kUnlimitedTransparentSurfaces = 0x7fffffff;
+};
+
 struct Scene {
     int width = 800;  // image size in pixels
     int height = 600;
@@ -187,6 +222,7 @@ struct Scene {
     Vec3 ambient{0.1f, 0.1f, 0.1f};  // ambient light, multiplied by each material's ambient
     Fog fog;
     AmbientOcclusion ambient_occlusion;
+    ShaderMode shader_mode;
     RenderSettings settings;          // the scene's "sampling" block; the CLI may override
     std::vector<Material> materials;  // index 0 always exists (the default grey)
     std::vector<Light> lights;

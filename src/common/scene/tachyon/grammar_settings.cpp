@@ -281,18 +281,28 @@ void read_shader_mode(Reader& r) {
     static constexpr const char* kIn = "SHADER_MODE";
     TokenCursor& in = *r.in;
     Scene& scene = r.builder.scene();
-    read_choice(in, {"FULL", "MEDIUM", "LOW", "LOWEST"},
-                "FULL, MEDIUM, LOW or LOWEST after SHADER_MODE");
+    static constexpr ShadingQuality kQualities[] = {ShadingQuality::Full, ShadingQuality::Medium,
+                                                    ShadingQuality::Low, ShadingQuality::Lowest};
+    ShaderMode& mode = scene.shader_mode;
+    mode.quality = kQualities[read_choice(in, {"FULL", "MEDIUM", "LOW", "LOWEST"},
+                                          "FULL, MEDIUM, LOW or LOWEST after SHADER_MODE")];
     while (true) {
         const TachyonToken t = in.need("END_SHADER_MODE");
         if (keyword_is(t.text, "END_SHADER_MODE")) return;
-        if (keyword_is(t.text, "SHADOW_FILTER_ON") || keyword_is(t.text, "SHADOW_FILTER_OFF") ||
-            keyword_is(t.text, "TRANS_ORIG") || keyword_is(t.text, "TRANS_RASTER3D") ||
-            keyword_is(t.text, "TRANS_VMD")) {
-            continue;  // transparency and shadow-filter modes: fastrt has one look
+        if (keyword_is(t.text, "SHADOW_FILTER_ON") || keyword_is(t.text, "SHADOW_FILTER_OFF")) {
+            continue;  // shadow-filter modes: fastrt has one look
         }
-        if (keyword_is(t.text, "TRANS_MAX_SURFACES")) {
-            in.integer("TRANS_MAX_SURFACES", 0, 1LL << 30);
+        // As Tachyon's parser: TRANS_ORIG resets the mode, the others add their flag to it.
+        if (keyword_is(t.text, "TRANS_ORIG")) {
+            mode.transparency = TransparencyModel::Orig;
+            mode.raster3d = false;
+        } else if (keyword_is(t.text, "TRANS_VMD")) {
+            mode.transparency = TransparencyModel::Vmd;
+        } else if (keyword_is(t.text, "TRANS_RASTER3D")) {
+            mode.raster3d = true;
+        } else if (keyword_is(t.text, "TRANS_MAX_SURFACES")) {
+            mode.max_transparent_surfaces =
+                static_cast<int>(in.integer("TRANS_MAX_SURFACES", 0, 1LL << 30));
         } else if (keyword_is(t.text, "FOG_VMD")) {
             scene.fog.planar = true;
         } else if (keyword_is(t.text, "AMBIENT_OCCLUSION")) {

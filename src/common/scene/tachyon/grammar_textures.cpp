@@ -98,13 +98,17 @@ Texture read_texture_body(Reader& r, bool vcst) {
     const char* next_what = vcst ? "VCST" : "COLOR";
     TachyonToken t = in.need(next_what, " in TEXTURE");
     if (keyword_is(t.text, "TRANSMODE")) {
-        in.need("a transparency mode after TRANSMODE");  // R3D or other: no effect here
+        // Tachyon knows one mode word, R3D; any other leaves the texture in the scene's mode.
+        const TachyonToken mode = in.need("a transparency mode after TRANSMODE");
+        tex.raster3d = keyword_is(mode.text, "R3D");
         t = in.need(next_what, " in TEXTURE");
     }
     if (keyword_is(t.text, "OUTLINE")) {
-        in.number("OUTLINE", Bounds::at_least(0));  // VMD's outline shading: not rendered
+        // VMD's Goodsell material writes 4: above 1 the rim goes below black, as in Tachyon.
+        tex.outline = in.number("OUTLINE", Bounds::closed(0, kMaxOutline));
         in.expect("OUTLINE_WIDTH", kTexture);
-        in.number("OUTLINE_WIDTH", Bounds::at_least(0));
+        // Above 1 the edge exponent would be negative (an infinite factor face-on).
+        tex.outline_width = in.number("OUTLINE_WIDTH", Bounds::closed(0, 1));
         t = in.need(next_what, " in TEXTURE");
     }
     if (keyword_is(t.text, "PHONG")) {

@@ -75,9 +75,13 @@ std::size_t SceneBuilder::MaterialKeyHash::operator()(const MaterialKey& k) cons
 }
 
 SceneBuilder::MaterialKey SceneBuilder::key_of(const Material& m) {
-    const float f[15] = {m.diffuse.x, m.diffuse.y,  m.diffuse.z,  m.ambient.x,  m.ambient.y,
-                         m.ambient.z, m.specular.x, m.specular.y, m.specular.z, m.shininess,
-                         m.reflect,   m.transmit,   m.ior,        0.0f,         0.0f};
+    const float f[19] = {m.diffuse.x,   m.diffuse.y,    m.diffuse.z,
+                         m.ambient.x,   m.ambient.y,    m.ambient.z,
+                         m.specular.x,  m.specular.y,   m.specular.z,
+                         m.shininess,   m.reflect,      m.transmit,
+                         m.ior,         m.flat_color.x, m.flat_color.y,
+                         m.flat_color.z, m.outline,     m.outline_width,
+                         m.raster3d ? 1.0f : 0.0f};
     MaterialKey k;
     std::memcpy(k.bits.data(), f, sizeof f);
     return k;
@@ -87,6 +91,7 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
     scene_.ambient = Vec3(1.0f);  // Tachyon has no ambient light colour: Ka alone scales it
     scene_.background = Vec3(0.0f);
     scene_.materials.clear();
+    scene_.shader_mode.transparency = TransparencyModel::Orig;  // Tachyon's default
     // Sphere lights get our soft shadows (--hard-shadows gives Tachyon's point-light look).
     scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
     material(Texture{}, false, "default");
@@ -103,6 +108,10 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.ior = 1.0f;
     m.specular = t.phong * (t.metal ? base : Vec3(1.0f));
     m.shininess = t.phong > 0.0f ? t.phong_size : 50.0f;
+    m.flat_color = base;
+    m.outline = t.outline;
+    m.outline_width = t.outline_width;
+    m.raster3d = t.raster3d;
     const MaterialKey key = key_of(m);
     const auto it = materials_.find(key);
     if (it != materials_.end()) return it->second;

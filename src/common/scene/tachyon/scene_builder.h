@@ -27,6 +27,9 @@ struct Texture {
     float phong = 0.0f;
     float phong_size = 100.0f;
     bool metal = false;
+    float outline = 0.0f;  // OUTLINE o OUTLINE_WIDTH w
+    float outline_width = 0.0f;
+    bool raster3d = false;  // TRANSMODE R3D
     Vec3 color{1.0f, 1.0f, 1.0f};
 };
 
@@ -128,7 +131,7 @@ class SceneBuilder {
   private:
     // A Material by value (names are not part of the key).
     struct MaterialKey {
-        std::array<std::uint32_t, 15> bits{};
+        std::array<std::uint32_t, 19> bits{};
         bool operator==(const MaterialKey& o) const { return bits == o.bits; }
     };
     struct MaterialKeyHash {
