@@ -193,9 +193,8 @@ FieldsOf<Self, ShaderMode> visit_fields(Self& m, Visit&& v) {
       enumeration("transparency model", m.transparency, TransparencyModel::Orig),
       field("raster3d", m.raster3d), field("max_transparent_surfaces", m.max_transparent_surfaces),
       require([&] {
-          return std::string(m.max_transparent_surfaces < 0
-                                 ? "negative maximum of transparent surfaces"
-                                 : "");
+          return std::string(
+              m.max_transparent_surfaces < 0 ? "negative maximum of transparent surfaces" : "");
       }));
 }
 
@@ -272,10 +271,10 @@ FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
       field("camera", s.camera), field("background", s.background),
       field("background_gradient", s.background_gradient), field("ambient", s.ambient),
       field("fog", s.fog), field("ambient_occlusion", s.ambient_occlusion),
-      field("shader_mode", s.shader_mode), field("settings", s.settings), list("materials", s.materials, "material count"),
-      list("lights", s.lights, "light count"), list("spheres", s.spheres, "sphere count"),
-      list("planes", s.planes, "plane count"), list("meshes", s.meshes, "mesh count"),
-      list("cylinders", s.cylinders, "cylinder count"),
+      field("shader_mode", s.shader_mode), field("settings", s.settings),
+      list("materials", s.materials, "material count"), list("lights", s.lights, "light count"),
+      list("spheres", s.spheres, "sphere count"), list("planes", s.planes, "plane count"),
+      list("meshes", s.meshes, "mesh count"), list("cylinders", s.cylinders, "cylinder count"),
       list("infinite cylinders", s.infinite_cylinders, "infinite cylinder count"),
       list("rings", s.rings, "ring count"));
 }

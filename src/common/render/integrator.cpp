@@ -110,8 +110,7 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
 Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats,
                           Vec3* variance) const {
     int rays_left = kMaxSecondaryRaysPerCameraRay;
-    return trace(ray, 0, 1.0f, 0, key, stats, variance, rays_left,
-                 plan_.max_transparent_surfaces);
+    return trace(ray, 0, 1.0f, 0, key, stats, variance, rays_left, plan_.max_transparent_surfaces);
 }
 
 int Integrator::sample_count(int samples, const PathKey& key) const {
@@ -207,8 +206,7 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         Vec3 diffuse = mat.diffuse * hit.color;
         // The outline scales all diffuse light, direct and AO, as Tachyon's shaders do.
         if (plan_.outline && mat.outline > 0.0f) {
-            diffuse *= outline_factor(mat.outline, mat.outline_width,
-                                      glm::dot(sp.normal, ray.dir));
+            diffuse *= outline_factor(mat.outline, mat.outline_width, glm::dot(sp.normal, ray.dir));
         }
         const Surface surf{diffuse, mat.specular, mat.shininess, highlight_cutoff_[hit.material]};
         Vec3 ambient = scene_.ambient * (mat.ambient * hit.color);

@@ -72,8 +72,7 @@ std::string ScenePlan::describe() const {
                         : "jittered samples in every pixel")
         << "\n";
     out << "plan: lights: " << point_lights << " point/directional ("
-        << (shadow_rays ? "1 shadow ray each" : "unshadowed") << "), " << area_lights
-        << " area\n";
+        << (shadow_rays ? "1 shadow ray each" : "unshadowed") << "), " << area_lights << " area\n";
     if (!shadow_rays) {
         out << "plan: shadows: off (shading quality below full: no shadow rays)\n";
     } else if (soft_shadows) {

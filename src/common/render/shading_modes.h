@@ -20,7 +20,6 @@ inline float outline_factor(float outline, float outline_width, float cos_view) 
 // Raster3D's opacity for a surface of nominal `opacity`: close to it face-on for opaque
 // surfaces, much clearer face-on for clear ones, and fully opaque at the silhouette.
 inline float raster3d_opacity(float opacity, float cos_view) {
-    constexpr float kPi = 3.14159265358979f;
     const float c = 1.0f + std::cos(kPi * (1.0f - opacity) * cos_view);
     return 0.25f * c * c;
 }

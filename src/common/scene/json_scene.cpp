@@ -380,8 +380,7 @@ ShaderMode read_shader_mode(const JsonCursor& c) {
     }
     if (auto r = c.find("raster3d")) mode.raster3d = r->boolean();
     if (auto m = c.find("max_transparent_surfaces")) {
-        mode.max_transparent_surfaces =
-            read_int(*m, 0, ShaderMode::kUnlimitedTransparentSurfaces);
+        mode.max_transparent_surfaces = read_int(*m, 0, ShaderMode::kUnlimitedTransparentSurfaces);
     }
     return mode;
 }

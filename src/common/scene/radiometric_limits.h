@@ -39,8 +39,7 @@ namespace radiometric_bound {
 inline constexpr double kLocal =
     (1 + kMaxOutlineGain) * kMaxRadiance * kMaxReflectance * kMaxReflectance +
     static_cast<double>(kMaxLights) * kMaxRadiance * kMaxAttenuationGain *
-        (kMaxOutlineGain * kMaxReflectance * kMaxReflectance + kMaxReflectance) *
-        kMaxRescaleDirect;
+        (kMaxOutlineGain * kMaxReflectance * kMaxReflectance + kMaxReflectance) * kMaxRescaleDirect;
 // A node passes at most reflect + transmit <= 2 of its weight to its children, so the nodes at
 // depth k weigh at most 2^k in all: 2^(max_depth + 1) over the tree. Misses return at most
 // kMaxRadiance, below kLocal.

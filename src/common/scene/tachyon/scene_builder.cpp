@@ -75,13 +75,12 @@ std::size_t SceneBuilder::MaterialKeyHash::operator()(const MaterialKey& k) cons
 }
 
 SceneBuilder::MaterialKey SceneBuilder::key_of(const Material& m) {
-    const float f[19] = {m.diffuse.x,   m.diffuse.y,    m.diffuse.z,
-                         m.ambient.x,   m.ambient.y,    m.ambient.z,
-                         m.specular.x,  m.specular.y,   m.specular.z,
-                         m.shininess,   m.reflect,      m.transmit,
-                         m.ior,         m.flat_color.x, m.flat_color.y,
-                         m.flat_color.z, m.outline,     m.outline_width,
-                         m.raster3d ? 1.0f : 0.0f};
+    const float r3d = m.raster3d ? 1.0f : 0.0f;
+    const float f[20] = {
+        m.diffuse.x,    m.diffuse.y,    m.diffuse.z,    m.ambient.x,  m.ambient.y,
+        m.ambient.z,    m.specular.x,   m.specular.y,   m.specular.z, m.shininess,
+        m.reflect,      m.transmit,     m.ior,          m.outline,    m.outline_width,
+        m.flat_color.x, m.flat_color.y, m.flat_color.z, r3d,          0.0f};
     MaterialKey k;
     std::memcpy(k.bits.data(), f, sizeof f);
     return k;
