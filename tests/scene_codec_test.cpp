@@ -70,6 +70,10 @@ Scene make_rich_scene() {
     s.settings.aa_corner_weight = 0.75f;
     s.settings.max_depth = 7;
     s.settings.seed = 0x123456789abcdef0ull;
+    s.shader_mode.quality = ShadingQuality::Medium;
+    s.shader_mode.transparency = TransparencyModel::Orig;
+    s.shader_mode.raster3d = true;
+    s.shader_mode.max_transparent_surfaces = 3;
 
     Material grey;
     grey.name = "default";
@@ -81,6 +85,10 @@ Scene make_rich_scene() {
     glass.reflect = 0.1f;
     glass.transmit = 0.9f;
     glass.ior = 1.33f;
+    glass.flat_color = Vec3(0.7f, 0.8f, 0.9f);
+    glass.outline = 0.62f;
+    glass.outline_width = 0.93f;
+    glass.raster3d = true;
     Material unnamed;
     unnamed.name = "";
     unnamed.diffuse = Vec3(0.9f, 0.0f, 0.4f);
@@ -178,9 +186,9 @@ const std::size_t kSettingsBytes = [] {
 }();
 // Byte offset of the material count: magic 4, version 4, schema id 8, size 8, camera (40 +
 // projection, frustum and sample offset 26), background (12 + gradient 45), ambient 12, fog 26,
-// ambient occlusion 24, settings.
+// ambient occlusion 24, shader mode 7, settings.
 const std::size_t kMaterialCountOffset =
-    4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + kSettingsBytes;
+    4 + 4 + 8 + 8 + 66 + 12 + 45 + 12 + 26 + 24 + 7 + kSettingsBytes;
 
 void put_u32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<std::uint8_t>(v >> (8 * i));
@@ -241,7 +249,7 @@ TEST(SceneCodec, SchemaNamesEveryFieldAndSettingInOrder) {
 
 TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     // The bounds of the decoder's count checks: the fewest bytes an element can take.
-    EXPECT_EQ(wire::shape<Material>().min_bytes, 4u + 3 * 12 + 4 * 4);  // an empty name
+    EXPECT_EQ(wire::shape<Material>().min_bytes, 4u + 4 * 12 + 6 * 4 + 1);  // an empty name
     EXPECT_FALSE(wire::shape<Material>().fixed);
     EXPECT_EQ(wire::shape<Light>().min_bytes, 1u + 7 * 12 + 3 * 4);
     EXPECT_TRUE(wire::shape<Light>().fixed);

@@ -105,7 +105,7 @@ TEST(ShaderMode, MediumRenderCountsNoShadowOrAoRays) {
     const Render medium = render(s, RenderSettings{}, 2, 5);
     EXPECT_EQ(medium.stats.shadow, 0u);
     EXPECT_EQ(medium.stats.ambient_occlusion, 0u);
-    EXPECT_GT(medium.stats.camera, 0u);
+    EXPECT_GT(medium.stats.primary(), 0u);
 }
 
 TEST(ShaderMode, LowShowsTheFlatColourAndTracesNothingElse) {
