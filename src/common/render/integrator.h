@@ -2,7 +2,9 @@
 // soft shadows for area lights, or one ray to the centre with hard_shadows), with attenuation
 // and spotlight cones, mirror reflection and Fresnel-weighted refraction up to the plan's
 // depth, plus an ambient term (optionally with ambient occlusion), a background gradient for
-// rays that miss, and depth fog on the primary ray. Pure: no threads, no global state.
+// rays that miss, and depth fog on the primary ray; Tachyon's quality levels, transparency
+// models and outline (scene.shader_mode) select and modify these stages. Pure: no threads, no
+// global state.
 #pragma once
 
 #include <cstdint>

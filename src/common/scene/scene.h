@@ -38,7 +38,8 @@ struct Camera {
 
 // Blinn-Phong plus Whitted-style mirror and dielectric terms. Colours are linear RGB.
 // Final colour = (1 - transmit) * local + kr * reflected + kt * refracted, where
-// kr = reflect + transmit * F and kt = transmit * (1 - F), F the Fresnel reflectance.
+// kr = reflect + transmit * F and kt = transmit * (1 - F), F the Fresnel reflectance
+// (TransparencyModel::Orig drops the (1 - transmit) on local).
 // The ambient term is `scene.ambient * ambient`; with ambient occlusion on it gains
 // `ao.color * diffuse * (open fraction)`, as Tachyon adds AO light to its diffuse lighting
 // (docs/tachyon-shading.md).
