@@ -189,7 +189,8 @@ FieldsOf<Self, AmbientOcclusion> visit_fields(Self& ao, Visit&& v) {
 
 template <class Self, class Visit>
 FieldsOf<Self, ShaderMode> visit_fields(Self& m, Visit&& v) {
-    v(enumeration("shading quality", m.quality, ShadingQuality::Lowest),
+    v(field("shadow_filter", m.shadow_filter),
+      enumeration("shading quality", m.quality, ShadingQuality::Lowest),
       enumeration("transparency model", m.transparency, TransparencyModel::Orig),
       field("raster3d", m.raster3d), field("max_transparent_surfaces", m.max_transparent_surfaces),
       require([&] {

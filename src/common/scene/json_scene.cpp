@@ -368,8 +368,10 @@ AmbientOcclusion read_ambient_occlusion(const JsonCursor& c) {
 
 ShaderMode read_shader_mode(const JsonCursor& c) {
     c.expect_object();
-    c.check_keys({"quality", "transparency", "raster3d", "max_transparent_surfaces"});
+    c.check_keys(
+        {"shadow_filter", "quality", "transparency", "raster3d", "max_transparent_surfaces"});
     ShaderMode mode;
+    if (auto f = c.find("shadow_filter")) mode.shadow_filter = f->boolean();
     if (auto q = c.find("quality")) {
         mode.quality = static_cast<ShadingQuality>(
             read_enum(*q, "shading quality", {"full", "medium", "low", "lowest"}));

@@ -201,6 +201,11 @@ enum class TransparencyModel : std::uint8_t { Vmd, Orig };
 
 // Scene-wide shading choices (Tachyon's SHADER_MODE block).
 struct ShaderMode {
+    // shadow_filter: a shadow or AO ray passes a surface whose material has transmit > 1e-5
+    // (Tachyon: opacity < 0.99999) scaled by its transmit at each crossing, as Tachyon's
+    // SHADOW_FILTER_ON; off, such surfaces cast no shadow at all (SHADOW_FILTER_OFF). Surfaces
+    // with transmit <= 1e-5 always block.
+    bool shadow_filter = true;
     ShadingQuality quality = ShadingQuality::Full;
     TransparencyModel transparency = TransparencyModel::Vmd;
     // Raster3D's angle-dependent opacity for every material (TRANS_RASTER3D): a becomes

@@ -290,7 +290,8 @@ void read_shader_mode(Reader& r) {
         const TachyonToken t = in.need("END_SHADER_MODE");
         if (keyword_is(t.text, "END_SHADER_MODE")) return;
         if (keyword_is(t.text, "SHADOW_FILTER_ON") || keyword_is(t.text, "SHADOW_FILTER_OFF")) {
-            continue;  // shadow-filter modes: fastrt has one look
+            scene.shader_mode.shadow_filter = keyword_is(t.text, "SHADOW_FILTER_ON");
+            continue;
         }
         // As Tachyon's parser: TRANS_ORIG resets the mode, the others add their flag to it.
         if (keyword_is(t.text, "TRANS_ORIG")) {
