@@ -74,6 +74,10 @@ Scene make_rich_scene() {
     s.settings.aa_corner_weight = 0.75f;
     s.settings.max_depth = 7;
     s.settings.seed = 0x123456789abcdef0ull;
+    s.shader_mode.quality = ShadingQuality::Medium;
+    s.shader_mode.transparency = TransparencyModel::Orig;
+    s.shader_mode.raster3d = true;
+    s.shader_mode.max_transparent_surfaces = 3;
 
     Material grey;
     grey.name = "default";
@@ -89,6 +93,10 @@ Scene make_rich_scene() {
     s.clip_groups.push_back(ClipGroup{{ClipPlane{Vec3(0.0f, 0.0f, -1.0f), 0.25f}}});
     s.clip_groups.push_back(ClipGroup{
         {ClipPlane{Vec3(1.0f, 2.0f, 3.0f), -1e-30f}, ClipPlane{Vec3(-0.5f, 0.0f, 1e-20f), 7.5f}}});
+    glass.flat_color = Vec3(0.7f, 0.8f, 0.9f);
+    glass.outline = 0.62f;
+    glass.outline_width = 0.93f;
+    glass.raster3d = true;
     Material unnamed;
     unnamed.name = "";
     unnamed.diffuse = Vec3(0.9f, 0.0f, 0.4f);
@@ -187,10 +195,10 @@ const std::size_t kSettingsBytes = [] {
 }();
 // Byte offset of the image count: magic 4, version 4, schema id 8, size 8, camera (40 +
 // projection, frustum and sample offset 26, thin lens 10), background (12 + gradient 45), ambient
-// 12, fog 26, ambient occlusion 24, shader mode 1, settings; then the image and texture counts
+// 12, fog 26, ambient occlusion 24, shader mode 8, settings; then the image and texture counts
 // (4 each), the clip group count and (the scenes here having no clip groups) the material count.
 const std::size_t kImageCountOffset =
-    4 + 4 + 8 + 8 + 76 + 12 + 45 + 12 + 26 + 24 + 1 + kSettingsBytes;
+    4 + 4 + 8 + 8 + 76 + 12 + 45 + 12 + 26 + 24 + 8 + kSettingsBytes;
 const std::size_t kClipGroupCountOffset = kImageCountOffset + 8;
 const std::size_t kMaterialCountOffset = kClipGroupCountOffset + 4;
 
@@ -253,7 +261,7 @@ TEST(SceneCodec, SchemaNamesEveryFieldAndSettingInOrder) {
 
 TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     // The bounds of the decoder's count checks: the fewest bytes an element can take.
-    EXPECT_EQ(wire::shape<Material>().min_bytes, 4u + 3 * 12 + 4 * 4 + 4 + 4);  // an empty name
+    EXPECT_EQ(wire::shape<Material>().min_bytes, 4u + 4 * 12 + 6 * 4 + 1 + 4 + 4);  // an empty name
     EXPECT_FALSE(wire::shape<Material>().fixed);
     EXPECT_EQ(wire::shape<Light>().min_bytes, 1u + 7 * 12 + 3 * 4);
     EXPECT_TRUE(wire::shape<Light>().fixed);

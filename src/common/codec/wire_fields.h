@@ -217,7 +217,14 @@ FieldsOf<Self, AmbientOcclusion> visit_fields(Self& ao, Visit&& v) {
 
 template <class Self, class Visit>
 FieldsOf<Self, ShaderMode> visit_fields(Self& m, Visit&& v) {
-    v(field("shadow_filter", m.shadow_filter));
+    v(field("shadow_filter", m.shadow_filter),
+      enumeration("shading quality", m.quality, ShadingQuality::Lowest),
+      enumeration("transparency model", m.transparency, TransparencyModel::Orig),
+      field("raster3d", m.raster3d), field("max_transparent_surfaces", m.max_transparent_surfaces),
+      require([&] {
+          return std::string(
+              m.max_transparent_surfaces < 0 ? "negative maximum of transparent surfaces" : "");
+      }));
 }
 
 // The settings' own list is for_each_setting (render_settings.h), with the ranges the reader
@@ -241,7 +248,9 @@ template <class Self, class Visit>
 FieldsOf<Self, Material> visit_fields(Self& m, Visit&& v) {
     v(field("name", m.name), field("diffuse", m.diffuse), field("ambient", m.ambient),
       field("specular", m.specular), field("shininess", m.shininess), field("reflect", m.reflect),
-      field("transmit", m.transmit), field("ior", m.ior), field("texture", m.texture),
+      field("transmit", m.transmit), field("ior", m.ior), field("flat_color", m.flat_color),
+      field("outline", m.outline), field("outline_width", m.outline_width),
+      field("raster3d", m.raster3d), field("texture", m.texture),
       field("clip_group", m.clip_group));
 }
 

@@ -2,7 +2,9 @@
 // soft shadows for area lights, or one ray to the centre with hard_shadows), with attenuation
 // and spotlight cones, mirror reflection and Fresnel-weighted refraction up to the plan's
 // depth, plus an ambient term (optionally with ambient occlusion), a background gradient for
-// rays that miss, and depth fog on the primary ray. Pure: no threads, no global state.
+// rays that miss, and depth fog on the primary ray; Tachyon's quality levels, transparency
+// models and outline (scene.shader_mode) select and modify these stages. Pure: no threads, no
+// global state.
 #pragma once
 
 #include <cstdint>
@@ -54,8 +56,13 @@ class Integrator {
     };
 
     // `rays_left`: what is left of the camera ray's kMaxSecondaryRaysPerCameraRay.
+    // `transparent_left`: transparent surfaces this ray may still shade (Tachyon's
+    // TRANS_MAX_SURFACES); past them a transparent surface is passed through unshaded.
     Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
-               const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left) const;
+               const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left,
+               int transparent_left) const;
+    // The Low and Lowest quality levels' colour of a hit.
+    Vec3 flat_shade(const Material& mat, const Hit& hit) const;
     Vec3 direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
                       const PathKey& key, RayStats& stats, Vec3* variance) const;
     Vec3 area_light(const Light& light, std::uint32_t light_index, const SurfacePoint& sp,

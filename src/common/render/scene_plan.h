@@ -35,6 +35,15 @@ struct ScenePlan {
     int textured_materials = 0;   // used materials with a texture: looked up at their hits
     bool depth_of_field = false;  // camera rays start on a thin lens (Camera::has_lens)
     int corner_lens_samples = 1;  // lens points per pixel corner (adaptive AA with a lens)
+    // Tachyon's quality level: Full and Medium light (Medium without shadow or AO rays); Low
+    // and Lowest show flat colours.
+    ShadingQuality quality = ShadingQuality::Full;
+    bool shadow_rays = true;  // Full only; otherwise every light is seen unblocked
+    TransparencyModel transparency = TransparencyModel::Vmd;
+    bool raster3d = false;  // the scene's mode or some used transparent material's
+    bool outline = false;   // some used material has an outline
+    // Transparent surfaces shaded along a ray, when a scene limits them (else unlimited).
+    int max_transparent_surfaces = ShaderMode::kUnlimitedTransparentSurfaces;
     BackgroundMode background = BackgroundMode::Solid;
     int clip_groups = 0;  // groups some material uses: their hits are tested in every query
     int clip_planes = 0;  // the planes of those groups

@@ -218,7 +218,7 @@ std::vector<ClipGroup> read_clip_groups(const JsonCursor& c) {
 Material read_material(const JsonCursor& c, const std::string& name, const NameIndex& textures,
                        std::size_t clip_groups) {
     c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior",
-                  "texture", "clip_group"});
+                  "flat_color", "outline", "outline_width", "raster3d", "texture", "clip_group"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
@@ -229,6 +229,11 @@ Material read_material(const JsonCursor& c, const std::string& name, const NameI
     if (auto r = c.find("reflect")) m.reflect = read_float(*r, Bounds::closed(0, 1));
     if (auto t = c.find("transmit")) m.transmit = read_float(*t, Bounds::closed(0, 1));
     if (auto i = c.find("ior")) m.ior = read_float(*i, Bounds::greater_than(0));
+    m.flat_color = m.diffuse;
+    if (auto f = c.find("flat_color")) m.flat_color = read_color(*f, kMaxReflectance);
+    if (auto o = c.find("outline")) m.outline = read_float(*o, Bounds::closed(0, kMaxOutline));
+    if (auto w = c.find("outline_width")) m.outline_width = read_float(*w, Bounds::closed(0, 1));
+    if (auto r = c.find("raster3d")) m.raster3d = r->boolean();
     if (auto t = c.find("texture")) m.texture = read_texture_ref(*t, textures);
     if (auto g = c.find("clip_group")) {
         if (clip_groups == 0) g->fail("names a clip group, but the scene has no \"clip_groups\"");
@@ -412,9 +417,22 @@ AmbientOcclusion read_ambient_occlusion(const JsonCursor& c) {
 
 ShaderMode read_shader_mode(const JsonCursor& c) {
     c.expect_object();
-    c.check_keys({"shadow_filter"});
+    c.check_keys(
+        {"shadow_filter", "quality", "transparency", "raster3d", "max_transparent_surfaces"});
     ShaderMode mode;
     if (auto f = c.find("shadow_filter")) mode.shadow_filter = f->boolean();
+    if (auto q = c.find("quality")) {
+        mode.quality = static_cast<ShadingQuality>(
+            read_enum(*q, "shading quality", {"full", "medium", "low", "lowest"}));
+    }
+    if (auto t = c.find("transparency")) {
+        mode.transparency =
+            static_cast<TransparencyModel>(read_enum(*t, "transparency model", {"vmd", "orig"}));
+    }
+    if (auto r = c.find("raster3d")) mode.raster3d = r->boolean();
+    if (auto m = c.find("max_transparent_surfaces")) {
+        mode.max_transparent_surfaces = read_int(*m, 0, ShaderMode::kUnlimitedTransparentSurfaces);
+    }
     return mode;
 }
 

@@ -107,7 +107,8 @@ inline constexpr std::uint32_t kNoClipGroup = 0xffffffffu;
 
 // Blinn-Phong plus Whitted-style mirror and dielectric terms. Colours are linear RGB.
 // Final colour = (1 - transmit) * local + kr * reflected + kt * refracted, where
-// kr = reflect + transmit * F and kt = transmit * (1 - F), F the Fresnel reflectance.
+// kr = reflect + transmit * F and kt = transmit * (1 - F), F the Fresnel reflectance
+// (TransparencyModel::Orig drops the (1 - transmit) on local).
 // The ambient term is `scene.ambient * ambient`; with ambient occlusion on it gains
 // `ao.color * diffuse * (open fraction)`, as Tachyon adds AO light to its diffuse lighting
 // (docs/tachyon-shading.md).
@@ -127,6 +128,15 @@ struct Material {
     // An index into scene.clip_groups, or kNoClipGroup. Part of the material so that clipping
     // costs no memory per primitive.
     std::uint32_t clip_group = kNoClipGroup;
+    // What the Low shading quality shows (Tachyon's texture colour); JSON defaults it to diffuse.
+    Vec3 flat_color{0.8f, 0.8f, 0.8f};
+    // Tachyon's OUTLINE: the diffuse light (direct and AO, not the highlight or the ambient
+    // term) is scaled by (1 - outline) + outline * (1 - s^((1 - outline_width) * 32)), s the
+    // squared sine of the angle between the shading normal and the ray. 0 = none.
+    float outline = 0.0f;
+    float outline_width = 0.0f;  // in [0, 1]
+    // Tachyon's TRANSMODE R3D: the opacity varies with the viewing angle (ShaderMode::raster3d).
+    bool raster3d = false;
 };
 
 enum class LightType : std::uint8_t { Point, Directional, Rect, Sphere };
@@ -254,13 +264,35 @@ struct AmbientOcclusion {
     bool enabled() const { return samples > 0; }
 };
 
-// Scene-wide shading modes (Tachyon's SHADER_MODE words).
-// shadow_filter: a shadow or AO ray passes a surface whose material has transmit > 1e-5
-// (Tachyon: opacity < 0.99999) scaled by its transmit at each crossing, as Tachyon's
-// SHADOW_FILTER_ON; off, such surfaces cast no shadow at all (SHADOW_FILTER_OFF). Surfaces
-// with transmit <= 1e-5 always block.
+// Tachyon's SHADER_MODE quality levels: Full traces shadow and AO rays; Medium lights without
+// shadows or AO (and keeps outline, reflection and transmission); Low shows each hit's
+// flat_color (no lighting, no secondary rays, no fog); Lowest shows white where a ray hits
+// something and black where it does not.
+enum class ShadingQuality : std::uint8_t { Full, Medium, Low, Lowest };
+
+// How a transparent surface's own colour is weighted, for opacity a = 1 - transmit: Vmd
+// scales it by a (VMD's TRANS_VMD, fastrt's JSON default), Orig does not (Tachyon's default
+// TRANS_ORIG). Either way the transmitted ray carries 1 - a.
+enum class TransparencyModel : std::uint8_t { Vmd, Orig };
+
+// Scene-wide shading choices (Tachyon's SHADER_MODE block).
 struct ShaderMode {
+    // shadow_filter: a shadow or AO ray passes a surface whose material has transmit > 1e-5
+    // (Tachyon: opacity < 0.99999) scaled by its transmit at each crossing, as Tachyon's
+    // SHADOW_FILTER_ON; off, such surfaces cast no shadow at all (SHADOW_FILTER_OFF). Surfaces
+    // with transmit <= 1e-5 always block.
     bool shadow_filter = true;
+    ShadingQuality quality = ShadingQuality::Full;
+    TransparencyModel transparency = TransparencyModel::Vmd;
+    // Raster3D's angle-dependent opacity for every material (TRANS_RASTER3D): a becomes
+    // (1 + cos(pi * (1 - a) * cos_v))^2 / 4, cos_v the cosine between normal and ray, so a
+    // sphere is clear in its middle and opaque at its rim.
+    bool raster3d = false;
+    // Transparent surfaces shaded along one ray (through transmissions); further ones are
+    // passed straight through unshaded (Tachyon's TRANS_MAX_SURFACES).
+    int max_transparent_surfaces = kUnlimitedTransparentSurfaces;
+
+    static constexpr int kUnlimitedTransparentSurfaces = 0x7fffffff;
 };
 
 struct Scene {

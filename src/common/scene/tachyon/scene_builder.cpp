@@ -75,13 +75,17 @@ std::size_t SceneBuilder::MaterialKeyHash::operator()(const MaterialKey& k) cons
 }
 
 SceneBuilder::MaterialKey SceneBuilder::key_of(const Material& m) {
-    const float f[15] = {m.diffuse.x, m.diffuse.y,  m.diffuse.z,  m.ambient.x,  m.ambient.y,
-                         m.ambient.z, m.specular.x, m.specular.y, m.specular.z, m.shininess,
-                         m.reflect,   m.transmit,   m.ior,        0.0f,         0.0f};
+    const float r3d = m.raster3d ? 1.0f : 0.0f;
+    const float f[19] = {
+        m.diffuse.x,    m.diffuse.y,    m.diffuse.z,    m.ambient.x,  m.ambient.y,
+        m.ambient.z,    m.specular.x,   m.specular.y,   m.specular.z, m.shininess,
+        m.reflect,      m.transmit,     m.ior,          m.outline,    m.outline_width,
+        m.flat_color.x, m.flat_color.y, m.flat_color.z, r3d};
     MaterialKey k;
+    static_assert(sizeof f + 2 * sizeof(std::uint32_t) == sizeof k.bits, "every field has a slot");
     std::memcpy(k.bits.data(), f, sizeof f);
-    k.bits[13] = m.texture;
-    k.bits[14] = m.clip_group;
+    k.bits[19] = m.texture;
+    k.bits[20] = m.clip_group;
     return k;
 }
 
@@ -92,6 +96,7 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
     scene_.textures.clear();
     scene_.images.clear();
     scene_.clip_groups.clear();
+    scene_.shader_mode.transparency = TransparencyModel::Orig;  // Tachyon's default
     // Sphere lights get our soft shadows (--hard-shadows gives Tachyon's point-light look).
     scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
     material(Texture{}, false, "default");
@@ -110,6 +115,10 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.ior = 1.0f;
     m.specular = t.phong * (t.metal ? base : Vec3(1.0f));
     m.shininess = t.phong > 0.0f ? t.phong_size : 50.0f;
+    m.flat_color = base;
+    m.outline = t.outline;
+    m.outline_width = t.outline_width;
+    m.raster3d = t.raster3d;
     m.texture = t.map;
     m.clip_group = clip_group_;
     const MaterialKey key = key_of(m);
