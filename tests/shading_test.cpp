@@ -76,6 +76,43 @@ Vec3 floor_radiance(Probe& p, float x, float z = 0.0f) {
     return p.trace(Vec3(x, 0.5f, z - 5.0f), Vec3(x, 0.0f, z));
 }
 
+// ---- shadow rays leave from the light's side ----
+
+// A smooth floor quad (y = 0) whose vertex normals lean towards +x, lit by a light just below
+// the floor's plane on the +x side: the interpolated normal faces the light, the geometric
+// surface does not. Tachyon lights such points (its shadow ray starts on the surface and leaves
+// away from it); a shadow ray leaving from the viewer's side would hit the floor itself.
+Scene leaning_normal_floor() {
+    Scene s;
+    s.ambient = Vec3(0.0f);
+    s.materials = {make_material("default", Vec3(0.5f))};
+    Mesh m;
+    m.positions = {Vec3(-4, 0, -4), Vec3(4, 0, -4), Vec3(4, 0, 4), Vec3(-4, 0, 4)};
+    m.triangles = {UVec3(0, 2, 1), UVec3(0, 3, 2)};
+    m.normals.assign(4, glm::normalize(Vec3(0.6f, 0.8f, 0.0f)));
+    s.meshes.push_back(m);
+    return s;
+}
+
+TEST(Shading, ShadowRaysLeaveFromTheSideTheLightIsOn) {
+    const Vec3 n = glm::normalize(Vec3(0.6f, 0.8f, 0.0f));
+    const Vec3 to_light = glm::normalize(Vec3(1.0f, -0.2f, 0.0f));
+    Scene directional = leaning_normal_floor();
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = -to_light;
+    directional.lights.push_back(sun);
+    Probe pd(directional);
+    expect_vec_near(floor_radiance(pd, 0.0f), Vec3(0.5f * glm::dot(n, to_light)), 1e-4f);
+    EXPECT_EQ(pd.stats.shadow, 1u);
+
+    Scene point = leaning_normal_floor();
+    point.lights.push_back(make_point_light(Vec3(1000.0f, -200.0f, 0.0f), Vec3(1.0f)));
+    Probe pp(point);
+    const Vec3 radiance = floor_radiance(pp, 0.0f);
+    EXPECT_GT(radiance.x, 0.9f * 0.5f * glm::dot(n, to_light));
+}
+
 // ---- attenuation ----
 
 TEST(Shading, AttenuationDividesByConstantLinearQuadratic) {
