@@ -265,7 +265,7 @@ TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     EXPECT_FALSE(wire::shape<Material>().fixed);
     EXPECT_EQ(wire::shape<Light>().min_bytes, 1u + 7 * 12 + 3 * 4);
     EXPECT_TRUE(wire::shape<Light>().fixed);
-    EXPECT_EQ(wire::shape<Mesh>().min_bytes, 4u * 4 + 4);
+    EXPECT_EQ(wire::shape<Mesh>().min_bytes, 4u * 4 + 4 + 1);
     EXPECT_EQ(wire::shape<Ring>().min_bytes, 2u * 12 + 2 * 4 + 4);
     EXPECT_EQ(wire::shape<RenderSettings>().min_bytes, kSettingsBytes);
     const Scene empty;  // every list empty
@@ -295,13 +295,14 @@ TEST(SceneCodec, EveryTruncationThrows) {
 
 TEST(SceneCodec, TruncationMessageNamesThePlace) {
     // Cut inside a variable-size element: the second mesh's material index, which comes just
-    // before the three (empty) counts of cylinders, infinite cylinders and rings.
+    // before its normals flag and the three (empty) counts of cylinders, infinite cylinders and
+    // rings.
     Scene s = make_rich_scene();
     s.cylinders.clear();
     s.infinite_cylinders.clear();
     s.rings.clear();
     std::vector<std::uint8_t> bytes = encode_scene(s);
-    const std::size_t cut = bytes.size() - 3 * 4 - 2;
+    const std::size_t cut = bytes.size() - 3 * 4 - 1 - 2;
     bytes.resize(cut);
     EXPECT_EQ(decode_error(bytes), "scene data: truncated: need 4 bytes, 2 left at byte " +
                                        std::to_string(cut - 2) + " of " + std::to_string(cut) +

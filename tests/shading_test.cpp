@@ -113,6 +113,27 @@ TEST(Shading, ShadowRaysLeaveFromTheSideTheLightIsOn) {
     EXPECT_GT(radiance.x, 0.9f * 0.5f * glm::dot(n, to_light));
 }
 
+// A floor quad whose winding faces down (-y) and whose vertex normals point up, under a light
+// straight above: the JSON rule corrects the normals (lit); Tachyon's (normals_follow_winding)
+// orients them by the winding, so the viewer above sees them facing away (unlit).
+TEST(Shading, NormalsAgainstTheWindingFollowTachyonOnlyWhereAsked) {
+    for (const bool follow : {false, true}) {
+        Scene s;
+        s.ambient = Vec3(0.0f);
+        s.materials = {make_material("default", Vec3(0.5f))};
+        Mesh m;
+        m.positions = {Vec3(-4, 0, -4), Vec3(4, 0, -4), Vec3(4, 0, 4), Vec3(-4, 0, 4)};
+        m.triangles = {UVec3(0, 1, 2), UVec3(0, 2, 3)};
+        m.normals.assign(4, Vec3(0.0f, 1.0f, 0.0f));
+        m.normals_follow_winding = follow;
+        s.meshes.push_back(m);
+        s.lights.push_back(make_point_light(Vec3(0.0f, 1000.0f, 0.0f), Vec3(1.0f)));
+        Probe p(s);
+        const Vec3 c = floor_radiance(p, 0.0f);
+        expect_vec_near(c, follow ? Vec3(0.0f) : Vec3(0.5f), 1e-3f);
+    }
+}
+
 // ---- attenuation ----
 
 TEST(Shading, AttenuationDividesByConstantLinearQuadratic) {

@@ -319,7 +319,7 @@ FieldsOf<Self, Mesh> visit_fields(Self& m, Visit&& v) {
       list("triangles", m.triangles, "mesh triangle count", IndexesPositions(m.positions)),
       list("normals", m.normals, "mesh normal count", OnePerPosition(m.positions, "normals")),
       list("colors", m.colors, "mesh colour count", OnePerPosition(m.positions, "colours")),
-      material(m.material));
+      material(m.material), field("normals_follow_winding", m.normals_follow_winding));
 }
 
 template <class Self, class Visit>

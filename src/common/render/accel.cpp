@@ -501,8 +501,13 @@ void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const
         const Vec3 ns = w * mesh.normals[tri.x] + u * mesh.normals[tri.y] + v * mesh.normals[tri.z];
         const float ns_len = glm::length(ns);
         if (ns_len > 0.0f) {
-            // Keep the interpolated normal on the geometric normal's side.
-            hit.shading_normal = glm::dot(ns, ng) < 0.0f ? -ns / ns_len : ns / ns_len;
+            // Onto the geometric normal's side, or (Tachyon) the side the winding gives it:
+            // shading then flips it with the geometric normal wherever the viewer is behind.
+            const Vec3 side = mesh.normals_follow_winding
+                                  ? glm::cross(mesh.positions[tri.y] - mesh.positions[tri.x],
+                                               mesh.positions[tri.z] - mesh.positions[tri.x])
+                                  : ns;
+            hit.shading_normal = glm::dot(side, ng) < 0.0f ? -ns / ns_len : ns / ns_len;
         }
     }
     if (!mesh.colors.empty()) {

@@ -213,12 +213,17 @@ struct Ring {
 // empty (flat shading with geometric normals) or one unit normal per position. `colors` is
 // either empty or one linear RGB colour per position; interpolated, it multiplies the
 // material's diffuse and ambient reflectance (Tachyon's VCSTRI and VERTEXARRAY COLORS).
+// How a hit's interpolated normal is oriented before shading turns it towards the viewer.
+// false: onto the geometric normal's side, so a normal written against its triangle's winding is
+// simply corrected (the JSON and OBJ rule). true: by the winding, as Tachyon's smooth triangles
+// do, so such a normal shades as facing away from the viewer (dark but for ambient light).
 struct Mesh {
     std::vector<Vec3> positions;
     std::vector<UVec3> triangles;  // indices into positions, all validated < positions.size()
     std::vector<Vec3> normals;
     std::vector<Vec3> colors;
     std::uint32_t material = 0;
+    bool normals_follow_winding = false;
 };
 
 // What a ray that hits nothing sees. Solid: `scene.background`. The gradients blend

@@ -195,6 +195,7 @@ std::size_t SceneBuilder::mesh_index(std::uint32_t material, bool normals, bool 
     if (it != meshes_.end()) return it->second;
     Mesh m;
     m.material = material;
+    m.normals_follow_winding = true;  // Tachyon's smooth-triangle rule (scene.h)
     scene_.meshes.push_back(std::move(m));
     const std::size_t index = scene_.meshes.size() - 1;
     meshes_.emplace(key, index);
