@@ -362,6 +362,25 @@ TEST(TachyonLoader, LenientWarnsOncePerKeyword) {
     EXPECT_NE(warnings[1].find("unsupported keyword 'MGFFILE'"), std::string::npos) << warnings[1];
 }
 
+TEST(TachyonLoader, ConstructsNotHonouredWarnOnceEach) {
+    // A mode word other than R3D (Tachyon ignores it too) and an unsupported texture function
+    // under --lenient: one line each however many objects repeat them.
+    std::vector<std::string> warnings;
+    std::string body;
+    for (int i = 0; i < 3; ++i) {
+        body +=
+            "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 0.5 "
+            "TRANSMODE FOO COLOR 1 0 0 TEXFUNC 3 CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n";
+    }
+    const Scene s = parse(body, true, &warnings);
+    EXPECT_EQ(s.spheres.size(), 3u);
+    ASSERT_EQ(warnings.size(), 2u);
+    EXPECT_NE(warnings[0].find("TRANSMODE 'FOO' is not R3D"), std::string::npos) << warnings[0];
+    EXPECT_NE(warnings[1].find("TEXFUNC 3 (marble texture) replaced"), std::string::npos)
+        << warnings[1];
+    EXPECT_FALSE(s.materials[s.spheres[0].material].raster3d);
+}
+
 TEST(TachyonLoader, LenientWarningsAreCapped) {
     std::vector<std::string> warnings;
     std::string body;

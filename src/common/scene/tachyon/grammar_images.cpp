@@ -125,7 +125,8 @@ std::uint32_t read_volume_texture(Reader& r) {
         const std::string message = "TEXFUNC 10 names image '" + shown(name.text) +
                                     "', which no IMAGEDEF before it defines";
         if (!in.lenient()) in.fail(name.offset, message);
-        in.warn(name.offset, message + "; the plain COLOR is used");
+        in.warn_once(name.offset, "TEXFUNC 10 " + std::string(name.text),
+                     message + "; the plain COLOR is used");
         return kNoTexture;
     }
     map.image = it->second;

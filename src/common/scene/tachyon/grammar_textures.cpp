@@ -34,7 +34,8 @@ void read_texfunc_parameters(TokenCursor& in, long long func) {
                 "unsupported TEXFUNC " + what +
                     "; only TEXFUNC 0 and 10 are in the subset; --lenient uses the plain COLOR)");
     }
-    in.warn(at, "TEXFUNC " + what + ") replaced by its plain COLOR");
+    in.warn_once(at, "TEXFUNC " + std::to_string(func),
+                 "TEXFUNC " + what + ") replaced by its plain COLOR");
     if (func >= 7) in.need("an image name after TEXFUNC");
     in.keyword_vec3("CENTER", kTexture);
     in.keyword_vec3("ROTATE", kTexture);
@@ -102,6 +103,12 @@ Texture read_texture_body(Reader& r, bool vcst) {
         // Tachyon knows one mode word, R3D; any other leaves the texture in the scene's mode.
         const TachyonToken mode = in.need("a transparency mode after TRANSMODE");
         tex.raster3d = keyword_is(mode.text, "R3D");
+        if (!tex.raster3d) {
+            in.warn_once(mode.offset, "TRANSMODE " + shown(mode.text),
+                         "TRANSMODE '" + shown(mode.text) +
+                             "' is not R3D: ignored, as Tachyon ignores it (the scene's "
+                             "transparency mode applies)");
+        }
         t = in.need(next_what, " in TEXTURE");
     }
     if (keyword_is(t.text, "OUTLINE")) {
