@@ -46,6 +46,14 @@ if(Python3_Interpreter_FOUND)
                    --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/tachyon_features)
   set_tests_properties(tachyon.features
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+  # The real VMD exports of ../shared/vmd-real/ (kept outside the repository: skipped where the
+  # folder is absent, as on CI), with their floors a few dB under what was measured.
+  add_test(NAME tachyon.vmd_real
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/vmd_real.py
+                   --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/vmd_real
+                   --min-psnr Cluster_vmdscene=35 cubeVis_vmdscene=60)
+  set_tests_properties(tachyon.vmd_real
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
 # The sources stay clang-format clean (.clang-format at the top).
