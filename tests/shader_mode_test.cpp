@@ -16,6 +16,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/scene/tachyon/tachyon_loader.h"
 #include "scene_errors.h"
+#include "test_probe.h"
 #include "test_render.h"
 #include "test_scenes.h"
 
@@ -25,32 +26,9 @@ namespace {
 using testing::bit_identical;
 using testing::make_material;
 using testing::make_point_light;
+using testing::Probe;
 using testing::render;
 using testing::Render;
-
-// Single rays through one scene, outside the tile renderer.
-class Probe {
-  public:
-    explicit Probe(const Scene& scene)
-        : scene_(scene),
-          accel_(std::make_unique<Accel>(scene_)),
-          plan_(make_scene_plan(scene_, settings_)),
-          integrator_(scene_, *accel_, plan_, settings_) {}
-
-    Vec3 trace(Vec3 origin, Vec3 target) {
-        return integrator_.radiance(Ray{origin, glm::normalize(target - origin)}, PathKey{}, stats);
-    }
-    const ScenePlan& plan() const { return plan_; }
-
-    RayStats stats;
-
-  private:
-    Scene scene_;
-    RenderSettings settings_;
-    std::unique_ptr<Accel> accel_;
-    ScenePlan plan_;
-    Integrator integrator_;
-};
 
 void expect_vec_near(Vec3 a, Vec3 b, float eps) {
     EXPECT_NEAR(a.x, b.x, eps);

@@ -11,6 +11,7 @@
 #include "common/render/integrator.h"
 #include "common/render/light_sampling.h"
 #include "common/render/scene_plan.h"
+#include "test_probe.h"
 #include "test_render.h"
 #include "test_scenes.h"
 
@@ -20,37 +21,9 @@ namespace {
 using testing::bit_identical;
 using testing::make_material;
 using testing::make_point_light;
+using testing::Probe;
 using testing::render;
 using testing::Render;
-
-// Traces single rays through one scene with the integrator, outside the tile renderer.
-class Probe {
-  public:
-    explicit Probe(const Scene& scene, const RenderSettings& settings = RenderSettings{})
-        : scene_(scene),
-          settings_(settings),
-          accel_(std::make_unique<Accel>(scene_)),
-          plan_(make_scene_plan(scene_, settings_)),
-          integrator_(scene_, *accel_, plan_, settings_) {}
-
-    Vec3 trace(Vec3 origin, Vec3 target, PathKey key = PathKey{}) {
-        return trace_dir(origin, glm::normalize(target - origin), key);
-    }
-    Vec3 trace_dir(Vec3 origin, Vec3 dir, PathKey key = PathKey{}) {
-        return integrator_.radiance(Ray{origin, dir}, key, stats);
-    }
-    const ScenePlan& plan() const { return plan_; }
-    const Accel& accel() const { return *accel_; }
-
-    RayStats stats;
-
-  private:
-    Scene scene_;
-    RenderSettings settings_;
-    std::unique_ptr<Accel> accel_;
-    ScenePlan plan_;
-    Integrator integrator_;
-};
 
 // A grey diffuse floor (y = 0) with no ambient light, and nothing else.
 Scene floor_scene(Vec3 diffuse = Vec3(0.5f)) {
@@ -69,11 +42,6 @@ void expect_vec_near(Vec3 a, Vec3 b, float eps) {
     EXPECT_NEAR(a.x, b.x, eps);
     EXPECT_NEAR(a.y, b.y, eps);
     EXPECT_NEAR(a.z, b.z, eps);
-}
-
-// A ray from above and to the side that hits the floor at (x, 0, z).
-Vec3 floor_radiance(Probe& p, float x, float z = 0.0f) {
-    return p.trace(Vec3(x, 0.5f, z - 5.0f), Vec3(x, 0.0f, z));
 }
 
 // ---- shadow rays leave from the light's side ----
@@ -103,13 +71,13 @@ TEST(Shading, ShadowRaysLeaveFromTheSideTheLightIsOn) {
     sun.direction = -to_light;
     directional.lights.push_back(sun);
     Probe pd(directional);
-    expect_vec_near(floor_radiance(pd, 0.0f), Vec3(0.5f * glm::dot(n, to_light)), 1e-4f);
+    expect_vec_near(pd.floor(0.0f), Vec3(0.5f * glm::dot(n, to_light)), 1e-4f);
     EXPECT_EQ(pd.stats.shadow, 1u);
 
     Scene point = leaning_normal_floor();
     point.lights.push_back(make_point_light(Vec3(1000.0f, -200.0f, 0.0f), Vec3(1.0f)));
     Probe pp(point);
-    const Vec3 radiance = floor_radiance(pp, 0.0f);
+    const Vec3 radiance = pp.floor(0.0f);
     EXPECT_GT(radiance.x, 0.9f * 0.5f * glm::dot(n, to_light));
 }
 
@@ -129,7 +97,7 @@ TEST(Shading, NormalsAgainstTheWindingFollowTachyonOnlyWhereAsked) {
         s.meshes.push_back(m);
         s.lights.push_back(make_point_light(Vec3(0.0f, 1000.0f, 0.0f), Vec3(1.0f)));
         Probe p(s);
-        const Vec3 c = floor_radiance(p, 0.0f);
+        const Vec3 c = p.floor(0.0f);
         expect_vec_near(c, follow ? Vec3(0.0f) : Vec3(0.5f), 1e-3f);
     }
 }
@@ -141,12 +109,12 @@ TEST(Shading, AttenuationDividesByConstantLinearQuadratic) {
     s.lights.push_back(make_point_light(Vec3(0.0f, 2.0f, 0.0f)));
     {
         Probe p(s);
-        expect_vec_near(floor_radiance(p, 0.0f), Vec3(0.5f), 1e-5f);  // no attenuation
+        expect_vec_near(p.floor(0.0f), Vec3(0.5f), 1e-5f);  // no attenuation
         EXPECT_EQ(p.plan().attenuated_lights, 0);
     }
     s.lights[0].attenuation = Vec3(1.0f, 0.5f, 0.25f);  // d = 2: 1 + 1 + 1 = 3
     Probe p(s);
-    expect_vec_near(floor_radiance(p, 0.0f), Vec3(0.5f / 3.0f), 1e-5f);
+    expect_vec_near(p.floor(0.0f), Vec3(0.5f / 3.0f), 1e-5f);
     EXPECT_EQ(p.plan().attenuated_lights, 1);
     EXPECT_NE(p.plan().describe().find("distance attenuation: 1"), std::string::npos);
 }
@@ -159,7 +127,7 @@ TEST(Shading, DirectionalLightsIgnoreAttenuation) {
     sun.attenuation = Vec3(4.0f, 1.0f, 1.0f);
     s.lights.push_back(sun);
     Probe p(s);
-    expect_vec_near(floor_radiance(p, 0.0f), Vec3(0.5f), 1e-5f);
+    expect_vec_near(p.floor(0.0f), Vec3(0.5f), 1e-5f);
 }
 
 TEST(Shading, SphereLightAttenuatesBySampleDistance) {
@@ -171,7 +139,7 @@ TEST(Shading, SphereLightAttenuatesBySampleDistance) {
     l.attenuation = Vec3(0.0f, 0.0f, 1.0f);
     s.lights.push_back(l);
     Probe p(s);
-    expect_vec_near(floor_radiance(p, 0.0f), Vec3(0.5f / 4.0f), 1e-3f);
+    expect_vec_near(p.floor(0.0f), Vec3(0.5f / 4.0f), 1e-3f);
 }
 
 // ---- spotlights ----
@@ -181,7 +149,7 @@ TEST(Shading, SphereLightAttenuatesBySampleDistance) {
 float spot_ratio(Probe& p, float angle_deg) {
     const float a = glm::radians(angle_deg);
     const float x = 2.0f * std::tan(a);
-    return floor_radiance(p, x).x / (0.5f * std::cos(a));
+    return p.floor(x).x / (0.5f * std::cos(a));
 }
 
 TEST(Shading, SpotlightIsFullInsideStartDarkBeyondEndLinearInAngleBetween) {
@@ -225,9 +193,9 @@ TEST(Shading, SpotlightOutsideItsConeTracesNoShadowRay) {
     l.spot_falloff_end_deg = 10.0f;
     s.lights.push_back(l);
     Probe p(s);
-    floor_radiance(p, 3.0f);
+    p.floor(3.0f);
     EXPECT_EQ(p.stats.shadow, 0u);
-    floor_radiance(p, 0.0f);
+    p.floor(0.0f);
     EXPECT_EQ(p.stats.shadow, 1u);
 }
 
@@ -385,7 +353,7 @@ TEST(Shading, OpenFloorIsUnoccluded) {
     Probe p(ao_floor_scene(16));
     EXPECT_TRUE(p.plan().ambient_occlusion);
     // AO light reflected by the diffuse colour (Tachyon): 1 * 0.5 * 1.
-    expect_vec_near(floor_radiance(p, 0.0f), Vec3(0.5f), 1e-6f);
+    expect_vec_near(p.floor(0.0f), Vec3(0.5f), 1e-6f);
     EXPECT_GT(p.stats.ambient_occlusion, 0u);
     EXPECT_LE(p.stats.ambient_occlusion, 16u);
     EXPECT_EQ(p.stats.total(), p.stats.shadow + p.stats.secondary + p.stats.ambient_occlusion);
@@ -396,8 +364,8 @@ TEST(Shading, CornerAndCoveredPointsAreOccluded) {
     s.planes.push_back(Plane{Vec3(0.0f), Vec3(1.0f, 0.0f, 0.0f), 0});  // wall x = 0
     s.ambient_occlusion.max_distance = 1.0f;  // the wall is out of reach from x = 5
     Probe corner(s);
-    const float open = floor_radiance(corner, 5.0f).x / 0.5f;
-    const float near_wall = floor_radiance(corner, 0.05f).x / 0.5f;
+    const float open = corner.floor(5.0f).x / 0.5f;
+    const float near_wall = corner.floor(0.05f).x / 0.5f;
     EXPECT_NEAR(open, 1.0f, 0.05f);
     EXPECT_LT(near_wall, 0.8f);
     EXPECT_GT(near_wall, 0.2f);
@@ -413,11 +381,11 @@ TEST(Shading, AmbientOcclusionMaxDistanceIgnoresFarOccluders) {
     s.planes.push_back(Plane{Vec3(0.0f, 3.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f), 0});  // ceiling
     {
         Probe p(s);
-        EXPECT_EQ(floor_radiance(p, 0.0f).x, 0.0f);  // every ray hits the ceiling
+        EXPECT_EQ(p.floor(0.0f).x, 0.0f);  // every ray hits the ceiling
     }
     s.ambient_occlusion.max_distance = 2.0f;
     Probe p(s);
-    expect_vec_near(floor_radiance(p, 0.0f), Vec3(0.5f), 1e-6f);
+    expect_vec_near(p.floor(0.0f), Vec3(0.5f), 1e-6f);
 }
 
 TEST(Shading, AmbientOcclusionRescalesDirectLight) {
@@ -427,7 +395,7 @@ TEST(Shading, AmbientOcclusionRescalesDirectLight) {
     s.ambient_occlusion.color = Vec3(0.0f);
     s.ambient_occlusion.rescale_direct = 0.25f;
     Probe p(s);
-    expect_vec_near(floor_radiance(p, 0.0f), Vec3(0.5f * 0.25f), 1e-5f);
+    expect_vec_near(p.floor(0.0f), Vec3(0.5f * 0.25f), 1e-5f);
 }
 
 TEST(Shading, NoAmbientOcclusionRaysWhenOff) {
@@ -513,9 +481,9 @@ TEST(Shading, HardShadowsMakeTheShadowEdgeBinary) {
     int hard_dark = 0;
     for (int i = 0; i <= 60; ++i) {
         const float x = -1.5f + 3.0f * static_cast<float>(i) / 60.0f;
-        const float lit = floor_radiance(lit_probe, x).x;
-        const float h = floor_radiance(hard_probe, x).x;
-        const float s = floor_radiance(soft_probe, x).x;
+        const float lit = lit_probe.floor(x).x;
+        const float h = hard_probe.floor(x).x;
+        const float s = soft_probe.floor(x).x;
         ASSERT_GT(lit, 0.0f);
         EXPECT_TRUE(h == 0.0f || std::fabs(h - lit) <= 1e-6f * lit) << x << ": " << h;
         hard_dark += h == 0.0f ? 1 : 0;
@@ -529,7 +497,7 @@ TEST(Shading, HardShadowsTraceOneShadowRayPerAreaLight) {
     RenderSettings hard;
     hard.hard_shadows = true;
     Probe p(penumbra_scene(), hard);
-    floor_radiance(p, 1.3f);
+    p.floor(1.3f);
     EXPECT_EQ(p.stats.shadow, 1u);
     // The rect light acts from the centre of its parallelogram.
     Light rect;

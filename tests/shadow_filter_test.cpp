@@ -14,6 +14,7 @@
 #include "common/render/shadow_transmittance.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/tachyon/tachyon_loader.h"
+#include "test_probe.h"
 #include "test_render.h"
 #include "test_scenes.h"
 
@@ -23,36 +24,9 @@ namespace {
 using testing::bit_identical;
 using testing::make_material;
 using testing::make_point_light;
+using testing::Probe;
 using testing::render;
 using testing::Render;
-
-// Traces single rays through one scene with the integrator, outside the tile renderer.
-class Probe {
-  public:
-    explicit Probe(const Scene& scene, const RenderSettings& settings = RenderSettings{})
-        : scene_(scene),
-          settings_(settings),
-          accel_(std::make_unique<Accel>(scene_)),
-          plan_(make_scene_plan(scene_, settings_)),
-          integrator_(scene_, *accel_, plan_, settings_) {}
-
-    // The floor point (x, 0, z), seen from above and in front (below any sheet at y >= 0.6).
-    float floor(float x, float z = 0.0f) {
-        const Vec3 origin(x, 0.5f, z - 5.0f);
-        const Vec3 dir = glm::normalize(Vec3(x, 0.0f, z) - origin);
-        return integrator_.radiance(Ray{origin, dir}, PathKey{}, stats).x;
-    }
-    const ScenePlan& plan() const { return plan_; }
-
-    RayStats stats;
-
-  private:
-    Scene scene_;
-    RenderSettings settings_;
-    std::unique_ptr<Accel> accel_;
-    ScenePlan plan_;
-    Integrator integrator_;
-};
 
 // A grey diffuse floor plane (y = 0) under a point light at (0, 4, 0), no ambient light.
 Scene lit_floor() {
@@ -85,17 +59,17 @@ void add_sheet(Scene& s, float y, float h, std::uint32_t material) {
 }
 
 TEST(ShadowFilter, SheetPassesItsTransmitToTheFloorBelow) {
-    const float lit = Probe(lit_floor()).floor(0.0f);
+    const float lit = Probe(lit_floor()).floor(0.0f).x;
     ASSERT_GT(lit, 0.0f);
     Scene s = lit_floor();
     add_sheet(s, 2.0f, 1.0f, add_material(s, 0.7f));
     Probe p(s);
     EXPECT_TRUE(p.plan().transparent_shadows);
     EXPECT_NE(p.plan().describe().find("transparent shadows"), std::string::npos);
-    EXPECT_NEAR(p.floor(0.0f), 0.7f * lit, 1e-6f);
+    EXPECT_NEAR(p.floor(0.0f).x, 0.7f * lit, 1e-6f);
     EXPECT_EQ(p.stats.shadow, 2u);  // the sheet, then on to the light
     // Beside the sheet's shadow the floor is fully lit.
-    EXPECT_FLOAT_EQ(p.floor(3.0f), Probe(lit_floor()).floor(3.0f));
+    EXPECT_FLOAT_EQ(p.floor(3.0f).x, Probe(lit_floor()).floor(3.0f).x);
 }
 
 TEST(ShadowFilter, EveryCrossingScalesTheLight) {
@@ -103,15 +77,15 @@ TEST(ShadowFilter, EveryCrossingScalesTheLight) {
     const std::uint32_t glass = add_material(s, 0.5f);
     s.spheres.push_back(Sphere{Vec3(0.0f, 2.0f, 0.0f), 0.5f, glass});  // entered and left
     add_sheet(s, 3.0f, 1.0f, glass);
-    const float lit = Probe(lit_floor()).floor(0.0f);
-    EXPECT_NEAR(Probe(s).floor(0.0f), 0.125f * lit, 1e-6f);
+    const float lit = Probe(lit_floor()).floor(0.0f).x;
+    EXPECT_NEAR(Probe(s).floor(0.0f).x, 0.125f * lit, 1e-6f);
 }
 
 TEST(ShadowFilter, OpaqueSurfaceBehindATransparentOneStillBlocks) {
     Scene s = lit_floor();
     add_sheet(s, 2.0f, 1.0f, add_material(s, 0.7f));
     add_sheet(s, 3.0f, 1.0f, 0);
-    EXPECT_EQ(Probe(s).floor(0.0f), 0.0f);
+    EXPECT_EQ(Probe(s).floor(0.0f).x, 0.0f);
 }
 
 TEST(ShadowFilter, FilterOffLetsTransparentSurfacesCastNoShadow) {
@@ -121,9 +95,9 @@ TEST(ShadowFilter, FilterOffLetsTransparentSurfacesCastNoShadow) {
     Probe p(s);
     EXPECT_TRUE(p.plan().transparent_shadows);
     EXPECT_FALSE(p.plan().shadow_filter);
-    EXPECT_EQ(p.floor(0.0f), Probe(lit_floor()).floor(0.0f));
+    EXPECT_EQ(p.floor(0.0f).x, Probe(lit_floor()).floor(0.0f).x);
     add_sheet(s, 3.0f, 1.0f, 0);  // an opaque one still blocks
-    EXPECT_EQ(Probe(s).floor(0.0f), 0.0f);
+    EXPECT_EQ(Probe(s).floor(0.0f).x, 0.0f);
 }
 
 TEST(ShadowFilter, NearlyOpaqueMaterialsCastFullShadowsAsTachyons) {
@@ -131,7 +105,7 @@ TEST(ShadowFilter, NearlyOpaqueMaterialsCastFullShadowsAsTachyons) {
     add_sheet(s, 2.0f, 1.0f, add_material(s, 0.5f * kShadowCastingTransmit));
     Probe p(s);
     EXPECT_FALSE(p.plan().transparent_shadows);
-    EXPECT_EQ(p.floor(0.0f), 0.0f);
+    EXPECT_EQ(p.floor(0.0f).x, 0.0f);
 }
 
 // A scene without a transparent material takes Accel::occluded: one ray per light, and the
@@ -149,8 +123,8 @@ TEST(ShadowFilter, OpaqueScenesTakeTheOcclusionPathUnchanged) {
     Scene hard = lit_floor();
     add_sheet(hard, 2.0f, 1.0f, 0);
     Probe p(hard);
-    EXPECT_EQ(p.floor(0.0f), 0.0f);
-    EXPECT_EQ(p.floor(3.0f), Probe(lit_floor()).floor(3.0f));
+    EXPECT_EQ(p.floor(0.0f).x, 0.0f);
+    EXPECT_EQ(p.floor(3.0f).x, Probe(lit_floor()).floor(3.0f).x);
     EXPECT_EQ(p.stats.shadow, 2u);  // one occlusion ray per shading point
 }
 
@@ -190,9 +164,9 @@ TEST(ShadowFilter, AdaptiveShadowsUnderAUniformFilterTakeNoSamples) {
     open.meshes.clear();
     Probe a(s, adaptive);
     Probe n(s, naive);
-    const float lit = Probe(open, naive).floor(0.3f);
-    const float fa = a.floor(0.3f);
-    const float fn = n.floor(0.3f);
+    const float lit = Probe(open, naive).floor(0.3f).x;
+    const float fa = a.floor(0.3f).x;
+    const float fn = n.floor(0.3f).x;
     EXPECT_NEAR(fa, 0.6f * lit, 0.01f * lit);
     EXPECT_NEAR(fn, 0.6f * lit, 0.01f * lit);
     EXPECT_EQ(a.stats.shadow, 2u * static_cast<unsigned>(adaptive.shadow_probes));
@@ -216,8 +190,8 @@ TEST(ShadowFilter, MixedProbesSampleWithTheFilterApplied) {
     Scene open = s;
     open.meshes.clear();
     Probe a(s, adaptive);
-    const float lit = Probe(open, adaptive).floor(0.0f);
-    const float f = a.floor(0.0f);
+    const float lit = Probe(open, adaptive).floor(0.0f).x;
+    const float f = a.floor(0.0f).x;
     EXPECT_GT(a.stats.shadow, 2u * static_cast<unsigned>(adaptive.shadow_probes));
     EXPECT_GT(f, 0.2f * lit);
     EXPECT_LT(f, 0.4f * lit);
@@ -232,7 +206,7 @@ TEST(ShadowFilter, AmbientOcclusionUnderATransparentCeilingCountsItsTransmit) {
     s.planes.push_back(Plane{Vec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f), glass});
     Probe p(s);
     // Every AO ray crosses the ceiling once: 0.5 (diffuse) x 0.4.
-    EXPECT_NEAR(p.floor(0.0f), 0.5f * 0.4f, 1e-6f);
+    EXPECT_NEAR(p.floor(0.0f).x, 0.5f * 0.4f, 1e-6f);
     EXPECT_EQ(p.stats.ambient_occlusion, 32u);
 }
 
@@ -254,9 +228,9 @@ TEST(ShadowFilter, LongStacksOfGlassEndTheWalk) {
     const std::uint32_t clear = add_material(s, 0.999f);
     for (int k = 0; k < 400; ++k) add_sheet(s, 0.6f + 0.008f * k, 1.0f, clear);
     Probe p(s);
-    const float f = p.floor(0.0f);
+    const float f = p.floor(0.0f).x;
     EXPECT_GE(f, 0.0f);
-    EXPECT_LT(f, Probe(lit_floor()).floor(0.0f));
+    EXPECT_LT(f, Probe(lit_floor()).floor(0.0f).x);
     EXPECT_LE(p.stats.shadow, 256u);
 }
 
