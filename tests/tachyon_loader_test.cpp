@@ -325,10 +325,54 @@ TEST(TachyonLoader, RangeErrorsHaveTheJsonReadersShape) {
               "t.dat:3:12: BACKGROUND must be in [0, 1000000], got 1 -1 2000000");
     EXPECT_EQ(error_of(kHead + "CAMERA ZOOM -0.1\n"),
               "t.dat:3:13: ZOOM must be >= 1e-06, got -0.1");
-    EXPECT_EQ(error_of(kHead + "CAMERA ANTIALIASING +2000\n"),
-              "t.dat:3:21: ANTIALIASING must be in [0, 1023], got 2000");
-    EXPECT_EQ(error_of(kHead + "SPHERE CENTER 0 0 0 RAD -1234567 " + kWhite),
-              "t.dat:3:25: SPHERE RAD must be > 0, got -1234567");
+    EXPECT_EQ(error_of(kHead + "CAMERA ANTIALIASING 2.5\n"),
+              "t.dat:3:21: expected an integer after ANTIALIASING, got '2.5'");
+}
+
+// Values tachyon-nox renders without complaint are never an error: each is honoured as
+// Tachyon honours it, or clamped to what fastrt can do, with one warning where that differs
+// from what the file says (tachyon-nox 0.99b6, checked on one-object scenes).
+TEST(TachyonLoader, AcceptsWhatTachyonAccepts) {
+    std::vector<std::string> warnings;
+    const Scene s = parse(
+        "CAMERA ZOOM 1 ASPECTRATIO 1 ANTIALIASING 5000 RAYDEPTH 1000 CENTER 0 0 -5 VIEWDIR 0 0 1 "
+        "UPDIR 0 1 0 END_CAMERA\n"
+        "LIGHT CENTER 0 5 0 RAD -0.5 COLOR 1 1 1\n"
+        "SPHERE CENTER 0 0 0 RAD 0 " +
+            kWhite + "SPHERE CENTER 1 0 0 RAD -2 " + kWhite +
+            "FCYLINDER BASE 0 0 0 APEX 0 1 0 RAD -0.5 " + kWhite +
+            "FCYLINDER BASE 0 0 0 APEX 0 0 0 RAD 0.5 " + kWhite +
+            "RING CENTER 0 0 0 NORMAL 0 0 1 INNER 0.5 OUTER 0.2 " + kWhite +
+            "RING CENTER 0 0 0 NORMAL 0 0 1 INNER -1 OUTER 0.2 " + kWhite +
+            "POLYCYLINDER POINTS 2 0 0 0 0 1 0 RAD -0.25 " + kWhite,
+        false, &warnings);
+    EXPECT_EQ(s.settings.aa_samples, 1024);
+    EXPECT_EQ(s.settings.max_depth, 64);
+    ASSERT_EQ(s.lights.size(), 1u);
+    EXPECT_EQ(s.lights[0].radius, 0.5f);
+    // RAD 0 draws nothing (a JSON sphere of radius 0); RAD -2 draws radius 2; the polycylinder
+    // keeps its two spheres at 0.25 and no cylinder.
+    ASSERT_EQ(s.spheres.size(), 4u);
+    EXPECT_EQ(s.spheres[0].radius, 0.0f);
+    EXPECT_EQ(s.spheres[1].radius, 2.0f);
+    EXPECT_EQ(s.spheres[2].radius, 0.25f);
+    EXPECT_TRUE(s.cylinders.empty());
+    ASSERT_EQ(s.rings.size(), 1u);
+    EXPECT_EQ(s.rings[0].inner, 0.0f);
+    EXPECT_EQ(s.rings[0].outer, 0.2f);
+    // One warning per kind: ANTIALIASING, RAYDEPTH, light RAD, sphere RAD, FCYLINDER with
+    // RAD <= 0 (the zero-length one shares it), RING.
+    ASSERT_EQ(warnings.size(), 6u);
+    EXPECT_NE(warnings[0].find("ANTIALIASING 5000 is more than fastrt takes"), std::string::npos)
+        << warnings[0];
+    EXPECT_NE(warnings[1].find("RAYDEPTH 1000 is deeper than fastrt traces: 65 is used"),
+              std::string::npos)
+        << warnings[1];
+    EXPECT_EQ(parse("CAMERA ZOOM 1 ASPECTRATIO 1 ANTIALIASING -3 RAYDEPTH 0 CENTER 0 0 -5 VIEWDIR "
+                    "0 0 1 UPDIR 0 1 0 END_CAMERA\n",
+                    false)
+                  .settings.max_depth,
+              0);
 }
 
 TEST(TachyonLoader, LenientSkipsExactly) {
@@ -337,13 +381,14 @@ TEST(TachyonLoader, LenientSkipsExactly) {
         parse("SCALARVOL MIN 0 0 0 MAX 1 1 1 DIM 2 2 2 FILE v.raw " + kWhite +
                   "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 "
                   "COLOR 1 0 0 TEXFUNC 1 CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n"
-                  "SPHERE CENTER 0 0 0 RAD 0 " +
+                  "PLANE CENTER 0 0 0 NORMAL 0 0 0 " +
                   kWhite,
               true, &warnings);
     ASSERT_EQ(warnings.size(), 3u);
     EXPECT_EQ(warnings[0].rfind("t.dat:3:1: warning: unsupported keyword 'SCALARVOL'", 0), 0u)
         << warnings[0];
-    EXPECT_EQ(s.spheres.size(), 1u);  // the zero-radius one is skipped
+    EXPECT_EQ(s.spheres.size(), 1u);
+    EXPECT_TRUE(s.planes.empty());  // the zero-normal plane is skipped
     expect_vec(s.materials[s.spheres[0].material].diffuse, Vec3(0.9f, 0, 0));
     EXPECT_NE(error_of(kHead + "SCALARVOL MIN 0 0 0\n"), "(no error)");
 }

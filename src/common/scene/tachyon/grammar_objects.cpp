@@ -15,12 +15,25 @@ namespace fastrt::tachyon {
 
 namespace {
 
-// True when the radius makes an object; false when --lenient skips the object.
-bool positive_radius(TokenCursor& in, std::size_t at, const char* object, float radius) {
-    const Bounds positive = Bounds::greater_than(0);
-    return positive.contains(radius) ||
-           in.degenerate(at, std::string(object) + " RAD " +
-                                 bounds_violation(positive, format_float(radius)));
+// Tachyon squares a sphere's radius, so a negative RAD draws the sphere of its magnitude (and
+// RAD 0 draws nothing, as a JSON sphere of radius 0). Said once, since it is likely a slip.
+float sphere_radius(TokenCursor& in, std::size_t at, const char* object, float radius) {
+    if (radius >= 0.0f) return radius;
+    in.warn_once(at, "negative RAD",
+                 std::string(object) + " RAD " + format_float(radius) +
+                     " is negative: its magnitude is used, as Tachyon does");
+    return -radius;
+}
+
+// Tachyon's cylinders of RAD <= 0 and of zero length are never hit: such a file renders without
+// them there, so here they are skipped (with one warning) rather than refused.
+bool visible_cylinder(TokenCursor& in, std::size_t at, const char* object, float radius,
+                      Vec3 axis) {
+    if (radius > 0.0f && !is_zero(axis)) return true;
+    in.warn_once(at, std::string(object) + " invisible",
+                 std::string(object) + (radius > 0.0f ? " of zero length" : " with RAD <= 0") +
+                     ": not drawn, as in Tachyon");
+    return false;
 }
 
 // A radius or ring size beyond the coordinate range (coordinate_limits.h); negative ones are
@@ -135,8 +148,7 @@ void read_sphere(Reader& r) {
     const Vec3 center = in.keyword_vec3("CENTER", "SPHERE");
     const auto [radius, radius_at] = read_radius(in, "SPHERE");
     const std::uint32_t material = read_material(r);
-    if (!positive_radius(in, radius_at, "SPHERE", radius)) return;
-    r.builder.sphere(center, radius, material);
+    r.builder.sphere(center, sphere_radius(in, radius_at, "SPHERE", radius), material);
 }
 
 void read_plane(Reader& r) {
@@ -162,18 +174,21 @@ void read_ring(Reader& r) {
     check_size(in, "OUTER", outer);
     const std::uint32_t material = read_material(r);
     if (!non_zero(in, normal_at, normal, "RING NORMAL must be non-zero")) return;
-    if (!(inner >= 0.0f && inner < outer) &&
-        !in.degenerate(inner_at, "RING needs 0 <= INNER < OUTER, got " + format_float(inner) +
-                                     " and " + format_float(outer))) {
+    // Tachyon keeps the points whose distance d has INNER <= d <= OUTER: a negative INNER
+    // acts as 0, and INNER > OUTER leaves nothing to draw.
+    if (inner > outer) {
+        in.warn_once(inner_at, "RING empty",
+                     "RING with INNER " + format_float(inner) + " > OUTER " + format_float(outer) +
+                         ": not drawn, as in Tachyon");
         return;
     }
-    r.builder.ring(center, normal, inner, outer, material);
+    r.builder.ring(center, normal, std::max(inner, 0.0f), std::max(outer, 0.0f), material);
 }
 
 void read_cylinder(Reader& r) {
     const CylinderKeywords c = read_cylinder_keywords(r, "CYLINDER", "CENTER", "AXIS");
     if (!non_zero(*r.in, c.end_at, c.end, "CYLINDER AXIS must be non-zero") ||
-        !positive_radius(*r.in, c.radius_at, "CYLINDER", c.radius)) {
+        !visible_cylinder(*r.in, c.radius_at, "CYLINDER", c.radius, c.end)) {
         return;
     }
     r.builder.cylinder(c.start, c.end, c.radius, c.material);
@@ -182,10 +197,7 @@ void read_cylinder(Reader& r) {
 void read_fcylinder(Reader& r) {
     const CylinderKeywords c = read_cylinder_keywords(r, "FCYLINDER", "BASE", "APEX");
     const Vec3 axis = c.end - c.start;
-    if (!non_zero(*r.in, c.end_at, axis, "FCYLINDER APEX must differ from BASE") ||
-        !positive_radius(*r.in, c.radius_at, "FCYLINDER", c.radius)) {
-        return;
-    }
+    if (!visible_cylinder(*r.in, c.end_at, "FCYLINDER", c.radius, axis)) return;
     r.builder.fcylinder(c.start, axis, c.radius, c.material);
 }
 
@@ -198,8 +210,10 @@ void read_polycylinder(Reader& r) {
     for (long long i = 0; i < n; ++i) points.push_back(in.vec3("POINTS"));
     const auto [radius, radius_at] = read_radius(in, "POLYCYLINDER");
     const std::uint32_t material = read_material(r);
-    if (!positive_radius(in, radius_at, "POLYCYLINDER", radius)) return;
+    // Tachyon's POLYCYLINDER is its spheres and cylinders: with RAD < 0 the spheres show their
+    // magnitude and the cylinders nothing; the builder draws a cylinder only where RAD > 0.
     r.builder.polycylinder(points, radius, material);
+    if (radius < 0.0f) sphere_radius(in, radius_at, "POLYCYLINDER", radius);
 }
 
 void read_box(Reader& r) {

@@ -1,5 +1,6 @@
 // The blocks that set up the scene rather than add geometry: RESOLUTION, CAMERA, the lights,
 // BACKGROUND and BACKGROUND_GRADIENT, FOG, SHADER_MODE and SKY_LIGHT.
+#include <algorithm>
 #include <array>
 #include <initializer_list>
 #include <optional>
@@ -128,7 +129,14 @@ void read_light_block(Reader& r, bool spot) {
     LightKeywords light;
     light.center = in.keyword_vec3("CENTER", object);
     in.expect("RAD", object);
-    light.radius = in.number("RAD", size_bounds());
+    // A negative RAD is accepted by Tachyon (it only sizes the light's sphere): its magnitude.
+    light.radius = in.number("RAD", coordinate_bounds());
+    if (light.radius < 0.0f) {
+        in.warn_once(in.last_offset(), "negative light RAD",
+                     std::string(object) + " RAD " + format_float(light.radius) +
+                         " is negative: its magnitude is used");
+        light.radius = -light.radius;
+    }
     if (spot) {
         light.spot.emplace();
         light.spot->direction = read_direction(in, object);
@@ -200,11 +208,26 @@ void read_camera(Reader& r) {
         } else if (keyword_is(t.text, "ASPECTRATIO")) {
             camera.aspect = in.number("ASPECTRATIO", kWindowFactor);
         } else if (keyword_is(t.text, "ANTIALIASING")) {
+            // Tachyon takes any count; fastrt samples at most kMaxSamples per pixel.
+            const long long n = in.integer("ANTIALIASING", -(1LL << 31), 1LL << 31);
+            if (n > kMaxSamples - 1) {
+                in.warn_once(in.last_offset(), "ANTIALIASING",
+                             "ANTIALIASING " + std::to_string(n) + " is more than fastrt takes: " +
+                                 std::to_string(kMaxSamples) + " samples per pixel are used");
+            }
             settings.aa_samples =
-                static_cast<int>(in.integer("ANTIALIASING", 0, kMaxSamples - 1)) + 1;
+                static_cast<int>(std::clamp<long long>(n, 0, kMaxSamples - 1)) + 1;
         } else if (keyword_is(t.text, "RAYDEPTH")) {
+            // Tachyon takes any depth (0 and 1 both mean no secondary ray); fastrt traces at
+            // most kMaxTraceDepth bounces, and paths also stop once their weight is negligible.
+            const long long d = in.integer("RAYDEPTH", -(1LL << 31), 1LL << 31);
+            if (d > kMaxTraceDepth + 1) {
+                in.warn_once(in.last_offset(), "RAYDEPTH",
+                             "RAYDEPTH " + std::to_string(d) + " is deeper than fastrt traces: " +
+                                 std::to_string(kMaxTraceDepth + 1) + " is used");
+            }
             settings.max_depth =
-                static_cast<int>(in.integer("RAYDEPTH", 1, kMaxTraceDepth + 1)) - 1;
+                static_cast<int>(std::clamp<long long>(d, 1, kMaxTraceDepth + 1)) - 1;
         } else if (keyword_is(t.text, "CENTER")) {
             camera.center = in.vec3("CENTER");
         } else if (keyword_is(t.text, "VIEWDIR")) {

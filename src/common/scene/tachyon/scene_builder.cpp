@@ -181,8 +181,8 @@ void SceneBuilder::fcylinder(Vec3 base, Vec3 axis, float radius, std::uint32_t m
 void SceneBuilder::polycylinder(const std::vector<Vec3>& points, float radius,
                                 std::uint32_t material) {
     for (std::size_t i = 0; i < points.size(); ++i) {
-        sphere(points[i], radius, material);
-        if (i > 0 && !(points[i] == points[i - 1])) {
+        sphere(points[i], std::abs(radius), material);
+        if (radius > 0.0f && i > 0 && !(points[i] == points[i - 1])) {
             fcylinder(points[i - 1], points[i] - points[i - 1], radius, material);
         }
     }
