@@ -94,13 +94,6 @@ float fresnel_dielectric(float cos_i, float eta, float& cos_t) {
     return 0.5f * (rs * rs + rp * rp);
 }
 
-// The side of the surface a shadow ray towards `dir` leaves from: the one the light is on. An
-// interpolated normal can face a light that lies behind the geometric surface (Tachyon lights
-// such points unshadowed); leaving from the viewer's side would hit the surface itself.
-Vec3 side_facing(Vec3 geometric_normal, Vec3 dir) {
-    return glm::dot(dir, geometric_normal) >= 0.0f ? geometric_normal : -geometric_normal;
-}
-
 std::uint64_t child_vertex(std::uint64_t vertex, std::uint64_t branch) {
     return mix64(vertex * 2 + 1 + branch);
 }
@@ -342,7 +335,7 @@ float Integrator::light_passing(const SurfacePoint& sp, Vec3 target, RayStats& s
     const float dist = glm::length(to_target);
     if (!(dist > 0.0f)) return 1.0f;
     const Vec3 dir = to_target / dist;
-    const Ray ray{offset_ray_origin(sp.position, side_facing(sp.geometric_normal, dir)), dir};
+    const Ray ray{offset_ray_origin(sp.position, side_towards(sp.geometric_normal, dir)), dir};
     return unblocked(ray, dist * kShadowRayShortening, stats.shadow);
 }
 
@@ -360,7 +353,7 @@ Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::
             if (glm::dot(sp.normal, l) <= 0.0f) continue;
             float passed = 1.0f;  // Medium quality: no shadow ray
             if (plan_.shadow_rays) {
-                const Ray ray{offset_ray_origin(sp.position, side_facing(sp.geometric_normal, l)),
+                const Ray ray{offset_ray_origin(sp.position, side_towards(sp.geometric_normal, l)),
                               l};
                 passed = unblocked(ray, std::numeric_limits<float>::infinity(), stats.shadow);
                 if (!(passed > 0.0f)) continue;

@@ -55,4 +55,11 @@ inline Vec3 offset_ray_origin(Vec3 p, Vec3 n) {
     return out;
 }
 
+// The side of a surface (its geometric normal, or the negation) that a ray along `dir` leaves
+// from: the one `dir` points into. Shadow rays towards a light behind the geometric surface
+// (an interpolated normal can face it) and walks through transparent surfaces both need it.
+inline Vec3 side_towards(Vec3 geometric_normal, Vec3 dir) {
+    return glm::dot(dir, geometric_normal) >= 0.0f ? geometric_normal : -geometric_normal;
+}
+
 }  // namespace fastrt

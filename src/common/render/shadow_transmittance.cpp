@@ -36,10 +36,8 @@ float ShadowTransmittance::along(const Ray& ray, float t_max, std::uint64_t& ray
         // (rather than raising tnear) keeps the same robust offset every other ray uses.
         left -= hit.t;
         if (!(left > 0.0f)) return passed;
-        const Vec3 side = glm::dot(segment.dir, hit.geometric_normal) >= 0.0f
-                              ? hit.geometric_normal
-                              : -hit.geometric_normal;
-        segment.origin = offset_ray_origin(hit.position, side);
+        segment.origin =
+            offset_ray_origin(hit.position, side_towards(hit.geometric_normal, segment.dir));
     }
     return passed;
 }
