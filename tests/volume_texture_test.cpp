@@ -232,9 +232,10 @@ TEST(VolumeTextureLookup, TrilinearHitsTexelsAtTheirCentresAndBlendsBetween) {
     // Outside [0, 1) the coordinates wrap, as Tachyon's texture repeats.
     TextureMap map;
     map.u_axis = Vec3(0.25f, 0, 0);
-    const Vec3 a = texture_colour(map, image, Vec3(1.0f, 0.5f, 0.5f));
-    const Vec3 b = texture_colour(map, image, Vec3(5.0f, 0.5f, 0.5f));
-    const Vec3 c = texture_colour(map, image, Vec3(-3.0f, 0.5f, 0.5f));
+    const std::vector<TextureImage> images{image};
+    const Vec3 a = texture_colour(map, images, Vec3(1.0f, 0.5f, 0.5f));
+    const Vec3 b = texture_colour(map, images, Vec3(5.0f, 0.5f, 0.5f));
+    const Vec3 c = texture_colour(map, images, Vec3(-3.0f, 0.5f, 0.5f));
     EXPECT_NEAR(a.x, b.x, 1e-6f);
     EXPECT_NEAR(a.x, c.x, 1e-6f);
 }

@@ -170,7 +170,9 @@ struct IndexesImages : AnyItems {
     const std::vector<TextureImage>& images;
 
     explicit IndexesImages(const std::vector<TextureImage>& i) : images(i) {}
-    bool accepts(const TextureMap& t) const { return t.image < images.size(); }
+    bool accepts(const TextureMap& t) const {
+        return !texture_has_image(t.kind) || t.image < images.size();
+    }
     std::string item_error() const {
         return "texture image index out of range (" + std::to_string(images.size()) + " images)";
     }
@@ -272,7 +274,7 @@ FieldsOf<Self, TextureImage> visit_fields(Self& i, Visit&& v) {
 
 template <class Self, class Visit>
 FieldsOf<Self, TextureMap> visit_fields(Self& t, Visit&& v) {
-    v(enumeration("texture kind", t.kind, TextureKind::Volume), field("image", t.image),
+    v(enumeration("texture kind", t.kind, kLastTextureKind), field("image", t.image),
       field("center", t.center), field("offset", t.offset), field("scale", t.scale),
       field("u_axis", t.u_axis), field("v_axis", t.v_axis), field("w_axis", t.w_axis));
 }

@@ -167,7 +167,7 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     if (plan_.textured_materials > 0 && mat.texture != kNoTexture) {
         // The texture stands where Tachyon's COLOR would: it tints as a vertex colour does.
         const TextureMap& texture = scene_.textures[mat.texture];
-        hit.color *= texture_colour(texture, scene_.images[texture.image], hit.position);
+        hit.color *= texture_colour(texture, scene_.images, hit.position);
     }
     if (plan_.quality == ShadingQuality::Low || plan_.quality == ShadingQuality::Lowest) {
         return flat_shade(mat, hit);

@@ -59,13 +59,26 @@ Vec3 trilinear_texel(const TextureImage& image, float u, float v, float w) {
     return (low + z.weight * (high - low)) / 255.0f;  // as Tachyon: code 255 is exactly 1
 }
 
-Vec3 texture_colour(const TextureMap& texture, const TextureImage& image, Vec3 p) {
-    // TextureKind::Volume is the only kind so far.
+namespace {
+
+Vec3 volume_colour(const TextureMap& texture, const TextureImage& image, Vec3 p) {
     const Vec3 d = p - texture.center;
     const float u = wrap_unit(glm::dot(texture.u_axis, d) * texture.scale.x + texture.offset.x);
     const float v = wrap_unit(glm::dot(texture.v_axis, d) * texture.scale.y + texture.offset.y);
     const float w = wrap_unit(glm::dot(texture.w_axis, d) * texture.scale.z + texture.offset.z);
     return trilinear_texel(image, u, v, w);
+}
+
+}  // namespace
+
+Vec3 texture_colour(const TextureMap& texture, const std::vector<TextureImage>& images, Vec3 p) {
+    switch (texture.kind) {
+        case TextureKind::Volume:
+            return volume_colour(texture, images[texture.image], p);
+        default:
+            break;
+    }
+    return Vec3(1.0f);  // no loader makes the other kinds yet
 }
 
 }  // namespace fastrt

@@ -5,10 +5,13 @@
 #include "common/base/math.h"
 #include "common/scene/scene.h"
 
+#include <vector>
+
 namespace fastrt {
 
-// Linear RGB of `texture` (whose image is `image`) at world point `p`.
-Vec3 texture_colour(const TextureMap& texture, const TextureImage& image, Vec3 p);
+// Linear RGB of `texture` at world point `p`; `images` is the scene's (texture.image indexes
+// it for the kinds that have an image).
+Vec3 texture_colour(const TextureMap& texture, const std::vector<TextureImage>& images, Vec3 p);
 
 // The image's trilinear interpolation at texture coordinates (u, v, w), each clamped to
 // [0, 1]: texel centres at (i / (width - 1), ...), as Tachyon's volume lookup places them.

@@ -72,11 +72,32 @@ struct TextureImage {
 //   u = fract(dot(u_axis, p - center) * scale.x + offset.x), and v, w likewise with v_axis,
 //   w_axis and the y, z components (fract wraps into [0, 1): the image repeats),
 // and the colour is the image's trilinear interpolation at ((width-1) u, (height-1) v,
-// (depth-1) w), as Tachyon's TEXFUNC 10 (its ROTATE is `offset`). Issue 15 adds other kinds.
-enum class TextureKind : std::uint8_t { Volume };
+// (depth-1) w), as Tachyon's TEXFUNC 10 (its ROTATE is `offset`). The other kinds are
+// Tachyon's TEXFUNC 1 to 9, in its order; src/common/render/texture_lookup.cpp says how each
+// maps a point to a colour.
+enum class TextureKind : std::uint8_t {
+    Volume,              // TEXFUNC 10
+    Checker,             // TEXFUNC 1
+    Grit,                // TEXFUNC 2
+    Marble,              // TEXFUNC 3
+    Wood,                // TEXFUNC 4
+    Gradient,            // TEXFUNC 5
+    CylindricalChecker,  // TEXFUNC 6
+    CylindricalImage,    // TEXFUNC 7
+    SphericalImage,      // TEXFUNC 8
+    PlanarImage,         // TEXFUNC 9
+};
+inline constexpr TextureKind kLastTextureKind = TextureKind::PlanarImage;
+
+// Whether a kind reads scene.images (the procedural kinds have no image).
+constexpr bool texture_has_image(TextureKind k) {
+    return k == TextureKind::Volume || k == TextureKind::CylindricalImage ||
+           k == TextureKind::SphericalImage || k == TextureKind::PlanarImage;
+}
+
 struct TextureMap {
     TextureKind kind = TextureKind::Volume;
-    std::uint32_t image = 0;  // index into scene.images
+    std::uint32_t image = 0;  // index into scene.images where texture_has_image(kind)
     Vec3 center{0.0f, 0.0f, 0.0f};
     Vec3 offset{0.0f, 0.0f, 0.0f};
     Vec3 scale{1.0f, 1.0f, 1.0f};
