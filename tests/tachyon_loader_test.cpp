@@ -54,6 +54,8 @@ TEST(TachyonLoader, ResolutionAndDefaults) {
     EXPECT_EQ(s.width, 200);
     EXPECT_EQ(s.height, 100);
     ASSERT_EQ(s.materials.size(), 1u);  // Tachyon's default texture
+    EXPECT_EQ(s.settings.aa_samples, 1);  // no ANTIALIASING: none, as in Tachyon
+    EXPECT_FALSE(s.settings.adaptive_aa);
     expect_vec(s.ambient, Vec3(1.0f));
     EXPECT_FALSE(s.settings.hard_shadows);  // soft by default; --hard-shadows for Tachyon's look
 }
@@ -76,6 +78,7 @@ TEST(TachyonLoader, CameraZoomAspectRatioWindow) {
     expect_vec(c.position, Vec3(1, 2, 3));
     expect_vec(c.look_at, Vec3(1, 2, 4));
     EXPECT_EQ(s.settings.aa_samples, 4);
+    EXPECT_TRUE(s.settings.adaptive_aa);  // the file asks for samples: the adaptive sampler
     EXPECT_EQ(s.settings.max_depth, 0);
 }
 
@@ -86,6 +89,7 @@ TEST(TachyonLoader, AspectRatioNarrowsTheWidth) {
     EXPECT_FLOAT_EQ(s.camera.frustum_right, 0.5f);  // (200/100)/2/1 = 1 wide
     EXPECT_FLOAT_EQ(s.camera.frustum_top, 0.5f);
     EXPECT_EQ(s.settings.aa_samples, 1);
+    EXPECT_FALSE(s.settings.adaptive_aa);  // ANTIALIASING 0: Tachyon's one ray a pixel
     EXPECT_EQ(s.settings.max_depth, 5);
 }
 

@@ -217,6 +217,9 @@ void read_camera(Reader& r) {
             }
             settings.aa_samples =
                 static_cast<int>(std::clamp<long long>(n, 0, kMaxSamples - 1)) + 1;
+            // ANTIALIASING 0 asks for no antialiasing: one ray through each pixel's centre, as
+            // Tachyon draws it. Where the file asks for samples, the adaptive sampler spends them.
+            settings.adaptive_aa = n > 0;
         } else if (keyword_is(t.text, "RAYDEPTH")) {
             // Tachyon takes any depth (0 and 1 both mean no secondary ray); fastrt traces at
             // most kMaxTraceDepth bounces, and paths also stop once their weight is negligible.

@@ -99,6 +99,7 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
     scene_.shader_mode.transparency = TransparencyModel::Orig;  // Tachyon's default
     // Sphere lights get our soft shadows (--hard-shadows gives Tachyon's point-light look).
     scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
+    scene_.settings.adaptive_aa = false;
     material(Texture{}, false, "default");
 }
 
