@@ -6,7 +6,8 @@ fastrt right).
     scripts/tachyon_compare.py [--scenes all|balls,teapot,...] [--mode own|converged|both]
                                [--size N] [--floors FILE] [--table FILE] [--montage FILE]
 
-Two ways of rendering each scene, both at NxN (--size, default 256; 0: the file's RESOLUTION):
+Two ways of rendering each scene, at NxN (--size, default 256; 0: the file's RESOLUTION; the
+converged renders at --converged-size where given):
   own        the file's own settings and no flags: `tachyon-nox X.dat` against `fastrt X.dat`,
              what a Tachyon user sees on switching;
   converged  both nearly converged (`tachyon-nox -aasamples S-1` against `fastrt --sampling
@@ -63,8 +64,9 @@ def render_pair(o, env, fastrt, scene, mode):
     t_png = os.path.join(out, f"{stem}-{mode}-tachyon.png")
     f_png = os.path.join(out, f"{stem}-{mode}-fastrt.png")
     stats = os.path.join(out, f"{stem}-{mode}-fastrt.json")
-    t_args = ["-res", str(o.size), str(o.size)] if o.size else []
-    f_args = ["--width", str(o.size), "--height", str(o.size)] if o.size else []
+    size = o.converged_size if mode == "converged" and o.converged_size else o.size
+    t_args = ["-res", str(size), str(size)] if size else []
+    f_args = ["--width", str(size), "--height", str(size)] if size else []
     if mode == "converged":
         t_args += ["-aasamples", str(o.converged_spp - 1)]
         f_args += ["--sampling", "naive", "--spp", str(o.converged_spp)]
@@ -92,6 +94,8 @@ def main():
     ap.add_argument("--mode", choices=["own", "converged", "both"], default="both")
     ap.add_argument("--size", type=int, default=256)
     ap.add_argument("--converged-spp", type=int, default=64)
+    ap.add_argument("--converged-size", type=int, default=0,
+                    help="the converged renders' size (default: --size)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--build", default=os.environ.get("FASTRT_BUILD_DIR", "build"))
     ap.add_argument("--out", default="build/tachyon_compare")

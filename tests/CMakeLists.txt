@@ -35,8 +35,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME tachyon.compare_with_tachyon_nox
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tachyon_compare.py
                    --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/tachyon_compare
-                   --size 256 --spp 16 --min-psnr balls=31 teapot=26 tetra=33 dna=30 lattice=28
-                   trypsin4pti=35)
+                   --size 256 --floors ${PROJECT_SOURCE_DIR}/tests/scenes/tachyon_examples.floors)
   set_tests_properties(tachyon.compare_with_tachyon_nox
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
   # Scenes of our own for each Tachyon/VMD feature (tests/scenes/tachyon_features/, each with

@@ -263,7 +263,7 @@ TEST(ClipTachyon, GroupsBecomePartOfTheMaterials) {
     EXPECT_NE(plan.describe().find("plan: clip groups: 2 (3 plane(s))"), std::string::npos);
 }
 
-TEST(ClipTachyon, LenientDropsAZeroNormalWithAWarning) {
+TEST(ClipTachyon, AZeroNormalIsDroppedWithAWarning) {
     std::vector<std::string> warnings;
     const Scene s =
         parse_tachyon("START_CLIPGROUP NUMPLANES 2 0 0 0 1 0 0 1 0\nSPHERE CENTER 0 0 0 RAD 1 " +
@@ -271,7 +271,8 @@ TEST(ClipTachyon, LenientDropsAZeroNormalWithAWarning) {
                       &warnings);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_EQ(warnings[0],
-              "t.dat:3:29: warning: START_CLIPGROUP plane normal must be non-zero; skipped");
+              "t.dat:3:29: warning: START_CLIPGROUP plane normal must be non-zero; skipped (one "
+              "warning for all such objects)");
     ASSERT_EQ(s.clip_groups.size(), 1u);
     EXPECT_EQ(s.clip_groups[0].planes.size(), 1u);
     // With every plane dropped there is no group: the objects are whole.

@@ -247,7 +247,7 @@ TEST(ControlBytesRender, OutputNameWithNewlineRendersAndIsShownEscaped) {
 }
 
 // --lenient warnings quote the file's tokens escaped too.
-TEST(ControlBytesRender, LenientWarningShowsTheTokenEscaped) {
+TEST(ControlBytesRender, WarningShowsTheTokenEscaped) {
     const fs::path dir =
         fs::temp_directory_path() / ("fastrt_control_lenient_" + std::to_string(::getpid()));
     fs::remove_all(dir);
@@ -256,15 +256,15 @@ TEST(ControlBytesRender, LenientWarningShowsTheTokenEscaped) {
         << kTachyonHead << "SPHERE CENTER 0 0 0 RAD 1 \x1b]0;title\x07\nEND_SCENE\n";
     const std::string cmd = "cd " + shell_quoted(dir.string()) + " && " +
                             shell_quoted(FASTRT_BINARY) +
-                            " s.dat --lenient -o o.png 2>stderr >stdout";
+                            " s.dat -o o.png 2>stderr >stdout";
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0);
     const std::string err = slurp(dir / "stderr");
     const std::string first_line = err.substr(0, err.find('\n') + 1);
     EXPECT_EQ(first_line,
-              "s.dat:3:27: warning: unknown texture name '\\x1B]0;title\\x07', using Tachyon's "
-              "default texture\n");
+              "s.dat:3:27: warning: unknown texture name '\\x1B]0;title\\x07': Tachyon's "
+              "default texture is used (one warning for this name)\n");
     EXPECT_TRUE(is_one_printable_line(first_line));
     fs::remove_all(dir);
 }

@@ -245,16 +245,10 @@ struct BadDof {
     const char* error;
 };
 
+// FOCALDIST and APERTURE outside their ranges are clamped with a warning
+// (tests/tachyon_accepted/dof_*.dat); only a misspelt lens is an error.
 TEST(DepthOfField, BadTachyonLensesGiveOneLine) {
     const BadDof cases[] = {
-        {"PERSPECTIVE_DOF FOCALDIST 0 APERTURE 8",
-         "t.dat:3:45: FOCALDIST must be in (0, 1e+17], got 0"},
-        {"PERSPECTIVE_DOF FOCALDIST -2 APERTURE 8",
-         "t.dat:3:45: FOCALDIST must be in (0, 1e+17], got -2"},
-        {"PERSPECTIVE_DOF FOCALDIST 2 APERTURE -1",
-         "t.dat:3:56: APERTURE must be in [0, 1e+17], got -1"},
-        {"PERSPECTIVE_DOF FOCALLENGTH 1 APERTURE -0.1",
-         "t.dat:3:58: APERTURE must be in [0, 1e+17], got -0.1"},
         {"PERSPECTIVE_DOF FOCUS 2 APERTURE 8",
          "t.dat:3:35: expected FOCALDIST or FOCALLENGTH after PERSPECTIVE_DOF, got 'FOCUS'"},
         {"PERSPECTIVE_DOF FOCALDIST 2 ZOOM 1",

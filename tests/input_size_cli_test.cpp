@@ -260,12 +260,14 @@ const std::vector<SizeCase>& size_cases() {
                      "s.json: objects[0]." + dots(std::string(kMaxQuotedChars, 'x')) +
                          ": unknown key (expected one of: type, center, radius, material, "
                          "transform)"});
-        v.push_back({"TachyonTextureName32k",
+        v.push_back({"TachyonIncludeName32k",
                      [n32k](const fs::path& d) {
-                         write_file(d / "s.dat", kTachyonHead + "SPHERE CENTER 0 0 0 RAD 1 " +
-                                                     n32k + "\nEND_SCENE\n");
+                         write_file(d / "s.dat",
+                                    kTachyonHead + "INCLUDE " + n32k + "\nEND_SCENE\n");
                      },
-                     "s.dat", "s.dat:3:27: unknown texture name '" + shown_long_tachyon() + "'"});
+                     "s.dat",
+                     "s.dat:3:9: INCLUDE '" + shown_long_tachyon() +
+                         "': cannot open (File name too long)"});
         v.push_back({"TachyonKeyword8MB",
                      [](const fs::path& d) {
                          write_file(d / "s.dat", kTachyonHead + long_name(8000000) + "\n");

@@ -53,7 +53,7 @@ TEST(TachyonLoader, ResolutionAndDefaults) {
     const Scene s = parse("");
     EXPECT_EQ(s.width, 200);
     EXPECT_EQ(s.height, 100);
-    ASSERT_EQ(s.materials.size(), 1u);  // Tachyon's default texture
+    ASSERT_EQ(s.materials.size(), 1u);    // Tachyon's default texture
     EXPECT_EQ(s.settings.aa_samples, 1);  // no ANTIALIASING: none, as in Tachyon
     EXPECT_FALSE(s.settings.adaptive_aa);
     expect_vec(s.ambient, Vec3(1.0f));
@@ -159,8 +159,16 @@ TEST(TachyonLoader, TexturesAreCaseSensitiveKeywordsAreNot) {
         "Sphere Center 0 0 0 Rad 1 Red\n");
     ASSERT_EQ(s.spheres.size(), 1u);
     expect_vec(s.materials[s.spheres[0].material].diffuse, Vec3(1, 0, 0));
-    EXPECT_EQ(error_of(kHead + "SPHERE CENTER 0 0 0 RAD 1 red\nEND_SCENE\n"),
-              "t.dat:3:27: unknown texture name 'red'");
+    // An unknown name: Tachyon's default texture, as Tachyon draws it, with one warning.
+    std::vector<std::string> warnings;
+    const Scene d =
+        parse("SPHERE CENTER 0 0 0 RAD 1 red\nSPHERE CENTER 0 0 3 RAD 1 red\n", false, &warnings);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0],
+              "t.dat:3:27: warning: unknown texture name 'red': Tachyon's default texture is "
+              "used (one warning for this name)");
+    ASSERT_EQ(d.spheres.size(), 2u);
+    EXPECT_EQ(d.spheres[0].material, 0u);  // Tachyon's default texture
 }
 
 TEST(TachyonLoader, IdenticalInlineTexturesShareOneMaterial) {
@@ -317,18 +325,42 @@ TEST(TachyonLoader, ErrorsNameLineAndColumn) {
     EXPECT_EQ(error_of(kHead), "t.dat:3:1: unexpected end of file, expected END_SCENE");
 }
 
-// Range errors say what the JSON reader says ("must be in [0, 1], got 1.5"), after the keyword,
-// with numbers written as the shortest text that reads back as the same float.
-TEST(TachyonLoader, RangeErrorsHaveTheJsonReadersShape) {
+// Tachyon renders any number. A value outside fastrt's range is clamped into it, with a
+// warning that says what the JSON reader would refuse ("must be in [0, 1], got 1.5") and what
+// is used, the numbers written as the shortest text that reads back as the same float.
+TEST(TachyonLoader, ValuesOutsideTheRangeAreClampedWithAWarning) {
     const std::string sphere = "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 ";
-    EXPECT_EQ(error_of(kHead + sphere + "SPECULAR 0 OPACITY 1.5"),
-              "t.dat:3:78: OPACITY must be in [0, 1], got 1.5");
-    EXPECT_EQ(error_of(kHead + sphere + "SPECULAR -0.33333334"),
-              "t.dat:3:68: SPECULAR must be in [0, 1], got -0.33333334");
-    EXPECT_EQ(error_of(kHead + "BACKGROUND 1 -1 2e6\n"),
-              "t.dat:3:12: BACKGROUND must be in [0, 1000000], got 1 -1 2000000");
-    EXPECT_EQ(error_of(kHead + "CAMERA ZOOM -0.1\n"),
-              "t.dat:3:13: ZOOM must be >= 1e-06, got -0.1");
+    std::vector<std::string> warnings;
+    Scene s = parse(sphere + "SPECULAR -0.33333334 OPACITY 1.5 COLOR 1 1 1 TEXFUNC 0\n" +
+                        "BACKGROUND 1 -1 2e6\nCAMERA ZOOM -0.1 ASPECTRATIO 1 ANTIALIASING 0 "
+                        "RAYDEPTH 2 CENTER 0 0 -5 VIEWDIR 0 0 1 UPDIR 0 1 0 END_CAMERA\n",
+                    false, &warnings);
+    ASSERT_EQ(warnings.size(), 4u);
+    EXPECT_EQ(warnings[0],
+              "t.dat:3:68: warning: SPECULAR must be in [0, 1], got -0.33333334: 0 is used (one "
+              "warning for all SPECULAR values)");
+    EXPECT_EQ(warnings[1],
+              "t.dat:3:88: warning: OPACITY must be in [0, 1], got 1.5: 1 is used (one warning "
+              "for all OPACITY values)");
+    EXPECT_EQ(warnings[2],
+              "t.dat:4:12: warning: BACKGROUND must be in [0, 1000000], got 1 -1 2000000: 1 0 "
+              "1000000 is used (one warning for all BACKGROUND values)");
+    EXPECT_EQ(warnings[3],
+              "t.dat:5:13: warning: ZOOM must be >= 1e-06, got -0.1: 1e-06 is used (one warning "
+              "for all ZOOM values)");
+    const Material& m = s.materials[s.spheres.at(0).material];
+    EXPECT_EQ(m.reflect, 0.0f);
+    EXPECT_EQ(m.transmit, 0.0f);  // OPACITY 1
+    expect_vec(s.background, Vec3(1, 0, 1e6f));
+    // "inf" and numbers beyond a float clamp the same way; NaN has no value to clamp.
+    warnings.clear();
+    s = parse("SPHERE CENTER 0 0 1e39 RAD inf " + kWhite, false, &warnings);
+    ASSERT_EQ(warnings.size(), 2u);
+    EXPECT_EQ(s.spheres.at(0).center.z, 1e17f);
+    EXPECT_EQ(s.spheres.at(0).radius, 1e17f);
+    EXPECT_EQ(error_of(kHead + "BACKGROUND 0 nan 0\n"),
+              "t.dat:3:14: expected a finite number after BACKGROUND, got 'nan'");
+    // Integers that count what follows stay errors: their tokens could not be found.
     EXPECT_EQ(error_of(kHead + "CAMERA ANTIALIASING 2.5\n"),
               "t.dat:3:21: expected an integer after ANTIALIASING, got '2.5'");
 }
@@ -433,7 +465,10 @@ TEST(TachyonLoader, ConstructsNotHonouredWarnOnceEach) {
 TEST(TachyonLoader, LenientWarningsAreCapped) {
     std::vector<std::string> warnings;
     std::string body;
-    for (int i = 0; i < 100; ++i) body += "SPHERE CENTER 0 0 0 RAD 1 nosuch\n";
+    // 100 different unknown texture names: one warning each, 20 of them shown.
+    for (int i = 0; i < 100; ++i) {
+        body += "SPHERE CENTER 0 0 0 RAD 1 nosuch" + std::to_string(i) + "\n";
+    }
     const Scene s = parse(body, true, &warnings);
     EXPECT_EQ(s.spheres.size(), 100u);
     ASSERT_EQ(warnings.size(), 21u);

@@ -1,5 +1,6 @@
 #include "common/scene/value_bounds.h"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -39,6 +40,15 @@ bool Bounds::contains(double v) const {
     const bool above = lo_open ? v > lo : v >= lo;
     const bool below = hi_open ? v < hi : v <= hi;
     return above && below;
+}
+
+double Bounds::clamp(double v) const {
+    if (contains(v)) return v;
+    const bool low = lo_open ? !(v > lo) : !(v >= lo);
+    const double end = low ? lo : hi;
+    if (!(low ? lo_open : hi_open)) return end;
+    const float inside = std::nextafter(static_cast<float>(end), low ? FLT_MAX : -FLT_MAX);
+    return static_cast<double>(inside);
 }
 
 std::string Bounds::describe() const {

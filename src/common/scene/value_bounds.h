@@ -32,6 +32,8 @@ struct Bounds {
     static Bounds open(double min, double max) { return {min, max, true, true}; }
 
     bool contains(double v) const;
+    // The nearest value inside (for an open end, the nearest float inside it).
+    double clamp(double v) const;
     std::string describe() const;  // "> 0", ">= 0", "in [0, 1]", "in (0, 180)"
 };
 

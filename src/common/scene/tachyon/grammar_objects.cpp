@@ -36,13 +36,10 @@ bool visible_cylinder(TokenCursor& in, std::size_t at, const char* object, float
     return false;
 }
 
-// A radius or ring size beyond the coordinate range (coordinate_limits.h); negative ones are
-// degenerate objects, judged by the caller.
-void check_size(TokenCursor& in, const char* after, float size) {
-    if (size > kMaxCoordinate) {
-        in.fail(in.last_offset(),
-                std::string(after) + " " + bounds_violation(size_bounds(), format_float(size)));
-    }
+// A radius or ring size, clamped into the coordinate range (coordinate_limits.h) with a
+// warning; what a negative one means is the caller's (Tachyon takes any).
+float read_size(TokenCursor& in, const char* after) {
+    return in.number(after, Bounds::closed(-kMaxCoordinate, kMaxCoordinate));
 }
 
 // True when `v` is a direction; false when --lenient skips the object.
@@ -53,8 +50,7 @@ bool non_zero(TokenCursor& in, std::size_t at, Vec3 v, const char* message) {
 // RAD r: the radius and where it was written.
 std::pair<float, std::size_t> read_radius(TokenCursor& in, const char* object) {
     in.expect("RAD", object);
-    const float radius = in.number("RAD");
-    check_size(in, "RAD", radius);
+    const float radius = read_size(in, "RAD");
     return {radius, in.last_offset()};
 }
 
@@ -166,12 +162,10 @@ void read_ring(Reader& r) {
     const Vec3 center = in.keyword_vec3("CENTER", kIn);
     const auto [normal, normal_at] = read_keyword_vec3(in, "NORMAL", kIn);
     in.expect("INNER", kIn);
-    const float inner = in.number("INNER");
-    check_size(in, "INNER", inner);
+    const float inner = read_size(in, "INNER");
     const std::size_t inner_at = in.last_offset();
     in.expect("OUTER", kIn);
-    const float outer = in.number("OUTER");
-    check_size(in, "OUTER", outer);
+    const float outer = read_size(in, "OUTER");
     const std::uint32_t material = read_material(r);
     if (!non_zero(in, normal_at, normal, "RING NORMAL must be non-zero")) return;
     // Tachyon keeps the points whose distance d has INNER <= d <= OUTER: a negative INNER
@@ -252,11 +246,14 @@ void read_vertex_array(Reader& r) {
         if (keyword_is(t.text, "COLORS")) {
             std::vector<Vec3> colours = read_vec3_array(in, count, "COLORS");
             const Bounds bounds = Bounds::closed(0, kMaxReflectance);
-            for (const Vec3& c : colours) {
+            for (Vec3& c : colours) {
                 if (!bounds.contains(c.x) || !bounds.contains(c.y) || !bounds.contains(c.z)) {
-                    in.fail(t.offset, "COLORS must be " + bounds.describe() + ", got " +
-                                          format_float(c.x) + " " + format_float(c.y) + " " +
-                                          format_float(c.z));
+                    in.warn_once(t.offset, "COLORS range",
+                                 "COLORS must be " + bounds.describe() + ", got " +
+                                     format_float(c.x) + " " + format_float(c.y) + " " +
+                                     format_float(c.z) +
+                                     ": each is clamped into that range (one warning for all)");
+                    for (int i = 0; i < 3; ++i) c[i] = static_cast<float>(bounds.clamp(c[i]));
                 }
             }
             vertices.set_colours(std::move(colours));

@@ -23,7 +23,8 @@ void read_dof(TokenCursor& in, CameraKeywords& camera) {
     const TachyonToken t = in.need("FOCALDIST or FOCALLENGTH after PERSPECTIVE_DOF");
     if (keyword_is(t.text, "FOCALDIST")) {
         camera.dof = DofSpelling::FocalDist;
-        camera.focal = in.number("FOCALDIST", Bounds{0.0, kMaxCoordinate, true, false});
+        // Nearer than this the lens and focus points are one float apart.
+        camera.focal = in.number("FOCALDIST", Bounds::closed(1e-6, kMaxCoordinate));
     } else if (keyword_is(t.text, "FOCALLENGTH")) {
         camera.dof = DofSpelling::FocalLength;
         camera.focal = in.number("FOCALLENGTH");
@@ -247,12 +248,37 @@ void read_camera(Reader& r) {
     }
 }
 
+// The coordinate axis most nearly perpendicular to `view` (non-zero), made perpendicular.
+Vec3 perpendicular_up(Vec3 view) {
+    const Vec3 v = glm::normalize(view);
+    const Vec3 a = glm::abs(v);
+    const Vec3 axis = a.y <= a.x && a.y <= a.z ? Vec3(0, 1, 0)
+                      : a.z <= a.x             ? Vec3(0, 0, 1)
+                                               : Vec3(1, 0, 0);
+    return axis - glm::dot(axis, v) * v;
+}
+
+// Tachyon renders a camera without a direction or an up too (every ray then leaves alike); we
+// substitute one, with a warning, rather than draw that. Only a CENTER too far out for single
+// precision to step along VIEWDIR is an error.
 void finish_camera(Reader& r) {
-    const CameraFault fault = r.builder.camera(r.camera);
-    if (fault == CameraFault::None) return;
-    const bool about_up = fault == CameraFault::UpZero || fault == CameraFault::UpParallelToView;
-    const std::optional<std::size_t> at = about_up ? r.up_offset : r.view_offset;
-    r.in->fail(at.value_or(0), camera_fault_message(fault));
+    for (;;) {
+        const CameraFault fault = r.builder.camera(r.camera);
+        if (fault == CameraFault::None) return;
+        const bool about_up =
+            fault == CameraFault::UpZero || fault == CameraFault::UpParallelToView;
+        const std::size_t at = (about_up ? r.up_offset : r.view_offset).value_or(0);
+        if (fault == CameraFault::CenterTooLarge) r.in->fail(at, camera_fault_message(fault));
+        if (fault == CameraFault::ViewZero) {
+            r.camera.view = Vec3(0.0f, 0.0f, 1.0f);
+            r.in->warn(at, std::string(camera_fault_message(fault)) + ": 0 0 1 is used");
+            continue;
+        }
+        r.camera.up = perpendicular_up(r.camera.view);
+        r.in->warn(at, std::string(camera_fault_message(fault)) + ": " +
+                           format_float(r.camera.up.x) + " " + format_float(r.camera.up.y) + " " +
+                           format_float(r.camera.up.z) + " is used");
+    }
 }
 
 void read_light(Reader& r) {
@@ -353,7 +379,7 @@ void read_shader_mode(Reader& r) {
             mode.raster3d = true;
         } else if (keyword_is(t.text, "TRANS_MAX_SURFACES")) {
             mode.max_transparent_surfaces =
-                static_cast<int>(in.integer("TRANS_MAX_SURFACES", 0, 1LL << 30));
+                static_cast<int>(in.clamped_integer("TRANS_MAX_SURFACES", 0, 1LL << 30));
         } else if (keyword_is(t.text, "FOG_VMD")) {
             scene.fog.planar = true;
         } else if (keyword_is(t.text, "AMBIENT_OCCLUSION")) {

@@ -58,9 +58,10 @@ TextureRef find_texture(Reader& r, const TachyonToken& name) {
     const auto it = r.textures.find(std::string(name.text));
     if (it != r.textures.end()) return {it->second, it->first};
     TokenCursor& in = *r.in;
-    if (!in.lenient()) in.fail(name.offset, "unknown texture name '" + shown(name.text) + "'");
-    in.warn(name.offset,
-            "unknown texture name '" + shown(name.text) + "', using Tachyon's default texture");
+    // Tachyon draws the object with its default texture (and says nothing).
+    in.warn_once(name.offset, "texture " + std::string(name.text),
+                 "unknown texture name '" + shown(name.text) +
+                     "': Tachyon's default texture is used (one warning for this name)");
     return {};
 }
 
@@ -146,9 +147,12 @@ Texture read_texture_body(Reader& r, bool vcst) {
     const float coefficient = std::max({tex.ambient, tex.diffuse, tex.metal ? tex.phong : 0.0f});
     const float largest = coefficient * max_component(tex.color);
     if (!(largest <= kMaxReflectance)) {
-        in.fail(in.last_offset(), "COLOR times AMBIENT, DIFFUSE or PHONG must be <= " +
-                                      format_number(kMaxReflectance) + ", got " +
-                                      format_float(largest));
+        // Scaled down as a whole, so the hue stays.
+        tex.color *= static_cast<float>(kMaxReflectance) / largest;
+        in.warn_once(in.last_offset(), "COLOR product",
+                     "COLOR times AMBIENT, DIFFUSE or PHONG must be <= " +
+                         format_number(kMaxReflectance) + ", got " + format_float(largest) +
+                         ": COLOR is scaled down to that (one warning for all textures)");
     }
     in.expect("TEXFUNC", kTexture);
     const auto func = in.integer("TEXFUNC", 0, 10);

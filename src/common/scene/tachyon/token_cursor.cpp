@@ -1,8 +1,13 @@
 #include "common/scene/tachyon/token_cursor.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <optional>
+#include <string>
 #include <system_error>
 
 #include "common/base/message_text.h"
@@ -22,6 +27,23 @@ constexpr std::size_t kMaxShownChars = 40;
 // from_chars does not take the leading '+' that Tachyon's files may have.
 const char* skip_plus(const char* first, const char* last) {
     return first != last && *first == '+' ? first + 1 : first;
+}
+
+// "inf", "-inf" or a number beyond a float's range, as the infinity Tachyon's scanf makes of it.
+std::optional<float> infinite_value(std::string_view text) {
+    const char* last = text.data() + text.size();
+    const char* first = skip_plus(text.data(), last);
+    double d = 0.0;
+    const auto [ptr, ec] = std::from_chars(first, last, d);
+    if (ptr != last || first == last) return std::nullopt;
+    if (ec == std::errc::result_out_of_range) {
+        d = std::strtod(std::string(first, last).c_str(), nullptr);  // HUGE_VAL, or ~0 below
+    } else if (ec != std::errc()) {
+        return std::nullopt;
+    }
+    if (!(std::fabs(d) > FLT_MAX)) return std::nullopt;  // NaN too
+    const float inf = std::numeric_limits<float>::infinity();
+    return d < 0.0 ? -inf : inf;
 }
 
 }  // namespace
@@ -93,8 +115,7 @@ void TokenCursor::unsupported(std::size_t offset, std::string_view keyword, std:
 }
 
 bool TokenCursor::degenerate(std::size_t offset, const std::string& message) {
-    if (!lenient()) fail(offset, message);
-    warn(offset, message + "; skipped");
+    warn_once(offset, message, message + "; skipped (one warning for all such objects)");
     return false;
 }
 
@@ -142,12 +163,44 @@ float TokenCursor::number(const char* after) {
     return v;
 }
 
+void TokenCursor::warn_clamped(std::size_t offset, const char* after, const Bounds& bounds,
+                               const std::string& got, const std::string& used) {
+    warn_once(offset, std::string(after) + " range",
+              std::string(after) + " " + bounds_violation(bounds, got) + ": " + used +
+                  " is used (one warning for all " + after + " values)");
+}
+
+float TokenCursor::ranged_number(const char* after) {
+    const TachyonToken t = peek();
+    if (!t.end()) {
+        if (const std::optional<float> inf = infinite_value(t.text)) {
+            next();
+            last_offset_ = t.offset;
+            return *inf;
+        }
+    }
+    return number(after);
+}
+
 float TokenCursor::number(const char* after, const Bounds& bounds) {
-    const float v = number(after);
+    const float v = range_checks_ ? ranged_number(after) : number(after);
     if (range_checks_ && !bounds.contains(v)) {
-        fail(last_offset_, std::string(after) + " " + bounds_violation(bounds, format_float(v)));
+        const auto used = static_cast<float>(bounds.clamp(v));
+        warn_clamped(last_offset_, after, bounds, format_float(v), format_float(used));
+        return used;
     }
     return v;
+}
+
+long long TokenCursor::clamped_integer(const char* after, long long lo, long long hi) {
+    const long long v = integer(after, std::numeric_limits<long long>::min(),
+                                std::numeric_limits<long long>::max());
+    if (v >= lo && v <= hi) return v;
+    const long long used = std::clamp(v, lo, hi);
+    warn_clamped(last_offset_, after,
+                 Bounds::closed(static_cast<double>(lo), static_cast<double>(hi)),
+                 std::to_string(v), std::to_string(used));
+    return used;
 }
 
 long long TokenCursor::integer(const char* after, long long lo, long long hi) {
@@ -169,10 +222,10 @@ long long TokenCursor::integer(const char* after, long long lo, long long hi) {
     return v;
 }
 
-Vec3 TokenCursor::three_numbers(const char* after, std::size_t (&at)[3]) {
+Vec3 TokenCursor::three_numbers(const char* after, std::size_t (&at)[3], bool ranged) {
     Vec3 v;
     for (int i = 0; i < 3; ++i) {
-        v[i] = number(after);
+        v[i] = ranged ? ranged_number(after) : number(after);
         at[i] = last_offset_;
     }
     last_offset_ = at[0];
@@ -181,27 +234,33 @@ Vec3 TokenCursor::three_numbers(const char* after, std::size_t (&at)[3]) {
 
 Vec3 TokenCursor::vec3(const char* after) {
     std::size_t at[3];
-    const Vec3 v = three_numbers(after, at);
+    const Vec3 v = three_numbers(after, at, range_checks_);
     // Positions, sizes and directions alike: beyond this range Embree loses geometry.
     const Bounds range = coordinate_bounds();
+    Vec3 used = v;
     for (int i = 0; i < 3; ++i) {
         if (range_checks_ && !range.contains(v[i])) {
-            fail(at[i], std::string(after) + " " + bounds_violation(range, format_float(v[i])));
+            used[i] = static_cast<float>(range.clamp(v[i]));
+            warn_clamped(at[i], after, range, format_float(v[i]), format_float(used[i]));
         }
     }
-    return v;
+    return used;
 }
 
 Vec3 TokenCursor::colour(const char* after, double max) {
     std::size_t at[3];
-    const Vec3 c = three_numbers(after, at);
-    // Always checked, also in a skipped object's texture.
+    const Vec3 c = three_numbers(after, at, true);
+    // Always clamped, also in a skipped object's texture.
     const Bounds bounds = Bounds::closed(0, max);
     if (!bounds.contains(c.x) || !bounds.contains(c.y) || !bounds.contains(c.z)) {
-        fail(last_offset_,
-             std::string(after) + " " +
-                 bounds_violation(bounds, format_float(c.x) + " " + format_float(c.y) + " " +
-                                              format_float(c.z)));
+        const Vec3 used(static_cast<float>(bounds.clamp(c.x)),
+                        static_cast<float>(bounds.clamp(c.y)),
+                        static_cast<float>(bounds.clamp(c.z)));
+        auto text = [](Vec3 v) {
+            return format_float(v.x) + " " + format_float(v.y) + " " + format_float(v.z);
+        };
+        warn_clamped(last_offset_, after, bounds, text(c), text(used));
+        return used;
     }
     return c;
 }

@@ -1,6 +1,7 @@
 // Reading Tachyon's tokens as values: keywords, numbers, integers, vectors and colours, each
-// failure a SceneError with one line "file:line:col: message". Range checks take the Bounds the
-// JSON reader takes and say so the same way ("OPACITY must be in [0, 1], got 1.5").
+// failure a SceneError with one line "file:line:col: message". Ranges are the Bounds the JSON
+// reader takes, said the same way ("OPACITY must be in [0, 1], got 1.5"), but where JSON
+// refuses, a Tachyon value is clamped with a warning: Tachyon itself renders any number.
 #pragma once
 
 #include <cstddef>
@@ -58,7 +59,8 @@ class TokenCursor {
     // reads (skips) exactly its tokens.
     void unsupported(std::size_t offset, std::string_view keyword, std::string_view why,
                      std::string_view lenient_does);
-    // A degenerate object: an error, or with --lenient a warning and false (no object).
+    // A degenerate object (Tachyon draws nothing of it): one warning per message, and false
+    // (no object).
     bool degenerate(std::size_t offset, const std::string& message);
 
     // ---- tokens and values ----
@@ -68,10 +70,16 @@ class TokenCursor {
     // The next token must be `keyword` (upper case); `in` names the block. Returns its offset.
     std::size_t expect(const char* keyword, const char* in);
 
-    // A finite single-precision number; `after` names it in messages.
+    // A finite single-precision number; `after` names it in messages. Tachyon takes any
+    // number where fastrt has a range: a value outside `bounds` (or, for vec3 and colour, the
+    // coordinate or colour range), also one too large for a float or "inf", is clamped into
+    // it, with one warning per keyword. NaN is an error everywhere.
     float number(const char* after);
     float number(const char* after, const Bounds& bounds);
     long long integer(const char* after, long long lo, long long hi);
+    // An integer setting (not a count of what follows): outside [lo, hi] it is clamped, with
+    // one warning per keyword.
+    long long clamped_integer(const char* after, long long lo, long long hi);
     // Three numbers, each within coordinate_bounds() (coordinate_limits.h).
     Vec3 vec3(const char* after);
     // Three numbers, each in [0, max] (radiometric_limits.h).
@@ -90,8 +98,13 @@ class TokenCursor {
 
   private:
     void check_nul() const;
+    // number(), except that "inf" and a number beyond a float's range give an infinity (as
+    // Tachyon's scanf reads them), for the callers that clamp.
+    float ranged_number(const char* after);
+    void warn_clamped(std::size_t offset, const char* after, const Bounds& bounds,
+                      const std::string& got, const std::string& used);
     // Three numbers and where each began; last_offset() is the first's.
-    Vec3 three_numbers(const char* after, std::size_t (&at)[3]);
+    Vec3 three_numbers(const char* after, std::size_t (&at)[3], bool ranged);
 
     TachyonTokenizer tokens_;
     std::size_t size_;
