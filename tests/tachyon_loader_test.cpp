@@ -380,7 +380,7 @@ TEST(TachyonLoader, LenientSkipsExactly) {
     const Scene s =
         parse("SCALARVOL MIN 0 0 0 MAX 1 1 1 DIM 2 2 2 FILE v.raw " + kWhite +
                   "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 "
-                  "COLOR 1 0 0 TEXFUNC 1 CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n"
+                  "COLOR 1 0 0 TEXFUNC 8 earth.ppm CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n"
                   "PLANE CENTER 0 0 0 NORMAL 0 0 0 " +
                   kWhite,
               true, &warnings);
@@ -415,13 +415,13 @@ TEST(TachyonLoader, ConstructsNotHonouredWarnOnceEach) {
     for (int i = 0; i < 3; ++i) {
         body +=
             "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 0.5 "
-            "TRANSMODE FOO COLOR 1 0 0 TEXFUNC 3 CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n";
+            "TRANSMODE FOO COLOR 1 0 0 TEXFUNC 8 earth.ppm CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n";
     }
     const Scene s = parse(body, true, &warnings);
     EXPECT_EQ(s.spheres.size(), 3u);
     ASSERT_EQ(warnings.size(), 2u);
     EXPECT_NE(warnings[0].find("TRANSMODE 'FOO' is not R3D"), std::string::npos) << warnings[0];
-    EXPECT_NE(warnings[1].find("TEXFUNC 3 (marble texture) replaced"), std::string::npos)
+    EXPECT_NE(warnings[1].find("TEXFUNC 8 (spherical image texture) replaced"), std::string::npos)
         << warnings[1];
     EXPECT_FALSE(s.materials[s.spheres[0].material].raster3d);
 }
@@ -482,14 +482,13 @@ const Refused kRefused[] = {
     {"lame.dat", "TEXFUNC 9", true},
     {"lavablobs.dat", "TEXFUNC 7", true},
     {"lscapes.dat", "SCAPE", true},
-    {"model2.dat", "TEXFUNC 3", true},
     {"model3.dat", "SCAPE", true},
     {"model4.dat", "SCAPE", true},
     {"model6.dat", "SCAPE", true},
     {"msti.dat", "TEXFUNC 9", true},
     {"room.dat", "TEXFUNC 9", true},
-    {"sc98.dat", "TEXFUNC 4", true},
-    {"sc98ao.dat", "TEXFUNC 4", true},
+    {"sc98.dat", "TEXFUNC 7", true},
+    {"sc98ao.dat", "TEXFUNC 7", true},
     {"skull.dat", "SCALARVOL", true},
     {"space.dat", "TEXFUNC 7", true},
     {"texfree.dat", "TEXFUNC 7", true},

@@ -276,7 +276,8 @@ template <class Self, class Visit>
 FieldsOf<Self, TextureMap> visit_fields(Self& t, Visit&& v) {
     v(enumeration("texture kind", t.kind, kLastTextureKind), field("image", t.image),
       field("center", t.center), field("offset", t.offset), field("scale", t.scale),
-      field("u_axis", t.u_axis), field("v_axis", t.v_axis), field("w_axis", t.w_axis));
+      field("u_axis", t.u_axis), field("v_axis", t.v_axis), field("w_axis", t.w_axis),
+      field("color", t.color));
 }
 
 // Every material's texture is kNoTexture or an index into scene.textures, and its clip group

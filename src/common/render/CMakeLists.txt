@@ -6,6 +6,7 @@ add_library(fastrt_render STATIC
   camera_model.cpp
   integrator.cpp
   light_sampling.cpp
+  procedural_textures.cpp
   render_context.cpp
   scene_plan.cpp
   shadow_transmittance.cpp

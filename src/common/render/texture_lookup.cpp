@@ -1,5 +1,7 @@
 #include "common/render/texture_lookup.h"
 
+#include "common/render/procedural_textures.h"
+
 #include <cmath>
 #include <cstddef>
 
@@ -75,10 +77,17 @@ Vec3 texture_colour(const TextureMap& texture, const std::vector<TextureImage>& 
     switch (texture.kind) {
         case TextureKind::Volume:
             return volume_colour(texture, images[texture.image], p);
+        case TextureKind::Checker:
+        case TextureKind::Grit:
+        case TextureKind::Marble:
+        case TextureKind::Wood:
+        case TextureKind::Gradient:
+        case TextureKind::CylindricalChecker:
+            return procedural_colour(texture, p);
         default:
             break;
     }
-    return Vec3(1.0f);  // no loader makes the other kinds yet
+    return Vec3(1.0f);  // no loader makes the image kinds yet
 }
 
 }  // namespace fastrt

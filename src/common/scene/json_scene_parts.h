@@ -50,7 +50,9 @@ using NameIndex = std::unordered_map<std::string, std::uint32_t>;
 void read_images(const std::optional<JsonCursor>& c, const std::string& base_dir,
                  std::vector<std::string>* files_read, Scene& scene, NameIndex& names);
 // "textures": {name: {"type": "volume", "image": name, "center", "offset", "scale", "u_axis",
-// "v_axis", "w_axis"}}.
+// "v_axis", "w_axis"}}, or a procedural "type" ("checker", "grit", "marble", "wood",
+// "gradient", "cylindrical_checker") with "center", "offset", "scale" and, for grit and
+// gradient, "color".
 void read_textures(const std::optional<JsonCursor>& c, const NameIndex& images, Scene& scene,
                    NameIndex& names);
 // A material's "texture": the index of the texture it names.

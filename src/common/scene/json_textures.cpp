@@ -12,6 +12,7 @@
 #include "common/base/input_limits.h"
 #include "common/base/message_text.h"
 #include "common/scene/json_scene_parts.h"
+#include "common/scene/radiometric_limits.h"
 
 namespace fastrt::json_scene {
 
@@ -107,16 +108,32 @@ void read_textures(const std::optional<JsonCursor>& c, const NameIndex& images, 
     if (!c) return;
     for (const auto& [name, t] : c->members()) {
         t.expect_object();
-        t.check_keys({"type", "image", "center", "offset", "scale", "u_axis", "v_axis", "w_axis"});
+        t.check_keys(
+            {"type", "image", "center", "offset", "scale", "u_axis", "v_axis", "w_axis", "color"});
         TextureMap map;
-        read_enum(t.require("type"), "texture type", {"volume"});
-        map.image = index_of(t.require("image"), "image", images);
+        // In TextureKind's order: the index is the kind.
+        map.kind = static_cast<TextureKind>(read_enum(
+            t.require("type"), "texture type",
+            {"volume", "checker", "grit", "marble", "wood", "gradient", "cylindrical_checker"}));
+        const bool procedural = !texture_has_image(map.kind);
+        // A key the kind does not read is an error, not silently ignored.
+        auto unused = [&](const char* key, bool used) {
+            if (used) return;
+            if (auto v = t.find(key)) v->fail("is not used by a texture of this type");
+        };
+        unused("image", !procedural);
+        unused("u_axis", !procedural);
+        unused("v_axis", !procedural);
+        unused("w_axis", !procedural);
+        unused("color", map.kind == TextureKind::Grit || map.kind == TextureKind::Gradient);
+        if (!procedural) map.image = index_of(t.require("image"), "image", images);
         if (auto v = t.find("center")) map.center = read_point(*v);
         if (auto v = t.find("offset")) map.offset = read_point(*v);
         if (auto v = t.find("scale")) map.scale = read_point(*v);
         if (auto v = t.find("u_axis")) map.u_axis = read_point(*v);
         if (auto v = t.find("v_axis")) map.v_axis = read_point(*v);
         if (auto v = t.find("w_axis")) map.w_axis = read_point(*v);
+        if (auto v = t.find("color")) map.color = read_color(*v, kMaxReflectance);
         names.emplace(name, static_cast<std::uint32_t>(scene.textures.size()));
         scene.textures.push_back(map);
     }

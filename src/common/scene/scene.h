@@ -104,6 +104,9 @@ struct TextureMap {
     Vec3 u_axis{1.0f, 0.0f, 0.0f};
     Vec3 v_axis{0.0f, 1.0f, 0.0f};
     Vec3 w_axis{0.0f, 0.0f, 1.0f};
+    // The texture's own colour, which grit and gradient scale (Tachyon's COLOR); the other
+    // kinds ignore it.
+    Vec3 color{1.0f, 1.0f, 1.0f};
 };
 
 // A half-space that removes what lies beyond it: a point p is clipped when

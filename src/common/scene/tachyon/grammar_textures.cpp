@@ -24,15 +24,33 @@ const char* const kTexfuncNames[] = {"",
                                      "planar image",
                                      "volume image"};
 
-// TEXFUNC 1..9 and its parameters: an error, or with --lenient the plain COLOR (TEXFUNC 10 is
+// TEXFUNC 1..6 (Tachyon's procedural textures): CENTER v ROTATE v SCALE v, as the
+// scene.textures entry of its kind. `color` is the texture's COLOR, which grit and gradient
+// scale; Tachyon reads ROTATE for all six and uses it in none.
+std::uint32_t read_procedural_texture(Reader& r, long long func, Vec3 color) {
+    static constexpr TextureKind kKinds[] = {
+        TextureKind::Checker, TextureKind::Grit,     TextureKind::Marble,
+        TextureKind::Wood,    TextureKind::Gradient, TextureKind::CylindricalChecker};
+    TokenCursor& in = *r.in;
+    TextureMap map;
+    map.kind = kKinds[static_cast<std::size_t>(func - 1)];
+    map.center = in.keyword_vec3("CENTER", kTexture);
+    map.offset = in.keyword_vec3("ROTATE", kTexture);
+    map.scale = in.keyword_vec3("SCALE", kTexture);
+    map.color = color;
+    return r.builder.texture_map(map);
+}
+
+// TEXFUNC 7..9 and its parameters: an error, or with --lenient the plain COLOR (TEXFUNC 10 is
 // read_volume_texture's).
 void read_texfunc_parameters(TokenCursor& in, long long func) {
     const std::size_t at = in.last_offset();
     const std::string what = std::to_string(func) + " (" + kTexfuncNames[func] + " texture";
     if (!in.lenient()) {
-        in.fail(at,
-                "unsupported TEXFUNC " + what +
-                    "; only TEXFUNC 0 and 10 are in the subset; --lenient uses the plain COLOR)");
+        in.fail(
+            at,
+            "unsupported TEXFUNC " + what +
+                "; only TEXFUNC 0 to 6 and 10 are in the subset; --lenient uses the plain COLOR)");
     }
     in.warn_once(at, "TEXFUNC " + std::to_string(func),
                  "TEXFUNC " + what + ") replaced by its plain COLOR");
@@ -154,6 +172,8 @@ Texture read_texture_body(Reader& r, bool vcst) {
     const auto func = in.integer("TEXFUNC", 0, 10);
     if (func == 10) {
         tex.map = read_volume_texture(r);
+    } else if (func >= 1 && func <= 6) {
+        tex.map = read_procedural_texture(r, func, tex.color);
     } else if (func != 0) {
         read_texfunc_parameters(in, func);
     }

@@ -142,6 +142,7 @@ std::uint32_t SceneBuilder::texture_map(const TextureMap& map) {
     add(map.u_axis);
     add(map.v_axis);
     add(map.w_axis);
+    add(map.color);
     const auto index = static_cast<std::uint32_t>(scene_.textures.size());
     const auto [it, added] = texture_maps_.emplace(std::move(key), index);
     if (added) scene_.textures.push_back(map);
