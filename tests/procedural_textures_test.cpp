@@ -208,17 +208,21 @@ TEST(ProceduralTexture, GradientIsTheColourWhereTheNoiseIsPositive) {
     }
 }
 
-TEST(ProceduralTexture, MarbleIgnoresItsParametersAndStaysInRange) {
+TEST(ProceduralTexture, MarbleDependsOnThePointFromCenterAlone) {
     TextureMap a = map_of(TextureKind::Marble);
     TextureMap b = a;
-    b.center = Vec3(3.0f);
     b.scale = Vec3(0.1f);
     b.color = Vec3(0.2f);
+    TextureMap moved = a;
+    moved.center = Vec3(2.0f, -1.0f, 0.5f);
     std::set<float> reds;
     for (int i = 0; i < 300; ++i) {
-        const Vec3 p(0.0137f * static_cast<float>(i), 0.3f, 2.0f + 0.01f * static_cast<float>(i));
+        const Vec3 p(0.0137f * static_cast<float>(i), 0.25f,
+                     2.0f + 0.0078125f * static_cast<float>(i));
         const Vec3 c = procedural_colour(a, p);
         EXPECT_EQ(procedural_colour(b, p), c);
+        // The renderer's camera-relative points and centres: the same pattern.
+        EXPECT_EQ(procedural_colour(moved, p + moved.center), c);
         for (int k = 0; k < 3; ++k) {
             EXPECT_GE(c[k], 0.0f);
             EXPECT_LE(c[k], 1.0f);
@@ -249,10 +253,13 @@ TEST(ProceduralTextureTachyon, TexfuncsOneToSixBecomeTexturesOfTheirKind) {
         ASSERT_EQ(s.textures.size(), 1u);  // identical blocks share one texture and material
         const TextureMap& t = s.textures[0];
         EXPECT_EQ(t.kind, kinds[func - 1]);
-        EXPECT_EQ(t.center, Vec3(1, 2, 3));
+        // Tachyon's marble and grit use the world point: the reader drops their CENTER.
+        const bool world = t.kind == TextureKind::Marble || t.kind == TextureKind::Grit;
+        EXPECT_EQ(t.center, world ? Vec3(0.0f) : Vec3(1, 2, 3));
         EXPECT_EQ(t.offset, Vec3(4, 5, 6));
         EXPECT_EQ(t.scale, Vec3(7, 8, 9));
-        EXPECT_EQ(t.color, Vec3(0.5f, 0.25f, 1.0f));
+        const bool coloured = t.kind == TextureKind::Grit || t.kind == TextureKind::Gradient;
+        EXPECT_EQ(t.color, coloured ? Vec3(0.5f, 0.25f, 1.0f) : Vec3(1.0f));
         ASSERT_EQ(s.spheres.size(), 2u);
         EXPECT_EQ(s.spheres[0].material, s.spheres[1].material);
         const Material& m = s.materials[s.spheres[0].material];

@@ -96,10 +96,11 @@ Vec3 checker(const TextureMap& t, Vec3 p) {
 // Tachyon draws a fresh C-library rand() at every shading, so its grain differs from run to
 // run; here the draw is a hash of the hit point: the same distribution, reproducible.
 Vec3 grit(const TextureMap& t, Vec3 p) {
+    const Vec3 d = p - t.center;
     std::uint32_t bits[3];
-    std::memcpy(bits, &p.x, sizeof(float));
-    std::memcpy(bits + 1, &p.y, sizeof(float));
-    std::memcpy(bits + 2, &p.z, sizeof(float));
+    std::memcpy(bits, &d.x, sizeof(float));
+    std::memcpy(bits + 1, &d.y, sizeof(float));
+    std::memcpy(bits + 2, &d.z, sizeof(float));
     const std::uint64_t h =
         mix64(mix64(mix64(bits[0]) ^ bits[1]) ^ (static_cast<std::uint64_t>(bits[2]) << 17));
     const double rnum = static_cast<double>(h % 4096u);
@@ -107,9 +108,13 @@ Vec3 grit(const TextureMap& t, Vec3 p) {
     return to_colour(t.color.x * f, t.color.y * f, t.color.z * f);
 }
 
-Vec3 marble(Vec3 p) {
-    const double x = p.x;
-    double d = x + 0.0006 * tachyon_noise(x, p.y, p.z);
+// Tachyon's marble takes the world point itself; fastrt's takes it relative to CENTER, which
+// the Tachyon reader sets to 0 (the renderer's points are camera-relative, its centres too).
+Vec3 marble(const TextureMap& t, Vec3 p) {
+    const double x = static_cast<double>(p.x) - t.center.x;
+    const double y = static_cast<double>(p.y) - t.center.y;
+    const double z = static_cast<double>(p.z) - t.center.z;
+    double d = x + 0.0006 * tachyon_noise(x, y, z);
     d *= to_int32(d) % 25;
     // tachyon-nox's build folds Tachyon's 20 * (trunc(d) * 0.05) into trunc(d).
     const double band = std::fabs(d - 10.0 - static_cast<double>(to_int32(d)));
@@ -192,7 +197,7 @@ Vec3 procedural_colour(const TextureMap& texture, Vec3 p) {
         case TextureKind::Grit:
             return grit(texture, p);
         case TextureKind::Marble:
-            return marble(p);
+            return marble(texture, p);
         case TextureKind::Wood:
             return wood(texture, p);
         case TextureKind::Gradient:

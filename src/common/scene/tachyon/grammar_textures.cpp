@@ -26,7 +26,7 @@ const char* const kTexfuncNames[] = {"",
 
 // TEXFUNC 1..6 (Tachyon's procedural textures): CENTER v ROTATE v SCALE v, as the
 // scene.textures entry of its kind. `color` is the texture's COLOR, which grit and gradient
-// scale; Tachyon reads ROTATE for all six and uses it in none.
+// scale; Tachyon reads ROTATE for all six and uses it in none, and CENTER in four.
 std::uint32_t read_procedural_texture(Reader& r, long long func, Vec3 color) {
     static constexpr TextureKind kKinds[] = {
         TextureKind::Checker, TextureKind::Grit,     TextureKind::Marble,
@@ -37,7 +37,10 @@ std::uint32_t read_procedural_texture(Reader& r, long long func, Vec3 color) {
     map.center = in.keyword_vec3("CENTER", kTexture);
     map.offset = in.keyword_vec3("ROTATE", kTexture);
     map.scale = in.keyword_vec3("SCALE", kTexture);
-    map.color = color;
+    // Only grit and gradient read COLOR: the others' blocks intern alike whatever it says.
+    if (map.kind == TextureKind::Grit || map.kind == TextureKind::Gradient) map.color = color;
+    // Tachyon's marble and grit take the world point, whatever CENTER says.
+    if (map.kind == TextureKind::Marble || map.kind == TextureKind::Grit) map.center = Vec3(0.0f);
     return r.builder.texture_map(map);
 }
 
