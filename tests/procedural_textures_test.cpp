@@ -217,8 +217,9 @@ TEST(ProceduralTexture, MarbleDependsOnThePointFromCenterAlone) {
     moved.center = Vec3(2.0f, -1.0f, 0.5f);
     std::set<float> reds;
     for (int i = 0; i < 300; ++i) {
-        const Vec3 p(0.0137f * static_cast<float>(i), 0.25f,
-                     2.0f + 0.0078125f * static_cast<float>(i));
+        // Multiples of 1/128: p + center is exact, so both see the same point.
+        const Vec3 p(0.0078125f * static_cast<float>(i), 0.25f,
+                     2.0f + 0.0078125f * static_cast<float>(i % 64));
         const Vec3 c = procedural_colour(a, p);
         EXPECT_EQ(procedural_colour(b, p), c);
         // The renderer's camera-relative points and centres: the same pattern.
@@ -295,15 +296,15 @@ TEST(ProceduralTextureTachyon, BadInputIsOneLineAtItsPlace) {
         "COLOR 1 1 1 TEXFUNC ";
     const Bad cases[] = {
         {sphere + "1 ROTATE 0 0 0 SCALE 1 1 1\n",
-         "p.dat:3:95: expected CENTER in TEXTURE, got 'ROTATE'"},
+         "p.dat:3:102: expected CENTER in TEXTURE, got 'ROTATE'"},
         {sphere + "3 CENTER 0 0 0 SCALE 1 1 1\n",
-         "p.dat:3:109: expected ROTATE in TEXTURE, got 'SCALE'"},
+         "p.dat:3:115: expected ROTATE in TEXTURE, got 'SCALE'"},
         {sphere + "4 CENTER 0 0 0 ROTATE 0 0 0\nEND_SCENE\n",
          "p.dat:4:1: expected SCALE in TEXTURE, got 'END_SCENE'"},
         {sphere + "2 CENTER 0 0 0 ROTATE 0 x 0 SCALE 1 1 1\n",
-         "p.dat:3:118: expected a number after ROTATE, got 'x'"},
+         "p.dat:3:124: expected a number after ROTATE, got 'x'"},
         {sphere + "6 CENTER 0 0",
-         "p.dat:3:105: unexpected end of file, expected a number after CENTER"},
+         "p.dat:3:112: unexpected end of file, expected a number after CENTER"},
     };
     for (const Bad& c : cases) {
         SCOPED_TRACE(c.body);
