@@ -481,11 +481,11 @@ const Refused kRefused[] = {
     {"island.dat", "TEXFUNC 7", true},
     {"lame.dat", "TEXFUNC 9", true},
     {"lavablobs.dat", "TEXFUNC 7", true},
-    {"lscapes.dat", "SCAPE", true},
+    {"lscapes.dat", "TEXFUNC 3", true},
     {"model2.dat", "TEXFUNC 3", true},
-    {"model3.dat", "SCAPE", true},
-    {"model4.dat", "SCAPE", true},
-    {"model6.dat", "SCAPE", true},
+    {"model3.dat", "TEXFUNC 3", true},
+    {"model4.dat", "TEXFUNC 3", true},
+    {"model6.dat", "TEXFUNC 3", true},
     {"msti.dat", "TEXFUNC 9", true},
     {"room.dat", "TEXFUNC 9", true},
     {"sc98.dat", "TEXFUNC 4", true},
@@ -496,7 +496,6 @@ const Refused kRefused[] = {
     // Its TEXFUNC 7 lacks the image name and CENTER/ROTATE/SCALE that the grammar requires
     // (Tachyon itself reports syntax errors and goes on), so even --lenient refuses it.
     {"texture.dat", "TEXFUNC 7", false},
-    {"tpolytest.dat", "TPOLYFILE", true},
     {"umr.dat", "TEXFUNC 9", true},
     {"umrfrustum.dat", "TEXFUNC 9", true},
     {"voltest.dat", "SCALARVOL", true},

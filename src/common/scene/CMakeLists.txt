@@ -16,7 +16,10 @@ set(FASTRT_SCENE_SOURCES
     tachyon/grammar_objects.cpp
     tachyon/grammar_settings.cpp
     tachyon/grammar_images.cpp
+    tachyon/grammar_mesh_sources.cpp
     tachyon/grammar_textures.cpp
+    tachyon/landscape.cpp
+    tachyon/polygon_file.cpp
     tachyon/scene_builder.cpp
     tachyon/tachyon_loader.cpp
     tachyon/tachyon_tokenizer.cpp

@@ -29,28 +29,6 @@ void skip_scalarvol(Reader& r) {
     skip_texture_ref(r);
 }
 
-void skip_scape(Reader& r) {
-    TokenCursor& in = *r.in;
-    in.expect("RES", "SCAPE");
-    in.integer("RES", 0, 1LL << 31);
-    in.integer("RES", 0, 1LL << 31);
-    in.expect("SCALE", "SCAPE");
-    in.number("SCALE");
-    in.number("SCALE");
-    in.keyword_vec3("CENTER", "SCAPE");
-    skip_texture_ref(r);
-}
-
-void skip_tpolyfile(Reader& r) {
-    TokenCursor& in = *r.in;
-    in.keyword_vec3("SCALE", "TPOLYFILE");
-    in.keyword_vec3("ROT", "TPOLYFILE");
-    in.keyword_vec3("CENTER", "TPOLYFILE");
-    in.expect("FILE", "TPOLYFILE");
-    in.need("a file name after FILE");
-    skip_texture_ref(r);
-}
-
 void skip_mgffile(Reader& r) {
     r.in->need("a file name after MGFFILE");
 }
@@ -98,8 +76,8 @@ const Keyword kKeywords[] = {
     {"START_CLIPGROUP", read_start_clipgroup},
     {"END_CLIPGROUP", read_end_clipgroup},
     {"SCALARVOL", skip_scalarvol, "volume rendering is outside the subset"},
-    {"SCAPE", skip_scape, "height-field landscapes are outside the subset"},
-    {"TPOLYFILE", skip_tpolyfile, "external polygon files are outside the subset"},
+    {"SCAPE", read_scape},
+    {"TPOLYFILE", read_tpolyfile},
     {"MGFFILE", skip_mgffile, "MGF files are outside the subset"},
 };
 

@@ -68,6 +68,10 @@ void read_stri(Reader& r);
 void read_vcstri(Reader& r);
 void read_vertex_array(Reader& r);
 
+// ---- grammar_mesh_sources.cpp ----
+void read_scape(Reader& r);
+void read_tpolyfile(Reader& r);
+
 // ---- grammar_settings.cpp ----
 void read_resolution(Reader& r);
 void read_camera(Reader& r);
