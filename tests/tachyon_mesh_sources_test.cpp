@@ -225,5 +225,28 @@ TEST(PolygonFile, BadContentsAreErrorsAtTheirPlace) {
         << error_of(head + "none.tpoly " + kWhite, base);
 }
 
+// The feature scene's JSON sibling writes the three placements out as meshes: the same
+// triangles, vertex for vertex, as the TPOLYFILE blocks make.
+TEST(PolygonFile, FeatureSceneSiblingHasTheSameTriangles) {
+    const std::string dir = std::string(FASTRT_SOURCE_DIR) + "/tests/scenes/tachyon_features/";
+    const Scene dat = load_scene_file(dir + "tpoly_gem.dat");
+    const Scene json = load_scene_file(dir + "tpoly_gem.json");
+    ASSERT_EQ(dat.meshes.size(), 4u);  // three gems and the floor
+    ASSERT_EQ(json.meshes.size(), dat.meshes.size());
+    for (std::size_t i = 0; i < 3; ++i) {
+        SCOPED_TRACE(i);
+        const Mesh& a = dat.meshes[i];
+        const Mesh& b = json.meshes[i];
+        ASSERT_EQ(a.triangles.size(), 32u);
+        ASSERT_EQ(b.triangles.size(), a.triangles.size());
+        for (std::size_t t = 0; t < a.triangles.size(); ++t) {
+            for (int k = 0; k < 3; ++k) {
+                expect_vec(a.positions[a.triangles[t][k]], b.positions[b.triangles[t][k]]);
+            }
+        }
+        expect_vec(json.materials[b.material].diffuse, dat.materials[a.material].diffuse);
+    }
+}
+
 }  // namespace
 }  // namespace fastrt
