@@ -257,13 +257,15 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     if (kr > 0.0f && path_weight * kr >= kMinPathWeight && rays_left > 0) {
         --rays_left;
         // Mirror about the shading normal, so smooth meshes reflect smoothly (as Tachyon's
-        // STRI do); where that would send the ray into the surface, about the geometric one.
-        // Where the two normals agree (spheres, planes, flat meshes) this is the same ray.
-        Vec3 dir = glm::normalize(glm::reflect(ray.dir, sp.normal));
-        if (sp.normal != sp.geometric_normal && glm::dot(dir, sp.geometric_normal) <= 0.0f) {
-            dir = glm::normalize(glm::reflect(ray.dir, sp.geometric_normal));
-        }
-        const Ray r{offset_ray_origin(sp.position, sp.geometric_normal), dir};
+        // STRI do), also where that sends the ray into the surface: Tachyon's ray then goes on
+        // through it (a mirror landscape, model3.dat, shows what lies beyond), so the origin
+        // is moved off the surface on the side the ray leaves by. Where the two normals agree
+        // (spheres, planes, flat meshes) the ray always leaves on the front.
+        const Vec3 dir = glm::normalize(glm::reflect(ray.dir, sp.normal));
+        const bool leaves_front = glm::dot(dir, sp.geometric_normal) > 0.0f;
+        const Ray r{offset_ray_origin(sp.position,
+                                      leaves_front ? sp.geometric_normal : -sp.geometric_normal),
+                    dir};
         ++stats.secondary;
         Vec3 child_var(0.0f);
         color += kr * trace(r, depth + 1, path_weight * kr, child_vertex(vertex, 0), key, stats,
