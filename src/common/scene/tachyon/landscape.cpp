@@ -94,9 +94,9 @@ LandscapeMesh landscape_mesh(int m, int n, Vec3 center, double wx, double wy) {
     const double dz = wy / (n - 1.0);
     const std::size_t count = h.size();
     mesh.positions.reserve(count);
-    // The border's normals are +y. (Tachyon's loops skip the first corner's normal and leave
-    // whatever its allocation held; +y, as for the rest of the border, is what a zeroed one
-    // would shade like once interpolated.)
+    // The border's normals are +y. Tachyon's loops skip the first corner's normal and leave
+    // whatever its allocation held (when zero, it drops out of the interpolation); here it is
+    // +y like the rest of the border, a difference confined to the grid's first cell.
     mesh.normals.assign(count, Vec3(0.0f, 1.0f, 0.0f));
     for (int y = 0; y < n; ++y) {
         for (int x = 0; x < m; ++x) {
