@@ -57,8 +57,6 @@ const BadInput kBadTachyon[] = {
      "dof_focaldist_zero.dat:4:40: FOCALDIST must be in (0, 1e+17], got 0"},
     {"empty.dat",
      "empty.dat:1:1: unexpected end of file, expected BEGIN_SCENE"},
-    {"fisheye.dat",
-     "fisheye.dat:3:19: unsupported keyword 'FISHEYE' (fisheye projection is outside the subset; --lenient renders it as PERSPECTIVE)"},
     {"float_overflow.dat",
      "float_overflow.dat:3:25: number after RAD is too large for single precision, got '1e39'"},
     {"include_cycle.dat",

@@ -102,6 +102,33 @@ TEST_F(Cli, HardShadowsFlagReachesSettingsStatsAndVerbose) {
     EXPECT_EQ(j["rays"]["total"].get<long>(), sum);
 }
 
+// A .dat file's sphere lights cast Tachyon's hard shadows unless --soft-shadows says otherwise;
+// the two flags exclude each other.
+TEST_F(Cli, TachyonFilesDefaultToHardShadowsSoftShadowsFlag) {
+    const std::string dat = path("l.dat");
+    std::ofstream(dat) << "BEGIN_SCENE RESOLUTION 16 12\n"
+                          "LIGHT CENTER 0 4 0 RAD 0.5 COLOR 1 1 1\n"
+                          "PLANE CENTER 0 -1 0 NORMAL 0 1 0 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 "
+                          "SPECULAR 0 OPACITY 1 COLOR 1 1 1 TEXFUNC 0\nEND_SCENE\n";
+    auto hard_in_stats = [&](const std::string& flags, const std::string& want_line) {
+        const std::string stats = path("d.json");
+        const CliResult r = run_fastrt(dat + " --threads 1 -v " + flags + " --stats " + stats +
+                                       " -o " + path("d.png"));
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_NE(r.output.find(want_line), std::string::npos) << r.output;
+        std::ifstream in(stats);
+        return nlohmann::json::parse(in)["settings"]["hard_shadows"].get<bool>();
+    };
+    EXPECT_TRUE(hard_in_stats("", "shadows hard"));
+    EXPECT_TRUE(hard_in_stats("--hard-shadows", "shadows hard"));
+    EXPECT_FALSE(hard_in_stats("--soft-shadows", "plan: soft shadows: adaptive"));
+    const CliResult both = run_fastrt(dat + " --hard-shadows --soft-shadows -o " + path("x.png"));
+    EXPECT_EQ(both.exit_code, 2);
+    EXPECT_NE(both.output.find("--hard-shadows excludes --soft-shadows"), std::string::npos)
+        << both.output;
+    EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
 TEST_F(Cli, StatsReportRaysByKindAndNaiveCountsMatch) {
     const std::string stats = path("s.json");
     const CliResult r = run_fastrt(

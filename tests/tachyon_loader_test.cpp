@@ -55,7 +55,7 @@ TEST(TachyonLoader, ResolutionAndDefaults) {
     EXPECT_EQ(s.height, 100);
     ASSERT_EQ(s.materials.size(), 1u);  // Tachyon's default texture
     expect_vec(s.ambient, Vec3(1.0f));
-    EXPECT_FALSE(s.settings.hard_shadows);  // soft by default; --hard-shadows for Tachyon's look
+    EXPECT_TRUE(s.settings.hard_shadows);  // Tachyon's look; --soft-shadows for a penumbra
 }
 
 TEST(TachyonLoader, CameraZoomAspectRatioWindow) {
@@ -449,7 +449,6 @@ TEST(TachyonLoader, LenientCameraAndClipGroupsRead) {
     ASSERT_EQ(s.spheres.size(), 1u);
     ASSERT_EQ(s.clip_groups.size(), 1u);
     EXPECT_EQ(s.materials[s.spheres[0].material].clip_group, 0u);
-    EXPECT_NE(error_of(kHead + "CAMERA PROJECTION FISHEYE END_CAMERA END_SCENE"), "(no error)");
 }
 
 TEST(TachyonLoader, ExtensionIsCaseInsensitive) {
@@ -475,7 +474,7 @@ const Refused kRefused[] = {
     {"2balls.dat", "TEXFUNC 7", true},
     {"clipplanes.dat", "TEXFUNC 7", true},  // its clip groups are read
     {"engine.dat", "SCALARVOL", true},
-    {"fisheye.dat", "FISHEYE", true},
+    {"fisheye.dat", "TEXFUNC 7", true},  // its FISHEYE camera is read
     {"fog.dat", "TEXFUNC 7", true},
     {"imagedef.dat", "TEXFUNC 10", true},  // names an image no IMAGEDEF defines
     {"island.dat", "TEXFUNC 7", true},

@@ -183,8 +183,16 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
                            read_word(text, {"naive", "adaptive"});
                            o.sampling = text;
                        });
-    app.add_flag("--hard-shadows", o.hard_shadows,
-                 "Area lights act as points at their centres: one shadow ray, no penumbra");
+    CLI::Option* hard = app.add_flag(
+        "--hard-shadows", o.hard_shadows,
+        "Area lights act as points at their centres: one shadow ray, no penumbra (the default "
+        "for Tachyon .dat files)");
+    CLI::Option* soft = app.add_flag(
+        "--soft-shadows", o.soft_shadows,
+        "Area lights cast sampled soft shadows, Tachyon's sphere lights too (the default for "
+        "JSON scenes)");
+    hard->excludes(soft);
+    soft->excludes(hard);
     for_each_setting([&](const auto& f) {
         if (f.flag != nullptr) add_setting_option(app, o, f);
     });
@@ -223,6 +231,7 @@ RenderSettings effective_settings(const RenderSettings& scene_settings, const Cl
     RenderSettings s = scene_settings;
     if (!o.sampling.empty()) s.adaptive_aa = s.adaptive_shadows = (o.sampling == "adaptive");
     if (o.hard_shadows) s.hard_shadows = true;
+    if (o.soft_shadows) s.hard_shadows = false;
     for_each_setting([&](const auto& f) {
         const auto& given = o.settings_given;
         if (std::find(given.begin(), given.end(), f.key) != given.end()) {

@@ -37,6 +37,7 @@ struct CliOptions {
     std::string checkpoint_path;       // append each finished tile here
     bool resume = false;               // render only the tiles the checkpoint lacks
     bool hard_shadows = false;         // --hard-shadows: area lights act as points
+    bool soft_shadows = false;         // --soft-shadows: area lights sampled (a .dat's are not)
     double preview_every_seconds = 0;  // rewrite <output>.preview.png this often (0: never)
 
     // Sampling overrides; unset means "as the scene says". --sampling first, then each

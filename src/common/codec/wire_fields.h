@@ -184,7 +184,7 @@ template <class Self, class Visit>
 FieldsOf<Self, Camera> visit_fields(Self& c, Visit&& v) {
     v(field("position", c.position), field("look_at", c.look_at), field("up", c.up),
       field("fov_deg", c.fov_deg),
-      enumeration("projection", c.projection, Projection::Orthographic),
+      enumeration("projection", c.projection, Projection::Fisheye),
       field("use_frustum", c.use_frustum), field("frustum_left", c.frustum_left),
       field("frustum_right", c.frustum_right), field("frustum_bottom", c.frustum_bottom),
       field("frustum_top", c.frustum_top), field("sample_offset_x", c.sample_offset_x),
@@ -302,7 +302,7 @@ FieldsOf<Self, Light> visit_fields(Self& l, Visit&& v) {
       field("edge_u", l.edge_u), field("edge_v", l.edge_v), field("radius", l.radius),
       field("attenuation", l.attenuation),
       field("spot_falloff_start_deg", l.spot_falloff_start_deg),
-      field("spot_falloff_end_deg", l.spot_falloff_end_deg));
+      field("spot_falloff_end_deg", l.spot_falloff_end_deg), field("visible", l.visible));
 }
 
 template <class Self, class Visit>

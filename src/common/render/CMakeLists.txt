@@ -9,6 +9,7 @@ add_library(fastrt_render STATIC
   render_context.cpp
   scene_plan.cpp
   shadow_transmittance.cpp
-  texture_lookup.cpp)
+  texture_lookup.cpp
+  visible_lights.cpp)
 target_link_libraries(fastrt_render PUBLIC fastrt_scene fastrt_tile fastrt_image embree
                                     PRIVATE fastrt_warnings fastrt_opt)

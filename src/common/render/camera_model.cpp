@@ -29,7 +29,9 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
       inv_height_(1.0f / static_cast<float>(image_height)) {
     // First and apart: arithmetic shared with the pinhole code could be contracted differently
     // and change the bits of cameras without a lens.
-    if (camera.has_lens()) set_lens(camera, image_width, image_height);
+    if (camera.has_lens() && camera.projection != Projection::Fisheye) {
+        set_lens(camera, image_width, image_height);  // a fisheye has no lens (the loaders say so)
+    }
     forward_ = glm::normalize(camera.look_at - camera.position);
     // Left-handed image axes: x to the right, y down the image; the world's up is up.
     const Vec3 right = glm::normalize(glm::cross(camera.up, forward_));
@@ -37,7 +39,8 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
     const float half_height = std::tan(0.5f * camera.fov_deg * kPi / 180.0f);
     const float aspect = static_cast<float>(image_width) / static_cast<float>(image_height);
     orthographic_ = camera.projection == Projection::Orthographic;
-    windowed_ = camera.use_frustum || orthographic_;
+    fisheye_ = camera.projection == Projection::Fisheye;
+    windowed_ = camera.use_frustum || orthographic_ || fisheye_;
     if (!windowed_) {
         right_ = right * (half_height * aspect);
         up_ = up * half_height;
@@ -47,7 +50,13 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
     up_ = up;
     float l = camera.frustum_left, r = camera.frustum_right;
     float b = camera.frustum_bottom, t = camera.frustum_top;
-    if (!camera.use_frustum) {
+    if (!camera.use_frustum && fisheye_) {
+        // fov_deg is the vertical angle itself, not the tangent of its half.
+        t = 0.5f * camera.fov_deg * kPi / 180.0f;
+        b = -t;
+        r = t * aspect;
+        l = -r;
+    } else if (!camera.use_frustum) {
         // Orthographic without a frustum: the window the perspective view would have at the
         // look_at distance, so switching projection keeps the framing at the target.
         const float h = half_height * glm::length(camera.look_at - camera.position);
@@ -92,6 +101,11 @@ Ray CameraModel::generate(float x, float y) const {
     const float wx = left_ + span_x_ * (x * inv_width_);
     const float wy = top_ - span_y_ * (y * inv_height_);
     if (orthographic_) return Ray{origin_ + wx * right_ + wy * up_, forward_};
+    if (fisheye_) {
+        const float c = std::cos(wy);
+        const Vec3 d = c * (std::cos(wx) * forward_ + std::sin(wx) * right_) + std::sin(wy) * up_;
+        return Ray{origin_, glm::normalize(d)};
+    }
     return Ray{origin_, glm::normalize(forward_ + wx * right_ + wy * up_)};
 }
 

@@ -1,6 +1,7 @@
 // Turns a point on the image plane into a primary ray: perspective (pinhole) or orthographic,
 // over the fov's window or an explicit frustum window (scene.h, Camera). An orthographic
 // camera without a frustum shows the window a perspective one would at the look_at distance.
+// A fisheye camera maps the window's angles onto directions (scene.h, Projection).
 #pragma once
 
 #include "common/render/ray.h"
@@ -38,6 +39,7 @@ class CameraModel {
     // perspective, in world units around the eye for orthographic.
     bool windowed_ = false;
     bool orthographic_ = false;
+    bool fisheye_ = false;  // the window holds angles (radians), not positions
     float left_ = 0.0f, top_ = 0.0f;       // the window's top-left corner
     float span_x_ = 0.0f, span_y_ = 0.0f;  // right - left, top - bottom
     // The thin lens (Camera::lens_radius > 0): its half extents along the unit right and up

@@ -112,6 +112,7 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
     }
     if (plan.transparent_shadows)
         transmittance_ = std::make_unique<ShadowTransmittance>(scene, accel);
+    if (plan.visible_lights > 0) visible_lights_ = std::make_unique<VisibleLights>(scene.lights);
 }
 
 Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats,
@@ -152,7 +153,16 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
                        const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left,
                        int transparent_left) const {
     Hit hit;
-    if (!accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit)) {
+    const bool hit_surface = accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit);
+    if (visible_lights_) {
+        // tachyon-nox returns a light's colour as it is: no lighting, no fog.
+        Vec3 light_colour;
+        const float t_max = hit_surface ? hit.t : std::numeric_limits<float>::infinity();
+        if (visible_lights_->nearest(ray, t_max, light_colour)) {
+            return plan_.quality == ShadingQuality::Lowest ? Vec3(1.0f) : light_colour;
+        }
+    }
+    if (!hit_surface) {
         if (plan_.quality == ShadingQuality::Lowest) return Vec3(0.0f);
         // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
         // mode leaves it clear).

@@ -15,6 +15,7 @@
 #include "common/render/accel.h"
 #include "common/render/scene_plan.h"
 #include "common/render/shadow_transmittance.h"
+#include "common/render/visible_lights.h"
 #include "common/scene/render_settings.h"
 #include "common/scene/scene.h"
 #include "common/tile/ray_stats.h"
@@ -90,6 +91,7 @@ class Integrator {
     Vec3 view_dir_;                        // unit camera view direction (planar fog depth)
     std::vector<float> highlight_cutoff_;  // per material: highlight_cutoff(shininess)
     std::unique_ptr<ShadowTransmittance> transmittance_;  // only with plan.transparent_shadows
+    std::unique_ptr<VisibleLights> visible_lights_;       // only with plan.visible_lights
 };
 
 }  // namespace fastrt

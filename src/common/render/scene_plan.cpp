@@ -23,6 +23,11 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
         }
     }
     plan.hard_shadows = settings.hard_shadows;
+    for (const Light& light : scene.lights) {
+        if (light.visible && light.type == LightType::Sphere && light.radius > 0.0f) {
+            ++plan.visible_lights;
+        }
+    }
     plan.soft_shadows = plan.area_lights > 0 && !settings.hard_shadows;
     for (const Light& light : scene.lights) {
         if (light.is_spot() && light.type != LightType::Directional &&
@@ -101,11 +106,16 @@ std::string ScenePlan::describe() const {
             << "\n";
     } else if (hard_shadows && area_lights > 0) {
         out << "plan: soft shadows: off (hard_shadows: " << area_lights
-            << " area light(s) act as points at their centres, 1 shadow ray each)\n";
+            << " area light(s) act as points at their centres, 1 shadow ray each; "
+               "--soft-shadows samples them)\n";
     } else {
         out << "plan: soft shadows: off (no area lights)\n";
     }
     if (spot_lights > 0) out << "plan: spotlights: " << spot_lights << "\n";
+    if (visible_lights > 0) {
+        out << "plan: visible lights: " << visible_lights
+            << " ball(s) of the light's colour, seen by camera and secondary rays only\n";
+    }
     if (attenuated_lights > 0) {
         out << "plan: distance attenuation: " << attenuated_lights << " light(s)\n";
     }

@@ -126,10 +126,17 @@ Camera read_camera(const JsonCursor& c) {
     if (auto f = c.find("fov_deg")) camera.fov_deg = read_float(*f, Bounds::open(0, 180));
     if (auto p = c.find("projection")) {
         camera.projection =
-            static_cast<Projection>(read_enum(*p, "projection", {"perspective", "orthographic"}));
+            static_cast<Projection>(read_enum(*p, "projection", {"perspective", "orthographic", "fisheye"}));
     }
     if (auto f = c.find("frustum")) read_frustum(*f, camera);
-    if (auto r = c.find("lens_radius")) camera.lens_radius = read_float(*r, size_bounds());
+    if (auto r = c.find("lens_radius")) {
+        camera.lens_radius = read_float(*r, size_bounds());
+        // Tachyon's fisheye has no depth of field, and a lens behind a wide angle has no focus.
+        if (camera.lens_radius > 0.0f && camera.projection == Projection::Fisheye) {
+            r->fail("a fisheye camera has no lens: lens_radius must be 0, got " +
+                    format_number(camera.lens_radius));
+        }
+    }
     if (auto f = c.find("focal_distance")) {
         camera.focal_distance = read_float(*f, Bounds{0.0, kMaxCoordinate, true, false});
     }
@@ -334,9 +341,10 @@ Light read_light(const JsonCursor& c) {
         }
         case LightType::Sphere:
             c.check_keys({"type", "center", "radius", "color", "intensity", "attenuation", "spot",
-                          "direction"});
+                          "direction", "visible"});
             light.position = read_point(c.require("center"));
             light.radius = read_size(c.require("radius"));
+            if (auto v = c.find("visible")) light.visible = v->boolean();
             break;
     }
     if (auto col = c.find("color")) light.color = read_color_or_grey(*col, kMaxRadiance);

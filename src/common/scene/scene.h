@@ -11,7 +11,11 @@
 
 namespace fastrt {
 
-enum class Projection : std::uint8_t { Perspective, Orthographic };
+// Fisheye (Tachyon's FISHEYE): the image plane holds angles, not positions. The point (ax, ay)
+// of the window, in radians, looks along cos(ay) (cos(ax) forward + sin(ax) right) + sin(ay) up:
+// ax turns about the up axis, ay lifts towards it, both linear across the image
+// (equirectangular), so a window of ±pi by ±pi/2 shows the whole sphere of directions.
+enum class Projection : std::uint8_t { Perspective, Orthographic, Fisheye };
 
 // The thin lens's aperture: a disc of radius `lens_radius`, or (Tachyon 0.99) a rectangle with
 // the image window's proportions, `lens_radius` high from its centre to its top edge.
@@ -25,7 +29,8 @@ enum class FocusSurface : std::uint8_t { Sphere, Plane };
 // view (perspective) and the image's aspect sets the width. With `use_frustum`, the image
 // plane is the window [left, right] x [bottom, top]: at distance 1 in front of the eye for
 // perspective, in world units around the eye for orthographic (Tachyon's ZOOM, ASPECTRATIO
-// and FRUSTUM all become such a window).
+// and FRUSTUM all become such a window). Fisheye reads the window as angles in radians, and
+// without a frustum spans fov_deg vertically and the image's aspect times that horizontally.
 struct Camera {
     Vec3 position{0.0f, 1.0f, -5.0f};
     Vec3 look_at{0.0f, 0.0f, 0.0f};
@@ -185,6 +190,10 @@ struct Light {
     Vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
     float spot_falloff_start_deg = 180.0f;
     float spot_falloff_end_deg = 180.0f;
+    // A sphere light of radius > 0 that camera, mirror and transmitted rays see as a ball of
+    // `color`, unlit, unfogged, casting no shadow (as tachyon-nox draws its lights); shadow
+    // and AO rays pass it. false: the light has no surface (JSON's default).
+    bool visible = false;
 
     bool is_spot() const { return spot_falloff_end_deg < 180.0f; }
     bool is_area() const { return type == LightType::Rect || type == LightType::Sphere; }

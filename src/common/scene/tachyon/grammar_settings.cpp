@@ -46,7 +46,7 @@ void read_dof(TokenCursor& in, CameraKeywords& camera) {
     }
 }
 
-// PROJECTION's argument; FISHEYE is rendered as PERSPECTIVE.
+// PROJECTION's argument.
 Projection read_projection(TokenCursor& in, CameraKeywords& camera) {
     const TachyonToken p = in.need("a projection after PROJECTION");
     camera.dof = DofSpelling::None;
@@ -56,11 +56,7 @@ Projection read_projection(TokenCursor& in, CameraKeywords& camera) {
         read_dof(in, camera);
         return Projection::Perspective;
     }
-    if (keyword_is(p.text, "FISHEYE")) {
-        in.unsupported(p.offset, p.text, "fisheye projection is outside the subset",
-                       "renders it as PERSPECTIVE");
-        return Projection::Perspective;
-    }
+    if (keyword_is(p.text, "FISHEYE")) return Projection::Fisheye;
     in.fail(p.offset, "unknown projection '" + shown(p.text) +
                           "' (PERSPECTIVE, ORTHOGRAPHIC, PERSPECTIVE_DOF, FISHEYE)");
 }

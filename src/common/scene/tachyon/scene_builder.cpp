@@ -97,7 +97,9 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
     scene_.images.clear();
     scene_.clip_groups.clear();
     scene_.shader_mode.transparency = TransparencyModel::Orig;  // Tachyon's default
-    // Sphere lights get our soft shadows (--hard-shadows gives Tachyon's point-light look).
+    // Tachyon's lights cast hard shadows whatever their RAD, so that is a .dat file's default
+    // look; --soft-shadows gives its sphere lights fastrt's penumbra instead.
+    scene_.settings.hard_shadows = true;
     scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
     material(Texture{}, false, "default");
 }
@@ -295,6 +297,8 @@ void SceneBuilder::light(const LightKeywords& keywords) {
     light.position = keywords.center;
     light.radius = keywords.radius;
     light.type = keywords.radius > 0.0f ? LightType::Sphere : LightType::Point;
+    // Tachyon's lights are objects of the scene too: tachyon-nox draws them (docs/tachyon.md).
+    light.visible = light.type == LightType::Sphere;
     if (keywords.spot) {
         light.direction = normalized(keywords.spot->direction);
         light.spot_falloff_start_deg = keywords.spot->falloff_start_deg;
@@ -342,8 +346,11 @@ CameraFault SceneBuilder::camera(const CameraKeywords& k) {
     cam.frustum_right = frustum[1];
     cam.frustum_bottom = frustum[2];
     cam.frustum_top = frustum[3];
-    const double fov =
-        (std::atan(double(frustum[3])) - std::atan(double(frustum[2]))) * 180.0 / kPi;
+    // A fisheye's window is already angles.
+    const double fov = k.projection == Projection::Fisheye
+                           ? (double(frustum[3]) - frustum[2]) * 180.0 / kPi
+                           : (std::atan(double(frustum[3])) - std::atan(double(frustum[2]))) *
+                                 180.0 / kPi;
     cam.fov_deg = static_cast<float>(std::clamp(fov, 0.001, 179.0));
     // Tachyon's pixels sit half a pixel right of and above fastrt's, as measured against
     // tachyon-nox on its examples (docs/tachyon.md).
