@@ -101,6 +101,7 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
     // look; --soft-shadows gives its sphere lights fastrt's penumbra instead.
     scene_.settings.hard_shadows = true;
     scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
+    scene_.settings.adaptive_aa = false;
     material(Texture{}, false, "default");
 }
 
