@@ -29,8 +29,12 @@ Camera fisheye(float half_width, float half_height) {
 
 // Azimuth about the up axis (positive towards the camera's right) and elevation of a direction,
 // for a camera looking along +z with y up (its right is up x forward = +x).
-float azimuth(Vec3 d) { return std::atan2(d.x, d.z); }
-float elevation(Vec3 d) { return std::asin(d.y); }
+float azimuth(Vec3 d) {
+    return std::atan2(d.x, d.z);
+}
+float elevation(Vec3 d) {
+    return std::asin(d.y);
+}
 
 TEST(FisheyeCamera, CentreLooksForward) {
     const CameraModel m(fisheye(1.0f, 0.5f), 40, 20);

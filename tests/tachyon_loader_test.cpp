@@ -53,7 +53,7 @@ TEST(TachyonLoader, ResolutionAndDefaults) {
     const Scene s = parse("");
     EXPECT_EQ(s.width, 200);
     EXPECT_EQ(s.height, 100);
-    ASSERT_EQ(s.materials.size(), 1u);  // Tachyon's default texture
+    ASSERT_EQ(s.materials.size(), 1u);    // Tachyon's default texture
     EXPECT_EQ(s.settings.aa_samples, 1);  // no ANTIALIASING: none, as in Tachyon
     EXPECT_FALSE(s.settings.adaptive_aa);
     expect_vec(s.ambient, Vec3(1.0f));

@@ -183,8 +183,7 @@ struct IndexesImages : AnyItems {
 template <class Self, class Visit>
 FieldsOf<Self, Camera> visit_fields(Self& c, Visit&& v) {
     v(field("position", c.position), field("look_at", c.look_at), field("up", c.up),
-      field("fov_deg", c.fov_deg),
-      enumeration("projection", c.projection, Projection::Fisheye),
+      field("fov_deg", c.fov_deg), enumeration("projection", c.projection, Projection::Fisheye),
       field("use_frustum", c.use_frustum), field("frustum_left", c.frustum_left),
       field("frustum_right", c.frustum_right), field("frustum_bottom", c.frustum_bottom),
       field("frustum_top", c.frustum_top), field("sample_offset_x", c.sample_offset_x),
@@ -249,11 +248,11 @@ FieldsOf<Self, ClipGroup> visit_fields(Self& g, Visit&& v) {
 template <class Self, class Visit>
 FieldsOf<Self, Material> visit_fields(Self& m, Visit&& v) {
     v(field("name", m.name), field("diffuse", m.diffuse), field("ambient", m.ambient),
-      field("specular", m.specular), field("shininess", m.shininess), field("reflect", m.reflect),
-      field("transmit", m.transmit), field("ior", m.ior), field("flat_color", m.flat_color),
-      field("outline", m.outline), field("outline_width", m.outline_width),
-      field("raster3d", m.raster3d), field("texture", m.texture),
-      field("clip_group", m.clip_group));
+      field("specular", m.specular), field("light_tints_highlight", m.light_tints_highlight),
+      field("shininess", m.shininess), field("reflect", m.reflect), field("transmit", m.transmit),
+      field("ior", m.ior), field("flat_color", m.flat_color), field("outline", m.outline),
+      field("outline_width", m.outline_width), field("raster3d", m.raster3d),
+      field("texture", m.texture), field("clip_group", m.clip_group));
 }
 
 // The sides are checked before the bytes are read (at most kMaxTextureTexels texels), the

@@ -39,7 +39,7 @@ class CameraModel {
     // perspective, in world units around the eye for orthographic.
     bool windowed_ = false;
     bool orthographic_ = false;
-    bool fisheye_ = false;  // the window holds angles (radians), not positions
+    bool fisheye_ = false;                 // the window holds angles (radians), not positions
     float left_ = 0.0f, top_ = 0.0f;       // the window's top-left corner
     float span_x_ = 0.0f, span_y_ = 0.0f;  // right - left, top - bottom
     // The thin lens (Camera::lens_radius > 0): its half extents along the unit right and up

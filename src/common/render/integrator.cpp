@@ -58,6 +58,26 @@ Vec3 scaled(Vec3 color, float w, Vec3 f) {
     return w == 1.0f ? color * f : (color * w) * f;
 }
 
+// The surface as one light of `color` sees it, for a highlight that light does not tint
+// (Tachyon's METAL): the highlight colour divided by the light's, so that the light's colour
+// multiplying the whole response leaves the highlight as the surface has it. A channel the
+// light lacks has no highlight (Tachyon would still show it; no scene of Tachyon's has one).
+template <typename S>
+S untinted_highlight(S surf, Vec3 color) {
+    for (int c = 0; c < 3; ++c) {
+        surf.specular[c] = color[c] > 0.0f ? surf.specular[c] / color[c] : 0.0f;
+    }
+    return surf;
+}
+
+// blinn_phong for a light of `light_color`; only a surface whose highlight the light does not
+// tint takes the detour (and changes its bits).
+template <typename S, typename P>
+Vec3 lit_response(const S& surf, Vec3 light_color, const P& sp, Vec3 l) {
+    if (surf.light_tints_highlight) return blinn_phong(surf, sp.normal, sp.to_viewer, l);
+    return blinn_phong(untinted_highlight(surf, light_color), sp.normal, sp.to_viewer, l);
+}
+
 // OpenGL/Tachyon fog factor for depth z (1 = no fog); z = infinity (a miss) gives 0.
 float fog_factor(const Fog& fog, float z) {
     if (!std::isfinite(z)) return 0.0f;
@@ -230,7 +250,8 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         if (plan_.outline && mat.outline > 0.0f) {
             diffuse *= outline_factor(mat.outline, mat.outline_width, glm::dot(sp.normal, ray.dir));
         }
-        const Surface surf{diffuse, mat.specular, mat.shininess, highlight_cutoff_[hit.material]};
+        const Surface surf{diffuse, mat.specular, mat.shininess, highlight_cutoff_[hit.material],
+                           mat.light_tints_highlight};
         Vec3 ambient = scene_.ambient * (mat.ambient * hit.color);
         Vec3 direct_var(0.0f);
         Vec3 direct = direct_light(sp, surf, vertex, key, stats, var_out ? &direct_var : nullptr);
@@ -368,7 +389,7 @@ Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::
                 passed = unblocked(ray, std::numeric_limits<float>::infinity(), stats.shadow);
                 if (!(passed > 0.0f)) continue;
             }
-            sum += scaled(light.color, passed, blinn_phong(surf, sp.normal, sp.to_viewer, l));
+            sum += scaled(light.color, passed, lit_response(surf, light.color, sp, l));
             continue;
         }
         // Point light, a sphere light of radius 0, or (hard_shadows) an area light acting as
@@ -383,7 +404,7 @@ Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::
         if (!(w > 0.0f)) continue;  // outside the cone: no shadow ray
         const float passed = light_passing(sp, center, stats);
         if (!(passed > 0.0f)) continue;
-        sum += scaled(light.color, w * passed, blinn_phong(surf, sp.normal, sp.to_viewer, l));
+        sum += scaled(light.color, w * passed, lit_response(surf, light.color, sp, l));
     }
     return sum;
 }
@@ -406,11 +427,12 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
         return sample_light_point(light, sp.position, stratified_sample(k, n, u1, u2, shuffle));
     };
     // Attenuation is by the distance to each sample point.
+    const Surface seen = surf.light_tints_highlight ? surf : untinted_highlight(surf, light.color);
     auto response = [&](Vec3 q) {
         const Vec3 d = q - sp.position;
         const float len = glm::length(d);
         if (!(len > 0.0f)) return Vec3(0.0f);
-        const Vec3 f = blinn_phong(surf, sp.normal, sp.to_viewer, d / len);
+        const Vec3 f = blinn_phong(seen, sp.normal, sp.to_viewer, d / len);
         return attenuated ? light_attenuation(light, len) * f : f;
     };
 

@@ -53,7 +53,8 @@ class Integrator {
         Vec3 diffuse;
         Vec3 specular;
         float shininess;
-        float cos_h_cutoff;  // no highlight where cos(n, h) is at or below this
+        float cos_h_cutoff;                 // no highlight where cos(n, h) is at or below this
+        bool light_tints_highlight = true;  // Material::light_tints_highlight
     };
 
     // `rays_left`: what is left of the camera ray's kMaxSecondaryRaysPerCameraRay.

@@ -45,8 +45,8 @@ struct ScenePlan {
     // Transparent surfaces shaded along a ray, when a scene limits them (else unlimited).
     int max_transparent_surfaces = ShaderMode::kUnlimitedTransparentSurfaces;
     BackgroundMode background = BackgroundMode::Solid;
-    int clip_groups = 0;  // groups some material uses: their hits are tested in every query
-    int clip_planes = 0;  // the planes of those groups
+    int clip_groups = 0;     // groups some material uses: their hits are tested in every query
+    int clip_planes = 0;     // the planes of those groups
     int visible_lights = 0;  // light balls that camera and secondary rays see (Light::visible)
 
     // One line per decision, for --verbose.

@@ -125,8 +125,8 @@ Camera read_camera(const JsonCursor& c) {
     if (up) camera.up = read_nonzero_vec3(*up);
     if (auto f = c.find("fov_deg")) camera.fov_deg = read_float(*f, Bounds::open(0, 180));
     if (auto p = c.find("projection")) {
-        camera.projection =
-            static_cast<Projection>(read_enum(*p, "projection", {"perspective", "orthographic", "fisheye"}));
+        camera.projection = static_cast<Projection>(
+            read_enum(*p, "projection", {"perspective", "orthographic", "fisheye"}));
     }
     if (auto f = c.find("frustum")) read_frustum(*f, camera);
     if (auto r = c.find("lens_radius")) {
@@ -224,14 +224,16 @@ std::vector<ClipGroup> read_clip_groups(const JsonCursor& c) {
 
 Material read_material(const JsonCursor& c, const std::string& name, const NameIndex& textures,
                        std::size_t clip_groups) {
-    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior",
-                  "flat_color", "outline", "outline_width", "raster3d", "texture", "clip_group"});
+    c.check_keys({"diffuse", "ambient", "specular", "light_tints_highlight", "shininess", "reflect",
+                  "transmit", "ior", "flat_color", "outline", "outline_width", "raster3d",
+                  "texture", "clip_group"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
     m.ambient = m.diffuse;
     if (auto a = c.find("ambient")) m.ambient = read_color(*a, kMaxReflectance);
     if (auto s = c.find("specular")) m.specular = read_color_or_grey(*s, kMaxReflectance);
+    if (auto t = c.find("light_tints_highlight")) m.light_tints_highlight = t->boolean();
     if (auto s = c.find("shininess")) m.shininess = read_float(*s, Bounds::greater_than(0));
     if (auto r = c.find("reflect")) m.reflect = read_float(*r, Bounds::closed(0, 1));
     if (auto t = c.find("transmit")) m.transmit = read_float(*t, Bounds::closed(0, 1));

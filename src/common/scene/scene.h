@@ -143,10 +143,14 @@ struct Material {
     Vec3 diffuse{0.8f, 0.8f, 0.8f};
     Vec3 ambient{0.8f, 0.8f, 0.8f};   // reflectance to ambient light; JSON defaults it to diffuse
     Vec3 specular{0.0f, 0.0f, 0.0f};  // Blinn-Phong highlight colour (0 = none)
-    float shininess = 50.0f;          // Blinn-Phong exponent
-    float reflect = 0.0f;             // mirror weight in [0, 1]
-    float transmit = 0.0f;            // transparency in [0, 1]
-    float ior = 1.5f;                 // index of refraction (used when transmit > 0)
+    // Whether a light's colour multiplies the highlight it makes (Blinn-Phong, Tachyon's
+    // PLASTIC). false: the highlight is `specular` times the highlight term whatever the light's
+    // colour, as Tachyon's METAL (its highlight is the surface colour, the light only places it).
+    bool light_tints_highlight = true;
+    float shininess = 50.0f;  // Blinn-Phong exponent
+    float reflect = 0.0f;     // mirror weight in [0, 1]
+    float transmit = 0.0f;    // transparency in [0, 1]
+    float ior = 1.5f;         // index of refraction (used when transmit > 0)
     // An index into scene.textures, or kNoTexture. Where set, the texture's colour at the hit
     // point multiplies diffuse and ambient (as a vertex colour does), so a textured material
     // keeps only its coefficients there (Tachyon's texture replaces its COLOR).

@@ -82,10 +82,11 @@ SceneBuilder::MaterialKey SceneBuilder::key_of(const Material& m) {
         m.reflect,      m.transmit,     m.ior,          m.outline,    m.outline_width,
         m.flat_color.x, m.flat_color.y, m.flat_color.z, r3d};
     MaterialKey k;
-    static_assert(sizeof f + 2 * sizeof(std::uint32_t) == sizeof k.bits, "every field has a slot");
+    static_assert(sizeof f + 3 * sizeof(std::uint32_t) == sizeof k.bits, "every field has a slot");
     std::memcpy(k.bits.data(), f, sizeof f);
     k.bits[19] = m.texture;
     k.bits[20] = m.clip_group;
+    k.bits[21] = m.light_tints_highlight ? 1u : 0u;  // METAL and PLASTIC of white look alike
     return k;
 }
 
@@ -117,6 +118,7 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.transmit = 1.0f - t.opacity;
     m.ior = 1.0f;
     m.specular = t.phong * (t.metal ? base : Vec3(1.0f));
+    m.light_tints_highlight = !t.metal;  // measured: tachyon-nox's METAL ignores the light's colour
     m.shininess = t.phong > 0.0f ? t.phong_size : 50.0f;
     m.flat_color = base;
     m.outline = t.outline;
@@ -348,10 +350,10 @@ CameraFault SceneBuilder::camera(const CameraKeywords& k) {
     cam.frustum_bottom = frustum[2];
     cam.frustum_top = frustum[3];
     // A fisheye's window is already angles.
-    const double fov = k.projection == Projection::Fisheye
-                           ? (double(frustum[3]) - frustum[2]) * 180.0 / kPi
-                           : (std::atan(double(frustum[3])) - std::atan(double(frustum[2]))) *
-                                 180.0 / kPi;
+    const double fov =
+        k.projection == Projection::Fisheye
+            ? (double(frustum[3]) - frustum[2]) * 180.0 / kPi
+            : (std::atan(double(frustum[3])) - std::atan(double(frustum[2]))) * 180.0 / kPi;
     cam.fov_deg = static_cast<float>(std::clamp(fov, 0.001, 179.0));
     // Tachyon's pixels sit half a pixel right of and above fastrt's, as measured against
     // tachyon-nox on its examples (docs/tachyon.md).

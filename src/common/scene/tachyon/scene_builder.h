@@ -152,7 +152,7 @@ class SceneBuilder {
   private:
     // A Material by value (names are not part of the key).
     struct MaterialKey {
-        std::array<std::uint32_t, 21> bits{};
+        std::array<std::uint32_t, 22> bits{};
         bool operator==(const MaterialKey& o) const { return bits == o.bits; }
     };
     struct MaterialKeyHash {
