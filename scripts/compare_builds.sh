@@ -52,7 +52,7 @@ render_corpus() {  # build_dir out_dir
     for s in balls teapot tetra dna lattice trypsin4pti 820spheres; do
       r "tachyon_$s" "$tachyon/$s.dat" --width 200 --height 200
     done
-    r tachyon_balls_hard "$tachyon/balls.dat" --width 200 --height 200 --hard-shadows
+    r tachyon_balls_soft "$tachyon/balls.dat" --width 200 --height 200 --soft-shadows
     for f in "$tachyon"/*.dat; do
       r "tachyon_lenient_$(basename "$f" .dat)" "$f" --width 64 --height 64 --lenient
     done

@@ -124,8 +124,7 @@ const BadFisheye kBadFisheye[] = {
      "scene.json: camera.lens_radius: a fisheye camera has no lens: lens_radius must be 0, got "
      "0.1"},
     {R"({"camera": {"projection": "fish"}})",
-     "scene.json: camera.projection: unknown projection 'fish' (perspective, orthographic, "
-     "fisheye)"},
+     "scene.json: camera.projection: unknown projection \"fish\"; did you mean \"fisheye\"?"},
 };
 
 TEST(FisheyeCamera, JsonErrors) {

@@ -134,7 +134,7 @@ Camera read_camera(const JsonCursor& c) {
         // Tachyon's fisheye has no depth of field, and a lens behind a wide angle has no focus.
         if (camera.lens_radius > 0.0f && camera.projection == Projection::Fisheye) {
             r->fail("a fisheye camera has no lens: lens_radius must be 0, got " +
-                    format_number(camera.lens_radius));
+                    format_float(camera.lens_radius));
         }
     }
     if (auto f = c.find("focal_distance")) {
