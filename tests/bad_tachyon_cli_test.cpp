@@ -49,8 +49,6 @@ const BadInput kBadTachyon[] = {
      "directory_include.dat:3:9: INCLUDE '.': is not a regular file"},
     {"empty.dat",
      "empty.dat:1:1: unexpected end of file, expected BEGIN_SCENE"},
-    {"fisheye.dat",
-     "fisheye.dat:3:19: unsupported keyword 'FISHEYE' (fisheye projection is outside the subset; --lenient renders it as PERSPECTIVE)"},
     {"include_cycle.dat",
      "include_cycle_b.inc:2:9: include cycle: 'include_cycle.dat' is already being read"},
     {"include_missing.dat",

@@ -57,7 +57,7 @@ TEST(TachyonLoader, ResolutionAndDefaults) {
     EXPECT_EQ(s.settings.aa_samples, 1);  // no ANTIALIASING: none, as in Tachyon
     EXPECT_FALSE(s.settings.adaptive_aa);
     expect_vec(s.ambient, Vec3(1.0f));
-    EXPECT_FALSE(s.settings.hard_shadows);  // soft by default; --hard-shadows for Tachyon's look
+    EXPECT_TRUE(s.settings.hard_shadows);  // Tachyon's look; --soft-shadows for a penumbra
 }
 
 TEST(TachyonLoader, CameraZoomAspectRatioWindow) {
@@ -488,7 +488,6 @@ TEST(TachyonLoader, LenientCameraAndClipGroupsRead) {
     ASSERT_EQ(s.spheres.size(), 1u);
     ASSERT_EQ(s.clip_groups.size(), 1u);
     EXPECT_EQ(s.materials[s.spheres[0].material].clip_group, 0u);
-    EXPECT_NE(error_of(kHead + "CAMERA PROJECTION FISHEYE END_CAMERA END_SCENE"), "(no error)");
 }
 
 TEST(TachyonLoader, ExtensionIsCaseInsensitive) {
@@ -514,7 +513,7 @@ const Refused kRefused[] = {
     {"2balls.dat", "TEXFUNC 7", true},
     {"clipplanes.dat", "TEXFUNC 7", true},  // its clip groups are read
     {"engine.dat", "SCALARVOL", true},
-    {"fisheye.dat", "FISHEYE", true},
+    {"fisheye.dat", "TEXFUNC 7", true},  // its FISHEYE camera is read
     {"fog.dat", "TEXFUNC 7", true},
     {"imagedef.dat", "TEXFUNC 10", true},  // names an image no IMAGEDEF defines
     {"island.dat", "TEXFUNC 7", true},

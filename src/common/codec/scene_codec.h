@@ -26,6 +26,8 @@ namespace fastrt {
 // 6: the shader mode (shadow filter, quality, transparency, outline); texture images and texture
 // maps, Material::texture; the camera's thin lens (depth of field); clip groups
 // (Scene::clip_groups, Material::clip_group).
+// 7: Tachyon's texture functions 1-9 (TextureMap::color), Projection::Fisheye, Light::visible,
+// Material::light_tints_highlight, Scene::scalar_volumes.
 constexpr std::uint32_t kSceneCodecVersion = 7;
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene);

@@ -125,11 +125,18 @@ Camera read_camera(const JsonCursor& c) {
     if (up) camera.up = read_nonzero_vec3(*up);
     if (auto f = c.find("fov_deg")) camera.fov_deg = read_float(*f, Bounds::open(0, 180));
     if (auto p = c.find("projection")) {
-        camera.projection =
-            static_cast<Projection>(read_enum(*p, "projection", {"perspective", "orthographic"}));
+        camera.projection = static_cast<Projection>(
+            read_enum(*p, "projection", {"perspective", "orthographic", "fisheye"}));
     }
     if (auto f = c.find("frustum")) read_frustum(*f, camera);
-    if (auto r = c.find("lens_radius")) camera.lens_radius = read_float(*r, size_bounds());
+    if (auto r = c.find("lens_radius")) {
+        camera.lens_radius = read_float(*r, size_bounds());
+        // Tachyon's fisheye has no depth of field, and a lens behind a wide angle has no focus.
+        if (camera.lens_radius > 0.0f && camera.projection == Projection::Fisheye) {
+            r->fail("a fisheye camera has no lens: lens_radius must be 0, got " +
+                    format_float(camera.lens_radius));
+        }
+    }
     if (auto f = c.find("focal_distance")) {
         camera.focal_distance = read_float(*f, Bounds{0.0, kMaxCoordinate, true, false});
     }
@@ -217,14 +224,16 @@ std::vector<ClipGroup> read_clip_groups(const JsonCursor& c) {
 
 Material read_material(const JsonCursor& c, const std::string& name, const NameIndex& textures,
                        std::size_t clip_groups) {
-    c.check_keys({"diffuse", "ambient", "specular", "shininess", "reflect", "transmit", "ior",
-                  "flat_color", "outline", "outline_width", "raster3d", "texture", "clip_group"});
+    c.check_keys({"diffuse", "ambient", "specular", "light_tints_highlight", "shininess", "reflect",
+                  "transmit", "ior", "flat_color", "outline", "outline_width", "raster3d",
+                  "texture", "clip_group"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
     m.ambient = m.diffuse;
     if (auto a = c.find("ambient")) m.ambient = read_color(*a, kMaxReflectance);
     if (auto s = c.find("specular")) m.specular = read_color_or_grey(*s, kMaxReflectance);
+    if (auto t = c.find("light_tints_highlight")) m.light_tints_highlight = t->boolean();
     if (auto s = c.find("shininess")) m.shininess = read_float(*s, Bounds::greater_than(0));
     if (auto r = c.find("reflect")) m.reflect = read_float(*r, Bounds::closed(0, 1));
     if (auto t = c.find("transmit")) m.transmit = read_float(*t, Bounds::closed(0, 1));
@@ -334,9 +343,10 @@ Light read_light(const JsonCursor& c) {
         }
         case LightType::Sphere:
             c.check_keys({"type", "center", "radius", "color", "intensity", "attenuation", "spot",
-                          "direction"});
+                          "direction", "visible"});
             light.position = read_point(c.require("center"));
             light.radius = read_size(c.require("radius"));
+            if (auto v = c.find("visible")) light.visible = v->boolean();
             break;
     }
     if (auto col = c.find("color")) light.color = read_color_or_grey(*col, kMaxRadiance);

@@ -82,10 +82,11 @@ SceneBuilder::MaterialKey SceneBuilder::key_of(const Material& m) {
         m.reflect,      m.transmit,     m.ior,          m.outline,    m.outline_width,
         m.flat_color.x, m.flat_color.y, m.flat_color.z, r3d};
     MaterialKey k;
-    static_assert(sizeof f + 2 * sizeof(std::uint32_t) == sizeof k.bits, "every field has a slot");
+    static_assert(sizeof f + 3 * sizeof(std::uint32_t) == sizeof k.bits, "every field has a slot");
     std::memcpy(k.bits.data(), f, sizeof f);
     k.bits[19] = m.texture;
     k.bits[20] = m.clip_group;
+    k.bits[21] = m.light_tints_highlight ? 1u : 0u;  // METAL and PLASTIC of white look alike
     return k;
 }
 
@@ -97,7 +98,9 @@ SceneBuilder::SceneBuilder(Scene& scene) : scene_(scene) {
     scene_.images.clear();
     scene_.clip_groups.clear();
     scene_.shader_mode.transparency = TransparencyModel::Orig;  // Tachyon's default
-    // Sphere lights get our soft shadows (--hard-shadows gives Tachyon's point-light look).
+    // Tachyon's lights cast hard shadows whatever their RAD, so that is a .dat file's default
+    // look; --soft-shadows gives its sphere lights fastrt's penumbra instead.
+    scene_.settings.hard_shadows = true;
     scene_.settings.aa_samples = 1;  // ANTIALIASING 0 unless the camera says otherwise
     scene_.settings.adaptive_aa = false;
     material(Texture{}, false, "default");
@@ -115,6 +118,7 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.transmit = 1.0f - t.opacity;
     m.ior = 1.0f;
     m.specular = t.phong * (t.metal ? base : Vec3(1.0f));
+    m.light_tints_highlight = !t.metal;  // measured: tachyon-nox's METAL ignores the light's colour
     m.shininess = t.phong > 0.0f ? t.phong_size : 50.0f;
     m.flat_color = base;
     m.outline = t.outline;
@@ -297,6 +301,8 @@ void SceneBuilder::light(const LightKeywords& keywords) {
     light.position = keywords.center;
     light.radius = keywords.radius;
     light.type = keywords.radius > 0.0f ? LightType::Sphere : LightType::Point;
+    // Tachyon's lights are objects of the scene too: tachyon-nox draws them (docs/tachyon.md).
+    light.visible = light.type == LightType::Sphere;
     if (keywords.spot) {
         light.direction = normalized(keywords.spot->direction);
         light.spot_falloff_start_deg = keywords.spot->falloff_start_deg;
@@ -344,8 +350,11 @@ CameraFault SceneBuilder::camera(const CameraKeywords& k) {
     cam.frustum_right = frustum[1];
     cam.frustum_bottom = frustum[2];
     cam.frustum_top = frustum[3];
+    // A fisheye's window is already angles.
     const double fov =
-        (std::atan(double(frustum[3])) - std::atan(double(frustum[2]))) * 180.0 / kPi;
+        k.projection == Projection::Fisheye
+            ? (double(frustum[3]) - frustum[2]) * 180.0 / kPi
+            : (std::atan(double(frustum[3])) - std::atan(double(frustum[2]))) * 180.0 / kPi;
     cam.fov_deg = static_cast<float>(std::clamp(fov, 0.001, 179.0));
     // Tachyon's pixels sit half a pixel right of and above fastrt's, as measured against
     // tachyon-nox on its examples (docs/tachyon.md).
