@@ -19,6 +19,10 @@ inline constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 28;
 // IMAGEDEF can only ask for with at least 1 GiB of hexadecimal text.
 inline constexpr std::int64_t kMaxTextureTexels = std::int64_t{1} << 28;
 
+// Voxels (bytes) of one scalar volume (Tachyon's SCALARVOL): 1 GiB, four times a 512^3 grid;
+// the file is checked to hold them before they are allocated.
+inline constexpr std::int64_t kMaxScalarVolumeVoxels = std::int64_t{1} << 30;
+
 inline constexpr std::uint64_t kGiB = std::uint64_t{1} << 30;
 
 // A JSON scene is held as a DOM of a few times its size; meshes belong in OBJ files.

@@ -26,7 +26,8 @@ namespace fastrt {
 // 6: the shader mode (shadow filter, quality, transparency, outline); texture images and texture
 // maps, Material::texture; the camera's thin lens (depth of field); clip groups
 // (Scene::clip_groups, Material::clip_group).
-constexpr std::uint32_t kSceneCodecVersion = 6;
+// 7: scalar volumes (Scene::scalar_volumes).
+constexpr std::uint32_t kSceneCodecVersion = 7;
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene);
 

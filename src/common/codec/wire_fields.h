@@ -178,6 +178,19 @@ struct IndexesImages : AnyItems {
     }
 };
 
+// A scalar volume's bytes: none, or one per voxel of the sides read before them.
+struct OneBytePerVoxel : AnyItems {
+    const ScalarVolume& volume;
+
+    explicit OneBytePerVoxel(const ScalarVolume& v) : volume(v) {}
+    std::string count_error(std::size_t n) const {
+        const std::uint64_t voxels =
+            std::uint64_t(volume.dim_x) * std::uint64_t(volume.dim_y) * std::uint64_t(volume.dim_z);
+        if (n == 0 || n == voxels) return {};
+        return std::to_string(n) + " volume bytes for " + std::to_string(voxels) + " voxels";
+    }
+};
+
 // ---- the scene ----
 
 template <class Self, class Visit>
@@ -342,6 +355,22 @@ FieldsOf<Self, Ring> visit_fields(Self& g, Visit&& v) {
       field("outer", g.outer), material(g.material));
 }
 
+// The sides are checked before the bytes are read (at most kMaxScalarVolumeVoxels voxels).
+template <class Self, class Visit>
+FieldsOf<Self, ScalarVolume> visit_fields(Self& s, Visit&& v) {
+    v(field("min", s.min), field("max", s.max), field("dim_x", s.dim_x), field("dim_y", s.dim_y),
+      field("dim_z", s.dim_z), require([&] {
+          const bool ok = s.dim_x >= 1 && s.dim_y >= 1 && s.dim_z >= 1 &&
+                          std::int64_t{s.dim_x} * s.dim_y <= kMaxScalarVolumeVoxels &&
+                          std::int64_t{s.dim_x} * s.dim_y * s.dim_z <= kMaxScalarVolumeVoxels;
+          if (ok) return std::string();
+          return "invalid scalar volume size " + std::to_string(s.dim_x) + "x" +
+                 std::to_string(s.dim_y) + "x" + std::to_string(s.dim_z);
+      }),
+      field("density", s.density), field("color", s.color),
+      list("values", s.values, "volume byte count", OneBytePerVoxel(s)));
+}
+
 // After the magic and the codec version. Materials come before everything that indexes them,
 // clip groups before the materials.
 template <class Self, class Visit>
@@ -362,7 +391,8 @@ FieldsOf<Self, Scene> visit_fields(Self& s, Visit&& v) {
       list("spheres", s.spheres, "sphere count"), list("planes", s.planes, "plane count"),
       list("meshes", s.meshes, "mesh count"), list("cylinders", s.cylinders, "cylinder count"),
       list("infinite cylinders", s.infinite_cylinders, "infinite cylinder count"),
-      list("rings", s.rings, "ring count"));
+      list("rings", s.rings, "ring count"),
+      list("scalar volumes", s.scalar_volumes, "scalar volume count"));
 }
 
 // ---- the checkpoint ----

@@ -7,6 +7,7 @@ add_library(fastrt_render STATIC
   integrator.cpp
   light_sampling.cpp
   render_context.cpp
+  scalar_volume.cpp
   scene_plan.cpp
   shadow_transmittance.cpp
   texture_lookup.cpp)

@@ -152,7 +152,16 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
                        const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left,
                        int transparent_left) const {
     Hit hit;
-    if (!accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit)) {
+    const bool met = accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit);
+    if (plan_.scalar_volumes > 0) {
+        VolumeBoxHit box;
+        if (first_volume_box(scene_.scalar_volumes, ray,
+                             met ? hit.t : std::numeric_limits<float>::infinity(), box)) {
+            return volume_radiance(ray, box, depth, path_weight, vertex, key, stats, variance,
+                                   rays_left, transparent_left);
+        }
+    }
+    if (!met) {
         if (plan_.quality == ShadingQuality::Lowest) return Vec3(0.0f);
         // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
         // mode leaves it clear).
@@ -284,6 +293,35 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     return finish(color);
 }
 
+Vec3 Integrator::volume_radiance(const Ray& ray, const VolumeBoxHit& box, int depth,
+                                 float path_weight, std::uint64_t vertex, const PathKey& key,
+                                 RayStats& stats, Vec3* variance, int& rays_left,
+                                 int transparent_left) const {
+    ++stats.shading_points;
+    if (plan_.quality == ShadingQuality::Lowest) return Vec3(1.0f);
+    const ScalarVolume& volume = scene_.scalar_volumes[box.volume];
+    const bool fogged = depth == 0 && plan_.fog;
+    auto finish = [&](Vec3 c) { return fogged ? apply_fog(c, fog_weight(ray, box.t)) : c; };
+    if (volume.values.empty()) return finish(volume.color);
+    const VolumeMarch march = march_scalar_volume(volume, ray);
+    Vec3 color = march.color;
+    const float through = 1.0f - march.opacity;
+    if (!(through > 0.0f)) return finish(color);
+    if (depth >= plan_.max_depth) return finish(color + background(ray));
+    if (path_weight * through < kMinPathWeight || rays_left <= 0) return finish(color);
+    --rays_left;
+    ++stats.secondary;
+    const Ray r{ray.origin + box.t * ray.dir, ray.dir};
+    Vec3 child_var(0.0f);
+    color += through * trace(r, depth + 1, path_weight * through, child_vertex(vertex, 1), key,
+                             stats, variance ? &child_var : nullptr, rays_left, transparent_left);
+    if (variance) {
+        const float f = fogged ? fog_weight(ray, box.t) : 1.0f;
+        *variance += (f * f * through * through) * child_var;
+    }
+    return finish(color);
+}
+
 Vec3 Integrator::flat_shade(const Material& mat, const Hit& hit) const {
     if (plan_.quality == ShadingQuality::Lowest) return Vec3(1.0f);
     return mat.flat_color * hit.color;
@@ -324,6 +362,13 @@ float Integrator::ambient_visibility(const SurfacePoint& sp, std::uint64_t verte
 }
 
 float Integrator::unblocked(const Ray& ray, float t_max, std::uint64_t& rays) const {
+    if (plan_.volume_shadows) {
+        VolumeBoxHit box;
+        if (first_volume_box(scene_.scalar_volumes, ray, t_max, box)) {
+            ++rays;
+            return 0.0f;
+        }
+    }
     if (transmittance_) return transmittance_->along(ray, t_max, rays);
     ++rays;
     return accel_.occluded(ray, t_max) ? 0.0f : 1.0f;

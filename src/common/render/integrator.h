@@ -13,6 +13,7 @@
 
 #include "common/base/random.h"
 #include "common/render/accel.h"
+#include "common/render/scalar_volume.h"
 #include "common/render/scene_plan.h"
 #include "common/render/shadow_transmittance.h"
 #include "common/scene/render_settings.h"
@@ -61,6 +62,12 @@ class Integrator {
     Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
                const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left,
                int transparent_left) const;
+    // A ray whose first meeting is a scalar volume's box: the march's colour plus, through the
+    // rest of its opacity, what a ray continued from the box face sees (Tachyon's transmission
+    // ray; at the depth limit the background, unweighted, as Tachyon returns it).
+    Vec3 volume_radiance(const Ray& ray, const VolumeBoxHit& box, int depth, float path_weight,
+                         std::uint64_t vertex, const PathKey& key, RayStats& stats, Vec3* variance,
+                         int& rays_left, int transparent_left) const;
     // The Low and Lowest quality levels' colour of a hit.
     Vec3 flat_shade(const Material& mat, const Hit& hit) const;
     Vec3 direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,

@@ -25,6 +25,10 @@ void make_camera_relative(Scene& scene) {
         c.point = Vec3(f - glm::dot(f, axis) * axis);
     }
     for (Ring& r : scene.rings) r.center -= eye;
+    for (ScalarVolume& v : scene.scalar_volumes) {
+        v.min -= eye;
+        v.max -= eye;
+    }
     for (Mesh& m : scene.meshes) {
         for (Vec3& v : m.positions) v -= eye;
     }

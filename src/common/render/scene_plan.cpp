@@ -63,7 +63,11 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
         if (plan.shadow_rays && passes_shadow_rays(m)) plan.transparent_shadows = true;
     }
     plan.shadow_filter = scene.shader_mode.shadow_filter;
-    plan.max_depth = plan.secondary_rays ? settings.max_depth : 0;
+    plan.scalar_volumes = static_cast<int>(scene.scalar_volumes.size());
+    plan.volume_shadows =
+        plan.scalar_volumes > 0 && plan.shadow_rays && scene.shader_mode.shadow_filter;
+    // A volume lets what lies behind it through by a ray continued from its box.
+    plan.max_depth = plan.secondary_rays || plan.scalar_volumes > 0 ? settings.max_depth : 0;
     plan.embree = !scene.spheres.empty() || !scene.meshes.empty() || !scene.cylinders.empty() ||
                   !scene.rings.empty();
     plan.analytic_planes = static_cast<int>(scene.planes.size());
@@ -134,6 +138,11 @@ std::string ScenePlan::describe() const {
     if (clip_groups > 0) {
         out << "plan: clip groups: " << clip_groups << " (" << clip_planes
             << " plane(s)), clipped hits skipped in every query\n";
+    }
+    if (scalar_volumes > 0) {
+        out << "plan: scalar volumes: " << scalar_volumes
+            << " box(es) tested by every ray, marched where met"
+            << (volume_shadows ? ", blocking shadow and AO rays" : "") << "\n";
     }
     static constexpr const char* kQuality[] = {
         "full", "medium (lighting without shadow or ambient-occlusion rays)",

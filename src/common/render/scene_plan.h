@@ -47,6 +47,12 @@ struct ScenePlan {
     BackgroundMode background = BackgroundMode::Solid;
     int clip_groups = 0;  // groups some material uses: their hits are tested in every query
     int clip_planes = 0;  // the planes of those groups
+    // Tachyon's SCALARVOL boxes: tested by every ray beside the accel, marched where met.
+    int scalar_volumes = 0;
+    // Their boxes block shadow and AO rays: Tachyon's boxes do not cast shadows, but with its
+    // shadow filter on an unshadowing surface passes 1 - opacity of the light, and a volume's
+    // box has opacity 1.
+    bool volume_shadows = false;
 
     // One line per decision, for --verbose.
     std::string describe() const;

@@ -9,6 +9,7 @@ set(FASTRT_SCENE_SOURCES
     json_reader.cpp
     json_scene.cpp
     json_textures.cpp
+    json_volumes.cpp
     obj_mesh.cpp
     scene_loader.cpp
     tachyon/grammar.cpp
@@ -17,6 +18,7 @@ set(FASTRT_SCENE_SOURCES
     tachyon/grammar_settings.cpp
     tachyon/grammar_images.cpp
     tachyon/grammar_textures.cpp
+    tachyon/grammar_volumes.cpp
     tachyon/scene_builder.cpp
     tachyon/tachyon_loader.cpp
     tachyon/tachyon_tokenizer.cpp

@@ -443,7 +443,7 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
     root.expect_object();
     root.check_keys({"image", "camera", "background", "background_gradient", "ambient", "fog",
                      "ambient_occlusion", "shader_mode", "sampling", "images", "textures",
-                     "clip_groups", "materials", "lights", "objects", "comment"});
+                     "clip_groups", "materials", "lights", "objects", "scalar_volumes", "comment"});
     Scene scene;
     if (auto c = root.find("comment")) c->string();
     if (auto c = root.find("image")) read_image(*c, scene);
@@ -473,6 +473,7 @@ Scene read_scene(const JsonCursor& root, const std::string& base_dir,
         }
         for (const JsonCursor& light : lights) scene.lights.push_back(read_light(light));
     }
+    read_scalar_volumes(root.find("scalar_volumes"), base_dir, files_read, scene);
     if (auto c = root.find("objects")) {
         const MaterialNames materials(scene.materials);
         const LoadContext ctx{base_dir, &materials, files_read};

@@ -56,6 +56,12 @@ void read_textures(const std::optional<JsonCursor>& c, const NameIndex& images, 
 // A material's "texture": the index of the texture it names.
 std::uint32_t read_texture_ref(const JsonCursor& c, const NameIndex& textures);
 
+// ---- json_volumes.cpp ----
+// "scalar_volumes": [{"min", "max", "size": [x, y, z], "values": [codes] or "file": raw bytes
+// (neither: the box in flat "color"), "density", "color"}].
+void read_scalar_volumes(const std::optional<JsonCursor>& c, const std::string& base_dir,
+                         std::vector<std::string>* files_read, Scene& scene);
+
 // Where mesh files named in the scene are looked up.
 struct LoadContext {
     std::string base_dir;

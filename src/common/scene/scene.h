@@ -247,6 +247,25 @@ struct Mesh {
     bool normals_follow_winding = false;
 };
 
+// A grid of 8-bit scalars filling the axis-aligned box [min, max], rendered as a glowing,
+// absorbing medium the way Tachyon's SCALARVOL is (docs/tachyon-shading.md, "Scalar volumes"):
+// a ray that meets the box samples the grid at nearest voxels in fixed steps, each sample s =
+// code / 255 adding density * s / |dims| to the opacity and that much of a black-red-yellow-
+// white ramp of s to the colour, until the opacity reaches 1; what lies behind shows through
+// the rest. The box casts no shadow and takes no light. Voxel (x, y, z) is byte
+// (z * dim_y + y) * dim_x + x; `values` holds all dim_x * dim_y * dim_z of them, or none: then
+// the box is an opaque block of flat `color` (Tachyon's fallback when its file cannot be read).
+struct ScalarVolume {
+    Vec3 min{-1.0f, -1.0f, -1.0f};
+    Vec3 max{1.0f, 1.0f, 1.0f};  // each component >= min's
+    int dim_x = 1;               // each >= 1
+    int dim_y = 1;
+    int dim_z = 1;
+    float density = 1.0f;  // Tachyon's OPACITY: any finite value (negative ones subtract)
+    Vec3 color{1.0f, 1.0f, 1.0f};
+    std::vector<std::uint8_t> values;
+};
+
 // What a ray that hits nothing sees. Solid: `scene.background`. The gradients blend
 // bottom_color (at value bottom_value) to top_color (top_value) by a value v along `up`:
 // SkySphere uses v = dot(ray direction, up), SkyOrthoPlane v = dot(ray origin, up) (the point
@@ -343,6 +362,7 @@ struct Scene {
     std::vector<Cylinder> cylinders;
     std::vector<InfiniteCylinder> infinite_cylinders;
     std::vector<Ring> rings;
+    std::vector<ScalarVolume> scalar_volumes;
 };
 
 }  // namespace fastrt

@@ -18,17 +18,6 @@ constexpr int kMaxIncludeDepth = 64;
 
 // ---- keywords outside the subset whose grammar is known: read to be skipped ----
 
-void skip_scalarvol(Reader& r) {
-    TokenCursor& in = *r.in;
-    in.keyword_vec3("MIN", "SCALARVOL");
-    in.keyword_vec3("MAX", "SCALARVOL");
-    in.expect("DIM", "SCALARVOL");
-    for (int i = 0; i < 3; ++i) in.integer("DIM", 0, 1LL << 31);
-    in.expect("FILE", "SCALARVOL");
-    in.need("a file name after FILE");
-    skip_texture_ref(r);
-}
-
 void skip_scape(Reader& r) {
     TokenCursor& in = *r.in;
     in.expect("RES", "SCAPE");
@@ -97,7 +86,7 @@ const Keyword kKeywords[] = {
     {"IMAGEDEF", read_imagedef},
     {"START_CLIPGROUP", read_start_clipgroup},
     {"END_CLIPGROUP", read_end_clipgroup},
-    {"SCALARVOL", skip_scalarvol, "volume rendering is outside the subset"},
+    {"SCALARVOL", read_scalarvol},
     {"SCAPE", skip_scape, "height-field landscapes are outside the subset"},
     {"TPOLYFILE", skip_tpolyfile, "external polygon files are outside the subset"},
     {"MGFFILE", skip_mgffile, "MGF files are outside the subset"},

@@ -47,6 +47,8 @@ struct Reader {
     // it, 0 for none, and where its START_CLIPGROUP is in that file.
     std::size_t clip_group_file = 0;
     std::size_t clip_group_offset = 0;
+    // A SCALARVOL's texture is being read: its OPACITY is a density scale, any value.
+    bool volume_texture = false;
 };
 
 // Reads the whole scene: BEGIN_SCENE RESOLUTION w h, blocks, END_SCENE.
@@ -94,10 +96,16 @@ void check_no_open_clip_group(Reader& r, std::size_t at, const char* end);
 Texture read_texture_body(Reader& r, bool vcst);
 // "TEXTURE body" or a texture name, as the Material it becomes.
 std::uint32_t read_material(Reader& r);
+// "TEXTURE body" or a texture name, as written (not made a Material).
+Texture read_texture(Reader& r);
 // A texture reference of an object that is skipped: read, unchecked, not made a Material.
 void skip_texture_ref(Reader& r);
 void read_texdef(Reader& r);
 void read_texalias(Reader& r);
+
+// ---- grammar_volumes.cpp ----
+// SCALARVOL MIN v MAX v DIM x y z FILE name, then a texture.
+void read_scalarvol(Reader& r);
 
 // ---- grammar_images.cpp ----
 // IMAGEDEF name FORMAT RGB24 RESOLUTION x y z ENCODING HEX, then x*y*z hexadecimal colours.

@@ -96,7 +96,17 @@ Texture read_texture_body(Reader& r, bool vcst) {
     in.expect("SPECULAR", kTexture);
     tex.specular = in.number("SPECULAR", Bounds::closed(0, 1));
     in.expect("OPACITY", kTexture);
-    tex.opacity = in.number("OPACITY", Bounds::closed(0, 1));
+    // Tachyon takes any OPACITY. Above 1 a surface is exactly as opaque as at 1 (Tachyon's
+    // shaders and shadows test opacity < 1); below 0 Tachyon would pass more than all the
+    // light behind, which fastrt does not: 0 (SceneBuilder::material clamps both). A
+    // SCALARVOL takes the value as its density.
+    tex.opacity = in.number("OPACITY");
+    if (tex.opacity < 0.0f && !r.volume_texture) {
+        in.warn_once(in.last_offset(), "OPACITY",
+                     "OPACITY " + format_float(tex.opacity) +
+                         " is below 0: fastrt makes the surface fully transparent (0), where "
+                         "Tachyon passes more than all the light behind it");
+    }
     const char* next_what = vcst ? "VCST" : "COLOR";
     TachyonToken t = in.need(next_what, " in TEXTURE");
     if (keyword_is(t.text, "TRANSMODE")) {
@@ -165,6 +175,10 @@ Texture read_texture_body(Reader& r, bool vcst) {
 std::uint32_t read_material(Reader& r) {
     const TextureRef ref = read_texture_ref(r);
     return r.builder.material(ref.texture, false, ref.name);
+}
+
+Texture read_texture(Reader& r) {
+    return read_texture_ref(r).texture;
 }
 
 void skip_texture_ref(Reader& r) {

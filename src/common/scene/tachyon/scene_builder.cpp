@@ -111,7 +111,7 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.diffuse = t.diffuse * base;
     m.ambient = t.ambient * base;
     m.reflect = t.specular;
-    m.transmit = 1.0f - t.opacity;
+    m.transmit = 1.0f - std::clamp(t.opacity, 0.0f, 1.0f);  // the grammar warns below 0
     m.ior = 1.0f;
     m.specular = t.phong * (t.metal ? base : Vec3(1.0f));
     m.shininess = t.phong > 0.0f ? t.phong_size : 50.0f;
