@@ -83,8 +83,10 @@ const BadInput kBadTachyon[] = {
      "outline_width_out_of_range.dat:3:82: OUTLINE_WIDTH must be in [0, 1], got 2"},
     {"trans_max_surfaces_negative.dat",
      "trans_max_surfaces_negative.dat:3:39: TRANS_MAX_SURFACES must be in [0, 1073741824], got -1"},
-    {"scalarvol.dat",
-     "scalarvol.dat:3:1: unsupported keyword 'SCALARVOL' (volume rendering is outside the subset; --lenient skips it)"},
+    {"mgffile.dat",
+     "mgffile.dat:3:1: unsupported keyword 'MGFFILE' (MGF files are outside the subset; --lenient skips it)"},
+    {"scalarvol_no_file.dat",
+     "scalarvol_no_file.dat:3:41: expected FILE in SCALARVOL, got 'vol.raw'"},
     {"imagedef_bad_hex.dat",
      "imagedef_bad_hex.dat:4:10: expected a colour of 3, 6, 9 or 12 hexadecimal digits in IMAGEDEF, got 'fffxff'"},
     {"imagedef_short_data.dat",
@@ -230,17 +232,16 @@ TEST(BadTachyonFolder, EveryDatFileIsListed) {
 class LenientCli : public BadTachyonCli {};
 
 TEST_F(LenientCli, SkipsAnUnsupportedObjectWithAWarningAndRenders) {
-    const int status = run("scalarvol.dat", "--lenient");
+    const int status = run("mgffile.dat", "--lenient");
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(dir_ / "stderr");
     const std::string err = slurp(dir_ / "stderr");
-    EXPECT_EQ(err.rfind("scalarvol.dat:3:1: warning: unsupported keyword 'SCALARVOL'", 0), 0u)
-        << err;
+    EXPECT_EQ(err.rfind("mgffile.dat:3:1: warning: unsupported keyword 'MGFFILE'", 0), 0u) << err;
     EXPECT_TRUE(fs::exists(dir_ / "out" / "o.png"));
 
     // --quiet prints nothing but errors: the skip still happens, silently.
     fs::remove(dir_ / "out" / "o.png");
-    const int quiet = run("scalarvol.dat", "--lenient --quiet");
+    const int quiet = run("mgffile.dat", "--lenient --quiet");
     ASSERT_TRUE(WIFEXITED(quiet));
     EXPECT_EQ(WEXITSTATUS(quiet), 0);
     EXPECT_EQ(slurp(dir_ / "stderr"), "");

@@ -377,15 +377,15 @@ TEST(TachyonLoader, AcceptsWhatTachyonAccepts) {
 
 TEST(TachyonLoader, LenientSkipsExactly) {
     std::vector<std::string> warnings;
-    const Scene s =
-        parse("SCALARVOL MIN 0 0 0 MAX 1 1 1 DIM 2 2 2 FILE v.raw " + kWhite +
-                  "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 "
-                  "COLOR 1 0 0 TEXFUNC 1 CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n"
-                  "PLANE CENTER 0 0 0 NORMAL 0 0 0 " +
-                  kWhite,
-              true, &warnings);
+    const Scene s = parse(
+        "MGFFILE v.mgf\n"
+        "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 "
+        "COLOR 1 0 0 TEXFUNC 1 CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n"
+        "PLANE CENTER 0 0 0 NORMAL 0 0 0 " +
+            kWhite,
+        true, &warnings);
     ASSERT_EQ(warnings.size(), 3u);
-    EXPECT_EQ(warnings[0].rfind("t.dat:3:1: warning: unsupported keyword 'SCALARVOL'", 0), 0u)
+    EXPECT_EQ(warnings[0].rfind("t.dat:3:1: warning: unsupported keyword 'MGFFILE'", 0), 0u)
         << warnings[0];
     EXPECT_EQ(s.spheres.size(), 1u);
     EXPECT_TRUE(s.planes.empty());  // the zero-normal plane is skipped
@@ -397,14 +397,11 @@ TEST(TachyonLoader, LenientWarnsOncePerKeyword) {
     // A VMD file repeats a construct per object: what fastrt does not honour is said once.
     std::vector<std::string> warnings;
     std::string body;
-    for (int i = 0; i < 3; ++i)
-        body += "SCALARVOL MIN 0 0 0 MAX 1 1 1 DIM 2 2 2 FILE v.raw " + kWhite;
-    body += "MGFFILE a.mgf\nMGFFILE b.mgf\n";
+    for (int i = 0; i < 3; ++i) body += "MGFFILE a.mgf\n";
     parse(body, true, &warnings);
-    ASSERT_EQ(warnings.size(), 2u);
-    EXPECT_EQ(warnings[0].rfind("t.dat:3:1: warning: unsupported keyword 'SCALARVOL'", 0), 0u)
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].rfind("t.dat:3:1: warning: unsupported keyword 'MGFFILE'", 0), 0u)
         << warnings[0];
-    EXPECT_NE(warnings[1].find("unsupported keyword 'MGFFILE'"), std::string::npos) << warnings[1];
 }
 
 TEST(TachyonLoader, ConstructsNotHonouredWarnOnceEach) {
@@ -474,7 +471,6 @@ struct Refused {
 const Refused kRefused[] = {
     {"2balls.dat", "TEXFUNC 7", true},
     {"clipplanes.dat", "TEXFUNC 7", true},  // its clip groups are read
-    {"engine.dat", "SCALARVOL", true},
     {"fisheye.dat", "FISHEYE", true},
     {"fog.dat", "TEXFUNC 7", true},
     {"imagedef.dat", "TEXFUNC 10", true},  // names an image no IMAGEDEF defines
@@ -490,7 +486,6 @@ const Refused kRefused[] = {
     {"room.dat", "TEXFUNC 9", true},
     {"sc98.dat", "TEXFUNC 4", true},
     {"sc98ao.dat", "TEXFUNC 4", true},
-    {"skull.dat", "SCALARVOL", true},
     {"space.dat", "TEXFUNC 7", true},
     {"texfree.dat", "TEXFUNC 7", true},
     // Its TEXFUNC 7 lacks the image name and CENTER/ROTATE/SCALE that the grammar requires
@@ -499,7 +494,6 @@ const Refused kRefused[] = {
     {"tpolytest.dat", "TPOLYFILE", true},
     {"umr.dat", "TEXFUNC 9", true},
     {"umrfrustum.dat", "TEXFUNC 9", true},
-    {"voltest.dat", "SCALARVOL", true},
 };
 
 const Refused* refused(const std::string& name) {
