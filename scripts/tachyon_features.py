@@ -82,9 +82,11 @@ def main():
         spp = int(header["spp"])
         extra = shlex.split(header.get("fastrt", ""))
         t_png = os.path.join(o.out, f"{name}-tachyon.png")
-        subprocess.run(["tachyon-nox", dat, "-numthreads", "2", "-aasamples", str(spp - 1),
-                        "-format", "PNG", "-o", t_png], check=True, env=env,
-                       stdout=subprocess.DEVNULL)
+        # From the scenes' folder: Tachyon opens the files a scene names (a SCALARVOL's grid)
+        # relative to its current directory, fastrt relative to the scene file.
+        subprocess.run(["tachyon-nox", os.path.abspath(dat), "-numthreads", "2", "-aasamples",
+                        str(spp - 1), "-format", "PNG", "-o", os.path.abspath(t_png)],
+                       check=True, env=env, stdout=subprocess.DEVNULL, cwd=SCENE_DIR)
         runs = [("dat", dat, float(header["min_psnr"]))]
         js = os.path.join(SCENE_DIR, name + ".json")
         if os.path.exists(js):
