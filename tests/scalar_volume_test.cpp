@@ -307,13 +307,14 @@ RenderSettings plain_settings() {
 TEST(ScalarVolumeRender, TheBackgroundShowsThroughTheRestOfTheOpacity) {
     const RenderSettings settings = plain_settings();
     const Image empty = testing::render(volume_scene(0, 5.0f), settings, 1, 4).image;
-    const Image glowing = testing::render(volume_scene(255, 0.5f), settings, 1, 4).image;
-    const Image opaque = testing::render(volume_scene(255, 1e4f), settings, 1, 4).image;
+    // Samples of 128: the ramp's orange (no blue), so the blue is the background's alone.
+    const Image glowing = testing::render(volume_scene(128, 0.5f), settings, 1, 4).image;
+    const Image opaque = testing::render(volume_scene(128, 1e4f), settings, 1, 4).image;
     const Vec3 centre_empty = empty.pixels[8 * 16 + 8];
     const Vec3 centre_glow = glowing.pixels[8 * 16 + 8];
     const Vec3 centre_opaque = opaque.pixels[8 * 16 + 8];
     EXPECT_EQ(centre_empty, Vec3(0, 0, 1));  // an empty grid is invisible
-    EXPECT_GT(centre_glow.r, 0.0f);          // white samples glow
+    EXPECT_GT(centre_glow.r, 0.0f);          // the samples glow
     EXPECT_GT(centre_glow.b, 0.0f);          // and the blue background shows through
     EXPECT_LT(centre_glow.b, 1.0f);
     EXPECT_LT(centre_opaque.b, centre_glow.b);

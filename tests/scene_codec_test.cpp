@@ -270,7 +270,7 @@ TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     EXPECT_EQ(wire::shape<RenderSettings>().min_bytes, kSettingsBytes);
     const Scene empty;  // every list empty
     EXPECT_EQ(encode_scene(empty).size(), 16 + wire::shape<Scene>().min_bytes);
-    EXPECT_EQ(wire::shape<Scene>().min_bytes, kClipGroupCountOffset - 16 + 9 * 4);
+    EXPECT_EQ(wire::shape<Scene>().min_bytes, kClipGroupCountOffset - 16 + 10 * 4);
 }
 
 TEST(SceneCodec, ComparatorSeesASingleBit) {
@@ -295,21 +295,21 @@ TEST(SceneCodec, EveryTruncationThrows) {
 
 TEST(SceneCodec, TruncationMessageNamesThePlace) {
     // Cut inside a variable-size element: the second mesh's material index, which comes just
-    // before its normals flag and the three (empty) counts of cylinders, infinite cylinders and
-    // rings.
+    // before its normals flag and the four (empty) counts of cylinders, infinite cylinders,
+    // rings and scalar volumes.
     Scene s = make_rich_scene();
     s.cylinders.clear();
     s.infinite_cylinders.clear();
     s.rings.clear();
     std::vector<std::uint8_t> bytes = encode_scene(s);
-    const std::size_t cut = bytes.size() - 3 * 4 - 1 - 2;
+    const std::size_t cut = bytes.size() - 4 * 4 - 1 - 2;
     bytes.resize(cut);
     EXPECT_EQ(decode_error(bytes), "scene data: truncated: need 4 bytes, 2 left at byte " +
                                        std::to_string(cut - 2) + " of " + std::to_string(cut) +
                                        " (in meshes[1])");
     // A fixed-size list that cannot fit is caught at its count, which names the list.
     bytes = encode_scene(make_rich_scene());
-    bytes.resize(bytes.size() - 2);
+    bytes.resize(bytes.size() - 4 - 2);  // the (empty) scalar volume count and 2 ring bytes
     EXPECT_NE(decode_error(bytes).find("remaining bytes can hold at byte"), std::string::npos);
     EXPECT_NE(decode_error(bytes).find("(in rings)"), std::string::npos);
 }

@@ -317,8 +317,8 @@ TEST(TachyonLoader, ErrorsNameLineAndColumn) {
 // with numbers written as the shortest text that reads back as the same float.
 TEST(TachyonLoader, RangeErrorsHaveTheJsonReadersShape) {
     const std::string sphere = "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 ";
-    EXPECT_EQ(error_of(kHead + sphere + "SPECULAR 0 OPACITY 1.5"),
-              "t.dat:3:78: OPACITY must be in [0, 1], got 1.5");
+    EXPECT_EQ(error_of(kHead + sphere + "SPECULAR 1.5"),
+              "t.dat:3:68: SPECULAR must be in [0, 1], got 1.5");
     EXPECT_EQ(error_of(kHead + sphere + "SPECULAR -0.33333334"),
               "t.dat:3:68: SPECULAR must be in [0, 1], got -0.33333334");
     EXPECT_EQ(error_of(kHead + "BACKGROUND 1 -1 2e6\n"),
