@@ -235,7 +235,7 @@ const BadFile kBadFiles[] = {
     {"key_with_crlf.json",
      "key_with_crlf.json: camera.fov\\r\\ndeg: unknown key; did you mean \"fov_deg\"?"},
     {"key_with_esc.json",
-     "key_with_esc.json: \\x1B[31mlights: unknown key (expected one of: image, camera, background, background_gradient, ambient, fog, ambient_occlusion, shader_mode, sampling, images, textures, clip_groups, materials, lights, objects, comment)"},
+     "key_with_esc.json: \\x1B[31mlights: unknown key (expected one of: image, camera, background, background_gradient, ambient, fog, ambient_occlusion, shader_mode, sampling, images, textures, clip_groups, materials, lights, objects, scalar_volumes and 1 more)"},
     {"key_with_newline.json",
      "key_with_newline.json: objects[0].rad\\nius: unknown key; did you mean \"radius\"?"},
     {"light_type_with_crlf.json",

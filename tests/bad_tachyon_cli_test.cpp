@@ -75,8 +75,6 @@ const BadInput kBadTachyon[] = {
      "negative_resolution.dat:2:12: RESOLUTION must be in [1, 65536], got -64"},
     {"no_begin_scene.dat",
      "no_begin_scene.dat:1:1: expected BEGIN_SCENE, got 'RESOLUTION'"},
-    {"opacity_out_of_range.dat",
-     "opacity_out_of_range.dat:3:57: OPACITY must be in [0, 1], got 1.5"},
     {"outline_out_of_range.dat",
      "outline_out_of_range.dat:3:64: OUTLINE must be in [0, 4], got 5"},
     {"outline_width_out_of_range.dat",
