@@ -61,8 +61,6 @@ const BadInput kBadTachyon[] = {
      "negative_resolution.dat:2:12: RESOLUTION must be in [1, 65536], got -64"},
     {"no_begin_scene.dat",
      "no_begin_scene.dat:1:1: expected BEGIN_SCENE, got 'RESOLUTION'"},
-    {"scalarvol.dat",
-     "scalarvol.dat:3:1: unsupported keyword 'SCALARVOL' (volume rendering is outside the subset; --lenient skips it)"},
     {"scape_res_zero.dat",
      "scape_res_zero.dat:3:11: RES must be in [1, 16777216], got 0"},
     {"scape_res_negative.dat",
@@ -81,6 +79,10 @@ const BadInput kBadTachyon[] = {
      "tpoly_truncated.tpoly:8:1: unexpected end of file, expected a number after a polygon vertex"},
     {"tpoly_far.dat",
      "tpoly_far.tpoly:2:1: this vertex lies outside the coordinate range once TPOLYFILE's SCALE, ROT and CENTER are applied"},
+    {"mgffile.dat",
+     "mgffile.dat:3:1: unsupported keyword 'MGFFILE' (MGF files are outside the subset; --lenient skips it)"},
+    {"scalarvol_no_file.dat",
+     "scalarvol_no_file.dat:3:41: expected FILE in SCALARVOL, got 'vol.raw'"},
     {"imagedef_bad_hex.dat",
      "imagedef_bad_hex.dat:4:10: expected a colour of 3, 6, 9 or 12 hexadecimal digits in IMAGEDEF, got 'fffxff'"},
     {"imagedef_short_data.dat",
@@ -164,17 +166,16 @@ TEST(BadTachyonFolder, EveryDatFileIsListed) {
 class LenientCli : public BadTachyonCli {};
 
 TEST_F(LenientCli, SkipsAnUnsupportedObjectWithAWarningAndRenders) {
-    const int status = run("scalarvol.dat", "--lenient");
+    const int status = run("mgffile.dat", "--lenient");
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(dir_ / "stderr");
     const std::string err = slurp(dir_ / "stderr");
-    EXPECT_EQ(err.rfind("scalarvol.dat:3:1: warning: unsupported keyword 'SCALARVOL'", 0), 0u)
-        << err;
+    EXPECT_EQ(err.rfind("mgffile.dat:3:1: warning: unsupported keyword 'MGFFILE'", 0), 0u) << err;
     EXPECT_TRUE(fs::exists(dir_ / "out" / "o.png"));
 
     // --quiet prints nothing but errors: the skip still happens, silently.
     fs::remove(dir_ / "out" / "o.png");
-    const int quiet = run("scalarvol.dat", "--lenient --quiet");
+    const int quiet = run("mgffile.dat", "--lenient --quiet");
     ASSERT_TRUE(WIFEXITED(quiet));
     EXPECT_EQ(WEXITSTATUS(quiet), 0);
     EXPECT_EQ(slurp(dir_ / "stderr"), "");

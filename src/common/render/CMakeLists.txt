@@ -8,6 +8,7 @@ add_library(fastrt_render STATIC
   light_sampling.cpp
   procedural_textures.cpp
   render_context.cpp
+  scalar_volume.cpp
   scene_plan.cpp
   shadow_transmittance.cpp
   texture_lookup.cpp

@@ -9,6 +9,7 @@ set(FASTRT_SCENE_SOURCES
     json_reader.cpp
     json_scene.cpp
     json_textures.cpp
+    json_volumes.cpp
     obj_mesh.cpp
     scene_loader.cpp
     tachyon/grammar.cpp
@@ -18,6 +19,7 @@ set(FASTRT_SCENE_SOURCES
     tachyon/grammar_images.cpp
     tachyon/grammar_mesh_sources.cpp
     tachyon/grammar_textures.cpp
+    tachyon/grammar_volumes.cpp
     tachyon/landscape.cpp
     tachyon/polygon_file.cpp
     tachyon/scene_builder.cpp

@@ -115,7 +115,7 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.diffuse = t.diffuse * base;
     m.ambient = t.ambient * base;
     m.reflect = t.specular;
-    m.transmit = 1.0f - t.opacity;
+    m.transmit = 1.0f - std::clamp(t.opacity, 0.0f, 1.0f);  // the grammar warns below 0
     m.ior = 1.0f;
     m.specular = t.phong * (t.metal ? base : Vec3(1.0f));
     m.light_tints_highlight = !t.metal;  // measured: tachyon-nox's METAL ignores the light's colour
