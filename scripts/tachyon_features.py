@@ -6,7 +6,11 @@ fastrt, and checks fastrt's PSNR (sRGB) against Tachyon's image.
 
 Each scene NAME.dat starts with a line
 
-    # compare: min_psnr=DB spp=N [fastrt="extra args"] [json_min_psnr=DB]
+    # compare: min_psnr=DB spp=N [fastrt="extra args"] [json_min_psnr=DB] [size=W,H]
+
+An AC3D scene NAME.ac (a format without comments) has that line in a sibling file
+NAME.compare. size=W,H renders both at W x H (AC3D files have no resolution: Tachyon's
+reader makes every one 512 x 512).
 
 tachyon-nox renders it with -aasamples N-1 and fastrt with --sampling naive --spp N
 --hard-shadows plus the extra arguments, at the file's own resolution. A sibling NAME.json is a
@@ -30,6 +34,8 @@ SCENE_DIR = os.path.join(HERE, "..", "tests", "scenes", "tachyon_features")
 
 def read_header(path):
     """The `# compare:` line's items as a dict; a scene without one is an error."""
+    if path.endswith(".ac"):
+        path = path[:-3] + ".compare"
     with open(path, encoding="utf-8", errors="replace") as f:
         first = f.readline().strip()
     prefix = "# compare:"
@@ -65,7 +71,9 @@ def main():
     os.makedirs(o.out, exist_ok=True)
     fastrt = os.path.join(o.build, "fastrt")
     env = threaded_tachyon_env(o.out) or dict(os.environ)
-    names = sorted(f[:-4] for f in os.listdir(SCENE_DIR) if f.endswith(".dat"))
+    files = {os.path.splitext(f)[0]: f for f in os.listdir(SCENE_DIR)
+             if f.endswith(".dat") or f.endswith(".ac")}
+    names = sorted(files)
     if o.only:
         wanted = o.only.split(",")
         missing = [n for n in wanted if n not in names]
@@ -77,15 +85,20 @@ def main():
     pairs = []
     print(f"{'scene':<28} {'format':<6} {'PSNR dB':>8} {'floor':>6}")
     for name in names:
-        dat = os.path.join(SCENE_DIR, name + ".dat")
+        dat = os.path.join(SCENE_DIR, files[name])
         header = read_header(dat)
         spp = int(header["spp"])
         extra = shlex.split(header.get("fastrt", ""))
+        t_size = []
+        if "size" in header:
+            w, h = header["size"].split(",")
+            t_size = ["-res", w, h]
+            extra += ["--width", w, "--height", h]
         t_png = os.path.join(o.out, f"{name}-tachyon.png")
         subprocess.run(["tachyon-nox", dat, "-numthreads", "2", "-aasamples", str(spp - 1),
-                        "-format", "PNG", "-o", t_png], check=True, env=env,
+                        "-format", "PNG", "-o", t_png] + t_size, check=True, env=env,
                        stdout=subprocess.DEVNULL)
-        runs = [("dat", dat, float(header["min_psnr"]))]
+        runs = [(os.path.splitext(dat)[1][1:], dat, float(header["min_psnr"]))]
         js = os.path.join(SCENE_DIR, name + ".json")
         if os.path.exists(js):
             if "json_min_psnr" not in header:

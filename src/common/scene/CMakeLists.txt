@@ -1,10 +1,15 @@
-# The scene model and its loaders: JSON, OBJ meshes, Tachyon (tachyon/), the default scene.
+# The scene model and its loaders: JSON, OBJ meshes, Tachyon (tachyon/), AC3D (ac3d/), the
+# default scene.
 file(READ ${PROJECT_SOURCE_DIR}/scenes/default.json FASTRT_DEFAULT_SCENE_JSON)
 configure_file(default_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/default_scene.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/scenes/default.json)
 
 set(FASTRT_SCENE_SOURCES
+    ac3d/ac3d_cursor.cpp
+    ac3d/ac3d_grammar.cpp
+    ac3d/ac3d_loader.cpp
+    ac3d/ac3d_scene.cpp
     json_objects.cpp
     json_reader.cpp
     json_scene.cpp

@@ -1,4 +1,5 @@
-// Scene files by format: JSON (json_scene.cpp), Tachyon (tachyon/), and the bundled default.
+// Scene files by format: JSON (json_scene.cpp), Tachyon (tachyon/), AC3D (ac3d/), and the
+// bundled default.
 #include "common/scene/scene_loader.h"
 
 #include <sys/stat.h>
@@ -14,6 +15,7 @@
 #include "common/base/input_limits.h"
 #include "common/base/message_text.h"
 #include "common/base/stop_request.h"
+#include "common/scene/ac3d/ac3d_loader.h"
 #include "common/scene/default_scene.h"
 #include "common/scene/tachyon/tachyon_loader.h"
 
@@ -70,9 +72,10 @@ namespace {
 Scene load_by_format(const std::string& path, const SceneLoadOptions& options) {
     const std::string ext = lower_extension(path);
     if (ext == ".dat") return load_scene_tachyon_file(path, options);
+    if (ext == ".ac") return load_scene_ac3d_file(path, options);
     const std::string shown_path = printable(path, kMaxQuotedPathChars);
     if (ext != ".json") {
-        throw SceneError(shown_path + ": unknown scene format (expected .json or .dat)");
+        throw SceneError(shown_path + ": unknown scene format (expected .json, .dat or .ac)");
     }
     const std::string text =
         read_scene_text(path, shown_path + ": ", kMaxJsonSceneBytes, "a JSON scene", " scene file");

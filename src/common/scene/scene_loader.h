@@ -32,10 +32,11 @@ struct SceneLoadOptions {
     std::vector<std::string>* files_read = nullptr;
 };
 
-// Loads a scene file; the format is chosen by extension (.json, or .dat for Tachyon's scene
-// language, case-insensitive). Mesh and include files named inside are resolved relative to
-// the scene file's folder. A std::bad_alloc while loading becomes the SceneError "<path>: out
-// of memory loading the scene" (the input asked for more than the machine has).
+// Loads a scene file; the format is chosen by extension (.json, .dat for Tachyon's scene
+// language, or .ac for AC3D models as Tachyon reads them; case-insensitive). Mesh and include files
+// named inside are resolved relative to the scene file's folder. A std::bad_alloc while loading
+// becomes the SceneError "<path>: out of memory loading the scene" (the input asked for more than
+// the machine has).
 Scene load_scene_file(const std::string& path, const SceneLoadOptions& options = {});
 
 // The whole of a scene (or included) file of at most `max_bytes` (input_limits.h; `kind` names
