@@ -52,7 +52,8 @@ def main():
     pairs = []
     print(f"{'scene':<14} {'PSNR dB':>8}  size")
     for name in o.scenes.split(","):
-        scene = os.path.join(SCENE_DIR, f"{name}.dat")
+        # A bare name is a .dat file; a name with its extension (f117.ac) is taken as it is.
+        scene = os.path.join(SCENE_DIR, name if os.path.splitext(name)[1] else f"{name}.dat")
         t_png = os.path.join(o.out, f"{name}-tachyon.png")
         f_png = os.path.join(o.out, f"{name}-fastrt.png")
         stats = os.path.join(o.out, f"{name}-fastrt.json")

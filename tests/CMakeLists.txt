@@ -39,6 +39,14 @@ if(Python3_Interpreter_FOUND)
                    trypsin4pti=35)
   set_tests_properties(tachyon.compare_with_tachyon_nox
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+  # The AC3D models of the same folder (docs/ac3d.md has the values).
+  add_test(NAME tachyon.compare_ac3d
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tachyon_compare.py
+                   --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/tachyon_compare_ac3d
+                   --scenes f117.ac,goblet.ac,tie2.ac --size 256 --spp 16
+                   --min-psnr f117.ac=49 goblet.ac=39 tie2.ac=37)
+  set_tests_properties(tachyon.compare_ac3d
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
   # Scenes of our own for each Tachyon/VMD feature (tests/scenes/tachyon_features/, each with
   # its PSNR floor in its first line), and their fastrt-JSON siblings, against tachyon-nox.
   add_test(NAME tachyon.features

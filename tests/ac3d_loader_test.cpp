@@ -212,10 +212,10 @@ TEST(Ac3dLoader, OutOfRangeMaterialValuesAreClampedWithAWarning) {
               &warnings);
     ASSERT_EQ(warnings.size(), 2u);
     EXPECT_EQ(warnings[0],
-              "m.ac:2:19: warning: MATERIAL rgb components must be in [0, 10] for "
+              "m.ac:2:17: warning: MATERIAL rgb components must be in [0, 10] for "
               "fastrt: clamped");
     EXPECT_EQ(warnings[1],
-              "m.ac:2:75: warning: MATERIAL trans must be in [0, 1], got 2 for "
+              "m.ac:2:68: warning: MATERIAL trans must be in [0, 1], got 2 for "
               "fastrt: clamped");
     EXPECT_FLOAT_EQ(s.materials[s.meshes[0].material].transmit, 1.0f);
 }
@@ -248,12 +248,14 @@ struct BadText {
 const BadText kBad[] = {
     {"", "m.ac:1:1: empty file, expected the AC3D header AC3Db"},
     {"AC3Dc\n", "m.ac:1:1: expected the AC3D header AC3Db, got \"AC3Dc\""},
+    {"AC3Db\nOBJECT poly\nnumvert 1\n0      0\n",
+     "m.ac:5:1: unexpected end of file, expected a number for a vertex"},
     {"AC3Db\nOBJECT poly\nnumvert 1\n0 0\n",
-     "m.ac:4:4: unexpected end of file, expected a number for a vertex"},
+     "m.ac:3:9: numvert 1 is more than the rest of the file can hold (5 bytes)"},
     {"AC3Db\nOBJECT poly\nnumsurf 1\nSURF 0x0\nrefs 1\n0 0 0\nkids 0\n",
-     "m.ac:4:1: material 0 is not defined: 0 MATERIALs come before this OBJECT"},
+     "m.ac:4:1: material 0 is not defined (this OBJECT follows 0 MATERIAL lines)"},
     {"AC3Db\nOBJECT world\nkids 2\nOBJECT poly\nkids 0\n",
-     "m.ac:3:6: kids 2 is more than the rest of the file can hold (19 bytes)"},
+     "m.ac:3:6: kids 2 is more than the rest of the file can hold (20 bytes)"},
 };
 
 TEST(Ac3dLoader, ErrorsNameTheirPlace) {

@@ -234,9 +234,11 @@ void GrammarReader::read_surfaces(Object& object, std::size_t vertex_count,
         }
         // Tachyon looks materials up as the OBJECT ends: only those before it exist.
         if (surface.material >= materials_before) {
-            in_.fail(material_at, "material " + std::to_string(surface.material) +
-                                      " is not defined: " + std::to_string(materials_before) +
-                                      " MATERIALs come before this OBJECT");
+            in_.fail(material_at,
+                     "material " + std::to_string(surface.material) +
+                         " is not defined (this OBJECT follows " +
+                         std::to_string(materials_before) +
+                         (materials_before == 1 ? " MATERIAL line)" : " MATERIAL lines)"));
         }
         if (!keyword_is(next.text, "REFS")) {
             in_.fail(next.offset, "expected refs in SURF, got " + shown(next.text));
@@ -251,7 +253,8 @@ void GrammarReader::read_surfaces(Object& object, std::size_t vertex_count,
             if (static_cast<std::size_t>(v) >= vertex_count) {
                 in_.fail(in_.last_offset(), "ref " + std::to_string(v) +
                                                 " names no vertex: the OBJECT has " +
-                                                std::to_string(vertex_count) + " (numvert)");
+                                                std::to_string(vertex_count) +
+                                                (vertex_count == 1 ? " vertex" : " vertices"));
             }
             object.refs.push_back(static_cast<std::uint32_t>(v));
             in_.number("a ref's texture u");
