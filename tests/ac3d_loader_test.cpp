@@ -3,7 +3,11 @@
 // fans, SURF flags, warnings, and errors that name file:line:col.
 #include "common/scene/ac3d/ac3d_loader.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -260,6 +264,21 @@ const BadText kBad[] = {
 
 TEST(Ac3dLoader, ErrorsNameTheirPlace) {
     for (const BadText& b : kBad) EXPECT_EQ(error_of(b.text), b.message) << b.text;
+}
+
+TEST(Ac3dLoader, TheExtensionInAnyCaseChoosesTheFormat) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("fastrt_ac3d_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "Model.AC";
+    std::ofstream(file) << kHead << kRed << poly(kTriangle, {surf("0x0", 0, {0, 1, 2})});
+    std::vector<std::string> read;
+    SceneLoadOptions options;
+    options.files_read = &read;
+    const Scene s = load_scene_file(file.string(), options);
+    EXPECT_EQ(triangle_count(s), 1u);
+    EXPECT_EQ(read, std::vector<std::string>{file.string()});
+    fs::remove_all(dir);
 }
 
 }  // namespace
