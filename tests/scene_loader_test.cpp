@@ -346,7 +346,8 @@ TEST(SceneLoaderErrors, Ranges) {
 TEST(SceneLoaderErrors, Files) {
     EXPECT_EQ(load_error("no/such/scene.json"),
               "no/such/scene.json: cannot open scene file (No such file or directory)");
-    EXPECT_EQ(load_error("scene.obj"), "scene.obj: unknown scene format (expected .json, .dat or .ac)");
+    EXPECT_EQ(load_error("scene.obj"),
+              "scene.obj: unknown scene format (expected .json, .dat or .ac)");
 }
 
 TEST(SceneLoaderErrors, InlineSourceName) {
