@@ -2,7 +2,7 @@
 #
 # Always (with the tests): fastrt_fuzz_replay, an ordinary program that feeds every saved
 # regression case and corpus file to the fuzzed entry points, as ctests fuzz_replay.<target>.
-# With -DFASTRT_FUZZ=ON and clang++: the libFuzzer targets fuzz_scene_json, fuzz_scene_tachyon and fuzz_obj, built
+# With -DFASTRT_FUZZ=ON and clang++: the libFuzzer targets fuzz_scene_json, fuzz_scene_tachyon, fuzz_scene_ac3d and fuzz_obj, built
 # with -fsanitize=fuzzer,address,undefined (scripts/fuzz.sh configures and runs them).
 
 set(FASTRT_FUZZ_MESH_DIR "${PROJECT_SOURCE_DIR}/tests/scenes/good")
@@ -12,7 +12,7 @@ if(FASTRT_BUILD_TESTS)
   target_link_libraries(fastrt_fuzz_replay PRIVATE fastrt_scene fastrt_warnings fastrt_opt)
   target_compile_definitions(fastrt_fuzz_replay PRIVATE
     FASTRT_FUZZ_MESH_DIR="${FASTRT_FUZZ_MESH_DIR}")
-  foreach(target scene_json scene_tachyon obj)
+  foreach(target scene_json scene_tachyon scene_ac3d obj)
     add_test(NAME fuzz_replay.${target}
              COMMAND fastrt_fuzz_replay ${target}
                      ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}
@@ -57,7 +57,7 @@ if(FASTRT_FUZZ)
   # for it to let the fuzzer go on past them; our own code keeps every check.
   set_source_files_properties(tinyobj_impl.cpp PROPERTIES
     COMPILE_OPTIONS "-fno-sanitize=signed-integer-overflow,float-cast-overflow")
-  foreach(target scene_json scene_tachyon obj)
+  foreach(target scene_json scene_tachyon scene_ac3d obj)
     add_executable(fuzz_${target} fuzz_${target}.cpp)
     target_compile_options(fuzz_${target} PRIVATE ${FASTRT_FUZZ_FLAGS} -fsanitize=fuzzer)
     target_link_options(fuzz_${target} PRIVATE ${FASTRT_FUZZ_FLAGS} -fsanitize=fuzzer)

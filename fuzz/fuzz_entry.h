@@ -16,6 +16,9 @@ int scene_json(const std::uint8_t* data, std::size_t size);
 // tests/scenes/good.
 int scene_tachyon(const std::uint8_t* data, std::size_t size);
 
+// parse_scene_ac3d on the bytes.
+int scene_ac3d(const std::uint8_t* data, std::size_t size);
+
 // read_obj_mesh on the bytes, through an istream.
 int obj(const std::uint8_t* data, std::size_t size);
 

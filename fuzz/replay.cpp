@@ -1,5 +1,5 @@
 // Replays saved fuzz inputs through the fuzzed entry points in an ordinary build:
-//   fastrt_fuzz_replay <scene_json|scene_tachyon|obj> <folder>...
+//   fastrt_fuzz_replay <scene_json|scene_tachyon|scene_ac3d|obj> <folder>...
 // Every regular file in the folders is fed to the entry point. Exit 0 when all return (only
 // the loader's own input error may escape the loader); 1, naming the file, when any other
 // exception escapes. A crash ends the process, which ctest reports as a failure.
@@ -37,13 +37,15 @@ std::string read_bytes(const std::string& path) {
 
 int main(int argc, char** argv) {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: %s <scene_json|scene_tachyon|obj> <folder>...\n", argv[0]);
+        std::fprintf(stderr, "usage: %s <scene_json|scene_tachyon|scene_ac3d|obj> <folder>...\n",
+                     argv[0]);
         return 2;
     }
     const std::string target = argv[1];
     int (*entry)(const std::uint8_t*, std::size_t) = nullptr;
     if (target == "scene_json") entry = fastrt::fuzz::scene_json;
     if (target == "scene_tachyon") entry = fastrt::fuzz::scene_tachyon;
+    if (target == "scene_ac3d") entry = fastrt::fuzz::scene_ac3d;
     if (target == "obj") entry = fastrt::fuzz::obj;
     if (entry == nullptr) {
         std::fprintf(stderr, "%s: unknown target \"%s\"\n", argv[0], target.c_str());

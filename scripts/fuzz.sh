@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzzes the scene loaders with libFuzzer for a bounded time (docs/robustness.md).
-#   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     targets: scene_json scene_tachyon obj (default all)
+#   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     targets: scene_json scene_tachyon scene_ac3d obj (default all)
 # Builds the targets with clang++ (-fsanitize=fuzzer,address,undefined) in build-fuzz (or
 # $FASTRT_FUZZ_BUILD_DIR), seeds them from fuzz/corpus, tests/scenes/{good,bad} and scenes/,
 # and grows build-fuzz/corpus/<target>. A crash, leak, timeout or sanitizer report is copied
@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene_json scene_tachyon obj)
+[ ${#targets[@]} -gt 0 ] || targets=(scene_json scene_tachyon scene_ac3d obj)
 build=${FASTRT_FUZZ_BUILD_DIR:-build-fuzz}
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ and libFuzzer (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
@@ -26,6 +26,7 @@ for t in "${targets[@]}"; do
   case $t in
     scene_json) seeds=(tests/scenes/good/*.json tests/scenes/bad/*.json scenes/*.json) ;;
     scene_tachyon) seeds=(tests/bad_tachyon/*.dat) ;;
+    scene_ac3d) seeds=(tests/bad_ac3d/*.ac tests/scenes/tachyon_features/*.ac) ;;
     obj) seeds=(tests/scenes/good/*.obj tests/scenes/bad/*.obj) ;;
     *) echo "fuzz.sh: unknown target $t" >&2; exit 2 ;;
   esac
