@@ -58,6 +58,8 @@ const BadInput kBadAc3d[] = {
      "nul_byte.ac:4:11: NUL byte in the file"},
     {"numvert_twice.ac",
      "numvert_twice.ac:8:1: numvert twice in one OBJECT"},
+    {"range_after_rot.ac",
+     "range_after_rot.ac:17:1: a vertex of this OBJECT must be in [-1e+17, 1e+17] once the loc and rot of it and its parents apply"},
     {"range_vertex.ac",
      "range_vertex.ac:5:5: a vertex must be in [-1e+17, 1e+17], got 1e+20"},
     {"ref_out_of_range.ac",

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "common/scene/ac3d/ac3d_cursor.h"
+#include "common/scene/coordinate_limits.h"
 #include "common/scene/radiometric_limits.h"
 #include "common/scene/value_bounds.h"
 
@@ -191,7 +192,14 @@ void GrammarReader::read_object(const Transform& parent, int depth) {
             world.location = parent.rotation * location + parent.location;
             object.vertices.reserve(local.size());
             for (const Vec3& v : local) {
-                object.vertices.emplace_back(world.rotation * glm::dvec3(v) + world.location);
+                const glm::dvec3 p = world.rotation * glm::dvec3(v) + world.location;
+                // rot may scale: the range each vertex was checked against holds in the world.
+                if (!(glm::all(glm::lessThanEqual(glm::abs(p), glm::dvec3(kMaxCoordinate))))) {
+                    in_.fail(t.offset, "a vertex of this OBJECT must be " +
+                                           coordinate_bounds().describe() +
+                                           " once the loc and rot of it and its parents apply");
+                }
+                object.vertices.emplace_back(p);
             }
             if (!object.surfaces.empty()) {
                 model_.objects.push_back(std::move(object));
