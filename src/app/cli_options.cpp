@@ -149,13 +149,12 @@ std::string with_arguments_quoted(const std::string& message, int argc, char** a
 // The size limits are the scene loaders' (scene_limits.h): an override cannot ask for more than
 // a scene could. Every value goes through option_values.h: decimal only, finite, in range.
 void add_cli_options(CLI::App& app, CliOptions& o) {
-    add_checked_option(
-        app, "scene", "scene",
-        "Scene file (.json, Tachyon .dat or AC3D .ac); omitted: the bundled default scene", "FILE",
-        [&o](const std::string& text) {
-            check_file_name_option(text);
-            o.scene_path = text;
-        });
+    add_checked_option(app, "scene", "scene",
+                       "Scene file (.json, .dat or .ac); omitted: the bundled default scene",
+                       "FILE", [&o](const std::string& text) {
+                           check_file_name_option(text);
+                           o.scene_path = text;
+                       });
     app.add_flag("--lenient", o.lenient,
                  "Tachyon scenes: skip unsupported keywords with a warning instead of failing");
     add_file_option(app, "-o,--output", "-o", o.output,
