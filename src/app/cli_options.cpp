@@ -150,7 +150,7 @@ std::string with_arguments_quoted(const std::string& message, int argc, char** a
 // a scene could. Every value goes through option_values.h: decimal only, finite, in range.
 void add_cli_options(CLI::App& app, CliOptions& o) {
     add_checked_option(app, "scene", "scene",
-                       "Scene file (.json, or Tachyon .dat); omitted: the bundled default scene",
+                       "Scene file (.json, .dat or .ac); omitted: the bundled default scene",
                        "FILE", [&o](const std::string& text) {
                            check_file_name_option(text);
                            o.scene_path = text;
