@@ -89,8 +89,6 @@ const BadInput kBadTachyon[] = {
      "imagedef_bad_hex.dat:4:10: expected a colour of 3, 6, 9 or 12 hexadecimal digits in IMAGEDEF, got 'fffxff'"},
     {"imagedef_short_data.dat",
      "imagedef_short_data.dat:3:53: IMAGEDEF RESOLUTION gives 262144 texels, but only 27 bytes of the file follow (at least 4 a texel)"},
-    {"texfunc10_unknown_image.dat",
-     "texfunc10_unknown_image.dat:5:14: TEXFUNC 10 names image '::VMDVolTex2', which no IMAGEDEF before it defines"},
     {"texfunc_marble.dat",
      "texfunc_marble.dat:5:11: unsupported TEXFUNC 3 (marble texture; only TEXFUNC 0 and 10 are in the subset; --lenient uses the plain COLOR)"},
     {"truncated.dat",

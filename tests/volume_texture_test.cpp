@@ -97,16 +97,21 @@ TEST(VolumeTextureTachyon, RedefinedImageKeepsTheFirstAsTachyonDoes) {
         << warnings[0];
 }
 
-TEST(VolumeTextureTachyon, UnknownImageWithLenientUsesThePlainColour) {
-    std::vector<std::string> warnings;
-    const Scene s =
-        parse("SPHERE CENTER 0 0 5 RAD 1 " + volume_texture("nosuch", "1 0 0"), true, &warnings);
-    ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_NE(warnings[0].find("the plain COLOR is used"), std::string::npos) << warnings[0];
-    EXPECT_TRUE(s.textures.empty());
-    const Material& m = s.materials[s.spheres[0].material];
-    EXPECT_EQ(m.texture, kNoTexture);
-    EXPECT_EQ(m.diffuse, Vec3(0.5f, 0, 0));
+// A name no IMAGEDEF defines is an image file to Tachyon; one that cannot be read is faked as
+// white (tachyon-nox: "Faking it using solid gray"), lenient or not, with a warning.
+TEST(VolumeTextureTachyon, UnknownImageIsTachyonsWhiteStandIn) {
+    for (const bool lenient : {false, true}) {
+        std::vector<std::string> warnings;
+        const Scene s = parse("SPHERE CENTER 0 0 5 RAD 1 " + volume_texture("nosuch", "1 0 0"),
+                              lenient, &warnings);
+        ASSERT_EQ(warnings.size(), 1u);
+        EXPECT_NE(warnings[0].find("it is rendered plain white"), std::string::npos) << warnings[0];
+        ASSERT_EQ(s.images.size(), 1u);
+        EXPECT_EQ(s.images[0].rgb, std::vector<std::uint8_t>(48, 255));
+        const Material& m = s.materials[s.spheres[0].material];
+        EXPECT_EQ(m.texture, 0u);
+        EXPECT_EQ(m.diffuse, Vec3(0.5f));
+    }
 }
 
 struct BadVolume {
@@ -138,9 +143,6 @@ TEST(VolumeTextureTachyon, BadInputIsOneLineAtItsPlace) {
          "'1234'"},
         {head + "2 1 1 ENCODING HEX fff\n# enough bytes for two texels\n",
          "v.dat:5:1: unexpected end of file, expected a hexadecimal colour in IMAGEDEF"},
-        {"SPHERE CENTER 0 0 5 RAD 1 " + volume_texture("::VMDVolTex9"),
-         "v.dat:3:104: TEXFUNC 10 names image '::VMDVolTex9', which no IMAGEDEF before it "
-         "defines"},
         {imagedef("i", "fff fff") + "SPHERE CENTER 0 0 5 RAD 1 " +
              "TEXTURE AMBIENT 0.25 DIFFUSE 0.5 SPECULAR 0 OPACITY 1 COLOR 1 1 1 TEXFUNC 10 i "
              "CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1 UAXIS 1 0 0 VAXIS 0 1 0\nEND_SCENE\n",

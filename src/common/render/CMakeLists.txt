@@ -4,6 +4,7 @@ add_library(fastrt_render STATIC
   accel.cpp
   adaptive_sampler.cpp
   camera_model.cpp
+  image_textures.cpp
   integrator.cpp
   light_sampling.cpp
   render_context.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/render/image_textures.h"
 #include "common/render/light_sampling.h"
 #include "common/render/shading_modes.h"
 #include "common/render/stratified.h"
@@ -112,12 +113,14 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
     }
     if (plan.transparent_shadows)
         transmittance_ = std::make_unique<ShadowTransmittance>(scene, accel);
+    if (plan.image_maps > 0) image_pyramids_ = std::make_unique<ImagePyramids>(scene);
 }
 
 Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats,
                           Vec3* variance) const {
     int rays_left = kMaxSecondaryRaysPerCameraRay;
-    return trace(ray, 0, 1.0f, 0, key, stats, variance, rays_left, plan_.max_transparent_surfaces);
+    return trace(ray, 0, 1.0f, 0, key, stats, variance, rays_left, plan_.max_transparent_surfaces,
+                 0.0f);
 }
 
 int Integrator::sample_count(int samples, const PathKey& key) const {
@@ -150,7 +153,7 @@ Vec3 Integrator::apply_fog(Vec3 color, float weight) const {
 
 Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
                        const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left,
-                       int transparent_left) const {
+                       int transparent_left, float travelled) const {
     Hit hit;
     if (!accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit)) {
         if (plan_.quality == ShadingQuality::Lowest) return Vec3(0.0f);
@@ -167,7 +170,13 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     if (plan_.textured_materials > 0 && mat.texture != kNoTexture) {
         // The texture stands where Tachyon's COLOR would: it tints as a vertex colour does.
         const TextureMap& texture = scene_.textures[mat.texture];
-        hit.color *= texture_colour(texture, scene_.images, hit.position);
+        // Tachyon's Low shader sets the path length infinite: image maps show their coarsest
+        // MIP level there.
+        const float optic = plan_.quality == ShadingQuality::Low
+                                ? std::numeric_limits<float>::infinity()
+                                : travelled + hit.t;
+        hit.color *=
+            texture_colour(texture, scene_.images, hit.position, optic, image_pyramids_.get());
     }
     if (plan_.quality == ShadingQuality::Low || plan_.quality == ShadingQuality::Lowest) {
         return flat_shade(mat, hit);
@@ -199,8 +208,9 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         const Ray r{offset_ray_origin(sp.position, -sp.geometric_normal), ray.dir};
         ++stats.secondary;
         Vec3 child_var(0.0f);
-        const Vec3 c = trace(r, depth + 1, path_weight, child_vertex(vertex, 1), key, stats,
-                             var_out ? &child_var : nullptr, rays_left, transparent_left);
+        const Vec3 c =
+            trace(r, depth + 1, path_weight, child_vertex(vertex, 1), key, stats,
+                  var_out ? &child_var : nullptr, rays_left, transparent_left, travelled + hit.t);
         var += child_var;
         return finish(c);
     }
@@ -267,7 +277,8 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         ++stats.secondary;
         Vec3 child_var(0.0f);
         color += kr * trace(r, depth + 1, path_weight * kr, child_vertex(vertex, 0), key, stats,
-                            var_out ? &child_var : nullptr, rays_left, transparent_left);
+                            var_out ? &child_var : nullptr, rays_left, transparent_left,
+                            travelled + hit.t);
         var += (kr * kr) * child_var;
     }
     if (kt > 0.0f && path_weight * kt >= kMinPathWeight && rays_left > 0) {
@@ -278,7 +289,8 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         ++stats.secondary;
         Vec3 child_var(0.0f);
         color += kt * trace(r, depth + 1, path_weight * kt, child_vertex(vertex, 1), key, stats,
-                            var_out ? &child_var : nullptr, rays_left, transparent_left - 1);
+                            var_out ? &child_var : nullptr, rays_left, transparent_left - 1,
+                            travelled + hit.t);
         var += (kt * kt) * child_var;
     }
     return finish(color);

@@ -13,6 +13,7 @@
 
 #include "common/base/random.h"
 #include "common/render/accel.h"
+#include "common/render/image_textures.h"
 #include "common/render/scene_plan.h"
 #include "common/render/shadow_transmittance.h"
 #include "common/scene/render_settings.h"
@@ -58,9 +59,10 @@ class Integrator {
     // `rays_left`: what is left of the camera ray's kMaxSecondaryRaysPerCameraRay.
     // `transparent_left`: transparent surfaces this ray may still shade (Tachyon's
     // TRANS_MAX_SURFACES); past them a transparent surface is passed through unshaded.
+    // `travelled`: the path length from the camera to the ray's origin (image maps' MIP level).
     Vec3 trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
                const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left,
-               int transparent_left) const;
+               int transparent_left, float travelled) const;
     // The Low and Lowest quality levels' colour of a hit.
     Vec3 flat_shade(const Material& mat, const Hit& hit) const;
     Vec3 direct_light(const SurfacePoint& sp, const Surface& surf, std::uint64_t vertex,
@@ -90,6 +92,7 @@ class Integrator {
     Vec3 view_dir_;                        // unit camera view direction (planar fog depth)
     std::vector<float> highlight_cutoff_;  // per material: highlight_cutoff(shininess)
     std::unique_ptr<ShadowTransmittance> transmittance_;  // only with plan.transparent_shadows
+    std::unique_ptr<ImagePyramids> image_pyramids_;       // only with plan.image_maps
 };
 
 }  // namespace fastrt

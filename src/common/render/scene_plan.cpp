@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common/render/adaptive_sampler.h"
+#include "common/render/image_textures.h"
 #include "common/render/light_sampling.h"
 #include "common/render/shadow_transmittance.h"
 
@@ -55,7 +56,10 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
         // Textures colour the flat shades of Low too.
-        if (used[i] && m.texture != kNoTexture) ++plan.textured_materials;
+        if (used[i] && m.texture != kNoTexture) {
+            ++plan.textured_materials;
+            if (texture_uses_pyramid(scene.textures[m.texture], scene.images)) ++plan.image_maps;
+        }
         if (!used[i] || !lit) continue;
         if (m.reflect > 0.0f || m.transmit > 0.0f) plan.secondary_rays = true;
         if (m.transmit > 0.0f && (mode.raster3d || m.raster3d)) plan.raster3d = true;
@@ -124,6 +128,10 @@ std::string ScenePlan::describe() const {
     if (textured_materials > 0) {
         out << "plan: textures: " << textured_materials
             << " textured material(s), looked up at each of their hits\n";
+    }
+    if (image_maps > 0) {
+        out << "plan: image maps: " << image_maps
+            << " material(s) filter an image through MIP levels by path length\n";
     }
     if (depth_of_field) {
         out << "plan: depth of field: thin lens"

@@ -31,8 +31,11 @@ struct ScenePlan {
     // the scene's mode: scale by transmit (on) or ignore such surfaces (off).
     bool transparent_shadows = false;
     bool shadow_filter = true;
-    bool fog = false;             // fog on the primary ray
-    int textured_materials = 0;   // used materials with a texture: looked up at their hits
+    bool fog = false;            // fog on the primary ray
+    int textured_materials = 0;  // used materials with a texture: looked up at their hits
+    // Those whose texture filters an image through MIP levels (TEXFUNC 7-9, a 2-D TEXFUNC 10):
+    // the integrator builds the images' pyramids once.
+    int image_maps = 0;
     bool depth_of_field = false;  // camera rays start on a thin lens (Camera::has_lens)
     int corner_lens_samples = 1;  // lens points per pixel corner (adaptive AA with a lens)
     // Tachyon's quality level: Full and Medium light (Medium without shadow or AO rays); Low

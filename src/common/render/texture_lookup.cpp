@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "common/render/image_textures.h"
+
 namespace fastrt {
 
 namespace {
@@ -71,10 +73,23 @@ Vec3 volume_colour(const TextureMap& texture, const TextureImage& image, Vec3 p)
 
 }  // namespace
 
-Vec3 texture_colour(const TextureMap& texture, const std::vector<TextureImage>& images, Vec3 p) {
+Vec3 texture_colour(const TextureMap& texture, const std::vector<TextureImage>& images, Vec3 p,
+                    float optic_distance, const ImagePyramids* pyramids) {
+    const auto image_map = [&] {
+        const TextureImage& image = images[texture.image];
+        return pyramids
+                   ? image_map_colour(texture, pyramids->of(texture.image), p, optic_distance)
+                   : image_map_colour(texture, ImagePyramid::base_only(image), p, optic_distance);
+    };
     switch (texture.kind) {
         case TextureKind::Volume:
+            // Tachyon filters a 2-D image through MIP levels even as a volume texture.
+            if (images[texture.image].depth == 1) return image_map();
             return volume_colour(texture, images[texture.image], p);
+        case TextureKind::CylindricalImage:
+        case TextureKind::SphericalImage:
+        case TextureKind::PlanarImage:
+            return image_map();
         default:
             break;
     }

@@ -9,9 +9,14 @@
 
 namespace fastrt {
 
+class ImagePyramids;
+
 // Linear RGB of `texture` at world point `p`; `images` is the scene's (texture.image indexes
-// it for the kinds that have an image).
-Vec3 texture_colour(const TextureMap& texture, const std::vector<TextureImage>& images, Vec3 p);
+// it for the kinds that have an image). The image maps (image_textures.h) pick their MIP level
+// by `optic_distance`, the path length from the camera to p, from `pyramids` (without them:
+// the image itself, as at distance 0).
+Vec3 texture_colour(const TextureMap& texture, const std::vector<TextureImage>& images, Vec3 p,
+                    float optic_distance = 0.0f, const ImagePyramids* pyramids = nullptr);
 
 // The image's trilinear interpolation at texture coordinates (u, v, w), each clamped to
 // [0, 1]: texel centres at (i / (width - 1), ...), as Tachyon's volume lookup places them.

@@ -5,6 +5,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/scenes/default.json)
 
 set(FASTRT_SCENE_SOURCES
+    ../image/ppm_tga_read.cpp
+    image_files.cpp
     json_objects.cpp
     json_reader.cpp
     json_scene.cpp

@@ -1,5 +1,6 @@
-// The JSON scene's "images" (RGB volumes, inline or raw files) and "textures" (how a texture
-// maps a surface point into an image), and the names materials refer to them by.
+// The JSON scene's "images" (RGB volumes, inline, raw files, or PPM and TGA files) and
+// "textures" (how a texture maps a surface point into an image), and the names materials
+// refer to them by.
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include "common/base/input_limits.h"
 #include "common/base/message_text.h"
+#include "common/scene/image_files.h"
 #include "common/scene/json_scene_parts.h"
 
 namespace fastrt::json_scene {
@@ -42,10 +44,64 @@ void read_raw_image(const JsonCursor& c, const std::string& base_dir,
     if (!in) c.fail("cannot read " + shown);
 }
 
+// Whether a "file" is a PPM or TGA image (by its name's ending, any case) rather than raw.
+bool names_picture_file(std::string file) {
+    for (char& ch : file) {
+        if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+    }
+    auto ends_with = [&](const char* ext) {
+        const std::string e(ext);
+        return file.size() > e.size() && file.compare(file.size() - e.size(), e.size(), e) == 0;
+    };
+    return ends_with(".ppm") || ends_with(".tga");
+}
+
+// A PPM or TGA file: its header gives the size (a "size" given too must agree). Unlike a
+// Tachyon file's TEXFUNC, a JSON scene gets no stand-in: an unreadable image is an error.
+TextureImage read_picture_image(const JsonCursor& c, const std::string& name,
+                                const std::string& base_dir, std::vector<std::string>* files_read) {
+    const JsonCursor file = c.require("file");
+    const std::string text = file.string();
+    std::filesystem::path path(text);
+    if (!base_dir.empty() && path.is_relative()) path = std::filesystem::path(base_dir) / path;
+    const std::string shown = quote_text(text, kMaxQuotedPathChars);
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (!std::filesystem::exists(status)) file.fail("cannot open " + shown);
+    if (!std::filesystem::is_regular_file(status)) file.fail(shown + " is not a regular file");
+    if (files_read) files_read->push_back(path.string());
+    // The format by the name in lower case, by Tachyon's rule (image_file_kind).
+    std::string lower = text;
+    for (char& ch : lower) {
+        if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+    }
+    TextureImageRead read = read_texture_image_file(path.string(), lower);
+    if (read.status != RasterStatus::Ok) file.fail(shown + " " + read.problem);
+    read.image.name = name;
+    if (const std::optional<JsonCursor> size = c.find("size")) {
+        const std::vector<JsonCursor> sides = size->elements();
+        if (sides.size() != 3) size->fail("expected [width, height, depth]");
+        const int w = read_int(sides[0], 1, static_cast<int>(kMaxImageSide));
+        const int h = read_int(sides[1], 1, static_cast<int>(kMaxImageSide));
+        const int d = read_int(sides[2], 1, static_cast<int>(kMaxImageSide));
+        if (w != read.image.width || h != read.image.height || d != 1) {
+            size->fail("is [" + std::to_string(w) + ", " + std::to_string(h) + ", " +
+                       std::to_string(d) + "], but " + shown + " is [" +
+                       std::to_string(read.image.width) + ", " + std::to_string(read.image.height) +
+                       ", 1]");
+        }
+    }
+    return std::move(read.image);
+}
+
 TextureImage read_image(const JsonCursor& c, const std::string& name, const std::string& base_dir,
                         std::vector<std::string>* files_read) {
     c.expect_object();
     c.check_keys({"size", "rgb", "file"});
+    if (const std::optional<JsonCursor> file = c.find("file");
+        file && !c.find("rgb") && names_picture_file(file->string())) {
+        return read_picture_image(c, name, base_dir, files_read);
+    }
     TextureImage image;
     image.name = name;
     const JsonCursor size = c.require("size");
@@ -107,9 +163,20 @@ void read_textures(const std::optional<JsonCursor>& c, const NameIndex& images, 
     if (!c) return;
     for (const auto& [name, t] : c->members()) {
         t.expect_object();
-        t.check_keys({"type", "image", "center", "offset", "scale", "u_axis", "v_axis", "w_axis"});
+        // Tachyon's TEXFUNC 10, 7, 8 and 9 in TextureKind's terms.
+        static const TextureKind kKinds[] = {TextureKind::Volume, TextureKind::CylindricalImage,
+                                             TextureKind::SphericalImage, TextureKind::PlanarImage};
         TextureMap map;
-        read_enum(t.require("type"), "texture type", {"volume"});
+        map.kind =
+            kKinds[read_enum(t.require("type"), "texture type",
+                             {"volume", "cylindrical_image", "spherical_image", "planar_image"})];
+        // Each kind takes the axes it uses: all three, only u and v, or none.
+        std::vector<std::string> keys{"type", "image", "center", "offset", "scale"};
+        if (map.kind == TextureKind::Volume || map.kind == TextureKind::PlanarImage) {
+            keys.insert(keys.end(), {"u_axis", "v_axis"});
+        }
+        if (map.kind == TextureKind::Volume) keys.emplace_back("w_axis");
+        t.check_keys(keys);
         map.image = index_of(t.require("image"), "image", images);
         if (auto v = t.find("center")) map.center = read_point(*v);
         if (auto v = t.find("offset")) map.offset = read_point(*v);

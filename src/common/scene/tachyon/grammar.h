@@ -37,6 +37,8 @@ struct Reader {
     std::uint64_t included_bytes = 0;                   // their text, each time counted
     std::unordered_map<std::string, Texture> textures;  // TEXDEF and TEXALIAS names
     std::unordered_map<std::string, std::uint32_t> images;  // IMAGEDEF names: scene.images
+    // Image files TEXFUNC 7 to 10 have read (or stood in for), by resolved path: each once.
+    std::unordered_map<std::string, std::uint32_t> image_files;
     CameraKeywords camera;
     // Where VIEWDIR and UPDIR were last given, for the camera's errors (in the file being read
     // when the camera is built: the top one).
@@ -103,7 +105,10 @@ void read_texalias(Reader& r);
 // IMAGEDEF name FORMAT RGB24 RESOLUTION x y z ENCODING HEX, then x*y*z hexadecimal colours.
 void read_imagedef(Reader& r);
 // TEXFUNC 10's parameters after the number: image name, CENTER, ROTATE, SCALE, UAXIS, VAXIS,
-// WAXIS; the scene.textures index, or with --lenient kNoTexture for an unknown image.
+// WAXIS; the scene.textures index (a name no IMAGEDEF defined is an image file).
 std::uint32_t read_volume_texture(Reader& r);
+// TEXFUNC 7 (cylindrical), 8 (spherical) or 9 (planar image) after the number: image name,
+// CENTER, ROTATE, SCALE and for 9 UAXIS, VAXIS; the scene.textures index.
+std::uint32_t read_image_texture(Reader& r, long long func);
 
 }  // namespace fastrt::tachyon

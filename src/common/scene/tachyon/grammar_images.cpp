@@ -1,12 +1,16 @@
-// IMAGEDEF (an inline RGB image, 3-D for VMD's volume textures) and TEXFUNC 10, the volume
-// texture that maps a surface point into such an image.
+// IMAGEDEF (an inline RGB image, 3-D for VMD's volume textures), TEXFUNC 10, the volume
+// texture that maps a surface point into such an image, and TEXFUNC 7 to 9, the cylindrical,
+// spherical and planar image maps. A name no IMAGEDEF defined is an image file (PPM or TGA).
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <utility>
 
 #include "common/base/input_limits.h"
+#include "common/base/message_text.h"
 #include "common/base/stop_request.h"
+#include "common/scene/image_files.h"
 #include "common/scene/tachyon/grammar.h"
 
 namespace fastrt::tachyon {
@@ -42,6 +46,45 @@ bool parse_hex_colour(std::string_view text, std::uint8_t (&rgb)[3]) {
         rgb[channel] = static_cast<std::uint8_t>(value);
     }
     return true;
+}
+
+// The image a TEXFUNC names: an IMAGEDEF's, else the file of that name (relative to the
+// folder of the file being read, as INCLUDE's), read once. A file that cannot be read is
+// rendered as Tachyon renders it, plain white, with one warning.
+std::uint32_t find_image(Reader& r, const TachyonToken& name) {
+    const std::string text(name.text);
+    if (const auto it = r.images.find(text); it != r.images.end()) return it->second;
+    std::filesystem::path path(text);
+    if (path.is_relative() && !r.base_dir.empty()) path = std::filesystem::path(r.base_dir) / path;
+    const std::string file = path.string();
+    Scene& scene = r.builder.scene();
+    if (const auto it = r.image_files.find(file); it != r.image_files.end()) return it->second;
+    const auto index = static_cast<std::uint32_t>(scene.images.size());
+    r.image_files.emplace(file, index);
+    std::error_code error;
+    const bool regular = std::filesystem::is_regular_file(path, error);
+    TextureImageRead read;
+    if (regular) {
+        read = read_texture_image_file(file, text);
+        if (r.files_read) r.files_read->push_back(file);
+    } else {
+        read.problem = std::filesystem::exists(path, error)
+                           ? "is not a regular file"
+                           : "is neither an IMAGEDEF name nor a file that exists";
+    }
+    const std::string shown_name = quote_text(text, kMaxQuotedPathChars);
+    if (read.status == RasterStatus::Unreadable) {
+        r.in->warn(name.offset, "image " + shown_name + " " + read.problem +
+                                    "; it is rendered plain white, as Tachyon fakes an image it "
+                                    "cannot load");
+        scene.images.push_back(stand_in_texture_image(text));
+        return index;
+    }
+    if (read.status == RasterStatus::Truncated) {
+        r.in->warn(name.offset, "image " + shown_name + " " + read.problem);
+    }
+    scene.images.push_back(std::move(read.image));
+    return index;
 }
 
 }  // namespace
@@ -119,17 +162,26 @@ std::uint32_t read_volume_texture(Reader& r) {
     map.u_axis = in.keyword_vec3("UAXIS", kTexture);
     map.v_axis = in.keyword_vec3("VAXIS", kTexture);
     map.w_axis = in.keyword_vec3("WAXIS", kTexture);
-    const auto it = r.images.find(std::string(name.text));
-    if (it == r.images.end()) {
-        // Tachyon would try to open a file of that name; fastrt reads images from IMAGEDEF only.
-        const std::string message = "TEXFUNC 10 names image '" + shown(name.text) +
-                                    "', which no IMAGEDEF before it defines";
-        if (!in.lenient()) in.fail(name.offset, message);
-        in.warn_once(name.offset, "TEXFUNC 10 " + std::string(name.text),
-                     message + "; the plain COLOR is used");
-        return kNoTexture;
+    map.image = find_image(r, name);
+    return r.builder.texture_map(map);
+}
+
+std::uint32_t read_image_texture(Reader& r, long long func) {
+    constexpr const char* kTexture = "TEXTURE";
+    TokenCursor& in = *r.in;
+    const TachyonToken name = in.need("an image name after TEXFUNC ", std::to_string(func));
+    TextureMap map;
+    map.kind = func == 7   ? TextureKind::CylindricalImage
+               : func == 8 ? TextureKind::SphericalImage
+                           : TextureKind::PlanarImage;
+    map.center = in.keyword_vec3("CENTER", kTexture);
+    map.offset = in.keyword_vec3("ROTATE", kTexture);  // Tachyon adds it after SCALE
+    map.scale = in.keyword_vec3("SCALE", kTexture);
+    if (func == 9) {
+        map.u_axis = in.keyword_vec3("UAXIS", kTexture);
+        map.v_axis = in.keyword_vec3("VAXIS", kTexture);
     }
-    map.image = it->second;
+    map.image = find_image(r, name);
     return r.builder.texture_map(map);
 }
 

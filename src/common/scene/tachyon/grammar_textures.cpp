@@ -154,6 +154,8 @@ Texture read_texture_body(Reader& r, bool vcst) {
     const auto func = in.integer("TEXFUNC", 0, 10);
     if (func == 10) {
         tex.map = read_volume_texture(r);
+    } else if (func >= 7) {
+        tex.map = read_image_texture(r, func);
     } else if (func != 0) {
         read_texfunc_parameters(in, func);
     }
