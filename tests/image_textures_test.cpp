@@ -37,7 +37,7 @@ Bytes tga(std::uint8_t descriptor, const Bytes& bgr_rows, std::uint8_t type = 2,
           std::uint8_t bits = 24, std::uint8_t id_length = 0) {
     Bytes b{id_length, 0, type, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 2, 0, bits, descriptor};
     for (int i = 0; i < id_length; ++i) b.push_back('x');
-    b.insert(b.end(), bgr_rows.begin(), bgr_rows.end());
+    for (const std::uint8_t byte : bgr_rows) b.push_back(byte);
     return b;
 }
 
@@ -338,6 +338,32 @@ TEST_F(ImageTextureFiles, JsonRefusesUnreadableImagesAndAxesAKindDoesNotUse) {
         std::string error = "(no error)";
         try {
             parse_scene_json(c.json, "s.json", dir_.string(), nullptr);
+        } catch (const SceneError& e) {
+            error = e.what();
+        }
+        EXPECT_EQ(error.rfind(c.error, 0), 0u) << error;
+    }
+}
+
+TEST(ImageTextureTachyon, BadInputIsOneLineAtItsPlace) {
+    struct Case {
+        std::string texfunc;
+        std::string error;
+    };
+    const std::string head = "BEGIN_SCENE\nRESOLUTION 40 30\n";
+    const std::vector<Case> cases = {
+        {"9 a.ppm CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1 UAXIS 1 0 0\nEND_SCENE\n",
+         "s.dat:4:1: expected VAXIS in TEXTURE, got 'END_SCENE'"},
+        {"7 a.ppm CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 x 1\n",
+         "s.dat:3:143: expected a number after SCALE, got 'x'"},
+        {"8 a.ppm CENTER 0 0 0 ROTATE 0 0\n", "s.dat:4:1: unexpected end of file"},
+        {"8", "s.dat:3:92: unexpected end of file, expected an image name after TEXFUNC 8"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.texfunc);
+        std::string error = "(no error)";
+        try {
+            parse_scene_tachyon(head + textured_sphere(c.texfunc), "s.dat", "", SceneLoadOptions{});
         } catch (const SceneError& e) {
             error = e.what();
         }
