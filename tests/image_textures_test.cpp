@@ -266,7 +266,7 @@ TEST_F(ImageTextureFiles, MissingAndUnreadableImagesRenderWhiteWithOneWarningEac
                                   "UAXIS 1 0 0 VAXIS 0 1 0 WAXIS 0 0 1"),
               &warnings);
     ASSERT_EQ(warnings.size(), 3u);
-    EXPECT_EQ(warnings[0].rfind("s.dat:3:127: warning: image \"gone.ppm\" is neither an IMAGEDEF "
+    EXPECT_EQ(warnings[0].rfind("s.dat:3:102: warning: image \"gone.ppm\" is neither an IMAGEDEF "
                                 "name nor a file that exists; it is rendered plain white",
                                 0),
               0u)
@@ -328,10 +328,11 @@ TEST_F(ImageTextureFiles, JsonRefusesUnreadableImagesAndAxesAKindDoesNotUse) {
          "s.json: images.q.size: is [2, 2, 1], but \"a.ppm\" is [2, 1, 1]"},
         {R"({"images": {"q": {"file": "a.ppm"}},
              "textures": {"t": {"type": "cylindrical_image", "image": "q", "u_axis": [1, 0, 0]}}})",
-         "s.json: textures.t: unknown key \"u_axis\""},
+         "s.json: textures.t.u_axis: unknown key (expected one of: type, image, center, offset, "
+         "scale)"},
         {R"({"images": {"q": {"file": "a.ppm"}},
              "textures": {"t": {"type": "planar_image", "image": "q", "w_axis": [1, 0, 0]}}})",
-         "s.json: textures.t: unknown key \"w_axis\""},
+         "s.json: textures.t.w_axis: unknown key; did you mean \"u_axis\"?"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.json);
@@ -355,9 +356,10 @@ TEST(ImageTextureTachyon, BadInputIsOneLineAtItsPlace) {
         {"9 a.ppm CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1 UAXIS 1 0 0\nEND_SCENE\n",
          "s.dat:4:1: expected VAXIS in TEXTURE, got 'END_SCENE'"},
         {"7 a.ppm CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 x 1\n",
-         "s.dat:3:143: expected a number after SCALE, got 'x'"},
-        {"8 a.ppm CENTER 0 0 0 ROTATE 0 0\n", "s.dat:4:1: unexpected end of file"},
-        {"8", "s.dat:3:92: unexpected end of file, expected an image name after TEXFUNC 8"},
+         "s.dat:3:142: expected a number after SCALE, got 'x'"},
+        {"8 a.ppm CENTER 0 0 0 ROTATE 0 0\n",
+         "s.dat:5:1: unexpected end of file, expected a number after ROTATE"},
+        {"8", "s.dat:4:1: unexpected end of file, expected an image name after TEXFUNC 8"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.texfunc);

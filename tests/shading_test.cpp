@@ -264,17 +264,19 @@ TEST(Shading, ExpFogFollowsTachyon) {
                     1e-5f);
 }
 
-TEST(Shading, FogActsOnThePrimaryRayOnly) {
-    // A mirror at distance 10 facing the wall behind the camera at distance 10: the reflected
-    // colour is fogged once, by the primary distance (10), not by the path length (20).
+TEST(Shading, FogActsOnEveryRayByItsOwnDistance) {
+    // A mirror at distance 10 facing a wall 15 beyond it (behind the camera): as Tachyon's
+    // shaders, the reflection is fogged along its own 15 (f = 0.25), then the mirror's colour
+    // along the camera ray's 10 (f = 0.5).
     Scene s = wall_in_linear_fog(0.0f, 20.0f);
     s.materials.push_back(make_material("mirror", Vec3(0.0f), 1.0f));
     s.materials[1].ambient = Vec3(0.0f);
     s.planes[0].material = 1;
-    s.planes.push_back(Plane{Vec3(0.0f, 0.0f, -10.0f), Vec3(0.0f, 0.0f, 1.0f), 0});
+    s.planes.push_back(Plane{Vec3(0.0f, 0.0f, -5.0f), Vec3(0.0f, 0.0f, 1.0f), 0});
     Probe p(s);
+    const Vec3 reflected = 0.25f * Vec3(0.2f, 0.4f, 0.6f) + 0.75f * Vec3(1.0f);
     expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)),
-                    0.5f * Vec3(0.2f, 0.4f, 0.6f) + 0.5f * Vec3(1.0f), 1e-4f);
+                    0.5f * reflected + 0.5f * Vec3(1.0f), 1e-4f);
 }
 
 // ---- background gradient ----

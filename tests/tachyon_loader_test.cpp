@@ -53,7 +53,7 @@ TEST(TachyonLoader, ResolutionAndDefaults) {
     const Scene s = parse("");
     EXPECT_EQ(s.width, 200);
     EXPECT_EQ(s.height, 100);
-    ASSERT_EQ(s.materials.size(), 1u);  // Tachyon's default texture
+    ASSERT_EQ(s.materials.size(), 1u);    // Tachyon's default texture
     EXPECT_EQ(s.settings.aa_samples, 1);  // no ANTIALIASING: none, as in Tachyon
     EXPECT_FALSE(s.settings.adaptive_aa);
     expect_vec(s.ambient, Vec3(1.0f));
@@ -476,33 +476,23 @@ struct Refused {
 
 // Everything else in the folder must parse as it is.
 const Refused kRefused[] = {
-    {"2balls.dat", "TEXFUNC 7", true},
-    {"clipplanes.dat", "TEXFUNC 7", true},  // its clip groups are read
     {"engine.dat", "SCALARVOL", true},
     {"fisheye.dat", "FISHEYE", true},
-    {"fog.dat", "TEXFUNC 7", true},
-    {"imagedef.dat", "TEXFUNC 10", true},  // names an image no IMAGEDEF defines
-    {"island.dat", "TEXFUNC 7", true},
-    {"lame.dat", "TEXFUNC 9", true},
-    {"lavablobs.dat", "TEXFUNC 7", true},
+    {"island.dat", "SCAPE", true},
     {"lscapes.dat", "SCAPE", true},
     {"model2.dat", "TEXFUNC 3", true},
     {"model3.dat", "SCAPE", true},
     {"model4.dat", "SCAPE", true},
     {"model6.dat", "SCAPE", true},
-    {"msti.dat", "TEXFUNC 9", true},
-    {"room.dat", "TEXFUNC 9", true},
     {"sc98.dat", "TEXFUNC 4", true},
     {"sc98ao.dat", "TEXFUNC 4", true},
     {"skull.dat", "SCALARVOL", true},
-    {"space.dat", "TEXFUNC 7", true},
-    {"texfree.dat", "TEXFUNC 7", true},
-    // Its TEXFUNC 7 lacks the image name and CENTER/ROTATE/SCALE that the grammar requires
-    // (Tachyon itself reports syntax errors and goes on), so even --lenient refuses it.
-    {"texture.dat", "TEXFUNC 7", false},
+    {"space.dat", "TPOLYFILE", true},
+    // Its TEXFUNC 7 lacks the image name and CENTER/ROTATE/SCALE that the grammar requires:
+    // the next object's words are read in their place (Tachyon itself reports syntax errors
+    // and goes on), so even --lenient refuses it.
+    {"texture.dat", "expected ROTATE in TEXTURE, got 'NORMAL'", false},
     {"tpolytest.dat", "TPOLYFILE", true},
-    {"umr.dat", "TEXFUNC 9", true},
-    {"umrfrustum.dat", "TEXFUNC 9", true},
     {"voltest.dat", "SCALARVOL", true},
 };
 

@@ -279,8 +279,10 @@ TEST(VolumeTextureRender, VolumeVaryingAlongUGivesAGradientAlongU) {
             EXPECT_LE(left.x, here.x) << x << "," << y;
             EXPECT_EQ(here.y, 0.0f);
         }
-        EXPECT_LT(r.image.pixels[y * s.width].x, 0.1f);
-        EXPECT_GT(r.image.pixels[y * s.width + s.width - 1].x, 0.9f);
+        // A 2-D image is MIP-filtered as in Tachyon: at this distance half of the 2-texel
+        // level is blended in, which narrows the range.
+        EXPECT_LT(r.image.pixels[y * s.width].x, 0.2f);
+        EXPECT_GT(r.image.pixels[y * s.width + s.width - 1].x, 0.8f);
     }
 }
 

@@ -158,8 +158,9 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     if (!accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit)) {
         if (plan_.quality == ShadingQuality::Lowest) return Vec3(0.0f);
         // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
-        // mode leaves it clear).
-        if (depth == 0 && plan_.fog && !scene_.fog.planar) {
+        // mode leaves it clear), for every ray: a mirror shows the fog colour where its
+        // reflection escapes.
+        if (plan_.fog && !scene_.fog.planar) {
             return apply_fog(background(ray),
                              fog_weight(ray, std::numeric_limits<float>::infinity()));
         }
@@ -184,10 +185,14 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     // Variance of this point's sampled estimates (area lights, AO) and of its children's.
     Vec3 var(0.0f);
     Vec3* const var_out = variance ? &var : nullptr;
-    // Fog acts on the colour returned along the primary ray only, by its hit distance.
+    // Fog acts on the colour each ray returns, by that ray's own hit distance, as Tachyon's
+    // shaders apply it: reflected and refracted colours are fogged along their own way, then
+    // again along the parent's. Only the camera ray takes the planar (view depth) mode.
     auto finish = [&](Vec3 c) {
-        const bool fogged = depth == 0 && plan_.fog;
-        const float f = fogged ? fog_weight(ray, hit.t) : 1.0f;
+        const bool fogged = plan_.fog;
+        const float f = !fogged      ? 1.0f
+                        : depth == 0 ? fog_weight(ray, hit.t)
+                                     : fog_factor(scene_.fog, hit.t);
         if (variance) *variance += (f * f) * var;
         return fogged ? apply_fog(c, f) : c;
     };
@@ -203,7 +208,11 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     if (mat.transmit > 0.0f && transparent_left < 1) {
         // Past TRANS_MAX_SURFACES a transparent surface is not there: the ray goes straight on
         // (and, as in Tachyon, sees the background once the depth is spent).
-        if (depth >= plan_.max_depth || rays_left <= 0) return finish(background(ray));
+        // Tachyon returns what the ray finds beyond, unfogged at this surface.
+        if (depth >= plan_.max_depth || rays_left <= 0) {
+            if (variance) *variance += var;
+            return background(ray);
+        }
         --rays_left;
         const Ray r{offset_ray_origin(sp.position, -sp.geometric_normal), ray.dir};
         ++stats.secondary;
@@ -212,7 +221,8 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
             trace(r, depth + 1, path_weight, child_vertex(vertex, 1), key, stats,
                   var_out ? &child_var : nullptr, rays_left, transparent_left, travelled + hit.t);
         var += child_var;
-        return finish(c);
+        if (variance) *variance += var;
+        return c;
     }
     // Raster3D's opacity depends on the viewing angle; the other models use the material's.
     float transmit = mat.transmit;

@@ -124,7 +124,7 @@ std::string ScenePlan::describe() const {
                               : "off (transparent surfaces cast no shadow)")
             << "\n";
     }
-    if (fog) out << "plan: fog: on the primary ray\n";
+    if (fog) out << "plan: fog: on every ray, by its own hit distance\n";
     if (textured_materials > 0) {
         out << "plan: textures: " << textured_materials
             << " textured material(s), looked up at each of their hits\n";

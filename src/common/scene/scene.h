@@ -264,9 +264,10 @@ struct BackgroundGradient {
 
 // OpenGL-style depth fog (Tachyon's FOG). The fogged colour is mix(fog color, colour, f) with
 // f = (end - z) / (end - start) (Linear), exp(-density * (z - start)) (Exp) or
-// exp(-(density * (z - start))^2) (Exp2) as Tachyon's CPU code, clamped to [0, 1]. z is the
-// primary ray's hit distance from the eye, or the depth along the view direction when `planar`
-// (VMD's FOG_VMD shader mode). A miss is fully fogged unless `planar`, as in Tachyon.
+// exp(-(density * (z - start))^2) (Exp2) as Tachyon's CPU code, clamped to [0, 1]. z is each
+// ray's own hit distance (every ray is fogged, as in Tachyon's shaders), or for the camera ray
+// the depth along the view direction when `planar` (VMD's FOG_VMD shader mode). A miss is
+// fully fogged unless `planar`, as in Tachyon.
 enum class FogMode : std::uint8_t { None, Linear, Exp, Exp2 };
 struct Fog {
     FogMode mode = FogMode::None;
