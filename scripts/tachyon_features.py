@@ -81,10 +81,12 @@ def main():
         header = read_header(dat)
         spp = int(header["spp"])
         extra = shlex.split(header.get("fastrt", ""))
-        t_png = os.path.join(o.out, f"{name}-tachyon.png")
+        t_png = os.path.abspath(os.path.join(o.out, f"{name}-tachyon.png"))
+        # tachyon-nox opens image files relative to the current folder; fastrt relative to the
+        # scene file: run it from the scene's folder so both find them.
         subprocess.run(["tachyon-nox", dat, "-numthreads", "2", "-aasamples", str(spp - 1),
                         "-format", "PNG", "-o", t_png], check=True, env=env,
-                       stdout=subprocess.DEVNULL)
+                       stdout=subprocess.DEVNULL, cwd=SCENE_DIR)
         runs = [("dat", dat, float(header["min_psnr"]))]
         js = os.path.join(SCENE_DIR, name + ".json")
         if os.path.exists(js):
