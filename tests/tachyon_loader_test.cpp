@@ -507,25 +507,10 @@ struct Refused {
 
 // Everything else in the folder must parse as it is.
 const Refused kRefused[] = {
-    {"2balls.dat", "TEXFUNC 7", true},
-    {"clipplanes.dat", "TEXFUNC 7", true},  // its clip groups are read
-    {"fisheye.dat", "TEXFUNC 7", true},  // its FISHEYE camera is read
-    {"fog.dat", "TEXFUNC 7", true},
-    {"imagedef.dat", "TEXFUNC 10", true},  // names an image no IMAGEDEF defines
-    {"island.dat", "TEXFUNC 7", true},
-    {"lame.dat", "TEXFUNC 9", true},
-    {"lavablobs.dat", "TEXFUNC 7", true},
-    {"msti.dat", "TEXFUNC 9", true},
-    {"room.dat", "TEXFUNC 9", true},
-    {"sc98.dat", "TEXFUNC 7", true},
-    {"sc98ao.dat", "TEXFUNC 7", true},
-    {"space.dat", "TEXFUNC 7", true},
-    {"texfree.dat", "TEXFUNC 7", true},
-    // Its TEXFUNC 7 lacks the image name and CENTER/ROTATE/SCALE that the grammar requires
-    // (Tachyon itself reports syntax errors and goes on), so even --lenient refuses it.
-    {"texture.dat", "TEXFUNC 7", false},
-    {"umr.dat", "TEXFUNC 9", true},
-    {"umrfrustum.dat", "TEXFUNC 9", true},
+    // Its TEXFUNC 7 lacks the image name and CENTER/ROTATE/SCALE that the grammar requires:
+    // the next object's words are read in their place (Tachyon itself reports syntax errors
+    // and goes on), so even --lenient refuses it.
+    {"texture.dat", "expected ROTATE in TEXTURE, got 'NORMAL'", false},
 };
 
 const Refused* refused(const std::string& name) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/render/image_textures.h"
 #include "common/render/light_sampling.h"
 #include "common/render/shading_modes.h"
 #include "common/render/stratified.h"
@@ -133,12 +134,14 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
     if (plan.transparent_shadows)
         transmittance_ = std::make_unique<ShadowTransmittance>(scene, accel);
     if (plan.visible_lights > 0) visible_lights_ = std::make_unique<VisibleLights>(scene.lights);
+    if (plan.image_maps > 0) image_pyramids_ = std::make_unique<ImagePyramids>(scene);
 }
 
 Vec3 Integrator::radiance(const Ray& ray, const PathKey& key, RayStats& stats,
                           Vec3* variance) const {
     int rays_left = kMaxSecondaryRaysPerCameraRay;
-    return trace(ray, 0, 1.0f, 0, key, stats, variance, rays_left, plan_.max_transparent_surfaces);
+    return trace(ray, 0, 1.0f, 0, key, stats, variance, rays_left, plan_.max_transparent_surfaces,
+                 0.0f);
 }
 
 int Integrator::sample_count(int samples, const PathKey& key) const {
@@ -171,13 +174,13 @@ Vec3 Integrator::apply_fog(Vec3 color, float weight) const {
 
 Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64_t vertex,
                        const PathKey& key, RayStats& stats, Vec3* variance, int& rays_left,
-                       int transparent_left) const {
+                       int transparent_left, float travelled) const {
     Hit hit;
     const bool hit_surface = accel_.intersect(ray, std::numeric_limits<float>::infinity(), hit);
     const float surface_t = hit_surface ? hit.t : std::numeric_limits<float>::infinity();
     VolumeBoxHit box;
-    const bool meets_box = plan_.scalar_volumes > 0 &&
-                           first_volume_box(scene_.scalar_volumes, ray, surface_t, box);
+    const bool meets_box =
+        plan_.scalar_volumes > 0 && first_volume_box(scene_.scalar_volumes, ray, surface_t, box);
     if (visible_lights_) {
         // tachyon-nox returns a light's colour as it is: no lighting, no fog.
         Vec3 light_colour;
@@ -187,13 +190,14 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     }
     if (meets_box) {
         return volume_radiance(ray, box, depth, path_weight, vertex, key, stats, variance,
-                               rays_left, transparent_left);
+                               rays_left, transparent_left, travelled);
     }
     if (!hit_surface) {
         if (plan_.quality == ShadingQuality::Lowest) return Vec3(0.0f);
         // Tachyon fogs the background in its radial mode only (the planar, OpenGL-style
-        // mode leaves it clear).
-        if (depth == 0 && plan_.fog && !scene_.fog.planar) {
+        // mode leaves it clear), for every ray: a mirror shows the fog colour where its
+        // reflection escapes.
+        if (plan_.fog && !scene_.fog.planar) {
             return apply_fog(background(ray),
                              fog_weight(ray, std::numeric_limits<float>::infinity()));
         }
@@ -204,7 +208,13 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     if (plan_.textured_materials > 0 && mat.texture != kNoTexture) {
         // The texture stands where Tachyon's COLOR would: it tints as a vertex colour does.
         const TextureMap& texture = scene_.textures[mat.texture];
-        hit.color *= texture_colour(texture, scene_.images, hit.position);
+        // Tachyon's Low shader sets the path length infinite: image maps show their coarsest
+        // MIP level there.
+        const float optic = plan_.quality == ShadingQuality::Low
+                                ? std::numeric_limits<float>::infinity()
+                                : travelled + hit.t;
+        hit.color *=
+            texture_colour(texture, scene_.images, hit.position, optic, image_pyramids_.get());
     }
     if (plan_.quality == ShadingQuality::Low || plan_.quality == ShadingQuality::Lowest) {
         return flat_shade(mat, hit);
@@ -212,10 +222,14 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     // Variance of this point's sampled estimates (area lights, AO) and of its children's.
     Vec3 var(0.0f);
     Vec3* const var_out = variance ? &var : nullptr;
-    // Fog acts on the colour returned along the primary ray only, by its hit distance.
+    // Fog acts on the colour each ray returns, by that ray's own hit distance, as Tachyon's
+    // shaders apply it: reflected and refracted colours are fogged along their own way, then
+    // again along the parent's. Only the camera ray takes the planar (view depth) mode.
     auto finish = [&](Vec3 c) {
-        const bool fogged = depth == 0 && plan_.fog;
-        const float f = fogged ? fog_weight(ray, hit.t) : 1.0f;
+        const bool fogged = plan_.fog;
+        const float f = !fogged      ? 1.0f
+                        : depth == 0 ? fog_weight(ray, hit.t)
+                                     : fog_factor(scene_.fog, hit.t);
         if (variance) *variance += (f * f) * var;
         return fogged ? apply_fog(c, f) : c;
     };
@@ -231,15 +245,21 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
     if (mat.transmit > 0.0f && transparent_left < 1) {
         // Past TRANS_MAX_SURFACES a transparent surface is not there: the ray goes straight on
         // (and, as in Tachyon, sees the background once the depth is spent).
-        if (depth >= plan_.max_depth || rays_left <= 0) return finish(background(ray));
+        // Tachyon returns what the ray finds beyond, unfogged at this surface.
+        if (depth >= plan_.max_depth || rays_left <= 0) {
+            if (variance) *variance += var;
+            return background(ray);
+        }
         --rays_left;
         const Ray r{offset_ray_origin(sp.position, -sp.geometric_normal), ray.dir};
         ++stats.secondary;
         Vec3 child_var(0.0f);
-        const Vec3 c = trace(r, depth + 1, path_weight, child_vertex(vertex, 1), key, stats,
-                             var_out ? &child_var : nullptr, rays_left, transparent_left);
+        const Vec3 c =
+            trace(r, depth + 1, path_weight, child_vertex(vertex, 1), key, stats,
+                  var_out ? &child_var : nullptr, rays_left, transparent_left, travelled + hit.t);
         var += child_var;
-        return finish(c);
+        if (variance) *variance += var;
+        return c;
     }
     // Raster3D's opacity depends on the viewing angle; the other models use the material's.
     float transmit = mat.transmit;
@@ -307,7 +327,8 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         ++stats.secondary;
         Vec3 child_var(0.0f);
         color += kr * trace(r, depth + 1, path_weight * kr, child_vertex(vertex, 0), key, stats,
-                            var_out ? &child_var : nullptr, rays_left, transparent_left);
+                            var_out ? &child_var : nullptr, rays_left, transparent_left,
+                            travelled + hit.t);
         var += (kr * kr) * child_var;
     }
     if (kt > 0.0f && path_weight * kt >= kMinPathWeight && rays_left > 0) {
@@ -318,7 +339,8 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
         ++stats.secondary;
         Vec3 child_var(0.0f);
         color += kt * trace(r, depth + 1, path_weight * kt, child_vertex(vertex, 1), key, stats,
-                            var_out ? &child_var : nullptr, rays_left, transparent_left - 1);
+                            var_out ? &child_var : nullptr, rays_left, transparent_left - 1,
+                            travelled + hit.t);
         var += (kt * kt) * child_var;
     }
     return finish(color);
@@ -327,7 +349,7 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
 Vec3 Integrator::volume_radiance(const Ray& ray, const VolumeBoxHit& box, int depth,
                                  float path_weight, std::uint64_t vertex, const PathKey& key,
                                  RayStats& stats, Vec3* variance, int& rays_left,
-                                 int transparent_left) const {
+                                 int transparent_left, float travelled) const {
     ++stats.shading_points;
     if (plan_.quality == ShadingQuality::Lowest) return Vec3(1.0f);
     const ScalarVolume& volume = scene_.scalar_volumes[box.volume];
@@ -345,7 +367,8 @@ Vec3 Integrator::volume_radiance(const Ray& ray, const VolumeBoxHit& box, int de
     const Ray r{ray.origin + box.t * ray.dir, ray.dir};
     Vec3 child_var(0.0f);
     color += through * trace(r, depth + 1, path_weight * through, child_vertex(vertex, 1), key,
-                             stats, variance ? &child_var : nullptr, rays_left, transparent_left);
+                             stats, variance ? &child_var : nullptr, rays_left, transparent_left,
+                             travelled + box.t);
     if (variance) {
         const float f = fogged ? fog_weight(ray, box.t) : 1.0f;
         *variance += (f * f * through * through) * child_var;

@@ -10,6 +10,8 @@ set(FASTRT_SCENE_SOURCES
     ac3d/ac3d_grammar.cpp
     ac3d/ac3d_loader.cpp
     ac3d/ac3d_scene.cpp
+    ../image/ppm_tga_read.cpp
+    image_files.cpp
     json_objects.cpp
     json_reader.cpp
     json_scene.cpp

@@ -11,19 +11,6 @@ namespace {
 
 constexpr const char* kTexture = "TEXTURE";
 
-// TEXFUNC n's texture, by n.
-const char* const kTexfuncNames[] = {"",
-                                     "3D checker",
-                                     "grit",
-                                     "marble",
-                                     "wood",
-                                     "gradient",
-                                     "cylindrical checker",
-                                     "cylindrical image",
-                                     "spherical image",
-                                     "planar image",
-                                     "volume image"};
-
 // TEXFUNC 1..6 (Tachyon's procedural textures): CENTER v ROTATE v SCALE v, as the
 // scene.textures entry of its kind. `color` is the texture's COLOR, which grit and gradient
 // scale; Tachyon reads ROTATE for all six and uses it in none, and CENTER in four.
@@ -42,29 +29,6 @@ std::uint32_t read_procedural_texture(Reader& r, long long func, Vec3 color) {
     // Tachyon's marble and grit take the world point, whatever CENTER says.
     if (map.kind == TextureKind::Marble || map.kind == TextureKind::Grit) map.center = Vec3(0.0f);
     return r.builder.texture_map(map);
-}
-
-// TEXFUNC 7..9 and its parameters: an error, or with --lenient the plain COLOR (TEXFUNC 10 is
-// read_volume_texture's).
-void read_texfunc_parameters(TokenCursor& in, long long func) {
-    const std::size_t at = in.last_offset();
-    const std::string what = std::to_string(func) + " (" + kTexfuncNames[func] + " texture";
-    if (!in.lenient()) {
-        in.fail(
-            at,
-            "unsupported TEXFUNC " + what +
-                "; only TEXFUNC 0 to 6 and 10 are in the subset; --lenient uses the plain COLOR)");
-    }
-    in.warn_once(at, "TEXFUNC " + std::to_string(func),
-                 "TEXFUNC " + what + ") replaced by its plain COLOR");
-    if (func >= 7) in.need("an image name after TEXFUNC");
-    in.keyword_vec3("CENTER", kTexture);
-    in.keyword_vec3("ROTATE", kTexture);
-    in.keyword_vec3("SCALE", kTexture);
-    if (func >= 9) {
-        in.keyword_vec3("UAXIS", kTexture);
-        in.keyword_vec3("VAXIS", kTexture);
-    }
 }
 
 // A texture reference: the texture and, for a named one, its name (a key of r.textures).
@@ -191,8 +155,8 @@ Texture read_texture_body(Reader& r, bool vcst) {
         tex.map = read_volume_texture(r);
     } else if (func >= 1 && func <= 6) {
         tex.map = read_procedural_texture(r, func, tex.color);
-    } else if (func != 0) {
-        read_texfunc_parameters(in, func);
+    } else if (func >= 7) {
+        tex.map = read_image_texture(r, func);
     }
     return tex;
 }
