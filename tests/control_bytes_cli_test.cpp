@@ -255,8 +255,7 @@ TEST(ControlBytesRender, WarningShowsTheTokenEscaped) {
     std::ofstream(dir / "s.dat", std::ios::binary)
         << kTachyonHead << "SPHERE CENTER 0 0 0 RAD 1 \x1b]0;title\x07\nEND_SCENE\n";
     const std::string cmd = "cd " + shell_quoted(dir.string()) + " && " +
-                            shell_quoted(FASTRT_BINARY) +
-                            " s.dat -o o.png 2>stderr >stdout";
+                            shell_quoted(FASTRT_BINARY) + " s.dat -o o.png 2>stderr >stdout";
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0);

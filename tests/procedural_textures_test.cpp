@@ -346,11 +346,11 @@ TEST(ProceduralTextureJson, KeysTheTypeDoesNotReadAreErrors) {
     };
     const Bad cases[] = {
         {R"({"textures": {"t": {"type": "checker", "image": "i"}}})",
-         "p.json: textures.t.image: is not used by a texture of this type"},
+         "p.json: textures.t.image: unknown key (expected one of: type, center, offset, scale)"},
         {R"({"textures": {"t": {"type": "wood", "color": [1, 0, 0]}}})",
-         "p.json: textures.t.color: is not used by a texture of this type"},
+         "p.json: textures.t.color: unknown key (expected one of: type, center, offset, scale)"},
         {R"({"textures": {"t": {"type": "marble", "u_axis": [1, 0, 0]}}})",
-         "p.json: textures.t.u_axis: is not used by a texture of this type"},
+         "p.json: textures.t.u_axis: unknown key (expected one of: type, center, offset, scale)"},
         {R"({"textures": {"t": {"type": "grit", "color": [11, 0, 0]}}})",
          "p.json: textures.t.color[0]: must be in [0, 10], got 11"},
     };

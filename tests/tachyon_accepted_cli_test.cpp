@@ -39,8 +39,6 @@ const BadInput kAccepted[] = {
      "float_overflow.dat:3:25: warning: RAD must be in [-1e+17, 1e+17], got inf: 1e+17 is used (one warning for all RAD values)"},
     {"inf_number.dat",
      "inf_number.dat:3:16: warning: CENTER must be in [-1e+17, 1e+17], got inf: 1e+17 is used (one warning for all CENTER values)"},
-    {"opacity_out_of_range.dat",
-     "opacity_out_of_range.dat:3:57: warning: OPACITY must be in [0, 1], got 1.5: 1 is used (one warning for all OPACITY values)"},
     {"outline_out_of_range.dat",
      "outline_out_of_range.dat:3:64: warning: OUTLINE must be in [0, 4], got 5: 4 is used (one warning for all OUTLINE values)"},
     {"outline_width_out_of_range.dat",
@@ -156,7 +154,7 @@ TEST(AcceptedTachyonRepeats, OneWarningPerKeyword) {
     std::string scene = "BEGIN_SCENE\nRESOLUTION 8 8\n";
     for (int i = 0; i < 50; ++i) {
         scene += "SPHERE CENTER 0 0 " + std::to_string(5 + i) +
-                 " RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 2 COLOR 1 1 1 "
+                 " RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 2 OPACITY 1 COLOR 1 1 1 "
                  "TEXFUNC 0\n";
     }
     scene += "END_SCENE\n";
@@ -169,7 +167,7 @@ TEST(AcceptedTachyonRepeats, OneWarningPerKeyword) {
     EXPECT_EQ(WEXITSTATUS(status), 0);
     const std::string err = slurp(dir / "stderr");
     EXPECT_EQ(err.find(": warning: "), err.rfind(": warning: ")) << err;
-    EXPECT_NE(err.find("many.dat:3:78: warning: OPACITY must be in [0, 1], got 2: 1 is used"),
+    EXPECT_NE(err.find("many.dat:3:68: warning: SPECULAR must be in [0, 1], got 2: 1 is used"),
               std::string::npos)
         << err;
     fs::remove_all(dir);

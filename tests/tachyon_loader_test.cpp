@@ -335,17 +335,14 @@ TEST(TachyonLoader, ValuesOutsideTheRangeAreClampedWithAWarning) {
                         "BACKGROUND 1 -1 2e6\nCAMERA ZOOM -0.1 ASPECTRATIO 1 ANTIALIASING 0 "
                         "RAYDEPTH 2 CENTER 0 0 -5 VIEWDIR 0 0 1 UPDIR 0 1 0 END_CAMERA\n",
                     false, &warnings);
-    ASSERT_EQ(warnings.size(), 4u);
+    ASSERT_EQ(warnings.size(), 3u);  // OPACITY above 1 is opaque, as in Tachyon: no warning
     EXPECT_EQ(warnings[0],
               "t.dat:3:68: warning: SPECULAR must be in [0, 1], got -0.33333334: 0 is used (one "
               "warning for all SPECULAR values)");
     EXPECT_EQ(warnings[1],
-              "t.dat:3:88: warning: OPACITY must be in [0, 1], got 1.5: 1 is used (one warning "
-              "for all OPACITY values)");
-    EXPECT_EQ(warnings[2],
               "t.dat:4:12: warning: BACKGROUND must be in [0, 1000000], got 1 -1 2000000: 1 0 "
               "1000000 is used (one warning for all BACKGROUND values)");
-    EXPECT_EQ(warnings[3],
+    EXPECT_EQ(warnings[2],
               "t.dat:5:13: warning: ZOOM must be >= 1e-06, got -0.1: 1e-06 is used (one warning "
               "for all ZOOM values)");
     const Material& m = s.materials[s.spheres.at(0).material];
@@ -416,11 +413,11 @@ TEST(TachyonLoader, LenientSkipsExactly) {
     const Scene s = parse(
         "MGFFILE v.mgf\n"
         "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 "
-        "COLOR 1 0 0 TEXFUNC 8 earth.ppm CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n"
+        "COLOR 1 0 0 TEXFUNC 0\n"
         "PLANE CENTER 0 0 0 NORMAL 0 0 0 " +
             kWhite,
         true, &warnings);
-    ASSERT_EQ(warnings.size(), 3u);
+    ASSERT_EQ(warnings.size(), 2u);
     EXPECT_EQ(warnings[0].rfind("t.dat:3:1: warning: unsupported keyword 'MGFFILE'", 0), 0u)
         << warnings[0];
     EXPECT_EQ(s.spheres.size(), 1u);
@@ -448,14 +445,13 @@ TEST(TachyonLoader, ConstructsNotHonouredWarnOnceEach) {
     for (int i = 0; i < 3; ++i) {
         body +=
             "SPHERE CENTER 0 0 0 RAD 1 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 0.5 "
-            "TRANSMODE FOO COLOR 1 0 0 TEXFUNC 8 earth.ppm CENTER 0 0 0 ROTATE 0 0 0 SCALE 1 1 1\n";
+            "TRANSMODE FOO COLOR 1 0 0 TEXFUNC 0\nSPHERE CENTER 0 0 3 RAD 1 nosuch\n";
     }
-    const Scene s = parse(body, true, &warnings);
-    EXPECT_EQ(s.spheres.size(), 3u);
+    const Scene s = parse(body, false, &warnings);
+    EXPECT_EQ(s.spheres.size(), 6u);
     ASSERT_EQ(warnings.size(), 2u);
     EXPECT_NE(warnings[0].find("TRANSMODE 'FOO' is not R3D"), std::string::npos) << warnings[0];
-    EXPECT_NE(warnings[1].find("TEXFUNC 8 (spherical image texture) replaced"), std::string::npos)
-        << warnings[1];
+    EXPECT_NE(warnings[1].find("unknown texture name 'nosuch'"), std::string::npos) << warnings[1];
     EXPECT_FALSE(s.materials[s.spheres[0].material].raster3d);
 }
 

@@ -173,8 +173,9 @@ void read_textures(const std::optional<JsonCursor>& c, const NameIndex& images, 
         // Each kind takes the keys it reads: a key it does not read is an error, not silently
         // ignored. Volumes take all three axes, planar maps u and v, the others none.
         const bool has_image = texture_has_image(map.kind);
-        std::vector<std::string> keys{"type", "center", "offset", "scale"};
+        std::vector<std::string> keys{"type"};
         if (has_image) keys.emplace_back("image");
+        keys.insert(keys.end(), {"center", "offset", "scale"});
         if (map.kind == TextureKind::Volume || map.kind == TextureKind::PlanarImage) {
             keys.insert(keys.end(), {"u_axis", "v_axis"});
         }
