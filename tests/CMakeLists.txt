@@ -26,10 +26,11 @@ if(TARGET fastrt-mpi)
   endif()
 endif()
 
-# fastrt against tachyon-nox on Tachyon's own example scenes (Debian tachyon-bin-nox and
-# tachyon-doc; skipped, exit 77, where they are missing): PSNR of our --hard-shadows image
-# against Tachyon's, both at 256x256 with 16 samples per pixel, with a floor per scene a few dB
-# under what was measured (docs/tachyon.md has the values).
+# fastrt against tachyon-nox on every example scene of Debian's tachyon-doc that tachyon-nox
+# renders (skipped, exit 77, where tachyon-bin-nox or tachyon-doc is missing): PSNR at 256x256
+# with each file's own settings and no flags, and with both programs at 64 samples a pixel,
+# each against a floor 3 dB under what was measured (tests/scenes/tachyon_examples.floors;
+# docs/tachyon.md has the table).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
   add_test(NAME tachyon.compare_with_tachyon_nox
@@ -37,7 +38,7 @@ if(Python3_Interpreter_FOUND)
                    --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/tachyon_compare
                    --size 256 --floors ${PROJECT_SOURCE_DIR}/tests/scenes/tachyon_examples.floors)
   set_tests_properties(tachyon.compare_with_tachyon_nox
-                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
   # Scenes of our own for each Tachyon/VMD feature (tests/scenes/tachyon_features/, each with
   # its PSNR floor in its first line), and their fastrt-JSON siblings, against tachyon-nox.
   add_test(NAME tachyon.features
