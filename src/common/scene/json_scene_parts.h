@@ -47,6 +47,12 @@ std::uint32_t read_material_ref(const JsonCursor& object, const MaterialNames& m
 // Names of images or textures, and their indices.
 using NameIndex = std::unordered_map<std::string, std::uint32_t>;
 // "images": {name: {"size": [w, h, d], "rgb": [3 codes a texel] or "file": raw RGB bytes}}.
+// Exactly `size` bytes from the raw file the string at `c` names (relative to base_dir), each
+// `per_byte` ("3 a texel", "1 a voxel"), its size checked before a byte is read.
+void read_raw_file(const JsonCursor& c, const std::string& base_dir,
+                   std::vector<std::string>* files_read, std::uint8_t* data, std::uint64_t size,
+                   const char* per_byte);
+
 void read_images(const std::optional<JsonCursor>& c, const std::string& base_dir,
                  std::vector<std::string>* files_read, Scene& scene, NameIndex& names);
 // "textures": {name: {"type": "volume", "image": name, "center", "offset", "scale", "u_axis",

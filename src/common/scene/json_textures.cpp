@@ -18,12 +18,9 @@
 
 namespace fastrt::json_scene {
 
-namespace {
-
-// A raw file of exactly 3 bytes a texel (R, G, B; x fastest, then y, then z). Its size is
-// checked before a byte is read.
-void read_raw_image(const JsonCursor& c, const std::string& base_dir,
-                    std::vector<std::string>* files_read, TextureImage& image) {
+void read_raw_file(const JsonCursor& c, const std::string& base_dir,
+                   std::vector<std::string>* files_read, std::uint8_t* data, std::uint64_t size,
+                   const char* per_byte) {
     const std::string file = c.string();
     std::filesystem::path path(file);
     if (!base_dir.empty() && path.is_relative()) path = std::filesystem::path(base_dir) / path;
@@ -32,18 +29,19 @@ void read_raw_image(const JsonCursor& c, const std::string& base_dir,
     const std::filesystem::file_status status = std::filesystem::status(path, error);
     if (!std::filesystem::exists(status)) c.fail("cannot open " + shown);
     if (!std::filesystem::is_regular_file(status)) c.fail(shown + " is not a regular file");
-    const std::uint64_t want = image.rgb.size();
-    const std::uintmax_t size = std::filesystem::file_size(path, error);
-    if (error || size != want) {
-        c.fail(shown + " is " + std::to_string(error ? 0 : size) + " bytes, expected " +
-               std::to_string(want) + " (3 a texel)");
+    const std::uintmax_t found = std::filesystem::file_size(path, error);
+    if (error || found != size) {
+        c.fail(shown + " is " + std::to_string(error ? 0 : found) + " bytes, expected " +
+               std::to_string(size) + " (" + per_byte + ")");
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) c.fail("cannot open " + shown);
     if (files_read) files_read->push_back(path.string());
-    in.read(reinterpret_cast<char*>(image.rgb.data()), static_cast<std::streamsize>(want));
+    in.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(size));
     if (!in) c.fail("cannot read " + shown);
 }
+
+namespace {
 
 // Whether a "file" is a PPM or TGA image (by its name's ending, any case) rather than raw.
 bool names_picture_file(std::string file) {
@@ -132,7 +130,7 @@ TextureImage read_image(const JsonCursor& c, const std::string& name, const std:
         }
     } else {
         image.rgb.resize(3 * static_cast<std::size_t>(texels));
-        read_raw_image(*file, base_dir, files_read, image);
+        read_raw_file(*file, base_dir, files_read, image.rgb.data(), image.rgb.size(), "3 a texel");
     }
     return image;
 }

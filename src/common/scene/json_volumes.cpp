@@ -16,31 +16,6 @@ namespace fastrt::json_scene {
 
 namespace {
 
-// A raw file of exactly one byte a voxel (x fastest, then y, then z). Its size is checked
-// before a byte is read.
-void read_raw_voxels(const JsonCursor& c, const std::string& base_dir,
-                     std::vector<std::string>* files_read, std::vector<std::uint8_t>& values) {
-    const std::string file = c.string();
-    std::filesystem::path path(file);
-    if (!base_dir.empty() && path.is_relative()) path = std::filesystem::path(base_dir) / path;
-    const std::string shown = quote_text(file, kMaxQuotedPathChars);
-    std::error_code error;
-    const std::filesystem::file_status status = std::filesystem::status(path, error);
-    if (!std::filesystem::exists(status)) c.fail("cannot open " + shown);
-    if (!std::filesystem::is_regular_file(status)) c.fail(shown + " is not a regular file");
-    const std::uint64_t want = values.size();
-    const std::uintmax_t size = std::filesystem::file_size(path, error);
-    if (error || size != want) {
-        c.fail(shown + " is " + std::to_string(error ? 0 : size) + " bytes, expected " +
-               std::to_string(want) + " (1 a voxel)");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) c.fail("cannot open " + shown);
-    if (files_read) files_read->push_back(path.string());
-    in.read(reinterpret_cast<char*>(values.data()), static_cast<std::streamsize>(want));
-    if (!in) c.fail("cannot read " + shown);
-}
-
 ScalarVolume read_scalar_volume(const JsonCursor& c, const std::string& base_dir,
                                 std::vector<std::string>* files_read) {
     c.expect_object();
@@ -82,7 +57,7 @@ ScalarVolume read_scalar_volume(const JsonCursor& c, const std::string& base_dir
         }
     } else if (file) {
         v.values.resize(voxels);
-        read_raw_voxels(*file, base_dir, files_read, v.values);
+        read_raw_file(*file, base_dir, files_read, v.values.data(), v.values.size(), "1 a voxel");
     }
     return v;
 }

@@ -26,16 +26,6 @@ const char* skip_plus(const char* first, const char* last) {
 
 }  // namespace
 
-bool keyword_is(std::string_view token, std::string_view upper) {
-    if (token.size() != upper.size()) return false;
-    for (std::size_t i = 0; i < token.size(); ++i) {
-        char c = token[i];
-        if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
-        if (c != upper[i]) return false;
-    }
-    return true;
-}
-
 std::string shown(std::string_view token) {
     return quote_text(token, kMaxShownChars);
 }

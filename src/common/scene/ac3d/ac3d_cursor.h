@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "common/base/math.h"
+#include "common/scene/keyword_match.h"
 #include "common/scene/scene_loader.h"
 
 namespace fastrt::ac3d {
@@ -61,9 +62,6 @@ class Cursor {
     std::size_t tokens_ = 0;
     std::set<std::string> warned_;
 };
-
-// ASCII case-insensitive equality; `upper` must be upper case (Tachyon compares so).
-bool keyword_is(std::string_view token, std::string_view upper);
 
 // A token as messages show it: quote_text() of at most 40 characters.
 std::string shown(std::string_view token);

@@ -13,16 +13,6 @@ bool is_space(char c) {
 
 }  // namespace
 
-bool keyword_is(std::string_view token, std::string_view upper) {
-    if (token.size() != upper.size()) return false;
-    for (std::size_t i = 0; i < token.size(); ++i) {
-        char c = token[i];
-        if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
-        if (c != upper[i]) return false;
-    }
-    return true;
-}
-
 TachyonTokenizer::TachyonTokenizer(std::string_view text, const std::string& source)
     : text_(text), source_(&source) {}
 

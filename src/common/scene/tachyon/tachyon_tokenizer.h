@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "common/scene/keyword_match.h"
+
 namespace fastrt {
 
 struct TachyonToken {
@@ -42,8 +44,5 @@ class TachyonTokenizer {
     mutable std::size_t cache_line_ = 1;
     mutable std::size_t cache_line_start_ = 0;
 };
-
-// ASCII case-insensitive equality; `upper` must already be upper case.
-bool keyword_is(std::string_view token, std::string_view upper);
 
 }  // namespace fastrt
