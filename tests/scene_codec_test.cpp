@@ -264,7 +264,8 @@ TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     EXPECT_EQ(wire::shape<Material>().min_bytes,
               4u + 4 * 12 + 6 * 4 + 1 + 1 + 4 + 4);  // an empty name
     EXPECT_FALSE(wire::shape<Material>().fixed);
-    EXPECT_EQ(wire::shape<Light>().min_bytes, 1u + 7 * 12 + 3 * 4 + 1);
+    EXPECT_EQ(wire::shape<Light>().min_bytes,
+              1u + 7 * 12 + 3 * 4 + 1 + 4);  // ..., visible, clip_group
     EXPECT_TRUE(wire::shape<Light>().fixed);
     EXPECT_EQ(wire::shape<Mesh>().min_bytes, 4u * 4 + 4 + 1);
     EXPECT_EQ(wire::shape<Ring>().min_bytes, 2u * 12 + 2 * 4 + 4);

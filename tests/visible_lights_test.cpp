@@ -118,6 +118,35 @@ TEST(VisibleLights, TachyonLightsWithRadiusAreVisible) {
     EXPECT_FALSE(s.lights[3].visible);
 }
 
+// tachyon-nox clips a light's ball like the clip group's other objects (a red and a green ball
+// at x = +1 and -1 in a group removing x > 0: only the green one shows); the light it gives is
+// not clipped.
+TEST(VisibleLights, ClippedAsTheirClipGroup) {
+    const Scene t = parse_scene_tachyon(
+        "BEGIN_SCENE RESOLUTION 20 20\n"
+        "START_CLIPGROUP NUMPLANES 1 1 0 0 0\n"
+        "LIGHT CENTER 1 0 0 RAD 0.4 COLOR 1 0 0\n"
+        "END_CLIPGROUP\n"
+        "LIGHT CENTER -1 0 0 RAD 0.4 COLOR 0 1 0\nEND_SCENE\n",
+        "c.dat", "", SceneLoadOptions{});
+    ASSERT_EQ(t.lights.size(), 2u);
+    EXPECT_EQ(t.lights[0].clip_group, 0u);
+    EXPECT_EQ(t.lights[1].clip_group, kNoClipGroup);
+
+    Scene s = floor_under_ball(true);
+    // Removes y > 3: the ball's upper half, which a ray from above meets first.
+    s.clip_groups.push_back(ClipGroup{{ClipPlane{Vec3(0.0f, 1.0f, 0.0f), 3.0f}}});
+    s.lights[1].clip_group = 0;
+    Probe probe(s, hard());
+    // From the side, at the height of the centre plus a little: the near side is clipped, the
+    // far side is too (both above y = 3), so the ray goes on to the background.
+    EXPECT_EQ(probe.trace(Vec3(0.0f, 3.2f, -5.0f), Vec3(0.0f, 3.2f, 0.0f)), Vec3(0.05f));
+    // From above, straight down: the top (y = 3.5) is clipped, the bottom (y = 2.5) is seen.
+    EXPECT_EQ(probe.trace(Vec3(0.0f, 5.0f, 0.0f), Vec3(0.0f, 0.0f, 0.0f)), Vec3(0.8f, 0.4f, 0.2f));
+    // Below the plane it is the whole ball.
+    EXPECT_EQ(probe.trace(Vec3(0.0f, 2.8f, -5.0f), Vec3(0.0f, 2.8f, 0.0f)), Vec3(0.8f, 0.4f, 0.2f));
+}
+
 TEST(VisibleLights, JsonKey) {
     const Scene s = testing::parse(
         R"({"lights": [{"type": "sphere", "center": [0, 1, 0], "radius": 0.2, "visible": true},

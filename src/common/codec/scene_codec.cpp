@@ -12,7 +12,7 @@ namespace fastrt {
 // with different settings. The sizes are those of the x86-64 and AArch64 ABIs. RenderSettings has
 // its own, beside its list (render_settings.h).
 static_assert(sizeof(Camera) == 80, "Camera changed: update wire_fields.h");
-static_assert(sizeof(Light) == 104, "Light changed: update wire_fields.h");
+static_assert(sizeof(Light) == 108, "Light changed: update wire_fields.h");
 static_assert(sizeof(Sphere) == 20, "Sphere changed: update wire_fields.h");
 static_assert(sizeof(Plane) == 28, "Plane changed: update wire_fields.h");
 static_assert(sizeof(Cylinder) == 32, "Cylinder changed: update wire_fields.h");

@@ -293,8 +293,14 @@ FieldsOf<Self, TextureMap> visit_fields(Self& t, Visit&& v) {
 }
 
 // Every material's texture is kNoTexture or an index into scene.textures, and its clip group
-// kNoClipGroup or an index into scene.clip_groups.
+// (and every light's) kNoClipGroup or an index into scene.clip_groups.
 inline std::string material_index_error(const Scene& s) {
+    for (const Light& l : s.lights) {
+        if (l.clip_group != kNoClipGroup && l.clip_group >= s.clip_groups.size()) {
+            return "light clip group index " + std::to_string(l.clip_group) + " out of range (" +
+                   std::to_string(s.clip_groups.size()) + " clip groups)";
+        }
+    }
     for (const Material& m : s.materials) {
         if (m.texture != kNoTexture && m.texture >= s.textures.size()) {
             return "material texture index " + std::to_string(m.texture) + " out of range (" +
@@ -315,7 +321,8 @@ FieldsOf<Self, Light> visit_fields(Self& l, Visit&& v) {
       field("edge_u", l.edge_u), field("edge_v", l.edge_v), field("radius", l.radius),
       field("attenuation", l.attenuation),
       field("spot_falloff_start_deg", l.spot_falloff_start_deg),
-      field("spot_falloff_end_deg", l.spot_falloff_end_deg), field("visible", l.visible));
+      field("spot_falloff_end_deg", l.spot_falloff_end_deg), field("visible", l.visible),
+      field("clip_group", l.clip_group));
 }
 
 template <class Self, class Visit>

@@ -133,7 +133,8 @@ Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& 
     }
     if (plan.transparent_shadows)
         transmittance_ = std::make_unique<ShadowTransmittance>(scene, accel);
-    if (plan.visible_lights > 0) visible_lights_ = std::make_unique<VisibleLights>(scene.lights);
+    if (plan.visible_lights > 0)
+        visible_lights_ = std::make_unique<VisibleLights>(scene.lights, scene.clip_groups);
     if (plan.image_maps > 0) image_pyramids_ = std::make_unique<ImagePyramids>(scene);
 }
 

@@ -12,7 +12,8 @@ namespace fastrt {
 
 class VisibleLights {
   public:
-    explicit VisibleLights(const std::vector<Light>& lights);
+    // `clip_groups` (the scene's) must outlive this.
+    VisibleLights(const std::vector<Light>& lights, const std::vector<ClipGroup>& clip_groups);
 
     bool empty() const { return balls_.empty(); }
 
@@ -24,6 +25,7 @@ class VisibleLights {
         Vec3 center;
         float radius;
         Vec3 colour;
+        const ClipGroup* group;  // null: not clipped
     };
     std::vector<Ball> balls_;
 };

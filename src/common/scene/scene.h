@@ -201,6 +201,9 @@ struct Light {
     // `color`, unlit, unfogged, casting no shadow (as tachyon-nox draws its lights); shadow
     // and AO rays pass it. false: the light has no surface (JSON's default).
     bool visible = false;
+    // A visible ball's clip group (Tachyon clips its light objects like any other), or
+    // kNoClipGroup. It clips the ball only, never the light it gives.
+    std::uint32_t clip_group = kNoClipGroup;
 
     bool is_spot() const { return spot_falloff_end_deg < 180.0f; }
     bool is_area() const { return type == LightType::Rect || type == LightType::Sphere; }

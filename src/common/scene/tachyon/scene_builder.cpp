@@ -303,6 +303,8 @@ void SceneBuilder::light(const LightKeywords& keywords) {
     light.type = keywords.radius > 0.0f ? LightType::Sphere : LightType::Point;
     // Tachyon's lights are objects of the scene too: tachyon-nox draws them (docs/tachyon.md).
     light.visible = light.type == LightType::Sphere;
+    // Its ball is clipped as the group's objects are (measured in tachyon-nox).
+    if (light.visible) light.clip_group = clip_group_;
     if (keywords.spot) {
         light.direction = normalized(keywords.spot->direction);
         light.spot_falloff_start_deg = keywords.spot->falloff_start_deg;
