@@ -33,7 +33,7 @@ for step in "${steps[@]}"; do
       export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
       export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
       build-asan/tests/fastrt_tests --gtest_brief=1
-      for t in scene_json scene_tachyon obj; do
+      for t in scene_json scene_tachyon scene_ac3d obj; do
         build-asan/fuzz/fastrt_fuzz_replay "$t" "fuzz/regressions/$t" "fuzz/corpus/$t"
       done
       ;;
