@@ -2,6 +2,7 @@
 // light, MATERIAL lines as Tachyon maps them, OBJECT nesting with loc and rot, polygons as
 // fans, SURF flags, warnings, and errors that name file:line:col.
 #include "common/scene/ac3d/ac3d_loader.h"
+#include "expect_vec.h"
 
 #include <unistd.h>
 
@@ -51,12 +52,6 @@ std::string error_of(const std::string& text) {
         return e.what();
     }
     return "(no error)";
-}
-
-void expect_vec(Vec3 got, Vec3 want, float eps = 1e-5f) {
-    EXPECT_NEAR(got.x, want.x, eps);
-    EXPECT_NEAR(got.y, want.y, eps);
-    EXPECT_NEAR(got.z, want.z, eps);
 }
 
 std::size_t triangle_count(const Scene& s) {
@@ -133,7 +128,7 @@ TEST(Ac3dLoader, SmoothSurfacesAverageTheFaceNormalsOfTheObject) {
     ASSERT_EQ(m.triangles.size(), 2u);
     ASSERT_EQ(m.normals.size(), m.positions.size());
     for (std::size_t v = 0; v < m.positions.size(); ++v) {
-        const Vec3 p = m.positions[v];
+        const DVec3 p = m.positions[v];
         if (p.x == 0.0f) {
             expect_vec(m.normals[v], Vec3(0.0f, 0.0f, 1.0f));  // on the fold
         } else {

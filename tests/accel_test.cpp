@@ -11,7 +11,7 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-Scene scene_with_sphere(Vec3 c, float r) {
+Scene scene_with_sphere(DVec3 c, float r) {
     Scene s;
     s.materials.resize(1);
     s.spheres.push_back(Sphere{c, r, 0});
@@ -28,7 +28,7 @@ std::optional<Hit> first_hit(const Scene& s, const Ray& ray) {
 
 TEST(Accel, SphereFromOutsideHitsNearSide) {
     const std::optional<Hit> hit =
-        first_hit(scene_with_sphere(Vec3(0, 0, 5), 1.0f), Ray{Vec3(0), Vec3(0, 0, 1)});
+        first_hit(scene_with_sphere(DVec3(0, 0, 5), 1.0f), Ray{Vec3(0), Vec3(0, 0, 1)});
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->t, 4.0f, 1e-5f);
     EXPECT_NEAR(hit->position.z, 4.0f, 1e-5f);
@@ -37,14 +37,14 @@ TEST(Accel, SphereFromOutsideHitsNearSide) {
 
 TEST(Accel, SphereFromInsideHitsFarSide) {
     const std::optional<Hit> hit =
-        first_hit(scene_with_sphere(Vec3(0, 0, 0), 2.0f), Ray{Vec3(0), Vec3(1, 0, 0)});
+        first_hit(scene_with_sphere(DVec3(0, 0, 0), 2.0f), Ray{Vec3(0), Vec3(1, 0, 0)});
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->t, 2.0f, 1e-5f);
     EXPECT_NEAR(hit->geometric_normal.x, 1.0f, 1e-6f);  // outward, whichever side we came from
 }
 
 TEST(Accel, SphereMissAndTangent) {
-    const Scene s = scene_with_sphere(Vec3(0, 0, 5), 1.0f);
+    const Scene s = scene_with_sphere(DVec3(0, 0, 5), 1.0f);
     const Accel accel(s);
     Hit hit;
     EXPECT_FALSE(accel.intersect(Ray{Vec3(0, 1.01f, 0), Vec3(0, 0, 1)}, kInf, hit));
@@ -57,7 +57,7 @@ TEST(Accel, SphereMissAndTangent) {
 }
 
 TEST(Accel, RespectsTMax) {
-    const Scene s = scene_with_sphere(Vec3(0, 0, 5), 1.0f);
+    const Scene s = scene_with_sphere(DVec3(0, 0, 5), 1.0f);
     const Accel accel(s);
     Hit hit;
     EXPECT_FALSE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, 3.9f, hit));
@@ -68,7 +68,7 @@ TEST(Accel, RespectsTMax) {
 // One triangle across the z axis in the plane z = 3.
 Mesh triangle_at_z3() {
     Mesh m;
-    m.positions = {Vec3(-1, -1, 3), Vec3(1, -1, 3), Vec3(0, 1, 3)};
+    m.positions = {DVec3(-1, -1, 3), DVec3(1, -1, 3), DVec3(0, 1, 3)};
     m.triangles = {UVec3(0, 1, 2)};
     return m;
 }
@@ -110,7 +110,7 @@ TEST(Accel, SmoothNormalsAreInterpolated) {
 TEST(Accel, PlaneBothSidesAndParallel) {
     Scene s;
     s.materials.resize(1);
-    s.planes.push_back(Plane{Vec3(0, -1, 0), Vec3(0, 1, 0), 0});
+    s.planes.push_back(Plane{DVec3(0, -1, 0), Vec3(0, 1, 0), 0});
     const Accel accel(s);
     EXPECT_FALSE(accel.has_embree_scene());  // planes alone need no BVH
     Hit hit;
@@ -126,8 +126,8 @@ TEST(Accel, PlaneBothSidesAndParallel) {
 }
 
 TEST(Accel, NearestOfPlaneAndSphereWins) {
-    Scene s = scene_with_sphere(Vec3(0, 0, 5), 1.0f);
-    s.planes.push_back(Plane{Vec3(0, 0, 2), Vec3(0, 0, 1), 0});
+    Scene s = scene_with_sphere(DVec3(0, 0, 5), 1.0f);
+    s.planes.push_back(Plane{DVec3(0, 0, 2), Vec3(0, 0, 1), 0});
     const std::optional<Hit> hit = first_hit(s, Ray{Vec3(0), Vec3(0, 0, 1)});
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->t, 2.0f, 1e-6f);

@@ -41,7 +41,7 @@ const Ray kAlongZ{Vec3(0, 0, 0), Vec3(0, 0, 1)};
 
 TEST(ClipAccel, SphereWithItsNearHalfClippedShowsItsFarSide) {
     Scene s = scene_with_group({removes_nearer_than(5.0f)});
-    s.spheres.push_back(Sphere{Vec3(0, 0, 5), 1.0f, 1});
+    s.spheres.push_back(Sphere{DVec3(0, 0, 5), 1.0f, 1});
     const Accel accel(s);
     Hit hit;
     ASSERT_TRUE(accel.intersect(kAlongZ, kInf, hit));
@@ -58,18 +58,18 @@ TEST(ClipAccel, SphereWithItsNearHalfClippedShowsItsFarSide) {
 
 TEST(ClipAccel, WhollyClippedObjectsAreInvisibleAndCastNoShadow) {
     Scene s = scene_with_group({removes_nearer_than(100.0f)});
-    s.spheres.push_back(Sphere{Vec3(0, 0, 5), 1.0f, 1});
-    s.cylinders.push_back(Cylinder{Vec3(0, -1, 10), Vec3(0, 2, 0), 1.0f, 1});
-    s.rings.push_back(Ring{Vec3(0, 0, 15), Vec3(0, 0, -1), 0.0f, 1.0f, 1});
-    s.planes.push_back(Plane{Vec3(0, 0, 20), Vec3(0, 0, -1), 1});
-    s.infinite_cylinders.push_back(InfiniteCylinder{Vec3(0, 0, 30), Vec3(0, 1, 0), 1.0f, 1});
+    s.spheres.push_back(Sphere{DVec3(0, 0, 5), 1.0f, 1});
+    s.cylinders.push_back(Cylinder{DVec3(0, -1, 10), Vec3(0, 2, 0), 1.0f, 1});
+    s.rings.push_back(Ring{DVec3(0, 0, 15), Vec3(0, 0, -1), 0.0f, 1.0f, 1});
+    s.planes.push_back(Plane{DVec3(0, 0, 20), Vec3(0, 0, -1), 1});
+    s.infinite_cylinders.push_back(InfiniteCylinder{DVec3(0, 0, 30), Vec3(0, 1, 0), 1.0f, 1});
     Mesh m;
-    m.positions = {Vec3(-1, -1, 40), Vec3(1, -1, 40), Vec3(0, 1, 40)};
+    m.positions = {DVec3(-1, -1, 40), DVec3(1, -1, 40), DVec3(0, 1, 40)};
     m.triangles = {UVec3(0, 1, 2)};
     m.material = 1;
     s.meshes.push_back(m);
     // Behind them all, an unclipped sphere.
-    s.spheres.push_back(Sphere{Vec3(0, 0, 60), 1.0f, 0});
+    s.spheres.push_back(Sphere{DVec3(0, 0, 60), 1.0f, 0});
     const Accel accel(s);
     Hit hit;
     ASSERT_TRUE(accel.intersect(kAlongZ, kInf, hit));
@@ -89,16 +89,16 @@ TEST(ClipAccel, EveryKindKeepsWhatThePlaneKeeps) {
                           Case{"mesh", 5.1f}}) {
         Scene s = scene_with_group({removes_nearer_than(5.0f)});
         const std::string kind = k.kind;
-        if (kind == "sphere") s.spheres.push_back(Sphere{Vec3(0, 0, 5), 1.0f, 1});
+        if (kind == "sphere") s.spheres.push_back(Sphere{DVec3(0, 0, 5), 1.0f, 1});
         if (kind == "cylinder")
-            s.cylinders.push_back(Cylinder{Vec3(0, -1, 5), Vec3(0, 2, 0), 1, 1});
+            s.cylinders.push_back(Cylinder{DVec3(0, -1, 5), Vec3(0, 2, 0), 1, 1});
         if (kind == "infinite_cylinder") {
-            s.infinite_cylinders.push_back(InfiniteCylinder{Vec3(0, 0, 5), Vec3(0, 1, 0), 1, 1});
+            s.infinite_cylinders.push_back(InfiniteCylinder{DVec3(0, 0, 5), Vec3(0, 1, 0), 1, 1});
         }
         if (kind == "mesh") {
             // A triangle tilted through z = 5: the ray meets it at z = 5 + 0.5 y.
             Mesh m;
-            m.positions = {Vec3(-1, -1, 4.5f), Vec3(1, -1, 4.5f), Vec3(0, 1, 5.5f)};
+            m.positions = {DVec3(-1, -1, 4.5f), DVec3(1, -1, 4.5f), DVec3(0, 1, 5.5f)};
             m.triangles = {UVec3(0, 1, 2)};
             m.material = 1;
             s.meshes.push_back(m);
@@ -122,8 +122,8 @@ TEST(ClipAccel, EveryKindKeepsWhatThePlaneKeeps) {
 TEST(ClipAccel, PlanesAndRingsAreClippedWherePointsLieBeyond) {
     // A floor plane y = -1 and a ring around the axis, both clipped at x > 0.
     Scene s = scene_with_group({ClipPlane{Vec3(1, 0, 0), 0.0f}});
-    s.planes.push_back(Plane{Vec3(0, -1, 0), Vec3(0, 1, 0), 1});
-    s.rings.push_back(Ring{Vec3(0, 0, 5), Vec3(0, 0, -1), 0.5f, 1.0f, 1});
+    s.planes.push_back(Plane{DVec3(0, -1, 0), Vec3(0, 1, 0), 1});
+    s.rings.push_back(Ring{DVec3(0, 0, 5), Vec3(0, 0, -1), 0.5f, 1.0f, 1});
     const Accel accel(s);
     Hit hit;
     const Ray left{Vec3(0, 0, 0), glm::normalize(Vec3(-0.5f, -1, 1))};
@@ -159,17 +159,17 @@ Scene symmetric_scene(std::uint32_t clip_group) {
     Light light;
     light.position = Vec3(0, 6, -3);
     s.lights.push_back(light);
-    s.spheres.push_back(Sphere{Vec3(-1.2f, 0.8f, 0), 0.8f, 0});
-    s.spheres.push_back(Sphere{Vec3(1.2f, 0.8f, 0), 0.8f, 0});
-    s.cylinders.push_back(Cylinder{Vec3(-1.5f, 2, 1), Vec3(3, 0, 0), 0.3f, 1});
-    s.rings.push_back(Ring{Vec3(0, 1, 2), Vec3(0, 0, -1), 0.3f, 1.2f, 1});
+    s.spheres.push_back(Sphere{DVec3(-1.2f, 0.8f, 0), 0.8f, 0});
+    s.spheres.push_back(Sphere{DVec3(1.2f, 0.8f, 0), 0.8f, 0});
+    s.cylinders.push_back(Cylinder{DVec3(-1.5f, 2, 1), Vec3(3, 0, 0), 0.3f, 1});
+    s.rings.push_back(Ring{DVec3(0, 1, 2), Vec3(0, 0, -1), 0.3f, 1.2f, 1});
     Mesh floor;
-    floor.positions = {Vec3(-3, 0, -2), Vec3(3, 0, -2), Vec3(3, 0, 4), Vec3(-3, 0, 4)};
+    floor.positions = {DVec3(-3, 0, -2), DVec3(3, 0, -2), DVec3(3, 0, 4), DVec3(-3, 0, 4)};
     floor.triangles = {UVec3(0, 2, 1), UVec3(0, 3, 2)};
     floor.material = 0;
     s.meshes.push_back(floor);
-    s.planes.push_back(Plane{Vec3(0, 0, 6), Vec3(0, 0, -1), 1});
-    s.infinite_cylinders.push_back(InfiniteCylinder{Vec3(0, 0, 5), Vec3(0, 1, 0), 0.4f, 0});
+    s.planes.push_back(Plane{DVec3(0, 0, 6), Vec3(0, 0, -1), 1});
+    s.infinite_cylinders.push_back(InfiniteCylinder{DVec3(0, 0, 5), Vec3(0, 1, 0), 0.4f, 0});
     return s;
 }
 

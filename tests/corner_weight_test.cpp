@@ -28,11 +28,11 @@ Scene make_small_spheres_scene(int width, int height) {
     s.materials = {make_material("ground", Vec3(0.8f, 0.6f, 0.3f)),
                    make_material("ball", Vec3(0.5f), 0.5f)};
     s.lights.push_back(make_point_light(Vec3(2.0f, 5.0f, -2.0f), Vec3(0.9f)));
-    s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
     for (int i = 0; i < 8; ++i) {
         for (int j = 0; j < 5; ++j) {
-            const Vec3 c(-1.4f + 0.4f * static_cast<float>(i), 0.15f,
-                         -0.8f + 0.4f * static_cast<float>(j));
+            const DVec3 c(-1.4f + 0.4f * static_cast<float>(i), 0.15f,
+                          -0.8f + 0.4f * static_cast<float>(j));
             s.spheres.push_back(Sphere{c, 0.15f, 1});
         }
     }

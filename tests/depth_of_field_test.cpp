@@ -98,8 +98,8 @@ Scene two_spheres(float lens_radius) {
     Material white = testing::make_material("white", Vec3(0.0f));
     white.ambient = Vec3(1.0f);
     s.materials = {white};
-    s.spheres.push_back(Sphere{Vec3(-0.55f, 0.0f, 4.0f), 0.3f, 0});
-    s.spheres.push_back(Sphere{Vec3(2.2f, 0.0f, 16.0f), 1.2f, 0});
+    s.spheres.push_back(Sphere{DVec3(-0.55f, 0.0f, 4.0f), 0.3f, 0});
+    s.spheres.push_back(Sphere{DVec3(2.2f, 0.0f, 16.0f), 1.2f, 0});
     s.camera.lens_radius = lens_radius;
     s.camera.focal_distance = 4.0f;
     s.camera.focus_surface = FocusSurface::Plane;

@@ -241,7 +241,7 @@ TEST_F(ImageTextureFiles, Texfunc7To9ReadEachFileOnceRelativeToTheScene) {
     EXPECT_EQ(s.textures[1].kind, TextureKind::SphericalImage);
     EXPECT_EQ(s.textures[2].kind, TextureKind::PlanarImage);
     EXPECT_EQ(s.textures[2].u_axis, Vec3(0, 0, 1));
-    EXPECT_EQ(s.textures[2].center, Vec3(1, 2, 3));
+    EXPECT_EQ(s.textures[2].center, DVec3(1, 2, 3));
     // The texture replaces COLOR: the material keeps only its coefficients.
     const Material& m = s.materials[s.spheres[0].material];
     EXPECT_EQ(m.diffuse, Vec3(0.8f));

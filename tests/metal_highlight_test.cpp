@@ -27,7 +27,7 @@ Scene highlight_scene(bool light_tints, float light, LightType type = LightType:
     m.shininess = 10.0f;
     m.light_tints_highlight = light_tints;
     s.materials = {m};
-    s.spheres.push_back(Sphere{Vec3(0.0f), 1.0f, 0});
+    s.spheres.push_back(Sphere{DVec3(0.0f), 1.0f, 0});
     Light l = make_point_light(Vec3(0.0f, 0.0f, -5.0f), Vec3(light));
     if (type == LightType::Sphere) {
         l.type = LightType::Sphere;

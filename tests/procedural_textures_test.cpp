@@ -113,7 +113,7 @@ TEST(ProceduralTexture, CheckerHasPeriodTwoThirdsAndAlternatingParity) {
     t.center = Vec3(0.1f, -0.2f, 0.3f);
     // Cell centres: |p - c| * 3 + 0.5 rounds at the cell edges |p - c| = 1/6, 1/2, 5/6, ...
     auto at = [&](float i, float j, float k) {
-        return procedural_colour(t, t.center + Vec3(i, j, k) / 3.0f);
+        return procedural_colour(t, Vec3(t.center) + Vec3(i, j, k) / 3.0f);
     };
     EXPECT_EQ(at(0, 0, 0), kBlue);  // cell 0 0 0: even
     EXPECT_EQ(at(1, 0, 0), kOrange);
@@ -137,11 +137,11 @@ TEST(ProceduralTexture, WoodRingsAreSymmetricAboutTheAxisAndRepeatEverySixtyScal
         const float a = 0.03f * static_cast<float>(i);
         const float r = 0.02f + 0.013f * static_cast<float>(i % 37);
         const Vec3 d(r * std::sin(a), 0.1f * static_cast<float>(i % 5), r * std::cos(a));
-        const Vec3 here = procedural_colour(t, t.center + d);
+        const Vec3 here = procedural_colour(t, Vec3(t.center) + d);
         EXPECT_TRUE(here == green || here == Vec3(0.0f));
         green_count += here == green;
         // Half a turn about the axis: the same ring (atan repeats every pi).
-        EXPECT_EQ(procedural_colour(t, t.center + Vec3(-d.x, d.y, -d.z)), here) << i;
+        EXPECT_EQ(procedural_colour(t, Vec3(t.center) + Vec3(-d.x, d.y, -d.z)), here) << i;
     }
     EXPECT_GT(green_count, 80);  // 40 of each 60 units
     EXPECT_LT(green_count, 180);
@@ -150,8 +150,8 @@ TEST(ProceduralTexture, WoodRingsAreSymmetricAboutTheAxisAndRepeatEverySixtyScal
     int matches = 0;
     for (int i = 0; i < 50; ++i) {
         const float r = 0.05f + 0.0123f * static_cast<float>(i);
-        matches += procedural_colour(t, t.center + r * dir) ==
-                   procedural_colour(t, t.center + (r + 0.6f) * dir);
+        matches += procedural_colour(t, Vec3(t.center) + r * dir) ==
+                   procedural_colour(t, Vec3(t.center) + (r + 0.6f) * dir);
     }
     EXPECT_GE(matches, 45);  // all but points within rounding of a ring's edge
 }
@@ -161,7 +161,8 @@ TEST(ProceduralTexture, CylindricalCheckerDependsOnAngleAndHeightAboutZ) {
     t.center = Vec3(0.5f, 0.5f, 0.0f);
     auto at = [&](float turn, float radius, float z) {
         const float a = 6.2831853f * turn;
-        return procedural_colour(t, t.center + Vec3(radius * std::cos(a), radius * std::sin(a), z));
+        return procedural_colour(
+            t, Vec3(t.center) + Vec3(radius * std::cos(a), radius * std::sin(a), z));
     };
     // 18 checks a turn, 10 a unit along z; the radius plays no part.
     EXPECT_EQ(at(0.5f / 18, 1, 0.05f), kBlue);
@@ -202,7 +203,7 @@ TEST(ProceduralTexture, GradientIsTheColourWhereTheNoiseIsPositive) {
         const Vec3 d(0.37f * static_cast<float>(i), 0.11f * static_cast<float>(i), 1.5f);
         const int noise = tachyon_noise(d.x, d.y, d.z);
         const Vec3 want = noise > 0 ? t.color : t.color * 0.01f;
-        const Vec3 got = procedural_colour(t, t.center + d);
+        const Vec3 got = procedural_colour(t, Vec3(t.center) + d);
         EXPECT_NEAR(got.x, want.x, 1e-5f);
         EXPECT_NEAR(got.z, want.z, 1e-5f);
     }
@@ -223,7 +224,7 @@ TEST(ProceduralTexture, MarbleDependsOnThePointFromCenterAlone) {
         const Vec3 c = procedural_colour(a, p);
         EXPECT_EQ(procedural_colour(b, p), c);
         // The renderer's camera-relative points and centres: the same pattern.
-        EXPECT_EQ(procedural_colour(moved, p + moved.center), c);
+        EXPECT_EQ(procedural_colour(moved, p + Vec3(moved.center)), c);
         for (int k = 0; k < 3; ++k) {
             EXPECT_GE(c[k], 0.0f);
             EXPECT_LE(c[k], 1.0f);
@@ -256,7 +257,7 @@ TEST(ProceduralTextureTachyon, TexfuncsOneToSixBecomeTexturesOfTheirKind) {
         EXPECT_EQ(t.kind, kinds[func - 1]);
         // Tachyon's marble and grit use the world point: the reader drops their CENTER.
         const bool world = t.kind == TextureKind::Marble || t.kind == TextureKind::Grit;
-        EXPECT_EQ(t.center, world ? Vec3(0.0f) : Vec3(1, 2, 3));
+        EXPECT_EQ(t.center, world ? DVec3(0.0) : DVec3(1, 2, 3));
         EXPECT_EQ(t.offset, Vec3(4, 5, 6));
         EXPECT_EQ(t.scale, Vec3(7, 8, 9));
         const bool coloured = t.kind == TextureKind::Grit || t.kind == TextureKind::Gradient;
@@ -329,7 +330,7 @@ TEST(ProceduralTextureJson, TypesParametersAndDefaults) {
               (std::vector<TextureKind>{TextureKind::Checker, TextureKind::Grit,
                                         TextureKind::Marble, TextureKind::Wood,
                                         TextureKind::Gradient, TextureKind::CylindricalChecker}));
-    EXPECT_EQ(s.textures[0].center, Vec3(1, 2, 3));
+    EXPECT_EQ(s.textures[0].center, DVec3(1, 2, 3));
     EXPECT_EQ(s.textures[1].color, Vec3(0.5f, 0.25f, 1.0f));
     EXPECT_EQ(s.textures[2].color, Vec3(1.0f));  // the default
     EXPECT_EQ(s.textures[3].scale, Vec3(0.01f, 0.02f, 0.03f));

@@ -132,8 +132,8 @@ TEST(Renderer, PointLightsTraceExactlyOneShadowRayPerShadingPoint) {
     d.direction = glm::normalize(Vec3(0.2f, -1.0f, 0.1f));
     s.lights = {a, b, d};
     Mesh up;  // an upward-facing quad above the plane: shaded, and it shadows the plane
-    up.positions = {Vec3(-0.5f, 1, -0.5f), Vec3(0.5f, 1, -0.5f), Vec3(0.5f, 1, 0.5f),
-                    Vec3(-0.5f, 1, 0.5f)};
+    up.positions = {DVec3(-0.5f, 1, -0.5f), DVec3(0.5f, 1, -0.5f), DVec3(0.5f, 1, 0.5f),
+                    DVec3(-0.5f, 1, 0.5f)};
     up.triangles = {UVec3(0, 1, 2), UVec3(0, 2, 3)};
     s.meshes.push_back(up);
     for (const RenderSettings& settings : {RenderSettings{}, naive(4, 9)}) {
@@ -262,7 +262,7 @@ TEST(Renderer, IndexMatchedGlassIsInvisible) {
     Scene with = without;
     with.materials.push_back(make_material("clear", Vec3(0.5f), 0.0f, 1.0f));
     with.materials.back().ior = 1.0f;
-    with.spheres.push_back(Sphere{Vec3(0.0f, 1.0f, 0.0f), 0.9f, 2});
+    with.spheres.push_back(Sphere{DVec3(0.0f, 1.0f, 0.0f), 0.9f, 2});
     const Render a = render(without, RenderSettings{}, 2, 30);
     const Render b = render(with, RenderSettings{}, 2, 30);
     EXPECT_GT(b.stats.secondary, 0u);
@@ -276,8 +276,8 @@ TEST(Renderer, GlassAndFacingMirrorsStayFiniteAndBounded) {
     s.materials.back().ior = 2.4f;
     s.materials.push_back(make_material("mirror", Vec3(0.0f), 1.0f));
     s.spheres[0].material = 2;
-    s.planes.push_back(Plane{Vec3(0, 0, 3), Vec3(0, 0, 1), 3});
-    s.planes.push_back(Plane{Vec3(0, 0, -8), Vec3(0, 0, 1), 3});
+    s.planes.push_back(Plane{DVec3(0, 0, 3), Vec3(0, 0, 1), 3});
+    s.planes.push_back(Plane{DVec3(0, 0, -8), Vec3(0, 0, 1), 3});
     RenderSettings deep;
     deep.max_depth = 64;
     const Render r = render(s, deep, 2, 24);
@@ -295,7 +295,7 @@ TEST(CameraModel, CentreRayLooksAtTargetAndEdgesAreSymmetric) {
     const CameraModel model(cam, 200, 100);
     const Ray centre = model.generate(100.0f, 50.0f);
     EXPECT_NEAR(centre.dir.z, 1.0f, 1e-6f);
-    EXPECT_EQ(centre.origin, cam.position);
+    EXPECT_EQ(centre.origin, Vec3(cam.position));
     // 90 degrees vertical: the top edge's ray is at 45 degrees.
     const Ray top = model.generate(100.0f, 0.0f);
     EXPECT_NEAR(top.dir.y, std::sqrt(0.5f), 1e-5f);
@@ -313,15 +313,16 @@ TEST(LightSampling, SphereLightCornersLieOnTheFacingRim) {
     l.position = Vec3(0, 5, 0);
     l.radius = 0.5f;
     const Vec3 p(1, 0, 2);
-    const Vec3 axis = glm::normalize(l.position - p);
+    const Vec3 centre(l.position);
+    const Vec3 axis = glm::normalize(centre - p);
     for (const Vec3& c : light_corners(l, p)) {
-        EXPECT_NEAR(glm::length(c - l.position), 0.5f, 1e-5f);
-        EXPECT_NEAR(glm::dot(c - l.position, axis), 0.0f, 1e-5f);
+        EXPECT_NEAR(glm::length(c - centre), 0.5f, 1e-5f);
+        EXPECT_NEAR(glm::dot(c - centre, axis), 0.0f, 1e-5f);
     }
     for (float u : {0.0f, 0.3f, 0.999f}) {
         const Vec3 q = sample_light_point(l, p, Vec2(u, 1.0f - u));
-        EXPECT_LE(glm::length(q - l.position), 0.5f + 1e-5f);
-        EXPECT_NEAR(glm::dot(q - l.position, axis), 0.0f, 1e-5f);
+        EXPECT_LE(glm::length(q - centre), 0.5f + 1e-5f);
+        EXPECT_NEAR(glm::dot(q - centre, axis), 0.0f, 1e-5f);
     }
 }
 

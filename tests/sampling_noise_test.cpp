@@ -231,7 +231,7 @@ TEST(SamplingNoise, RefinementTestAllowsForTheCornersNoise) {
 Scene make_penumbra_scene(int width, int height) {
     Scene s = make_plane_only_scene(width, height);
     Mesh wall;  // a horizontal sheet over x < 0, between the light and the plane
-    wall.positions = {Vec3(-20, 2, -20), Vec3(0, 2, -20), Vec3(0, 2, 20), Vec3(-20, 2, 20)};
+    wall.positions = {DVec3(-20, 2, -20), DVec3(0, 2, -20), DVec3(0, 2, 20), DVec3(-20, 2, 20)};
     wall.triangles = {UVec3(0, 1, 2), UVec3(0, 2, 3)};
     s.meshes.push_back(wall);
     s.lights.push_back(make_rect_light(Vec3(-1, 4, -1), Vec3(2, 0, 0), Vec3(0, 0, 2)));

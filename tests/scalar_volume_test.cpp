@@ -148,8 +148,8 @@ TEST_F(ScalarVolumeTachyon, ReadsTheGridRelativeToTheSceneAndTheDensity) {
     const Scene s = parse(scalarvol("2 3 4", "g.raw"));
     ASSERT_EQ(s.scalar_volumes.size(), 1u);
     const ScalarVolume& v = s.scalar_volumes[0];
-    EXPECT_EQ(v.min, Vec3(-1, -1, -1));  // the corners in either order
-    EXPECT_EQ(v.max, Vec3(1, 1, 1));
+    EXPECT_EQ(v.min, DVec3(-1, -1, -1));  // the corners in either order
+    EXPECT_EQ(v.max, DVec3(1, 1, 1));
     EXPECT_EQ(v.dim_x, 2);
     EXPECT_EQ(v.dim_z, 4);
     EXPECT_EQ(v.values.size(), 24u);

@@ -124,18 +124,18 @@ Scene make_rich_scene() {
     sphere.color = Vec3(0.7f);
     s.lights = {point, directional, rect, sphere};
 
-    s.spheres = {Sphere{Vec3(0.0f, 1.0f, 2.0f), 1.0f, 1}, Sphere{Vec3(-2.0f), 0.25f, 2}};
-    s.planes = {Plane{Vec3(0.0f, -1.0f, 0.0f), Vec3(0.0f, 1.0f, 0.0f), 0}};
+    s.spheres = {Sphere{DVec3(0.0f, 1.0f, 2.0f), 1.0f, 1}, Sphere{DVec3(-2.0f), 0.25f, 2}};
+    s.planes = {Plane{DVec3(0.0f, -1.0f, 0.0f), Vec3(0.0f, 1.0f, 0.0f), 0}};
 
     Mesh smooth;
-    smooth.positions = {Vec3(0.0f), Vec3(1.0f, 0.0f, 0.0f), Vec3(0.0f, 1.0f, 0.0f),
-                        Vec3(1.0f, 1.0f, 0.1f)};
+    smooth.positions = {DVec3(0.0f), DVec3(1.0f, 0.0f, 0.0f), DVec3(0.0f, 1.0f, 0.0f),
+                        DVec3(1.0f, 1.0f, 0.1f)};
     smooth.triangles = {UVec3(0, 1, 2), UVec3(1, 3, 2)};
     smooth.normals = {Vec3(0.0f, 0.0f, 1.0f), Vec3(0.0f, 0.6f, 0.8f), Vec3(0.6f, 0.0f, 0.8f),
                       Vec3(0.0f, 0.0f, -1.0f)};
     smooth.material = 2;
     Mesh flat;
-    flat.positions = {Vec3(5.0f, 0.0f, 0.0f), Vec3(6.0f, 0.0f, 0.0f), Vec3(5.0f, 1.0f, 0.0f)};
+    flat.positions = {DVec3(5.0f, 0.0f, 0.0f), DVec3(6.0f, 0.0f, 0.0f), DVec3(5.0f, 1.0f, 0.0f)};
     flat.triangles = {UVec3(2, 1, 0)};
     flat.material = 1;
     flat.colors = {Vec3(1.0f, 0.0f, 0.0f), Vec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, 0.0f, 1.0f)};
@@ -159,10 +159,10 @@ Scene make_rich_scene() {
     s.lights[0].attenuation = Vec3(1.0f, 0.2f, 0.05f);
     s.lights[0].spot_falloff_start_deg = 20.0f;
     s.lights[0].spot_falloff_end_deg = 45.0f;
-    s.cylinders = {Cylinder{Vec3(1.0f, 2.0f, 3.0f), Vec3(0.0f, 9.0f, 0.0f), 0.5f, 1}};
-    s.infinite_cylinders = {InfiniteCylinder{Vec3(-1.0f), Vec3(1.0f, 0.0f, 0.0f), 2.0f, 2}};
-    s.rings = {Ring{Vec3(0.5f), Vec3(0.0f, 0.0f, 1.0f), 0.25f, 3.0f, 0},
-               Ring{Vec3(2.0f), Vec3(0.0f, 1.0f, 0.0f), 0.0f, 1.0f, 2}};
+    s.cylinders = {Cylinder{DVec3(1.0f, 2.0f, 3.0f), Vec3(0.0f, 9.0f, 0.0f), 0.5f, 1}};
+    s.infinite_cylinders = {InfiniteCylinder{DVec3(-1.0f), Vec3(1.0f, 0.0f, 0.0f), 2.0f, 2}};
+    s.rings = {Ring{DVec3(0.5f), Vec3(0.0f, 0.0f, 1.0f), 0.25f, 3.0f, 0},
+               Ring{DVec3(2.0f), Vec3(0.0f, 1.0f, 0.0f), 0.0f, 1.0f, 2}};
     return s;
 }
 
@@ -193,12 +193,12 @@ const std::size_t kSettingsBytes = [] {
     for_each_setting([&](const auto& f) { n += wire_size(RenderSettings{}.*f.member); });
     return n;
 }();
-// Byte offset of the image count: magic 4, version 4, schema id 8, size 8, camera (40 +
-// projection, frustum and sample offset 26, thin lens 10), background (12 + gradient 45), ambient
+// Byte offset of the image count: magic 4, version 4, schema id 8, size 8, camera (64 +
+// projection, frustum and sample offset 26, thin lens 10), background (12 + gradient 53), ambient
 // 12, fog 26, ambient occlusion 24, shader mode 8, settings; then the image and texture counts
 // (4 each), the clip group count and (the scenes here having no clip groups) the material count.
 const std::size_t kImageCountOffset =
-    4 + 4 + 8 + 8 + 76 + 12 + 45 + 12 + 26 + 24 + 8 + kSettingsBytes;
+    4 + 4 + 8 + 8 + 100 + 12 + 53 + 12 + 26 + 24 + 8 + kSettingsBytes;
 const std::size_t kClipGroupCountOffset = kImageCountOffset + 8;
 const std::size_t kMaterialCountOffset = kClipGroupCountOffset + 4;
 
@@ -265,10 +265,10 @@ TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
               4u + 4 * 12 + 6 * 4 + 1 + 1 + 4 + 4);  // an empty name
     EXPECT_FALSE(wire::shape<Material>().fixed);
     EXPECT_EQ(wire::shape<Light>().min_bytes,
-              1u + 7 * 12 + 3 * 4 + 1 + 4);  // ..., visible, clip_group
+              1u + 2 * 24 + 5 * 12 + 3 * 4 + 1 + 4);  // 2 positions, ..., visible, clip_group
     EXPECT_TRUE(wire::shape<Light>().fixed);
     EXPECT_EQ(wire::shape<Mesh>().min_bytes, 4u * 4 + 4 + 1);
-    EXPECT_EQ(wire::shape<Ring>().min_bytes, 2u * 12 + 2 * 4 + 4);
+    EXPECT_EQ(wire::shape<Ring>().min_bytes, 24u + 12 + 2 * 4 + 4);  // a double centre
     EXPECT_EQ(wire::shape<RenderSettings>().min_bytes, kSettingsBytes);
     const Scene empty;  // every list empty
     EXPECT_EQ(encode_scene(empty).size(), 16 + wire::shape<Scene>().min_bytes);

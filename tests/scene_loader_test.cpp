@@ -10,6 +10,7 @@
 #include "common/scene/default_scene.h"
 #include "common/scene/json_reader.h"
 #include "common/scene/scene_loader.h"
+#include "expect_vec.h"
 #include "scene_errors.h"
 
 namespace fastrt {
@@ -32,23 +33,17 @@ void expect_bad_file(const std::string& name, const std::string& suffix) {
     EXPECT_EQ(load_error(bad_path(name)), bad_path(name) + suffix);
 }
 
-void expect_vec3(Vec3 actual, Vec3 expected, float tolerance = 1e-6f) {
-    EXPECT_NEAR(actual.x, expected.x, tolerance);
-    EXPECT_NEAR(actual.y, expected.y, tolerance);
-    EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
-
 // ---- valid scenes ----
 
 TEST(SceneLoader, FullSceneValues) {
     const Scene s = load_scene_file(good_path("full.json"));
     EXPECT_EQ(s.width, 320);
     EXPECT_EQ(s.height, 240);
-    expect_vec3(s.camera.position, Vec3(0, 2, -6));
-    expect_vec3(s.camera.look_at, Vec3(0, 0.5f, 0));
+    expect_vec(s.camera.position, Vec3(0, 2, -6));
+    expect_vec(s.camera.look_at, Vec3(0, 0.5f, 0));
     EXPECT_FLOAT_EQ(s.camera.fov_deg, 50.0f);
-    expect_vec3(s.background, Vec3(0.1f, 0.2f, 0.3f));
-    expect_vec3(s.ambient, Vec3(0.05f));
+    expect_vec(s.background, Vec3(0.1f, 0.2f, 0.3f));
+    expect_vec(s.ambient, Vec3(0.05f));
 
     // "mode": "naive" turns both off; "adaptive_shadows" then overrides one of them.
     EXPECT_FALSE(s.settings.adaptive_aa);
@@ -65,19 +60,19 @@ TEST(SceneLoader, MaterialsKeepFileOrderAfterDefault) {
     ASSERT_EQ(s.materials.size(), 4u);
     // The user's "default" replaces the built-in one at index 0; the others keep file order.
     EXPECT_EQ(s.materials[0].name, "default");
-    expect_vec3(s.materials[0].diffuse, Vec3(0.5f));
+    expect_vec(s.materials[0].diffuse, Vec3(0.5f));
     EXPECT_EQ(s.materials[1].name, "red");
     EXPECT_EQ(s.materials[2].name, "glass");
     EXPECT_EQ(s.materials[3].name, "mirror");
-    expect_vec3(s.materials[1].specular, Vec3(0.3f));  // a number means grey
+    expect_vec(s.materials[1].specular, Vec3(0.3f));  // a number means grey
     EXPECT_FLOAT_EQ(s.materials[1].shininess, 40.0f);
-    expect_vec3(s.materials[2].specular, Vec3(1, 0.9f, 0.8f));
+    expect_vec(s.materials[2].specular, Vec3(1, 0.9f, 0.8f));
     EXPECT_FLOAT_EQ(s.materials[2].transmit, 0.9f);
     EXPECT_FLOAT_EQ(s.materials[2].ior, 1.33f);
     EXPECT_FLOAT_EQ(s.materials[3].reflect, 1.0f);
     // Fields left out take the Material defaults.
     const Material defaults;
-    expect_vec3(s.materials[3].diffuse, defaults.diffuse);
+    expect_vec(s.materials[3].diffuse, defaults.diffuse);
     EXPECT_FLOAT_EQ(s.materials[3].ior, defaults.ior);
 }
 
@@ -85,18 +80,18 @@ TEST(SceneLoader, Lights) {
     const Scene s = load_scene_file(good_path("full.json"));
     ASSERT_EQ(s.lights.size(), 4u);
     EXPECT_EQ(s.lights[0].type, LightType::Point);
-    expect_vec3(s.lights[0].position, Vec3(4, 8, -4));
-    expect_vec3(s.lights[0].color, Vec3(0.5f));  // intensity multiplies color
+    expect_vec(s.lights[0].position, Vec3(4, 8, -4));
+    expect_vec(s.lights[0].color, Vec3(0.5f));  // intensity multiplies color
     EXPECT_EQ(s.lights[1].type, LightType::Directional);
-    expect_vec3(s.lights[1].direction, Vec3(0, -1, 0));  // normalised
-    expect_vec3(s.lights[1].color, Vec3(0.25f));
+    expect_vec(s.lights[1].direction, Vec3(0, -1, 0));  // normalised
+    expect_vec(s.lights[1].color, Vec3(0.25f));
     EXPECT_EQ(s.lights[2].type, LightType::Rect);
-    expect_vec3(s.lights[2].corner, Vec3(-1, 5, -1));
-    expect_vec3(s.lights[2].edge_u, Vec3(2, 0, 0));
-    expect_vec3(s.lights[2].edge_v, Vec3(0, 0, 2));
-    expect_vec3(s.lights[2].color, Vec3(1.0f));  // default color
+    expect_vec(s.lights[2].corner, Vec3(-1, 5, -1));
+    expect_vec(s.lights[2].edge_u, Vec3(2, 0, 0));
+    expect_vec(s.lights[2].edge_v, Vec3(0, 0, 2));
+    expect_vec(s.lights[2].color, Vec3(1.0f));  // default color
     EXPECT_EQ(s.lights[3].type, LightType::Sphere);
-    expect_vec3(s.lights[3].position, Vec3(3, 5, 0));
+    expect_vec(s.lights[3].position, Vec3(3, 5, 0));
     EXPECT_FLOAT_EQ(s.lights[3].radius, 0.5f);
 }
 
@@ -105,12 +100,12 @@ TEST(SceneLoader, ShapesAndTransforms) {
     ASSERT_EQ(s.spheres.size(), 2u);
     EXPECT_EQ(s.spheres[0].material, 1u);
     // Uniform scale 2 then translate: centre (1,0,0) -> (2,3,0), radius 0.5 -> 1.
-    expect_vec3(s.spheres[1].center, Vec3(2, 3, 0));
+    expect_vec(s.spheres[1].center, Vec3(2, 3, 0));
     EXPECT_FLOAT_EQ(s.spheres[1].radius, 1.0f);
     EXPECT_EQ(s.spheres[1].material, 2u);
 
     ASSERT_EQ(s.planes.size(), 1u);
-    expect_vec3(s.planes[0].normal, Vec3(0, 1, 0));
+    expect_vec(s.planes[0].normal, Vec3(0, 1, 0));
     EXPECT_EQ(s.planes[0].material, 0u);  // no "material": the default
 
     ASSERT_EQ(s.meshes.size(), 4u);
@@ -118,8 +113,8 @@ TEST(SceneLoader, ShapesAndTransforms) {
     const Mesh& tri = s.meshes[0];
     EXPECT_EQ(tri.material, 3u);
     ASSERT_EQ(tri.positions.size(), 3u);
-    expect_vec3(tri.positions[1], Vec3(5, 1, 0));
-    expect_vec3(tri.positions[2], Vec3(4, 0, 0));
+    expect_vec(tri.positions[1], Vec3(5, 1, 0));
+    expect_vec(tri.positions[2], Vec3(4, 0, 0));
 }
 
 TEST(SceneLoader, ObjFileWithoutNormals) {
@@ -130,7 +125,7 @@ TEST(SceneLoader, ObjFileWithoutNormals) {
     EXPECT_EQ(pyramid.triangles.size(), 6u);  // the quad base becomes two triangles
     EXPECT_TRUE(pyramid.normals.empty());
     // Scale [1,2,1] then translate (0,0,3): the apex (0,2,0) -> (0,4,3).
-    expect_vec3(pyramid.positions[4], Vec3(0, 4, 3));
+    expect_vec(pyramid.positions[4], Vec3(0, 4, 3));
     for (const UVec3& t : pyramid.triangles) {
         EXPECT_LT(std::max({t.x, t.y, t.z}), 5u);
     }
@@ -142,8 +137,8 @@ TEST(SceneLoader, ObjFileWithNormals) {
     ASSERT_EQ(smooth.positions.size(), 3u);
     ASSERT_EQ(smooth.normals.size(), 3u);
     ASSERT_EQ(smooth.triangles.size(), 1u);
-    expect_vec3(smooth.normals[0], Vec3(0, 0, 1));  // normalised
-    expect_vec3(smooth.normals[2], Vec3(0, 0, -1));
+    expect_vec(smooth.normals[0], Vec3(0, 0, 1));  // normalised
+    expect_vec(smooth.normals[2], Vec3(0, 0, -1));
 }
 
 TEST(SceneLoader, InlineMeshMirroredFlipsWindingAndNormals) {
@@ -151,15 +146,15 @@ TEST(SceneLoader, InlineMeshMirroredFlipsWindingAndNormals) {
     const Mesh& quad = s.meshes[3];
     ASSERT_EQ(quad.positions.size(), 4u);
     ASSERT_EQ(quad.triangles.size(), 2u);  // flat index list
-    expect_vec3(quad.positions[1], Vec3(-1, 0, 0));
+    expect_vec(quad.positions[1], Vec3(-1, 0, 0));
     // A mirror reverses the winding so that the geometric normal keeps facing the same way as
     // the (transformed) shading normals.
     EXPECT_EQ(quad.triangles[0], UVec3(0, 2, 1));
-    expect_vec3(quad.normals[0], Vec3(0, 0, 1));
-    const Vec3 a = quad.positions[quad.triangles[0].x];
-    const Vec3 b = quad.positions[quad.triangles[0].y];
-    const Vec3 c = quad.positions[quad.triangles[0].z];
-    EXPECT_GT(glm::dot(glm::cross(b - a, c - a), quad.normals[0]), 0.0f);
+    expect_vec(quad.normals[0], Vec3(0, 0, 1));
+    const DVec3 a = quad.positions[quad.triangles[0].x];
+    const DVec3 b = quad.positions[quad.triangles[0].y];
+    const DVec3 c = quad.positions[quad.triangles[0].z];
+    EXPECT_GT(glm::dot(glm::cross(b - a, c - a), DVec3(quad.normals[0])), 0.0);
 }
 
 TEST(SceneLoader, RotatedMeshNormals) {
@@ -170,8 +165,8 @@ TEST(SceneLoader, RotatedMeshNormals) {
                                      "scene.json", "");
     ASSERT_EQ(s.meshes.size(), 1u);
     // Scaling by 4 along Y keeps the Y normal; rotating 90 degrees about X takes +Y to +Z.
-    expect_vec3(s.meshes[0].normals[0], Vec3(0, 0, 1), 1e-5f);
-    expect_vec3(s.meshes[0].positions[2], Vec3(0, -1, 0), 1e-5f);
+    expect_vec(s.meshes[0].normals[0], Vec3(0, 0, 1), 1e-5f);
+    expect_vec(s.meshes[0].positions[2], Vec3(0, -1, 0), 1e-5f);
 }
 
 TEST(SceneLoader, EmptySceneTakesDefaults) {
@@ -179,10 +174,10 @@ TEST(SceneLoader, EmptySceneTakesDefaults) {
     const Scene defaults;
     EXPECT_EQ(s.width, 800);
     EXPECT_EQ(s.height, 600);
-    expect_vec3(s.camera.position, defaults.camera.position);
+    expect_vec(s.camera.position, defaults.camera.position);
     EXPECT_FLOAT_EQ(s.camera.fov_deg, defaults.camera.fov_deg);
-    expect_vec3(s.background, Vec3(0.0f));
-    expect_vec3(s.ambient, Vec3(0.1f));
+    expect_vec(s.background, Vec3(0.0f));
+    expect_vec(s.ambient, Vec3(0.1f));
     EXPECT_TRUE(s.settings.adaptive_aa);
     EXPECT_TRUE(s.settings.adaptive_shadows);
     EXPECT_EQ(s.settings.aa_samples, 9);

@@ -15,6 +15,7 @@
 #include "common/render/shading_modes.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/tachyon/tachyon_loader.h"
+#include "expect_vec.h"
 #include "scene_errors.h"
 #include "test_probe.h"
 #include "test_render.h"
@@ -30,12 +31,6 @@ using testing::Probe;
 using testing::render;
 using testing::Render;
 
-void expect_vec_near(Vec3 a, Vec3 b, float eps) {
-    EXPECT_NEAR(a.x, b.x, eps);
-    EXPECT_NEAR(a.y, b.y, eps);
-    EXPECT_NEAR(a.z, b.z, eps);
-}
-
 // A diffuse floor y = 0 lit from straight above by a point light at height 2, under a sphere
 // that shadows the point (0, 0, 0); no ambient light.
 Scene shadowed_floor(ShadingQuality quality) {
@@ -46,8 +41,8 @@ Scene shadowed_floor(ShadingQuality quality) {
     s.background = Vec3(0.2f, 0.3f, 0.4f);
     s.materials = {make_material("default", Vec3(0.5f))};
     s.materials[0].flat_color = Vec3(0.1f, 0.6f, 0.9f);
-    s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
-    s.spheres.push_back(Sphere{Vec3(0.0f, 1.0f, 0.0f), 0.3f, 0});
+    s.planes.push_back(Plane{DVec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
+    s.spheres.push_back(Sphere{DVec3(0.0f, 1.0f, 0.0f), 0.3f, 0});
     s.lights.push_back(make_point_light(Vec3(0.0f, 2.0f, 0.0f)));
     s.shader_mode.quality = quality;
     return s;
@@ -65,7 +60,7 @@ TEST(ShaderMode, MediumLightsAsIfNothingBlockedAndTracesNoShadowRay) {
     Probe medium(shadowed_floor(ShadingQuality::Medium));
     EXPECT_FALSE(medium.plan().shadow_rays);
     // 0.5 * cos 0 / d^0: the light straight above at full strength.
-    expect_vec_near(shadowed_point(medium), Vec3(0.5f), 1e-6f);
+    expect_vec(shadowed_point(medium), Vec3(0.5f), 1e-6f);
     EXPECT_EQ(medium.stats.shadow, 0u);
     EXPECT_NE(medium.plan().describe().find("shading quality: medium"), std::string::npos);
 }
@@ -115,7 +110,7 @@ Scene pane(TransparencyModel model, float transmit) {
     s.materials = {make_material("default", Vec3(0.0f), 0.0f, transmit)};
     s.materials[0].ambient = Vec3(0.8f, 0.0f, 0.0f);
     s.materials[0].ior = 1.0f;
-    s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 0.0f, -1.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f), Vec3(0.0f, 0.0f, -1.0f), 0});
     s.shader_mode.transparency = model;
     return s;
 }
@@ -126,12 +121,12 @@ Vec3 through_pane(Probe& p) {
 
 TEST(ShaderMode, VmdScalesTheSurfaceColourByOpacityOrigDoesNot) {
     Probe vmd(pane(TransparencyModel::Vmd, 0.25f));
-    expect_vec_near(through_pane(vmd), Vec3(0.75f * 0.8f, 0.0f, 0.25f), 1e-6f);
+    expect_vec(through_pane(vmd), Vec3(0.75f * 0.8f, 0.0f, 0.25f), 1e-6f);
     Probe orig(pane(TransparencyModel::Orig, 0.25f));
-    expect_vec_near(through_pane(orig), Vec3(0.8f, 0.0f, 0.25f), 1e-6f);
+    expect_vec(through_pane(orig), Vec3(0.8f, 0.0f, 0.25f), 1e-6f);
     // Fully clear: VMD shows only what is behind, ORIG still adds the whole surface colour.
     Probe clear(pane(TransparencyModel::Orig, 1.0f));
-    expect_vec_near(through_pane(clear), Vec3(0.8f, 0.0f, 1.0f), 1e-6f);
+    expect_vec(through_pane(clear), Vec3(0.8f, 0.0f, 1.0f), 1e-6f);
 }
 
 TEST(ShaderMode, Raster3dOpacityIsClearFaceOnAndOpaqueAtTheRim) {
@@ -145,30 +140,29 @@ TEST(ShaderMode, Raster3dOpacityIsClearFaceOnAndOpaqueAtTheRim) {
     Probe p(s);
     EXPECT_TRUE(p.plan().raster3d);
     const float a = raster3d_opacity(0.04f, 1.0f);
-    expect_vec_near(through_pane(p), Vec3(a * 0.8f, 0.0f, 1.0f - a), 1e-6f);
+    expect_vec(through_pane(p), Vec3(a * 0.8f, 0.0f, 1.0f - a), 1e-6f);
 }
 
 TEST(ShaderMode, PastTheMaximumTransparentSurfacesPassStraightThrough) {
     // Three panes at z = 0, 1, 2: ORIG, each adds its own colour and passes half on.
     Scene s = pane(TransparencyModel::Orig, 0.5f);
-    s.planes.push_back(Plane{Vec3(0.0f, 0.0f, 1.0f), Vec3(0.0f, 0.0f, -1.0f), 0});
-    s.planes.push_back(Plane{Vec3(0.0f, 0.0f, 2.0f), Vec3(0.0f, 0.0f, -1.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f, 0.0f, 1.0f), Vec3(0.0f, 0.0f, -1.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f, 0.0f, 2.0f), Vec3(0.0f, 0.0f, -1.0f), 0});
     const Vec3 local(0.8f, 0.0f, 0.0f);
     const Vec3 bg = s.background;
     {
         Probe p(s);
-        expect_vec_near(through_pane(p), local + 0.5f * (local + 0.5f * (local + 0.5f * bg)),
-                        1e-5f);
+        expect_vec(through_pane(p), local + 0.5f * (local + 0.5f * (local + 0.5f * bg)), 1e-5f);
     }
     s.shader_mode.max_transparent_surfaces = 1;
     {
         Probe p(s);
-        expect_vec_near(through_pane(p), local + 0.5f * bg, 1e-5f);
+        expect_vec(through_pane(p), local + 0.5f * bg, 1e-5f);
         EXPECT_NE(p.plan().describe().find("at most 1 transparent surface"), std::string::npos);
     }
     s.shader_mode.max_transparent_surfaces = 0;
     Probe none(s);
-    expect_vec_near(through_pane(none), bg, 1e-6f);
+    expect_vec(through_pane(none), bg, 1e-6f);
 }
 
 // A sphere lit from the eye; the outline acts on the diffuse light only.
@@ -185,7 +179,7 @@ Scene lit_sphere(float outline, float width) {
     s.materials[0].specular = Vec3(0.3f);
     s.materials[0].outline = outline;
     s.materials[0].outline_width = width;
-    s.spheres.push_back(Sphere{Vec3(0.0f), 1.0f, 0});
+    s.spheres.push_back(Sphere{DVec3(0.0f), 1.0f, 0});
     s.lights.push_back(make_point_light(Vec3(0.0f, 0.0f, -5.0f)));
     return s;
 }
@@ -205,8 +199,8 @@ TEST(ShaderMode, OutlineScalesDiffuseLightNotAmbientOrHighlight) {
     EXPECT_TRUE(edgy.plan().outline);
     // Face-on the factor is 1.
     const Vec3 eye(0.0f, 0.0f, -5.0f);
-    expect_vec_near(edgy.trace(eye, Vec3(0.0f, 0.0f, -1.0f)),
-                    plain.trace(eye, Vec3(0.0f, 0.0f, -1.0f)), 1e-6f);
+    expect_vec(edgy.trace(eye, Vec3(0.0f, 0.0f, -1.0f)), plain.trace(eye, Vec3(0.0f, 0.0f, -1.0f)),
+               1e-6f);
     // Off-centre: only the diffuse part (plain minus ambient minus highlight) is scaled.
     const Vec3 target(0.0f, 0.9f, -std::sqrt(1.0f - 0.81f));
     const Vec3 dir = glm::normalize(target - eye);
@@ -215,10 +209,10 @@ TEST(ShaderMode, OutlineScalesDiffuseLightNotAmbientOrHighlight) {
     const float cos_l = glm::dot(n, -dir);  // the light is at the eye
     const Vec3 highlight = Vec3(0.3f) * std::pow(cos_l, 50.0f);
     const Vec3 diffuse = Vec3(0.6f) * cos_l;
-    expect_vec_near(plain.trace(eye, target), Vec3(0.1f) + diffuse + highlight, 1e-5f);
+    expect_vec(plain.trace(eye, target), Vec3(0.1f) + diffuse + highlight, 1e-5f);
     const float f = outline_factor(0.7f, 0.5f, cos_v);
     EXPECT_LT(f, 0.9f);
-    expect_vec_near(edgy.trace(eye, target), Vec3(0.1f) + f * diffuse + highlight, 1e-5f);
+    expect_vec(edgy.trace(eye, target), Vec3(0.1f) + f * diffuse + highlight, 1e-5f);
 }
 
 TEST(ShaderMode, OutlineFactorRunsFromOneFaceOnToOneMinusOutlineAtTheRim) {

@@ -11,6 +11,7 @@
 #include "common/render/integrator.h"
 #include "common/render/light_sampling.h"
 #include "common/render/scene_plan.h"
+#include "expect_vec.h"
 #include "test_probe.h"
 #include "test_render.h"
 #include "test_scenes.h"
@@ -34,14 +35,8 @@ Scene floor_scene(Vec3 diffuse = Vec3(0.5f)) {
     s.background = Vec3(0.0f);
     s.materials = {make_material("default", diffuse)};
     s.materials[0].ambient = diffuse;
-    s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
     return s;
-}
-
-void expect_vec_near(Vec3 a, Vec3 b, float eps) {
-    EXPECT_NEAR(a.x, b.x, eps);
-    EXPECT_NEAR(a.y, b.y, eps);
-    EXPECT_NEAR(a.z, b.z, eps);
 }
 
 // ---- shadow rays leave from the light's side ----
@@ -55,7 +50,7 @@ Scene leaning_normal_floor() {
     s.ambient = Vec3(0.0f);
     s.materials = {make_material("default", Vec3(0.5f))};
     Mesh m;
-    m.positions = {Vec3(-4, 0, -4), Vec3(4, 0, -4), Vec3(4, 0, 4), Vec3(-4, 0, 4)};
+    m.positions = {DVec3(-4, 0, -4), DVec3(4, 0, -4), DVec3(4, 0, 4), DVec3(-4, 0, 4)};
     m.triangles = {UVec3(0, 2, 1), UVec3(0, 3, 2)};
     m.normals.assign(4, glm::normalize(Vec3(0.6f, 0.8f, 0.0f)));
     s.meshes.push_back(m);
@@ -71,7 +66,7 @@ TEST(Shading, ShadowRaysLeaveFromTheSideTheLightIsOn) {
     sun.direction = -to_light;
     directional.lights.push_back(sun);
     Probe pd(directional);
-    expect_vec_near(pd.floor(0.0f), Vec3(0.5f * glm::dot(n, to_light)), 1e-4f);
+    expect_vec(pd.floor(0.0f), Vec3(0.5f * glm::dot(n, to_light)), 1e-4f);
     EXPECT_EQ(pd.stats.shadow, 1u);
 
     Scene point = leaning_normal_floor();
@@ -90,7 +85,7 @@ TEST(Shading, NormalsAgainstTheWindingFollowTachyonOnlyWhereAsked) {
         s.ambient = Vec3(0.0f);
         s.materials = {make_material("default", Vec3(0.5f))};
         Mesh m;
-        m.positions = {Vec3(-4, 0, -4), Vec3(4, 0, -4), Vec3(4, 0, 4), Vec3(-4, 0, 4)};
+        m.positions = {DVec3(-4, 0, -4), DVec3(4, 0, -4), DVec3(4, 0, 4), DVec3(-4, 0, 4)};
         m.triangles = {UVec3(0, 1, 2), UVec3(0, 2, 3)};
         m.normals.assign(4, Vec3(0.0f, 1.0f, 0.0f));
         m.normals_follow_winding = follow;
@@ -98,7 +93,7 @@ TEST(Shading, NormalsAgainstTheWindingFollowTachyonOnlyWhereAsked) {
         s.lights.push_back(make_point_light(Vec3(0.0f, 1000.0f, 0.0f), Vec3(1.0f)));
         Probe p(s);
         const Vec3 c = p.floor(0.0f);
-        expect_vec_near(c, follow ? Vec3(0.0f) : Vec3(0.5f), 1e-3f);
+        expect_vec(c, follow ? Vec3(0.0f) : Vec3(0.5f), 1e-3f);
     }
 }
 
@@ -109,12 +104,12 @@ TEST(Shading, AttenuationDividesByConstantLinearQuadratic) {
     s.lights.push_back(make_point_light(Vec3(0.0f, 2.0f, 0.0f)));
     {
         Probe p(s);
-        expect_vec_near(p.floor(0.0f), Vec3(0.5f), 1e-5f);  // no attenuation
+        expect_vec(p.floor(0.0f), Vec3(0.5f), 1e-5f);  // no attenuation
         EXPECT_EQ(p.plan().attenuated_lights, 0);
     }
     s.lights[0].attenuation = Vec3(1.0f, 0.5f, 0.25f);  // d = 2: 1 + 1 + 1 = 3
     Probe p(s);
-    expect_vec_near(p.floor(0.0f), Vec3(0.5f / 3.0f), 1e-5f);
+    expect_vec(p.floor(0.0f), Vec3(0.5f / 3.0f), 1e-5f);
     EXPECT_EQ(p.plan().attenuated_lights, 1);
     EXPECT_NE(p.plan().describe().find("distance attenuation: 1"), std::string::npos);
 }
@@ -127,7 +122,7 @@ TEST(Shading, DirectionalLightsIgnoreAttenuation) {
     sun.attenuation = Vec3(4.0f, 1.0f, 1.0f);
     s.lights.push_back(sun);
     Probe p(s);
-    expect_vec_near(p.floor(0.0f), Vec3(0.5f), 1e-5f);
+    expect_vec(p.floor(0.0f), Vec3(0.5f), 1e-5f);
 }
 
 TEST(Shading, SphereLightAttenuatesBySampleDistance) {
@@ -139,7 +134,7 @@ TEST(Shading, SphereLightAttenuatesBySampleDistance) {
     l.attenuation = Vec3(0.0f, 0.0f, 1.0f);
     s.lights.push_back(l);
     Probe p(s);
-    expect_vec_near(p.floor(0.0f), Vec3(0.5f / 4.0f), 1e-3f);
+    expect_vec(p.floor(0.0f), Vec3(0.5f / 4.0f), 1e-3f);
 }
 
 // ---- spotlights ----
@@ -210,7 +205,7 @@ Scene wall_scene() {
     s.camera.look_at = Vec3(0.0f, 0.0f, 1.0f);
     s.materials = {make_material("default", Vec3(0.0f))};
     s.materials[0].ambient = Vec3(0.2f, 0.4f, 0.6f);
-    s.planes.push_back(Plane{Vec3(0.0f, 0.0f, 10.0f), Vec3(0.0f, 0.0f, -1.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f, 0.0f, 10.0f), Vec3(0.0f, 0.0f, -1.0f), 0});
     return s;
 }
 
@@ -228,13 +223,13 @@ TEST(Shading, LinearFogMixesByHitDistance) {
     Probe p(wall_in_linear_fog(5.0f, 15.0f));
     EXPECT_TRUE(p.plan().fog);
     // Distance 10: f = (15 - 10) / 10 = 0.5.
-    expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)),
-                    0.5f * Vec3(0.2f, 0.4f, 0.6f) + 0.5f * Vec3(1.0f), 1e-5f);
+    expect_vec(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)),
+               0.5f * Vec3(0.2f, 0.4f, 0.6f) + 0.5f * Vec3(1.0f), 1e-5f);
     // Radial: an oblique ray at 60 degrees travels 20 > end: all fog.
     const Vec3 oblique = glm::normalize(Vec3(std::sqrt(3.0f), 0.0f, 1.0f));
-    expect_vec_near(p.trace_dir(Vec3(0.0f), oblique), Vec3(1.0f), 1e-5f);
+    expect_vec(p.trace_dir(Vec3(0.0f), oblique), Vec3(1.0f), 1e-5f);
     // A miss sees the fog colour too (radial fog of an infinitely far background).
-    expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, -1.0f)), Vec3(1.0f), 0.0f);
+    expect_vec(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, -1.0f)), Vec3(1.0f), 0.0f);
 }
 
 TEST(Shading, PlanarFogUsesDepthAlongTheViewAndLeavesTheBackground) {
@@ -242,9 +237,9 @@ TEST(Shading, PlanarFogUsesDepthAlongTheViewAndLeavesTheBackground) {
     s.fog.planar = true;
     Probe p(s);
     const Vec3 oblique = glm::normalize(Vec3(std::sqrt(3.0f), 0.0f, 1.0f));
-    expect_vec_near(p.trace_dir(Vec3(0.0f), oblique),
-                    0.5f * Vec3(0.2f, 0.4f, 0.6f) + 0.5f * Vec3(1.0f), 1e-4f);
-    expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, -1.0f)), Vec3(0.0f, 0.0f, 1.0f), 0.0f);
+    expect_vec(p.trace_dir(Vec3(0.0f), oblique), 0.5f * Vec3(0.2f, 0.4f, 0.6f) + 0.5f * Vec3(1.0f),
+               1e-4f);
+    expect_vec(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, -1.0f)), Vec3(0.0f, 0.0f, 1.0f), 0.0f);
 }
 
 TEST(Shading, ExpFogFollowsTachyon) {
@@ -255,13 +250,12 @@ TEST(Shading, ExpFogFollowsTachyon) {
     s.fog.color = Vec3(0.0f);
     Probe p(s);
     const float f = std::exp(-0.1f * (10.0f - 2.0f));
-    expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)), f * Vec3(0.2f, 0.4f, 0.6f),
-                    1e-5f);
+    expect_vec(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)), f * Vec3(0.2f, 0.4f, 0.6f), 1e-5f);
     s.fog.mode = FogMode::Exp2;
     Probe p2(s);
     const float f2 = std::exp(-(0.8f * 0.8f));
-    expect_vec_near(p2.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)), f2 * Vec3(0.2f, 0.4f, 0.6f),
-                    1e-5f);
+    expect_vec(p2.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)), f2 * Vec3(0.2f, 0.4f, 0.6f),
+               1e-5f);
 }
 
 TEST(Shading, FogActsOnEveryRayByItsOwnDistance) {
@@ -272,11 +266,11 @@ TEST(Shading, FogActsOnEveryRayByItsOwnDistance) {
     s.materials.push_back(make_material("mirror", Vec3(0.0f), 1.0f));
     s.materials[1].ambient = Vec3(0.0f);
     s.planes[0].material = 1;
-    s.planes.push_back(Plane{Vec3(0.0f, 0.0f, -5.0f), Vec3(0.0f, 0.0f, 1.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f, 0.0f, -5.0f), Vec3(0.0f, 0.0f, 1.0f), 0});
     Probe p(s);
     const Vec3 reflected = 0.25f * Vec3(0.2f, 0.4f, 0.6f) + 0.75f * Vec3(1.0f);
-    expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)),
-                    0.5f * reflected + 0.5f * Vec3(1.0f), 1e-4f);
+    expect_vec(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 0.0f, 1.0f)),
+               0.5f * reflected + 0.5f * Vec3(1.0f), 1e-4f);
 }
 
 // ---- background gradient ----
@@ -290,10 +284,9 @@ TEST(Shading, SkySphereGradientByRayDirection) {
     s.background_gradient.top_color = Vec3(1.0f, 1.0f, 1.0f);
     s.background_gradient.bottom_color = Vec3(0.0f, 0.0f, 1.0f);
     Probe p(s);
-    expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f)), Vec3(1.0f), 1e-6f);
-    expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(0.0f, -1.0f, 0.0f)), Vec3(0.0f, 0.0f, 1.0f),
-                    1e-6f);
-    expect_vec_near(p.trace_dir(Vec3(0.0f), Vec3(1.0f, 0.0f, 0.0f)), Vec3(0.5f, 0.5f, 1.0f), 1e-6f);
+    expect_vec(p.trace_dir(Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f)), Vec3(1.0f), 1e-6f);
+    expect_vec(p.trace_dir(Vec3(0.0f), Vec3(0.0f, -1.0f, 0.0f)), Vec3(0.0f, 0.0f, 1.0f), 1e-6f);
+    expect_vec(p.trace_dir(Vec3(0.0f), Vec3(1.0f, 0.0f, 0.0f)), Vec3(0.5f, 0.5f, 1.0f), 1e-6f);
     EXPECT_NE(p.plan().describe().find("sky-sphere"), std::string::npos);
 }
 
@@ -307,9 +300,9 @@ TEST(Shading, SkyPlaneGradientByRayOriginClamped) {
     s.background_gradient.bottom_color = Vec3(0.0f, 1.0f, 0.0f);
     Probe p(s);
     const Vec3 dir(0.0f, 0.0f, 1.0f);
-    expect_vec_near(p.trace_dir(Vec3(0.0f, 0.25f, 0.0f), dir), Vec3(0.25f, 0.75f, 0.0f), 1e-6f);
-    expect_vec_near(p.trace_dir(Vec3(3.0f, 5.0f, 0.0f), dir), Vec3(1.0f, 0.0f, 0.0f), 1e-6f);
-    expect_vec_near(p.trace_dir(Vec3(0.0f, -5.0f, 0.0f), dir), Vec3(0.0f, 1.0f, 0.0f), 1e-6f);
+    expect_vec(p.trace_dir(Vec3(0.0f, 0.25f, 0.0f), dir), Vec3(0.25f, 0.75f, 0.0f), 1e-6f);
+    expect_vec(p.trace_dir(Vec3(3.0f, 5.0f, 0.0f), dir), Vec3(1.0f, 0.0f, 0.0f), 1e-6f);
+    expect_vec(p.trace_dir(Vec3(0.0f, -5.0f, 0.0f), dir), Vec3(0.0f, 1.0f, 0.0f), 1e-6f);
 }
 
 TEST(Shading, SkyPlaneGradientUsesWorldCoordinatesWhateverTheCamera) {
@@ -327,7 +320,7 @@ TEST(Shading, SkyPlaneGradientUsesWorldCoordinatesWhateverTheCamera) {
     s.background_gradient.top_color = Vec3(1.0f, 0.0f, 0.0f);
     s.background_gradient.bottom_color = Vec3(0.0f, 0.0f, 1.0f);
     const Render r = render(s, RenderSettings{}, 1, s.height);
-    for (const Vec3& px : r.image.pixels) expect_vec_near(px, Vec3(0.5f, 0.0f, 0.5f), 1e-5f);
+    for (const Vec3& px : r.image.pixels) expect_vec(px, Vec3(0.5f, 0.0f, 0.5f), 1e-5f);
 }
 
 TEST(Shading, GradientIsSeenBySecondaryRaysToo) {
@@ -338,8 +331,8 @@ TEST(Shading, GradientIsSeenBySecondaryRaysToo) {
     s.background_gradient.bottom_color = Vec3(0.0f);
     Probe p(s);
     // Straight down onto the mirror floor: the reflection looks straight up.
-    expect_vec_near(p.trace_dir(Vec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f)),
-                    Vec3(1.0f, 0.0f, 0.0f), 1e-5f);
+    expect_vec(p.trace_dir(Vec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f)), Vec3(1.0f, 0.0f, 0.0f),
+               1e-5f);
 }
 
 // ---- ambient occlusion ----
@@ -355,7 +348,7 @@ TEST(Shading, OpenFloorIsUnoccluded) {
     Probe p(ao_floor_scene(16));
     EXPECT_TRUE(p.plan().ambient_occlusion);
     // AO light reflected by the diffuse colour (Tachyon): 1 * 0.5 * 1.
-    expect_vec_near(p.floor(0.0f), Vec3(0.5f), 1e-6f);
+    expect_vec(p.floor(0.0f), Vec3(0.5f), 1e-6f);
     EXPECT_GT(p.stats.ambient_occlusion, 0u);
     EXPECT_LE(p.stats.ambient_occlusion, 16u);
     EXPECT_EQ(p.stats.total(), p.stats.shadow + p.stats.secondary + p.stats.ambient_occlusion);
@@ -363,7 +356,7 @@ TEST(Shading, OpenFloorIsUnoccluded) {
 
 TEST(Shading, CornerAndCoveredPointsAreOccluded) {
     Scene s = ao_floor_scene(64);
-    s.planes.push_back(Plane{Vec3(0.0f), Vec3(1.0f, 0.0f, 0.0f), 0});  // wall x = 0
+    s.planes.push_back(Plane{DVec3(0.0f), Vec3(1.0f, 0.0f, 0.0f), 0});  // wall x = 0
     s.ambient_occlusion.max_distance = 1.0f;  // the wall is out of reach from x = 5
     Probe corner(s);
     const float open = corner.floor(5.0f).x / 0.5f;
@@ -373,21 +366,21 @@ TEST(Shading, CornerAndCoveredPointsAreOccluded) {
     EXPECT_GT(near_wall, 0.2f);
 
     Scene covered = ao_floor_scene(64);
-    covered.spheres.push_back(Sphere{Vec3(0.0f, 0.6f, 0.0f), 0.5f, 0});
+    covered.spheres.push_back(Sphere{DVec3(0.0f, 0.6f, 0.0f), 0.5f, 0});
     Probe under(covered);
     EXPECT_LT(under.trace(Vec3(1.0f, 0.05f, -3.0f), Vec3(0.0f)).x / 0.5f, 0.5f);
 }
 
 TEST(Shading, AmbientOcclusionMaxDistanceIgnoresFarOccluders) {
     Scene s = ao_floor_scene(64);
-    s.planes.push_back(Plane{Vec3(0.0f, 3.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f), 0});  // ceiling
+    s.planes.push_back(Plane{DVec3(0.0f, 3.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f), 0});  // ceiling
     {
         Probe p(s);
         EXPECT_EQ(p.floor(0.0f).x, 0.0f);  // every ray hits the ceiling
     }
     s.ambient_occlusion.max_distance = 2.0f;
     Probe p(s);
-    expect_vec_near(p.floor(0.0f), Vec3(0.5f), 1e-6f);
+    expect_vec(p.floor(0.0f), Vec3(0.5f), 1e-6f);
 }
 
 TEST(Shading, AmbientOcclusionRescalesDirectLight) {
@@ -397,7 +390,7 @@ TEST(Shading, AmbientOcclusionRescalesDirectLight) {
     s.ambient_occlusion.color = Vec3(0.0f);
     s.ambient_occlusion.rescale_direct = 0.25f;
     Probe p(s);
-    expect_vec_near(p.floor(0.0f), Vec3(0.5f * 0.25f), 1e-5f);
+    expect_vec(p.floor(0.0f), Vec3(0.5f * 0.25f), 1e-5f);
 }
 
 TEST(Shading, NoAmbientOcclusionRaysWhenOff) {
@@ -434,7 +427,7 @@ TEST(Shading, AmbientOcclusionImageIsBitIdenticalForAnyThreadsAndTiles) {
 TEST(Shading, AmbientOcclusionSamplesAreStratifiedAndKeyed) {
     // Two keys give different noise at a partly occluded point; the same key repeats.
     Scene s = ao_floor_scene(5);
-    s.planes.push_back(Plane{Vec3(0.0f), Vec3(1.0f, 0.0f, 0.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f), Vec3(1.0f, 0.0f, 0.0f), 0});
     Probe p(s);
     PathKey a;
     PathKey b;
@@ -460,7 +453,7 @@ Scene penumbra_scene() {
     l.position = Vec3(0.0f, 3.0f, 0.0f);
     l.radius = 0.6f;
     s.lights.push_back(l);
-    s.spheres.push_back(Sphere{Vec3(0.0f, 1.5f, 0.0f), 0.5f, 0});
+    s.spheres.push_back(Sphere{DVec3(0.0f, 1.5f, 0.0f), 0.5f, 0});
     return s;
 }
 
@@ -520,7 +513,7 @@ TEST(Shading, VertexColourMultipliesDiffuseAndAmbient) {
     s.materials[0].ambient = Vec3(0.4f);
     s.lights.push_back(make_point_light(Vec3(0.0f, 2.0f, 0.0f)));
     Mesh m;
-    m.positions = {Vec3(-5.0f, 0.0f, -5.0f), Vec3(5.0f, 0.0f, -5.0f), Vec3(0.0f, 0.0f, 5.0f)};
+    m.positions = {DVec3(-5.0f, 0.0f, -5.0f), DVec3(5.0f, 0.0f, -5.0f), DVec3(0.0f, 0.0f, 5.0f)};
     m.triangles = {UVec3(0, 1, 2)};
     const Vec3 c(0.5f, 0.25f, 1.0f);
     m.colors = {c, c, c};
@@ -531,8 +524,8 @@ TEST(Shading, VertexColourMultipliesDiffuseAndAmbient) {
                                     std::numeric_limits<float>::infinity(), hit));
     if (hit.color == Vec3(1.0f)) GTEST_SKIP() << "this Accel does not fill Hit::color yet";
     // Directly under the light: diffuse 0.8 * c * 1 + ambient 0.5 * 0.4 * c.
-    expect_vec_near(p.trace_dir(Vec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f)),
-                    0.8f * c + 0.2f * c, 1e-5f);
+    expect_vec(p.trace_dir(Vec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f)), 0.8f * c + 0.2f * c,
+               1e-5f);
 }
 
 }  // namespace
@@ -556,7 +549,7 @@ TEST(Shading, MirrorReflectsAboutTheShadingNormalOfSmoothMeshes) {
     s.background_gradient = {BackgroundMode::SkySphere, Vec3(1.0f, 0.0f, 0.0f), 1.0f, -1.0f,
                              Vec3(1.0f, 0.0f, 0.0f),    Vec3(0.0f, 0.0f, 1.0f)};
     Mesh quad;
-    quad.positions = {Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0)};
+    quad.positions = {DVec3(-1, -1, 0), DVec3(1, -1, 0), DVec3(1, 1, 0), DVec3(-1, 1, 0)};
     quad.triangles = {UVec3(0, 1, 2), UVec3(0, 2, 3)};
     const float a = 20.0f * kPi / 180.0f;
     quad.normals.assign(4, Vec3(std::sin(a), 0.0f, -std::cos(a)));

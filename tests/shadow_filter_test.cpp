@@ -36,7 +36,7 @@ Scene lit_floor() {
     s.ambient = Vec3(0.0f);
     s.background = Vec3(0.0f);
     s.materials = {make_material("floor", Vec3(0.5f))};
-    s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
     s.lights.push_back(make_point_light(Vec3(0.0f, 4.0f, 0.0f)));
     return s;
 }
@@ -52,7 +52,7 @@ std::uint32_t add_material(Scene& s, float transmit) {
 // A horizontal square mesh at height y, half-size h, centred above the origin.
 void add_sheet(Scene& s, float y, float h, std::uint32_t material) {
     Mesh m;
-    m.positions = {Vec3(-h, y, -h), Vec3(h, y, -h), Vec3(h, y, h), Vec3(-h, y, h)};
+    m.positions = {DVec3(-h, y, -h), DVec3(h, y, -h), DVec3(h, y, h), DVec3(-h, y, h)};
     m.triangles = {UVec3(0, 1, 2), UVec3(0, 2, 3)};
     m.material = material;
     s.meshes.push_back(m);
@@ -75,7 +75,7 @@ TEST(ShadowFilter, SheetPassesItsTransmitToTheFloorBelow) {
 TEST(ShadowFilter, EveryCrossingScalesTheLight) {
     Scene s = lit_floor();
     const std::uint32_t glass = add_material(s, 0.5f);
-    s.spheres.push_back(Sphere{Vec3(0.0f, 2.0f, 0.0f), 0.5f, glass});  // entered and left
+    s.spheres.push_back(Sphere{DVec3(0.0f, 2.0f, 0.0f), 0.5f, glass});  // entered and left
     add_sheet(s, 3.0f, 1.0f, glass);
     const float lit = Probe(lit_floor()).floor(0.0f).x;
     EXPECT_NEAR(Probe(s).floor(0.0f).x, 0.125f * lit, 1e-6f);
@@ -136,8 +136,8 @@ TEST(ShadowFilter, TransparentSurfacesOutOfTheWayChangeNoPixel) {
     const std::uint32_t glass = add_material(with, 0.6f);
     add_material(opaque_twin, 0.0f);
     // Far behind the camera and away from every light: never on a shadow or camera ray.
-    with.spheres.push_back(Sphere{Vec3(0.0f, -500.0f, -500.0f), 1.0f, glass});
-    opaque_twin.spheres.push_back(Sphere{Vec3(0.0f, -500.0f, -500.0f), 1.0f, glass});
+    with.spheres.push_back(Sphere{DVec3(0.0f, -500.0f, -500.0f), 1.0f, glass});
+    opaque_twin.spheres.push_back(Sphere{DVec3(0.0f, -500.0f, -500.0f), 1.0f, glass});
     RenderSettings naive;
     naive.adaptive_aa = naive.adaptive_shadows = false;
     const Render a = render(with, naive, 2, 6);
@@ -181,8 +181,8 @@ TEST(ShadowFilter, MixedProbesSampleWithTheFilterApplied) {
     s.lights[0].radius = 0.5f;
     add_sheet(s, 2.0f, 3.0f, add_material(s, 0.6f));
     Mesh wall;  // opaque, at y = 3 over x < 0: hides the light's half x < 0 from the origin
-    wall.positions = {Vec3(-3.0f, 3.0f, -3.0f), Vec3(0.0f, 3.0f, -3.0f), Vec3(0.0f, 3.0f, 3.0f),
-                      Vec3(-3.0f, 3.0f, 3.0f)};
+    wall.positions = {DVec3(-3.0f, 3.0f, -3.0f), DVec3(0.0f, 3.0f, -3.0f), DVec3(0.0f, 3.0f, 3.0f),
+                      DVec3(-3.0f, 3.0f, 3.0f)};
     wall.triangles = {UVec3(0, 1, 2), UVec3(0, 2, 3)};
     s.meshes.push_back(wall);
     RenderSettings adaptive;
@@ -203,7 +203,7 @@ TEST(ShadowFilter, AmbientOcclusionUnderATransparentCeilingCountsItsTransmit) {
     s.ambient_occlusion.samples = 16;
     s.ambient_occlusion.color = Vec3(1.0f);
     const std::uint32_t glass = add_material(s, 0.4f);
-    s.planes.push_back(Plane{Vec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f), glass});
+    s.planes.push_back(Plane{DVec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, -1.0f, 0.0f), glass});
     Probe p(s);
     // Every AO ray crosses the ceiling once: 0.5 (diffuse) x 0.4.
     EXPECT_NEAR(p.floor(0.0f).x, 0.5f * 0.4f, 1e-6f);
@@ -213,7 +213,7 @@ TEST(ShadowFilter, AmbientOcclusionUnderATransparentCeilingCountsItsTransmit) {
 TEST(ShadowFilter, ImageIsBitIdenticalForAnyThreadsAndTiles) {
     Scene s = testing::make_soft_shadow_scene(32, 24);
     const std::uint32_t glass = add_material(s, 0.5f);
-    s.spheres.push_back(Sphere{Vec3(0.3f, 1.2f, 0.2f), 0.4f, glass});
+    s.spheres.push_back(Sphere{DVec3(0.3f, 1.2f, 0.2f), 0.4f, glass});
     s.ambient_occlusion.samples = 4;
     ASSERT_TRUE(make_scene_plan(s, RenderSettings{}).transparent_shadows);
     const Render ref = render(s, RenderSettings{}, 1, s.height);

@@ -59,7 +59,7 @@ TEST(StiffScenes, HugeGroundSphereHasNoShadowAcne) {
     Scene plane_ground = sphere_ground;
     plane_ground.spheres.erase(plane_ground.spheres.begin());
     plane_ground.planes.push_back(
-        Plane{Vec3(0.0f), Vec3(0, 1, 0), sphere_ground.spheres[0].material});
+        Plane{DVec3(0.0f), Vec3(0, 1, 0), sphere_ground.spheres[0].material});
     const Render a = render_one_sample(sphere_ground);
     const Render b = render(plane_ground, one_sample(), 2, 16);
     int lit = 0, speckles = 0;
@@ -105,13 +105,13 @@ TEST(StiffScenes, SceneFarFromTheOriginRendersLikeTheSceneAtTheOrigin) {
     near.width = 160;
     near.height = 120;
     Scene far = near;
-    const Vec3 t(1e5f);
+    const DVec3 t(1e5);
     far.camera.position += t;
     far.camera.look_at += t;
     for (Sphere& s : far.spheres) s.center += t;
     for (Plane& p : far.planes) p.point += t;
     for (Mesh& m : far.meshes) {
-        for (Vec3& v : m.positions) v += t;
+        for (DVec3& v : m.positions) v += t;
     }
     for (Light& l : far.lights) {
         l.position += t;
@@ -182,11 +182,11 @@ TEST(StiffScenes, DegenerateInputRendersFinite) {
     d.width = 64;
     d.height = 48;
     Mesh degenerate;
-    degenerate.positions = {Vec3(0, 1, 0), Vec3(0, 1, 0), Vec3(1, 1, 1), Vec3(2, 2, 2),
-                            Vec3(3, 3, 3)};
+    degenerate.positions = {DVec3(0, 1, 0), DVec3(0, 1, 0), DVec3(1, 1, 1), DVec3(2, 2, 2),
+                            DVec3(3, 3, 3)};
     degenerate.triangles = {UVec3(0, 1, 2), UVec3(2, 3, 4), UVec3(0, 0, 0)};
     d.meshes.push_back(degenerate);
-    d.spheres.push_back(Sphere{Vec3(0.5f, 0.5f, -1.0f), 0.0f, 0});  // zero radius
+    d.spheres.push_back(Sphere{DVec3(0.5f, 0.5f, -1.0f), 0.0f, 0});  // zero radius
     Light dot;
     dot.type = LightType::Sphere;
     dot.position = Vec3(-2, 3, -2);

@@ -36,7 +36,7 @@ float next_unit_signed(std::uint32_t& state) {
 
 TEST(AccelCylinder, HitIsOnTheSurfaceWithARadialNormal) {
     Scene s = empty_scene();
-    s.cylinders.push_back(Cylinder{Vec3(0, 0, 5), Vec3(0, 2, 0), 1.0f, 0});
+    s.cylinders.push_back(Cylinder{DVec3(0, 0, 5), Vec3(0, 2, 0), 1.0f, 0});
     const Accel accel(s);
     EXPECT_TRUE(accel.has_embree_scene());
     Hit hit;
@@ -60,7 +60,8 @@ TEST(AccelCylinder, BoundsKeepTheExtremePoints) {
     // A tilted cylinder: rays at the silhouette's extreme points and at the rims must still
     // reach the intersection code through the BVH.
     Scene s = empty_scene();
-    const Vec3 base(1, -1, 4), axis(1, 2, 0.5f);
+    const DVec3 base(1, -1, 4);
+    const Vec3 axis(1, 2, 0.5f);
     s.cylinders.push_back(Cylinder{base, axis, 0.5f, 0});
     const Accel accel(s);
     const glm::dvec3 a = glm::normalize(glm::dvec3(axis));
@@ -87,8 +88,8 @@ TEST(AccelCylinder, HugeAndTinyCylindersHaveNoAcne) {
         float scale;  // of the surface near the hit
     };
     const Case cases[] = {
-        {Cylinder{Vec3(0, -1e6f, -5e5f), Vec3(0, 0, 1e6f), 1e6f, 0}, Vec3(0.3f, 2, 0.7f), 1.0f},
-        {Cylinder{Vec3(0, -1e-4f, -1e-3f), Vec3(0, 0, 2e-3f), 1e-4f, 0}, Vec3(1e-5f, 2e-4f, 0),
+        {Cylinder{DVec3(0, -1e6f, -5e5f), Vec3(0, 0, 1e6f), 1e6f, 0}, Vec3(0.3f, 2, 0.7f), 1.0f},
+        {Cylinder{DVec3(0, -1e-4f, -1e-3f), Vec3(0, 0, 2e-3f), 1e-4f, 0}, Vec3(1e-5f, 2e-4f, 0),
          1e-4f},
     };
     for (const Case& k : cases) {
@@ -116,7 +117,7 @@ TEST(AccelCylinder, HugeAndTinyCylindersHaveNoAcne) {
 
 TEST(AccelRing, TwoSidedWithAHole) {
     Scene s = empty_scene();
-    s.rings.push_back(Ring{Vec3(0, 0, 0), Vec3(0, 1, 0), 0.5f, 1.0f, 0});
+    s.rings.push_back(Ring{DVec3(0, 0, 0), Vec3(0, 1, 0), 0.5f, 1.0f, 0});
     const Accel accel(s);
     EXPECT_TRUE(accel.has_embree_scene());
     Hit hit;
@@ -137,7 +138,7 @@ TEST(AccelRing, TwoSidedWithAHole) {
 
 TEST(AccelInfiniteCylinder, AnalyticWithoutEmbree) {
     Scene s = empty_scene();
-    s.infinite_cylinders.push_back(InfiniteCylinder{Vec3(0, 0, 5), Vec3(1, 0, 0), 1.0f, 0});
+    s.infinite_cylinders.push_back(InfiniteCylinder{DVec3(0, 0, 5), Vec3(1, 0, 0), 1.0f, 0});
     const Accel accel(s);
     EXPECT_FALSE(accel.has_embree_scene());
     Hit hit;
@@ -159,11 +160,11 @@ TEST(AccelInfiniteCylinder, AnalyticWithoutEmbree) {
 
 TEST(AccelTachyonShapes, OccludedAgreesWithIntersect) {
     Scene s = empty_scene();
-    s.cylinders.push_back(Cylinder{Vec3(-1, -1, 0), Vec3(0.5f, 2, 0.3f), 0.6f, 0});
-    s.cylinders.push_back(Cylinder{Vec3(1, 0, 1), Vec3(0, 0, 1.5f), 0.3f, 0});
-    s.rings.push_back(Ring{Vec3(0, 1, 0), glm::normalize(Vec3(0.2f, 1, 0.1f)), 0.4f, 1.2f, 0});
+    s.cylinders.push_back(Cylinder{DVec3(-1, -1, 0), Vec3(0.5f, 2, 0.3f), 0.6f, 0});
+    s.cylinders.push_back(Cylinder{DVec3(1, 0, 1), Vec3(0, 0, 1.5f), 0.3f, 0});
+    s.rings.push_back(Ring{DVec3(0, 1, 0), glm::normalize(Vec3(0.2f, 1, 0.1f)), 0.4f, 1.2f, 0});
     s.infinite_cylinders.push_back(
-        InfiniteCylinder{Vec3(0, -2, 0), glm::normalize(Vec3(1, 0, 1)), 0.25f, 0});
+        InfiniteCylinder{DVec3(0, -2, 0), glm::normalize(Vec3(1, 0, 1)), 0.25f, 0});
     const Accel accel(s);
     std::uint32_t state = 7;
     int hits = 0;
@@ -189,11 +190,11 @@ TEST(AccelTachyonShapes, OccludedAgreesWithIntersect) {
 TEST(AccelVertexColors, InterpolatedAndResetForOtherShapes) {
     Scene s = empty_scene();
     Mesh m;
-    m.positions = {Vec3(0, 0, 5), Vec3(1, 0, 5), Vec3(0, 1, 5)};
+    m.positions = {DVec3(0, 0, 5), DVec3(1, 0, 5), DVec3(0, 1, 5)};
     m.triangles = {UVec3(0, 1, 2)};
     m.colors = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
     s.meshes.push_back(m);
-    s.spheres.push_back(Sphere{Vec3(5, 0, 5), 1.0f, 0});
+    s.spheres.push_back(Sphere{DVec3(5, 0, 5), 1.0f, 0});
     const Accel accel(s);
     Hit hit;
     ASSERT_TRUE(accel.intersect(Ray{Vec3(0.25f, 0.5f, 0), Vec3(0, 0, 1)}, kInf, hit));
@@ -245,7 +246,7 @@ Camera camera_along_z() {
 TEST(CameraProjection, DefaultPathIsTheOriginalArithmetic) {
     const Camera cam = camera_along_z();
     const CameraModel model(cam, 64, 48);
-    const Vec3 forward = glm::normalize(cam.look_at - cam.position);
+    const Vec3 forward(glm::normalize(cam.look_at - cam.position));
     const Vec3 right = glm::normalize(glm::cross(cam.up, forward));
     const Vec3 up = glm::cross(forward, right);
     const float half_height = std::tan(0.5f * cam.fov_deg * kPi / 180.0f);
@@ -257,7 +258,7 @@ TEST(CameraProjection, DefaultPathIsTheOriginalArithmetic) {
             const float sy = 1.0f - 2.0f * y * (1.0f / 48.0f);
             const Ray ray = model.generate(x, y);
             EXPECT_EQ(ray.dir, glm::normalize(forward + sx * r + sy * u));
-            EXPECT_EQ(ray.origin, cam.position);
+            EXPECT_EQ(ray.origin, Vec3(cam.position));
         }
     }
 }
@@ -313,7 +314,7 @@ TEST(CameraProjection, AsymmetricPerspectiveFrustum) {
     EXPECT_LT(glm::length(tl.dir - glm::normalize(Vec3(0.1f, 0.3f, 1))), 1e-6f);
     const Ray br = model.generate(40, 50);
     EXPECT_LT(glm::length(br.dir - glm::normalize(Vec3(0.5f, -0.2f, 1))), 1e-6f);
-    EXPECT_EQ(br.origin, cam.position);
+    EXPECT_EQ(br.origin, Vec3(cam.position));
 }
 
 TEST(CameraProjection, OrthographicRaysAreParallelAndSpanTheWindow) {
@@ -347,13 +348,13 @@ TEST(CameraProjection, OrthographicRaysAreParallelAndSpanTheWindow) {
 // origin: the camera-relative shift (RenderContext) must move every kind, so each still shows
 // where it should.
 TEST(RenderTachyonShapes, EachShapeAppearsWhereItShould) {
-    for (const Vec3 shift : {Vec3(0), Vec3(1e4f, -2e4f, 3e4f)}) {
+    for (const DVec3 shift : {DVec3(0), DVec3(1e4f, -2e4f, 3e4f)}) {
         Scene s = empty_scene();
         s.width = 32;
         s.height = 32;
         s.background = Vec3(0);
         s.ambient = Vec3(1);
-        s.camera.position = shift + Vec3(0, 0, -10);
+        s.camera.position = shift + DVec3(0, 0, -10);
         s.camera.look_at = shift;
         s.camera.projection = Projection::Orthographic;
         s.camera.use_frustum = true;
@@ -361,10 +362,10 @@ TEST(RenderTachyonShapes, EachShapeAppearsWhereItShould) {
         s.camera.frustum_right = s.camera.frustum_top = 4.0f;
         // Left column: a vertical cylinder; right: a ring facing the camera; along the
         // bottom: an infinite horizontal cylinder.
-        s.cylinders.push_back(Cylinder{shift + Vec3(-2.5f, -1, 0), Vec3(0, 4, 0), 0.5f, 0});
-        s.rings.push_back(Ring{shift + Vec3(2, 1, 0), Vec3(0, 0, -1), 0.5f, 1.5f, 0});
+        s.cylinders.push_back(Cylinder{shift + DVec3(-2.5f, -1, 0), Vec3(0, 4, 0), 0.5f, 0});
+        s.rings.push_back(Ring{shift + DVec3(2, 1, 0), Vec3(0, 0, -1), 0.5f, 1.5f, 0});
         s.infinite_cylinders.push_back(
-            InfiniteCylinder{shift + Vec3(0, -3, 0), Vec3(1, 0, 0), 0.5f, 0});
+            InfiniteCylinder{shift + DVec3(0, -3, 0), Vec3(1, 0, 0), 0.5f, 0});
         RenderSettings settings = s.settings;
         settings.adaptive_aa = false;
         settings.aa_samples = 1;
@@ -408,7 +409,7 @@ TEST(SceneLoaderTachyon, ShapesCameraAndColors) {
     EXPECT_EQ(s.camera.frustum_bottom, -1.0f);
     EXPECT_EQ(s.camera.frustum_top, 0.5f);
     ASSERT_EQ(s.cylinders.size(), 1u);
-    EXPECT_EQ(s.cylinders[0].base, Vec3(1, 2, 3));
+    EXPECT_EQ(s.cylinders[0].base, DVec3(1, 2, 3));
     EXPECT_EQ(s.cylinders[0].axis, Vec3(0, 0, 4));  // not normalised: it is the length too
     EXPECT_EQ(s.cylinders[0].radius, 0.5f);
     EXPECT_EQ(s.cylinders[0].material, 1u);

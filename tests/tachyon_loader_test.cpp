@@ -14,6 +14,7 @@
 
 #include "app/cli_options.h"
 #include "common/codec/scene_codec.h"
+#include "expect_vec.h"
 
 namespace fastrt {
 namespace {
@@ -41,12 +42,6 @@ std::string error_of(const std::string& text, bool lenient = false) {
         return e.what();
     }
     return "(no error)";
-}
-
-void expect_vec(Vec3 got, Vec3 want, float eps = 1e-6f) {
-    EXPECT_NEAR(got.x, want.x, eps);
-    EXPECT_NEAR(got.y, want.y, eps);
-    EXPECT_NEAR(got.z, want.z, eps);
 }
 
 TEST(TachyonLoader, ResolutionAndDefaults) {
@@ -353,7 +348,7 @@ TEST(TachyonLoader, ValuesOutsideTheRangeAreClampedWithAWarning) {
     warnings.clear();
     s = parse("SPHERE CENTER 0 0 1e39 RAD inf " + kWhite, false, &warnings);
     ASSERT_EQ(warnings.size(), 2u);
-    EXPECT_EQ(s.spheres.at(0).center.z, 1e17f);
+    EXPECT_EQ(s.spheres.at(0).center.z, 1e17);  // positions are double
     EXPECT_EQ(s.spheres.at(0).radius, 1e17f);
     EXPECT_EQ(error_of(kHead + "BACKGROUND 0 nan 0\n"),
               "t.dat:3:14: expected a finite number after BACKGROUND, got 'nan'");

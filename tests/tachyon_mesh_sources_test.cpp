@@ -16,6 +16,7 @@
 #include "common/scene/tachyon/landscape.h"
 #include "common/scene/tachyon/polygon_file.h"
 #include "common/scene/tachyon/tachyon_loader.h"
+#include "expect_vec.h"
 
 namespace fastrt {
 namespace {
@@ -44,12 +45,6 @@ std::string error_of(const std::string& body, const std::string& base_dir = "") 
         return e.what();
     }
     return "(no error)";
-}
-
-void expect_vec(Vec3 got, Vec3 want, float eps = 1e-5f) {
-    EXPECT_NEAR(got.x, want.x, eps);
-    EXPECT_NEAR(got.y, want.y, eps);
-    EXPECT_NEAR(got.z, want.z, eps);
 }
 
 // A folder of its own for files a scene names, removed afterwards.
@@ -110,18 +105,18 @@ TEST(Landscape, HeightsAreDeterministicAndBounded) {
 }
 
 TEST(Landscape, MeshCoversTheAreaWithUpwardTriangles) {
-    const Vec3 center(1.0f, -4.0f, 20.0f);
+    const DVec3 center(1.0f, -4.0f, 20.0f);
     const tachyon::LandscapeMesh mesh = landscape_mesh(11, 7, center, 50.0, 30.0);
     ASSERT_EQ(mesh.positions.size(), 77u);
     ASSERT_EQ(mesh.triangles.size(), 10u * 6u * 2u * 3u);
     expect_vec(mesh.positions.front(), Vec3(1.0f - 25.0f, mesh.positions.front().y, 5.0f));
     expect_vec(mesh.positions.back(), Vec3(1.0f + 25.0f, mesh.positions.back().y, 35.0f));
-    for (const Vec3& p : mesh.positions) EXPECT_GE(p.y, center.y);
+    for (const DVec3& p : mesh.positions) EXPECT_GE(p.y, center.y);
     for (std::size_t k = 0; k < mesh.triangles.size(); k += 3) {
-        const Vec3 a = mesh.positions[mesh.triangles[k]];
-        const Vec3 b = mesh.positions[mesh.triangles[k + 1]];
-        const Vec3 c = mesh.positions[mesh.triangles[k + 2]];
-        EXPECT_GT(glm::cross(b - a, c - a).y, 0.0f) << "triangle " << k / 3;
+        const DVec3 a = mesh.positions[mesh.triangles[k]];
+        const DVec3 b = mesh.positions[mesh.triangles[k + 1]];
+        const DVec3 c = mesh.positions[mesh.triangles[k + 2]];
+        EXPECT_GT(glm::cross(b - a, c - a).y, 0.0) << "triangle " << k / 3;
     }
     for (const Vec3& nrm : mesh.normals) {
         EXPECT_NEAR(glm::length(nrm), 1.0f, 1e-5f);
@@ -152,20 +147,20 @@ TEST(Landscape, ScapeBecomesOneSmoothMesh) {
 // ---- polygon files ----
 
 TEST(PolygonFileTransform, ScalesThenRotatesThenMoves) {
-    const PolygonFileTransform identity(Vec3(1.0f), Vec3(0.0f), Vec3(0.0f));
-    expect_vec(identity.apply(Vec3(1.0f, 2.0f, 3.0f)), Vec3(1.0f, 2.0f, 3.0f));
-    const PolygonFileTransform moved(Vec3(2.0f, 3.0f, -1.0f), Vec3(0.0f), Vec3(10.0f, 0.0f, 1.0f));
-    expect_vec(moved.apply(Vec3(1.0f, 1.0f, 1.0f)), Vec3(12.0f, 3.0f, 0.0f));
+    const PolygonFileTransform identity(Vec3(1.0f), Vec3(0.0f), DVec3(0.0f));
+    expect_vec(identity.apply(DVec3(1.0f, 2.0f, 3.0f)), Vec3(1.0f, 2.0f, 3.0f));
+    const PolygonFileTransform moved(Vec3(2.0f, 3.0f, -1.0f), Vec3(0.0f), DVec3(10.0f, 0.0f, 1.0f));
+    expect_vec(moved.apply(DVec3(1.0f, 1.0f, 1.0f)), Vec3(12.0f, 3.0f, 0.0f));
     // 90 degrees about z turns +x into +y (Tachyon's pi is 3.1415926, hence the tolerance).
-    const PolygonFileTransform about_z(Vec3(1.0f), Vec3(0.0f, 0.0f, 90.0f), Vec3(0.0f));
-    expect_vec(about_z.apply(Vec3(1.0f, 0.0f, 0.0f)), Vec3(0.0f, 1.0f, 0.0f));
-    const PolygonFileTransform about_x(Vec3(1.0f), Vec3(90.0f, 0.0f, 0.0f), Vec3(0.0f));
-    expect_vec(about_x.apply(Vec3(0.0f, 1.0f, 0.0f)), Vec3(0.0f, 0.0f, 1.0f));
+    const PolygonFileTransform about_z(Vec3(1.0f), Vec3(0.0f, 0.0f, 90.0f), DVec3(0.0f));
+    expect_vec(about_z.apply(DVec3(1.0f, 0.0f, 0.0f)), Vec3(0.0f, 1.0f, 0.0f));
+    const PolygonFileTransform about_x(Vec3(1.0f), Vec3(90.0f, 0.0f, 0.0f), DVec3(0.0f));
+    expect_vec(about_x.apply(DVec3(0.0f, 1.0f, 0.0f)), Vec3(0.0f, 0.0f, 1.0f));
     // Tachyon's matrix has +sin(y) in its last row: 90 degrees about y swaps x and z (a mirror),
     // where a rotation would send +x to -z.
-    const PolygonFileTransform about_y(Vec3(1.0f), Vec3(0.0f, 90.0f, 0.0f), Vec3(0.0f));
-    expect_vec(about_y.apply(Vec3(1.0f, 0.0f, 0.0f)), Vec3(0.0f, 0.0f, 1.0f));
-    expect_vec(about_y.apply(Vec3(0.0f, 0.0f, 1.0f)), Vec3(1.0f, 0.0f, 0.0f));
+    const PolygonFileTransform about_y(Vec3(1.0f), Vec3(0.0f, 90.0f, 0.0f), DVec3(0.0f));
+    expect_vec(about_y.apply(DVec3(1.0f, 0.0f, 0.0f)), Vec3(0.0f, 0.0f, 1.0f));
+    expect_vec(about_y.apply(DVec3(0.0f, 0.0f, 1.0f)), Vec3(1.0f, 0.0f, 0.0f));
 }
 
 TEST(PolygonFile, TrianglesLandTransformedWithTachyonsWinding) {

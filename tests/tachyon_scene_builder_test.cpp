@@ -84,7 +84,7 @@ TEST(TachyonSceneBuilder, BatchingSplitsOnAMaterialOrKindChange) {
     SceneBuilder builder(scene);
     const std::uint32_t red = builder.material(coloured(Vec3(1, 0, 0)), false, {});
     const std::uint32_t blue = builder.material(coloured(Vec3(0, 0, 1)), false, {});
-    const Vec3 v[3] = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+    const DVec3 v[3] = {DVec3(0, 0, 0), DVec3(1, 0, 0), DVec3(0, 1, 0)};
     const Vec3 n[3] = {Vec3(0, 0, 1), Vec3(0, 0, 0), Vec3(0, 0, 2)};
     builder.triangle(red, v, nullptr, nullptr);
     builder.triangle(red, v, nullptr, nullptr);
@@ -105,18 +105,18 @@ TEST(TachyonSceneBuilder, BatchingSplitsOnAMaterialOrKindChange) {
 TEST(TachyonSceneBuilder, BoxIsTwelveTrianglesInOneMesh) {
     Scene scene;
     SceneBuilder builder(scene);
-    builder.box(Vec3(1, 1, 1), Vec3(0, 0, 0), 0);
+    builder.box(DVec3(1, 1, 1), DVec3(0, 0, 0), 0);
     ASSERT_EQ(scene.meshes.size(), 1u);
     EXPECT_EQ(scene.meshes[0].positions.size(), 8u);
     EXPECT_EQ(scene.meshes[0].triangles.size(), 12u);
-    EXPECT_EQ(scene.meshes[0].positions[0], Vec3(0, 0, 0));
-    EXPECT_EQ(scene.meshes[0].positions[7], Vec3(1, 1, 1));
+    EXPECT_EQ(scene.meshes[0].positions[0], DVec3(0, 0, 0));
+    EXPECT_EQ(scene.meshes[0].positions[7], DVec3(1, 1, 1));
 }
 
 TEST(TachyonSceneBuilder, VertexArrayStripWindingAndNormals) {
     Scene scene;
     SceneBuilder builder(scene);
-    VertexArray vertices({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0), Vec3(9)},
+    VertexArray vertices({DVec3(0, 0, 0), DVec3(1, 0, 0), DVec3(0, 1, 0), DVec3(1, 1, 0), DVec3(9)},
                          std::vector<Vec3>(5, Vec3(0.0f)));
     builder.vertex_array_triangles(vertices, 0, {0, 1, 2, 3}, true);
     builder.vertex_array_triangles(vertices, 0, {0, 1, 2}, false);  // the same copy
@@ -134,7 +134,7 @@ TEST(TachyonSceneBuilder, VertexArrayStripWindingAndNormals) {
 TEST(TachyonSceneBuilder, NewVertexColoursMakeANewCopy) {
     Scene scene;
     SceneBuilder builder(scene);
-    VertexArray vertices({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)},
+    VertexArray vertices({DVec3(0, 0, 0), DVec3(1, 0, 0), DVec3(0, 1, 0)},
                          std::vector<Vec3>(3, Vec3(0, 0, 1)));
     vertices.set_colours(std::vector<Vec3>(3, Vec3(1, 0, 0)));
     builder.vertex_array_triangles(vertices, 0, {0, 1, 2}, false);
@@ -151,10 +151,10 @@ TEST(TachyonSceneBuilder, NewVertexColoursMakeANewCopy) {
 TEST(TachyonSceneBuilder, PolycylinderIsSpheresAndCylindersBetweenDistinctPoints) {
     Scene scene;
     SceneBuilder builder(scene);
-    builder.polycylinder({Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(0, 1, 0), Vec3(1, 1, 0)}, 0.5f, 0);
+    builder.polycylinder({DVec3(0, 0, 0), DVec3(0, 1, 0), DVec3(0, 1, 0), DVec3(1, 1, 0)}, 0.5f, 0);
     EXPECT_EQ(scene.spheres.size(), 4u);
     ASSERT_EQ(scene.cylinders.size(), 2u);
-    EXPECT_EQ(scene.cylinders[1].base, Vec3(0, 1, 0));
+    EXPECT_EQ(scene.cylinders[1].base, DVec3(0, 1, 0));
     EXPECT_EQ(scene.cylinders[1].axis, Vec3(1, 0, 0));
 }
 

@@ -50,7 +50,7 @@ inline Scene make_plane_only_scene(int width, int height) {
     Scene s = make_empty_scene(width, height, Vec3(0, 5, 0), Vec3(0, 0, 0), 40.0f);
     s.camera.up = Vec3(0, 0, 1);
     s.materials = {make_material("default", Vec3(0.7f)), make_material("mirror", Vec3(0.1f), 0.9f)};
-    s.planes.push_back(Plane{Vec3(0), Vec3(0, 1, 0), 0});
+    s.planes.push_back(Plane{DVec3(0), Vec3(0, 1, 0), 0});
     return s;
 }
 
@@ -66,10 +66,10 @@ inline Scene make_soft_shadow_scene(int width = 48, int height = 36) {
         make_rect_light(Vec3(-1.0f, 4.0f, -1.0f), Vec3(2.0f, 0.0f, 0.0f), Vec3(0.0f, 0.0f, 2.0f));
     rect.color = Vec3(0.9f);
     s.lights.push_back(rect);
-    s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
-    s.spheres.push_back(Sphere{Vec3(-0.6f, 1.0f, 0.0f), 0.8f, 1});
+    s.planes.push_back(Plane{DVec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
+    s.spheres.push_back(Sphere{DVec3(-0.6f, 1.0f, 0.0f), 0.8f, 1});
     Mesh tri;
-    tri.positions = {Vec3(0.6f, 0.3f, -0.5f), Vec3(1.8f, 0.3f, -0.5f), Vec3(1.2f, 1.6f, 0.0f)};
+    tri.positions = {DVec3(0.6f, 0.3f, -0.5f), DVec3(1.8f, 0.3f, -0.5f), DVec3(1.2f, 1.6f, 0.0f)};
     tri.triangles = {UVec3(0, 1, 2)};
     s.meshes.push_back(tri);
     return s;

@@ -39,7 +39,7 @@ Scene floor_under_ball(bool visible) {
     s.background = Vec3(0.05f);
     s.materials = {make_material("floor", Vec3(0.7f)), make_material("mirror", Vec3(0.0f), 1.0f)};
     s.materials[1].ambient = Vec3(0.0f);
-    s.planes.push_back(Plane{Vec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
+    s.planes.push_back(Plane{DVec3(0.0f), Vec3(0.0f, 1.0f, 0.0f), 0});
     s.lights.push_back(make_point_light(Vec3(0.0f, 6.0f, 0.0f), Vec3(0.8f)));
     s.lights.push_back(ball(Vec3(0.0f, 3.0f, 0.0f), 0.5f, Vec3(0.8f, 0.4f, 0.2f), visible));
     return s;
@@ -77,7 +77,7 @@ TEST(VisibleLights, SeenInAMirrorAndBehindItTheFloor) {
     EXPECT_NEAR(c.z, 0.2f, 1e-5f);
     // Something nearer than the ball hides it.
     Scene blocked = floor_under_ball(true);
-    blocked.spheres.push_back(Sphere{Vec3(0.0f, 3.0f, -2.0f), 0.3f, 0});
+    blocked.spheres.push_back(Sphere{DVec3(0.0f, 3.0f, -2.0f), 0.3f, 0});
     Probe p2(blocked, hard());
     const Vec3 b = p2.trace(Vec3(0.0f, 3.0f, -5.0f), Vec3(0.0f, 3.0f, 0.0f));
     EXPECT_NE(b, Vec3(0.8f, 0.4f, 0.2f));

@@ -61,7 +61,7 @@ TEST(VolumeTextureTachyon, ImagedefAndTexfunc10BecomeImageTextureAndMaterial) {
     ASSERT_EQ(s.textures.size(), 1u);
     const TextureMap& t = s.textures[0];
     EXPECT_EQ(t.image, 0u);
-    EXPECT_EQ(t.center, Vec3(1, 2, 3));
+    EXPECT_EQ(t.center, DVec3(1, 2, 3));
     EXPECT_EQ(t.offset, Vec3(0.5f, 0, 0));  // Tachyon's ROTATE
     EXPECT_EQ(t.scale, Vec3(2, 1, 1));
     EXPECT_EQ(t.w_axis, Vec3(0, 0, 1));

@@ -32,6 +32,10 @@ class FieldDump {
     void value(const std::string& name, const Vec3& x) {
         line(name, bits(x.x) + " " + bits(x.y) + " " + bits(x.z));
     }
+    void value(const std::string& name, double x) { line(name, bits(x)); }
+    void value(const std::string& name, const DVec3& x) {
+        line(name, bits(x.x) + " " + bits(x.y) + " " + bits(x.z));
+    }
     void value(const std::string& name, const UVec3& x) {
         line(name, std::to_string(x.x) + " " + std::to_string(x.y) + " " + std::to_string(x.z));
     }
@@ -87,6 +91,13 @@ class FieldDump {
         std::memcpy(&b, &f, sizeof b);
         char text[11];
         std::snprintf(text, sizeof text, "0x%08x", b);
+        return text;
+    }
+    static std::string bits(double d) {
+        std::uint64_t b;
+        std::memcpy(&b, &d, sizeof b);
+        char text[19];
+        std::snprintf(text, sizeof text, "0x%016llx", static_cast<unsigned long long>(b));
         return text;
     }
     void line(const std::string& name, const std::string& value) {

@@ -1,4 +1,5 @@
-// Vector types used across fastrt. Geometry is single precision because Embree is.
+// Vector types used across fastrt. Directions, colours and everything near the camera are single
+// precision because Embree is; positions in the scene model are double (DVec3, scene.h).
 #pragma once
 
 #include <cmath>
@@ -9,6 +10,7 @@ namespace fastrt {
 
 using Vec2 = glm::vec2;
 using Vec3 = glm::vec3;
+using DVec3 = glm::dvec3;
 using Vec4 = glm::vec4;
 using UVec3 = glm::uvec3;
 using Mat4 = glm::mat4;
@@ -19,7 +21,8 @@ inline float max_component(Vec3 v) {
     return glm::max(v.x, glm::max(v.y, v.z));
 }
 
-inline bool all_finite(Vec3 v) {
+template <class V>
+inline bool all_finite(V v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 

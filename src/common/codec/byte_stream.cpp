@@ -21,10 +21,22 @@ void ByteWriter::f32(float v) {
     u32(bits);
 }
 
+void ByteWriter::f64(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    u64(bits);
+}
+
 void ByteWriter::vec3(Vec3 v) {
     f32(v.x);
     f32(v.y);
     f32(v.z);
+}
+
+void ByteWriter::dvec3(DVec3 v) {
+    f64(v.x);
+    f64(v.y);
+    f64(v.z);
 }
 
 void ByteWriter::uvec3(UVec3 v) {
@@ -95,11 +107,25 @@ float ByteReader::f32() {
     return v;
 }
 
+double ByteReader::f64() {
+    const std::uint64_t bits = u64();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+}
+
 Vec3 ByteReader::vec3() {
     const float x = f32();
     const float y = f32();
     const float z = f32();
     return Vec3(x, y, z);
+}
+
+DVec3 ByteReader::dvec3() {
+    const double x = f64();
+    const double y = f64();
+    const double z = f64();
+    return DVec3(x, y, z);
 }
 
 UVec3 ByteReader::uvec3() {

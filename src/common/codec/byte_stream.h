@@ -27,7 +27,9 @@ class ByteWriter {
     void u64(std::uint64_t v);
     void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
     void f32(float v);
+    void f64(double v);
     void vec3(Vec3 v);
+    void dvec3(DVec3 v);
     void uvec3(UVec3 v);
     void boolean(bool v) { u8(v ? 1 : 0); }
     // u32 length, then the bytes; throws SceneCodecError past 4 GiB.
@@ -56,7 +58,9 @@ class ByteReader {
     std::uint64_t u64();
     std::int32_t i32() { return static_cast<std::int32_t>(u32()); }
     float f32();
+    double f64();
     Vec3 vec3();
+    DVec3 dvec3();
     UVec3 uvec3();
     bool boolean();  // throws unless the byte is 0 or 1
     std::string string();

@@ -41,7 +41,9 @@ class Sizer {
     void value(std::uint32_t) { add(4); }
     void value(std::uint64_t) { add(8); }
     void value(float) { add(4); }
+    void value(double) { add(8); }
     void value(const Vec3&) { add(12); }
+    void value(const DVec3&) { add(24); }
     void value(const UVec3&) { add(12); }
     void value(const std::string&) { add_variable(4); }
     template <class T>
@@ -111,7 +113,9 @@ class SchemaText {
     void value(std::uint32_t) { add("u32"); }
     void value(std::uint64_t) { add("u64"); }
     void value(float) { add("f32"); }
+    void value(double) { add("f64"); }
     void value(const Vec3&) { add("vec3"); }
+    void value(const DVec3&) { add("dvec3"); }
     void value(const UVec3&) { add("uvec3"); }
     void value(const std::string&) { add("str"); }
     template <class T>
@@ -203,7 +207,9 @@ class Writer {
     void value(std::uint32_t x) { out_.u32(x); }
     void value(std::uint64_t x) { out_.u64(x); }
     void value(float x) { out_.f32(x); }
+    void value(double x) { out_.f64(x); }
     void value(const Vec3& x) { out_.vec3(x); }
+    void value(const DVec3& x) { out_.dvec3(x); }
     void value(const UVec3& x) { out_.uvec3(x); }
     void value(const std::string& x) { out_.string(x); }
     template <class T>
@@ -265,7 +271,9 @@ class Reader {
     void value(std::uint32_t& x) { x = in_.u32(); }
     void value(std::uint64_t& x) { x = in_.u64(); }
     void value(float& x) { x = in_.f32(); }
+    void value(double& x) { x = in_.f64(); }
     void value(Vec3& x) { x = in_.vec3(); }
+    void value(DVec3& x) { x = in_.dvec3(); }
     void value(UVec3& x) { x = in_.uvec3(); }
     void value(std::string& x) { x = in_.string(); }
     template <class T>

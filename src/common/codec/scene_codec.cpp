@@ -11,14 +11,14 @@ namespace fastrt {
 // (and so to the encoding and the fingerprint), or a resumed render could silently mix images made
 // with different settings. The sizes are those of the x86-64 and AArch64 ABIs. RenderSettings has
 // its own, beside its list (render_settings.h).
-static_assert(sizeof(Camera) == 80, "Camera changed: update wire_fields.h");
-static_assert(sizeof(Light) == 108, "Light changed: update wire_fields.h");
-static_assert(sizeof(Sphere) == 20, "Sphere changed: update wire_fields.h");
-static_assert(sizeof(Plane) == 28, "Plane changed: update wire_fields.h");
-static_assert(sizeof(Cylinder) == 32, "Cylinder changed: update wire_fields.h");
-static_assert(sizeof(InfiniteCylinder) == 32, "InfiniteCylinder changed: update wire_fields.h");
-static_assert(sizeof(Ring) == 36, "Ring changed: update wire_fields.h");
-static_assert(sizeof(BackgroundGradient) == 48, "BackgroundGradient changed: update wire_fields.h");
+static_assert(sizeof(Camera) == 104, "Camera changed: update wire_fields.h");
+static_assert(sizeof(Light) == 136, "Light changed: update wire_fields.h");
+static_assert(sizeof(Sphere) == 32, "Sphere changed: update wire_fields.h");
+static_assert(sizeof(Plane) == 40, "Plane changed: update wire_fields.h");
+static_assert(sizeof(Cylinder) == 48, "Cylinder changed: update wire_fields.h");
+static_assert(sizeof(InfiniteCylinder) == 48, "InfiniteCylinder changed: update wire_fields.h");
+static_assert(sizeof(Ring) == 48, "Ring changed: update wire_fields.h");
+static_assert(sizeof(BackgroundGradient) == 56, "BackgroundGradient changed: update wire_fields.h");
 static_assert(sizeof(Fog) == 28, "Fog changed: update wire_fields.h");
 static_assert(sizeof(AmbientOcclusion) == 24, "AmbientOcclusion changed: update wire_fields.h");
 

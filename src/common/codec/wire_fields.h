@@ -6,7 +6,8 @@
 //
 // A list is `visit_fields(s, v)` for `s` a T or a const T: one call v(parts...), in order, of
 //   field(name, x)              bool u8, int i32, uint32 u32, uint64 u64, float (IEEE bits) u32,
-//                               Vec3 and UVec3 3 x 32 bits, std::string u32 length and bytes,
+//                               double (IEEE bits) u64, Vec3 and UVec3 3 x 32 bits, DVec3
+//                               3 x 64 bits, std::string u32 length and bytes,
 //                               or a struct with its own list, inline
 //   enumeration(name, x, last)  a u8 that the reader accepts up to `last`; `name` is the noun
 //                               of its message ("invalid light type 9")
@@ -128,10 +129,10 @@ PixelsField<Pixels, Mask> pixels(Pixels& pixels, Mask& refined) {
 
 // Either no items or one per mesh position (normals, colours).
 struct OnePerPosition : AnyItems {
-    const std::vector<Vec3>& positions;
+    const std::vector<DVec3>& positions;
     const char* what;
 
-    OnePerPosition(const std::vector<Vec3>& p, const char* w) : positions(p), what(w) {}
+    OnePerPosition(const std::vector<DVec3>& p, const char* w) : positions(p), what(w) {}
     std::string count_error(std::size_t n) const {
         if (n == 0 || n == positions.size()) return {};
         return std::to_string(n) + " " + what + " for " + std::to_string(positions.size()) +
@@ -141,9 +142,9 @@ struct OnePerPosition : AnyItems {
 
 // Triangles whose corners are indices into the mesh's positions.
 struct IndexesPositions : AnyItems {
-    const std::vector<Vec3>& positions;
+    const std::vector<DVec3>& positions;
 
-    explicit IndexesPositions(const std::vector<Vec3>& p) : positions(p) {}
+    explicit IndexesPositions(const std::vector<DVec3>& p) : positions(p) {}
     bool accepts(const UVec3& t) const {
         return t.x < positions.size() && t.y < positions.size() && t.z < positions.size();
     }

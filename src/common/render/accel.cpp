@@ -80,7 +80,7 @@ void init_rayhit(const Ray& ray, float t_max, RTCRayHit& rh) {
 float plane_t(const Plane& plane, const Ray& ray) {
     const float denom = glm::dot(ray.dir, plane.normal);
     if (denom == 0.0f) return std::numeric_limits<float>::infinity();
-    return glm::dot(plane.point - ray.origin, plane.normal) / denom;
+    return glm::dot(Vec3(plane.point) - ray.origin, plane.normal) / denom;
 }
 
 // ---- Embree user geometry: the callbacks common to spheres, cylinders and rings ----
@@ -99,18 +99,28 @@ const Primitive& primitive_of(void* user, unsigned prim_id) {
 // cannot see Embree's internal hand-offs. (A few atomic operations per sphere, once per build.)
 std::atomic<unsigned> g_build_handoff{0};
 
+// The float at or below (above) a double: bounds are rounded outwards.
+float float_below(double x) {
+    const auto f = static_cast<float>(x);
+    return double(f) > x ? std::nextafter(f, -INFINITY) : f;
+}
+float float_above(double x) {
+    const auto f = static_cast<float>(x);
+    return double(f) < x ? std::nextafter(f, INFINITY) : f;
+}
+
 void sphere_bounds(const RTCBoundsFunctionArguments* args) {
     g_build_handoff.load(std::memory_order_acquire);
     const Sphere& s = primitive_of<Sphere>(args->geometryUserPtr, args->primID);
-    // Widen a little so float rounding never cuts off the sphere's extreme points.
-    const float r = s.radius * (1.0f + 1e-6f);
+    // Widen a little so that float traversal never cuts off the sphere's extreme points.
+    const double r = double(s.radius) * (1.0 + 1e-6);
     RTCBounds* b = args->bounds_o;
-    b->lower_x = std::nextafter(s.center.x - r, -INFINITY);
-    b->lower_y = std::nextafter(s.center.y - r, -INFINITY);
-    b->lower_z = std::nextafter(s.center.z - r, -INFINITY);
-    b->upper_x = std::nextafter(s.center.x + r, INFINITY);
-    b->upper_y = std::nextafter(s.center.y + r, INFINITY);
-    b->upper_z = std::nextafter(s.center.z + r, INFINITY);
+    b->lower_x = float_below(s.center.x - r);
+    b->lower_y = float_below(s.center.y - r);
+    b->lower_z = float_below(s.center.z - r);
+    b->upper_x = float_above(s.center.x + r);
+    b->upper_y = float_above(s.center.y + r);
+    b->upper_z = float_above(s.center.z + r);
     g_build_handoff.fetch_add(1, std::memory_order_release);
 }
 
@@ -490,8 +500,8 @@ void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const
     const float v = rh.hit.v;
     const float w = 1.0f - u - v;
     // Barycentric interpolation is far more accurate than origin + t * dir.
-    hit.position =
-        w * mesh.positions[tri.x] + u * mesh.positions[tri.y] + v * mesh.positions[tri.z];
+    hit.position = Vec3(double(w) * mesh.positions[tri.x] + double(u) * mesh.positions[tri.y] +
+                        double(v) * mesh.positions[tri.z]);
     Vec3 ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
     const float ng_len = glm::length(ng);
     ng = ng_len > 0.0f ? ng / ng_len : -ray.dir;
@@ -504,8 +514,8 @@ void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const
             // Onto the geometric normal's side, or (Tachyon) the side the winding gives it:
             // shading then flips it with the geometric normal wherever the viewer is behind.
             const Vec3 side = mesh.normals_follow_winding
-                                  ? glm::cross(mesh.positions[tri.y] - mesh.positions[tri.x],
-                                               mesh.positions[tri.z] - mesh.positions[tri.x])
+                                  ? Vec3(glm::cross(mesh.positions[tri.y] - mesh.positions[tri.x],
+                                                    mesh.positions[tri.z] - mesh.positions[tri.x]))
                                   : ns;
             hit.shading_normal = glm::dot(side, ng) < 0.0f ? -ns / ns_len : ns / ns_len;
         }
@@ -539,7 +549,7 @@ bool Accel::intersect(const Ray& ray, float t_max, Hit& hit) const {
             found = true;
             hit.t = t;
             Vec3 p = ray.origin + t * ray.dir;
-            p -= glm::dot(p - plane.point, plane.normal) * plane.normal;  // back onto the plane
+            p -= glm::dot(p - Vec3(plane.point), plane.normal) * plane.normal;  // back onto it
             hit.position = p;
             hit.geometric_normal = plane.normal;
             hit.shading_normal = plane.normal;

@@ -22,7 +22,7 @@ Vec2 square_to_disc(Vec2 u) {
 }  // namespace
 
 CameraModel::CameraModel(const Camera& camera, int image_width, int image_height)
-    : origin_(camera.position),
+    : origin_(Vec3(camera.position)),
       offset_x_(camera.sample_offset_x),
       offset_y_(camera.sample_offset_y),
       inv_width_(1.0f / static_cast<float>(image_width)),
@@ -32,7 +32,7 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
     if (camera.has_lens() && camera.projection != Projection::Fisheye) {
         set_lens(camera, image_width, image_height);  // a fisheye has no lens (the loaders say so)
     }
-    forward_ = glm::normalize(camera.look_at - camera.position);
+    forward_ = Vec3(glm::normalize(camera.look_at - camera.position));
     // Left-handed image axes: x to the right, y down the image; the world's up is up.
     const Vec3 right = glm::normalize(glm::cross(camera.up, forward_));
     const Vec3 up = glm::cross(forward_, right);
@@ -59,7 +59,8 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
     } else if (!camera.use_frustum) {
         // Orthographic without a frustum: the window the perspective view would have at the
         // look_at distance, so switching projection keeps the framing at the target.
-        const float h = half_height * glm::length(camera.look_at - camera.position);
+        const auto h =
+            static_cast<float>(half_height * glm::length(camera.look_at - camera.position));
         t = h;
         b = -h;
         r = h * aspect;
@@ -72,7 +73,7 @@ CameraModel::CameraModel(const Camera& camera, int image_width, int image_height
 }
 
 void CameraModel::set_lens(const Camera& camera, int image_width, int image_height) {
-    const Vec3 forward = glm::normalize(camera.look_at - camera.position);
+    const Vec3 forward(glm::normalize(camera.look_at - camera.position));
     const Vec3 right = glm::normalize(glm::cross(camera.up, forward));
     const Vec3 up = glm::cross(forward, right);
     const float window_aspect =

@@ -124,9 +124,9 @@ std::uint64_t child_vertex(std::uint64_t vertex, std::uint64_t branch) {
 Integrator::Integrator(const Scene& scene, const Accel& accel, const ScenePlan& plan,
                        const RenderSettings& settings)
     : scene_(scene), accel_(accel), plan_(plan), settings_(settings) {
-    const Vec3 view = scene.camera.look_at - scene.camera.position;
-    const float len = glm::length(view);
-    view_dir_ = len > 0.0f ? view / len : Vec3(0.0f, 0.0f, 1.0f);
+    const DVec3 view = scene.camera.look_at - scene.camera.position;
+    const double len = glm::length(view);
+    view_dir_ = len > 0.0 ? Vec3(view / len) : Vec3(0.0f, 0.0f, 1.0f);
     highlight_cutoff_.reserve(scene.materials.size());
     for (const Material& m : scene.materials) {
         highlight_cutoff_.push_back(highlight_cutoff(m.shininess));

@@ -19,7 +19,7 @@ namespace {
 
 // Direction from p to the sphere light's centre, or an arbitrary axis when p is the centre.
 Vec3 facing_axis(const Light& light, Vec3 p) {
-    const Vec3 d = light.position - p;
+    const Vec3 d = Vec3(light.position) - p;
     const float len = glm::length(d);
     return len > 0.0f ? d / len : Vec3(0.0f, 0.0f, 1.0f);
 }
@@ -49,8 +49,8 @@ Vec3 cosine_hemisphere(Vec3 n, Vec2 u) {
 }
 
 Vec3 light_center(const Light& light) {
-    return light.type == LightType::Rect ? light.corner + 0.5f * (light.edge_u + light.edge_v)
-                                         : light.position;
+    return light.type == LightType::Rect ? Vec3(light.corner) + 0.5f * (light.edge_u + light.edge_v)
+                                         : Vec3(light.position);
 }
 
 bool has_attenuation(const Light& light) {
@@ -71,7 +71,7 @@ float light_attenuation(const Light& light, float d) {
 float spot_factor(const Light& light, Vec3 p) {
     if (!light.is_spot() || (light.type != LightType::Point && light.type != LightType::Sphere))
         return 1.0f;
-    const Vec3 from_light = p - light.position;
+    const Vec3 from_light = p - Vec3(light.position);
     const float len = glm::length(from_light);
     if (!(len > 0.0f)) return 1.0f;
     const float cos_angle =
@@ -85,14 +85,15 @@ float spot_factor(const Light& light, Vec3 p) {
 
 std::array<Vec3, 4> light_corners(const Light& light, Vec3 p) {
     if (light.type == LightType::Rect) {
-        return {light.corner, light.corner + light.edge_u, light.corner + light.edge_v,
-                light.corner + light.edge_u + light.edge_v};
+        return {Vec3(light.corner), Vec3(light.corner) + light.edge_u,
+                Vec3(light.corner) + light.edge_v,
+                Vec3(light.corner) + light.edge_u + light.edge_v};
     }
     Vec3 u, v;
     orthonormal_basis(facing_axis(light, p), u, v);
     const float r = light.radius;
-    return {light.position + r * u, light.position - r * u, light.position + r * v,
-            light.position - r * v};
+    return {Vec3(light.position) + r * u, Vec3(light.position) - r * u,
+            Vec3(light.position) + r * v, Vec3(light.position) - r * v};
 }
 
 int light_probes(const Light& light, Vec3 p, int count, std::array<Vec3, 9>& out) {
@@ -101,7 +102,7 @@ int light_probes(const Light& light, Vec3 p, int count, std::array<Vec3, 9>& out
             int k = 0;
             for (float t : {0.0f, 0.5f, 1.0f}) {
                 for (float s : {0.0f, 0.5f, 1.0f}) {
-                    out[k++] = light.corner + s * light.edge_u + t * light.edge_v;
+                    out[k++] = Vec3(light.corner) + s * light.edge_u + t * light.edge_v;
                 }
             }
             return 9;
@@ -110,26 +111,27 @@ int light_probes(const Light& light, Vec3 p, int count, std::array<Vec3, 9>& out
         orthonormal_basis(facing_axis(light, p), u, v);
         for (int k = 0; k < 8; ++k) {
             const float a = static_cast<float>(k) * (kPi / 4.0f);
-            out[k] = light.position + light.radius * (std::cos(a) * u + std::sin(a) * v);
+            out[k] = Vec3(light.position) + light.radius * (std::cos(a) * u + std::sin(a) * v);
         }
-        out[8] = light.position;
+        out[8] = Vec3(light.position);
         return 9;
     }
     const std::array<Vec3, 4> c = light_corners(light, p);
     for (int k = 0; k < 4; ++k) out[k] = c[k];
     if (count < 5) return 4;
-    out[4] = light.type == LightType::Rect ? light.corner + 0.5f * (light.edge_u + light.edge_v)
-                                           : light.position;
+    out[4] = light.type == LightType::Rect
+                 ? Vec3(light.corner) + 0.5f * (light.edge_u + light.edge_v)
+                 : Vec3(light.position);
     return 5;
 }
 
 Vec3 sample_light_point(const Light& light, Vec3 p, Vec2 u) {
     if (light.type == LightType::Rect)
-        return light.corner + u.x * light.edge_u + u.y * light.edge_v;
+        return Vec3(light.corner) + u.x * light.edge_u + u.y * light.edge_v;
     Vec3 a, b;
     orthonormal_basis(facing_axis(light, p), a, b);
     const Vec2 d = concentric_disk(u) * light.radius;
-    return light.position + d.x * a + d.y * b;
+    return Vec3(light.position) + d.x * a + d.y * b;
 }
 
 }  // namespace fastrt

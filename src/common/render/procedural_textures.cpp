@@ -96,7 +96,7 @@ Vec3 checker(const TextureMap& t, Vec3 p) {
 // Tachyon draws a fresh C-library rand() at every shading, so its grain differs from run to
 // run; here the draw is a hash of the hit point: the same distribution, reproducible.
 Vec3 grit(const TextureMap& t, Vec3 p) {
-    const Vec3 d = p - t.center;
+    const Vec3 d = p - Vec3(t.center);
     std::uint32_t bits[3];
     std::memcpy(bits, &d.x, sizeof(float));
     std::memcpy(bits + 1, &d.y, sizeof(float));

@@ -3,26 +3,27 @@
 namespace fastrt {
 namespace {
 
-// Moves the scene so that the camera sits at the origin. Floats are densest near zero, and
-// every primary ray starts there, so hit points near the camera keep full precision even when
-// the whole scene lies 1e5 units from the world origin. The picture does not change.
+// Moves the scene so that the camera sits at the origin, in double precision (the model's
+// positions are double: scene.h). Floats are densest near zero and every primary ray starts
+// there, so what the renderer later takes as float (hit points, Embree's vertices and bounds)
+// is exact near the camera wherever the scene lies in the world. The picture does not change.
 void make_camera_relative(Scene& scene) {
-    const Vec3 eye = scene.camera.position;
-    if (eye == Vec3(0.0f)) return;
-    scene.camera.position = Vec3(0.0f);
+    const DVec3 eye = scene.camera.position;
+    if (eye == DVec3(0.0)) return;
+    scene.camera.position = DVec3(0.0);
     scene.camera.look_at -= eye;
     for (Sphere& s : scene.spheres) s.center -= eye;
     for (Plane& p : scene.planes) {
         // Keep the stored point near the camera: the plane's point closest to it.
-        const double dist = glm::dot(glm::dvec3(p.point) - glm::dvec3(eye), glm::dvec3(p.normal));
-        p.point = Vec3(dist * glm::dvec3(p.normal));
+        const DVec3 n(p.normal);
+        p.point = glm::dot(p.point - eye, n) * n;
     }
     for (Cylinder& c : scene.cylinders) c.base -= eye;
     for (InfiniteCylinder& c : scene.infinite_cylinders) {
         // As for planes: the axis point closest to the camera.
-        const glm::dvec3 axis = glm::normalize(glm::dvec3(c.axis));
-        const glm::dvec3 f = glm::dvec3(c.point) - glm::dvec3(eye);
-        c.point = Vec3(f - glm::dot(f, axis) * axis);
+        const DVec3 axis = glm::normalize(DVec3(c.axis));
+        const DVec3 f = c.point - eye;
+        c.point = f - glm::dot(f, axis) * axis;
     }
     for (Ring& r : scene.rings) r.center -= eye;
     for (ScalarVolume& v : scene.scalar_volumes) {
@@ -30,16 +31,13 @@ void make_camera_relative(Scene& scene) {
         v.max -= eye;
     }
     for (Mesh& m : scene.meshes) {
-        for (Vec3& v : m.positions) v -= eye;
+        for (DVec3& v : m.positions) v -= eye;
     }
     // Texture maps are functions of the point: hit points arrive camera-relative.
     for (TextureMap& t : scene.textures) t.center -= eye;
     // n.p > d in the world is n.(p - eye) > d - n.eye around the camera.
     for (ClipGroup& g : scene.clip_groups) {
-        for (ClipPlane& c : g.planes) {
-            c.distance = static_cast<float>(double(c.distance) -
-                                            glm::dot(glm::dvec3(c.normal), glm::dvec3(eye)));
-        }
+        for (ClipPlane& c : g.planes) c.distance -= glm::dot(DVec3(c.normal), eye);
     }
     for (Light& l : scene.lights) {
         l.position -= eye;
@@ -49,7 +47,7 @@ void make_camera_relative(Scene& scene) {
     // the eye's offset along `up`, so that dot(origin, up) in camera space compares the same.
     BackgroundGradient& g = scene.background_gradient;
     if (g.mode == BackgroundMode::SkyOrthoPlane) {
-        const float shift = glm::dot(eye, g.up);
+        const double shift = glm::dot(eye, DVec3(g.up));
         g.top_value -= shift;
         g.bottom_value -= shift;
     }

@@ -31,7 +31,7 @@ bool box_span(const ScalarVolume& v, const Ray& ray, float& t_near, float& t_far
 // Distances below this count as the ray's own origin: a fraction of the box's size and of its
 // distance from the world origin (the rounding of a point on a face grows with both).
 float face_tolerance(const ScalarVolume& v) {
-    const Vec3 extent = v.max - v.min;
+    const Vec3 extent(v.max - v.min);
     const float reach = std::max({std::fabs(v.min.x), std::fabs(v.min.y), std::fabs(v.min.z),
                                   std::fabs(v.max.x), std::fabs(v.max.y), std::fabs(v.max.z)});
     return 1e-5f * (glm::length(extent) + reach);
@@ -81,7 +81,7 @@ VolumeMarch march_scalar_volume(const ScalarVolume& v, const Ray& ray) {
     float t_far = 0.0f;
     if (!box_span(v, ray, t_near, t_far)) return out;
     t_near = std::max(t_near, 0.0f);
-    const Vec3 extent = v.max - v.min;
+    const Vec3 extent(v.max - v.min);
     const double dims = std::sqrt(double(v.dim_x) * v.dim_x + double(v.dim_y) * v.dim_y +
                                   double(v.dim_z) * v.dim_z);
     // One step per voxel along the box's diagonal, whatever the ray's direction.
@@ -98,7 +98,7 @@ VolumeMarch march_scalar_volume(const ScalarVolume& v, const Ray& ray) {
     float sum = 0.0f;
     for (std::int64_t k = 0; k <= steps; ++k) {
         const auto t = static_cast<float>(t_near + double(k) * dt);
-        const Vec3 u = (ray.origin + t * ray.dir - v.min) * inv_extent;
+        const Vec3 u = (ray.origin + t * ray.dir - Vec3(v.min)) * inv_extent;
         const std::size_t x = static_cast<std::size_t>(voxel_index(u.x, v.dim_x));
         const std::size_t y = static_cast<std::size_t>(voxel_index(u.y, v.dim_y));
         const std::size_t z = static_cast<std::size_t>(voxel_index(u.z, v.dim_z));

@@ -66,7 +66,7 @@ Vec3 trilinear_texel(const TextureImage& image, float u, float v, float w) {
 namespace {
 
 Vec3 volume_colour(const TextureMap& texture, const TextureImage& image, Vec3 p) {
-    const Vec3 d = p - texture.center;
+    const Vec3 d = p - Vec3(texture.center);
     const float u = wrap_unit(glm::dot(texture.u_axis, d) * texture.scale.x + texture.offset.x);
     const float v = wrap_unit(glm::dot(texture.v_axis, d) * texture.scale.y + texture.offset.y);
     const float w = wrap_unit(glm::dot(texture.w_axis, d) * texture.scale.z + texture.offset.z);

@@ -22,7 +22,7 @@ class VisibleLights {
 
   private:
     struct Ball {
-        Vec3 center;
+        DVec3 center;
         float radius;
         Vec3 colour;
         const ClipGroup* group;  // null: not clipped

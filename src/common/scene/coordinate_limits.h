@@ -3,7 +3,7 @@
 // up to radius 9e17 and vanishes without an error at 1e18 (bounds 2e18 across). Every position
 // and size a scene gives (after its transform) is kept within kMaxCoordinate of the world
 // origin, so camera-relative coordinates (RenderContext) stay within 3e17, a factor 6 short of
-// the failure. One place to change when positions move to double precision.
+// the failure. Positions are double in the scene model, but the BVH is still float.
 #pragma once
 
 #include <cmath>
@@ -27,7 +27,7 @@ inline Bounds coordinate_bounds() {
 inline Bounds size_bounds() {
     return Bounds::closed(0, kMaxCoordinate);
 }
-inline bool within_coordinate_range(Vec3 p) {
+inline bool within_coordinate_range(DVec3 p) {
     return std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate &&
            std::fabs(p.z) <= kMaxCoordinate;
 }

@@ -23,20 +23,21 @@ namespace fastrt::json_scene {
 
 // ---- transforms ----
 
-// Scale, then rotate about X, Y and Z (degrees, in that order), then translate.
+// Scale, then rotate about X, Y and Z (degrees, in that order), then translate. Points move in
+// double precision, like the positions they are.
 struct Transform {
     Vec3 scale{1.0f};
     Vec3 rotate_deg{0.0f};
-    Vec3 translate{0.0f};
+    DVec3 translate{0.0};
 
-    glm::mat3 linear() const {
-        glm::mat4 r(1.0f);
-        r = glm::rotate(r, glm::radians(rotate_deg.z), Vec3(0, 0, 1));
-        r = glm::rotate(r, glm::radians(rotate_deg.y), Vec3(0, 1, 0));
-        r = glm::rotate(r, glm::radians(rotate_deg.x), Vec3(1, 0, 0));
-        return glm::mat3(r) * glm::mat3(glm::scale(glm::mat4(1.0f), scale));
+    glm::dmat3 linear() const {
+        glm::dmat4 r(1.0);
+        r = glm::rotate(r, glm::radians(double(rotate_deg.z)), DVec3(0, 0, 1));
+        r = glm::rotate(r, glm::radians(double(rotate_deg.y)), DVec3(0, 1, 0));
+        r = glm::rotate(r, glm::radians(double(rotate_deg.x)), DVec3(1, 0, 0));
+        return glm::dmat3(r) * glm::dmat3(glm::scale(glm::dmat4(1.0), DVec3(scale)));
     }
-    Vec3 apply_to_point(Vec3 p) const { return linear() * p + translate; }
+    DVec3 apply_to_point(DVec3 p) const { return linear() * p + translate; }
 };
 
 Vec3 read_scale(const JsonCursor& c) {
@@ -64,7 +65,7 @@ Transform read_transform(const JsonCursor& c) {
 
 // A scale and a translation within range can still carry a point beyond it: the result is
 // checked, at the transform.
-void check_transformed(const JsonCursor& transform, std::string_view what, Vec3 p) {
+void check_transformed(const JsonCursor& transform, std::string_view what, DVec3 p) {
     if (!within_coordinate_range(p)) {
         transform.fail("puts " + std::string(what) + " at " + format_vec3(p) +
                        ", beyond the usable range " + coordinate_bounds().describe().substr(3));
@@ -84,11 +85,11 @@ void check_mesh_range(const JsonCursor& at, const Mesh& mesh, std::string_view p
 // Moves a mesh to world space. Normals go through the inverse transpose; a mirroring transform
 // also flips the winding so that geometric and shading normals still agree.
 void apply_transform(const Transform& t, Mesh& mesh) {
-    const glm::mat3 linear = t.linear();
-    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
-    for (Vec3& p : mesh.positions) p = linear * p + t.translate;
+    const glm::dmat3 linear = t.linear();
+    const glm::mat3 normal_matrix(glm::transpose(glm::inverse(linear)));
+    for (DVec3& p : mesh.positions) p = linear * p + t.translate;
     for (Vec3& n : mesh.normals) n = glm::normalize(normal_matrix * n);
-    if (glm::determinant(linear) < 0.0f) {
+    if (glm::determinant(linear) < 0.0) {
         for (UVec3& tri : mesh.triangles) std::swap(tri.y, tri.z);
     }
 }
@@ -163,8 +164,8 @@ void read_ring(const JsonCursor& c, const LoadContext& ctx, Scene& scene) {
     scene.rings.push_back(ring);
 }
 
-std::vector<Vec3> read_points(const JsonCursor& c) {
-    std::vector<Vec3> points;
+std::vector<DVec3> read_points(const JsonCursor& c) {
+    std::vector<DVec3> points;
     for (const JsonCursor& e : c.elements()) points.push_back(read_point(e));
     return points;
 }

@@ -285,6 +285,10 @@ std::string format_vec3(Vec3 v) {
     return "[" + format_float(v.x) + ", " + format_float(v.y) + ", " + format_float(v.z) + "]";
 }
 
+std::string format_vec3(DVec3 v) {
+    return "[" + format_number(v.x) + ", " + format_number(v.y) + ", " + format_number(v.z) + "]";
+}
+
 std::optional<std::string> nearest_name(std::string_view word,
                                         const std::vector<std::string>& candidates) {
     if (word.size() > kMaxSuggestedNameChars) return std::nullopt;
@@ -423,13 +427,16 @@ std::string JsonCursor::string() const {
 }
 
 Vec3 JsonCursor::vec3(const Bounds& bounds) const {
+    return Vec3(dvec3(bounds));
+}
+
+DVec3 JsonCursor::dvec3(const Bounds& bounds) const {
     if (!node_->is_array()) fail_type("an array of 3 numbers");
     if (node_->size() != 3) {
         fail("expected an array of 3 numbers, got " + std::to_string(node_->size()) + " elements");
     }
     const std::vector<JsonCursor> e = elements();
-    return Vec3(static_cast<float>(e[0].number(bounds)), static_cast<float>(e[1].number(bounds)),
-                static_cast<float>(e[2].number(bounds)));
+    return DVec3(e[0].number(bounds), e[1].number(bounds), e[2].number(bounds));
 }
 
 }  // namespace fastrt

@@ -36,7 +36,8 @@ inline constexpr int kMaxJsonDepth = 64;
 Json parse_json_document(std::string_view text, const std::string& source);
 
 // format_number, format_float and Bounds are in value_bounds.h.
-std::string format_vec3(Vec3 v);  // "[1, 0, 0.5]"
+std::string format_vec3(Vec3 v);   // "[1, 0, 0.5]"
+std::string format_vec3(DVec3 v);  // the same, each number read back as the same double
 
 // Longer names get no suggestion (a plausible typo of a long name is rare, and the search must
 // cost little whatever an input holds).
@@ -96,6 +97,8 @@ class JsonCursor {
     std::string string() const;
     // [x, y, z]; each component within `bounds`.
     Vec3 vec3(const Bounds& bounds = Bounds::any()) const;
+    // The same in double precision, for positions.
+    DVec3 dvec3(const Bounds& bounds = Bounds::any()) const;
 
   private:
     JsonCursor child(const Json& node, std::string path) const;

@@ -27,8 +27,8 @@ Vec3 read_color_or_grey(const JsonCursor& c, double max) {
     return read_color(c, max);
 }
 
-Vec3 read_point(const JsonCursor& c) {
-    return c.vec3(coordinate_bounds());
+DVec3 read_point(const JsonCursor& c) {
+    return c.dvec3(coordinate_bounds());
 }
 
 float read_size(const JsonCursor& c) {
@@ -54,9 +54,9 @@ Vec3 read_direction(const JsonCursor& c) {
     return Vec3(v / glm::length(v));
 }
 
-bool parallel(Vec3 a, Vec3 b) {
-    const glm::dvec3 u = glm::normalize(glm::dvec3(a));
-    const glm::dvec3 v = glm::normalize(glm::dvec3(b));
+bool parallel(DVec3 a, DVec3 b) {
+    const glm::dvec3 u = glm::normalize(a);
+    const glm::dvec3 v = glm::normalize(b);
     return glm::length(glm::cross(u, v)) < 1e-6;
 }
 
@@ -148,11 +148,11 @@ Camera read_camera(const JsonCursor& c) {
             static_cast<FocusSurface>(read_enum(*s, "focus_surface", {"sphere", "plane"}));
     }
 
-    const Vec3 view = camera.look_at - camera.position;
-    if (view == Vec3(0.0f)) {
+    const DVec3 view = camera.look_at - camera.position;
+    if (view == DVec3(0.0)) {
         c.fail("position and look_at must differ, both are " + format_vec3(camera.position));
     }
-    if (parallel(camera.up, view)) {
+    if (parallel(DVec3(camera.up), view)) {
         if (up) up->fail("must not be parallel to the view direction");
         c.fail("the default up " + format_vec3(camera.up) +
                " is parallel to the view direction; set \"up\"");
@@ -198,7 +198,7 @@ ClipPlane read_clip_plane(const JsonCursor& c) {
     c.check_keys({"normal", "distance"});
     ClipPlane plane;
     plane.normal = read_nonzero_vec3(c.require("normal"));
-    plane.distance = read_float(c.require("distance"));
+    plane.distance = c.require("distance").number(coordinate_bounds());
     return plane;
 }
 
@@ -338,7 +338,8 @@ Light read_light(const JsonCursor& c) {
             light.edge_u = read_nonzero_vec3(c.require("edge_u"));
             const JsonCursor edge_v = c.require("edge_v");
             light.edge_v = read_nonzero_vec3(edge_v);
-            if (parallel(light.edge_u, light.edge_v)) edge_v.fail("must not be parallel to edge_u");
+            if (parallel(DVec3(light.edge_u), DVec3(light.edge_v)))
+                edge_v.fail("must not be parallel to edge_u");
             break;
         }
         case LightType::Sphere:
@@ -399,8 +400,8 @@ BackgroundGradient read_background_gradient(const JsonCursor& c) {
     g.mode = static_cast<BackgroundMode>(
         read_enum(c.require("mode"), "background mode", {"solid", "sky_sphere", "sky_plane"}));
     if (auto u = c.find("up")) g.up = read_direction(*u);
-    if (auto t = c.find("top_value")) g.top_value = read_float(*t);
-    if (auto b = c.find("bottom_value")) g.bottom_value = read_float(*b);
+    if (auto t = c.find("top_value")) g.top_value = t->number(coordinate_bounds());
+    if (auto b = c.find("bottom_value")) g.bottom_value = b->number(coordinate_bounds());
     if (auto t = c.find("top_color")) g.top_color = read_color(*t, kMaxRadiance);
     if (auto b = c.find("bottom_color")) g.bottom_color = read_color(*b, kMaxRadiance);
     if (g.top_value == g.bottom_value) {

@@ -20,7 +20,7 @@ Vec3 read_color(const JsonCursor& c, double max);
 // A colour, or one number s meaning [s, s, s].
 Vec3 read_color_or_grey(const JsonCursor& c, double max);
 // A position: each coordinate within coordinate_bounds() (coordinate_limits.h).
-Vec3 read_point(const JsonCursor& c);
+DVec3 read_point(const JsonCursor& c);
 // A radius or length within size_bounds().
 float read_size(const JsonCursor& c);
 float read_float(const JsonCursor& c, const Bounds& bounds = Bounds::any());
@@ -29,7 +29,7 @@ int read_int(const JsonCursor& c, int lo, int hi);
 Vec3 read_nonzero_vec3(const JsonCursor& c);
 // A non-zero vector, normalised (in double precision, so tiny vectors survive).
 Vec3 read_direction(const JsonCursor& c);
-bool parallel(Vec3 a, Vec3 b);
+bool parallel(DVec3 a, DVec3 b);
 // Index of the string at `c` in `names`; an unknown name fails with the nearest suggestion.
 std::size_t read_enum(const JsonCursor& c, std::string_view what,
                       const std::vector<std::string>& names);

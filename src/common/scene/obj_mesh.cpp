@@ -83,6 +83,53 @@ void check_no_nul(const std::string& text) {
                    ": NUL byte in the file");
 }
 
+// tinyobjloader (as Debian builds it) stores positions as float and reads a malformed number
+// as 0. Positions are read here instead, in double, from the same lines it takes for vertices
+// (`v` then a space or tab, after leading blanks; a line ends at LF, CR or CRLF), and a
+// coordinate that is missing or not a number is refused at its line.
+std::vector<DVec3> read_positions(const std::string& text) {
+    std::vector<DVec3> positions;
+    const char* p = text.c_str();
+    const char* const end = p + text.size();
+    for (std::size_t number = 1; p < end; ++number) {
+        poll_stop(number);
+        const char* line_end = p;
+        while (line_end < end && *line_end != '\n' && *line_end != '\r') ++line_end;
+        const char* q = p;
+        while (q < line_end && (*q == ' ' || *q == '\t')) ++q;
+        if (line_end - q >= 2 && q[0] == 'v' && (q[1] == ' ' || q[1] == '\t')) {
+            q += 2;
+            DVec3 v;
+            for (int axis = 0; axis < 3; ++axis) {
+                while (q < line_end && (*q == ' ' || *q == '\t')) ++q;
+                const char* token_end = q;
+                while (token_end < line_end && *token_end != ' ' && *token_end != '\t') {
+                    ++token_end;
+                }
+                const std::string token(q, token_end);
+                char* parsed_end = nullptr;
+                v[axis] = token.empty() ? 0.0 : std::strtod(token.c_str(), &parsed_end);
+                if (token.empty() || parsed_end != token.c_str() + token.size()) {
+                    throw ObjError("line " + std::to_string(number) + ": vertex coordinate " +
+                                   std::to_string(axis + 1) +
+                                   (token.empty()
+                                        ? std::string(" is missing")
+                                        : " " + quote_text(token, 40) + " is not a number"));
+                }
+                q = token_end;
+            }
+            positions.push_back(v);
+        }
+        p = line_end;
+        if (p < end) {
+            const bool cr = *p == '\r';
+            ++p;
+            if (cr && p < end && *p == '\n') ++p;
+        }
+    }
+    return positions;
+}
+
 Vec3 read_triple(const std::vector<tinyobj::real_t>& values, int index) {
     const auto i = static_cast<std::size_t>(index) * 3;
     return Vec3(static_cast<float>(values[i]), static_cast<float>(values[i + 1]),
@@ -136,12 +183,9 @@ bool all_corners_have_normals(const tinyobj::attrib_t& attrib, const std::vector
 }
 
 // Positions as in the file; triangles index them directly.
-Mesh mesh_without_normals(const tinyobj::attrib_t& attrib, const std::vector<Corner>& corners) {
+Mesh mesh_without_normals(std::vector<DVec3> positions, const std::vector<Corner>& corners) {
     Mesh mesh;
-    const std::size_t num_positions = attrib.vertices.size() / 3;
-    for (std::size_t i = 0; i < num_positions; ++i) {
-        mesh.positions.push_back(read_triple(attrib.vertices, static_cast<int>(i)));
-    }
+    mesh.positions = std::move(positions);
     for (std::size_t t = 0; t < corners.size(); t += 3) {
         mesh.triangles.emplace_back(corners[t].vertex_index, corners[t + 1].vertex_index,
                                     corners[t + 2].vertex_index);
@@ -150,7 +194,8 @@ Mesh mesh_without_normals(const tinyobj::attrib_t& attrib, const std::vector<Cor
 }
 
 // One vertex per distinct (position, normal) pair, in order of first use.
-Mesh mesh_with_normals(const tinyobj::attrib_t& attrib, const std::vector<Corner>& corners) {
+Mesh mesh_with_normals(const tinyobj::attrib_t& attrib, const std::vector<DVec3>& positions,
+                       const std::vector<Corner>& corners) {
     Mesh mesh;
     std::map<std::pair<int, int>, unsigned> vertex_of;
     std::vector<unsigned> indices;
@@ -159,7 +204,7 @@ Mesh mesh_with_normals(const tinyobj::attrib_t& attrib, const std::vector<Corner
         const auto key = std::make_pair(c.vertex_index, c.normal_index);
         auto [it, inserted] = vertex_of.emplace(key, static_cast<unsigned>(mesh.positions.size()));
         if (inserted) {
-            mesh.positions.push_back(read_triple(attrib.vertices, c.vertex_index));
+            mesh.positions.push_back(positions[static_cast<std::size_t>(c.vertex_index)]);
             mesh.normals.push_back(glm::normalize(read_triple(attrib.normals, c.normal_index)));
         }
         indices.push_back(it->second);
@@ -204,6 +249,7 @@ Mesh read_obj_mesh(std::istream& in) {
     std::string text = read_all(in);
     check_no_nul(text);
     check_face_index_sizes(text);
+    std::vector<DVec3> positions = read_positions(text);
     StopPollingBuffer buffer(text);
     std::istream text_in(&buffer);
     text_in.exceptions(std::ios::badbit);
@@ -218,15 +264,22 @@ Mesh read_obj_mesh(std::istream& in) {
         throw ObjError(first_line(error));
     }
     throw_if_stop_requested();
-    for (std::size_t i = 0; i < attrib.vertices.size(); ++i) {
-        if (!std::isfinite(attrib.vertices[i])) {
-            throw ObjError("vertex " + std::to_string(i / 3 + 1) + " is not finite");
+    if (positions.size() != attrib.vertices.size() / 3) {
+        // Both read the same lines; a difference is a line this reader does not know.
+        throw ObjError("found " + std::to_string(positions.size()) +
+                       " vertex lines, the OBJ reader " +
+                       std::to_string(attrib.vertices.size() / 3));
+    }
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        if (!all_finite(positions[i])) {
+            throw ObjError("vertex " + std::to_string(i + 1) + " is not finite");
         }
     }
     const std::vector<Corner> corners = collect_corners(attrib, shapes);
     if (corners.empty()) throw ObjError("no triangles in the file");
-    return all_corners_have_normals(attrib, corners) ? mesh_with_normals(attrib, corners)
-                                                     : mesh_without_normals(attrib, corners);
+    return all_corners_have_normals(attrib, corners)
+               ? mesh_with_normals(attrib, positions, corners)
+               : mesh_without_normals(std::move(positions), corners);
 }
 
 }  // namespace fastrt

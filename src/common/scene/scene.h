@@ -1,5 +1,10 @@
 // The scene model: plain, validated data with integer handles. Loaders produce it, the renderer
-// reads it, and (later) the master serialises it to workers. No pointers between parts.
+// reads it, and the master serialises it to workers. No pointers between parts.
+//
+// Positions (points, centres, corners, vertices, and the plane offsets and values that depend on
+// where the origin is) are DVec3 or double: a scene far from the world origin keeps the
+// precision it was written with until RenderContext makes it camera-relative, in double.
+// Directions, edge and axis vectors, radii and colours are relative quantities and stay float.
 #pragma once
 
 #include <cstdint>
@@ -32,8 +37,8 @@ enum class FocusSurface : std::uint8_t { Sphere, Plane };
 // and FRUSTUM all become such a window). Fisheye reads the window as angles in radians, and
 // without a frustum spans fov_deg vertically and the image's aspect times that horizontally.
 struct Camera {
-    Vec3 position{0.0f, 1.0f, -5.0f};
-    Vec3 look_at{0.0f, 0.0f, 0.0f};
+    DVec3 position{0.0, 1.0, -5.0};
+    DVec3 look_at{0.0, 0.0, 0.0};
     Vec3 up{0.0f, 1.0f, 0.0f};
     float fov_deg = 45.0f;
     Projection projection = Projection::Perspective;
@@ -103,7 +108,7 @@ constexpr bool texture_has_image(TextureKind k) {
 struct TextureMap {
     TextureKind kind = TextureKind::Volume;
     std::uint32_t image = 0;  // index into scene.images where texture_has_image(kind)
-    Vec3 center{0.0f, 0.0f, 0.0f};
+    DVec3 center{0.0, 0.0, 0.0};
     Vec3 offset{0.0f, 0.0f, 0.0f};
     Vec3 scale{1.0f, 1.0f, 1.0f};
     Vec3 u_axis{1.0f, 0.0f, 0.0f};
@@ -118,7 +123,7 @@ struct TextureMap {
 // dot(normal, p) > distance (Tachyon's clip plane a b c d; the normal need not be unit).
 struct ClipPlane {
     Vec3 normal{0.0f, 0.0f, 1.0f};  // non-zero
-    float distance = 0.0f;
+    double distance = 0.0;
 };
 
 // A surface point is removed when any plane of its material's group clips it (Tachyon's
@@ -188,9 +193,9 @@ enum class LightType : std::uint8_t { Point, Directional, Rect, Sphere };
 struct Light {
     LightType type = LightType::Point;
     Vec3 color{1.0f, 1.0f, 1.0f};
-    Vec3 position{0.0f, 0.0f, 0.0f};
+    DVec3 position{0.0, 0.0, 0.0};
     Vec3 direction{0.0f, -1.0f, 0.0f};
-    Vec3 corner{0.0f, 0.0f, 0.0f};
+    DVec3 corner{0.0, 0.0, 0.0};
     Vec3 edge_u{1.0f, 0.0f, 0.0f};
     Vec3 edge_v{0.0f, 0.0f, 1.0f};
     float radius = 0.0f;
@@ -210,21 +215,21 @@ struct Light {
 };
 
 struct Sphere {
-    Vec3 center{0.0f, 0.0f, 0.0f};
+    DVec3 center{0.0, 0.0, 0.0};
     float radius = 1.0f;
     std::uint32_t material = 0;
 };
 
 // Infinite plane through `point` with unit `normal`; intersected outside Embree.
 struct Plane {
-    Vec3 point{0.0f, 0.0f, 0.0f};
+    DVec3 point{0.0, 0.0, 0.0};
     Vec3 normal{0.0f, 1.0f, 0.0f};
     std::uint32_t material = 0;
 };
 
 // Open cylinder (a shell without caps, as Tachyon's FCYLINDER) from `base` to `base + axis`.
 struct Cylinder {
-    Vec3 base{0.0f, 0.0f, 0.0f};
+    DVec3 base{0.0, 0.0, 0.0};
     Vec3 axis{0.0f, 1.0f, 0.0f};  // not normalised: its length is the cylinder's length
     float radius = 1.0f;
     std::uint32_t material = 0;
@@ -233,7 +238,7 @@ struct Cylinder {
 // Infinite cylinder about the line through `point` along unit `axis`; like planes it has no
 // bounding box, so it is intersected outside Embree.
 struct InfiniteCylinder {
-    Vec3 point{0.0f, 0.0f, 0.0f};
+    DVec3 point{0.0, 0.0, 0.0};
     Vec3 axis{0.0f, 1.0f, 0.0f};  // unit
     float radius = 1.0f;
     std::uint32_t material = 0;
@@ -242,7 +247,7 @@ struct InfiniteCylinder {
 // Flat annulus (Tachyon's RING): points of the plane through `center` with unit `normal` whose
 // distance to the centre is in [inner, outer]. inner = 0 gives a disk.
 struct Ring {
-    Vec3 center{0.0f, 0.0f, 0.0f};
+    DVec3 center{0.0, 0.0, 0.0};
     Vec3 normal{0.0f, 1.0f, 0.0f};
     float inner = 0.0f;
     float outer = 1.0f;
@@ -258,7 +263,7 @@ struct Ring {
 // simply corrected (the JSON and OBJ rule). true: by the winding, as Tachyon's smooth triangles
 // do, so such a normal shades as facing away from the viewer (dark but for ambient light).
 struct Mesh {
-    std::vector<Vec3> positions;
+    std::vector<DVec3> positions;
     std::vector<UVec3> triangles;  // indices into positions, all validated < positions.size()
     std::vector<Vec3> normals;
     std::vector<Vec3> colors;
@@ -275,9 +280,9 @@ struct Mesh {
 // (z * dim_y + y) * dim_x + x; `values` holds all dim_x * dim_y * dim_z of them, or none: then
 // the box is an opaque block of flat `color` (Tachyon's fallback when its file cannot be read).
 struct ScalarVolume {
-    Vec3 min{-1.0f, -1.0f, -1.0f};
-    Vec3 max{1.0f, 1.0f, 1.0f};  // each component >= min's
-    int dim_x = 1;               // each >= 1
+    DVec3 min{-1.0, -1.0, -1.0};
+    DVec3 max{1.0, 1.0, 1.0};  // each component >= min's
+    int dim_x = 1;             // each >= 1
     int dim_y = 1;
     int dim_z = 1;
     float density = 1.0f;  // Tachyon's OPACITY: any finite value (negative ones subtract)
@@ -294,8 +299,8 @@ enum class BackgroundMode : std::uint8_t { Solid, SkySphere, SkyOrthoPlane };
 struct BackgroundGradient {
     BackgroundMode mode = BackgroundMode::Solid;
     Vec3 up{0.0f, 1.0f, 0.0f};
-    float top_value = 1.0f;
-    float bottom_value = -1.0f;
+    double top_value = 1.0;
+    double bottom_value = -1.0;
     Vec3 top_color{1.0f, 1.0f, 1.0f};
     Vec3 bottom_color{0.0f, 0.0f, 0.0f};
 };

@@ -41,7 +41,7 @@ struct Surface {
 
 struct Object {
     std::string name;
-    std::vector<Vec3> vertices;       // world space
+    std::vector<DVec3> vertices;      // world space
     std::vector<std::uint32_t> refs;  // vertex indices, each < vertices.size()
     std::vector<Surface> surfaces;
 };

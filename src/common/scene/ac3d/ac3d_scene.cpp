@@ -59,7 +59,7 @@ void add_object(tachyon::SceneBuilder& builder, const Object& o,
         const std::uint32_t* r = o.refs.data() + s.first_ref;
         for (std::uint32_t i = 2; i < s.ref_count; ++i) {
             const std::uint32_t k[3] = {r[i - 1], r[0], r[i]};
-            const Vec3 p[3] = {o.vertices[k[0]], o.vertices[k[1]], o.vertices[k[2]]};
+            const DVec3 p[3] = {o.vertices[k[0]], o.vertices[k[1]], o.vertices[k[2]]};
             const Vec3 n[3] = {normals[k[0]], normals[k[1]], normals[k[2]]};
             builder.triangle(materials[s.material], p, s.smooth() ? n : nullptr, nullptr);
         }
@@ -79,13 +79,13 @@ Scene scene_from_model(const Model& model) {
     scene.settings.hard_shadows = true;
 
     tachyon::CameraKeywords camera;
-    camera.center = Vec3(0.0f, 0.0f, -5.0f);
+    camera.center = DVec3(0.0, 0.0, -5.0);
     camera.view = Vec3(0.0f, 0.0f, 1.0f);
     camera.up = Vec3(0.0f, 1.0f, 0.0f);
     builder.camera(camera);  // a valid camera: no fault
 
     tachyon::LightKeywords light;
-    light.center = Vec3(0.0f, 0.0f, -100.0f);
+    light.center = DVec3(0.0, 0.0, -100.0);
     light.radius = 1.0f;
     builder.light(light);
 

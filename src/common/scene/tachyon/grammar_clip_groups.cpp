@@ -26,7 +26,7 @@ void read_start_clipgroup(Reader& r) {
         ClipPlane plane;
         plane.normal = in.vec3("NUMPLANES");
         const std::size_t normal_at = in.last_offset();
-        plane.distance = in.number("NUMPLANES");
+        plane.distance = in.coordinate("NUMPLANES");
         if (is_zero(plane.normal) &&
             !in.degenerate(normal_at, "START_CLIPGROUP plane normal must be non-zero")) {
             continue;

@@ -156,7 +156,7 @@ std::uint32_t read_volume_texture(Reader& r) {
     TokenCursor& in = *r.in;
     const TachyonToken name = in.need("an image name after TEXFUNC 10");
     TextureMap map;
-    map.center = in.keyword_vec3("CENTER", kTexture);
+    map.center = in.keyword_point("CENTER", kTexture);
     map.offset = in.keyword_vec3("ROTATE", kTexture);  // Tachyon adds it after SCALE
     map.scale = in.keyword_vec3("SCALE", kTexture);
     map.u_axis = in.keyword_vec3("UAXIS", kTexture);
@@ -174,7 +174,7 @@ std::uint32_t read_image_texture(Reader& r, long long func) {
     map.kind = func == 7   ? TextureKind::CylindricalImage
                : func == 8 ? TextureKind::SphericalImage
                            : TextureKind::PlanarImage;
-    map.center = in.keyword_vec3("CENTER", kTexture);
+    map.center = in.keyword_point("CENTER", kTexture);
     map.offset = in.keyword_vec3("ROTATE", kTexture);  // Tachyon adds it after SCALE
     map.scale = in.keyword_vec3("SCALE", kTexture);
     if (func == 9) {

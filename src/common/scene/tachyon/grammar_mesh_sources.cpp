@@ -30,7 +30,7 @@ void read_scape(Reader& r) {
     in.expect("SCALE", kIn);
     const float wx = in.number("SCALE", coordinate_bounds());
     const float wy = in.number("SCALE", coordinate_bounds());
-    const Vec3 center = in.keyword_vec3("CENTER", kIn);
+    const DVec3 center = in.keyword_point("CENTER", kIn);
     const std::uint32_t material = read_material(r);
     if (m < 2 || n < 2) {
         in.warn_once(res_at, "SCAPE empty",
@@ -51,7 +51,7 @@ void read_tpolyfile(Reader& r) {
     TokenCursor& in = *r.in;
     const Vec3 scale = in.keyword_vec3("SCALE", kIn);
     const Vec3 rotation = in.keyword_vec3("ROT", kIn);
-    const Vec3 center = in.keyword_vec3("CENTER", kIn);
+    const DVec3 center = in.keyword_point("CENTER", kIn);
     in.expect("FILE", kIn);
     const TachyonToken name = in.need("a file name after FILE");
     const std::uint32_t material = read_material(r);
@@ -79,7 +79,7 @@ void read_tpolyfile(Reader& r) {
     const PolygonFileTransform transform(scale, rotation, center);
     for (const auto& t : read_polygon_file(polygons, transform)) {
         // Tachyon swaps the first two vertices.
-        const Vec3 v[3] = {t[1], t[0], t[2]};
+        const DVec3 v[3] = {t[1], t[0], t[2]};
         r.builder.triangle(material, v, nullptr, nullptr);
     }
     polygons.finish();

@@ -63,8 +63,8 @@ std::pair<Vec3, std::size_t> read_keyword_vec3(TokenCursor& in, const char* keyw
 
 // CYLINDER CENTER c AXIS a RAD r <texture> and FCYLINDER BASE b APEX a RAD r <texture>.
 struct CylinderKeywords {
-    Vec3 start;  // CENTER or BASE
-    Vec3 end;    // AXIS or APEX
+    DVec3 start;  // CENTER or BASE
+    DVec3 end;    // AXIS or APEX
     std::size_t end_at = 0;
     float radius = 0.0f;
     std::size_t radius_at = 0;
@@ -74,8 +74,9 @@ struct CylinderKeywords {
 CylinderKeywords read_cylinder_keywords(Reader& r, const char* object, const char* start,
                                         const char* end) {
     CylinderKeywords c;
-    c.start = r.in->keyword_vec3(start, object);
-    std::tie(c.end, c.end_at) = read_keyword_vec3(*r.in, end, object);
+    c.start = r.in->keyword_point(start, object);
+    c.end = r.in->keyword_point(end, object);
+    c.end_at = r.in->last_offset();
     std::tie(c.radius, c.radius_at) = read_radius(*r.in, object);
     c.material = read_material(r);
     return c;
@@ -85,12 +86,12 @@ enum class TriangleKind { Flat, Smooth, VertexColoured };
 
 void read_triangle(Reader& r, TriangleKind kind, const char* object) {
     TokenCursor& in = *r.in;
-    Vec3 v[3];
+    DVec3 v[3];
     Vec3 n[3];
     Vec3 c[3];
-    v[0] = in.keyword_vec3("V0", object);
-    v[1] = in.keyword_vec3("V1", object);
-    v[2] = in.keyword_vec3("V2", object);
+    v[0] = in.keyword_point("V0", object);
+    v[1] = in.keyword_point("V1", object);
+    v[2] = in.keyword_point("V2", object);
     if (kind != TriangleKind::Flat) {
         n[0] = in.keyword_vec3("N0", object);
         n[1] = in.keyword_vec3("N1", object);
@@ -110,12 +111,20 @@ void read_triangle(Reader& r, TriangleKind kind, const char* object) {
     r.builder.triangle(material, v, kind == TriangleKind::Smooth ? n : nullptr, nullptr);
 }
 
-// `count` vectors; the reservation is bounded by what the rest of the file could hold.
-std::vector<Vec3> read_vec3_array(TokenCursor& in, long long count, const char* after) {
-    std::vector<Vec3> out;
+// `count` vectors (Vec3) or positions (DVec3); the reservation is bounded by what the rest of
+// the file could hold.
+template <class V>
+std::vector<V> read_array(TokenCursor& in, long long count, const char* after) {
+    std::vector<V> out;
     out.reserve(static_cast<std::size_t>(
         std::min<long long>(count, static_cast<long long>(in.remaining() / 6 + 1))));
-    for (long long i = 0; i < count; ++i) out.push_back(in.vec3(after));
+    for (long long i = 0; i < count; ++i) {
+        if constexpr (std::is_same_v<V, DVec3>) {
+            out.push_back(in.point(after));
+        } else {
+            out.push_back(in.vec3(after));
+        }
+    }
     return out;
 }
 
@@ -141,7 +150,7 @@ std::vector<std::uint32_t> read_indices(TokenCursor& in, bool strip, std::size_t
 
 void read_sphere(Reader& r) {
     TokenCursor& in = *r.in;
-    const Vec3 center = in.keyword_vec3("CENTER", "SPHERE");
+    const DVec3 center = in.keyword_point("CENTER", "SPHERE");
     const auto [radius, radius_at] = read_radius(in, "SPHERE");
     const std::uint32_t material = read_material(r);
     r.builder.sphere(center, sphere_radius(in, radius_at, "SPHERE", radius), material);
@@ -149,7 +158,7 @@ void read_sphere(Reader& r) {
 
 void read_plane(Reader& r) {
     TokenCursor& in = *r.in;
-    const Vec3 point = in.keyword_vec3("CENTER", "PLANE");
+    const DVec3 point = in.keyword_point("CENTER", "PLANE");
     const auto [normal, normal_at] = read_keyword_vec3(in, "NORMAL", "PLANE");
     const std::uint32_t material = read_material(r);
     if (!non_zero(in, normal_at, normal, "PLANE NORMAL must be non-zero")) return;
@@ -159,7 +168,7 @@ void read_plane(Reader& r) {
 void read_ring(Reader& r) {
     static constexpr const char* kIn = "RING";
     TokenCursor& in = *r.in;
-    const Vec3 center = in.keyword_vec3("CENTER", kIn);
+    const DVec3 center = in.keyword_point("CENTER", kIn);
     const auto [normal, normal_at] = read_keyword_vec3(in, "NORMAL", kIn);
     in.expect("INNER", kIn);
     const float inner = read_size(in, "INNER");
@@ -181,27 +190,27 @@ void read_ring(Reader& r) {
 
 void read_cylinder(Reader& r) {
     const CylinderKeywords c = read_cylinder_keywords(r, "CYLINDER", "CENTER", "AXIS");
-    if (!non_zero(*r.in, c.end_at, c.end, "CYLINDER AXIS must be non-zero") ||
-        !visible_cylinder(*r.in, c.radius_at, "CYLINDER", c.radius, c.end)) {
+    const Vec3 axis(c.end);
+    if (!non_zero(*r.in, c.end_at, axis, "CYLINDER AXIS must be non-zero") ||
+        !visible_cylinder(*r.in, c.radius_at, "CYLINDER", c.radius, axis)) {
         return;
     }
-    r.builder.cylinder(c.start, c.end, c.radius, c.material);
+    r.builder.cylinder(c.start, axis, c.radius, c.material);
 }
 
 void read_fcylinder(Reader& r) {
     const CylinderKeywords c = read_cylinder_keywords(r, "FCYLINDER", "BASE", "APEX");
-    const Vec3 axis = c.end - c.start;
-    if (!visible_cylinder(*r.in, c.end_at, "FCYLINDER", c.radius, axis)) return;
-    r.builder.fcylinder(c.start, axis, c.radius, c.material);
+    if (!visible_cylinder(*r.in, c.end_at, "FCYLINDER", c.radius, Vec3(c.end - c.start))) return;
+    r.builder.fcylinder(c.start, c.end, c.radius, c.material);
 }
 
 void read_polycylinder(Reader& r) {
     TokenCursor& in = *r.in;
     in.expect("POINTS", "POLYCYLINDER");
     const auto n = in.integer("POINTS", 0, 1LL << 28);
-    std::vector<Vec3> points;
+    std::vector<DVec3> points;
     points.reserve(static_cast<std::size_t>(std::min<long long>(n, 1 << 16)));
-    for (long long i = 0; i < n; ++i) points.push_back(in.vec3("POINTS"));
+    for (long long i = 0; i < n; ++i) points.push_back(in.point("POINTS"));
     const auto [radius, radius_at] = read_radius(in, "POLYCYLINDER");
     const std::uint32_t material = read_material(r);
     // Tachyon's POLYCYLINDER is its spheres and cylinders: with RAD < 0 the spheres show their
@@ -211,8 +220,8 @@ void read_polycylinder(Reader& r) {
 }
 
 void read_box(Reader& r) {
-    const Vec3 a = r.in->keyword_vec3("MIN", "BOX");
-    const Vec3 b = r.in->keyword_vec3("MAX", "BOX");
+    const DVec3 a = r.in->keyword_point("MIN", "BOX");
+    const DVec3 b = r.in->keyword_point("MAX", "BOX");
     r.builder.box(a, b, read_material(r));
 }
 
@@ -236,15 +245,15 @@ void read_vertex_array(Reader& r) {
     in.expect("NUMVERTS", kIn);
     const auto count = in.integer("NUMVERTS", 0, 1LL << 31);
     in.expect("COORDS", kIn);
-    std::vector<Vec3> positions = read_vec3_array(in, count, "COORDS");
+    std::vector<DVec3> positions = read_array<DVec3>(in, count, "COORDS");
     in.expect("NORMALS", kIn);
-    VertexArray vertices(std::move(positions), read_vec3_array(in, count, "NORMALS"));
+    VertexArray vertices(std::move(positions), read_array<Vec3>(in, count, "NORMALS"));
     Texture tex;  // Tachyon's default texture until a TEXTURE block
     while (true) {
         const TachyonToken t = in.need("END_VERTEXARRAY");
         if (keyword_is(t.text, "END_VERTEXARRAY")) break;
         if (keyword_is(t.text, "COLORS")) {
-            std::vector<Vec3> colours = read_vec3_array(in, count, "COLORS");
+            std::vector<Vec3> colours = read_array<Vec3>(in, count, "COLORS");
             const Bounds bounds = Bounds::closed(0, kMaxReflectance);
             for (Vec3& c : colours) {
                 if (!bounds.contains(c.x) || !bounds.contains(c.y) || !bounds.contains(c.z)) {

@@ -124,7 +124,7 @@ void read_light_block(Reader& r, bool spot) {
     TokenCursor& in = *r.in;
     const char* object = spot ? "SPOTLIGHT" : "LIGHT";
     LightKeywords light;
-    light.center = in.keyword_vec3("CENTER", object);
+    light.center = in.keyword_point("CENTER", object);
     in.expect("RAD", object);
     // A negative RAD is accepted by Tachyon (it only sizes the light's sphere): its magnitude.
     light.radius = in.number("RAD", coordinate_bounds());
@@ -229,7 +229,7 @@ void read_camera(Reader& r) {
             settings.max_depth =
                 static_cast<int>(std::clamp<long long>(d, 1, kMaxTraceDepth + 1)) - 1;
         } else if (keyword_is(t.text, "CENTER")) {
-            camera.center = in.vec3("CENTER");
+            camera.center = in.point("CENTER");
         } else if (keyword_is(t.text, "VIEWDIR")) {
             camera.view = in.vec3("VIEWDIR");
             r.view_offset = in.last_offset();
@@ -309,12 +309,13 @@ void read_background_gradient(Reader& r) {
     g.up = in.keyword_vec3("UPDIR", kIn);
     if (is_zero(g.up)) in.fail(in.last_offset(), "BACKGROUND_GRADIENT UPDIR must be non-zero");
     in.expect("TOPVAL", kIn);
-    g.top_value = in.number("TOPVAL");
+    // Values of dot(point, UPDIR) for SKY_ORTHO_PLANE: as precise as a position.
+    g.top_value = in.coordinate("TOPVAL");
     in.expect("BOTTOMVAL", kIn);
-    g.bottom_value = in.number("BOTTOMVAL");
+    g.bottom_value = in.coordinate("BOTTOMVAL");
     if (g.top_value == g.bottom_value) {
         in.fail(in.last_offset(),
-                "BOTTOMVAL must differ from TOPVAL, both are " + format_float(g.top_value));
+                "BOTTOMVAL must differ from TOPVAL, both are " + format_number(g.top_value));
     }
     in.expect("TOPCOLOR", kIn);
     g.top_color = in.colour("TOPCOLOR", kMaxRadiance);

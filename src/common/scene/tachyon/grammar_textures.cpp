@@ -21,13 +21,13 @@ std::uint32_t read_procedural_texture(Reader& r, long long func, Vec3 color) {
     TokenCursor& in = *r.in;
     TextureMap map;
     map.kind = kKinds[static_cast<std::size_t>(func - 1)];
-    map.center = in.keyword_vec3("CENTER", kTexture);
+    map.center = in.keyword_point("CENTER", kTexture);
     map.offset = in.keyword_vec3("ROTATE", kTexture);
     map.scale = in.keyword_vec3("SCALE", kTexture);
     // Only grit and gradient read COLOR: the others' blocks intern alike whatever it says.
     if (map.kind == TextureKind::Grit || map.kind == TextureKind::Gradient) map.color = color;
     // Tachyon's marble and grit take the world point, whatever CENTER says.
-    if (map.kind == TextureKind::Marble || map.kind == TextureKind::Grit) map.center = Vec3(0.0f);
+    if (map.kind == TextureKind::Marble || map.kind == TextureKind::Grit) map.center = DVec3(0.0);
     return r.builder.texture_map(map);
 }
 

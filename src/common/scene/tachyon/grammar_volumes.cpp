@@ -44,8 +44,8 @@ std::string read_voxels(const std::string& path, std::uint64_t voxels,
 void read_scalarvol(Reader& r) {
     TokenCursor& in = *r.in;
     ScalarVolume v;
-    const Vec3 a = in.keyword_vec3("MIN", kScalarvol);
-    const Vec3 b = in.keyword_vec3("MAX", kScalarvol);
+    const DVec3 a = in.keyword_point("MIN", kScalarvol);
+    const DVec3 b = in.keyword_point("MAX", kScalarvol);
     // Tachyon's box is the one its two corners span, in whichever order they are written.
     v.min = glm::min(a, b);
     v.max = glm::max(a, b);

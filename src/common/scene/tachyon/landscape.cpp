@@ -84,7 +84,7 @@ std::vector<double> landscape_heights(int m, int n, double wx, double wy) {
     return heights;
 }
 
-LandscapeMesh landscape_mesh(int m, int n, Vec3 center, double wx, double wy) {
+LandscapeMesh landscape_mesh(int m, int n, DVec3 center, double wx, double wy) {
     LandscapeMesh mesh;
     if (m < 2 || n < 2) return mesh;
     const std::vector<double> h = landscape_heights(m, n, wx, wy);

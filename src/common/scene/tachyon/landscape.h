@@ -38,10 +38,10 @@ std::vector<double> landscape_heights(int m, int n, double wx, double wy);
 // point (i, j) at (center.x - wx/2 + i wx/(m-1), center.y + h, center.z - wy/2 + j wy/(n-1)).
 // Empty when m or n is below 2 (Tachyon draws nothing then).
 struct LandscapeMesh {
-    std::vector<Vec3> positions;
+    std::vector<DVec3> positions;
     std::vector<Vec3> normals;             // unit; +y along the border
     std::vector<std::uint32_t> triangles;  // three indices each, wound towards +y
 };
-LandscapeMesh landscape_mesh(int m, int n, Vec3 center, double wx, double wy);
+LandscapeMesh landscape_mesh(int m, int n, DVec3 center, double wx, double wy);
 
 }  // namespace fastrt::tachyon

@@ -17,7 +17,7 @@ constexpr double kTachyonPi = 3.1415926;
 
 }  // namespace
 
-PolygonFileTransform::PolygonFileTransform(Vec3 scale, Vec3 rotation_deg, Vec3 center)
+PolygonFileTransform::PolygonFileTransform(Vec3 scale, Vec3 rotation_deg, DVec3 center)
     : scale_(scale), center_(center) {
     const glm::dvec3 r = glm::dvec3(rotation_deg) * kTachyonPi / 180.0;
     const double sx = std::sin(r.x), cx = std::cos(r.x);
@@ -30,15 +30,15 @@ PolygonFileTransform::PolygonFileTransform(Vec3 scale, Vec3 rotation_deg, Vec3 c
     rows_[2] = glm::dvec3(sy, sx * cy, cx * cy);
 }
 
-Vec3 PolygonFileTransform::apply(Vec3 p) const {
-    const glm::dvec3 s = glm::dvec3(p) * scale_;
-    return Vec3(glm::dvec3(glm::dot(rows_[0], s), glm::dot(rows_[1], s), glm::dot(rows_[2], s)) +
-                center_);
+DVec3 PolygonFileTransform::apply(DVec3 p) const {
+    const glm::dvec3 s = p * scale_;
+    return glm::dvec3(glm::dot(rows_[0], s), glm::dot(rows_[1], s), glm::dot(rows_[2], s)) +
+           center_;
 }
 
-std::vector<std::array<Vec3, 3>> read_polygon_file(TokenCursor& in,
-                                                   const PolygonFileTransform& transform) {
-    std::vector<std::array<Vec3, 3>> triangles;
+std::vector<std::array<DVec3, 3>> read_polygon_file(TokenCursor& in,
+                                                    const PolygonFileTransform& transform) {
+    std::vector<std::array<DVec3, 3>> triangles;
     while (true) {
         const TachyonToken next = in.peek();
         if (next.end()) break;
@@ -56,9 +56,9 @@ std::vector<std::array<Vec3, 3>> read_polygon_file(TokenCursor& in,
                                      "here, so the rest of the file is not drawn");
             break;
         }
-        std::array<Vec3, 3> t;
-        for (Vec3& v : t) {
-            v = transform.apply(in.vec3("a polygon vertex"));
+        std::array<DVec3, 3> t;
+        for (DVec3& v : t) {
+            v = transform.apply(in.point("a polygon vertex"));
             if (!within_coordinate_range(v)) {
                 in.fail(in.last_offset(),
                         "this vertex lies outside the coordinate range once TPOLYFILE's SCALE, "

@@ -15,8 +15,8 @@ namespace fastrt::tachyon {
 // a vertex p becomes R (s * p) + c.
 class PolygonFileTransform {
   public:
-    PolygonFileTransform(Vec3 scale, Vec3 rotation_deg, Vec3 center);
-    Vec3 apply(Vec3 p) const;
+    PolygonFileTransform(Vec3 scale, Vec3 rotation_deg, DVec3 center);
+    DVec3 apply(DVec3 p) const;
 
   private:
     glm::dvec3 scale_;
@@ -28,7 +28,7 @@ class PolygonFileTransform {
 // count ends the reading with a warning, as Tachyon stops there; a value that is not a number,
 // a file that ends inside a polygon, or a vertex the transform takes outside the coordinate
 // range is an error at its place.
-std::vector<std::array<Vec3, 3>> read_polygon_file(TokenCursor& in,
-                                                   const PolygonFileTransform& transform);
+std::vector<std::array<DVec3, 3>> read_polygon_file(TokenCursor& in,
+                                                    const PolygonFileTransform& transform);
 
 }  // namespace fastrt::tachyon

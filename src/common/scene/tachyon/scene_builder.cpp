@@ -17,8 +17,8 @@ Vec3 normalized(Vec3 v) {
     return Vec3(d / glm::length(d));
 }
 
-Vec3 geometric_normal(Vec3 a, Vec3 b, Vec3 c) {
-    const glm::dvec3 n = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
+Vec3 geometric_normal(DVec3 a, DVec3 b, DVec3 c) {
+    const glm::dvec3 n = glm::cross(b - a, c - a);
     const double len = glm::length(n);
     if (!(len > 0.0) || !std::isfinite(len)) return Vec3(0.0f, 0.0f, 1.0f);
     return Vec3(n / len);
@@ -54,7 +54,7 @@ const char* camera_fault_message(CameraFault fault) {
     return "";
 }
 
-VertexArray::VertexArray(std::vector<Vec3> positions, std::vector<Vec3> normals)
+VertexArray::VertexArray(std::vector<DVec3> positions, std::vector<Vec3> normals)
     : positions_(std::move(positions)), normals_(std::move(normals)) {
     for (Vec3& n : normals_) n = clean_normal(n);
 }
@@ -163,33 +163,33 @@ void SceneBuilder::begin_clip_group(std::vector<ClipPlane> planes) {
     scene_.clip_groups.push_back(ClipGroup{std::move(planes)});
 }
 
-void SceneBuilder::sphere(Vec3 center, float radius, std::uint32_t material) {
+void SceneBuilder::sphere(DVec3 center, float radius, std::uint32_t material) {
     scene_.spheres.push_back({center, radius, material});
 }
 
-void SceneBuilder::plane(Vec3 point, Vec3 normal, std::uint32_t material) {
+void SceneBuilder::plane(DVec3 point, Vec3 normal, std::uint32_t material) {
     scene_.planes.push_back({point, normalized(normal), material});
 }
 
-void SceneBuilder::ring(Vec3 center, Vec3 normal, float inner, float outer,
+void SceneBuilder::ring(DVec3 center, Vec3 normal, float inner, float outer,
                         std::uint32_t material) {
     scene_.rings.push_back({center, normalized(normal), inner, outer, material});
 }
 
-void SceneBuilder::cylinder(Vec3 point, Vec3 axis, float radius, std::uint32_t material) {
+void SceneBuilder::cylinder(DVec3 point, Vec3 axis, float radius, std::uint32_t material) {
     scene_.infinite_cylinders.push_back({point, normalized(axis), radius, material});
 }
 
-void SceneBuilder::fcylinder(Vec3 base, Vec3 axis, float radius, std::uint32_t material) {
-    scene_.cylinders.push_back({base, axis, radius, material});
+void SceneBuilder::fcylinder(DVec3 base, DVec3 apex, float radius, std::uint32_t material) {
+    scene_.cylinders.push_back({base, Vec3(apex - base), radius, material});
 }
 
-void SceneBuilder::polycylinder(const std::vector<Vec3>& points, float radius,
+void SceneBuilder::polycylinder(const std::vector<DVec3>& points, float radius,
                                 std::uint32_t material) {
     for (std::size_t i = 0; i < points.size(); ++i) {
         sphere(points[i], std::abs(radius), material);
         if (radius > 0.0f && i > 0 && !(points[i] == points[i - 1])) {
-            fcylinder(points[i - 1], points[i] - points[i - 1], radius, material);
+            fcylinder(points[i - 1], points[i], radius, material);
         }
     }
 }
@@ -208,9 +208,9 @@ std::size_t SceneBuilder::mesh_index(std::uint32_t material, bool normals, bool 
     return index;
 }
 
-void SceneBuilder::box(Vec3 corner_a, Vec3 corner_b, std::uint32_t material) {
-    const Vec3 lo = glm::min(corner_a, corner_b);
-    const Vec3 hi = glm::max(corner_a, corner_b);
+void SceneBuilder::box(DVec3 corner_a, DVec3 corner_b, std::uint32_t material) {
+    const DVec3 lo = glm::min(corner_a, corner_b);
+    const DVec3 hi = glm::max(corner_a, corner_b);
     Mesh& mesh = scene_.meshes[mesh_index(material, false, false)];
     const auto base = static_cast<std::uint32_t>(mesh.positions.size());
     // Corner i has x from bit 0, y from bit 1, z from bit 2.
@@ -228,8 +228,8 @@ void SceneBuilder::box(Vec3 corner_a, Vec3 corner_b, std::uint32_t material) {
     }
 }
 
-void SceneBuilder::triangle(std::uint32_t material, const Vec3 (&positions)[3], const Vec3* normals,
-                            const Vec3* colours) {
+void SceneBuilder::triangle(std::uint32_t material, const DVec3 (&positions)[3],
+                            const Vec3* normals, const Vec3* colours) {
     Mesh& mesh = scene_.meshes[mesh_index(material, normals != nullptr, colours != nullptr)];
     const auto base = static_cast<std::uint32_t>(mesh.positions.size());
     const Vec3 g =
@@ -332,7 +332,7 @@ CameraFault SceneBuilder::camera(const CameraKeywords& k) {
     const glm::dvec3 v = glm::normalize(glm::dvec3(k.view));
     const glm::dvec3 u = glm::normalize(glm::dvec3(k.up));
     if (glm::length(glm::cross(u, v)) < 1e-6) return CameraFault::UpParallelToView;
-    const Vec3 look_at(glm::dvec3(k.center) + v);
+    const DVec3 look_at = k.center + v;
     if (look_at == k.center) return CameraFault::CenterTooLarge;
     std::array<float, 4> frustum{};
     if (k.frustum) {

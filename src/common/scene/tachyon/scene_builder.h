@@ -49,7 +49,7 @@ struct CameraKeywords {
     DofSpelling dof = DofSpelling::None;
     float focal = 1.0f;     // FocalDist: > 0
     float aperture = 0.0f;  // >= 0
-    Vec3 center{0.0f, 0.0f, 0.0f};
+    DVec3 center{0.0, 0.0, 0.0};
     Vec3 view{0.0f, 0.0f, 1.0f};
     Vec3 up{0.0f, 1.0f, 0.0f};
     float zoom = 1.0f;                            // > 0
@@ -69,7 +69,7 @@ struct SpotKeywords {
 
 // LIGHT or SPOTLIGHT: a point light, or a sphere light when the radius is > 0.
 struct LightKeywords {
-    Vec3 center{0.0f, 0.0f, 0.0f};
+    DVec3 center{0.0, 0.0, 0.0};
     float radius = 0.0f;
     std::optional<SpotKeywords> spot;
     Vec3 attenuation = Light{}.attenuation;  // constant, linear, quadratic
@@ -82,7 +82,7 @@ class VertexArray {
   public:
     // Normals that are zero or not finite are replaced by the geometric normal of a triangle
     // that uses the vertex.
-    VertexArray(std::vector<Vec3> positions, std::vector<Vec3> normals);
+    VertexArray(std::vector<DVec3> positions, std::vector<Vec3> normals);
 
     std::size_t size() const { return positions_.size(); }
     bool has_colours() const { return has_colours_; }
@@ -91,7 +91,7 @@ class VertexArray {
 
   private:
     friend class SceneBuilder;
-    std::vector<Vec3> positions_;
+    std::vector<DVec3> positions_;
     std::vector<Vec3> normals_;
     std::vector<Vec3> colours_;
     bool has_colours_ = false;
@@ -119,17 +119,18 @@ class SceneBuilder {
     void end_clip_group() { clip_group_ = kNoClipGroup; }
 
     // Geometry; directions need not be unit but must be non-zero, radii > 0.
-    void sphere(Vec3 center, float radius, std::uint32_t material);
-    void plane(Vec3 point, Vec3 normal, std::uint32_t material);
-    void ring(Vec3 center, Vec3 normal, float inner, float outer, std::uint32_t material);
-    void cylinder(Vec3 point, Vec3 axis, float radius, std::uint32_t material);
-    void fcylinder(Vec3 base, Vec3 axis, float radius, std::uint32_t material);
+    void sphere(DVec3 center, float radius, std::uint32_t material);
+    void plane(DVec3 point, Vec3 normal, std::uint32_t material);
+    void ring(DVec3 center, Vec3 normal, float inner, float outer, std::uint32_t material);
+    void cylinder(DVec3 point, Vec3 axis, float radius, std::uint32_t material);
+    // From `base` to `apex` (different points).
+    void fcylinder(DVec3 base, DVec3 apex, float radius, std::uint32_t material);
     // As Tachyon's rt_polycylinder: a sphere at every point, an open cylinder between each two.
-    void polycylinder(const std::vector<Vec3>& points, float radius, std::uint32_t material);
+    void polycylinder(const std::vector<DVec3>& points, float radius, std::uint32_t material);
     // An axis-aligned box between two corners, as 12 flat triangles wound outwards.
-    void box(Vec3 corner_a, Vec3 corner_b, std::uint32_t material);
+    void box(DVec3 corner_a, DVec3 corner_b, std::uint32_t material);
     // TRI (no normals or colours), STRI (normals) or VCSTRI (normals and colours).
-    void triangle(std::uint32_t material, const Vec3 (&positions)[3], const Vec3* normals,
+    void triangle(std::uint32_t material, const DVec3 (&positions)[3], const Vec3* normals,
                   const Vec3* colours);
     // TRIMESH (3 indices a triangle) or TRISTRIP (Tachyon's winding: v0 v1 v2, v2 v1 v3, v2 v3
     // v4, ...); indices are < vertices.size().

@@ -247,6 +247,50 @@ Vec3 TokenCursor::vec3(const char* after) {
     return used;
 }
 
+double TokenCursor::coordinate(const char* after) {
+    const TachyonToken t = need("a number after ", after);
+    last_offset_ = t.offset;
+    const char* last = t.text.data() + t.text.size();
+    const char* first = skip_plus(t.text.data(), last);
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(first, last, v);
+    if (first == last || ptr != last ||
+        (ec != std::errc() && ec != std::errc::result_out_of_range)) {
+        fail(t.offset,
+             std::string("expected a number after ") + after + ", got '" + shown(t.text) + "'");
+    }
+    // Beyond a double's range: an infinity, or as close to zero as doubles get, as scanf.
+    if (ec == std::errc::result_out_of_range)
+        v = std::strtod(std::string(first, last).c_str(), nullptr);
+    if (std::isnan(v) || (!range_checks_ && !std::isfinite(v))) {
+        fail(t.offset, std::string("expected a finite number after ") + after + ", got '" +
+                           shown(t.text) + "'");
+    }
+    const Bounds range = coordinate_bounds();
+    if (range_checks_ && !range.contains(v)) {
+        const double used = range.clamp(v);
+        warn_clamped(t.offset, after, range, format_number(v), format_number(used));
+        return used;
+    }
+    return v;
+}
+
+DVec3 TokenCursor::point(const char* after) {
+    DVec3 p;
+    std::size_t first_at = 0;
+    for (int i = 0; i < 3; ++i) {
+        p[i] = coordinate(after);
+        if (i == 0) first_at = last_offset_;
+    }
+    last_offset_ = first_at;
+    return p;
+}
+
+DVec3 TokenCursor::keyword_point(const char* keyword, const char* in) {
+    expect(keyword, in);
+    return point(keyword);
+}
+
 Vec3 TokenCursor::colour(const char* after, double max) {
     std::size_t at[3];
     const Vec3 c = three_numbers(after, at, true);

@@ -82,6 +82,13 @@ class TokenCursor {
     long long clamped_integer(const char* after, long long lo, long long hi);
     // Three numbers, each within coordinate_bounds() (coordinate_limits.h).
     Vec3 vec3(const char* after);
+    // A position's coordinate, read in double precision (a position keeps every digit it is
+    // written with: scene.h) and clamped into coordinate_bounds() like number().
+    double coordinate(const char* after);
+    // Three coordinates: a position.
+    DVec3 point(const char* after);
+    // `keyword` then a position.
+    DVec3 keyword_point(const char* keyword, const char* in);
     // Three numbers, each in [0, max] (radiometric_limits.h).
     Vec3 colour(const char* after, double max);
     // `keyword` then three numbers.
