@@ -46,6 +46,13 @@ if(Python3_Interpreter_FOUND)
                    --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/tachyon_features)
   set_tests_properties(tachyon.features
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+  # The stiff scenes as Tachyon files moved 1e5, 1e6 and 1e7 from the origin by inexact offsets:
+  # fastrt's image at 1e5 and 1e6 at least 46 dB against its untranslated image, beside
+  # tachyon-nox's figures (docs/robustness.md, "Far from the origin"; skipped without it).
+  add_test(NAME stiff.translated
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/stiff_translated.py
+                   --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/stiff_translated)
+  set_tests_properties(stiff.translated PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   # The real VMD exports of ../shared/vmd-real/ (kept outside the repository: skipped where the
   # folder is absent, as on CI), with their floors a few dB under what was measured.
   add_test(NAME tachyon.vmd_real

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "common/image/image_metrics.h"
 #include "common/scene/scene_loader.h"
@@ -98,34 +101,78 @@ TEST(StiffScenes, TinySphereSeenFromCloseIsARoundShadedDisk) {
     RecordProperty("disk_pixels", covered);
 }
 
-// Every coordinate + 1e5: the same picture, to PSNR >= 40 dB (floats at 1e5 have a spacing of
-// 0.0078, so the input itself is only that exact).
-TEST(StiffScenes, SceneFarFromTheOriginRendersLikeTheSceneAtTheOrigin) {
-    Scene near = load_default_scene();
-    near.width = 160;
-    near.height = 120;
-    Scene far = near;
-    const DVec3 t(1e5);
-    far.camera.position += t;
-    far.camera.look_at += t;
-    for (Sphere& s : far.spheres) s.center += t;
-    for (Plane& p : far.planes) p.point += t;
-    for (Mesh& m : far.meshes) {
+// Every position of a scene moved by `t` (scene.h: the positions, in double).
+Scene translated(Scene s, DVec3 t) {
+    s.camera.position += t;
+    s.camera.look_at += t;
+    for (Sphere& x : s.spheres) x.center += t;
+    for (Plane& x : s.planes) x.point += t;
+    for (Cylinder& x : s.cylinders) x.base += t;
+    for (InfiniteCylinder& x : s.infinite_cylinders) x.point += t;
+    for (Ring& x : s.rings) x.center += t;
+    for (Mesh& m : s.meshes) {
         for (DVec3& v : m.positions) v += t;
     }
-    for (Light& l : far.lights) {
+    for (Light& l : s.lights) {
         l.position += t;
         l.corner += t;
     }
-    const Render a = render(near, RenderSettings{}, 2, 16);
-    const Render b = render(far, RenderSettings{}, 2, 16);
-    expect_finite(b.image);
-    const double psnr = compare_srgb8(b.image, a.image).psnr_db;
-    EXPECT_GE(psnr, 40.0);
-    RecordProperty("psnr_db", std::to_string(psnr));
+    return s;
 }
 
-// Looking along a plane from 1e-3 above it, nothing to cast a shadow: every plane pixel lit.
+// The stiff scenes and the default scene moved 1e5, 1e6 and 1e7 from the origin, by offsets
+// that are not exact in float at that size (99998.9, 100000.01, 99999.7 at 1e5): the picture
+// of each is its untranslated picture to 46 dB or better (docs/robustness.md, "Far from the
+// origin", has the figures and tachyon-nox's for the same pairs).
+// r = 1e-4 seen from 1e4: the hit distance, which Embree keeps as a float (exact to 6e-4 at
+// 1e4, six radii), is refined in double before the hit point and normal are formed, so the disk
+// is lit like the close one above: bright in the middle, darker at the rim, never dark inside.
+TEST(StiffScenes, TinySphereFarAwayIsARoundShadedDisk) {
+    const Scene scene = load_scene_file(kStiff + "tiny_far_sphere.json");
+    const Render r = render_one_sample(scene);
+    int covered = 0, dark = 0;
+    const float ambient_only = 0.1f * 0.8f + 1e-3f;
+    for (const Vec3& p : r.image.pixels) {
+        const float l = luminance(p);
+        covered += l > 0.0f ? 1 : 0;
+        dark += l > 0.0f && l <= ambient_only ? 1 : 0;
+    }
+    // Silhouette half-angle asin(r/d); image half-height tan(fov / 2).
+    const double half = std::tan(0.5 * 0.000004 * M_PI / 180.0);
+    const double disk = std::tan(std::asin(1e-4 / 1e4)) / half * 64.0;
+    const double expected = M_PI * disk * disk;
+    EXPECT_NEAR(covered, expected, 0.05 * expected);
+    EXPECT_LT(dark, covered / 20) << "pixels of the disk lit by the ambient term alone";
+    const float centre = luminance(r.image.at(64, 64));
+    EXPECT_GT(centre, 0.8f);
+    EXPECT_GT(centre, luminance(r.image.at(64 + int(disk * 0.9), 64)));
+    RecordProperty("disk_pixels", covered);
+}
+
+TEST(StiffScenes, ScenesFarFromTheOriginRenderLikeTheScenesAtTheOrigin) {
+    std::vector<std::pair<std::string, Scene>> scenes;
+    for (const char* name :
+         {"big_ground_sphere", "tiny_sphere", "grazing_plane", "coplanar_triangles"}) {
+        scenes.emplace_back(name, load_scene_file(kStiff + name + ".json"));
+    }
+    Scene near = load_default_scene();
+    near.width = 160;
+    near.height = 120;
+    scenes.emplace_back("default", near);
+    for (const auto& [name, scene] : scenes) {
+        const Render a = render(scene, RenderSettings{}, 2, 16);
+        for (const double size : {1e5, 1e6, 1e7}) {
+            const Render b = render(translated(scene, DVec3(size - 1.1, size + 0.01, size - 0.3)),
+                                    RenderSettings{}, 2, 16);
+            expect_finite(b.image);
+            const double psnr = compare_srgb8(b.image, a.image).psnr_db;
+            EXPECT_GE(psnr, 46.0) << name << " moved by " << size;
+            RecordProperty(name + "_psnr_db_at_" + std::to_string(int(std::log10(size))),
+                           std::to_string(psnr));
+        }
+    }
+}
+
 TEST(StiffScenes, GrazingViewOfAPlaneIsLitEverywhere) {
     const Scene scene = load_scene_file(kStiff + "grazing_plane.json");
     const Render r = render_one_sample(scene);

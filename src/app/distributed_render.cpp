@@ -196,8 +196,10 @@ int run_worker(const mpi::RankInfo& info, int threads) {
     const protocol::StartMsg start = mpi::receive_start(bytes);
     if (start.status != protocol::kStartOk) return start.status;
     try {
-        const Scene scene = decode_scene(bytes);
-        const RenderContext context(scene, scene.settings);
+        Scene scene = decode_scene(bytes);
+        std::vector<std::uint8_t>().swap(bytes);  // the scene is held once, by the context
+        const RenderSettings settings = scene.settings;
+        const RenderContext context(std::move(scene), settings);
         TileRenderer renderer(context, threads);
         run_worker_loop(renderer, interrupted);
     } catch (const StopRequested&) {

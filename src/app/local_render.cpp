@@ -52,7 +52,8 @@ int run_local(const CliOptions& opt) {
     const int height = job.scene.height;
     const std::uint64_t fingerprint = render_fingerprint(job.scene, job.scene.settings, build_id());
     // Before any output or checkpoint is opened: a stop during the BVH build leaves nothing.
-    const RenderContext context(job.scene, job.scene.settings);
+    const RenderSettings settings = job.scene.settings;
+    const RenderContext context(job.take_scene(), settings);
     // The PNG alone is encoded as the bands finish; anything else that needs the whole image
     // (EXR, reference, heat map, previews, checkpoints) keeps the film.
     std::optional<StreamedPng> stream;

@@ -44,6 +44,15 @@ Image read_reference(const std::string& path, const Scene& scene) {
 
 }  // namespace
 
+Scene PreparedRender::take_scene() {
+    Scene taken = std::move(scene);
+    scene = Scene{};
+    scene.width = taken.width;
+    scene.height = taken.height;
+    scene.settings = taken.settings;
+    return taken;
+}
+
 PreparedRender prepare_render(const CliOptions& opt) {
     if (opt.resume && opt.checkpoint_path.empty()) {
         throw std::invalid_argument("--resume needs --checkpoint FILE");

@@ -23,6 +23,11 @@ struct PreparedRender {
     std::string png_path;
     Image reference;               // --reference, read and size-checked before rendering
     bool reference_srgb8 = false;  // a PNG reference: compare as 8-bit sRGB codes
+
+    // The scene, for a RenderContext to keep (its camera-relative copy is the only one then):
+    // `scene` is left with its image size and settings, which the reports read, and none of
+    // its per-primitive data.
+    Scene take_scene();
 };
 
 // The render's error against --reference (rmse etc.; call only when a reference was given).

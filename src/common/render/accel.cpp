@@ -456,16 +456,30 @@ Accel::~Accel() {
     if (device_ != nullptr) rtcReleaseDevice(device_);
 }
 
+// The user geometry's hit parameter, computed in double but kept by Embree as a float, again
+// in double: the root of `hit_in` within the float's rounding. A float t is exact to 6e-8 of
+// itself, more than the whole of a sphere of radius 1e-4 seen from 1e4; origin + t * dir with
+// the float t would land beside the surface and turn its normal sideways.
+template <class Primitive,
+          double (*HitIn)(const Primitive&, const glm::dvec3&, const glm::dvec3&, double, double)>
+double refined_t(const Primitive& p, const glm::dvec3& org, const glm::dvec3& dir, float t) {
+    const double slack = 2.5e-7 * double(t) + 1e-30;
+    const double exact = HitIn(p, org, dir, double(t) - slack, double(t) + slack);
+    return exact >= 0.0 ? exact : double(t);
+}
+
 void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const {
     const GeometryRef ref = geometries_[rh.hit.geomID];
     hit.t = rh.ray.tfar;
     hit.color = Vec3(1.0f);
-    const glm::dvec3 p = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.dir);
+    const glm::dvec3 org(ray.origin), dir(ray.dir);
+    const glm::dvec3 p = org + double(hit.t) * dir;
     if (ref.kind == GeometryKind::Cylinders) {
         const Cylinder& c = scene_.cylinders[rh.hit.primID];
         const CylinderFrame f = cylinder_frame(c);
+        const double t = refined_t<Cylinder, cylinder_hit_in>(c, org, dir, hit.t);
         const CylinderPoint cp =
-            project_onto_cylinder(p, f.base, f.axis, c.radius, -glm::dvec3(ray.dir));
+            project_onto_cylinder(org + t * dir, f.base, f.axis, c.radius, -dir);
         hit.position = Vec3(cp.position);
         hit.geometric_normal = Vec3(cp.normal);
         hit.shading_normal = hit.geometric_normal;
@@ -485,7 +499,8 @@ void Accel::fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const
         // Re-project onto the sphere in double precision: origin + t * dir drifts off the
         // surface with distance, and for a huge sphere centre + r * n cancels in float.
         const glm::dvec3 c(s.center);
-        const glm::dvec3 v = p - c;
+        const double t = refined_t<Sphere, sphere_hit_in>(s, org, dir, hit.t);
+        const glm::dvec3 v = org + t * dir - c;
         const double len = glm::length(v);
         const glm::dvec3 n = len > 0.0 ? v / len : -glm::dvec3(ray.dir);
         hit.position = Vec3(c + double(s.radius) * n);
