@@ -164,7 +164,11 @@ void SceneBuilder::begin_clip_group(std::vector<ClipPlane> planes) {
 }
 
 void SceneBuilder::sphere(DVec3 center, float radius, std::uint32_t material) {
-    scene_.spheres.push_back({center, radius, material});
+    constexpr std::size_t kSphereBlock = std::size_t{1} << 15;  // 1 MiB of spheres
+    if (sphere_blocks_.empty() || sphere_blocks_.back().size() == kSphereBlock) {
+        sphere_blocks_.emplace_back().reserve(kSphereBlock);
+    }
+    sphere_blocks_.back().push_back({center, radius, material});
 }
 
 void SceneBuilder::plane(DVec3 point, Vec3 normal, std::uint32_t material) {
@@ -294,6 +298,17 @@ void SceneBuilder::finish_vertex_array(const VertexArray& vertices) {
             if (is_zero(mesh.normals[k])) mesh.normals[k] = Vec3(0.0f, 0.0f, 1.0f);
         }
     }
+}
+
+void SceneBuilder::finish() {
+    std::size_t count = 0;
+    for (const auto& block : sphere_blocks_) count += block.size();
+    scene_.spheres.reserve(scene_.spheres.size() + count);
+    for (auto& block : sphere_blocks_) {
+        scene_.spheres.insert(scene_.spheres.end(), block.begin(), block.end());
+        std::vector<Sphere>().swap(block);
+    }
+    sphere_blocks_.clear();
 }
 
 void SceneBuilder::light(const LightKeywords& keywords) {

@@ -150,6 +150,12 @@ class SceneBuilder {
     // The mesh that collects the triangles of this material and kind.
     std::size_t mesh_index(std::uint32_t material, bool normals, bool colours);
 
+    // Moves the spheres, collected in blocks, into scene.spheres (in the order they came).
+    // Called once, after the last object; the loader frees the file's text first, so that the
+    // text and the one array of spheres are never held together: a VMD file is mostly spheres,
+    // and an array that doubles while the text is held peaks at text + 1.5 arrays.
+    void finish();
+
   private:
     // A Material by value (names are not part of the key).
     struct MaterialKey {
@@ -164,6 +170,7 @@ class SceneBuilder {
     void add_indexed_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c);
 
     Scene& scene_;
+    std::vector<std::vector<Sphere>> sphere_blocks_;  // each of kSphereBlock, the last filling
     std::unordered_map<MaterialKey, std::uint32_t, MaterialKeyHash> materials_;
     std::unordered_map<std::uint64_t, std::size_t> meshes_;
     std::unordered_map<std::string, std::uint32_t> texture_maps_;  // by their bytes

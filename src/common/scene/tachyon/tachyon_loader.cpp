@@ -11,22 +11,36 @@
 
 namespace fastrt {
 
-Scene parse_scene_tachyon(std::string_view text, const std::string& source_name,
-                          const std::string& base_dir, const SceneLoadOptions& options) {
+namespace {
+
+// Reads `text`; where the caller owns it (`owned`, the same text), it is freed once the last
+// block is read and before the spheres become one array (SceneBuilder::finish).
+Scene read_tachyon(std::string_view text, const std::string& source_name,
+                   const std::string& base_dir, const SceneLoadOptions& options,
+                   std::string* owned) {
     Scene scene;
     tachyon::Reader reader(scene, options);
     reader.base_dir = base_dir;
     reader.files_read = options.files_read;
     tachyon::read_scene(reader, text, source_name);
+    if (owned) std::string().swap(*owned);
+    reader.builder.finish();
     return scene;
 }
 
+}  // namespace
+
+Scene parse_scene_tachyon(std::string_view text, const std::string& source_name,
+                          const std::string& base_dir, const SceneLoadOptions& options) {
+    return read_tachyon(text, source_name, base_dir, options, nullptr);
+}
+
 Scene load_scene_tachyon_file(const std::string& path, const SceneLoadOptions& options) {
-    const std::string text = read_scene_text(path, printable(path, kMaxQuotedPathChars) + ": ",
-                                             kMaxTachyonFileBytes, "a Tachyon file");
+    std::string text = read_scene_text(path, printable(path, kMaxQuotedPathChars) + ": ",
+                                       kMaxTachyonFileBytes, "a Tachyon file");
     if (options.files_read) options.files_read->push_back(path);
-    return parse_scene_tachyon(text, path, std::filesystem::path(path).parent_path().string(),
-                               options);
+    return read_tachyon(text, path, std::filesystem::path(path).parent_path().string(), options,
+                        &text);
 }
 
 }  // namespace fastrt
