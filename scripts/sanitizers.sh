@@ -25,6 +25,29 @@ build() {  # dir sanitizers targets...
 # A sanitized program is several times slower: scale the tests' time limits.
 export FASTRT_TIME_SCALE=5
 
+# The GoogleTest binary "$@" in one shard per core at once (ctest already runs these tests
+# side by side, so they share no files): the sanitized suite is CI's longest step. Each shard's
+# output is kept and shown when it fails.
+run_sharded() {
+  local shards pids=() rc=0 i
+  shards=$(nproc)
+  for ((i = 0; i < shards; i++)); do
+    GTEST_TOTAL_SHARDS=$shards GTEST_SHARD_INDEX=$i "$@" >"$out/shard-$i.log" 2>&1 &
+    pids+=($!)
+  done
+  for i in "${!pids[@]}"; do
+    if ! wait "${pids[$i]}"; then
+      rc=1
+      cat "$out/shard-$i.log"
+    else
+      tail -n 2 "$out/shard-$i.log"
+    fi
+  done
+  return $rc
+}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
 for step in "${steps[@]}"; do
   start=$(date +%s)
   case $step in
@@ -32,7 +55,7 @@ for step in "${steps[@]}"; do
       build build-asan address,undefined fastrt fastrt_tests fastrt_fuzz_replay
       export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
       export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-      build-asan/tests/fastrt_tests --gtest_brief=1
+      run_sharded build-asan/tests/fastrt_tests --gtest_brief=1
       for t in scene_json scene_tachyon scene_ac3d obj; do
         build-asan/fuzz/fastrt_fuzz_replay "$t" "fuzz/regressions/$t" "fuzz/corpus/$t"
       done
@@ -53,7 +76,7 @@ for step in "${steps[@]}"; do
         'race:tbb::detail::d1::fold_tree' 'race:tbb::detail::d1::start_for' \
         'called_from_lib:libtbb.so.12' 'called_from_lib:libembree3.so.3' > build-tsan/tsan.supp
       export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$PWD/build-tsan/tsan.supp"
-      build-tsan/tests/fastrt_tests --gtest_brief=1 --gtest_filter='Renderer*:Cli*'
+      run_sharded build-tsan/tests/fastrt_tests --gtest_brief=1 --gtest_filter='Renderer*:Cli*'
       ;;
     *) echo "sanitizers.sh: unknown step $step (asan, tsan)" >&2; exit 2 ;;
   esac

@@ -30,6 +30,7 @@ set(FASTRT_SCENE_SOURCES
     tachyon/landscape.cpp
     tachyon/polygon_file.cpp
     tachyon/scene_builder.cpp
+    tachyon/streamed_text.cpp
     tachyon/tachyon_loader.cpp
     tachyon/tachyon_tokenizer.cpp
     tachyon/token_cursor.cpp

@@ -161,8 +161,9 @@ void read_include(Reader& r) {
 
 }  // namespace
 
-void read_scene(Reader& r, std::string_view text, const std::string& source) {
-    TokenCursor in(text, source, r.diagnostics);
+namespace {
+
+void read_scene_from(Reader& r, TokenCursor& in, const std::string& source) {
     r.in = &in;
     r.include_stack.push_back(canonical_key(fs::path(source)));
     TachyonToken t = in.next();
@@ -181,6 +182,19 @@ void read_scene(Reader& r, std::string_view text, const std::string& source) {
     finish_camera(r);
     r.diagnostics.report_hidden(source);
     r.in = nullptr;
+}
+
+}  // namespace
+
+void read_scene(Reader& r, std::string_view text, const std::string& source) {
+    TokenCursor in(text, source, r.diagnostics);
+    read_scene_from(r, in, source);
+}
+
+void read_scene(Reader& r, StreamedText& text, const std::string& source) {
+    // 8 MiB behind: far more than any block holds a token (a name, a keyword) while reading on.
+    TokenCursor in(text, source, r.diagnostics, std::size_t{8} << 20);
+    read_scene_from(r, in, source);
 }
 
 }  // namespace fastrt::tachyon

@@ -55,6 +55,9 @@ struct Reader {
 
 // Reads the whole scene: BEGIN_SCENE RESOLUTION w h, blocks, END_SCENE.
 void read_scene(Reader& r, std::string_view text, const std::string& source);
+// The same for a file read as it goes (StreamedText): what lies 8 MiB behind the reading is
+// given back.
+void read_scene(Reader& r, StreamedText& text, const std::string& source);
 
 // A block after its keyword.
 using BlockReader = void (*)(Reader&);

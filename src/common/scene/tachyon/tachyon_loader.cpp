@@ -4,26 +4,25 @@
 #include "common/scene/tachyon/tachyon_loader.h"
 
 #include <filesystem>
+#include <functional>
+#include <memory>
 
 #include "common/base/input_limits.h"
 #include "common/base/message_text.h"
 #include "common/scene/tachyon/grammar.h"
+#include "common/scene/tachyon/streamed_text.h"
 
 namespace fastrt {
 
 namespace {
 
-// Reads `text`; where the caller owns it (`owned`, the same text), it is freed once the last
-// block is read and before the spheres become one array (SceneBuilder::finish).
-Scene read_tachyon(std::string_view text, const std::string& source_name,
-                   const std::string& base_dir, const SceneLoadOptions& options,
-                   std::string* owned) {
+Scene read_tachyon(const std::string& base_dir, const SceneLoadOptions& options,
+                   const std::function<void(tachyon::Reader&)>& read) {
     Scene scene;
     tachyon::Reader reader(scene, options);
     reader.base_dir = base_dir;
     reader.files_read = options.files_read;
-    tachyon::read_scene(reader, text, source_name);
-    if (owned) std::string().swap(*owned);
+    read(reader);
     reader.builder.finish();
     return scene;
 }
@@ -32,15 +31,22 @@ Scene read_tachyon(std::string_view text, const std::string& source_name,
 
 Scene parse_scene_tachyon(std::string_view text, const std::string& source_name,
                           const std::string& base_dir, const SceneLoadOptions& options) {
-    return read_tachyon(text, source_name, base_dir, options, nullptr);
+    return read_tachyon(base_dir, options, [&](tachyon::Reader& reader) {
+        tachyon::read_scene(reader, text, source_name);
+    });
 }
 
 Scene load_scene_tachyon_file(const std::string& path, const SceneLoadOptions& options) {
-    std::string text = read_scene_text(path, printable(path, kMaxQuotedPathChars) + ": ",
-                                       kMaxTachyonFileBytes, "a Tachyon file");
+    // Read as the reader goes and given back behind it: the text is never resident whole, and it
+    // is gone before the spheres become one array (SceneBuilder::finish).
+    auto text = std::make_unique<tachyon::StreamedText>(
+        path, printable(path, kMaxQuotedPathChars) + ": ", kMaxTachyonFileBytes, "a Tachyon file");
     if (options.files_read) options.files_read->push_back(path);
-    return read_tachyon(text, path, std::filesystem::path(path).parent_path().string(), options,
-                        &text);
+    return read_tachyon(std::filesystem::path(path).parent_path().string(), options,
+                        [&](tachyon::Reader& reader) {
+                            tachyon::read_scene(reader, *text, path);
+                            text.reset();
+                        });
 }
 
 }  // namespace fastrt

@@ -1,5 +1,10 @@
 #include "common/scene/tachyon/tachyon_tokenizer.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
 #include "common/base/message_text.h"
 #include "common/base/stop_request.h"
 
@@ -14,29 +19,62 @@ bool is_space(char c) {
 }  // namespace
 
 TachyonTokenizer::TachyonTokenizer(std::string_view text, const std::string& source)
-    : text_(text), source_(&source) {}
+    : text_(text), whole_text_nul_(text.find('\0')), source_(&source) {}
+
+TachyonTokenizer::TachyonTokenizer(tachyon::StreamedText& text, const std::string& source,
+                                   std::size_t keep_behind)
+    : text_(text.data(), 0), stream_(&text), keep_behind_(keep_behind), source_(&source) {}
+
+bool TachyonTokenizer::fill() {
+    if (stream_ == nullptr || !stream_->fill()) return false;
+    text_ = std::string_view(stream_->data(), stream_->available());
+    return true;
+}
+
+void TachyonTokenizer::read_to_end() {
+    while (fill()) {
+        release_read_text();
+    }
+}
+
+std::size_t TachyonTokenizer::first_nul() const {
+    return stream_ ? stream_->first_nul() : whole_text_nul_;
+}
 
 void TachyonTokenizer::skip_space_and_comments() {
-    const std::size_t n = text_.size();
-    while (pos_ < n) {
-        const char c = text_[pos_];
-        if (is_space(c)) {
-            ++pos_;
-        } else if (c == '#') {
-            while (pos_ < n && text_[pos_] != '\n') ++pos_;
-        } else {
-            break;
+    bool in_comment = false;  // across the end of what is read
+    do {
+        const std::size_t n = text_.size();
+        while (pos_ < n) {
+            const char c = text_[pos_];
+            if (in_comment) {
+                in_comment = c != '\n';
+                ++pos_;
+            } else if (is_space(c)) {
+                ++pos_;
+            } else if (c == '#') {
+                in_comment = true;
+                ++pos_;
+            } else {
+                return;
+            }
         }
-    }
+    } while (fill());
 }
 
 TachyonToken TachyonTokenizer::next() {
     // One block can hold millions of numbers (a VERTEXARRAY): poll for a stop between tokens.
-    if ((++tokens_ & kTokensPerStopPoll) == 0) throw_if_stop_requested();
+    if ((++tokens_ & kTokensPerStopPoll) == 0) {
+        throw_if_stop_requested();
+        if (stream_ != nullptr) release_read_text();
+    }
     skip_space_and_comments();
     const std::size_t start = pos_;
-    const std::size_t n = text_.size();
-    while (pos_ < n && !is_space(text_[pos_])) ++pos_;
+    do {
+        const std::size_t n = text_.size();
+        while (pos_ < n && !is_space(text_[pos_])) ++pos_;
+        if (pos_ < n) break;
+    } while (fill());
     return {text_.substr(start, pos_ - start), start};
 }
 
@@ -47,8 +85,50 @@ TachyonToken TachyonTokenizer::peek() {
     return t;
 }
 
+void TachyonTokenizer::release_read_text() {
+    if (pos_ < keep_behind_) return;
+    const std::size_t target = pos_ - keep_behind_;
+    // In steps of an eighth of what is kept: the line count below reads each byte once.
+    if (target < stream_->released() + keep_behind_ / 8) return;
+    // The line cache moves past the text first, so that where() never reads a released byte.
+    for (std::size_t i = cache_offset_; i < target; ++i) {
+        const void* nl = std::memchr(text_.data() + i, '\n', target - i);
+        if (nl == nullptr) break;
+        i = static_cast<std::size_t>(static_cast<const char*>(nl) - text_.data());
+        ++cache_line_;
+        cache_line_start_ = i + 1;
+    }
+    cache_offset_ = std::max(cache_offset_, target);
+    stream_->release_before(target);
+}
+
+std::string TachyonTokenizer::where_in_file(std::size_t offset) const {
+    std::size_t line = 1;
+    std::size_t line_start = 0;
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(source_->c_str(), "rb"),
+                                                               &std::fclose);
+    char buffer[65536];
+    std::size_t at = 0;
+    while (file && at < offset) {
+        const std::size_t n =
+            std::fread(buffer, 1, std::min(sizeof buffer, offset - at), file.get());
+        if (n == 0) break;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (buffer[i] == '\n') {
+                ++line;
+                line_start = at + i + 1;
+            }
+        }
+        at += n;
+    }
+    return printable(*source_, kMaxQuotedPathChars) + ":" + std::to_string(line) + ":" +
+           std::to_string(offset - line_start + 1);
+}
+
 std::string TachyonTokenizer::where(std::size_t offset) const {
     if (offset > text_.size()) offset = text_.size();
+    // Before the line cache, a streamed text may be gone (release_read_text).
+    if (stream_ != nullptr && offset < cache_offset_) return where_in_file(offset);
     if (offset < cache_offset_) {
         cache_offset_ = 0;
         cache_line_ = 1;

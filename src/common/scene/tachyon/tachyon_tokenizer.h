@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "common/scene/keyword_match.h"
+#include "common/scene/tachyon/streamed_text.h"
 
 namespace fastrt {
 
@@ -22,6 +23,11 @@ class TachyonTokenizer {
   public:
     // `text` and `source` must outlive the tokenizer.
     TachyonTokenizer(std::string_view text, const std::string& source);
+    // Reads `text` as it goes and gives back what lies more than `keep_behind` bytes behind
+    // (tokens stay valid that long); `source` names the file, where() counts lines in it for
+    // an offset whose text is gone.
+    TachyonTokenizer(tachyon::StreamedText& text, const std::string& source,
+                     std::size_t keep_behind);
 
     TachyonToken next();  // the next token, or an end token
     TachyonToken peek();  // the next token without consuming it
@@ -30,11 +36,25 @@ class TachyonTokenizer {
     // "source:line:col" (1-based; columns count bytes) of the byte at `offset`.
     std::string where(std::size_t offset) const;
     const std::string& source() const { return *source_; }
+    // The text's size (a streamed file's as opened, until its end is read).
+    std::size_t size() const { return stream_ ? stream_->size() : text_.size(); }
+    // The first NUL byte of the text read so far, or npos.
+    std::size_t first_nul() const;
+    // Reads the rest of a streamed text (for its last checks); nothing for a whole one.
+    void read_to_end();
 
   private:
     void skip_space_and_comments();
+    // More text after what is there: false at the end.
+    bool fill();
+    void release_read_text();
+    // where() for an offset whose text may be gone: lines counted in the file itself.
+    std::string where_in_file(std::size_t offset) const;
 
-    std::string_view text_;
+    std::string_view text_;  // what is there to read (of a streamed text: what is read so far)
+    std::size_t whole_text_nul_ = std::string_view::npos;  // of a whole text
+    tachyon::StreamedText* stream_ = nullptr;
+    std::size_t keep_behind_ = 0;
     const std::string* source_;
     std::size_t pos_ = 0;
     static constexpr std::size_t kTokensPerStopPoll = 4095;  // a power of two, minus one

@@ -60,10 +60,11 @@ void Diagnostics::report_hidden(const std::string& source) const {
 }
 
 TokenCursor::TokenCursor(std::string_view text, const std::string& source, Diagnostics& diagnostics)
-    : tokens_(text, source),
-      size_(text.size()),
-      first_nul_(text.find('\0')),
-      diagnostics_(&diagnostics) {}
+    : tokens_(text, source), diagnostics_(&diagnostics) {}
+
+TokenCursor::TokenCursor(StreamedText& text, const std::string& source, Diagnostics& diagnostics,
+                         std::size_t keep_behind)
+    : tokens_(text, source, keep_behind), diagnostics_(&diagnostics) {}
 
 TachyonToken TokenCursor::next() {
     const TachyonToken t = tokens_.next();
@@ -73,16 +74,20 @@ TachyonToken TokenCursor::next() {
 
 TachyonToken TokenCursor::peek() {
     const TachyonToken t = tokens_.peek();
-    if (t.offset + t.text.size() > first_nul_) fail(first_nul_, kNulByteMessage);
+    const std::size_t nul = tokens_.first_nul();
+    if (t.offset + t.text.size() > nul) fail(nul, kNulByteMessage);
     return t;
 }
 
-void TokenCursor::finish() const {
-    if (first_nul_ != std::string_view::npos) fail(first_nul_, kNulByteMessage);
+void TokenCursor::finish() {
+    tokens_.read_to_end();
+    const std::size_t nul = tokens_.first_nul();
+    if (nul != std::string_view::npos) fail(nul, kNulByteMessage);
 }
 
 void TokenCursor::check_nul() const {
-    if (offset() > first_nul_) fail(first_nul_, kNulByteMessage);
+    const std::size_t nul = tokens_.first_nul();
+    if (offset() > nul) fail(nul, kNulByteMessage);
 }
 
 std::string TokenCursor::where(std::size_t offset) const {

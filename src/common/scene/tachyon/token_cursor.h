@@ -33,6 +33,9 @@ class TokenCursor {
   public:
     // `text`, `source` and `diagnostics` must outlive the cursor.
     TokenCursor(std::string_view text, const std::string& source, Diagnostics& diagnostics);
+    // A file read as the cursor goes (TachyonTokenizer's streamed constructor).
+    TokenCursor(StreamedText& text, const std::string& source, Diagnostics& diagnostics,
+                std::size_t keep_behind);
 
     // A NUL byte is an error at its place ("NUL byte in the file") as soon as reading reaches
     // it, so that the first problem in the file is the one reported: the tokenizer would take
@@ -40,10 +43,13 @@ class TokenCursor {
     TachyonToken next();
     TachyonToken peek();
     // After the last token a file's reader needs: a NUL in the rest is an error too.
-    void finish() const;
+    void finish();
     std::size_t offset() const { return tokens_.offset(); }
     // Bytes not yet read: a bound on how many values can still follow.
-    std::size_t remaining() const { return size_ > offset() ? size_ - offset() : 0; }
+    std::size_t remaining() const {
+        const std::size_t size = tokens_.size();
+        return size > offset() ? size - offset() : 0;
+    }
     bool lenient() const { return diagnostics_->options.lenient; }
 
     // ---- problems ----
@@ -114,8 +120,6 @@ class TokenCursor {
     Vec3 three_numbers(const char* after, std::size_t (&at)[3], bool ranged);
 
     TachyonTokenizer tokens_;
-    std::size_t size_;
-    std::size_t first_nul_;  // npos: none
     Diagnostics* diagnostics_;
     std::size_t last_offset_ = 0;
     bool range_checks_ = true;

@@ -1,0 +1,90 @@
+#include "common/scene/tachyon/streamed_text.h"
+
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <new>
+#include <string_view>
+
+#include "common/base/input_limits.h"
+#include "common/base/stop_request.h"
+#include "common/scene/scene_loader.h"
+
+namespace fastrt::tachyon {
+
+StreamedText::StreamedText(const std::string& path, const std::string& error_prefix,
+                           std::uint64_t max_bytes, const std::string& kind,
+                           std::size_t chunk_bytes)
+    : error_prefix_(error_prefix),
+      file_(nullptr, &std::fclose),
+      chunk_bytes_(std::max<std::size_t>(chunk_bytes, 1)),
+      first_nul_(std::string::npos) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        throw SceneError(error_prefix + "is not a regular file");
+    }
+    if (const auto excess = file_size_excess(path, max_bytes, kind)) {
+        throw SceneError(error_prefix + *excess);
+    }
+    file_.reset(std::fopen(path.c_str(), "rb"));
+    if (!file_) throw SceneError(error_prefix + "cannot open (" + std::strerror(errno) + ")");
+    // fstat of the open file: the size read_scene_text's limit was checked against may already
+    // be another file's.
+    if (::fstat(::fileno(file_.get()), &st) != 0 ||
+        static_cast<std::uint64_t>(st.st_size) > max_bytes) {
+        throw SceneError(error_prefix + "grew past the " + byte_limit_text(max_bytes) +
+                         " limit for " + kind + " while it was read");
+    }
+    size_ = static_cast<std::size_t>(st.st_size);
+    try {
+        // new char[] leaves the pages untouched: only what is read becomes resident.
+        buffer_.reset(new char[size_ + 1]);
+    } catch (const std::bad_alloc&) {
+        throw SceneError(error_prefix + "out of memory reading it (" + std::to_string(size_) +
+                         " bytes)");
+    }
+}
+
+bool StreamedText::fill() {
+    if (read_ >= size_) {
+        // One byte more than the size it was opened with: the file changed under the reader.
+        char extra;
+        if (file_ && std::fread(&extra, 1, 1, file_.get()) == 1) {
+            throw SceneError(error_prefix_ + "changed while it was read (it grew)");
+        }
+        file_.reset();
+        return false;
+    }
+    throw_if_stop_requested();
+    const std::size_t want = std::min(chunk_bytes_, size_ - read_);
+    const std::size_t n = std::fread(buffer_.get() + read_, 1, want, file_.get());
+    if (n < want && std::ferror(file_.get())) {
+        throw SceneError(error_prefix_ + "cannot read (" + std::strerror(errno) + ")");
+    }
+    if (first_nul_ == std::string::npos) {
+        if (const void* nul = std::memchr(buffer_.get() + read_, '\0', n)) {
+            first_nul_ = static_cast<std::size_t>(static_cast<const char*>(nul) - buffer_.get());
+        }
+    }
+    read_ += n;
+    if (n < want) size_ = read_;  // shorter than when opened: its end is here
+    return n > 0;
+}
+
+void StreamedText::release_before(std::size_t offset) {
+    static const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    offset = std::min(offset, read_);
+    const auto begin = reinterpret_cast<std::uintptr_t>(buffer_.get() + released_);
+    const auto end = reinterpret_cast<std::uintptr_t>(buffer_.get() + offset);
+    const std::uintptr_t first = (begin + page - 1) / page * page;
+    const std::uintptr_t last = end / page * page;
+    // Only whole pages inside the buffer; advice the system may ignore (then nothing is lost).
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+    if (offset > released_) released_ = offset;
+}
+
+}  // namespace fastrt::tachyon

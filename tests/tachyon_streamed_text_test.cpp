@@ -1,0 +1,151 @@
+// A Tachyon file read as the tokenizer goes (StreamedText): the same tokens at the same offsets
+// as the whole text gives, across the reader's chunks and after the text behind is given back,
+// the same "file:line:col" for any offset, and a file that changes while read refused.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/scene/scene_loader.h"
+#include "common/scene/tachyon/streamed_text.h"
+#include "common/scene/tachyon/tachyon_loader.h"
+#include "common/scene/tachyon/tachyon_tokenizer.h"
+
+namespace fastrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A file of its own, removed afterwards.
+struct TempFile {
+    explicit TempFile(const std::string& text)
+        : path((fs::temp_directory_path() / ("fastrt_streamed_" + std::to_string(::getpid()) + "_" +
+                                             std::to_string(counter++) + ".dat"))
+                   .string()) {
+        std::ofstream(path, std::ios::binary) << text;
+    }
+    ~TempFile() { fs::remove(path); }
+    std::string path;
+    static inline int counter = 0;
+};
+
+constexpr std::size_t kChunk = 64 << 10;  // the reader's chunk in these tests
+
+// About 300 KB: lines of spheres, a comment and a long token each placed across the ends of
+// the first two chunks, CRLF and tab separators.
+std::string big_text() {
+    std::string s = "BEGIN_SCENE\r\nRESOLUTION 8 8\n";
+    const std::size_t chunk = kChunk;
+    int i = 0;
+    while (s.size() < 2 * chunk + 180000) {
+        if (s.size() > chunk - 40 && s.size() < chunk) {
+            s += "# a comment that runs over the end of the first chunk and on into the next\n";
+        } else if (s.size() > 2 * chunk - 20 && s.size() < 2 * chunk) {
+            s += std::string(100, 'x') + "\n";  // one token across the second boundary
+        } else {
+            s += "SPHERE CENTER " + std::to_string(i) + " 0.5\t-1 RAD 0.25 TEXTURE\n";
+        }
+        ++i;
+    }
+    return s + "END_SCENE\n";
+}
+
+std::vector<TachyonToken> all_tokens(TachyonTokenizer& t) {
+    std::vector<TachyonToken> out;
+    for (TachyonToken k = t.next(); !k.end(); k = t.next()) out.push_back(k);
+    return out;
+}
+
+TEST(StreamedText, SameTokensAndPlacesAsTheWholeText) {
+    const std::string text = big_text();
+    const TempFile file(text);
+    TachyonTokenizer whole(text, file.path);
+    const std::vector<TachyonToken> want = all_tokens(whole);
+
+    tachyon::StreamedText streamed(file.path, "f: ", std::uint64_t{1} << 30, "a Tachyon file",
+                                   kChunk);
+    TachyonTokenizer reader(streamed, file.path, 16 << 10);  // gives back all but 16 KiB
+    std::size_t count = 0;
+    for (TachyonToken k = reader.next(); !k.end(); k = reader.next(), ++count) {
+        ASSERT_LT(count, want.size());
+        ASSERT_EQ(k.text, want[count].text) << count;
+        ASSERT_EQ(k.offset, want[count].offset) << count;
+    }
+    EXPECT_EQ(count, want.size());
+    EXPECT_GT(streamed.released(), 2 * kChunk) << "the text behind was given back";
+    // Places before and after what was given back read as in the whole text.
+    for (const std::size_t at : {std::size_t{0}, std::size_t{27}, want[1000].offset,
+                                 want[want.size() / 2].offset, want[want.size() - 3].offset}) {
+        EXPECT_EQ(reader.where(at), whole.where(at)) << at;
+    }
+}
+
+TEST(StreamedText, ALoadReadsTheSceneItGivesWhole) {
+    std::string text = "BEGIN_SCENE RESOLUTION 4 4\n";
+    for (int i = 0; i < 20000; ++i) {
+        text += "SPHERE CENTER " + std::to_string(i) +
+                ".25 1e5 -3 RAD 0.5 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 COLOR "
+                "1 0 0 TEXFUNC 0\n";
+    }
+    text += "END_SCENE\n";
+    const TempFile file(text);
+    const Scene streamed = load_scene_file(file.path);
+    const Scene whole = parse_scene_tachyon(text, file.path, "");
+    ASSERT_EQ(streamed.spheres.size(), 20000u);
+    ASSERT_EQ(whole.spheres.size(), 20000u);
+    for (std::size_t i = 0; i < whole.spheres.size(); i += 997) {
+        EXPECT_EQ(streamed.spheres[i].center, whole.spheres[i].center) << i;
+    }
+    EXPECT_EQ(streamed.spheres[19999].center, DVec3(19999.25, 1e5, -3));
+}
+
+TEST(StreamedText, AnErrorFarIntoABigFileNamesItsLine) {
+    std::string text = "BEGIN_SCENE RESOLUTION 4 4\n";
+    int lines = 1;
+    while (text.size() < (std::size_t{19} << 19)) {  // 9.5 MiB: past the 8 kept
+        text +=
+            "SPHERE CENTER 1 2 3 RAD 0.5 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 "
+            "OPACITY 1 COLOR 1 0 0 TEXFUNC 0\n";
+        ++lines;
+    }
+    text += "SPHERE CENTER 1 2 three\n";
+    const TempFile file(text);
+    try {
+        load_scene_file(file.path);
+        FAIL() << "loaded";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find(":" + std::to_string(lines + 1) + ":19: "),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(StreamedText, AFileThatGrowsWhileReadIsRefused) {
+    const TempFile file("BEGIN_SCENE RESOLUTION 4 4\nEND_SCENE\n");
+    tachyon::StreamedText streamed(file.path, "f.dat: ", 1 << 20, "a Tachyon file");
+    std::ofstream(file.path, std::ios::app) << "SPHERE CENTER 0 0 0 RAD 1\n";
+    try {
+        while (streamed.fill()) {
+        }
+        FAIL() << "read to the end";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(std::string(e.what()), "f.dat: changed while it was read (it grew)");
+    }
+}
+
+TEST(StreamedText, AFileCutShortWhileReadEndsWhereItEnds) {
+    const TempFile file("BEGIN_SCENE RESOLUTION 4 4\nEND_SCENE\n" + std::string(1000, ' '));
+    tachyon::StreamedText streamed(file.path, "f.dat: ", 1 << 20, "a Tachyon file");
+    fs::resize_file(file.path, 10);
+    while (streamed.fill()) {
+    }
+    EXPECT_EQ(streamed.size(), 10u);
+    EXPECT_EQ(std::string(streamed.data(), streamed.size()), "BEGIN_SCEN");
+}
+
+}  // namespace
+}  // namespace fastrt
