@@ -1,6 +1,6 @@
 // A Tachyon file read as the tokenizer goes (StreamedText): the same tokens at the same offsets
-// as the whole text gives, across the reader's chunks and after the text behind is given back,
-// the same "file:line:col" for any offset, and a file that changes while read refused.
+// as the whole text gives, across the reader's chunks and as its window moves along, the same
+// "file:line:col" for any offset, and a file that changes while read refused.
 #include <unistd.h>
 
 #include <filesystem>
@@ -68,15 +68,17 @@ TEST(StreamedText, SameTokensAndPlacesAsTheWholeText) {
 
     tachyon::StreamedText streamed(file.path, "f: ", std::uint64_t{1} << 30, "a Tachyon file",
                                    kChunk);
-    TachyonTokenizer reader(streamed, file.path, 16 << 10);  // gives back all but 16 KiB
+    TachyonTokenizer reader(streamed, file.path);
     std::size_t count = 0;
     for (TachyonToken k = reader.next(); !k.end(); k = reader.next(), ++count) {
         ASSERT_LT(count, want.size());
         ASSERT_EQ(k.text, want[count].text) << count;
         ASSERT_EQ(k.offset, want[count].offset) << count;
+        if (count % 7 == 0) reader.compact(16 << 10);  // as between blocks
     }
     EXPECT_EQ(count, want.size());
-    EXPECT_GT(streamed.released(), 2 * kChunk) << "the text behind was given back";
+    EXPECT_GT(streamed.base(), 2 * kChunk) << "the window moved along the file";
+    EXPECT_LT(streamed.available(), kChunk + (16 << 10) + 200);
     // Places before and after what was given back read as in the whole text.
     for (const std::size_t at : {std::size_t{0}, std::size_t{27}, want[1000].offset,
                                  want[want.size() / 2].offset, want[want.size() - 3].offset}) {
@@ -106,7 +108,7 @@ TEST(StreamedText, ALoadReadsTheSceneItGivesWhole) {
 TEST(StreamedText, AnErrorFarIntoABigFileNamesItsLine) {
     std::string text = "BEGIN_SCENE RESOLUTION 4 4\n";
     int lines = 1;
-    while (text.size() < (std::size_t{19} << 19)) {  // 9.5 MiB: past the 8 kept
+    while (text.size() < (std::size_t{11} << 20)) {  // the window moves twice
         text +=
             "SPHERE CENTER 1 2 3 RAD 0.5 TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 "
             "OPACITY 1 COLOR 1 0 0 TEXFUNC 0\n";

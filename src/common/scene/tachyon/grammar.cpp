@@ -82,6 +82,8 @@ bool read_blocks(Reader& r, bool top) {
     TokenCursor& in = *r.in;
     while (true) {
         throw_if_stop_requested();
+        // Between blocks no token is held: a streamed file's window drops what is read.
+        in.compact(std::size_t{4} << 20);
         const TachyonToken t = in.next();
         if (t.end()) return false;
         if (keyword_is(t.text, "END_SCENE")) {
@@ -192,8 +194,7 @@ void read_scene(Reader& r, std::string_view text, const std::string& source) {
 }
 
 void read_scene(Reader& r, StreamedText& text, const std::string& source) {
-    // 8 MiB behind: far more than any block holds a token (a name, a keyword) while reading on.
-    TokenCursor in(text, source, r.diagnostics, std::size_t{8} << 20);
+    TokenCursor in(text, source, r.diagnostics);
     read_scene_from(r, in, source);
 }
 

@@ -55,8 +55,7 @@ struct Reader {
 
 // Reads the whole scene: BEGIN_SCENE RESOLUTION w h, blocks, END_SCENE.
 void read_scene(Reader& r, std::string_view text, const std::string& source);
-// The same for a file read as it goes (StreamedText): what lies 8 MiB behind the reading is
-// given back.
+// The same for a file read as it goes (StreamedText), in a window that drops what is read.
 void read_scene(Reader& r, StreamedText& text, const std::string& source);
 
 // A block after its keyword.

@@ -1,8 +1,6 @@
 #include "common/scene/tachyon/streamed_text.h"
 
-#include <sys/mman.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -60,31 +58,34 @@ bool StreamedText::fill() {
         return false;
     }
     throw_if_stop_requested();
+    // In pieces of 64 KiB, each searched for a NUL while it is in the cache.
+    constexpr std::size_t kPiece = 64 << 10;
     const std::size_t want = std::min(chunk_bytes_, size_ - read_);
-    const std::size_t n = std::fread(buffer_.get() + read_, 1, want, file_.get());
+    std::size_t n = 0;
+    while (n < want) {
+        char* piece = buffer_.get() + (read_ - base_) + n;
+        const std::size_t got = std::fread(piece, 1, std::min(kPiece, want - n), file_.get());
+        if (first_nul_ == std::string::npos) {
+            if (const void* nul = std::memchr(piece, '\0', got)) {
+                first_nul_ =
+                    base_ + static_cast<std::size_t>(static_cast<const char*>(nul) - buffer_.get());
+            }
+        }
+        n += got;
+        if (got == 0) break;
+    }
     if (n < want && std::ferror(file_.get())) {
         throw SceneError(error_prefix_ + "cannot read (" + std::strerror(errno) + ")");
-    }
-    if (first_nul_ == std::string::npos) {
-        if (const void* nul = std::memchr(buffer_.get() + read_, '\0', n)) {
-            first_nul_ = static_cast<std::size_t>(static_cast<const char*>(nul) - buffer_.get());
-        }
     }
     read_ += n;
     if (n < want) size_ = read_;  // shorter than when opened: its end is here
     return n > 0;
 }
 
-void StreamedText::release_before(std::size_t offset) {
-    static const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-    offset = std::min(offset, read_);
-    const auto begin = reinterpret_cast<std::uintptr_t>(buffer_.get() + released_);
-    const auto end = reinterpret_cast<std::uintptr_t>(buffer_.get() + offset);
-    const std::uintptr_t first = (begin + page - 1) / page * page;
-    const std::uintptr_t last = end / page * page;
-    // Only whole pages inside the buffer; advice the system may ignore (then nothing is lost).
-    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
-    if (offset > released_) released_ = offset;
+void StreamedText::discard(std::size_t n) {
+    n = std::min(n, available());
+    std::memmove(buffer_.get(), buffer_.get() + n, available() - n);
+    base_ += n;
 }
 
 }  // namespace fastrt::tachyon

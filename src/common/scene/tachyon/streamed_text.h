@@ -1,6 +1,8 @@
-// A Tachyon file's text, read as the tokenizer reaches it and given back to the system once
-// read: a VMD file of a million atoms is 168 MB of text against 32 MB of spheres, and holding
-// it whole while the scene is built made it the largest thing in memory.
+// A Tachyon file's text, read as the tokenizer reaches it into a window that the reader moves
+// along: a VMD file of a million atoms is 168 MB of text against 32 MB of spheres, and holding
+// it whole while the scene was built made it the largest thing in memory. The window holds
+// what is not yet read and what the block being read needs (a block can be large: a vertex
+// array), and its pages are used again and again, never touched beyond its largest extent.
 #pragma once
 
 #include <cstddef>
@@ -19,27 +21,29 @@ class StreamedText {
     StreamedText(const std::string& path, const std::string& error_prefix, std::uint64_t max_bytes,
                  const std::string& kind, std::size_t chunk_bytes = std::size_t{4} << 20);
 
+    // The window: the file's bytes [base(), base() + available()).
     const char* data() const { return buffer_.get(); }
+    std::size_t base() const { return base_; }
+    std::size_t available() const { return read_ - base_; }
     // The file's size as opened; less once a read found it shorter.
     std::size_t size() const { return size_; }
-    std::size_t available() const { return read_; }
-    // Reads the next chunk; false when the whole file is read. Throws SceneError when the file
-    // cannot be read, or holds more than its size when opened (it changed while read).
+    // Reads the next chunk into the window; false when the whole file is read. Throws
+    // SceneError when the file cannot be read, or holds more than its size when opened (it
+    // changed while read).
     bool fill();
-    // The first NUL byte read so far, or npos.
+    // Drops the window's first `n` bytes (the rest moves to its start).
+    void discard(std::size_t n);
+    // The first NUL byte read so far (a file offset), or npos.
     std::size_t first_nul() const { return first_nul_; }
-    // Gives the whole pages before `offset` back: their bytes read as zero from then on.
-    void release_before(std::size_t offset);
-    std::size_t released() const { return released_; }
 
   private:
     std::string error_prefix_;
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
-    std::unique_ptr<char[]> buffer_;  // size_ bytes, untouched (not resident) until read
+    std::unique_ptr<char[]> buffer_;  // room for the whole file; touched only as far as used
     std::size_t chunk_bytes_;
     std::size_t size_ = 0;
-    std::size_t read_ = 0;
-    std::size_t released_ = 0;
+    std::size_t read_ = 0;  // file bytes read
+    std::size_t base_ = 0;  // file offset of buffer_[0]
     std::size_t first_nul_;
 };
 

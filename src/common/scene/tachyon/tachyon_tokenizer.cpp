@@ -21,9 +21,8 @@ bool is_space(char c) {
 TachyonTokenizer::TachyonTokenizer(std::string_view text, const std::string& source)
     : text_(text), whole_text_nul_(text.find('\0')), source_(&source) {}
 
-TachyonTokenizer::TachyonTokenizer(tachyon::StreamedText& text, const std::string& source,
-                                   std::size_t keep_behind)
-    : text_(text.data(), 0), stream_(&text), keep_behind_(keep_behind), source_(&source) {}
+TachyonTokenizer::TachyonTokenizer(tachyon::StreamedText& text, const std::string& source)
+    : text_(text.data(), 0), stream_(&text), source_(&source) {}
 
 bool TachyonTokenizer::fill() {
     if (stream_ == nullptr || !stream_->fill()) return false;
@@ -33,7 +32,7 @@ bool TachyonTokenizer::fill() {
 
 void TachyonTokenizer::read_to_end() {
     while (fill()) {
-        release_read_text();
+        compact(0);
     }
 }
 
@@ -64,10 +63,7 @@ void TachyonTokenizer::skip_space_and_comments() {
 
 TachyonToken TachyonTokenizer::next() {
     // One block can hold millions of numbers (a VERTEXARRAY): poll for a stop between tokens.
-    if ((++tokens_ & kTokensPerStopPoll) == 0) {
-        throw_if_stop_requested();
-        if (stream_ != nullptr) release_read_text();
-    }
+    if ((++tokens_ & kTokensPerStopPoll) == 0) throw_if_stop_requested();
     skip_space_and_comments();
     const std::size_t start = pos_;
     do {
@@ -75,7 +71,7 @@ TachyonToken TachyonTokenizer::next() {
         while (pos_ < n && !is_space(text_[pos_])) ++pos_;
         if (pos_ < n) break;
     } while (fill());
-    return {text_.substr(start, pos_ - start), start};
+    return {text_.substr(start, pos_ - start), base_ + start};
 }
 
 TachyonToken TachyonTokenizer::peek() {
@@ -85,21 +81,24 @@ TachyonToken TachyonTokenizer::peek() {
     return t;
 }
 
-void TachyonTokenizer::release_read_text() {
-    if (pos_ < keep_behind_) return;
-    const std::size_t target = pos_ - keep_behind_;
-    // In steps of an eighth of what is kept: the line count below reads each byte once.
-    if (target < stream_->released() + keep_behind_ / 8) return;
-    // The line cache moves past the text first, so that where() never reads a released byte.
-    for (std::size_t i = cache_offset_; i < target; ++i) {
-        const void* nl = std::memchr(text_.data() + i, '\n', target - i);
-        if (nl == nullptr) break;
-        i = static_cast<std::size_t>(static_cast<const char*>(nl) - text_.data());
-        ++cache_line_;
-        cache_line_start_ = i + 1;
+void TachyonTokenizer::compact(std::size_t keep) {
+    if (stream_ == nullptr || pos_ <= keep) return;
+    // The line cache moves past the dropped text first: where() never needs it again.
+    const std::size_t target = base_ + pos_;
+    if (target > cache_offset_) {
+        const char* begin = text_.data() + (cache_offset_ - base_);
+        const std::size_t length = target - cache_offset_;
+        cache_line_ += static_cast<std::size_t>(std::count(begin, begin + length, '\n'));
+        if (const void* last = ::memrchr(begin, '\n', length)) {
+            cache_line_start_ =
+                base_ + static_cast<std::size_t>(static_cast<const char*>(last) - text_.data()) + 1;
+        }
+        cache_offset_ = target;
     }
-    cache_offset_ = std::max(cache_offset_, target);
-    stream_->release_before(target);
+    stream_->discard(pos_);
+    base_ = stream_->base();
+    pos_ = 0;
+    text_ = std::string_view(stream_->data(), stream_->available());
 }
 
 std::string TachyonTokenizer::where_in_file(std::size_t offset) const {
@@ -126,8 +125,9 @@ std::string TachyonTokenizer::where_in_file(std::size_t offset) const {
 }
 
 std::string TachyonTokenizer::where(std::size_t offset) const {
-    if (offset > text_.size()) offset = text_.size();
-    // Before the line cache, a streamed text may be gone (release_read_text).
+    // Offsets are of the file; text_ holds [base_, base_ + text_.size()) of it.
+    if (offset > base_ + text_.size()) offset = base_ + text_.size();
+    // Before the line cache, a streamed text's window may no longer hold it (compact()).
     if (stream_ != nullptr && offset < cache_offset_) return where_in_file(offset);
     if (offset < cache_offset_) {
         cache_offset_ = 0;
@@ -135,7 +135,7 @@ std::string TachyonTokenizer::where(std::size_t offset) const {
         cache_line_start_ = 0;
     }
     for (std::size_t i = cache_offset_; i < offset; ++i) {
-        if (text_[i] == '\n') {
+        if (text_[i - base_] == '\n') {
             ++cache_line_;
             cache_line_start_ = i + 1;
         }

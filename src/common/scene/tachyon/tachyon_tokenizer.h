@@ -23,15 +23,17 @@ class TachyonTokenizer {
   public:
     // `text` and `source` must outlive the tokenizer.
     TachyonTokenizer(std::string_view text, const std::string& source);
-    // Reads `text` as it goes and gives back what lies more than `keep_behind` bytes behind
-    // (tokens stay valid that long); `source` names the file, where() counts lines in it for
-    // an offset whose text is gone.
-    TachyonTokenizer(tachyon::StreamedText& text, const std::string& source,
-                     std::size_t keep_behind);
+    // Reads `text` as it goes. Tokens stay valid until the next compact(); `source` names the
+    // file, and where() counts lines in it for an offset compact() has dropped.
+    TachyonTokenizer(tachyon::StreamedText& text, const std::string& source);
 
     TachyonToken next();  // the next token, or an end token
     TachyonToken peek();  // the next token without consuming it
-    std::size_t offset() const { return pos_; }
+    std::size_t offset() const { return base_ + pos_; }
+    // Of a streamed text, once more than `keep` bytes are read: drops what lies before the
+    // read position from the window (every token read so far is invalid then). The grammar
+    // calls it between blocks, where it holds none.
+    void compact(std::size_t keep);
 
     // "source:line:col" (1-based; columns count bytes) of the byte at `offset`.
     std::string where(std::size_t offset) const;
@@ -47,16 +49,16 @@ class TachyonTokenizer {
     void skip_space_and_comments();
     // More text after what is there: false at the end.
     bool fill();
-    void release_read_text();
     // where() for an offset whose text may be gone: lines counted in the file itself.
     std::string where_in_file(std::size_t offset) const;
 
-    std::string_view text_;  // what is there to read (of a streamed text: what is read so far)
+    // What is there to read: the whole text, or a streamed text's window (file offset base_).
+    std::string_view text_;
     std::size_t whole_text_nul_ = std::string_view::npos;  // of a whole text
     tachyon::StreamedText* stream_ = nullptr;
-    std::size_t keep_behind_ = 0;
+    std::size_t base_ = 0;
     const std::string* source_;
-    std::size_t pos_ = 0;
+    std::size_t pos_ = 0;                                    // in text_
     static constexpr std::size_t kTokensPerStopPoll = 4095;  // a power of two, minus one
     std::size_t tokens_ = 0;
     // Line cache so that many warnings in one big file stay linear.

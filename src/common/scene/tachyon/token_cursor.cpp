@@ -62,9 +62,8 @@ void Diagnostics::report_hidden(const std::string& source) const {
 TokenCursor::TokenCursor(std::string_view text, const std::string& source, Diagnostics& diagnostics)
     : tokens_(text, source), diagnostics_(&diagnostics) {}
 
-TokenCursor::TokenCursor(StreamedText& text, const std::string& source, Diagnostics& diagnostics,
-                         std::size_t keep_behind)
-    : tokens_(text, source, keep_behind), diagnostics_(&diagnostics) {}
+TokenCursor::TokenCursor(StreamedText& text, const std::string& source, Diagnostics& diagnostics)
+    : tokens_(text, source), diagnostics_(&diagnostics) {}
 
 TachyonToken TokenCursor::next() {
     const TachyonToken t = tokens_.next();

@@ -34,8 +34,9 @@ class TokenCursor {
     // `text`, `source` and `diagnostics` must outlive the cursor.
     TokenCursor(std::string_view text, const std::string& source, Diagnostics& diagnostics);
     // A file read as the cursor goes (TachyonTokenizer's streamed constructor).
-    TokenCursor(StreamedText& text, const std::string& source, Diagnostics& diagnostics,
-                std::size_t keep_behind);
+    TokenCursor(StreamedText& text, const std::string& source, Diagnostics& diagnostics);
+    // TachyonTokenizer::compact: between blocks, where no token is held.
+    void compact(std::size_t keep) { tokens_.compact(keep); }
 
     // A NUL byte is an error at its place ("NUL byte in the file") as soon as reading reaches
     // it, so that the first problem in the file is the one reported: the tokenizer would take
