@@ -140,11 +140,18 @@ std::size_t TokenCursor::expect(const char* keyword, const char* in) {
     return t.offset;
 }
 
-float TokenCursor::number(const char* after) {
+TachyonToken TokenCursor::number_token(const char* after, const char*& first, const char*& last) {
     const TachyonToken t = need("a number after ", after);
     last_offset_ = t.offset;
-    const char* last = t.text.data() + t.text.size();
-    const char* first = skip_plus(t.text.data(), last);
+    last = t.text.data() + t.text.size();
+    first = skip_plus(t.text.data(), last);
+    return t;
+}
+
+float TokenCursor::number(const char* after) {
+    const char* first = nullptr;
+    const char* last = nullptr;
+    const TachyonToken t = number_token(after, first, last);
     float v = 0.0f;
     auto [ptr, ec] = std::from_chars(first, last, v);
     if (ec == std::errc::result_out_of_range) {
@@ -252,10 +259,9 @@ Vec3 TokenCursor::vec3(const char* after) {
 }
 
 double TokenCursor::coordinate(const char* after) {
-    const TachyonToken t = need("a number after ", after);
-    last_offset_ = t.offset;
-    const char* last = t.text.data() + t.text.size();
-    const char* first = skip_plus(t.text.data(), last);
+    const char* first = nullptr;
+    const char* last = nullptr;
+    const TachyonToken t = number_token(after, first, last);
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(first, last, v);
     if (first == last || ptr != last ||

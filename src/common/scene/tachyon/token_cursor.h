@@ -112,6 +112,9 @@ class TokenCursor {
 
   private:
     void check_nul() const;
+    // The next token, read as a number named `after` in messages: [first, last) is its text
+    // after a leading '+'.
+    TachyonToken number_token(const char* after, const char*& first, const char*& last);
     // number(), except that "inf" and a number beyond a float's range give an infinity (as
     // Tachyon's scanf reads them), for the callers that clamp.
     float ranged_number(const char* after);
