@@ -16,7 +16,8 @@ if(TARGET fastrt-mpi)
   if(Python3_Interpreter_FOUND)
     foreach(case bits bad_scene sigterm_resume sigusr1_resume kill_worker_resume
                  kill_master_resume foreign_checkpoint binding_warning chunked_broadcast
-                 straggler mpirun_sigterm_exit stop_while_loading disk_full)
+                 straggler mpirun_sigterm_exit stop_while_loading disk_full
+                 timeline)
       add_test(NAME mpi.${case}
                COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_integration.py
                        --build ${PROJECT_BINARY_DIR} ${case})

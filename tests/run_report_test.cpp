@@ -92,19 +92,39 @@ TEST(RunReport, ClusterReportListsWorkersAndTheirBalance) {
     nlohmann::ordered_json j;
     add_cluster_report(j, r);
     EXPECT_EQ(keys(j),
-              (std::vector<std::string>{"ranks", "setup_seconds", "master_cpu_seconds",
-                                        "master_cpu_seconds_during_frame", "tiles", "tiles_resumed",
-                                        "workers", "load_imbalance", "duplicates_issued",
-                                        "duplicates_wasted", "scene_bytes", "broadcast_chunks"}));
+              (std::vector<std::string>{
+                  "ranks", "setup_seconds", "master_cpu_seconds", "master_cpu_seconds_during_frame",
+                  "tiles", "tiles_resumed", "workers", "load_imbalance", "duplicates_issued",
+                  "duplicates_wasted", "scene_bytes", "broadcast_chunks", "timeline"}));
     ASSERT_EQ(j["workers"].size(), 2u);
     EXPECT_EQ(keys(j["workers"][1]),
               (std::vector<std::string>{"rank", "host", "threads", "tiles", "busy_seconds",
-                                        "idle_seconds", "bytes_sent", "rays"}));
+                                        "idle_seconds", "bytes_sent", "rays",
+                                        "start_after_master_seconds", "timeline"}));
     EXPECT_EQ(j["workers"][1]["rank"], 2);
     EXPECT_EQ(j["workers"][1]["host"], "c");
     EXPECT_EQ(j["workers"][1]["threads"], 4);
     EXPECT_EQ(j["workers"][1]["rays"], 7);
     EXPECT_EQ(j["load_imbalance"], 1.5);  // max 3 over mean 2
+}
+
+TEST(RunReport, WorkerTimelinesArePlacedBesideTheMastersOnItsHostOnly) {
+    ClusterReport r;
+    r.ranks = 3;
+    r.hellos = {hello("a", 1), hello("a", 2), hello("b", 2)};
+    r.workers.resize(2);
+    r.master_start_clock_ns = 1'000'000'000;
+    for (protocol::WorkerStatsMsg& w : r.workers) {
+        w.start_clock_ns = 1'250'000'000;
+        w.event_seconds[static_cast<int>(protocol::WorkerEvent::MpiInit)] = 0.5;
+    }
+    r.timeline = {{"mpi_init", 0.25}, {"hellos", 0.75}};
+    nlohmann::ordered_json j;
+    add_cluster_report(j, r);
+    EXPECT_DOUBLE_EQ(j["workers"][0]["start_after_master_seconds"].get<double>(), 0.25);
+    EXPECT_TRUE(j["workers"][1]["start_after_master_seconds"].is_null());  // another host
+    EXPECT_EQ(j["workers"][1]["timeline"], (nlohmann::ordered_json{{"mpi_init", 0.5}}));
+    EXPECT_EQ(keys(j["timeline"]), (std::vector<std::string>{"mpi_init", "hellos"}));
 }
 
 TEST(RunReport, OneRankHasNoWorkersAndPerfectBalance) {

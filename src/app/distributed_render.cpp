@@ -14,11 +14,13 @@
 #include <vector>
 
 #include "app/console_report.h"
+#include "app/job_timeline.h"
 #include "app/local_render.h"
 #include "app/render_job.h"
 #include "app/run_report.h"
 #include "app/stop_signals.h"
 #include "app/thread_policy.h"
+#include "app/worker_timeline.h"
 #include "common/base/build_info.h"
 #include "common/base/message_text.h"
 #include "common/base/stop_request.h"
@@ -69,43 +71,97 @@ void refuse_oversized_tiles(const std::vector<Tile>& tiles) {
     }
 }
 
+// The master's streamed PNG as its frame's sink. A write error (a full disk) must not end the
+// master loop, whose workers are still to be served and stopped: it is kept in `error` and the
+// rows after it are dropped, to be reported once every worker has, as a failure to stage the
+// film's images is.
+class GuardedStream : public TileSink {
+  public:
+    GuardedStream(StreamedPng& png, std::exception_ptr& error) : png_(png), error_(error) {}
+
+    void add_tile(const TileResult& result) override {
+        if (error_) return;
+        try {
+            png_.add_tile(result);
+        } catch (const ImageIoError&) {
+            error_ = std::current_exception();
+        }
+    }
+
+  private:
+    StreamedPng& png_;
+    std::exception_ptr& error_;
+};
+
 // Rank 0's render, from the broadcast on: alone with threads, or as the master of the workers.
-// The images go to `outputs` as soon as the frame is complete (with workers: while they still
-// report), under their temporary names; a failure to write them is kept in `output_error`, so
-// that the workers are still served to their end.
+// The images go to `outputs` as soon as the frame is complete (with workers: once the idle
+// ones have their stop messages, while the others still report), under their temporary names;
+// a failure to write them is kept in `output_error`, so that the workers are still served to
+// their end. With `stream`, the PNG was encoded as its rows came in, and only its end is left.
 MasterOutcome render_frame(const CliOptions& opt, const PreparedRender& job, FrameJob& frame,
-                           int ranks, int threads, double& frame_cpu_seconds,
-                           StagedOutputs& outputs, std::exception_ptr& output_error) {
+                           StreamedPng* stream, int ranks, int threads, JobTimeline& timeline,
+                           double& frame_cpu_seconds, StagedOutputs& outputs,
+                           std::exception_ptr& output_error) {
     auto stage = [&] {
         try {
-            stage_images(opt, job, frame.film(), outputs);
+            if (output_error) return;  // the stream failed: its error is the one to report
+            if (stream) {
+                stream->finish(outputs);
+            } else {
+                stage_images(opt, job, frame.film(), outputs);
+            }
         } catch (const std::exception&) {
             output_error = std::current_exception();
         }
+        timeline.mark("image_encoded");
     };
     MasterOutcome outcome;
     const double cpu_at_frame_start = cpu_seconds();
     if (ranks == 1) {
         const RenderContext context(job.scene, job.scene.settings);
         TileRenderer renderer(context, threads);
+        timeline.mark("bvh_built");
         const auto t0 = Clock::now();
         outcome.complete = render_locally(frame, renderer, interrupted);
         outcome.frame_seconds = seconds_since(t0);
         frame.finish_progress();
-        if (outcome.complete) stage();
+        if (outcome.complete) {
+            timeline.mark("last_tile_done");
+            stage();
+        }
         return outcome;
     }
-    return run_master_loop(ranks - 1, frame, SchedulerOptions{}, interrupted, [&](double) {
-        frame_cpu_seconds = cpu_seconds() - cpu_at_frame_start;
-        stage();
-    });
+    return run_master_loop(
+        ranks - 1, frame, SchedulerOptions{}, interrupted, [&](const MasterOutcome& so_far) {
+            frame_cpu_seconds = cpu_seconds() - cpu_at_frame_start;
+            const MasterOutcome::TimePoint never{};
+            if (so_far.first_tile_sent != never) {
+                timeline.mark_at("first_tile_sent", so_far.first_tile_sent);
+                timeline.mark_at("last_tile_received", so_far.last_tile_received);
+            }
+            timeline.mark_at("stops_sent", so_far.stops_sent);
+            stage();
+        });
+}
+
+void print_timelines(const char* program, const JobTimeline& master,
+                     const std::vector<protocol::WorkerStatsMsg>& workers) {
+    print_timeline(stderr, program, "rank 0", master.events());
+    for (std::size_t w = 0; w < workers.size(); ++w) {
+        print_timeline(stderr, program, "rank " + std::to_string(w + 1),
+                       worker_timeline(workers[w]));
+    }
 }
 
 int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
-               const std::vector<protocol::HelloMsg>& hellos, Clock::time_point t_start) {
+               const std::vector<protocol::HelloMsg>& hellos, JobTimeline& timeline) {
+    const Clock::time_point t_start = timeline.start();
     protocol::StartMsg start;
     std::vector<std::uint8_t> scene_bytes;
     PreparedRender job;
+    std::optional<StreamedPng> stream;
+    std::exception_ptr output_error;
+    std::optional<GuardedStream> guarded_stream;
     std::unique_ptr<FrameJob> frame;
     try {
         refuse_mismatched_ranks(hellos, build_id());
@@ -113,42 +169,55 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         if (!warning.empty() && !opt.quiet)
             std::fprintf(stderr, "%s: %s\n", kMpiProgram, one_line(warning).c_str());
         job = prepare_render(opt);
+        timeline.mark("scene_loaded");
         const std::uint64_t fingerprint =
             render_fingerprint(job.scene, job.scene.settings, build_id());
         const int workers = info.size - 1;
-        // Always with a film, never a StreamedPng: the workers' tiles arrive in any order, so
-        // rows could not be encoded as they come without holding most of the image anyway.
+        // The PNG is encoded as its rows become complete, as fastrt's is, unless another output
+        // needs the float film. The workers' tiles go out top to bottom and come back nearly in
+        // that order, so the row assembler holds only the few tiles ahead of a gap.
+        if (can_stream_png(opt)) {
+            stream.emplace(job.png_path, job.scene.width, job.scene.height);
+            guarded_stream.emplace(*stream, output_error);
+        }
         frame = std::make_unique<FrameJob>(
             job.scene.width, job.scene.height, fingerprint, std::string(build_id()),
             frame_job_options(
-                opt, default_tile_shape(job.scene.width, job.scene.height, std::max(1, workers))));
+                opt, default_tile_shape(job.scene.width, job.scene.height, std::max(1, workers))),
+            guarded_stream ? &*guarded_stream : nullptr);
         if (workers > 0) refuse_oversized_tiles(frame->todo());
         scene_bytes = encode_scene(job.scene);
         start = mpi::start_message(scene_bytes.size());
+        timeline.mark("scene_encoded");
     } catch (const std::exception& e) {
         start.status = report_error(kMpiProgram, e);
     }
     mpi::send_start(start, scene_bytes);
     if (start.status != protocol::kStartOk) return start.status;
+    if (info.size > 1) timeline.mark("scene_broadcast");
+    std::vector<std::uint8_t>().swap(scene_bytes);  // the workers have it; rank 0 needs it no more
     if (opt.verbose && !opt.quiet) print_distributed_plan(kMpiProgram, job, *frame, info.size);
     const double setup_seconds = seconds_since(t_start);
 
     double frame_cpu_seconds = 0.0;
     StagedOutputs outputs;
-    std::exception_ptr output_error;
     MasterOutcome outcome;
     try {
-        outcome = render_frame(opt, job, *frame, info.size, threads, frame_cpu_seconds, outputs,
-                               output_error);
+        outcome = render_frame(opt, job, *frame, stream ? &*stream : nullptr, info.size, threads,
+                               timeline, frame_cpu_seconds, outputs, output_error);
     } catch (const StopRequested&) {
         outcome.complete = false;  // stopped while building the BVH, before the first tile
     }
     if (!outcome.complete) {
         frame->flush_for_interruption();
+        if (stream) stream->finish_as_preview(frame->options().preview_path);
         print_interrupted(kMpiProgram, opt, *frame);
         std::fflush(stderr);
         if (info.size > 1) mpi::abort_job(kExitInterrupted);
         return kExitInterrupted;
+    }
+    if (outcome.workers_reported != MasterOutcome::TimePoint{}) {
+        timeline.mark_at("workers_reported", outcome.workers_reported);
     }
     std::optional<ImageError> error;
     if (!opt.reference_path.empty()) error = reference_error(job, frame->film().image());
@@ -156,6 +225,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     try {
         if (output_error) std::rethrow_exception(output_error);
         if (!opt.stats_path.empty()) {
+            timeline.mark("report");
             const int report_threads =
                 info.size == 1 ? threads : static_cast<int>(hellos.back().threads);
             nlohmann::ordered_json j =
@@ -173,6 +243,8 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
             cluster.duplicates_issued = outcome.duplicates_issued;
             cluster.duplicates_wasted = outcome.duplicates_wasted;
             cluster.scene_bytes = start.scene_bytes;
+            cluster.timeline = timeline.events();
+            cluster.master_start_clock_ns = start_clock_ns(t_start);
             cluster.broadcast_chunks = mpi::ChunkPlan(start.scene_bytes, start.chunk_bytes).count();
             add_cluster_report(j, cluster);
             outputs.add_file(opt.stats_path, j.dump(2) + "\n");
@@ -181,6 +253,8 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     } catch (const std::exception& e) {
         return report_error(kMpiProgram, e);
     }
+    timeline.mark("outputs_written");
+    if (opt.verbose && !opt.quiet) print_timelines(kMpiProgram, timeline, outcome.workers);
     if (!opt.quiet) {
         print_distributed_summary(kMpiProgram, job, *frame, outcome.frame_seconds);
         if (error) {
@@ -191,15 +265,25 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     return kExitOk;
 }
 
-int run_worker(const mpi::RankInfo& info, int threads) {
-    std::vector<std::uint8_t> bytes;
-    const protocol::StartMsg start = mpi::receive_start(bytes);
+int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
+    auto mark = [&](protocol::WorkerEvent e) {
+        timeline.mark(protocol::kWorkerEventNames[static_cast<int>(e)]);
+    };
+    const protocol::StartMsg start = mpi::receive_start_message();
     if (start.status != protocol::kStartOk) return start.status;
+    mark(protocol::WorkerEvent::StartReceived);
+    std::vector<std::uint8_t> bytes;
+    mpi::receive_scene(start, bytes);
+    mark(protocol::WorkerEvent::SceneReceived);
     try {
         const Scene scene = decode_scene(bytes);
+        std::vector<std::uint8_t>().swap(bytes);
+        mark(protocol::WorkerEvent::SceneDecoded);
         const RenderContext context(scene, scene.settings);
         TileRenderer renderer(context, threads);
-        run_worker_loop(renderer, interrupted);
+        mark(protocol::WorkerEvent::BvhBuilt);
+        protocol::WorkerStatsMsg stats = worker_stats_from(timeline);
+        run_worker_loop(renderer, interrupted, stats, timeline.start());
     } catch (const StopRequested&) {
         // Stopped while decoding, building the BVH or inside a tile: the tile is simply not
         // sent, and the master (which got the signal too) ends the job as below.
@@ -217,15 +301,16 @@ int run_worker(const mpi::RankInfo& info, int threads) {
 
 }  // namespace
 
-int run_rank(const CliOptions& opt, const mpi::RankInfo& info, Clock::time_point t_start) {
+int run_rank(const CliOptions& opt, const mpi::RankInfo& info, JobTimeline& timeline) {
     install_stop_signal_handlers();
     const int threads =
         threads_per_rank(opt.threads, info.node_workers, current_thread_environment());
     const protocol::HelloMsg hello =
         make_hello(threads, affinity_cpu_count(), info.node_workers, build_id(), host_name());
     const std::vector<protocol::HelloMsg> hellos = mpi::gather_hellos(hello);
-    return info.rank == protocol::kMasterRank ? run_master(opt, info, threads, hellos, t_start)
-                                              : run_worker(info, threads);
+    timeline.mark(protocol::kWorkerEventNames[static_cast<int>(protocol::WorkerEvent::Hellos)]);
+    return info.rank == protocol::kMasterRank ? run_master(opt, info, threads, hellos, timeline)
+                                              : run_worker(info, threads, timeline);
 }
 
 }  // namespace fastrt

@@ -3,9 +3,8 @@
 // renders everything with threads, exactly like fastrt. Built only where MPI is found.
 #pragma once
 
-#include <chrono>
-
 #include "app/cli_options.h"
+#include "app/job_timeline.h"
 #include "mpi/startup.h"
 
 namespace fastrt {
@@ -15,8 +14,8 @@ inline constexpr const char* kMpiProgram = "fastrt-mpi";
 
 // Runs this rank's part of the job from the hello gather on; returns its
 // exit code. Ends the whole job (MPI_Abort) when it cannot end cleanly: the master after a
-// stop signal, a worker that the master's abort has not reached.
-int run_rank(const CliOptions& options, const mpi::RankInfo& info,
-             std::chrono::steady_clock::time_point t_start);
+// stop signal, a worker that the master's abort has not reached. `timeline` starts at the
+// process's start and holds "mpi_init"; the rank adds its events (docs/cluster.md).
+int run_rank(const CliOptions& options, const mpi::RankInfo& info, JobTimeline& timeline);
 
 }  // namespace fastrt

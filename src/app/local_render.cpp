@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "app/console_report.h"
+#include "app/job_timeline.h"
 #include "app/render_job.h"
 #include "app/run_report.h"
 #include "app/stop_signals.h"
@@ -43,16 +44,19 @@ bool render_locally(FrameJob& job, TileRenderer& renderer,
 
 int run_local(const CliOptions& opt) {
     const auto t_start = Clock::now();
+    JobTimeline timeline(t_start);
     // From the start: a stop requested while the scene loads ends the render before its
     // first tile, with the same message, instead of killing the process.
     install_stop_signal_handlers();
     PreparedRender job = prepare_render(opt);
+    timeline.mark("scene_loaded");
     const int threads = threads_for_process(opt.threads, affinity_cpu_count());
     const int width = job.scene.width;
     const int height = job.scene.height;
     const std::uint64_t fingerprint = render_fingerprint(job.scene, job.scene.settings, build_id());
     // Before any output or checkpoint is opened: a stop during the BVH build leaves nothing.
     const RenderContext context(job.scene, job.scene.settings);
+    timeline.mark("bvh_built");
     // The PNG alone is encoded as the bands finish; anything else that needs the whole image
     // (EXR, reference, heat map, previews, checkpoints) keeps the film.
     std::optional<StreamedPng> stream;
@@ -68,6 +72,7 @@ int run_local(const CliOptions& opt) {
     const bool complete = render_locally(frame, renderer, [] { return stop_signal() != 0; });
     frame.finish_progress();
     const double render_seconds = seconds_since(t_render);
+    if (complete) timeline.mark("last_tile_done");
     if (!complete) {
         frame.flush_for_interruption();
         if (stream) stream->finish_as_preview(frame.options().preview_path);
@@ -83,15 +88,20 @@ int run_local(const CliOptions& opt) {
     } else {
         stage_images(opt, job, frame.film(), outputs);
     }
+    timeline.mark("image_encoded");
     const double wall_seconds = seconds_since(t_start);
     std::optional<ImageError> error;
     if (!opt.reference_path.empty()) error = reference_error(job, frame.film().image());
     if (!opt.stats_path.empty()) {
-        const nlohmann::ordered_json j =
+        nlohmann::ordered_json j =
             stats_json(opt, job, frame, threads, load_seconds, render_seconds, wall_seconds, error);
+        timeline.mark("report");
+        j["timeline"] = timeline_json(timeline.events());
         outputs.add_file(opt.stats_path, j.dump(2) + "\n");
     }
     outputs.commit();
+    timeline.mark("outputs_written");
+    if (opt.verbose && !opt.quiet) print_timeline(stderr, "fastrt", "job", timeline.events());
     if (!opt.quiet) {
         print_local_summary(job, frame, render_seconds, wall_seconds);
         if (error) {

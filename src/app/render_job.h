@@ -43,14 +43,14 @@ FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& de
 void stage_images(const CliOptions& options, const PreparedRender& job, const Film& film,
                   StagedOutputs& outputs);
 
-// True when the PNG is the run's only use of the whole image, so that fastrt can encode it as
-// the rows arrive (StreamedPng) instead of holding the film to the end: no --exr, --reference,
-// --heatmap, --preview-every, --checkpoint or --resume (--stats needs only counters). fastrt-mpi
-// always keeps the film: its tiles arrive in any order.
+// True when the PNG is the run's only use of the whole image, so that fastrt and fastrt-mpi's
+// master can encode it as the rows arrive (StreamedPng) instead of holding the film to the
+// end: no --exr, --reference, --heatmap, --preview-every, --checkpoint or --resume (--stats
+// needs only counters).
 bool can_stream_png(const CliOptions& options);
 
-// fastrt's PNG written while the frame renders: finished tiles go through a RowAssembler into
-// a PngStreamWriter, so only the band being assembled is held, not the 13-byte-a-pixel film.
+// The PNG written while the frame renders: finished tiles go through a RowAssembler into a
+// PngStreamWriter, so only the rows being assembled are held, not the 13-byte-a-pixel film.
 // The bytes are those stage_images writes from the film. Until finish(), the output path is
 // untouched; destroyed unfinished (an error), it leaves no file behind.
 class StreamedPng : public TileSink {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#include "app/worker_timeline.h"
 
 namespace fastrt {
 
@@ -80,6 +83,13 @@ void add_cluster_report(nlohmann::ordered_json& j, const ClusterReport& r) {
     for (std::size_t w = 0; w < r.workers.size(); ++w) {
         const protocol::WorkerStatsMsg& s = r.workers[w];
         const protocol::HelloMsg& hello = r.hellos.at(w + 1);
+        // Steady clocks agree only on one host: elsewhere the offset would mean nothing.
+        const bool beside_master =
+            std::strncmp(hello.host, r.hellos.at(0).host, sizeof hello.host) == 0;
+        nlohmann::ordered_json offset = nullptr;
+        if (beside_master && s.start_clock_ns != 0) {
+            offset = 1e-9 * double(s.start_clock_ns - r.master_start_clock_ns);
+        }
         workers.push_back({{"rank", w + 1},
                            {"host", hello.host},
                            {"threads", hello.threads},
@@ -87,7 +97,9 @@ void add_cluster_report(nlohmann::ordered_json& j, const ClusterReport& r) {
                            {"busy_seconds", s.busy_seconds},
                            {"idle_seconds", s.idle_seconds},
                            {"bytes_sent", s.bytes_sent},
-                           {"rays", s.rays.total()}});
+                           {"rays", s.rays.total()},
+                           {"start_after_master_seconds", offset},
+                           {"timeline", timeline_json(worker_timeline(s))}});
         max_busy = std::max(max_busy, s.busy_seconds);
         sum_busy += s.busy_seconds;
     }
@@ -105,7 +117,8 @@ void add_cluster_report(nlohmann::ordered_json& j, const ClusterReport& r) {
         {"duplicates_issued", r.duplicates_issued},
         {"duplicates_wasted", r.duplicates_wasted},
         {"scene_bytes", r.scene_bytes},
-        {"broadcast_chunks", r.broadcast_chunks}});
+        {"broadcast_chunks", r.broadcast_chunks},
+        {"timeline", timeline_json(r.timeline)}});
 }
 
 }  // namespace fastrt

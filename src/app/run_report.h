@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_options.h"
+#include "app/job_timeline.h"
 #include "app/render_job.h"
 #include "common/image/image_metrics.h"
 #include "common/render/scene_plan.h"
@@ -66,11 +67,14 @@ struct ClusterReport {
     std::size_t duplicates_wasted = 0;
     std::uint64_t scene_bytes = 0;  // the encoded scene that was broadcast
     std::uint64_t broadcast_chunks = 0;
+    std::vector<TimelineEvent> timeline;     // rank 0's
+    std::int64_t master_start_clock_ns = 0;  // rank 0's start (app/worker_timeline.h)
 };
 
 // Appends the ClusterReport's fields to `j`: ranks, setup and master CPU seconds, tiles,
-// workers[] (rank, host, threads, tiles, busy and idle seconds, bytes sent, rays), the load
-// imbalance (max / mean busy seconds: 1.0 is perfect balance), duplicates, the broadcast.
+// workers[] (rank, host, threads, tiles, busy and idle seconds, bytes sent, rays, its
+// timeline, and on rank 0's host how long after rank 0 it started), the load imbalance (max /
+// mean busy seconds: 1.0 is perfect balance), duplicates, the broadcast, rank 0's timeline.
 void add_cluster_report(nlohmann::ordered_json& j, const ClusterReport& report);
 
 }  // namespace fastrt

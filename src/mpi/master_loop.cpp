@@ -21,7 +21,7 @@ void send_assignment(MPI_Comm comm, int worker, std::int32_t tile_id, const Tile
 
 MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions& options,
                               const std::function<bool()>& interrupted,
-                              const std::function<void(double)>& on_frame_complete) {
+                              const std::function<void(const MasterOutcome&)>& on_frame_complete) {
     using Clock = std::chrono::steady_clock;
     const MPI_Comm comm = MPI_COMM_WORLD;
     const auto t0 = Clock::now();
@@ -40,6 +40,9 @@ MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions
         if (stopped[w]) return;
         while (const std::optional<int> id = scheduler.next_tile(w, now())) {
             send_assignment(comm, w, *id, scheduler.tile(*id));
+            if (out.first_tile_sent == MasterOutcome::TimePoint{}) {
+                out.first_tile_sent = Clock::now();
+            }
         }
         if (scheduler.finished() && scheduler.in_flight(w) == 0) {
             send_assignment(comm, w, -1, Tile{});
@@ -50,9 +53,15 @@ MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions
         if (frame_done || !scheduler.finished()) return;
         frame_done = true;
         out.frame_seconds = now();
+        if (out.first_tile_sent != MasterOutcome::TimePoint{}) {
+            out.last_tile_received = Clock::now();
+        }
         out.complete = true;
+        // The stops first: a worker with nothing left should not wait for rank 0's final work.
+        for (int w = 0; w < workers; ++w) serve(w);
+        out.stops_sent = Clock::now();
         job.finish_progress();
-        if (on_frame_complete) on_frame_complete(out.frame_seconds);
+        if (on_frame_complete) on_frame_complete(out);
     };
 
     check_frame_done();  // a resumed frame may have nothing left
@@ -84,6 +93,7 @@ MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions
                 out.workers[w] = stats;
                 reported[w] = true;
                 ++reports;
+                if (reports == workers) out.workers_reported = Clock::now();
             }
         } else {
             // Not part of the protocol: drain it so it cannot block the sender.

@@ -3,6 +3,7 @@
 // and never spins: every wait sleeps between probes (invariant 5, docs/architecture.md).
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <vector>
 
@@ -18,14 +19,22 @@ struct MasterOutcome {
     std::size_t duplicates_issued = 0;
     std::size_t duplicates_wasted = 0;
     double frame_seconds = 0.0;  // from the first assignment to the last tile
+    // The frame's moments on the master (the job's timeline); a default time point where the
+    // moment never came (nothing to render, an interruption).
+    using TimePoint = std::chrono::steady_clock::time_point;
+    TimePoint first_tile_sent;
+    TimePoint last_tile_received;  // the result that completed the frame
+    TimePoint stops_sent;          // to every worker that held no tile then
+    TimePoint workers_reported;    // the last worker's stats
 };
 
 // Runs the frame on MPI_COMM_WORLD with `workers` = world size - 1 worker ranks.
-// `on_frame_complete` runs as soon as the last tile is in (the image can be written while
-// stragglers drain); then the loop stops every worker and waits for its stats. Returns early,
-// incomplete, when `interrupted()` turns true.
+// As soon as the last tile is in, every worker that holds no tile gets its stop message (it
+// can end while rank 0 works on), then `on_frame_complete` runs with the outcome so far (the
+// image can be written while stragglers drain); then the loop stops the other workers and
+// waits for every worker's stats. Returns early, incomplete, when `interrupted()` turns true.
 MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions& options,
                               const std::function<bool()>& interrupted,
-                              const std::function<void(double frame_seconds)>& on_frame_complete);
+                              const std::function<void(const MasterOutcome&)>& on_frame_complete);
 
 }  // namespace fastrt

@@ -13,6 +13,7 @@
 //   worker -> master  Tag::Result   ResultHeader, then pixels (float RGB) and refined bytes
 //                                   (packed and checked by mpi/tile_message.h alone)
 //   worker -> master  Tag::Stats    WorkerStatsMsg     after the stop message, last message
+//                                   (with the worker's timeline)
 // A worker holds up to SchedulerOptions::max_in_flight_per_worker assignments, so the next
 // tile is already there when it finishes one. Rank 0 never renders when there are workers.
 #pragma once
@@ -25,7 +26,7 @@
 
 namespace fastrt::protocol {
 
-inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::uint32_t kVersion = 2;
 
 enum class Tag : int { Assign = 101, Result = 102, Stats = 103 };
 
@@ -66,13 +67,38 @@ struct ResultHeader {
     // Followed by tile.pixel_count() * 3 float32 (RGB) and tile.pixel_count() bytes (refined).
 };
 
+// A worker's timeline (app/job_timeline.h), in the order its phases end.
+enum class WorkerEvent : int {
+    MpiInit,           // MPI_Init_thread and the rank query done
+    Hellos,            // the hello gather done
+    StartReceived,     // the start message: the master has loaded and encoded the scene
+    SceneReceived,     // the scene broadcast done
+    SceneDecoded,      // the scene checked and decoded
+    BvhBuilt,          // the render context (Embree's BVH) built
+    FirstTileStarted,  // the first assignment taken up
+    LastTileSent,      // the last result handed to MPI
+    StopReceived,      // the master's stop message taken
+    Count
+};
+inline constexpr int kWorkerEventCount = static_cast<int>(WorkerEvent::Count);
+inline constexpr const char* kWorkerEventNames[kWorkerEventCount] = {
+    "mpi_init",           "hellos",         "start_received",
+    "scene_received",     "scene_decoded",  "bvh_built",
+    "first_tile_started", "last_tile_sent", "stop_received"};
+
 struct WorkerStatsMsg {
     std::uint64_t tiles = 0;
     double busy_seconds = 0.0;  // rendering
     double idle_seconds = 0.0;  // waiting for an assignment
     std::uint64_t bytes_sent = 0;
     RayStats rays;
+    // Seconds from the worker's start at which each WorkerEvent happened; < 0: it did not.
+    double event_seconds[kWorkerEventCount] = {-1, -1, -1, -1, -1, -1, -1, -1, -1};
+    // The worker's start on its steady clock (nanoseconds), which on the master's host is the
+    // master's clock too: it places the worker's timeline beside the master's.
+    std::int64_t start_clock_ns = 0;
 };
+static_assert(kWorkerEventCount == 9, "event_seconds' initializer lists every event");
 
 static_assert(std::is_trivially_copyable_v<HelloMsg>);
 static_assert(std::is_trivially_copyable_v<StartMsg>);

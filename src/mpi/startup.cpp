@@ -9,6 +9,20 @@
 #include "mpi/mpi_util.h"
 
 namespace fastrt::mpi {
+namespace {
+
+// Step 2 without a spinning wait: the workers wait here while rank 0 loads the scene, and an
+// MPI_Bcast would spin a core each for that time (invariant 5), taken from rank 0's load where
+// ranks share cores. Every rank must use the non-blocking form: MPI matches no MPI_Ibcast with
+// an MPI_Bcast. Not interruptible: a stopped worker still needs the master's verdict.
+void broadcast_start(protocol::StartMsg& start) {
+    MPI_Request request = MPI_REQUEST_NULL;
+    FASTRT_MPI_CALL(MPI_Ibcast(&start, sizeof start, MPI_BYTE, protocol::kMasterRank,
+                               MPI_COMM_WORLD, &request));
+    wait_for_request(request, {});
+}
+
+}  // namespace
 
 bool init_funneled(int& argc, char**& argv, const char* program) {
     int provided = 0;
@@ -64,21 +78,23 @@ protocol::StartMsg start_message(std::uint64_t scene_bytes) {
 void send_start(const protocol::StartMsg& start, const std::vector<std::uint8_t>& scene) {
     const MPI_Comm comm = MPI_COMM_WORLD;
     protocol::StartMsg sent = start;
-    FASTRT_MPI_CALL(MPI_Bcast(&sent, sizeof sent, MPI_BYTE, protocol::kMasterRank, comm));
+    broadcast_start(sent);
     if (sent.status != protocol::kStartOk) return;
     // MPI_Bcast takes a non-const buffer even at the root, which only reads it.
     broadcast_bytes(comm, protocol::kMasterRank, const_cast<std::uint8_t*>(scene.data()),
                     scene.size(), sent.chunk_bytes);
 }
 
-protocol::StartMsg receive_start(std::vector<std::uint8_t>& scene) {
-    const MPI_Comm comm = MPI_COMM_WORLD;
+protocol::StartMsg receive_start_message() {
     protocol::StartMsg start;
-    FASTRT_MPI_CALL(MPI_Bcast(&start, sizeof start, MPI_BYTE, protocol::kMasterRank, comm));
-    if (start.status != protocol::kStartOk) return start;
-    scene.resize(start.scene_bytes);
-    broadcast_bytes(comm, protocol::kMasterRank, scene.data(), scene.size(), start.chunk_bytes);
+    broadcast_start(start);
     return start;
+}
+
+void receive_scene(const protocol::StartMsg& start, std::vector<std::uint8_t>& scene) {
+    scene.resize(start.scene_bytes);
+    broadcast_bytes(MPI_COMM_WORLD, protocol::kMasterRank, scene.data(), scene.size(),
+                    start.chunk_bytes);
 }
 
 void finalize() {

@@ -43,9 +43,11 @@ protocol::StartMsg start_message(std::uint64_t scene_bytes);
 // Steps 2 and 3 on rank 0: `start`, then, when its status is kStartOk, the scene.
 void send_start(const protocol::StartMsg& start, const std::vector<std::uint8_t>& scene);
 
-// Steps 2 and 3 on every other rank: the start message, and the scene in `scene` when its
-// status is kStartOk.
-protocol::StartMsg receive_start(std::vector<std::uint8_t>& scene);
+// Step 2 on every other rank: the start message (it comes once rank 0 has loaded the scene).
+protocol::StartMsg receive_start_message();
+
+// Step 3 on every other rank, after a start message with status kStartOk: the scene.
+void receive_scene(const protocol::StartMsg& start, std::vector<std::uint8_t>& scene);
 
 // Ends every rank of the job with `code` (MPI_Abort); for when a rank cannot go on or must not
 // wait for the others.

@@ -24,9 +24,12 @@ struct PendingSend {
 }  // namespace
 
 protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
-                                         const std::function<bool()>& interrupted) {
+                                         const std::function<bool()>& interrupted,
+                                         protocol::WorkerStatsMsg stats, Clock::time_point start) {
     const MPI_Comm comm = MPI_COMM_WORLD;
-    protocol::WorkerStatsMsg stats;
+    auto mark = [&](protocol::WorkerEvent e) {
+        stats.event_seconds[static_cast<int>(e)] = seconds(Clock::now() - start);
+    };
     std::deque<protocol::AssignMsg> queue;
     std::deque<PendingSend> sends;
     bool stopping = false;
@@ -36,6 +39,7 @@ protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
         FASTRT_MPI_CALL(MPI_Mrecv(&a, sizeof a, MPI_BYTE, &msg, MPI_STATUS_IGNORE));
         if (a.tile_id < 0) {
             stopping = true;
+            mark(protocol::WorkerEvent::StopReceived);
         } else {
             queue.push_back(a);
         }
@@ -69,6 +73,7 @@ protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
 
         const protocol::AssignMsg job = queue.front();
         queue.pop_front();
+        if (stats.tiles == 0) mark(protocol::WorkerEvent::FirstTileStarted);
         const auto t0 = Clock::now();
         const TileResult result = renderer.render(job.tile);
         const double busy = seconds(Clock::now() - t0);
@@ -88,6 +93,7 @@ protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
         FASTRT_MPI_CALL(MPI_Isend(s.buffer.data(), static_cast<int>(s.buffer.size()), MPI_BYTE,
                                   protocol::kMasterRank, protocol::tag(protocol::Tag::Result), comm,
                                   &s.request));
+        mark(protocol::WorkerEvent::LastTileSent);
     }
 
     for (PendingSend& s : sends) {

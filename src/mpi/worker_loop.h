@@ -3,6 +3,7 @@
 // happen on the calling thread, between tiles (MPI_THREAD_FUNNELED is enough).
 #pragma once
 
+#include <chrono>
 #include <functional>
 
 #include "mpi/protocol.h"
@@ -12,8 +13,11 @@ namespace fastrt {
 
 // Runs on MPI_COMM_WORLD until the master's stop message, then sends this worker's stats and
 // returns them. When `interrupted()` turns true the loop finishes and sends the tile in hand, takes
-// no more work and returns early; the master decides how the job ends.
+// no more work and returns early; the master decides how the job ends. `stats` comes with the
+// timeline so far, whose seconds count from `start`; the loop adds its own events.
 protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
-                                         const std::function<bool()>& interrupted);
+                                         const std::function<bool()>& interrupted,
+                                         protocol::WorkerStatsMsg stats,
+                                         std::chrono::steady_clock::time_point start);
 
 }  // namespace fastrt

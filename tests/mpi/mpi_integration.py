@@ -460,6 +460,60 @@ def case_stop_while_loading(build, work):
           f"an output was written: {os.listdir(work)}")
     check(took < 10, f"the job took {took:.1f} s to end")
     print(f"stop while loading: job ended {took:.2f} s after SIGTERM to rank 0")
+
+MASTER_EVENTS = ["mpi_init", "hellos", "scene_loaded", "scene_encoded", "scene_broadcast",
+                 "first_tile_sent", "last_tile_received", "stops_sent", "image_encoded",
+                 "workers_reported", "report"]
+WORKER_EVENTS = ["mpi_init", "hellos", "start_received", "scene_received", "scene_decoded",
+                 "bvh_built", "first_tile_started", "last_tile_sent", "stop_received"]
+LOCAL_EVENTS = ["scene_loaded", "bvh_built", "last_tile_done", "image_encoded", "report"]
+
+
+def check_timeline(timeline, expected, who):
+    """The events are these, in this order, at non-negative, non-decreasing times."""
+    check(list(timeline) == expected, f"{who}: events {list(timeline)}, expected {expected}")
+    times = list(timeline.values())
+    check(all(t >= 0 for t in times), f"{who}: a negative time in {timeline}")
+    check(all(a <= b for a, b in zip(times, times[1:])), f"{who}: not in order: {timeline}")
+
+
+def case_timeline(build, work):
+    """--stats has every rank's timeline, its events in order; the stop messages go out before
+    the image's final work; the master's streamed PNG (no other output) is fastrt's, byte for
+    byte, for in-order bands and for out-of-order tiles of several columns; --verbose prints
+    one timeline line per rank and each rank's MPI_Finalize."""
+    import json
+    base = ["--width", "120", "--height", "90", "-q"]
+    ref_png = os.path.join(work, "ref.png")
+    ref_stats = os.path.join(work, "ref.json")
+    r = run([os.path.join(build, "fastrt")] + base + ["-o", ref_png, "--stats", ref_stats])
+    check(r.returncode == 0, f"fastrt failed: {r.stderr}")
+    with open(ref_stats) as f:
+        check_timeline(json.load(f)["timeline"], LOCAL_EVENTS, "fastrt")
+    mpi = os.path.join(build, "fastrt-mpi")
+    for np, extra in [(2, []), (3, ["--threads", "1"]),
+                      (3, ["--threads", "1", "--tile-rows", "3", "--tile-cols", "17"])]:
+        png = os.path.join(work, "m.png")
+        stats = os.path.join(work, "m.json")
+        r = run(mpirun(np) + [mpi] + base + extra + ["-o", png, "--stats", stats])
+        check(r.returncode == 0, f"np {np} {extra}: exit {r.returncode}: {r.stderr}")
+        check(same_file(png, ref_png), f"np {np} {extra}: streamed PNG differs from fastrt's")
+        with open(stats) as f:
+            s = json.load(f)
+        check_timeline(s["timeline"], MASTER_EVENTS, f"np {np} rank 0")
+        check(len(s["workers"]) == np - 1, f"np {np}: {len(s['workers'])} workers reported")
+        for w in s["workers"]:
+            check_timeline(w["timeline"], WORKER_EVENTS, f"np {np} rank {w['rank']}")
+            check(w["start_after_master_seconds"] is not None, f"rank {w['rank']}: no offset")
+    # --verbose, not -q: a line per rank, and the finalize lines after the report.
+    r = run(mpirun(3) + [mpi, "--width", "48", "--height", "36", "--threads", "1", "-v", "-o",
+                         os.path.join(work, "v.png")])
+    check(r.returncode == 0, f"verbose: exit {r.returncode}: {r.stderr}")
+    for rank in range(3):
+        check(f"rank {rank} timeline (s): mpi_init " in r.stderr, f"no rank {rank} line: {r.stderr}")
+        check(f"rank {rank}: MPI_Finalize " in r.stderr, f"no rank {rank} finalize: {r.stderr}")
+
+
 def case_disk_full(build, work):
     """An output that cannot be written (a full disk, simulated by a file size limit with SIGXFSZ
     ignored): exit 2, one line naming the file and the reason, none of the outputs left and no
@@ -471,7 +525,10 @@ def case_disk_full(build, work):
                     "--stats", "s.json"], "a.exr"),
             (1, 8, ["--width", "64", "--height", "48", "--exr", "a.exr"], "a.exr"),
             (2, 1, ["--width", "8", "--height", "8", "--heatmap", "h.png", "--stats", "s.json"],
-             "s.json")]:
+             "s.json"),
+            # The PNG alone: the master streams it, and the write fails in the frame.
+            (3, 4, ["--width", "160", "--height", "120", "--threads", "1", "--tile-rows", "4"],
+             "a.png")]:
         folder = os.path.join(work, f"np{np}_{victim}")
         os.mkdir(folder)
         inner = " ".join([mpi, "-q", "-o", "a.png"] + args)

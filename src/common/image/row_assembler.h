@@ -5,8 +5,9 @@
 // so far. fastrt renders its tiles top to bottom, so full-width bands pass straight through
 // (uncopied) and the tiles of a --tile-cols band wait, one band at a time, until the band's
 // last tile arrives.
-// Tiles far out of order (fastrt-mpi's, which arrive as ranks finish) would make it hold most
-// of the image; fastrt-mpi keeps the film instead.
+// fastrt-mpi's master hands tiles out top to bottom and they come back as ranks finish, a few
+// tiles out of order: it holds those ahead of the first gap. Only a tile that stays out long
+// (a straggler near the top) makes it hold more, at most the rest of the image.
 #pragma once
 
 #include <cstddef>

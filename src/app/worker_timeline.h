@@ -1,0 +1,25 @@
+// A worker's timeline on the wire: its JobTimeline packed into the WorkerStatsMsg it sends the
+// master after the stop message (mpi/protocol.h, WorkerEvent), and read back on the master for
+// --stats and --verbose.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "app/job_timeline.h"
+#include "mpi/protocol.h"
+
+namespace fastrt {
+
+// A time point of the steady clock as nanoseconds, the form the stats message carries.
+std::int64_t start_clock_ns(std::chrono::steady_clock::time_point start);
+
+// Stats whose event_seconds hold the timeline's events (named as kWorkerEventNames; others
+// are left out) and whose start_clock_ns is the timeline's start.
+protocol::WorkerStatsMsg worker_stats_from(const JobTimeline& timeline);
+
+// The events a worker reported, in WorkerEvent order, leaving out those it never reached.
+std::vector<TimelineEvent> worker_timeline(const protocol::WorkerStatsMsg& stats);
+
+}  // namespace fastrt
