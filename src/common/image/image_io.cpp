@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "common/base/input_limits.h"
+#include "common/image/srgb8_table.h"
 
 namespace fastrt {
 namespace {
@@ -264,9 +265,7 @@ float srgb_to_linear(float srgb) {
 }
 
 std::uint8_t to_srgb8(float linear) {
-    if (!std::isfinite(linear)) return 0;
-    const float code = linear_to_srgb(linear) * 255.0f;  // in [0, 255]
-    return static_cast<std::uint8_t>(code + 0.5f);
+    return srgb8_by_table(linear);  // linear_to_srgb(linear) * 255, rounded, to the bit
 }
 
 float encode_display(float linear, DisplayEncoding encoding) {
@@ -276,6 +275,7 @@ float encode_display(float linear, DisplayEncoding encoding) {
 }
 
 std::uint8_t to_display8(float linear, DisplayEncoding encoding) {
+    if (encoding == DisplayEncoding::Srgb) return to_srgb8(linear);
     if (!std::isfinite(linear)) return 0;
     const float code = encode_display(linear, encoding) * 255.0f;  // in [0, 255]
     return static_cast<std::uint8_t>(code + 0.5f);
