@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <string>
 
 #include "mpi/chunk_plan.h"
 #include "mpi/mpi_util.h"
@@ -22,9 +24,46 @@ void broadcast_start(protocol::StartMsg& start) {
     wait_for_request(request, {});
 }
 
+// True when an Open MPI parameter file chooses a PML ("pml = ucx"; an exclusion such as Debian's
+// "pml = ^ucx" chooses none).
+bool file_chooses_pml(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        const std::size_t key = line.find_first_not_of(" \t");
+        if (key == std::string::npos || line.compare(key, 3, "pml") != 0) continue;
+        const std::size_t eq = line.find_first_not_of(" \t", key + 3);
+        if (eq == std::string::npos || line[eq] != '=') continue;
+        const std::size_t value = line.find_first_not_of(" \t", eq + 1);
+        if (value != std::string::npos && line[value] != '^') return true;
+    }
+    return false;
+}
+
+// Open MPI's MPI_Init opens every network component it was built with to see which one works;
+// Debian's build tries PSM and PSM2 that way (through the cm PML), half of fastrt-mpi's
+// start-up on a machine without them (docs/results.md, "fastrt-mpi's timeline"). When Open
+// MPI's launcher says that every rank is on this node, the ranks talk through shared memory
+// whatever is found, so the ob1 PML (shared memory, TCP) is chosen up front and the probe is
+// skipped. A PML the user chose (OMPI_MCA_pml, which mpirun --mca pml sets, or a parameter
+// file) is left alone; other launchers (srun) set none of these variables.
+void prefer_ob1_on_one_node() {
+    const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+    const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    if (size == nullptr || local == nullptr || std::string(size) != local) return;
+    if (std::getenv("OMPI_MCA_pml") != nullptr) return;
+    const char* home = std::getenv("HOME");
+    if (home != nullptr && file_chooses_pml(std::string(home) + "/.openmpi/mca-params.conf")) {
+        return;
+    }
+    if (file_chooses_pml("/etc/openmpi/openmpi-mca-params.conf")) return;
+    setenv("OMPI_MCA_pml", "ob1", 0);
+}
+
 }  // namespace
 
 bool init_funneled(int& argc, char**& argv, const char* program) {
+    prefer_ob1_on_one_node();
     int provided = 0;
     if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
         std::fprintf(stderr, "%s: MPI_Init_thread failed\n", program);
