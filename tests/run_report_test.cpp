@@ -91,11 +91,11 @@ TEST(RunReport, ClusterReportListsWorkersAndTheirBalance) {
     r.broadcast_chunks = 4;
     nlohmann::ordered_json j;
     add_cluster_report(j, r);
-    EXPECT_EQ(keys(j),
-              (std::vector<std::string>{
-                  "ranks", "setup_seconds", "master_cpu_seconds", "master_cpu_seconds_during_frame",
-                  "tiles", "tiles_resumed", "workers", "load_imbalance", "duplicates_issued",
-                  "duplicates_wasted", "scene_bytes", "broadcast_chunks", "timeline"}));
+    EXPECT_EQ(keys(j), (std::vector<std::string>{
+                           "ranks", "setup_seconds", "master_cpu_seconds",
+                           "master_cpu_seconds_during_frame", "master_png_cpu_seconds", "tiles",
+                           "tiles_resumed", "workers", "load_imbalance", "duplicates_issued",
+                           "duplicates_wasted", "scene_bytes", "broadcast_chunks", "timeline"}));
     ASSERT_EQ(j["workers"].size(), 2u);
     EXPECT_EQ(keys(j["workers"][1]),
               (std::vector<std::string>{"rank", "host", "threads", "tiles", "busy_seconds",

@@ -45,7 +45,7 @@ cmp -s "$tmp/a.png" "$tmp/b.png" && cmp -s "$tmp/a.png" "$tmp/c.png" || { echo "
 
 med() { tr ' ' '\n' <<<"${times[$1]}" | grep . | median; }
 f=$(med fastrt); m2=$(med np2); m3=$(med np3); s1=$(med start1); s2=$(med start2)
-cpu() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print('%.2f (%.3f during the frame, %.1f%% of it)' % (j['master_cpu_seconds'], j['master_cpu_seconds_during_frame'], 100*j['master_cpu_seconds_during_frame']/j['render_seconds']))" "$1"; }
+cpu() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); f=j['master_cpu_seconds_during_frame']; p=j.get('master_png_cpu_seconds', 0.0); r=j['render_seconds']; print('%.2f (%.3f during the frame, %.1f%% of it; without the PNG %.1f%%)' % (j['master_cpu_seconds'], f, 100*f/r, 100*(f-p)/r))" "$1"; }
 imb() { python3 -c "import json,sys; print(round(json.load(open(sys.argv[1]))['load_imbalance'],3))" "$1"; }
 echo "default scene ${w}x${h} ${opts[*]}, median of $reps, wall seconds of the whole command; load average before: $load0"
 printf '| run | median s | ratio to fastrt | rank 0 CPU s (last run) | load imbalance |\n|---|---:|---:|---:|---:|\n'

@@ -1,6 +1,7 @@
 #include "app/distributed_render.h"
 
 #include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -46,6 +47,12 @@ bool interrupted() {
     return stop_signal() != 0;
 }
 
+double thread_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 double cpu_seconds() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -74,23 +81,29 @@ void refuse_oversized_tiles(const std::vector<Tile>& tiles) {
 // The master's streamed PNG as its frame's sink. A write error (a full disk) must not end the
 // master loop, whose workers are still to be served and stopped: it is kept in `error` and the
 // rows after it are dropped, to be reported once every worker has, as a failure to stage the
-// film's images is.
+// film's images is. It counts the CPU that the encoding takes, the part of rank 0's CPU in the
+// frame that streaming adds (--stats).
 class GuardedStream : public TileSink {
   public:
     GuardedStream(StreamedPng& png, std::exception_ptr& error) : png_(png), error_(error) {}
 
     void add_tile(const TileResult& result) override {
         if (error_) return;
+        const double cpu0 = thread_cpu_seconds();
         try {
             png_.add_tile(result);
         } catch (const ImageIoError&) {
             error_ = std::current_exception();
         }
+        cpu_seconds_ += thread_cpu_seconds() - cpu0;
     }
+
+    double cpu_seconds() const { return cpu_seconds_; }
 
   private:
     StreamedPng& png_;
     std::exception_ptr& error_;
+    double cpu_seconds_ = 0.0;
 };
 
 // Rank 0's render, from the broadcast on: alone with threads, or as the master of the workers.
@@ -236,6 +249,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
             cluster.setup_seconds = setup_seconds;
             cluster.master_cpu_seconds = cpu_seconds();
             cluster.master_cpu_seconds_during_frame = frame_cpu_seconds;
+            cluster.master_png_cpu_seconds = guarded_stream ? guarded_stream->cpu_seconds() : 0.0;
             cluster.tiles = frame->done_tiles() + frame->resumed_tiles();
             cluster.tiles_resumed = frame->resumed_tiles();
             cluster.hellos = hellos;

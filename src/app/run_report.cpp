@@ -110,6 +110,7 @@ void add_cluster_report(nlohmann::ordered_json& j, const ClusterReport& r) {
         {"setup_seconds", r.setup_seconds},
         {"master_cpu_seconds", r.master_cpu_seconds},
         {"master_cpu_seconds_during_frame", r.master_cpu_seconds_during_frame},
+        {"master_png_cpu_seconds", r.master_png_cpu_seconds},
         {"tiles", r.tiles},
         {"tiles_resumed", r.tiles_resumed},
         {"workers", workers},

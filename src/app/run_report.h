@@ -59,7 +59,8 @@ struct ClusterReport {
     double setup_seconds = 0.0;  // start to the first tile: load, encode, broadcast
     double master_cpu_seconds = 0.0;
     double master_cpu_seconds_during_frame = 0.0;  // what rank 0 could take from the workers
-    std::size_t tiles = 0;                         // rendered now and taken from the checkpoint
+    double master_png_cpu_seconds = 0.0;  // of which encoding the streamed PNG (0: not streamed)
+    std::size_t tiles = 0;                // rendered now and taken from the checkpoint
     std::size_t tiles_resumed = 0;
     std::vector<protocol::HelloMsg> hellos;         // index = rank
     std::vector<protocol::WorkerStatsMsg> workers;  // index w is rank w + 1
