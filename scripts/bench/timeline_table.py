@@ -13,6 +13,10 @@ import sys
 
 
 def table(label, stats):
+    if "timeline" not in stats:
+        print(f"{label}: no timeline (a build before issue 19)")
+        print()
+        return
     ranks = [("rank 0" if "workers" in stats else "fastrt", stats["timeline"], 0.0)]
     for w in stats.get("workers", []):
         ranks.append((f"rank {w['rank']}", w["timeline"], w.get("start_after_master_seconds")))
