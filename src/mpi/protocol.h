@@ -3,8 +3,9 @@
 //
 // Start-up (collectives, in this order, on MPI_COMM_WORLD):
 //   1. MPI_Gather of HelloMsg from every rank to rank 0.
-//   2. MPI_Bcast of StartMsg from rank 0. status != kStartOk: every rank exits with `status`
-//      (rank 0 has printed the one-line reason).
+//   2. MPI_Ibcast of StartMsg from rank 0, on every rank (MPI matches no MPI_Ibcast with an
+//      MPI_Bcast), completed by a sleeping test loop. status != kStartOk: every rank exits
+//      with `status` (rank 0 has printed the one-line reason).
 //   3. MPI_Bcast of StartMsg::scene_bytes bytes, in chunks of at most StartMsg::chunk_bytes
 //      (MPI counts are int; mpi/chunk_plan.h): the validated scene (scene_codec.h), with the
 //      effective settings and image size already applied.
