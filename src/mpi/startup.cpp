@@ -4,13 +4,66 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <string>
 
 #include "mpi/chunk_plan.h"
 #include "mpi/mpi_util.h"
 
 namespace fastrt::mpi {
+namespace {
+
+// Step 2 without a spinning wait: the workers wait here while rank 0 loads the scene, and an
+// MPI_Bcast would spin a core each for that time (invariant 5), taken from rank 0's load where
+// ranks share cores. Every rank must use the non-blocking form: MPI matches no MPI_Ibcast with
+// an MPI_Bcast. Not interruptible: a stopped worker still needs the master's verdict.
+void broadcast_start(protocol::StartMsg& start) {
+    MPI_Request request = MPI_REQUEST_NULL;
+    FASTRT_MPI_CALL(MPI_Ibcast(&start, sizeof start, MPI_BYTE, protocol::kMasterRank,
+                               MPI_COMM_WORLD, &request));
+    wait_for_request(request, {});
+}
+
+// True when an Open MPI parameter file chooses a PML ("pml = ucx"; an exclusion such as Debian's
+// "pml = ^ucx" chooses none).
+bool file_chooses_pml(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        const std::size_t key = line.find_first_not_of(" \t");
+        if (key == std::string::npos || line.compare(key, 3, "pml") != 0) continue;
+        const std::size_t eq = line.find_first_not_of(" \t", key + 3);
+        if (eq == std::string::npos || line[eq] != '=') continue;
+        const std::size_t value = line.find_first_not_of(" \t", eq + 1);
+        if (value != std::string::npos && line[value] != '^') return true;
+    }
+    return false;
+}
+
+// Open MPI's MPI_Init opens every network component it was built with to see which one works;
+// Debian's build tries PSM and PSM2 that way (through the cm PML), half of fastrt-mpi's
+// start-up on a machine without them (docs/results.md, "fastrt-mpi's timeline"). When Open
+// MPI's launcher says that every rank is on this node, the ranks talk through shared memory
+// whatever is found, so the ob1 PML (shared memory, TCP) is chosen up front and the probe is
+// skipped. A PML the user chose (OMPI_MCA_pml, which mpirun --mca pml sets, or a parameter
+// file) is left alone; other launchers (srun) set none of these variables.
+void prefer_ob1_on_one_node() {
+    const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+    const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    if (size == nullptr || local == nullptr || std::string(size) != local) return;
+    if (std::getenv("OMPI_MCA_pml") != nullptr) return;
+    const char* home = std::getenv("HOME");
+    if (home != nullptr && file_chooses_pml(std::string(home) + "/.openmpi/mca-params.conf")) {
+        return;
+    }
+    if (file_chooses_pml("/etc/openmpi/openmpi-mca-params.conf")) return;
+    setenv("OMPI_MCA_pml", "ob1", 0);
+}
+
+}  // namespace
 
 bool init_funneled(int& argc, char**& argv, const char* program) {
+    prefer_ob1_on_one_node();
     int provided = 0;
     if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
         std::fprintf(stderr, "%s: MPI_Init_thread failed\n", program);
@@ -64,21 +117,23 @@ protocol::StartMsg start_message(std::uint64_t scene_bytes) {
 void send_start(const protocol::StartMsg& start, const std::vector<std::uint8_t>& scene) {
     const MPI_Comm comm = MPI_COMM_WORLD;
     protocol::StartMsg sent = start;
-    FASTRT_MPI_CALL(MPI_Bcast(&sent, sizeof sent, MPI_BYTE, protocol::kMasterRank, comm));
+    broadcast_start(sent);
     if (sent.status != protocol::kStartOk) return;
     // MPI_Bcast takes a non-const buffer even at the root, which only reads it.
     broadcast_bytes(comm, protocol::kMasterRank, const_cast<std::uint8_t*>(scene.data()),
                     scene.size(), sent.chunk_bytes);
 }
 
-protocol::StartMsg receive_start(std::vector<std::uint8_t>& scene) {
-    const MPI_Comm comm = MPI_COMM_WORLD;
+protocol::StartMsg receive_start_message() {
     protocol::StartMsg start;
-    FASTRT_MPI_CALL(MPI_Bcast(&start, sizeof start, MPI_BYTE, protocol::kMasterRank, comm));
-    if (start.status != protocol::kStartOk) return start;
-    scene.resize(start.scene_bytes);
-    broadcast_bytes(comm, protocol::kMasterRank, scene.data(), scene.size(), start.chunk_bytes);
+    broadcast_start(start);
     return start;
+}
+
+void receive_scene(const protocol::StartMsg& start, std::vector<std::uint8_t>& scene) {
+    scene.resize(start.scene_bytes);
+    broadcast_bytes(MPI_COMM_WORLD, protocol::kMasterRank, scene.data(), scene.size(),
+                    start.chunk_bytes);
 }
 
 void finalize() {
