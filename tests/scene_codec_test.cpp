@@ -15,16 +15,11 @@
 #include "common/base/hash.h"
 #include "common/codec/field_codec.h"
 #include "common/codec/scene_codec.h"
+#include "float_bits.h"
 #include "wire_fields_compare.h"
 
 namespace fastrt {
 namespace {
-
-float from_bits(std::uint32_t b) {
-    float f;
-    std::memcpy(&f, &b, sizeof f);
-    return f;
-}
 
 // The nearest other value a setting accepts: each must change the fingerprint.
 bool nudged(const SettingField<bool>&, bool v) {
@@ -106,7 +101,7 @@ Scene make_rich_scene() {
     point.type = LightType::Point;
     point.position = Vec3(4.0f, 8.0f, -4.0f);
     point.color = Vec3(1.0f, 0.9f, 0.8f);
-    point.radius = from_bits(0x7fc01234u);  // unused field with a NaN payload
+    point.radius = testing::float_from_bits(0x7fc01234u);  // unused field with a NaN payload
     Light directional;
     directional.type = LightType::Directional;
     directional.direction = Vec3(0.0f, -0.8f, 0.6f);
@@ -281,7 +276,7 @@ TEST(SceneCodec, ComparatorSeesASingleBit) {
     b.meshes[1].colors[2].z = -b.meshes[1].colors[2].z;
     EXPECT_NE(wire::dump_fields(a), wire::dump_fields(b));
     b = a;
-    b.lights[0].radius = from_bits(0x7fc01235u);  // another NaN payload
+    b.lights[0].radius = testing::float_from_bits(0x7fc01235u);  // another NaN payload
     EXPECT_NE(wire::dump_fields(a), wire::dump_fields(b));
 }
 

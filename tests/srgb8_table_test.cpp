@@ -8,15 +8,10 @@
 #include <limits>
 
 #include "common/image/image_io.h"
+#include "float_bits.h"
 
 namespace fastrt {
 namespace {
-
-float float_of(std::uint32_t b) {
-    float f;
-    std::memcpy(&f, &b, sizeof f);
-    return f;
-}
 
 // Every float from 2^-20 to 1 (1.7e8 of them; below, all codes are 0 and every 4099th float
 // is tried): the table gives the formula's code to the bit. A second or two, mostly std::pow.
@@ -26,7 +21,7 @@ TEST(Srgb8Table, EveryFloatInTheCurveGetsTheFormulasCode) {
     float first_wrong = 0.0f;
     // Below 2^-20 every code is 0 by the linear segment; step through those in big strides.
     for (std::uint32_t b = 0; b <= one; b += b < 0x35800000 ? 4099 : 1) {
-        const float f = float_of(b);
+        const float f = testing::float_from_bits(b);
         if (srgb8_by_table(f) != srgb8_by_formula(f)) {
             if (wrong++ == 0) first_wrong = f;
         }
