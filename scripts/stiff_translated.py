@@ -170,16 +170,22 @@ def main():
             t_png = None
             if tachyon:
                 t_png = os.path.join(o.out, tag + "-tachyon.png")
-                subprocess.run([tachyon, dat, "-format", "PNG", "-o", t_png, "-numthreads", "2"],
-                               check=True, stdout=subprocess.DEVNULL, env=env)
+                # tachyon-nox is the reference, not the subject: where it fails on a file (it
+                # crashes on some), its columns say so and fastrt's checks still run.
+                done = subprocess.run([tachyon, dat, "-format", "PNG", "-o", t_png,
+                                       "-numthreads", "2"], stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.DEVNULL, env=env)
+                if done.returncode != 0 or (offset != 0 and base_t is None):
+                    t_png = None
             if offset == 0:
                 base_f, base_t = f_png, t_png
+            na = "n/a" if not tachyon else "failed"
             own_f = psnr(compare, f_png, base_f)
             own_t = psnr(compare, t_png, base_t) if t_png else None
             cross = psnr(compare, f_png, t_png) if t_png else None
             print(f"| {name} | {offset:g} | {show(own_f) if offset else '-'} | "
-                  f"{(show(own_t) if offset else '-') if t_png else 'n/a'} | "
-                  f"{show(cross) if t_png else 'n/a'} |", flush=True)
+                  f"{(show(own_t) if offset else '-') if t_png else na} | "
+                  f"{show(cross) if t_png else na} |", flush=True)
             if 0 < offset <= o.check_up_to and own_f < o.min_psnr:
                 failures.append(f"{name} at {offset:g}: {own_f:.1f} dB < {o.min_psnr} dB")
     for f in failures:
