@@ -21,9 +21,9 @@
 
 namespace fastrt {
 
-std::string read_scene_text(const std::string& path, const std::string& error_prefix,
-                            std::uint64_t max_bytes, const std::string& kind,
-                            const std::string& what) {
+ScopedFile open_scene_file(const std::string& path, const std::string& error_prefix,
+                           std::uint64_t max_bytes, const std::string& kind,
+                           const std::string& what) {
     struct stat st {};
     if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
         throw SceneError(error_prefix + "is not a regular file");
@@ -31,12 +31,20 @@ std::string read_scene_text(const std::string& path, const std::string& error_pr
     if (const auto excess = file_size_excess(path, max_bytes, kind)) {
         throw SceneError(error_prefix + *excess);
     }
-    // Closed on every way out, a stop request's exception included.
-    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                               &std::fclose);
+    ScopedFile file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) {
         throw SceneError(error_prefix + "cannot open" + what + " (" + std::strerror(errno) + ")");
     }
+    return file;
+}
+
+std::string read_scene_text(const std::string& path, const std::string& error_prefix,
+                            std::uint64_t max_bytes, const std::string& kind,
+                            const std::string& what) {
+    // Closed on every way out, a stop request's exception included.
+    const ScopedFile file = open_scene_file(path, error_prefix, max_bytes, kind, what);
+    struct stat st {};
+    if (::fstat(::fileno(file.get()), &st) != 0) st.st_size = 0;
     std::string text;
     bool too_long = false;
     try {

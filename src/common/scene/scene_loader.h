@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -48,6 +50,13 @@ Scene load_scene_file(const std::string& path, const SceneLoadOptions& options =
 std::string read_scene_text(const std::string& path, const std::string& error_prefix,
                             std::uint64_t max_bytes, const std::string& kind,
                             const std::string& what = "");
+
+// The checks read_scene_text makes before it reads, and the open file: "is not a regular
+// file", the size limit, "cannot open<what> (reason)". Closed on every way out.
+using ScopedFile = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
+ScopedFile open_scene_file(const std::string& path, const std::string& error_prefix,
+                           std::uint64_t max_bytes, const std::string& kind,
+                           const std::string& what = "");
 
 // Parses JSON scene text. `source_name` is used in error messages; `base_dir` resolves
 // relative mesh file paths; the mesh files read are appended to `files_read` when it is set.

@@ -18,18 +18,10 @@ StreamedText::StreamedText(const std::string& path, const std::string& error_pre
                            std::uint64_t max_bytes, const std::string& kind,
                            std::size_t chunk_bytes)
     : error_prefix_(error_prefix),
-      file_(nullptr, &std::fclose),
+      file_(open_scene_file(path, error_prefix, max_bytes, kind)),
       chunk_bytes_(std::max<std::size_t>(chunk_bytes, 1)),
       first_nul_(std::string::npos) {
     struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-        throw SceneError(error_prefix + "is not a regular file");
-    }
-    if (const auto excess = file_size_excess(path, max_bytes, kind)) {
-        throw SceneError(error_prefix + *excess);
-    }
-    file_.reset(std::fopen(path.c_str(), "rb"));
-    if (!file_) throw SceneError(error_prefix + "cannot open (" + std::strerror(errno) + ")");
     // fstat of the open file: the size read_scene_text's limit was checked against may already
     // be another file's.
     if (::fstat(::fileno(file_.get()), &st) != 0 ||

@@ -11,6 +11,8 @@
 #include <memory>
 #include <string>
 
+#include "common/scene/scene_loader.h"
+
 namespace fastrt::tachyon {
 
 class StreamedText {
@@ -38,7 +40,7 @@ class StreamedText {
 
   private:
     std::string error_prefix_;
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
+    ScopedFile file_;
     std::unique_ptr<char[]> buffer_;  // room for the whole file; touched only as far as used
     std::size_t chunk_bytes_;
     std::size_t size_ = 0;

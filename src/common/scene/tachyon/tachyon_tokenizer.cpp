@@ -36,10 +36,6 @@ void TachyonTokenizer::read_to_end() {
     }
 }
 
-std::size_t TachyonTokenizer::first_nul() const {
-    return stream_ ? stream_->first_nul() : whole_text_nul_;
-}
-
 void TachyonTokenizer::skip_space_and_comments() {
     bool in_comment = false;  // across the end of what is read
     do {

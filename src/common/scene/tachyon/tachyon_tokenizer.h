@@ -40,8 +40,8 @@ class TachyonTokenizer {
     const std::string& source() const { return *source_; }
     // The text's size (a streamed file's as opened, until its end is read).
     std::size_t size() const { return stream_ ? stream_->size() : text_.size(); }
-    // The first NUL byte of the text read so far, or npos.
-    std::size_t first_nul() const;
+    // The first NUL byte of the text read so far, or npos (checked after every token).
+    std::size_t first_nul() const { return stream_ ? stream_->first_nul() : whole_text_nul_; }
     // Reads the rest of a streamed text (for its last checks); nothing for a whole one.
     void read_to_end();
 
