@@ -81,8 +81,7 @@ TEST_F(PngStreamTest, CompressionOptionsChangeTheFileNotThePixels) {
     write_png(image, file("default.png"));
     const Image expected = read_png(file("default.png"));
     for (int level : {0, 1, 3, 6, 9}) {
-        for (PngFilters filters : {PngFilters::All, PngFilters::None, PngFilters::Sub,
-                                   PngFilters::Up, PngFilters::Paeth}) {
+        for (PngFilters filters : {PngFilters::None, PngFilters::Sub}) {
             const std::string path = file("l" + std::to_string(level) + ".png");
             write_png(image, path, DisplayEncoding::Srgb, PngOptions{level, filters});
             const Image got = read_png(path);

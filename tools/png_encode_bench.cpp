@@ -63,11 +63,7 @@ int main(int argc, char** argv) {
         const struct {
             PngFilters filters;
             const char* name;
-        } choices[] = {{PngFilters::All, "all"},
-                       {PngFilters::None, "none"},
-                       {PngFilters::Sub, "sub"},
-                       {PngFilters::Up, "up"},
-                       {PngFilters::Paeth, "paeth"}};
+        } choices[] = {{PngFilters::None, "none"}, {PngFilters::Sub, "sub"}};
         std::printf("level filters  cpu_ms     bytes\n");
         for (int level = 0; level <= 9; ++level) {
             for (const auto& c : choices) {

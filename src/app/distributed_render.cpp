@@ -201,6 +201,12 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         if (workers > 0) refuse_oversized_tiles(frame->todo());
         scene_bytes = encode_scene(job.scene);
         start = mpi::start_message(scene_bytes.size());
+        // The workers encode the PNG's rows when they can: rank 0 then only writes them.
+        const std::vector<Tile>& todo = frame->todo();
+        if (stream && std::all_of(todo.begin(), todo.end(),
+                                  [&](const Tile& t) { return t.width == job.scene.width; })) {
+            start.result_form = protocol::ResultForm::PngRows;
+        }
         timeline.mark("scene_encoded");
     } catch (const std::exception& e) {
         start.status = report_error(kMpiProgram, e);
@@ -294,11 +300,14 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
         std::vector<std::uint8_t>().swap(bytes);  // the scene is held once, by the context
         mark(protocol::WorkerEvent::SceneDecoded);
         const RenderSettings settings = scene.settings;
+        const int width = scene.width;
         const RenderContext context(std::move(scene), settings);
         TileRenderer renderer(context, threads);
         mark(protocol::WorkerEvent::BvhBuilt);
+        std::optional<TilePngEncoder> png;
+        if (start.result_form == protocol::ResultForm::PngRows) png.emplace(width, renderer);
         protocol::WorkerStatsMsg stats = worker_stats_from(timeline);
-        run_worker_loop(renderer, interrupted, stats, timeline.start());
+        run_worker_loop(renderer, png ? &*png : nullptr, interrupted, stats, timeline.start());
     } catch (const StopRequested&) {
         // Stopped while decoding, building the BVH or inside a tile: the tile is simply not
         // sent, and the master (which got the signal too) ends the job as below.

@@ -62,7 +62,9 @@ class StreamedPng : public TileSink {
   public:
     StreamedPng(const std::string& path, int width, int height);
 
-    void add_tile(const TileResult& result) override { rows_.add_tile(result); }
+    // A tile of linear pixels, or one whose rows a worker encoded (TileResult::png_rows); a
+    // frame's tiles come all one way or all the other (std::logic_error otherwise).
+    void add_tile(const TileResult& result) override;
 
     // After the last tile: the PNG is complete under its temporary name in `outputs`.
     void finish(StagedOutputs& outputs) { writer_.finish_staged(outputs); }
@@ -75,6 +77,7 @@ class StreamedPng : public TileSink {
   private:
     PngStreamWriter writer_;
     RowAssembler rows_;
+    EncodedRowAssembler encoded_rows_;
 };
 
 }  // namespace fastrt

@@ -12,32 +12,13 @@
 namespace fastrt {
 namespace {
 
-// The index of the first pixel of `r` with a NaN or infinite channel, or -1. The scene's value
-// limits (radiometric_limits.h) keep every rendered pixel finite, and the EXR holds the floats
-// as they are; a non-finite pixel is never clamped or written.
-long long first_non_finite(const TileResult& r) {
-    for (std::size_t i = 0; i < r.pixels.size(); ++i) {
-        const Vec3 p = r.pixels[i];
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-            return static_cast<long long>(i);
-        }
-    }
-    return -1;
-}
-
-std::string pixel_place(const TileResult& r, long long index) {
-    const int x = r.tile.x0 + static_cast<int>(index % r.tile.width);
-    const int y = r.tile.y0 + static_cast<int>(index / r.tile.width);
-    return "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
-}
-
 std::vector<Tile> resume_from(const std::string& path, std::uint64_t fingerprint, int width,
                               int height, const std::string& build_id, const FrameJobOptions& o,
                               Film& film, std::vector<Tile>& done, std::uint64_t& valid_bytes) {
     const CheckpointContents contents = read_checkpoint(path);
     check_checkpoint_matches(contents, path, fingerprint, width, height, build_id);
     for (const TileResult& r : contents.tiles) {
-        if (const long long bad = first_non_finite(r); bad >= 0) {
+        if (const long long bad = first_non_finite_pixel(r); bad >= 0) {
             throw CheckpointError(path + ": pixel " + pixel_place(r, bad) + " is not finite");
         }
         film.add_tile(r);
@@ -85,7 +66,7 @@ FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string
 }
 
 void FrameJob::accept(const TileResult& result, double render_seconds) {
-    if (const long long bad = first_non_finite(result); bad >= 0) {
+    if (const long long bad = first_non_finite_pixel(result); bad >= 0) {
         throw std::logic_error("rendered pixel " + pixel_place(result, bad) + " is not finite");
     }
     sink_->add_tile(result);

@@ -11,8 +11,9 @@
 //      effective settings and image size already applied.
 // Work (point to point; worker w is rank w + 1):
 //   master -> worker  Tag::Assign   AssignMsg          a tile to render; tile_id < 0: stop
-//   worker -> master  Tag::Result   ResultHeader, then pixels (float RGB) and refined bytes
-//                                   (packed and checked by mpi/tile_message.h alone)
+//   worker -> master  Tag::Result   ResultHeader, then pixels (float RGB) and refined bytes,
+//                                   or the tile's PNG rows (StartMsg::result_form; packed and
+//                                   checked by mpi/tile_message.h alone)
 //   worker -> master  Tag::Stats    WorkerStatsMsg     after the stop message, last message
 //                                   (with the worker's timeline)
 // A worker holds up to SchedulerOptions::max_in_flight_per_worker assignments, so the next
@@ -27,7 +28,7 @@
 
 namespace fastrt::protocol {
 
-inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kVersion = 3;
 
 enum class Tag : int { Assign = 101, Result = 102, Stats = 103 };
 
@@ -49,10 +50,20 @@ struct HelloMsg {
     char host[64] = {};
 };
 
+// How a worker sends a tile's result. Rank 0 asks for PNG rows when the PNG is its only output
+// and every tile spans the image's width: the workers then encode the rows (common/image/
+// png_rows.h), and rank 0 only writes the pieces in order, which keeps its CPU out of the frame.
+enum class ResultForm : std::uint32_t {
+    FloatPixels = 0,  // pixels (float RGB) and refined bytes
+    PngRows = 1,      // one EncodedRow per row, then the rows' deflated bytes
+};
+
 struct StartMsg {
     std::int32_t status = kStartOk;  // exit code for every rank when not kStartOk
     std::uint32_t chunk_bytes = 0;   // the most bytes of the scene one MPI_Bcast carries
     std::uint64_t scene_bytes = 0;
+    ResultForm result_form = ResultForm::FloatPixels;
+    std::uint32_t reserved = 0;
 };
 
 struct AssignMsg {
@@ -62,10 +73,12 @@ struct AssignMsg {
 
 struct ResultHeader {
     std::int32_t tile_id = -1;
+    ResultForm form = ResultForm::FloatPixels;
     Tile tile;
     RayStats stats;
     double render_seconds = 0.0;
-    // Followed by tile.pixel_count() * 3 float32 (RGB) and tile.pixel_count() bytes (refined).
+    // Followed, FloatPixels: by tile.pixel_count() * 3 float32 (RGB) and tile.pixel_count()
+    // bytes (refined); PngRows: by tile.height EncodedRow and the sum of their bytes.
 };
 
 // A worker's timeline (app/job_timeline.h), in the order its phases end.

@@ -23,7 +23,7 @@ struct PendingSend {
 
 }  // namespace
 
-protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
+protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer, TilePngEncoder* png,
                                          const std::function<bool()>& interrupted,
                                          protocol::WorkerStatsMsg stats, Clock::time_point start) {
     const MPI_Comm comm = MPI_COMM_WORLD;
@@ -75,7 +75,8 @@ protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
         queue.pop_front();
         if (stats.tiles == 0) mark(protocol::WorkerEvent::FirstTileStarted);
         const auto t0 = Clock::now();
-        const TileResult result = renderer.render(job.tile);
+        TileResult result = renderer.render(job.tile);
+        if (png) png->encode(result);
         const double busy = seconds(Clock::now() - t0);
         stats.busy_seconds += busy;
         stats.tiles += 1;

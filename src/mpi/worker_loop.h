@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "mpi/protocol.h"
+#include "worker/tile_png_encoder.h"
 #include "worker/tile_renderer.h"
 
 namespace fastrt {
@@ -15,7 +16,8 @@ namespace fastrt {
 // returns them. When `interrupted()` turns true the loop finishes and sends the tile in hand, takes
 // no more work and returns early; the master decides how the job ends. `stats` comes with the
 // timeline so far, whose seconds count from `start`; the loop adds its own events.
-protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer,
+// With `png` (StartMsg::result_form PngRows), each tile's rows are sent encoded.
+protocol::WorkerStatsMsg run_worker_loop(TileRenderer& renderer, TilePngEncoder* png,
                                          const std::function<bool()>& interrupted,
                                          protocol::WorkerStatsMsg stats,
                                          std::chrono::steady_clock::time_point start);

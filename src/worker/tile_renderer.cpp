@@ -65,6 +65,10 @@ TileResult TileRenderer::render(const Tile& tile, const ProgressFn& progress) {
     return out;
 }
 
+void TileRenderer::parallel_for(int count, const std::function<void(int)>& work) {
+    arena_.execute([&] { tbb::parallel_for(0, count, [&](int i) { work(i); }); });
+}
+
 void TileRenderer::render_jittered(const Tile& tile, TileResult& out, const ProgressFn& progress,
                                    std::atomic<std::uint64_t>& handoff) {
     const AdaptiveSampler& sampler = context_.sampler();

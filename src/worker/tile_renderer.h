@@ -27,6 +27,11 @@ class TileRenderer {
 
     int threads() const { return threads_; }
 
+    // Runs work(i) for every i in [0, count) on the renderer's threads, in any order: for the
+    // per-row work that follows a tile (its PNG rows), which one thread alone would make the
+    // others wait for.
+    void parallel_for(int count, const std::function<void(int)>& work);
+
   private:
     void render_adaptive(const Tile& tile, TileResult& out, const ProgressFn& progress,
                          std::atomic<std::uint64_t>& handoff);

@@ -2,6 +2,7 @@
 
 #include <png.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -60,62 +61,6 @@ void check_image_shape(const Image& image, const std::string& path) {
         fail(path, "image has " + std::to_string(image.pixels.size()) + " pixels, expected " +
                        std::to_string(image.width) + "x" + std::to_string(image.height));
     }
-}
-
-// libpng reports errors by longjmp: the message is copied into plain storage, and the frame
-// it jumps back to holds no C++ objects that could be clobbered.
-struct PngErrorSink {
-    char message[256];
-};
-
-void png_error_to_sink(png_structp png, png_const_charp message) {
-    auto* sink = static_cast<PngErrorSink*>(png_get_error_ptr(png));
-    std::snprintf(sink->message, sizeof sink->message, "%s", message);
-    png_longjmp(png, 1);
-}
-void png_ignore_warning(png_structp, png_const_charp) {}
-
-int png_filter_flags(PngFilters filters) {
-    switch (filters) {
-        case PngFilters::None:
-            return PNG_FILTER_NONE;
-        case PngFilters::Sub:
-            return PNG_FILTER_SUB;
-        case PngFilters::Up:
-            return PNG_FILTER_UP;
-        case PngFilters::Paeth:
-            return PNG_FILTER_PAETH;
-        case PngFilters::All:
-            break;
-    }
-    return PNG_ALL_FILTERS;
-}
-
-// Each libpng call that can fail gets its own setjmp, in a frame that holds no C++ objects.
-bool png_begin_checked(png_structp png, png_infop info, std::FILE* file, int width, int height,
-                       const PngOptions* options) {
-    if (setjmp(png_jmpbuf(png))) return false;
-    png_init_io(png, file);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
-    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-    png_set_compression_level(png, options->compression_level);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, png_filter_flags(options->filters));
-    png_write_info(png, info);
-    return true;
-}
-
-bool png_write_row_checked(png_structp png, png_bytep row) {
-    if (setjmp(png_jmpbuf(png))) return false;
-    png_write_row(png, row);
-    return true;
-}
-
-bool png_write_end_checked(png_structp png) {
-    if (setjmp(png_jmpbuf(png))) return false;
-    png_write_end(png, nullptr);
-    return true;
 }
 
 std::string size_text(std::int64_t width, std::int64_t height) {
@@ -281,15 +226,31 @@ std::uint8_t to_display8(float linear, DisplayEncoding encoding) {
     return static_cast<std::uint8_t>(code + 0.5f);
 }
 
-// libpng's state of one PngStreamWriter. The error sink's address is handed to libpng, so
-// this lives on the heap and never moves.
-struct PngStreamWriter::Png {
-    PngErrorSink sink{};
+// The writer's file and its stream. PNG layout (ISO/IEC 15948): the signature, IHDR, sRGB,
+// the zlib stream in IDAT chunks, IEND; each chunk is its length, type, data and CRC-32.
+struct PngStreamWriter::State {
+    State(int width, DisplayEncoding encoding, const PngOptions& options)
+        : encoder(width, encoding, options), stream(options) {}
     std::FILE* file = nullptr;
-    png_structp png = nullptr;
-    png_infop info = nullptr;
-    std::vector<png_byte> row;  // one row of 8-bit codes
+    PngRowEncoder encoder;
+    PngRowStream stream;
+    std::vector<std::uint8_t> idat;   // stream bytes not yet in a chunk
+    std::vector<std::uint8_t> piece;  // write_row's encoded row
 };
+
+namespace {
+
+// IDAT chunks of this size: any size decodes the same; this one keeps the writes few.
+constexpr std::size_t kIdatChunkBytes = 1 << 16;
+
+void put_be32(std::uint8_t* at, std::uint32_t v) {
+    at[0] = static_cast<std::uint8_t>(v >> 24);
+    at[1] = static_cast<std::uint8_t>(v >> 16);
+    at[2] = static_cast<std::uint8_t>(v >> 8);
+    at[3] = static_cast<std::uint8_t>(v);
+}
+
+}  // namespace
 
 PngStreamWriter::PngStreamWriter(const std::string& path, int width, int height,
                                  DisplayEncoding encoding, PngOptions options)
@@ -298,50 +259,82 @@ PngStreamWriter::PngStreamWriter(const std::string& path, int width, int height,
         fail(path, "cannot write an empty image (" + std::to_string(width) + "x" +
                        std::to_string(height) + ")");
     }
-    if (options.compression_level < 0 || options.compression_level > 9) {
-        fail(path, "PNG compression level " + std::to_string(options.compression_level) +
-                       " is not in 0..9");
+    try {
+        check_png_options(options);
+    } catch (const std::invalid_argument& e) {
+        fail(path, e.what());
     }
     check_not_special(path);
-    png_ = new Png;
-    png_->row.resize(3 * static_cast<std::size_t>(width));
-    png_->file = std::fopen(tmp_.c_str(), "wb");
-    if (!png_->file) {
+    state_ = new State(width, encoding, options);
+    state_->file = std::fopen(tmp_.c_str(), "wb");
+    if (!state_->file) {
         const int err = errno;
-        delete png_;
-        png_ = nullptr;
+        delete std::exchange(state_, nullptr);
         fail(path, "cannot write (" + errno_text(err) + ")");
     }
-    png_->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &png_->sink, png_error_to_sink,
-                                        png_ignore_warning);
-    if (png_->png != nullptr) png_->info = png_create_info_struct(png_->png);
-    if (png_->info == nullptr) {
-        errno = 0;
-        std::snprintf(png_->sink.message, sizeof png_->sink.message, "out of memory");
-        fail_and_close();
+    static const std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (std::fwrite(kSignature, 1, sizeof kSignature, state_->file) != sizeof kSignature) {
+        fail_and_close(errno);
     }
-    errno = 0;
-    if (!png_begin_checked(png_->png, png_->info, png_->file, width, height, &options)) {
-        fail_and_close();
-    }
+    std::uint8_t ihdr[13] = {};
+    put_be32(ihdr, static_cast<std::uint32_t>(width));
+    put_be32(ihdr + 4, static_cast<std::uint32_t>(height));
+    ihdr[8] = 8;  // bits per sample
+    ihdr[9] = 2;  // truecolour RGB; compression, filter method and interlace stay 0
+    write_chunk("IHDR", ihdr, sizeof ihdr);
+    const std::uint8_t intent = 0;  // perceptual
+    write_chunk("sRGB", &intent, 1);
+    const std::uint8_t* header = state_->stream.header();
+    state_->idat.assign(header, header + PngRowStream::kHeaderBytes);
 }
 
 PngStreamWriter::~PngStreamWriter() {
     abandon();
 }
 
+void PngStreamWriter::write_chunk(const char type[4], const std::uint8_t* data, std::size_t bytes) {
+    std::uint8_t head[8];
+    put_be32(head, static_cast<std::uint32_t>(bytes));
+    std::memcpy(head + 4, type, 4);
+    uLong crc = crc32(0L, Z_NULL, 0);
+    crc = crc32(crc, head + 4, 4);
+    if (bytes > 0) crc = crc32(crc, data, static_cast<uInt>(bytes));
+    std::uint8_t tail[4];
+    put_be32(tail, static_cast<std::uint32_t>(crc));
+    std::FILE* f = state_->file;
+    if (std::fwrite(head, 1, 8, f) != 8 || (bytes > 0 && std::fwrite(data, 1, bytes, f) != bytes) ||
+        std::fwrite(tail, 1, 4, f) != 4) {
+        fail_and_close(errno);
+    }
+}
+
+void PngStreamWriter::write_idat(bool all) {
+    std::vector<std::uint8_t>& idat = state_->idat;
+    std::size_t at = 0;
+    while (idat.size() - at >= kIdatChunkBytes || (all && at < idat.size())) {
+        const std::size_t n = std::min(kIdatChunkBytes, idat.size() - at);
+        write_chunk("IDAT", idat.data() + at, n);
+        at += n;
+    }
+    idat.erase(idat.begin(), idat.begin() + static_cast<std::ptrdiff_t>(at));
+}
+
 void PngStreamWriter::write_row(const Vec3* pixels) {
-    if (png_ == nullptr || rows_written_ >= height_) {
+    if (state_ == nullptr || rows_written_ >= height_) {
         throw std::logic_error(path_ + ": PngStreamWriter::write_row after the last row");
     }
-    png_byte* row = png_->row.data();
-    for (int x = 0; x < width_; ++x) {
-        row[3 * x + 0] = to_display8(pixels[x].x, encoding_);
-        row[3 * x + 1] = to_display8(pixels[x].y, encoding_);
-        row[3 * x + 2] = to_display8(pixels[x].z, encoding_);
+    state_->piece.clear();
+    const EncodedRow row = state_->encoder.encode(pixels, state_->piece);
+    write_encoded_row(row, state_->piece.data());
+}
+
+void PngStreamWriter::write_encoded_row(const EncodedRow& row, const std::uint8_t* bytes) {
+    if (state_ == nullptr || rows_written_ >= height_) {
+        throw std::logic_error(path_ + ": PngStreamWriter::write_encoded_row after the last row");
     }
-    errno = 0;
-    if (!png_write_row_checked(png_->png, row)) fail_and_close();
+    state_->stream.add(row, 1 + 3 * static_cast<std::size_t>(width_));
+    state_->idat.insert(state_->idat.end(), bytes, bytes + row.bytes);
+    if (state_->idat.size() >= kIdatChunkBytes) write_idat(false);
     ++rows_written_;
 }
 
@@ -350,16 +343,17 @@ void PngStreamWriter::finish() {
 }
 
 void PngStreamWriter::complete(const std::string& target) {
-    if (png_ == nullptr || rows_written_ != height_) {
+    if (state_ == nullptr || rows_written_ != height_) {
         throw std::logic_error(path_ + ": PngStreamWriter::finish after " +
                                std::to_string(rows_written_) + " of " + std::to_string(height_) +
                                " rows");
     }
-    errno = 0;
-    if (!png_write_end_checked(png_->png)) fail_and_close();
-    png_destroy_write_struct(&png_->png, &png_->info);
-    std::FILE* file = std::exchange(png_->file, nullptr);
-    delete std::exchange(png_, nullptr);
+    const std::vector<std::uint8_t> trailer = state_->stream.trailer();
+    state_->idat.insert(state_->idat.end(), trailer.begin(), trailer.end());
+    write_idat(true);
+    write_chunk("IEND", nullptr, 0);
+    std::FILE* file = std::exchange(state_->file, nullptr);
+    delete std::exchange(state_, nullptr);
 
     // As write_temporary_file: flush, make durable, close; on failure remove.
     const int err = flush_and_close(file);
@@ -388,24 +382,15 @@ void PngStreamWriter::finish_staged(StagedOutputs& outputs) {
 }
 
 void PngStreamWriter::abandon() noexcept {
-    if (png_ == nullptr) return;
-    if (png_->png != nullptr) png_destroy_write_struct(&png_->png, &png_->info);
-    if (png_->file != nullptr) std::fclose(png_->file);
+    if (state_ == nullptr) return;
+    if (state_->file != nullptr) std::fclose(state_->file);
     std::remove(tmp_.c_str());
-    delete png_;
-    png_ = nullptr;
+    delete std::exchange(state_, nullptr);
 }
 
-void PngStreamWriter::fail_and_close() {
-    // A write error inside libpng shows up as errno; prefer it to libpng's own text.
-    const int err = errno;
-    const std::string what =
-        err != 0 && err != EINVAL
-            ? "cannot write (" + errno_text(err) + ")"
-            : std::string("cannot encode PNG (") +
-                  (png_->sink.message[0] != 0 ? png_->sink.message : "libpng error") + ")";
+void PngStreamWriter::fail_and_close(int err) {
     abandon();
-    fail(path_, what);
+    fail(path_, "cannot write (" + errno_text(err != 0 ? err : EIO) + ")");
 }
 
 void stage_png(const Image& image, const std::string& path, StagedOutputs& outputs,

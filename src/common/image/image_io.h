@@ -23,6 +23,7 @@
 #include "common/base/file_io.h"
 #include "common/base/staged_outputs.h"
 #include "common/image/image.h"
+#include "common/image/png_rows.h"
 
 namespace fastrt {
 
@@ -42,24 +43,6 @@ std::uint8_t to_srgb8(float linear);
 float encode_display(float linear, DisplayEncoding encoding);
 std::uint8_t to_display8(float linear, DisplayEncoding encoding);
 
-// How a PNG is compressed: the zlib level and the row filters libpng may choose from. The
-// image's pixels do not depend on them, only the file's size and the time to write it
-// (docs/results.md, "PNG encoding", has the measurements behind the defaults).
-enum class PngFilters : std::uint8_t {
-    All,   // libpng's adaptive choice per row among all five filters (libpng's default)
-    None,  // no filtering
-    Sub,   // one fixed filter for every row
-    Up,
-    Paeth,
-};
-// The defaults, zlib level 4 with the Sub filter on every row, trade a little size for much
-// less CPU than libpng's own (level 6, adaptive filters); the measurements are in
-// docs/results.md ("Peak memory and PNG writing").
-struct PngOptions {
-    int compression_level = 4;  // zlib, 0 (store) to 9 (smallest)
-    PngFilters filters = PngFilters::Sub;
-};
-
 // Writes an 8-bit RGB PNG row by row as the rows become available, so that no whole image need
 // be held: the rows go to temporary_path(path) (see above), which finish() renames onto path. An
 // unfinished writer (an error, an exception, an interrupted render) removes its temporary file
@@ -75,7 +58,11 @@ class PngStreamWriter {
 
     // The next row from the top: `width` linear pixels, encoded as write_png encodes them.
     void write_row(const Vec3* pixels);
+    // The next row as a piece that a PngRowEncoder with this writer's encoding and options
+    // made (on any thread or rank): `bytes` holds row.bytes bytes.
+    void write_encoded_row(const EncodedRow& row, const std::uint8_t* bytes);
     int rows_written() const { return rows_written_; }
+    int width() const { return width_; }
 
     // After the last row: ends the PNG, flushes it to disk and renames it onto path, or onto
     // `other_path` in the same file system (fastrt's preview of an interrupted render).
@@ -88,8 +75,10 @@ class PngStreamWriter {
     void abandon() noexcept;
 
   private:
-    struct Png;  // libpng's state, kept out of this header
-    [[noreturn]] void fail_and_close();
+    struct State;  // the file and the zlib stream, kept out of this header
+    void write_chunk(const char type[4], const std::uint8_t* data, std::size_t bytes);
+    void write_idat(bool all);  // the buffered stream as IDAT chunks (all: the partial last one)
+    [[noreturn]] void fail_and_close(int err);
     void complete(const std::string& target);  // ends, flushes and closes; errors name target
 
     std::string path_;
@@ -98,7 +87,7 @@ class PngStreamWriter {
     int height_;
     DisplayEncoding encoding_;
     int rows_written_ = 0;
-    Png* png_ = nullptr;  // owned; null once finished or abandoned
+    State* state_ = nullptr;  // owned; null once finished or abandoned
 };
 
 // 8-bit RGB PNG (with an sRGB chunk): codes from to_display8. Non-finite values are written as 0.

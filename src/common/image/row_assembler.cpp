@@ -1,6 +1,7 @@
 #include "common/image/row_assembler.h"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -62,6 +63,67 @@ void RowAssembler::flush_partial() {
     }
     const std::vector<Vec3> black(static_cast<std::size_t>(width_), Vec3(0.0f));
     for (; next_row_ < height_; ++next_row_) emit_(black.data());
+}
+
+EncodedRowAssembler::EncodedRowAssembler(int width, int height, RowFn emit)
+    : width_(width), height_(height), emit_(std::move(emit)) {
+    if (width <= 0 || height <= 0) {
+        throw std::logic_error("EncodedRowAssembler: empty image " + std::to_string(width) + "x" +
+                               std::to_string(height));
+    }
+}
+
+void EncodedRowAssembler::add_tile(const TileResult& result) {
+    const Tile& t = result.tile;
+    std::size_t bytes = 0;
+    for (const EncodedRow& row : result.png_rows) bytes += row.bytes;
+    const auto where = [&] {
+        return "tile at row " + std::to_string(t.y0) + " of " + std::to_string(t.height) + " rows";
+    };
+    if (t.x0 != 0 || t.width != width_ || t.y0 < 0 || t.height <= 0 || t.y0 + t.height > height_ ||
+        result.png_rows.size() != static_cast<std::size_t>(t.height) ||
+        bytes != result.png_bytes.size()) {
+        throw std::logic_error("EncodedRowAssembler: " + where() + " is not an encoded band of " +
+                               "the image");
+    }
+    const auto next = pending_.lower_bound(t.y0);
+    const bool overlaps_next = next != pending_.end() && next->first < t.y0 + t.height;
+    const bool overlaps_previous =
+        next != pending_.begin() &&
+        std::prev(next)->first + std::prev(next)->second.tile.height > t.y0;
+    if (t.y0 < next_row_ || overlaps_next || overlaps_previous) {
+        throw std::logic_error("EncodedRowAssembler: " + where() + " arrived twice");
+    }
+    if (t.y0 != next_row_) {
+        pending_.emplace(t.y0, result);
+        return;
+    }
+    emit_tile(result);
+    while (!pending_.empty() && pending_.begin()->first == next_row_) {
+        emit_tile(pending_.begin()->second);
+        pending_.erase(pending_.begin());
+    }
+}
+
+void EncodedRowAssembler::emit_tile(const TileResult& result) {
+    const std::uint8_t* at = result.png_bytes.data();
+    for (const EncodedRow& row : result.png_rows) {
+        emit_(row, at);
+        at += row.bytes;
+        ++next_row_;
+    }
+}
+
+void EncodedRowAssembler::flush_partial(const std::function<void()>& blank) {
+    while (next_row_ < height_) {
+        if (!pending_.empty() && pending_.begin()->first == next_row_) {
+            emit_tile(pending_.begin()->second);
+            pending_.erase(pending_.begin());
+        } else {
+            blank();
+            ++next_row_;
+        }
+    }
 }
 
 }  // namespace fastrt

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <deque>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include "common/base/math.h"
@@ -51,6 +52,37 @@ class RowAssembler : public TileSink {
     RowFn emit_;
     int next_row_ = 0;                // the first row not yet handed on
     std::deque<PendingRow> pending_;  // rows next_row_, next_row_ + 1, ...
+};
+
+// The same for tiles whose rows came encoded (TileResult::png_rows, common/image/png_rows.h):
+// full-width tiles, held whole from the first missing row down, and handed on row by row as
+// pieces in order. fastrt-mpi's master uses it when its workers encode the PNG's rows.
+class EncodedRowAssembler : public TileSink {
+  public:
+    // The next row's piece, `row.bytes` bytes at `bytes`.
+    using RowFn = std::function<void(const EncodedRow& row, const std::uint8_t* bytes)>;
+
+    EncodedRowAssembler(int width, int height, RowFn emit);
+
+    // Throws std::logic_error for a tile that is not full width, not encoded (its png_rows do
+    // not match its rows or bytes), outside the image, or on rows already handed on or held.
+    void add_tile(const TileResult& result) override;
+
+    int rows_done() const { return next_row_; }
+    std::size_t tiles_held() const { return pending_.size(); }
+
+    // Hands on every row not yet handed on, the waiting tiles' and `blank()` for each row that
+    // no tile brought (an interrupted render's preview).
+    void flush_partial(const std::function<void()>& blank);
+
+  private:
+    void emit_tile(const TileResult& result);
+
+    int width_;
+    int height_;
+    RowFn emit_;
+    int next_row_ = 0;
+    std::map<int, TileResult> pending_;  // by first row, all below next_row_
 };
 
 }  // namespace fastrt

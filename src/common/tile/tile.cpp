@@ -1,6 +1,7 @@
 #include "common/tile/tile.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fastrt {
 
@@ -84,6 +85,22 @@ std::vector<Tile> tiles_for_missing(int width, int height, int rows, int cols,
         if (!whole) todo.push_back(t);
     }
     return todo;
+}
+
+long long first_non_finite_pixel(const TileResult& r) {
+    for (std::size_t i = 0; i < r.pixels.size(); ++i) {
+        const Vec3 p = r.pixels[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+            return static_cast<long long>(i);
+        }
+    }
+    return -1;
+}
+
+std::string pixel_place(const TileResult& r, long long index) {
+    const int x = r.tile.x0 + static_cast<int>(index % r.tile.width);
+    const int y = r.tile.y0 + static_cast<int>(index / r.tile.width);
+    return "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
 }
 
 }  // namespace fastrt

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/base/math.h"
@@ -46,11 +47,27 @@ std::vector<Tile> tiles_for_missing_rows(int width, int height, int rows,
 
 // What rendering a tile produces: linear RGB pixels and a refinement mask, both row-major
 // within the tile.
+// One row of a tile as a piece of the image's PNG (common/image/png_rows.h).
+struct EncodedRow {
+    std::uint32_t bytes = 0;  // the piece's deflated bytes
+    std::uint32_t adler = 1;  // Adler-32 of the row's raw (filtered, undeflated) bytes
+};
+
 struct TileResult {
     Tile tile;
     std::vector<Vec3> pixels;
     std::vector<std::uint8_t> refined;  // 1 where the pixel took refinement samples
     RayStats stats;
+    // In place of pixels and refined when the renderer's side encoded the tile's rows (the
+    // fastrt-mpi workers, for rank 0's streamed PNG): one per row, their bytes in png_bytes.
+    std::vector<EncodedRow> png_rows;
+    std::vector<std::uint8_t> png_bytes;
 };
+
+// The index of the first pixel of r.pixels that is not finite, or -1; and that pixel's place
+// in the image as "(x, y)". Rendering keeps every pixel finite (radiometric_limits.h): one
+// that is not is a fault, refused where it would be stored or encoded, never clamped.
+long long first_non_finite_pixel(const TileResult& r);
+std::string pixel_place(const TileResult& r, long long index);
 
 }  // namespace fastrt
