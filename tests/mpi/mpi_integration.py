@@ -519,11 +519,13 @@ def case_disk_full(build, work):
     ignored): exit 2, one line naming the file and the reason, none of the outputs left and no
     temporary file (docs/robustness.md, "Class 9"); with workers and with one rank."""
     mpi = os.path.join(build, "fastrt-mpi")
-    # No shared-memory transport: its segment files would meet the size limit first.
-    for np, limit_kib, args, victim in [
-            (2, 8, ["--width", "64", "--height", "48", "--exr", "a.exr", "--heatmap", "h.png",
-                    "--stats", "s.json"], "a.exr"),
-            (1, 8, ["--width", "64", "--height", "48", "--exr", "a.exr"], "a.exr"),
+    # No shared-memory transport: its segment files would meet the size limit first. The
+    # limit is in sh's ulimit blocks (512 bytes in dash): here a 64x48 PNG is about 5 KB and
+    # its EXR 30 KB.
+    for np, limit_blocks, args, victim in [
+            (2, 16, ["--width", "64", "--height", "48", "--exr", "a.exr", "--heatmap", "h.png",
+                     "--stats", "s.json"], "a.exr"),
+            (1, 16, ["--width", "64", "--height", "48", "--exr", "a.exr"], "a.exr"),
             (2, 1, ["--width", "8", "--height", "8", "--heatmap", "h.png", "--stats", "s.json"],
              "s.json"),
             # The PNG alone: the master streams it, and the write fails in the frame.
@@ -533,7 +535,7 @@ def case_disk_full(build, work):
         os.mkdir(folder)
         inner = " ".join([mpi, "-q", "-o", "a.png"] + args)
         r = run(mpirun(np) + ["--mca", "btl", "self,tcp", "sh", "-c",
-                              f"trap '' XFSZ; ulimit -f {limit_kib}; exec {inner}"],
+                              f"trap '' XFSZ; ulimit -f {limit_blocks}; exec {inner}"],
                 timeout=60, cwd=folder)
         check(r.returncode == 2, f"np {np} {victim}: exit {r.returncode}, expected 2: {r.stderr}")
         ours = [line for line in r.stderr.splitlines() if line.startswith(victim)]
