@@ -157,6 +157,15 @@ MasterOutcome render_frame(const CliOptions& opt, const PreparedRender& job, Fra
         });
 }
 
+// The fallback of a stop: MPI_Finalize would wait forever for a rank that is dead or stopped.
+[[noreturn]] void abort_unanswered(int workers, int code) {
+    std::fprintf(stderr,
+                 "%s: %d worker rank(s) did not answer the stop within %.0f s; ending the job "
+                 "with MPI_Abort\n",
+                 kMpiProgram, workers, protocol::kHaltAnswerSeconds);
+    mpi::abort_job(code);
+}
+
 void print_timelines(const char* program, const JobTimeline& master,
                      const std::vector<protocol::WorkerStatsMsg>& workers) {
     print_timeline(stderr, program, "rank 0", master.events());
@@ -221,13 +230,14 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     } catch (const StopRequested&) {
         outcome.complete = false;  // stopped while building the BVH, before the first tile
     }
+    // A worker that got the stop signal first speaks for the job, as if rank 0 had got it.
+    if (outcome.stop_signal != 0) request_stop(outcome.stop_signal);
     if (!outcome.complete) {
         frame->flush_for_interruption();
         if (stream) stream->finish_as_preview(frame->options().preview_path);
         print_interrupted(kMpiProgram, opt, *frame);
-        std::fflush(stderr);
-        if (info.size > 1) mpi::abort_job(kExitInterrupted);
-        return kExitInterrupted;
+        if (outcome.unanswered > 0) abort_unanswered(outcome.unanswered, kExitInterrupted);
+        return kExitInterrupted;  // every rank finalizes: a stop is not a crash
     }
     if (outcome.workers_reported != MasterOutcome::TimePoint{}) {
         timeline.mark_at("workers_reported", outcome.workers_reported);
@@ -268,6 +278,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         return report_error(kMpiProgram, e);
     }
     timeline.mark("outputs_written");
+    if (outcome.unanswered > 0) abort_unanswered(outcome.unanswered, kExitOk);
     if (opt.verbose && !opt.quiet) print_timelines(kMpiProgram, timeline, outcome.workers);
     if (!opt.quiet) {
         print_distributed_summary(kMpiProgram, job, *frame, outcome.frame_seconds);
@@ -289,6 +300,7 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
     std::vector<std::uint8_t> bytes;
     mpi::receive_scene(start, bytes);
     mark(protocol::WorkerEvent::SceneReceived);
+    WorkerEnd::Ending ending = WorkerEnd::Ending::Finished;
     try {
         Scene scene = decode_scene(bytes);
         std::vector<std::uint8_t>().swap(bytes);  // the scene is held once, by the context
@@ -298,19 +310,22 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
         TileRenderer renderer(context, threads);
         mark(protocol::WorkerEvent::BvhBuilt);
         protocol::WorkerStatsMsg stats = worker_stats_from(timeline);
-        run_worker_loop(renderer, interrupted, stats, timeline.start());
-    } catch (const StopRequested&) {
-        // Stopped while decoding, building the BVH or inside a tile: the tile is simply not
-        // sent, and the master (which got the signal too) ends the job as below.
+        ending = run_worker_loop(renderer, stop_signal, stats, timeline.start()).ending;
+    } catch (const StopRequested& stop) {
+        // Stopped while decoding or building the BVH: the master still decides how the job
+        // ends, and counts this worker's stats.
+        ending =
+            end_stopped_worker(stop.signal(), worker_stats_from(timeline), timeline.start()).ending;
     }
-    if (interrupted()) {
-        // The master flushes its checkpoint and ends the job with MPI_Abort; wait for that
-        // rather than race it, but never forever.
-        for (int i = 0; i < 600; ++i) usleep(100'000);
-        std::fprintf(stderr, "%s: rank %d: stopped by %s\n", kMpiProgram, info.rank,
-                     signal_name(stop_signal()));
-        std::_Exit(kExitInterrupted);
+    if (ending == WorkerEnd::Ending::Unanswered) {
+        std::fprintf(stderr,
+                     "%s: rank %d: stopped by %s; rank 0 did not answer within %.0f s; ending "
+                     "the job with MPI_Abort\n",
+                     kMpiProgram, info.rank, signal_name(stop_signal()),
+                     protocol::kMasterAnswerSeconds);
+        mpi::abort_job(kExitInterrupted);
     }
+    if (ending == WorkerEnd::Ending::Halted) return kExitInterrupted;
     return kExitOk;
 }
 

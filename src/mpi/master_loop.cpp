@@ -45,10 +45,28 @@ MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions
             }
         }
         if (scheduler.finished() && scheduler.in_flight(w) == 0) {
-            send_assignment(comm, w, -1, Tile{});
+            send_assignment(comm, w, protocol::kStopTile, Tile{});
             stopped[w] = true;
         }
     };
+    // A stop request (here or on a worker): every worker not yet stopped is told, and the loop
+    // waits a bounded time for their stats, taking the results still on their way.
+    bool halting = false;
+    Clock::time_point halt_deadline{};
+    auto halt = [&] {
+        if (halting) return;
+        halting = true;
+        out.halted = true;
+        for (int w = 0; w < workers; ++w) {
+            if (stopped[w]) continue;
+            send_assignment(comm, w, protocol::kHaltTile, Tile{});
+            stopped[w] = true;
+        }
+        halt_deadline =
+            Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(protocol::kHaltAnswerSeconds));
+    };
+    auto give_up = [&] { return halting ? Clock::now() >= halt_deadline : interrupted(); };
     auto check_frame_done = [&] {
         if (frame_done || !scheduler.finished()) return;
         frame_done = true;
@@ -69,11 +87,15 @@ MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions
 
     std::vector<std::uint8_t> buffer;
     while (reports < workers) {
+        if (!halting && interrupted()) halt();
         MPI_Message message;
         MPI_Status status;
-        if (!mpi::wait_for_message(comm, MPI_ANY_SOURCE, MPI_ANY_TAG, message, status,
-                                   interrupted)) {
-            out.complete = frame_done;
+        if (!mpi::wait_for_message(comm, MPI_ANY_SOURCE, MPI_ANY_TAG, message, status, give_up)) {
+            if (!halting) {
+                halt();
+                continue;
+            }
+            out.unanswered = workers - reports;
             break;
         }
         const int w = status.MPI_SOURCE - 1;
@@ -83,6 +105,7 @@ MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions
                                       &message, MPI_STATUS_IGNORE));
             const mpi::TileMessage m = mpi::unpack_tile_message(buffer.data(), buffer.size());
             if (scheduler.complete(m.tile_id, w, now())) job.accept(m.result, m.render_seconds);
+            if (halting) continue;  // the tile joins the checkpoint; nothing more goes out
             check_frame_done();
             // Any worker may now be idle with something to do (a duplicate, or the stop).
             for (int v = 0; v < workers; ++v) serve(v);
@@ -95,6 +118,12 @@ MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions
                 ++reports;
                 if (reports == workers) out.workers_reported = Clock::now();
             }
+        } else if (status.MPI_TAG == protocol::tag(protocol::Tag::Interrupt)) {
+            protocol::StopNoticeMsg notice;
+            FASTRT_MPI_CALL(
+                MPI_Mrecv(&notice, sizeof notice, MPI_BYTE, &message, MPI_STATUS_IGNORE));
+            if (out.stop_signal == 0) out.stop_signal = notice.signal;
+            halt();
         } else {
             // Not part of the protocol: drain it so it cannot block the sender.
             buffer.resize(static_cast<std::size_t>(mpi::message_bytes(status)));

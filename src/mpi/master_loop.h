@@ -14,7 +14,10 @@
 namespace fastrt {
 
 struct MasterOutcome {
-    bool complete = false;                          // every tile arrived (false: interrupted)
+    bool complete = false;  // every tile arrived (false: interrupted)
+    bool halted = false;    // a stop request ended the loop: the workers were told to stop
+    int stop_signal = 0;    // the signal a worker reported first, when one did
+    int unanswered = 0;     // workers whose stats did not come within kHaltAnswerSeconds
     std::vector<protocol::WorkerStatsMsg> workers;  // index w is rank w + 1
     std::size_t duplicates_issued = 0;
     std::size_t duplicates_wasted = 0;
@@ -32,7 +35,11 @@ struct MasterOutcome {
 // As soon as the last tile is in, every worker that holds no tile gets its stop message (it
 // can end while rank 0 works on), then `on_frame_complete` runs with the outcome so far (the
 // image can be written while stragglers drain); then the loop stops the other workers and
-// waits for every worker's stats. Returns early, incomplete, when `interrupted()` turns true.
+// waits for every worker's stats. When `interrupted()` turns true or a worker reports a stop
+// signal, every worker not yet stopped gets the halt message and the loop waits up to
+// protocol::kHaltAnswerSeconds for their stats (the results that come meanwhile are accepted,
+// so they are in the checkpoint); `unanswered` counts the workers that did not answer, for
+// whom the caller must end the job with MPI_Abort.
 MasterOutcome run_master_loop(int workers, FrameJob& job, const SchedulerOptions& options,
                               const std::function<bool()>& interrupted,
                               const std::function<void(const MasterOutcome&)>& on_frame_complete);

@@ -10,11 +10,19 @@
 //      (MPI counts are int; mpi/chunk_plan.h): the validated scene (scene_codec.h), with the
 //      effective settings and image size already applied.
 // Work (point to point; worker w is rank w + 1):
-//   master -> worker  Tag::Assign   AssignMsg          a tile to render; tile_id < 0: stop
+//   master -> worker  Tag::Assign   AssignMsg          a tile to render; kStopTile: the frame is
+//                                                      done; kHaltTile: the job was stopped
 //   worker -> master  Tag::Result   ResultHeader, then pixels (float RGB) and refined bytes
 //                                   (packed and checked by mpi/tile_message.h alone)
 //   worker -> master  Tag::Stats    WorkerStatsMsg     after the stop message, last message
 //                                   (with the worker's timeline)
+//   worker -> master  Tag::Interrupt StopNoticeMsg     the worker got a stop signal first
+// The stop of a job (a signal to any rank; docs/cluster.md): the master sends kHaltTile to every
+// worker not yet stopped, keeps taking results (they join the checkpoint) and waits for each
+// worker's Stats; a worker that got the signal itself drops its queue, sends StopNoticeMsg and
+// waits for kHaltTile (or kStopTile, when the frame ended meanwhile) before its Stats. Then every
+// rank calls MPI_Finalize. MPI_Abort ends the job only when a rank does not answer in time
+// (kHaltAnswerSeconds on the master, kMasterAnswerSeconds on a worker).
 // A worker holds up to SchedulerOptions::max_in_flight_per_worker assignments, so the next
 // tile is already there when it finishes one. Rank 0 never renders when there are workers.
 #pragma once
@@ -27,9 +35,9 @@
 
 namespace fastrt::protocol {
 
-inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kVersion = 3;
 
-enum class Tag : int { Assign = 101, Result = 102, Stats = 103 };
+enum class Tag : int { Assign = 101, Result = 102, Stats = 103, Interrupt = 104 };
 
 // The int that MPI calls take for a tag.
 constexpr int tag(Tag t) {
@@ -55,9 +63,23 @@ struct StartMsg {
     std::uint64_t scene_bytes = 0;
 };
 
+inline constexpr std::int32_t kStopTile = -1;  // no more work: send Stats and finish
+inline constexpr std::int32_t kHaltTile = -2;  // stopped: drop the queue, send Stats, exit 3
+
+// How long the master waits for every worker's Stats after its halt, and a worker that got a
+// stop signal for the master's answer, before MPI_Abort ends the job. The master's is the
+// shorter: a worker whose tile in hand does not see the signal finishes it first, and the whole
+// stop must end before SLURM's KillWait (30 s by default) turns into SIGKILL.
+inline constexpr double kHaltAnswerSeconds = 5.0;
+inline constexpr double kMasterAnswerSeconds = 15.0;
+
 struct AssignMsg {
-    std::int32_t tile_id = -1;  // < 0: no more work, send Stats and finish
+    std::int32_t tile_id = kStopTile;  // >= 0: a tile; kStopTile, kHaltTile: as named
     Tile tile;
+};
+
+struct StopNoticeMsg {
+    std::int32_t signal = 0;  // the signal the worker got
 };
 
 struct ResultHeader {
@@ -106,5 +128,6 @@ static_assert(std::is_trivially_copyable_v<StartMsg>);
 static_assert(std::is_trivially_copyable_v<AssignMsg>);
 static_assert(std::is_trivially_copyable_v<ResultHeader>);
 static_assert(std::is_trivially_copyable_v<WorkerStatsMsg>);
+static_assert(std::is_trivially_copyable_v<StopNoticeMsg>);
 
 }  // namespace fastrt::protocol
