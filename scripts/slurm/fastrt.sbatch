@@ -14,20 +14,23 @@
 # Everything a user sets is in "Settings" below; each can also be given at submission with
 # sbatch --export=ALL,NAME=value,... (the #SBATCH lines: with sbatch options, which win).
 #
-# Files (BASE is the job name and id, e.g. fastrt-1234):
-#   $OUTPUT/BASE.png (.exr with EXR=1), BASE.stats.json (timings, per-worker stats),
-#   BASE.preview.png after an interruption, the job log %x-%j.out in the submit folder.
-#   The checkpoint is named from the job NAME and the scene, not the job id:
-#   $CHECKPOINT_DIR/<job name>-<scene>.ckpt, so that a requeued job (same id) AND a job
-#   resubmitted with the same name and scene (new id) both resume it. Give concurrent renders
-#   of one scene different job names (sbatch -J). It is deleted once the image is written.
+# Files (NAME is the scene's name, e.g. balls for balls.dat, default for the bundled scene;
+# with sbatch -J JOB it is JOB-<scene>):
+#   $OUTPUT/NAME.png (.exr with EXR=1), NAME.stats.json (timings, per-worker stats),
+#   NAME.preview.png after an interruption (removed once NAME.png is written), the job log
+#   %x-%j.out in the submit folder. The names carry no job id, so that a requeued or
+#   resubmitted render writes the same files. The checkpoint is
+#   $CHECKPOINT_DIR/NAME-KEY.ckpt, KEY a hash of the scene (path and bytes) and FASTRT_OPTS:
+#   the same command resumes it, another setting starts its own. It is deleted once the image
+#   is written. Two jobs of one NAME at a time: the second refuses to start (exit 2).
 #
-# Time limits: SLURM sends SIGUSR1 to this script SIGNAL_LEAD seconds before the limit
-# (--signal=B:USR1@N; SLURM checks limits about every 30 s, so it comes N-30 to N s before).
-# The trap below forwards it to the ranks, which flush the checkpoint and stop with exit code
-# 3; with REQUEUE_ON_TIMEOUT=1 the job then requeues itself and resumes, otherwise resubmit it
-# (same name and scene) and it resumes. scancel (SIGTERM) flushes the checkpoint too, and
-# never requeues. Exit codes: 0 done, 3 stopped with the checkpoint kept, 2 bad input.
+# Time limits: SLURM sends SIGUSR1 to this script N seconds before the limit
+# (--signal=B:USR1@N; SLURM checks limits about every 30 s, so it comes N to N+30 s before).
+# The trap below forwards it to the ranks, which flush the checkpoint and stop together (exit
+# code 3). With REQUEUE_ON_TIMEOUT=1 the job then requeues itself and resumes (at most
+# MAX_REQUEUES times); otherwise it waits for the limit so that SLURM records TIMEOUT
+# (TIMEOUT_STATE=1) and the log says how to resubmit. scancel (SIGTERM) flushes the checkpoint
+# too and never requeues. Exit codes: 0 done, 3 stopped with the checkpoint kept, 2 bad input.
 #
 #SBATCH --job-name=fastrt
 #SBATCH --ntasks=2
@@ -40,8 +43,10 @@
 #SBATCH --output=%x-%j.out
 
 # ---------------------------------------------------------------- Settings
-# Scene file (.json). Empty: fastrt's bundled default scene.
+# Scene file (.json, or a Tachyon .dat). Empty: fastrt's bundled default scene.
 SCENE=${SCENE:-}
+# The outputs' name. Empty: the scene's (JOB-<scene> with sbatch -J JOB).
+NAME=${NAME:-}
 # Folder for the images, the stats and the previews (created if missing).
 OUTPUT=${OUTPUT:-${SLURM_SUBMIT_DIR:-$PWD}/renders}
 # Folder that holds the fastrt-mpi binary. Empty: fastrt-mpi from PATH, else ./build.
@@ -55,8 +60,13 @@ CHECKPOINT_DIR=${CHECKPOINT_DIR:-$OUTPUT}
 CHECKPOINT=${CHECKPOINT:-}
 # 1: keep the checkpoint after the image is written (a resubmission then only rewrites it).
 KEEP_CHECKPOINT=${KEEP_CHECKPOINT:-0}
-# 1: after the time-limit warning stopped the render, requeue this job (needs --requeue).
+# 1: after the time-limit warning stopped the render, requeue this job (needs --requeue),
+# at most MAX_REQUEUES times, and only while a run adds tiles to the checkpoint.
 REQUEUE_ON_TIMEOUT=${REQUEUE_ON_TIMEOUT:-0}
+MAX_REQUEUES=${MAX_REQUEUES:-5}
+# 1: after a time-limit stop that is not requeued, wait for the limit (at most N + 30 s, idle)
+# so that SLURM records the job as TIMEOUT; 0: end at once, recorded as FAILED, exit code 3.
+TIMEOUT_STATE=${TIMEOUT_STATE:-1}
 # srun (default) or mpirun. srun needs SLURM's PMIx plugin (SRUN_MPI); mpirun needs nothing
 # from SLURM but must come from the same Open MPI that fastrt-mpi was built with.
 LAUNCHER=${LAUNCHER:-srun}
@@ -68,7 +78,41 @@ MODULES=${MODULES:-}
 # ----------------------------------------------------------------------------
 
 set -uo pipefail
-log() { echo "fastrt.sbatch: $*" >&2; }
+prog=fastrt.sbatch
+log() { echo "$prog: $*" >&2; }
+
+# ------------------------------------------------ the same in fastrt-frames.sbatch
+# Seconds of a SLURM duration ([D-]HH:MM:SS, MM:SS, SS); nothing for UNLIMITED and the like.
+slurm_seconds() {
+  local t=$1 d=0 h=0 m=0 s=0 parts
+  case $t in '' | *[!0-9:-]*) return 1 ;; esac
+  if [[ $t == *-* ]]; then d=${t%%-*}; t=${t#*-}; fi
+  IFS=: read -r -a parts <<<"$t"
+  case ${#parts[@]} in
+    3) h=${parts[0]} m=${parts[1]} s=${parts[2]} ;;
+    2) m=${parts[0]} s=${parts[1]} ;;
+    1) s=${parts[0]} ;;
+    *) return 1 ;;
+  esac
+  echo $((10#$d * 86400 + 10#$h * 3600 + 10#$m * 60 + 10#$s))
+}
+# "elapsed limit left" of this job in seconds (nothing outside a job or without a limit).
+job_seconds() {
+  local e l r
+  [ -n "${SLURM_JOB_ID:-}" ] || return 1
+  read -r e l r < <(squeue -h -j "$SLURM_JOB_ID" -o '%M %l %L' 2>/dev/null) || return 1
+  e=$(slurm_seconds "$e") && l=$(slurm_seconds "$l") && r=$(slurm_seconds "$r") || return 1
+  echo "$e $l $r"
+}
+size_of() { stat -c %s "$1" 2>/dev/null || echo 0; }
+# srun's note "tasks 0-1: Exited with exit code 3" repeats the stop fastrt-mpi has reported; the
+# filter drops only that line. It ignores the stop signals, so that scancel, which signals every
+# process of the job, cannot cut the ranks' last lines off.
+stderr_filter() {
+  (trap '' TERM INT USR1 && exec grep --line-buffered -vE \
+    '^srun: error: [^ ]+: tasks? [0-9,-]+: Exited with exit code 3$') >&2
+}
+# ----------------------------------------------------------------------------
 
 if [ -n "$MODULES" ]; then
   # shellcheck disable=SC2086  # a list of modules
@@ -82,19 +126,47 @@ if [ -z "$FASTRT_BIN" ]; then
   fi
 fi
 bin=$FASTRT_BIN/fastrt-mpi
-[ -x "$bin" ] || { log "no fastrt-mpi in $FASTRT_BIN (set FASTRT_BIN)"; exit 2; }
+[ -x "$bin" ] || { log "no fastrt-mpi in $FASTRT_BIN (set FASTRT_BIN=/folder/with/fastrt-mpi)"; exit 2; }
 if [ -n "$SCENE" ] && [ ! -r "$SCENE" ]; then
   log "cannot read the scene $SCENE"
   exit 2
 fi
+for v in REQUEUE_ON_TIMEOUT TIMEOUT_STATE KEEP_CHECKPOINT EXR; do
+  case ${!v} in 0 | 1) ;; *) log "$v must be 0 or 1, not ${!v}"; exit 2 ;; esac
+done
+case $MAX_REQUEUES in '' | *[!0-9]*) log "MAX_REQUEUES must be a number, not $MAX_REQUEUES"; exit 2 ;; esac
 mkdir -p "$OUTPUT" "$CHECKPOINT_DIR" || { log "cannot create $OUTPUT or $CHECKPOINT_DIR"; exit 2; }
 
 job_name=${SLURM_JOB_NAME:-fastrt}
 job_id=${SLURM_JOB_ID:-$$}
-base=$OUTPUT/$job_name-$job_id
 scene_stem=default
 [ -n "$SCENE" ] && { scene_stem=$(basename "$SCENE"); scene_stem=${scene_stem%.*}; }
-[ -n "$CHECKPOINT" ] || CHECKPOINT=$CHECKPOINT_DIR/$job_name-$scene_stem.ckpt
+if [ -z "$NAME" ]; then
+  NAME=$scene_stem
+  [ "$job_name" = fastrt ] || NAME=$job_name-$scene_stem
+fi
+case $NAME in */* | '') log "NAME must be a file name, not '$NAME'"; exit 2 ;; esac
+base=$OUTPUT/$NAME
+# The checkpoint's key: what decides the image (fastrt-mpi checks the rest, and the build).
+key=$({
+  if [ -n "$SCENE" ]; then
+    readlink -f "$SCENE"
+    sha256sum <"$SCENE"
+  fi
+  printf '%s\n' "$FASTRT_OPTS"
+} | sha256sum | cut -c1-12)
+[ -n "$CHECKPOINT" ] || CHECKPOINT=$CHECKPOINT_DIR/$NAME-$key.ckpt
+
+# One job per NAME at a time: a second one (a preview of the same scene) would share the
+# outputs and, with the same settings, the checkpoint.
+lock=$base.lock
+exec 9>>"$lock" || { log "cannot create $lock"; exit 2; }
+if ! flock -n 9; then
+  log "another job ($(head -c 100 "$lock" | tr -dc '0-9' || true)) is rendering $base.png now;" \
+    "submit this one with another job name (sbatch -J) or NAME, or wait for it (nothing was changed)"
+  exit 2
+fi
+echo "$job_id" >"$lock"
 
 read -r -a extra <<<"$FASTRT_OPTS"
 args=()
@@ -108,29 +180,64 @@ cpus=${SLURM_CPUS_PER_TASK:-1}
 read -r -a launcher_opts <<<"$LAUNCHER_OPTS"
 case $LAUNCHER in
   srun)
-    # SLURM 22.05's srun no longer takes --cpus-per-task from the job: pass it on.
-    launch=(srun --mpi="$SRUN_MPI" --ntasks="$ntasks" --cpus-per-task="$cpus" --kill-on-bad-exit=1)
+    # SLURM 22.05's srun no longer takes --cpus-per-task from the job: pass it on. --quiet:
+    # srun's own notes about a step that ends on a signal are not errors of the render.
+    launch=(srun --quiet --mpi="$SRUN_MPI" --ntasks="$ntasks" --cpus-per-task="$cpus" --kill-on-bad-exit=1)
     ;;
   mpirun)
     # Open MPI's mpirun reads the allocation itself (and starts its daemons through SLURM).
     # --bind-to none: with 2 ranks or fewer per node it would pin each rank to ONE core.
     # Threads per rank still come from SLURM_CPUS_PER_TASK, which mpirun passes on.
     launch=(mpirun -np "$ntasks" --bind-to none)
+    if [ "$(id -u)" -eq 0 ] && [ -z "${OMPI_ALLOW_RUN_AS_ROOT:-}" ]; then
+      log "mpirun refuses to run as root: submit as another user, or set" \
+        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 (or use LAUNCHER=srun)"
+      exit 2
+    fi
     ;;
   *) log "LAUNCHER must be srun or mpirun, not $LAUNCHER"; exit 2 ;;
 esac
 launch+=("${launcher_opts[@]}")
 
+# The exact command that resumes this render (resubmitted, it finds the same checkpoint).
+resubmit_command() {
+  local script exp
+  script=$(scontrol show job -o "$job_id" 2>/dev/null | grep -o 'Command=[^ ]*' | cut -d= -f2-)
+  [ -n "$script" ] && [ "$script" != "(null)" ] || script=scripts/slurm/fastrt.sbatch
+  exp="ALL,OUTPUT=$OUTPUT,FASTRT_BIN=$FASTRT_BIN"
+  [ -n "$SCENE" ] && exp+=",SCENE=$(readlink -f "$SCENE")"
+  [ -n "$FASTRT_OPTS" ] && exp+=",FASTRT_OPTS=$FASTRT_OPTS"
+  [ "$EXR" = 1 ] && exp+=",EXR=1"
+  [ "$CHECKPOINT_DIR" != "$OUTPUT" ] && exp+=",CHECKPOINT_DIR=$CHECKPOINT_DIR"
+  [ "$LAUNCHER" != srun ] && exp+=",LAUNCHER=$LAUNCHER"
+  [ -n "$MODULES" ] && exp+=",MODULES=$MODULES"
+  [ "$REQUEUE_ON_TIMEOUT" = 1 ] && exp+=",REQUEUE_ON_TIMEOUT=1"
+  printf 'sbatch -J %q --ntasks=%s --cpus-per-task=%s --export=%q %q' \
+    "$job_name" "$ntasks" "$cpus" "$exp" "$script"
+}
+
 # Forward the time-limit warning (USR1) and scancel's TERM to the launcher, which passes it to
-# every rank; remember which one came.
+# every rank; remember which one came. While the script waits for the limit, TERM is the limit.
 got_signal=
 signals=0
+holding=
 # shellcheck disable=SC2317  # called by the traps
 on_signal() {
+  if [ -n "$holding" ]; then
+    log "the time limit came at $(date +%T); SLURM records the job as TIMEOUT"
+    exit 3
+  fi
   got_signal=$1
   signals=$((signals + 1))
   log "got SIG$1 at $(date +%T.%3N); asking the ranks to checkpoint and stop"
   [ -n "${step:-}" ] && kill -s "$1" "$step" 2>/dev/null
+  if [ "$1" = USR1 ] && times=$(job_seconds); then
+    read -r elapsed limit _ <<<"$times"
+    if [ $((2 * elapsed)) -lt "$limit" ]; then
+      log "warning: the time-limit warning came ${elapsed} s into a ${limit} s limit: more than" \
+        "half the job went to its lead (--signal=B:USR1@N); choose N well under half the limit"
+    fi
+  fi
 }
 trap 'on_signal USR1' USR1
 trap 'on_signal TERM' TERM
@@ -141,10 +248,14 @@ if [ "$ntasks" -gt 1 ]; then
 else
   layout="1 rank rendering with $cpus thread(s)"
 fi
-log "job $job_name ($job_id, restart ${SLURM_RESTART_COUNT:-0}) on ${SLURM_JOB_NODELIST:-$(hostname)}: $layout"
+restart=${SLURM_RESTART_COUNT:-0}
+log "job $job_name ($job_id, restart $restart) on ${SLURM_JOB_NODELIST:-$(hostname)}: $layout"
 log "${launch[*]} $bin ${args[*]}"
+checkpoint_before=$(size_of "$CHECKPOINT")
 t0=$(date +%s.%N)
-"${launch[@]}" "$bin" "${args[@]}" &
+exec 8> >(stderr_filter)
+filter=$!
+"${launch[@]}" "$bin" "${args[@]}" 2>&8 8>&- &
 step=$!
 # wait returns early whenever a trapped signal arrives: wait again until the step has ended.
 while :; do
@@ -153,6 +264,8 @@ while :; do
   rc=$?
   [ "$seen" = "$signals" ] && break
 done
+exec 8>&-
+wait "$filter" 2>/dev/null  # the ranks' last lines come before the script's own
 t1=$(date +%s.%N)
 seconds=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
 
@@ -165,15 +278,36 @@ fi
 case $rc in
   0)
     log "done in $seconds s: $base.png"
+    rm -f "$base.preview.png"
     [ "$KEEP_CHECKPOINT" = 1 ] || rm -f "$CHECKPOINT"
     ;;
   3)
     log "stopped after $seconds s (SIG${got_signal:-?}); checkpoint $CHECKPOINT kept"
     if [ "$got_signal" = USR1 ] && [ "$REQUEUE_ON_TIMEOUT" = 1 ] && [ -n "${SLURM_JOB_ID:-}" ]; then
-      log "requeueing job $SLURM_JOB_ID; it resumes from the checkpoint"
-      scontrol requeue "$SLURM_JOB_ID" || log "scontrol requeue failed: resubmit the job"
-    else
-      log "to finish: resubmit with the same job name and scene (it resumes)"
+      if [ "$restart" -ge "$MAX_REQUEUES" ]; then
+        log "not requeued: restart $restart of MAX_REQUEUES=$MAX_REQUEUES"
+      elif [ "$(size_of "$CHECKPOINT")" -le "$checkpoint_before" ]; then
+        log "not requeued: this run added no tile to the checkpoint (a longer --time, or a" \
+          "smaller N in --signal=B:USR1@N, gives a run time to render)"
+      elif scontrol requeue "$SLURM_JOB_ID"; then
+        log "requeued (restart $((restart + 1)) of at most $MAX_REQUEUES); it resumes from the checkpoint"
+        exit 3
+      else
+        log "scontrol requeue failed"
+      fi
+    fi
+    log "to finish, resubmit (it resumes): $(resubmit_command)"
+    if [ "$got_signal" = USR1 ] && [ "$TIMEOUT_STATE" = 1 ] && times=$(job_seconds); then
+      read -r _ _ left <<<"$times"
+      # Only a warning near the limit is the limit's: a USR1 sent by hand ends at once.
+      if [ "$left" -le 600 ]; then
+        log "waiting ${left} s for the time limit, so that SLURM records TIMEOUT (TIMEOUT_STATE=0: end at once)"
+        holding=1
+        while :; do
+          sleep 5 &
+          wait $!
+        done
+      fi
     fi
     ;;
   *) log "fastrt-mpi failed with exit code $rc after $seconds s" ;;
