@@ -4,24 +4,28 @@
 #
 #   LIST=frames.txt
 #   sbatch --array=1-$(grep -cvE '^[[:space:]]*(#|$)' $LIST) \
-#          --export=ALL,LIST=$PWD/$LIST scripts/slurm/fastrt-frames.sbatch
+#          --export=ALL,LIST=$PWD/$LIST,FASTRT_BIN=$PWD/build scripts/slurm/fastrt-frames.sbatch
 #   # at most 8 at a time: --array=1-240%8; only some again: --array=3,17-20
 #
 # The list: one entry per line, "SCENE [extra fastrt options]"; blank lines and lines starting
-# with # do not count. SCENE is a .json file (relative paths are taken from the list's folder)
-# or "-" for fastrt's bundled default scene. Task N (1-based) renders entry N, e.g.
+# with # do not count. SCENE is a .json or a Tachyon .dat file (relative paths are taken from
+# the list's folder) or "-" for fastrt's bundled default scene. Task N (1-based) renders entry N,
 #     frames/f0001.json
 #     frames/f0002.json
 #     - --spp 4 --shadow-samples 4
 #     - --spp 16 --shadow-samples 16
-# Outputs: $OUTPUT/<job name>-NNNN.png (.exr with EXR=1, .stats.json), NNNN = task id,
-# zero-padded for video tools (ffmpeg -i <name>-%04d.png). They carry no job id, so that a
-# resubmitted task (a failed or timed-out frame) writes the same file and resumes its
-# checkpoint $CHECKPOINT_DIR/<job name>-NNNN.ckpt. Keep one job name per list.
+# Outputs: $OUTPUT/NAME-NNNN.png (.exr with EXR=1, .stats.json), NAME = the list's file name
+# without its extension (frames for frames.txt), NNNN = task id, zero-padded for video tools
+# (ffmpeg -i frames-%04d.png). They carry no job id, so that a resubmitted task (a failed or
+# timed-out frame) writes the same file and resumes its checkpoint
+# $CHECKPOINT_DIR/NAME-NNNN.ckpt. NAME-NNNN.settings records which list, entry and settings
+# made the frame: a task whose outputs came from another list or other settings refuses to
+# start (exit 2) instead of overwriting them.
 #
 # Each task is an ordinary fastrt-mpi job (see fastrt.sbatch): with --ntasks=1 the one rank
 # renders with --cpus-per-task threads; more tasks per frame give a master plus workers.
-# The time-limit warning and scancel make the task checkpoint and exit 3.
+# The time-limit warning and scancel make the task checkpoint and exit 3; REQUEUE_ON_TIMEOUT,
+# MAX_REQUEUES and TIMEOUT_STATE work as in fastrt.sbatch.
 #
 #SBATCH --job-name=fastrt-frames
 #SBATCH --ntasks=1
@@ -35,6 +39,8 @@
 # ---------------------------------------------------------------- Settings
 # The list file (required).
 LIST=${LIST:-}
+# The outputs' name. Empty: the list's file name without its extension.
+NAME=${NAME:-}
 # Folder for the images, stats and previews (created if missing).
 OUTPUT=${OUTPUT:-${SLURM_SUBMIT_DIR:-$PWD}/renders}
 # Folder that holds fastrt-mpi. Empty: fastrt-mpi from PATH, else ./build.
@@ -45,8 +51,14 @@ FASTRT_OPTS=${FASTRT_OPTS:-}
 EXR=${EXR:-0}
 # Checkpoint folder (a shared file system).
 CHECKPOINT_DIR=${CHECKPOINT_DIR:-$OUTPUT}
-# 1: a task whose image exists and has no checkpoint left does nothing (cheap re-runs).
+# 1: a task whose image exists from this list's entry and settings, with no checkpoint left,
+# does nothing (cheap re-runs).
 SKIP_DONE=${SKIP_DONE:-0}
+# As in fastrt.sbatch: requeue after a time-limit stop (at most MAX_REQUEUES times, while runs
+# add tiles); otherwise wait for the limit so that SLURM records TIMEOUT.
+REQUEUE_ON_TIMEOUT=${REQUEUE_ON_TIMEOUT:-0}
+MAX_REQUEUES=${MAX_REQUEUES:-5}
+TIMEOUT_STATE=${TIMEOUT_STATE:-1}
 # srun (default) or mpirun; see fastrt.sbatch.
 LAUNCHER=${LAUNCHER:-srun}
 SRUN_MPI=${SRUN_MPI:-pmix}
@@ -56,16 +68,59 @@ MODULES=${MODULES:-}
 # ----------------------------------------------------------------------------
 
 set -uo pipefail
-log() { echo "fastrt-frames.sbatch: $*" >&2; }
+prog=fastrt-frames.sbatch
+log() { echo "$prog: $*" >&2; }
+
+# ------------------------------------------------ the same in fastrt.sbatch
+# Seconds of a SLURM duration ([D-]HH:MM:SS, MM:SS, SS); nothing for UNLIMITED and the like.
+slurm_seconds() {
+  local t=$1 d=0 h=0 m=0 s=0 parts
+  case $t in '' | *[!0-9:-]*) return 1 ;; esac
+  if [[ $t == *-* ]]; then d=${t%%-*}; t=${t#*-}; fi
+  IFS=: read -r -a parts <<<"$t"
+  case ${#parts[@]} in
+    3) h=${parts[0]} m=${parts[1]} s=${parts[2]} ;;
+    2) m=${parts[0]} s=${parts[1]} ;;
+    1) s=${parts[0]} ;;
+    *) return 1 ;;
+  esac
+  echo $((10#$d * 86400 + 10#$h * 3600 + 10#$m * 60 + 10#$s))
+}
+# "elapsed limit left" of this job in seconds (nothing outside a job or without a limit).
+job_seconds() {
+  local e l r
+  [ -n "${SLURM_JOB_ID:-}" ] || return 1
+  read -r e l r < <(squeue -h -j "$SLURM_JOB_ID" -o '%M %l %L' 2>/dev/null) || return 1
+  e=$(slurm_seconds "$e") && l=$(slurm_seconds "$l") && r=$(slurm_seconds "$r") || return 1
+  echo "$e $l $r"
+}
+size_of() { stat -c %s "$1" 2>/dev/null || echo 0; }
+# srun's note "tasks 0-1: Exited with exit code 3" repeats the stop fastrt-mpi has reported; the
+# filter drops only that line. It ignores the stop signals, so that scancel, which signals every
+# process of the job, cannot cut the ranks' last lines off.
+stderr_filter() {
+  (trap '' TERM INT USR1 && exec grep --line-buffered -vE \
+    '^srun: error: [^ ]+: tasks? [0-9,-]+: Exited with exit code 3$') >&2
+}
+# ----------------------------------------------------------------------------
 
 if [ -n "$MODULES" ]; then
   # shellcheck disable=SC2086  # a list of modules
   module load $MODULES || { log "module load $MODULES failed"; exit 2; }
 fi
-[ -n "$LIST" ] || { log "set LIST (sbatch --export=ALL,LIST=/path/list.txt --array=1-N ...)"; exit 2; }
-[ -r "$LIST" ] || { log "cannot read the list $LIST"; exit 2; }
+[ -n "$LIST" ] || { log "set LIST (sbatch --export=ALL,LIST=/path/list.txt,FASTRT_BIN=/path/build --array=1-N ...)"; exit 2; }
+if [ ! -r "$LIST" ] || [ ! -f "$LIST" ]; then log "cannot read the list $LIST"; exit 2; fi
+LIST=$(readlink -f "$LIST")
+entries=$(grep -cvE '^[[:space:]]*(#|$)' "$LIST")
 task=${SLURM_ARRAY_TASK_ID:-}
-[ -n "$task" ] || { log "not an array task: submit with sbatch --array=1-N (N entries in $LIST)"; exit 2; }
+[ -n "$task" ] || { log "not an array task: submit with sbatch --array=1-$entries ($entries entries in $LIST)"; exit 2; }
+case $task in
+  *[!0-9]* | 0*) log "array task $task: entries are numbered from 1 (sbatch --array=1-$entries for $LIST)"; exit 2 ;;
+esac
+for v in REQUEUE_ON_TIMEOUT TIMEOUT_STATE SKIP_DONE EXR; do
+  case ${!v} in 0 | 1) ;; *) log "$v must be 0 or 1, not ${!v}"; exit 2 ;; esac
+done
+case $MAX_REQUEUES in '' | *[!0-9]*) log "MAX_REQUEUES must be a number, not $MAX_REQUEUES"; exit 2 ;; esac
 if [ -z "$FASTRT_BIN" ]; then
   if command -v fastrt-mpi >/dev/null 2>&1; then
     FASTRT_BIN=$(dirname "$(command -v fastrt-mpi)")
@@ -74,16 +129,16 @@ if [ -z "$FASTRT_BIN" ]; then
   fi
 fi
 bin=$FASTRT_BIN/fastrt-mpi
-[ -x "$bin" ] || { log "no fastrt-mpi in $FASTRT_BIN (set FASTRT_BIN)"; exit 2; }
+[ -x "$bin" ] || { log "no fastrt-mpi in $FASTRT_BIN (set FASTRT_BIN=/folder/with/fastrt-mpi)"; exit 2; }
 
 entry=$(grep -vE '^[[:space:]]*(#|$)' "$LIST" | sed -n "${task}p")
-[ -n "$entry" ] || { log "$LIST has no entry $task"; exit 2; }
+[ -n "$entry" ] || { log "$LIST has no entry $task (it has $entries)"; exit 2; }
 read -r -a words <<<"$entry"
 scene=${words[0]}
 case $scene in
   -) scene= ;;
   /*) ;;
-  *) scene=$(cd "$(dirname "$LIST")" && pwd)/$scene ;;
+  *) scene=$(dirname "$LIST")/$scene ;;
 esac
 if [ -n "$scene" ] && [ ! -r "$scene" ]; then
   log "entry $task: cannot read the scene $scene"
@@ -91,14 +146,55 @@ if [ -n "$scene" ] && [ ! -r "$scene" ]; then
 fi
 mkdir -p "$OUTPUT" "$CHECKPOINT_DIR" || { log "cannot create $OUTPUT or $CHECKPOINT_DIR"; exit 2; }
 
+if [ -z "$NAME" ]; then
+  NAME=$(basename "$LIST")
+  NAME=${NAME%.*}
+fi
+case $NAME in */* | '') log "NAME must be a file name, not '$NAME'"; exit 2 ;; esac
 job_name=${SLURM_JOB_NAME:-fastrt-frames}
 frame=$(printf %04d "$task")
-base=$OUTPUT/$job_name-$frame
-checkpoint=$CHECKPOINT_DIR/$job_name-$frame.ckpt
+base=$OUTPUT/$NAME-$frame
+checkpoint=$CHECKPOINT_DIR/$NAME-$frame.ckpt
+
+# One task per frame at a time (two arrays of one list, or a re-run while the first runs).
+lock=$base.lock
+exec 9>>"$lock" || { log "cannot create $lock"; exit 2; }
+if ! flock -n 9; then
+  log "entry $task: another job ($(head -c 100 "$lock" | tr -dc '0-9_' || true)) is rendering" \
+    "$base.png now; nothing was changed"
+  exit 2
+fi
+echo "${SLURM_ARRAY_JOB_ID:-$$}_$task" >"$lock"
+
+# What made this frame: the list, the entry, the settings and the scene's bytes. Outputs made
+# by anything else are not overwritten.
+settings=$({
+  echo "list $LIST"
+  echo "entry $task: $entry"
+  echo "FASTRT_OPTS $FASTRT_OPTS"
+  echo "EXR $EXR"
+  [ -z "$scene" ] || echo "scene $(sha256sum <"$scene" | cut -d' ' -f1)"
+})
+sidecar=$base.settings
+existing=()
+for f in "$base.png" "$base.exr" "$base.stats.json" "$base.preview.png" "$checkpoint"; do
+  [ -e "$f" ] && existing+=("$f")
+done
+if [ ${#existing[@]} -gt 0 ] && [ "$(cat "$sidecar" 2>/dev/null)" != "$settings" ]; then
+  if [ -e "$sidecar" ]; then
+    why="made by $(head -n 2 "$sidecar" | tr '\n' ' ')with other settings or another list"
+  else
+    why="not made by this script (no $sidecar)"
+  fi
+  log "entry $task: ${existing[0]} exists, $why; not overwritten." \
+    "Use another OUTPUT or NAME for this list, or remove those files if they are not needed"
+  exit 2
+fi
 if [ "$SKIP_DONE" = 1 ] && [ -s "$base.png" ] && [ ! -e "$checkpoint" ]; then
-  log "entry $task: $base.png exists; skipped (SKIP_DONE=1)"
+  log "entry $task: $base.png exists from this entry and settings; skipped (SKIP_DONE=1)"
   exit 0
 fi
+echo "$settings" >"$sidecar"
 
 read -r -a common <<<"$FASTRT_OPTS"
 args=()
@@ -111,27 +207,67 @@ ntasks=${SLURM_NTASKS:-1}
 cpus=${SLURM_CPUS_PER_TASK:-1}
 read -r -a launcher_opts <<<"$LAUNCHER_OPTS"
 case $LAUNCHER in
-  srun) launch=(srun --mpi="$SRUN_MPI" --ntasks="$ntasks" --cpus-per-task="$cpus" --kill-on-bad-exit=1) ;;
-  mpirun) launch=(mpirun -np "$ntasks" --bind-to none) ;;
+  srun) launch=(srun --quiet --mpi="$SRUN_MPI" --ntasks="$ntasks" --cpus-per-task="$cpus" --kill-on-bad-exit=1) ;;
+  mpirun)
+    launch=(mpirun -np "$ntasks" --bind-to none)
+    if [ "$(id -u)" -eq 0 ] && [ -z "${OMPI_ALLOW_RUN_AS_ROOT:-}" ]; then
+      log "mpirun refuses to run as root: submit as another user, or set" \
+        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 (or use LAUNCHER=srun)"
+      exit 2
+    fi
+    ;;
   *) log "LAUNCHER must be srun or mpirun, not $LAUNCHER"; exit 2 ;;
 esac
 launch+=("${launcher_opts[@]}")
 
+# The exact command that renders this entry again (it resumes its checkpoint).
+resubmit_command() {
+  local script exp
+  script=$(scontrol show job -o "${SLURM_JOB_ID:-}" 2>/dev/null | grep -o 'Command=[^ ]*' | cut -d= -f2-)
+  [ -n "$script" ] && [ "$script" != "(null)" ] || script=scripts/slurm/fastrt-frames.sbatch
+  exp="ALL,LIST=$LIST,OUTPUT=$OUTPUT,FASTRT_BIN=$FASTRT_BIN"
+  [ -n "$FASTRT_OPTS" ] && exp+=",FASTRT_OPTS=$FASTRT_OPTS"
+  [ "$EXR" = 1 ] && exp+=",EXR=1"
+  [ "$CHECKPOINT_DIR" != "$OUTPUT" ] && exp+=",CHECKPOINT_DIR=$CHECKPOINT_DIR"
+  [ "$NAME" != "$(basename "${LIST%.*}")" ] && exp+=",NAME=$NAME"
+  [ "$LAUNCHER" != srun ] && exp+=",LAUNCHER=$LAUNCHER"
+  [ -n "$MODULES" ] && exp+=",MODULES=$MODULES"
+  [ "$REQUEUE_ON_TIMEOUT" = 1 ] && exp+=",REQUEUE_ON_TIMEOUT=1"
+  printf 'sbatch --array=%s -J %q --ntasks=%s --cpus-per-task=%s --export=%q %q' \
+    "$task" "$job_name" "$ntasks" "$cpus" "$exp" "$script"
+}
+
 got_signal=
 signals=0
+holding=
 # shellcheck disable=SC2317  # called by the traps
 on_signal() {
+  if [ -n "$holding" ]; then
+    log "entry $task: the time limit came at $(date +%T); SLURM records the task as TIMEOUT"
+    exit 3
+  fi
   got_signal=$1
   signals=$((signals + 1))
-  log "got SIG$1 at $(date +%T.%3N); asking the ranks to checkpoint and stop"
+  log "entry $task: got SIG$1 at $(date +%T.%3N); asking the ranks to checkpoint and stop"
   [ -n "${step:-}" ] && kill -s "$1" "$step" 2>/dev/null
+  if [ "$1" = USR1 ] && times=$(job_seconds); then
+    read -r elapsed limit _ <<<"$times"
+    if [ $((2 * elapsed)) -lt "$limit" ]; then
+      log "warning: the time-limit warning came ${elapsed} s into a ${limit} s limit: more than" \
+        "half the task went to its lead (--signal=B:USR1@N); choose N well under half the limit"
+    fi
+  fi
 }
 trap 'on_signal USR1' USR1
 trap 'on_signal TERM' TERM
 trap 'on_signal INT' INT
 
-log "task $task of job ${SLURM_ARRAY_JOB_ID:-?}: ${launch[*]} $bin ${args[*]}"
-"${launch[@]}" "$bin" "${args[@]}" &
+restart=${SLURM_RESTART_COUNT:-0}
+log "task $task of job ${SLURM_ARRAY_JOB_ID:-?} (restart $restart): ${launch[*]} $bin ${args[*]}"
+checkpoint_before=$(size_of "$checkpoint")
+exec 8> >(stderr_filter)
+filter=$!
+"${launch[@]}" "$bin" "${args[@]}" 2>&8 8>&- &
 step=$!
 while :; do
   seen=$signals
@@ -139,10 +275,42 @@ while :; do
   rc=$?
   [ "$seen" = "$signals" ] && break
 done
+exec 8>&-
+wait "$filter" 2>/dev/null
 [ "$rc" -ne 0 ] && [ -n "$got_signal" ] && rc=3
 case $rc in
-  0) log "entry $task done: $base.png"; rm -f "$checkpoint" ;;
-  3) log "entry $task stopped (SIG${got_signal:-?}) at $(date +%T.%3N); resubmit --array=$task to resume" ;;
+  0)
+    log "entry $task done: $base.png"
+    rm -f "$checkpoint" "$base.preview.png"
+    ;;
+  3)
+    log "entry $task stopped (SIG${got_signal:-?}) at $(date +%T.%3N); checkpoint $checkpoint kept"
+    if [ "$got_signal" = USR1 ] && [ "$REQUEUE_ON_TIMEOUT" = 1 ] && [ -n "${SLURM_JOB_ID:-}" ]; then
+      if [ "$restart" -ge "$MAX_REQUEUES" ]; then
+        log "entry $task: not requeued: restart $restart of MAX_REQUEUES=$MAX_REQUEUES"
+      elif [ "$(size_of "$checkpoint")" -le "$checkpoint_before" ]; then
+        log "entry $task: not requeued: this run added no tile to the checkpoint (a longer" \
+          "--time, or a smaller N in --signal=B:USR1@N, gives a run time to render)"
+      elif scontrol requeue "$SLURM_JOB_ID"; then
+        log "entry $task: requeued (restart $((restart + 1)) of at most $MAX_REQUEUES); it resumes"
+        exit 3
+      else
+        log "entry $task: scontrol requeue failed"
+      fi
+    fi
+    log "entry $task: to finish it, resubmit (it resumes): $(resubmit_command)"
+    if [ "$got_signal" = USR1 ] && [ "$TIMEOUT_STATE" = 1 ] && times=$(job_seconds); then
+      read -r _ _ left <<<"$times"
+      if [ "$left" -le 600 ]; then
+        log "entry $task: waiting ${left} s for the time limit, so that SLURM records TIMEOUT (TIMEOUT_STATE=0: end at once)"
+        holding=1
+        while :; do
+          sleep 5 &
+          wait $!
+        done
+      fi
+    fi
+    ;;
   *) log "entry $task: fastrt-mpi failed with exit code $rc" ;;
 esac
 exit "$rc"
