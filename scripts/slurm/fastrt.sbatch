@@ -105,6 +105,16 @@ job_seconds() {
   echo "$e $l $r"
 }
 size_of() { stat -c %s "$1" 2>/dev/null || echo 0; }
+# A word for a command line: as it is when the shell would keep it, else in single quotes.
+shell_word() {
+  if [[ $1 =~ ^[A-Za-z0-9_,=/.:+%@-]+$ ]]; then
+    printf '%s' "$1"
+  elif [[ $1 != *"'"* ]]; then
+    printf "'%s'" "$1"
+  else
+    printf '%q' "$1"
+  fi
+}
 # srun's note "tasks 0-1: Exited with exit code 3" repeats the stop fastrt-mpi has reported; the
 # filter drops only that line. It ignores the stop signals, so that scancel, which signals every
 # process of the job, cannot cut the ranks' last lines off.
@@ -212,8 +222,8 @@ resubmit_command() {
   [ "$LAUNCHER" != srun ] && exp+=",LAUNCHER=$LAUNCHER"
   [ -n "$MODULES" ] && exp+=",MODULES=$MODULES"
   [ "$REQUEUE_ON_TIMEOUT" = 1 ] && exp+=",REQUEUE_ON_TIMEOUT=1"
-  printf 'sbatch -J %q --ntasks=%s --cpus-per-task=%s --export=%q %q' \
-    "$job_name" "$ntasks" "$cpus" "$exp" "$script"
+  echo "sbatch -J $(shell_word "$job_name") --ntasks=$ntasks --cpus-per-task=$cpus" \
+    "--export=$(shell_word "$exp") $(shell_word "$script")"
 }
 
 # Forward the time-limit warning (USR1) and scancel's TERM to the launcher, which passes it to
@@ -231,9 +241,10 @@ on_signal() {
   signals=$((signals + 1))
   log "got SIG$1 at $(date +%T.%3N); asking the ranks to checkpoint and stop"
   [ -n "${step:-}" ] && kill -s "$1" "$step" 2>/dev/null
+  # A SIGUSR1 with 10 minutes or less left is taken for the time-limit warning.
   if [ "$1" = USR1 ] && times=$(job_seconds); then
-    read -r elapsed limit _ <<<"$times"
-    if [ $((2 * elapsed)) -lt "$limit" ]; then
+    read -r elapsed limit left <<<"$times"
+    if [ "$left" -le 600 ] && [ $((2 * elapsed)) -lt "$limit" ]; then
       log "warning: the time-limit warning came ${elapsed} s into a ${limit} s limit: more than" \
         "half the job went to its lead (--signal=B:USR1@N); choose N well under half the limit"
     fi

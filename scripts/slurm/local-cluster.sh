@@ -9,7 +9,8 @@
 #   eval "$(scripts/slurm/local-cluster.sh env)"   # export SLURM_CONF for sbatch, squeue, ...
 #
 # Settings (environment):
-#   FASTRT_SLURM_DIR   the state folder (default ${XDG_RUNTIME_DIR:-/tmp}/fastrt-slurm-$UID)
+#   FASTRT_SLURM_DIR   the state folder (default: the one the last start used, else
+#                      ${XDG_RUNTIME_DIR:-/tmp}/fastrt-slurm-$UID)
 #   FASTRT_SLURM_PORT  slurmctld's port; slurmd takes the next one (default: the first free
 #                      pair from 16817 up)
 # Exit codes: 0 ok, 1 failure (the message says why), 4 SLURM or munge is not installed.
@@ -17,7 +18,16 @@
 set -euo pipefail
 
 prog=local-cluster.sh
-D=${FASTRT_SLURM_DIR:-${XDG_RUNTIME_DIR:-/tmp}/fastrt-slurm-$(id -u)}
+# `start` notes its state folder here, so that env, status and stop find a folder that was
+# given to start alone (FASTRT_SLURM_DIR=... start, then env in another shell).
+LAST=${XDG_RUNTIME_DIR:-/tmp}/fastrt-slurm-$(id -u).last
+if [ -n "${FASTRT_SLURM_DIR:-}" ]; then
+  D=$FASTRT_SLURM_DIR
+elif [ -r "$LAST" ] && [ -d "$(cat "$LAST")" ]; then
+  D=$(cat "$LAST")
+else
+  D=${XDG_RUNTIME_DIR:-/tmp}/fastrt-slurm-$(id -u)
+fi
 CONF=$D/slurm.conf
 
 die() { echo "$prog: $*" >&2; exit 1; }
@@ -148,6 +158,7 @@ CONF
 cmd_start() {
   need_tools
   export SLURM_CONF=$CONF
+  mkdir -p "$D" && readlink -f "$D" >"$LAST"
   if daemons_up && sinfo -h >/dev/null 2>&1; then
     say "already running in $D"
     cmd_env_hint

@@ -8,15 +8,24 @@ Run by ctest, one case per test:  slurm_jobs.py --build DIR CASE
   timelimit      a real time limit: SIGUSR1 from SLURM, checkpoint, exit 3; resubmit: same bits
   requeue        the time-limit warning (scancel --signal=USR1 --batch) with
                  REQUEUE_ON_TIMEOUT=1: the job requeues itself and finishes with the same bits
-  scancel        scancel of a running job leaves no process behind
-  array          fastrt-frames.sbatch renders every entry of a list
+  scancel        scancel of a running job: a clean stop (no MPI_ABORT banner, no killed task,
+                 the script's own last lines), no process left behind
+  unanswered     a worker that does not answer the stop (SIGSTOP): MPI_Abort after 5 s ends
+                 the job; a worker killed outright (SIGKILL) ends it too
+  requeue_cap    REQUEUE_ON_TIMEOUT=1 with MAX_REQUEUES=1: the second stop is not requeued
+  shared         a second job of the same name and scene is refused while the first runs,
+                 and other settings get a checkpoint of their own
+  array          fastrt-frames.sbatch renders every entry of a list; a second list cannot
+                 overwrite the first's frames
 Exit code 77 (a ctest skip) when SLURM or munge is not installed or the daemons cannot start,
 unless FASTRT_REQUIRE_SLURM=1 (then it is a failure).
 """
 import argparse
+import glob
 import json
 import os
 import re
+import shlex
 import shutil
 import signal
 import subprocess
@@ -162,14 +171,28 @@ def rank_pid(jid, rank, timeout=30):
     raise Fail(f"rank {rank} of job {jid} not found")
 
 
-def wait_for_tiles(c, jid, ck, min_bytes, timeout=90):
+def wait_for_tiles(c, jid, pattern, min_bytes, timeout=90):
+    """The checkpoint matching `pattern` (a glob: fastrt.sbatch keys its name by the
+    settings) once it holds min_bytes."""
     t0 = time.time()
     while time.time() - t0 < timeout:
-        if os.path.exists(ck) and os.path.getsize(ck) >= min_bytes:
-            return
+        for ck in glob.glob(pattern):
+            if os.path.getsize(ck) >= min_bytes:
+                return ck
         check(c.alive(jid), f"job {jid} ended before it could be interrupted: {c.job(jid)}")
         time.sleep(0.05)
-    raise Fail(f"checkpoint {ck} did not grow")
+    raise Fail(f"checkpoint {pattern} did not grow")
+
+
+def check_clean_stop(logtext, what, script="fastrt.sbatch"):
+    """The log of a stop holds fastrt's own lines only (no Open MPI abort banner, no task
+    that SLURM killed, no PMIx error, no srun report), ending with the script's."""
+    foreign = [l for l in logtext.splitlines()
+               if not l.startswith((f"{script}: ", "fastrt-mpi: "))]
+    check(not foreign, f"{what}: the log of a stop has lines not fastrt's: {foreign}\n{logtext}")
+    check(re.search(rf"^{re.escape(script)}: .*checkpoint .* kept", logtext, re.M),
+          f"{what}: the script's own 'checkpoint kept' line is missing:\n{logtext}")
+    check("stopped by SIG" in logtext, f"{what}: fastrt-mpi's own stop line is missing")
 
 
 def read(path):
@@ -254,9 +277,9 @@ def case_bits(c, work):
               f"{launcher}: job {jid}: {info.get('JobState')} {info.get('ExitCode')}:\n{logtext}")
         check(os.path.exists(exr) and same_file(exr, ref),
               f"{launcher}: the image differs from fastrt's:\n{logtext}")
-        png = os.path.join(out, f"fastrt-{jid}.png")
+        png = os.path.join(out, "default.png")  # named by the scene
         check(os.path.exists(png), f"{launcher}: no {png}")
-        with open(os.path.join(out, f"fastrt-{jid}.stats.json")) as f:
+        with open(os.path.join(out, "default.stats.json")) as f:
             stats = json.load(f)
         ranks = 2 if launcher == "srun" else 3
         check(stats["ranks"] == ranks and len(stats["workers"]) == ranks - 1,
@@ -265,7 +288,7 @@ def case_bits(c, work):
         check(all(w["threads"] == threads for w in stats["workers"]),
               f"{launcher}: threads per rank {[w['threads'] for w in stats['workers']]}, "
               f"expected {threads} (from --cpus-per-task)")
-        check(not os.path.exists(os.path.join(out, "fastrt-default.ckpt")),
+        check(not glob.glob(os.path.join(out, "*.ckpt")),
               "the checkpoint was kept after the image was written")
         m = re.search(r"done in ([\d.]+) s", logtext)
         log(f"MEASURE bits {launcher}: submit to gone {t_end - t0:.2f} s, running to gone "
@@ -277,67 +300,91 @@ def case_bits(c, work):
 def case_timelimit(c, work):
     """A job whose time limit is shorter than its render. SLURM checks limits every 30 s
     and sends the warning once limit - N - 30 s have passed (up to 30 s early, never late):
-    with --time=1 --signal=B:USR1@20, at the first check 10 s or more into the job, 10 to
-    40 s in (20 to 50 s before the limit). So
-    that the render outlasts that on any machine without costing CPU, the test freezes the
-    worker rank (SIGSTOP) once a few tiles are in: the render then cannot finish before the
-    limit, like a long one. The master gets the signal, flushes, exits 3; the resubmitted job
-    (same name and scene) resumes and ends with the bits of an uninterrupted render."""
+    with --time=1 --signal=B:USR1@20, 10 to 40 s into the job. So that the render outlasts
+    that on any machine without costing CPU, the test freezes the worker rank (SIGSTOP) once a
+    few tiles are in. The ranks stop together (a clean log), the script waits for the limit so
+    that SLURM records TIMEOUT (TIMEOUT_STATE=1, the default) and says when the warning came
+    in the first half of the limit; the resubmitted job (the command the log prints) resumes
+    and ends with the bits of an uninterrupted render."""
     out = os.path.join(work, "out")
-    ck = os.path.join(out, "limit-default.ckpt")
     exr1 = os.path.join(work, "first.exr")
     jid = c.sbatch(SBATCH, work, ["-J", "limit", "--time=1", "--signal=B:USR1@20"],
                    base_export(c, out, FASTRT_OPTS=f"{SLOW} --exr {exr1}"))
-    wait_for_tiles(c, jid, ck, 60_000)
+    ck = wait_for_tiles(c, jid, os.path.join(out, "limit-default-*.ckpt"), 60_000)
     worker = rank_pid(jid, 1)
     os.kill(worker, signal.SIGSTOP)
     ref = reference(c, work, SLOW, "ref")  # meanwhile: the CPUs are free
-    info = c.wait_gone(jid, 90)
+    info = c.wait_gone(jid, 120)
     logtext = read(os.path.join(work, f"limit-{jid}.out"))
     check("got SIGUSR1" in logtext, f"no time-limit signal reached the script:\n{logtext}")
-    check(info.get("ExitCode") == "3:0", f"exit code {info.get('ExitCode')}, expected 3:\n{logtext}")
-    check(info.get("JobState") != "TIMEOUT", "the job ran into its limit instead of stopping")
+    check(info.get("JobState") == "TIMEOUT", f"state {info.get('JobState')}, expected TIMEOUT "
+          f"(the script waits for the limit):\n{logtext}")
+    check("waiting" in logtext and "SLURM records TIMEOUT" in logtext, f"no wait:\n{logtext}")
+    check_clean_stop(logtext.split("waiting")[0], "time limit")
     check(os.path.getsize(ck) >= 60_000, "the checkpoint has no tiles")
     check(not os.path.exists(exr1), "an interrupted job wrote the final image")
     sig, end = log_times(logtext)
     start = info.get("StartTime", "")
+    h, m, sec = start.split("T")[1].split(":")
+    elapsed = sig - (int(h) * 3600 + int(m) * 60 + int(sec))
+    early = 2 * elapsed < 59  # squeue's whole seconds against the log's milliseconds
+    check(("more than half the job" in logtext) == early,
+          f"the warning {elapsed} s into a 60 s limit: half-limit note wrong:\n{logtext}")
     log(f"MEASURE timelimit: job {jid} started {start}, time limit 60 s, --signal=B:USR1@20: "
         f"signal {logtext.split('got SIGUSR1 at ')[1].split(';')[0]}, ranks ended "
         f"{(end - sig) if sig and end else float('nan'):.3f} s after the signal")
+    m = re.search(r"resubmit \(it resumes\): (sbatch .*)$", logtext, re.M)
+    check(m, f"no resubmit command in:\n{logtext}")
     exr2 = os.path.join(work, "final.exr")
-    jid2 = c.sbatch(SBATCH, work, ["-J", "limit"],
-                    base_export(c, out, FASTRT_OPTS=f"{SLOW} --exr {exr2}"))
+    cmd = shlex.split(m.group(1))
+    check(cmd[1:3] == ["-J", "limit"] and cmd[-1].endswith("fastrt.sbatch"), f"command {cmd}")
+    # The printed command, with the final image going elsewhere: FASTRT_OPTS is part of the
+    # checkpoint's key, so the --exr path stays and the file is copied after.
+    r = c.run(cmd[:1] + ["--parsable"] + cmd[1:], cwd=work)
+    check(r.returncode == 0, f"the printed resubmit command failed: {r.stderr}")
+    jid2 = r.stdout.strip().split(";")[0]
     info2 = c.wait_gone(jid2, 120)
     logtext2 = read(os.path.join(work, f"limit-{jid2}.out"))
     check(info2.get("ExitCode") == "0:0", f"resubmitted job: {info2.get('ExitCode')}:\n{logtext2}")
-    with open(os.path.join(out, f"limit-{jid2}.stats.json")) as f:
+    with open(os.path.join(out, "limit-default.stats.json")) as f:
         stats = json.load(f)
     check(stats["tiles_resumed"] > 0, "the resubmitted job did not resume")
-    check(same_file(exr2, ref), "the resumed image differs from an uninterrupted render")
+    check(same_file(exr1, ref), "the resumed image differs from an uninterrupted render")
+    check(not os.path.exists(os.path.join(out, "limit-default.preview.png")),
+          "the preview was left once the image was written")
     log(f"MEASURE timelimit: resumed {stats['tiles_resumed']} of {stats['tiles']} tiles")
 
 
-def case_requeue(c, work):
-    """The time-limit warning as SLURM sends it with --signal=B:USR1 (scancel --signal=USR1
-    --batch), REQUEUE_ON_TIMEOUT=1: checkpoint, exit 3, scontrol requeue; the requeued job
-    (same id) resumes and ends with the bits of an uninterrupted render."""
-    out = os.path.join(work, "out")
-    ck = os.path.join(out, "rq-default.ckpt")
-    exr = os.path.join(work, "rq.exr")
-    jid = c.sbatch(SBATCH, work, ["-J", "rq"], base_export(
-        c, out, REQUEUE_ON_TIMEOUT=1, FASTRT_OPTS=f"{SLOW} --exr {exr}"))
-    wait_for_tiles(c, jid, ck, 60_000)
-    t_sig = time.time()
+def requeued_job(c, work, name, out, more, min_bytes=60_000):
+    """A SLOW render with REQUEUE_ON_TIMEOUT=1, given the time-limit warning as SLURM sends
+    it with --signal=B:USR1 (scancel --signal=USR1 --batch) once tiles are in; returns the job
+    id and its checkpoint, the requeued run started."""
+    exr = os.path.join(work, f"{name}.exr")
+    jid = c.sbatch(SBATCH, work, ["-J", name], base_export(
+        c, out, REQUEUE_ON_TIMEOUT=1, FASTRT_OPTS=f"{SLOW} --exr {exr}", **more))
+    ck = wait_for_tiles(c, jid, os.path.join(out, f"{name}-default-*.ckpt"), min_bytes)
     r = c.run(["scancel", "--signal=USR1", "--batch", jid])
     check(r.returncode == 0, f"scancel --signal: {r.stderr}")
+    return jid, ck, exr
+
+
+def case_requeue(c, work):
+    """The time-limit warning with REQUEUE_ON_TIMEOUT=1: checkpoint, exit 3, scontrol requeue;
+    the requeued job (same id, same names) resumes and ends with the bits of an uninterrupted
+    render. The stop's log is clean."""
+    out = os.path.join(work, "out")
+    t_sig = time.time()
+    jid, ck, exr = requeued_job(c, work, "rq", out, {})
     ref = reference(c, work, SLOW, "ref")
     info = c.wait_gone(jid, 120)
     logtext = read(os.path.join(work, f"rq-{jid}.out"))
     check(info.get("JobState") == "COMPLETED", f"{info.get('JobState')}:\n{logtext}")
     check(info.get("Restarts") == "1", f"Restarts={info.get('Restarts')}, expected 1:\n{logtext}")
-    check("requeueing job" in logtext and "restart 1" in logtext, f"no requeue in:\n{logtext}")
+    check("requeued (restart 1 of at most 5)" in logtext and "restart 1)" in logtext,
+          f"no requeue in:\n{logtext}")
+    check_clean_stop(logtext.split("requeued (restart")[0], "requeue")
     check(same_file(exr, ref), "the requeued job's image differs from an uninterrupted render")
-    with open(os.path.join(out, f"rq-{jid}.stats.json")) as f:
+    with open(os.path.join(out, "rq-default.stats.json")) as f:
         stats = json.load(f)
     check(stats["tiles_resumed"] > 0, "the requeued job did not resume")
     sig, end = log_times(logtext)
@@ -346,12 +393,38 @@ def case_requeue(c, work):
         f"{stats['tiles']} tiles")
 
 
-def case_scancel(c, work):
-    """scancel of a running job: the ranks checkpoint on SIGTERM, and no process is left."""
+def case_requeue_cap(c, work):
+    """MAX_REQUEUES=1: the first time-limit stop requeues the job, the second (restart 1) does
+    not: the job ends with the checkpoint kept and the resubmit command, instead of requeueing
+    forever."""
     out = os.path.join(work, "out")
-    ck = os.path.join(out, "cancel-default.ckpt")
+    jid, ck, _ = requeued_job(c, work, "cap", out, {"MAX_REQUEUES": "1"})
+    logf = os.path.join(work, f"cap-{jid}.out")
+    t0 = time.time()
+    while "restart 1)" not in (read(logf) if os.path.exists(logf) else ""):
+        check(time.time() - t0 < 120, f"the job was not requeued: {c.job(jid)}")
+        time.sleep(0.2)
+    size = os.path.getsize(ck)
+    wait_for_tiles(c, jid, ck, size + 20_000)  # the requeued run renders
+    r = c.run(["scancel", "--signal=USR1", "--batch", jid])
+    check(r.returncode == 0, f"scancel --signal: {r.stderr}")
+    info = c.wait_gone(jid, 60)
+    logtext = read(logf)
+    check(info.get("Restarts") == "1", f"Restarts={info.get('Restarts')}:\n{logtext}")
+    check("not requeued: restart 1 of MAX_REQUEUES=1" in logtext, f"no cap:\n{logtext}")
+    check(info.get("ExitCode") == "3:0", f"exit {info.get('ExitCode')}:\n{logtext}")
+    check("resubmit (it resumes): sbatch -J cap" in logtext, f"no resubmit command:\n{logtext}")
+    check(os.path.getsize(ck) > size, "the checkpoint was not kept")
+    log(f"MEASURE requeue_cap: stopped twice, requeued once, {time.time() - t0:.1f} s from the "
+        "requeue to the end")
+
+
+def case_scancel(c, work):
+    """scancel of a running job: the ranks checkpoint on SIGTERM and stop together, the log
+    holds no crash lines and ends with the script's own, and no process is left."""
+    out = os.path.join(work, "out")
     jid = c.sbatch(SBATCH, work, ["-J", "cancel"], base_export(c, out, FASTRT_OPTS=SLOW))
-    wait_for_tiles(c, jid, ck, 60_000)
+    ck = wait_for_tiles(c, jid, os.path.join(out, "cancel-default-*.ckpt"), 60_000)
     check(len(procs_of_job(jid)) >= 2, "no processes of the job found")
     t0 = time.time()
     r = c.run(["scancel", jid])
@@ -373,12 +446,81 @@ def case_scancel(c, work):
     check(not names, f"processes of cancelled job {jid} left: {names}")
     check(info.get("JobState") == "CANCELLED", f"state {info.get('JobState')}")
     check(os.path.getsize(ck) >= 60_000, "no checkpoint kept")
+    # slurmstepd's "*** JOB n CANCELLED ***" lines are SLURM's record of the scancel itself.
+    logtext = "\n".join(l for l in read(os.path.join(work, f"cancel-{jid}.out")).splitlines()
+                        if "CANCELLED AT" not in l)
+    check_clean_stop(logtext, "scancel")
     log(f"MEASURE scancel: job gone {t_gone:.2f} s after scancel, no process left")
+
+
+def case_unanswered(c, work):
+    """A worker that cannot answer the stop (SIGSTOP: a hung node): the master waits 5 s for
+    it, then ends the job with MPI_Abort, the checkpoint kept. A worker killed outright
+    (SIGKILL) ends the job too (srun --kill-on-bad-exit)."""
+    out = os.path.join(work, "out")
+    jid = c.sbatch(SBATCH, work, ["-J", "hung"], base_export(c, out, FASTRT_OPTS=SLOW))
+    ck = wait_for_tiles(c, jid, os.path.join(out, "hung-default-*.ckpt"), 60_000)
+    os.kill(rank_pid(jid, 1), signal.SIGSTOP)
+    t0 = time.time()
+    r = c.run(["scancel", "--signal=USR1", "--batch", jid])
+    check(r.returncode == 0, f"scancel --signal: {r.stderr}")
+    info = c.wait_gone(jid, 60)
+    took = time.time() - t0
+    logtext = read(os.path.join(work, f"hung-{jid}.out"))
+    check("did not answer the stop within 5 s" in logtext, f"no fallback line:\n{logtext}")
+    check(info.get("ExitCode") == "3:0", f"exit {info.get('ExitCode')}:\n{logtext}")
+    check(5 <= took < 40, f"the job ended {took:.1f} s after the signal")
+    check(os.path.getsize(ck) >= 60_000, "no checkpoint kept")
+    jid2 = c.sbatch(SBATCH, work, ["-J", "dead"], base_export(c, out, FASTRT_OPTS=SLOW))
+    wait_for_tiles(c, jid2, os.path.join(out, "dead-default-*.ckpt"), 60_000)
+    t1 = time.time()
+    os.kill(rank_pid(jid2, 1), signal.SIGKILL)
+    info2 = c.wait_gone(jid2, 60)
+    check(info2.get("ExitCode") != "0:0", f"a job with a killed worker exited 0")
+    check(not procs_of_job(jid2), "processes of the job with a killed worker are left")
+    log(f"MEASURE unanswered: a hung worker: job gone {took:.1f} s after the signal; a killed "
+        f"worker: job gone {time.time() - t1:.1f} s after the kill")
+
+
+def case_shared(c, work):
+    """Two jobs of the same name and scene (a preview while a long render runs): the second
+    is refused at once with advice that keeps the first's checkpoint; the same name with other
+    settings, once the first is stopped, gets a checkpoint of its own, the first's untouched."""
+    out = os.path.join(work, "out")
+    jid = c.sbatch(SBATCH, work, ["-J", "film"], base_export(c, out, FASTRT_OPTS=SLOW))
+    ck = wait_for_tiles(c, jid, os.path.join(out, "film-default-*.ckpt"), 60_000)
+    # The first job holds the node's CPUs: the second runs as the script alone, as a job that
+    # starts beside it on a larger cluster would.
+    r = subprocess.run(["bash", SBATCH], capture_output=True, text=True, timeout=60,
+                       env=dict(c.env, SLURM_JOB_NAME="film", SLURM_JOB_ID="999999",
+                                **base_export(c, out, FASTRT_OPTS=SMALL)))
+    log2 = r.stderr
+    check(r.returncode == 2, f"second job: exit {r.returncode}:\n{log2}")
+    check(f"another job ({jid})" in log2 and "another job name" in log2 and "delete" not in log2,
+          f"no safe refusal:\n{log2}")
+    check(c.alive(jid), "the first job did not survive the second")
+    c.run(["scancel", jid])
+    c.wait_gone(jid, 60)
+    with open(ck, "rb") as f:
+        kept = f.read()
+    jid3 = c.sbatch(SBATCH, work, ["-J", "film", "--cpus-per-task=1", "--ntasks=1"],
+                    base_export(c, out, FASTRT_OPTS=SMALL, KEEP_CHECKPOINT=1))
+    info3 = c.wait_gone(jid3, 60)
+    log3 = read(os.path.join(work, f"film-{jid3}.out"))
+    check(info3.get("ExitCode") == "0:0", f"other settings: {info3.get('ExitCode')}:\n{log3}")
+    cks = glob.glob(os.path.join(out, "film-default-*.ckpt"))
+    check(len(cks) == 2, f"expected two checkpoints, one per setting: {cks}")
+    with open(ck, "rb") as f:
+        check(f.read() == kept, "the first job's checkpoint changed")
+    log("MEASURE shared: a second job of one name refused; other settings, another checkpoint")
 
 
 def case_array(c, work):
     """fastrt-frames.sbatch: every entry of a list (comments and blank lines skipped, the
-    default scene, a scene file relative to the list) gives its own image, fastrt's bits."""
+    default scene, a scene file relative to the list) gives its own image, fastrt's bits,
+    named by the list. A second list of the same name in another folder, into the same
+    OUTPUT, is refused and leaves the first's frames as they were; --array=0 and an entry past
+    the end are clear errors; SKIP_DONE skips a frame only for the same settings."""
     shutil.copy(os.path.join(ROOT, "scenes", "default.json"), os.path.join(work, "room.json"))
     entries = [("-", "--width 64 --height 48"),
                ("-", "--width 80 --height 60 --spp 4 --shadow-samples 4"),
@@ -402,20 +544,54 @@ def case_array(c, work):
         time.sleep(0.1)
     took = time.time() - t0
     for i in range(1, len(entries) + 1):
-        exr = os.path.join(out, f"anim-{i:04d}.exr")
+        exr = os.path.join(out, f"frames-{i:04d}.exr")
         logf = os.path.join(work, f"anim-{jid}_{i}.out")
         text = read(logf) if os.path.exists(logf) else "(no log)"
         check(os.path.exists(exr), f"frame {i} missing:\n{text}")
         check(same_file(exr, refs[i - 1]), f"frame {i} differs from fastrt's")
-        check(os.path.exists(os.path.join(out, f"anim-{i:04d}.png")), f"frame {i}: no png")
-        check(not os.path.exists(os.path.join(out, f"anim-{i:04d}.ckpt")), "checkpoint kept")
-    # An entry past the end of the list is a clear error, exit 2.
-    jid2 = c.sbatch(FRAMES, work, ["-J", "anim", "--array=9", "--cpus-per-task=1"],
-                    base_export(c, out, LIST=lst))
-    info = c.wait_gone(jid2, 60)
-    check(info.get("ExitCode") == "2:0", f"entry 9: exit {info.get('ExitCode')}")
-    check("has no entry 9" in read(os.path.join(work, f"anim-{jid2}_9.out")), "no message")
+        check(os.path.exists(os.path.join(out, f"frames-{i:04d}.png")), f"frame {i}: no png")
+        check(not os.path.exists(os.path.join(out, f"frames-{i:04d}.ckpt")), "checkpoint kept")
+    # Another list named frames.txt (another folder, other entries), same OUTPUT and default
+    # job name: refused, the first list's frames unchanged.
+    other = os.path.join(work, "other")
+    os.makedirs(other)
+    lst2 = os.path.join(other, "frames.txt")
+    with open(lst2, "w") as f:
+        f.write("- --width 32 --height 24\n")
+    before = {n: read_bytes(os.path.join(out, n)) for n in os.listdir(out)}
+    jid2 = c.sbatch(FRAMES, work, ["--array=1", "--cpus-per-task=1"],
+                    base_export(c, out, LIST=lst2))
+    info2 = c.wait_gone(jid2, 60)
+    log2 = read(os.path.join(work, f"fastrt-frames-{jid2}_1.out"))
+    check(info2.get("ExitCode") == "2:0", f"second list: exit {info2.get('ExitCode')}:\n{log2}")
+    check("not overwritten" in log2 and lst in log2, f"no refusal naming the first list:\n{log2}")
+    after = {n: read_bytes(os.path.join(out, n)) for n in os.listdir(out)}
+    check(after == before, "the second list changed the first's outputs")
+    # The same list again with SKIP_DONE=1: nothing to do; with other settings: refused.
+    jid3 = c.sbatch(FRAMES, work, ["--array=1", "--cpus-per-task=1"],
+                    base_export(c, out, LIST=lst, EXR=1, SKIP_DONE=1))
+    info3 = c.wait_gone(jid3, 60)
+    log3 = read(os.path.join(work, f"fastrt-frames-{jid3}_1.out"))
+    check(info3.get("ExitCode") == "0:0" and "skipped (SKIP_DONE=1)" in log3, f"skip:\n{log3}")
+    jid4 = c.sbatch(FRAMES, work, ["--array=1", "--cpus-per-task=1"],
+                    base_export(c, out, LIST=lst, EXR=1, SKIP_DONE=1, FASTRT_OPTS="--spp 2"))
+    info4 = c.wait_gone(jid4, 60)
+    log4 = read(os.path.join(work, f"fastrt-frames-{jid4}_1.out"))
+    check(info4.get("ExitCode") == "2:0" and "not overwritten" in log4, f"settings:\n{log4}")
+    # An entry past the end, and task 0 (entries count from 1), are clear errors, exit 2.
+    for task, words in [(9, "has no entry 9"), (0, "numbered from 1")]:
+        j = c.sbatch(FRAMES, work, ["-J", "anim", f"--array={task}", "--cpus-per-task=1"],
+                     base_export(c, out, LIST=lst))
+        info = c.wait_gone(j, 60)
+        text = read(os.path.join(work, f"anim-{j}_{task}.out"))
+        check(info.get("ExitCode") == "2:0", f"entry {task}: exit {info.get('ExitCode')}")
+        check(words in text and "sed" not in text, f"entry {task}: {text}")
     log(f"MEASURE array: {len(entries)} frames in {took:.2f} s from submission")
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
 
 
 CASES = {n[5:]: f for n, f in globals().items() if n.startswith("case_")}
