@@ -14,7 +14,8 @@ gtest_discover_tests(fastrt_tests DISCOVERY_TIMEOUT 60)
 if(TARGET fastrt-mpi)
   find_package(Python3 COMPONENTS Interpreter QUIET)
   if(Python3_Interpreter_FOUND)
-    foreach(case bits bad_scene sigterm_resume sigusr1_resume kill_worker_resume
+    foreach(case bits bad_scene sigterm_resume sigusr1_resume worker_first_resume
+                 master_only_resume unanswered_stop kill_worker_resume
                  kill_master_resume foreign_checkpoint binding_warning chunked_broadcast
                  straggler mpirun_sigterm_exit stop_while_loading disk_full
                  timeline)

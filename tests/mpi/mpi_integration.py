@@ -4,6 +4,7 @@
 Run by ctest, one case per test:  mpi_integration.py --build DIR CASE
 """
 import argparse
+import glob
 import os
 import signal
 import subprocess
@@ -238,6 +239,13 @@ def interrupted_then_resumed(build, work, how):
     if how in ("sigterm", "sigusr1"):
         # mpirun forwards SIGUSR1 (SLURM's time-limit warning) to every rank.
         proc.send_signal(signal.SIGTERM if how == "sigterm" else signal.SIGUSR1)
+    elif how in ("worker_first", "master_only"):
+        # One rank gets the signal: a worker (it tells the master), or rank 0 alone (the
+        # workers, which never see it, are told to halt).
+        ranks = wait_for_ranks(proc, 3, timeout=5)
+        victim = 2 if how == "worker_first" else 0
+        check(victim in ranks, f"rank {victim} not found among {ranks}")
+        os.kill(ranks[victim], signal.SIGTERM if how == "worker_first" else signal.SIGUSR1)
     else:
         ranks = wait_for_ranks(proc, 3, timeout=5)
         victim = {"kill_worker": 2, "kill_master": 0}[how]
@@ -249,9 +257,15 @@ def interrupted_then_resumed(build, work, how):
         proc.kill()
         raise Fail(f"{how}: the job hung instead of ending")
     check(proc.returncode != 0, f"{how}: exit code 0 after interruption")
-    if how in ("sigterm", "sigusr1"):
+    if how in ("sigterm", "sigusr1", "worker_first", "master_only"):
         check("--resume" in err, f"no resume hint in: {err!r}")
         check(os.path.exists(os.path.join(work, "out.preview.png")), "no preview written")
+        # A coordinated stop: every rank finalizes, no MPI_Abort.
+        check("MPI_ABORT" not in err, f"{how}: the stop ended by MPI_Abort: {err!r}")
+        name = "SIGUSR1" if how in ("sigusr1", "master_only") else "SIGTERM"
+        check(f"stopped by {name}" in err, f"{how}: no 'stopped by {name}' in {err!r}")
+    if how in ("worker_first", "master_only"):
+        check(proc.returncode == 3, f"{how}: exit {proc.returncode}, expected 3: {err!r}")
     check(not os.path.exists(exr), f"{how}: final image written by an interrupted job")
     size_before = os.path.getsize(ck)
     # Resume with another rank count and thread count: same bits as an uninterrupted render.
@@ -275,6 +289,42 @@ def case_sigterm_resume(build, work):
 
 def case_sigusr1_resume(build, work):
     interrupted_then_resumed(build, work, "sigusr1")
+
+
+def case_worker_first_resume(build, work):
+    interrupted_then_resumed(build, work, "worker_first")
+
+
+def case_master_only_resume(build, work):
+    interrupted_then_resumed(build, work, "master_only")
+
+
+def case_unanswered_stop(build, work):
+    """A worker that cannot answer the stop (SIGSTOP) while rank 0 gets SIGTERM: rank 0 waits
+    protocol.h's kHaltAnswerSeconds (5 s) for it, then ends the job with MPI_Abort, the
+    checkpoint flushed: the job ends rather than hanging in MPI_Finalize."""
+    ck = os.path.join(work, "ck.bin")
+    mpi = os.path.join(build, "fastrt-mpi")
+    proc = subprocess.Popen(mpirun(3) + [mpi] + SLOW + ["--checkpoint", ck, "-o",
+                                                        os.path.join(work, "out.png")],
+                            env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for_tiles(ck, 100_000, proc)
+    ranks = wait_for_ranks(proc, 3, timeout=5)
+    check(0 in ranks and 2 in ranks, f"ranks {ranks}")
+    os.kill(ranks[2], signal.SIGSTOP)
+    os.kill(ranks[0], signal.SIGTERM)
+    t0 = time.time()
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        raise Fail("the job hung with a worker that does not answer")
+    took = time.time() - t0
+    check(proc.returncode == 3, f"exit {proc.returncode}, expected 3: {err!r}")
+    check("did not answer the stop within 5 s" in err, f"no fallback line: {err!r}")
+    check(5 <= took < 30, f"the job ended {took:.1f} s after the signal")
+    check(os.path.getsize(ck) >= 100_000, "the checkpoint was not kept")
+    print(f"unanswered stop: job ended {took:.2f} s after SIGTERM to rank 0")
 
 
 def case_binding_warning(build, work):
@@ -388,9 +438,14 @@ def case_mpirun_sigterm_exit(build, work):
                FASTRT_OPTS=" ".join(SLOW))
     script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
                           "slurm", "fastrt.sbatch")
-    ck = os.path.join(out, "term-default.ckpt")
     proc = subprocess.Popen(["bash", script], env=env, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
+    # The script keys the checkpoint's name by the settings: term-default-KEY.ckpt.
+    t0 = time.time()
+    while not glob.glob(os.path.join(out, "term-default-*.ckpt")):
+        check(time.time() - t0 < 60 and proc.poll() is None, "no checkpoint appeared")
+        time.sleep(0.05)
+    ck = glob.glob(os.path.join(out, "term-default-*.ckpt"))[0]
     wait_for_tiles(ck, 100_000, proc)
     proc.send_signal(signal.SIGTERM)
     try:
