@@ -314,13 +314,21 @@ def case_timelimit(c, work):
     worker = rank_pid(jid, 1)
     os.kill(worker, signal.SIGSTOP)
     ref = reference(c, work, SLOW, "ref")  # meanwhile: the CPUs are free
+    # The frozen worker is let go as soon as the warning has come, so that it answers the stop
+    # (a worker that cannot answer ends the job by MPI_Abort: slurm.unanswered).
+    logf = os.path.join(work, f"limit-{jid}.out")
+    t0 = time.time()
+    while "got SIGUSR1" not in read(logf):
+        check(time.time() - t0 < 90 and c.alive(jid), f"no warning came:\n{read(logf)}")
+        time.sleep(0.05)
+    os.kill(worker, signal.SIGCONT)
     info = c.wait_gone(jid, 120)
-    logtext = read(os.path.join(work, f"limit-{jid}.out"))
+    logtext = read(logf)
     check("got SIGUSR1" in logtext, f"no time-limit signal reached the script:\n{logtext}")
     check(info.get("JobState") == "TIMEOUT", f"state {info.get('JobState')}, expected TIMEOUT "
           f"(the script waits for the limit):\n{logtext}")
     check("waiting" in logtext and "SLURM records TIMEOUT" in logtext, f"no wait:\n{logtext}")
-    check_clean_stop(logtext.split("waiting")[0], "time limit")
+    check_clean_stop(logtext.split("fastrt.sbatch: waiting")[0], "time limit")
     check(os.path.getsize(ck) >= 60_000, "the checkpoint has no tiles")
     check(not os.path.exists(exr1), "an interrupted job wrote the final image")
     sig, end = log_times(logtext)
