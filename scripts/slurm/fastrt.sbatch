@@ -12,7 +12,7 @@
 # --cpus-per-task=C --overcommit. docs/cluster.md explains the choices and the numbers.
 #
 # Everything a user sets is in "Settings" below; each can also be given at submission with
-# sbatch --export=ALL,NAME=value,... (the #SBATCH lines: with sbatch options, which win).
+# sbatch --export=ALL,VAR=value,... (the #SBATCH lines: with sbatch options, which win).
 #
 # Files (NAME is the scene's name, e.g. balls for balls.dat, default for the bundled scene;
 # with sbatch -J JOB it is JOB-<scene>):
