@@ -17,6 +17,7 @@ Run by ctest, one case per test:  slurm_jobs.py --build DIR CASE
                  and other settings get a checkpoint of their own
   array          fastrt-frames.sbatch renders every entry of a list; a second list cannot
                  overwrite the first's frames
+  messages       the scripts' refusals that need no cluster (mpirun as root, task 0, ...)
 Exit code 77 (a ctest skip) when SLURM or munge is not installed or the daemons cannot start,
 unless FASTRT_REQUIRE_SLURM=1 (then it is a failure).
 """
@@ -227,6 +228,11 @@ def case_start(c, work):
     if r.returncode != 0:
         raise Skip(f"the local SLURM daemons could not start (exit {r.returncode})")
     c.require_up()
+    # `env` in another shell, without the folder given to start, finds it.
+    env = {k: v for k, v in c.env.items() if k != "FASTRT_SLURM_DIR"}
+    r = subprocess.run([CLUSTER_SH, "env"], env=env, capture_output=True, text=True, timeout=30)
+    want = f"export SLURM_CONF={os.path.realpath(c.dir)}/slurm.conf"
+    check(r.stdout.strip() == want, f"env after start: {r.stdout!r}, expected {want!r}")
 
 
 def case_stop(c, work):
@@ -602,6 +608,30 @@ def read_bytes(path):
         return f.read()
 
 
+def case_messages(c, work):
+    """The scripts' refusals that need no cluster, run as plain scripts: mpirun as root
+    without Open MPI's two variables, a list task outside an array, a missing fastrt-mpi."""
+    out = os.path.join(work, "out")
+    lst = os.path.join(work, "l.txt")
+    with open(lst, "w") as f:
+        f.write("-\n")
+    env = {k: v for k, v in c.env.items() if not k.startswith("OMPI_ALLOW")}
+    runs = [
+        (SBATCH, dict(base_export(c, out, LAUNCHER="mpirun")), "mpirun refuses to run as root"
+         if os.getuid() == 0 else None),
+        (FRAMES, dict(base_export(c, out, LIST=lst)), "not an array task"),
+        (FRAMES, dict(base_export(c, out, LIST=lst), SLURM_ARRAY_TASK_ID="0"), "numbered from 1"),
+        (SBATCH, dict(base_export(c, out), FASTRT_BIN=work), "set FASTRT_BIN="),
+    ]
+    for script, more, words in runs:
+        if words is None:
+            continue
+        r = subprocess.run(["bash", script], env=dict(env, **more), capture_output=True,
+                           text=True, timeout=60)
+        check(r.returncode == 2 and words in r.stderr and len(r.stderr.splitlines()) == 1,
+              f"{os.path.basename(script)} {more}: exit {r.returncode}, {r.stderr!r}")
+
+
 CASES = {n[5:]: f for n, f in globals().items() if n.startswith("case_")}
 
 
@@ -616,7 +646,7 @@ def main():
     os.makedirs(work)
     require = os.environ.get("FASTRT_REQUIRE_SLURM") == "1"
     try:
-        if a.case not in ("start", "stop"):
+        if a.case not in ("start", "stop", "messages"):
             c.require_up()
         CASES[a.case](c, work)
     except Skip as e:
