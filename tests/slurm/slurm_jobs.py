@@ -17,6 +17,7 @@ Run by ctest, one case per test:  slurm_jobs.py --build DIR CASE
                  and other settings get a checkpoint of their own
   array          fastrt-frames.sbatch renders every entry of a list; a second list cannot
                  overwrite the first's frames
+  array_resume   a frame stopped by scancel resumes with the command its log prints
   messages       the scripts' refusals that need no cluster (mpirun as root, task 0, ...)
 Exit code 77 (a ctest skip) when SLURM or munge is not installed or the daemons cannot start,
 unless FASTRT_REQUIRE_SLURM=1 (then it is a failure).
@@ -601,6 +602,41 @@ def case_array(c, work):
         check(info.get("ExitCode") == "2:0", f"entry {task}: exit {info.get('ExitCode')}")
         check(words in text and "sed" not in text, f"entry {task}: {text}")
     log(f"MEASURE array: {len(entries)} frames in {took:.2f} s from submission")
+
+
+def case_array_resume(c, work):
+    """A frame stopped by scancel: a clean log that ends with the exact resubmit command (the
+    task, the list, the settings); that command, run as printed, resumes the frame to fastrt's
+    bits and removes the preview and the checkpoint."""
+    lst = os.path.join(work, "shots.txt")
+    with open(lst, "w") as f:
+        f.write(f"- {SLOW}\n")
+    out = os.path.join(work, "out")
+    jid = c.sbatch(FRAMES, work, ["--array=1", "--cpus-per-task=2"],
+                   base_export(c, out, LIST=lst, EXR=1))
+    ck = wait_for_tiles(c, jid, os.path.join(out, "shots-0001.ckpt"), 60_000)
+    r = c.run(["scancel", jid])
+    check(r.returncode == 0, f"scancel: {r.stderr}")
+    ref = reference(c, work, SLOW, "ref")
+    c.wait_gone(jid, 60)
+    logs = glob.glob(os.path.join(work, "fastrt-frames-*_1.out"))
+    check(len(logs) == 1, f"logs {logs}")
+    logtext = "\n".join(l for l in read(logs[0]).splitlines() if "CANCELLED AT" not in l)
+    check_clean_stop(logtext, "array scancel", script="fastrt-frames.sbatch")
+    m = re.search(r"resubmit \(it resumes\): (sbatch .*)$", logtext, re.M)
+    check(m, f"no resubmit command:\n{logtext}")
+    cmd = shlex.split(m.group(1))
+    check("--array=1" in cmd and any(f"LIST={lst}" in w for w in cmd), f"command {cmd}")
+    check(os.path.getsize(ck) >= 60_000, "no checkpoint kept")
+    r = c.run(cmd[:1] + ["--parsable"] + cmd[1:], cwd=work)
+    check(r.returncode == 0, f"the printed command failed: {r.stderr}")
+    info = c.wait_gone(r.stdout.strip().split(";")[0], 120)
+    check(info.get("ExitCode") == "0:0", f"resubmitted frame: {info.get('ExitCode')}")
+    with open(os.path.join(out, "shots-0001.stats.json")) as f:
+        check(json.load(f)["tiles_resumed"] > 0, "the resubmitted frame did not resume")
+    check(same_file(os.path.join(out, "shots-0001.exr"), ref), "the resumed frame differs")
+    check(not os.path.exists(ck) and not os.path.exists(os.path.join(out, "shots-0001.preview.png")),
+          "the checkpoint or the preview was left once the frame was done")
 
 
 def read_bytes(path):
