@@ -14,7 +14,8 @@ gtest_discover_tests(fastrt_tests DISCOVERY_TIMEOUT 60)
 if(TARGET fastrt-mpi)
   find_package(Python3 COMPONENTS Interpreter QUIET)
   if(Python3_Interpreter_FOUND)
-    foreach(case bits bad_scene sigterm_resume sigusr1_resume kill_worker_resume
+    foreach(case bits bad_scene sigterm_resume sigusr1_resume worker_first_resume
+                 master_only_resume unanswered_stop kill_worker_resume
                  kill_master_resume foreign_checkpoint binding_warning chunked_broadcast
                  straggler mpirun_sigterm_exit stop_while_loading disk_full
                  timeline)
@@ -94,7 +95,7 @@ if(TARGET fastrt-mpi)
                                                 SKIP_RETURN_CODE 77)
     set_tests_properties(slurm.stop PROPERTIES FIXTURES_CLEANUP fastrt_slurm TIMEOUT 120 RUN_SERIAL TRUE
                                                SKIP_RETURN_CODE 77)
-    foreach(case bits timelimit requeue scancel array)
+    foreach(case bits timelimit requeue requeue_cap scancel unanswered shared array array_resume messages)
       add_test(NAME slurm.${case}
                COMMAND ${Python3_EXECUTABLE} ${FASTRT_SLURM_TEST} --build ${PROJECT_BINARY_DIR} ${case})
       set_tests_properties(slurm.${case} PROPERTIES FIXTURES_REQUIRED fastrt_slurm TIMEOUT 300
