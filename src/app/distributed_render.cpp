@@ -210,6 +210,12 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         if (workers > 0) refuse_oversized_tiles(frame->todo());
         scene_bytes = encode_scene(job.scene);
         start = mpi::start_message(scene_bytes.size());
+        // The workers encode the PNG's rows when they can: rank 0 then only writes them.
+        const std::vector<Tile>& todo = frame->todo();
+        if (stream && std::all_of(todo.begin(), todo.end(),
+                                  [&](const Tile& t) { return t.width == job.scene.width; })) {
+            start.result_form = protocol::ResultForm::PngRows;
+        }
         timeline.mark("scene_encoded");
     } catch (const std::exception& e) {
         start.status = report_error(kMpiProgram, e);
@@ -306,11 +312,16 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
         std::vector<std::uint8_t>().swap(bytes);  // the scene is held once, by the context
         mark(protocol::WorkerEvent::SceneDecoded);
         const RenderSettings settings = scene.settings;
+        const int width = scene.width;
         const RenderContext context(std::move(scene), settings);
         TileRenderer renderer(context, threads);
         mark(protocol::WorkerEvent::BvhBuilt);
+        std::optional<TilePngEncoder> png;
+        if (start.result_form == protocol::ResultForm::PngRows) png.emplace(width, renderer);
         protocol::WorkerStatsMsg stats = worker_stats_from(timeline);
-        ending = run_worker_loop(renderer, stop_signal, stats, timeline.start()).ending;
+        ending =
+            run_worker_loop(renderer, png ? &*png : nullptr, stop_signal, stats, timeline.start())
+                .ending;
     } catch (const StopRequested& stop) {
         // Stopped while decoding or building the BVH: the master still decides how the job
         // ends, and counts this worker's stats.

@@ -113,8 +113,9 @@ WorkerEnd end_worker(MPI_Comm comm, Inbox& inbox, std::deque<PendingSend>& sends
 
 }  // namespace
 
-WorkerEnd run_worker_loop(TileRenderer& renderer, const std::function<int()>& stop_signal,
-                          protocol::WorkerStatsMsg stats, Clock::time_point start) {
+WorkerEnd run_worker_loop(TileRenderer& renderer, TilePngEncoder* png,
+                          const std::function<int()>& stop_signal, protocol::WorkerStatsMsg stats,
+                          Clock::time_point start) {
     const MPI_Comm comm = MPI_COMM_WORLD;
     auto mark = [&](protocol::WorkerEvent e) {
         stats.event_seconds[static_cast<int>(e)] = seconds(Clock::now() - start);
@@ -150,6 +151,7 @@ WorkerEnd run_worker_loop(TileRenderer& renderer, const std::function<int()>& st
         } catch (const StopRequested&) {
             break;  // the tile in hand is dropped: it is not in the checkpoint
         }
+        if (png) png->encode(result);
         const double busy = seconds(Clock::now() - t0);
         stats.busy_seconds += busy;
         stats.tiles += 1;

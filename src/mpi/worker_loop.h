@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "mpi/protocol.h"
+#include "worker/tile_png_encoder.h"
 #include "worker/tile_renderer.h"
 
 namespace fastrt {
@@ -26,8 +27,9 @@ struct WorkerEnd {
 // got a stop signal) the tile in hand is dropped, the master is told and its halt awaited
 // (mpi/protocol.h); results already sent are completed either way. `stats` comes with the
 // timeline so far, whose seconds count from `start`; the loop adds its own events.
-WorkerEnd run_worker_loop(TileRenderer& renderer, const std::function<int()>& stop_signal,
-                          protocol::WorkerStatsMsg stats,
+// With `png` (StartMsg::result_form PngRows), each tile's rows are sent encoded.
+WorkerEnd run_worker_loop(TileRenderer& renderer, TilePngEncoder* png,
+                          const std::function<int()>& stop_signal, protocol::WorkerStatsMsg stats,
                           std::chrono::steady_clock::time_point start);
 
 // The same end for a worker stopped by `signal` before its loop (decoding the scene, building
