@@ -70,14 +70,15 @@ FrameJob::FrameJob(int width, int height, std::uint64_t fingerprint, std::string
         checkpoint_.emplace(CheckpointWriter::resume(options_.checkpoint_path, valid_bytes));
         std::uint64_t todo_pixels = 0;
         for (const Tile& t : todo_) todo_pixels += t.pixel_count();
-        progress_ = std::make_unique<ProgressBar>(total_pixels, "pixels", options_.progress,
-                                                  todo_.size() + resumed_tiles_);
+        progress_ = std::make_unique<ProgressBar>(total_pixels, "pixels", progress_display(),
+                                                  todo_.size() + resumed_tiles_,
+                                                  TimeLeftEstimator(height, todo_));
         progress_->advance(total_pixels - std::min(total_pixels, todo_pixels), 0, resumed_tiles_);
         return;
     }
     todo_ = make_tiles(width, height, options_.tile_rows, options_.tile_cols);
-    progress_ =
-        std::make_unique<ProgressBar>(total_pixels, "pixels", options_.progress, todo_.size());
+    progress_ = std::make_unique<ProgressBar>(total_pixels, "pixels", progress_display(),
+                                              todo_.size(), TimeLeftEstimator(height, todo_));
     if (!options_.checkpoint_path.empty()) {
         checkpoint_.emplace(CheckpointWriter::create(options_.checkpoint_path, fingerprint, width,
                                                      height, build_id));
@@ -93,7 +94,7 @@ void FrameJob::accept(const TileResult& result, double render_seconds) {
     rays_ += result.stats;
     ++done_tiles_;
     if (checkpoint_) checkpoint_->append(result);
-    progress_->advance(result.tile.pixel_count(), result.stats.total(), 1);
+    progress_->tile_done(result.tile, render_seconds, result.stats.total());
     if (options_.preview_every_seconds > 0.0 && !options_.preview_path.empty()) {
         const auto now = std::chrono::steady_clock::now();
         if (std::chrono::duration<double>(now - last_preview_).count() >=
@@ -102,6 +103,11 @@ void FrameJob::accept(const TileResult& result, double render_seconds) {
             write_preview();
         }
     }
+}
+
+ProgressDisplay FrameJob::progress_display() const {
+    return ProgressDisplay{options_.progress, options_.progress_program,
+                           options_.progress_log_seconds};
 }
 
 const Film& FrameJob::film() const {

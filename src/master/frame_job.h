@@ -24,7 +24,9 @@ struct FrameJobOptions {
     bool resume = false;                 // continue checkpoint_path (a missing file starts afresh)
     std::string preview_path;            // where previews go (empty: none)
     double preview_every_seconds = 0.0;  // 0: only on interruption
-    bool progress = true;                // progress bar on stderr (when it is a terminal)
+    bool progress = true;                // progress on stderr (master/progress_bar.h)
+    std::string progress_program = "fastrt";  // names the plain progress lines
+    double progress_log_seconds = 10.0;       // their least interval (off a terminal)
 };
 
 class FrameJob {
@@ -69,6 +71,7 @@ class FrameJob {
 
   private:
     void write_preview();
+    ProgressDisplay progress_display() const;
 
     FrameJobOptions options_;
     std::optional<Film> film_;  // none when streamed
