@@ -155,7 +155,7 @@ std::vector<GeneratedCase> generated_cases() {
         {"UnknownOptionWithOsc",
          {},
          {"--\x1b]0;title\x07"},
-         "fastrt: The following argument was not expected: --\\x1B]0;title\\x07"},
+         "fastrt: --\\x1B]0;title\\x07: unknown option"},
         {"ExtraArgumentWithC1Csi",
          {{"s.json", "{}"}},
          {"s.json", "b\xc2\x9b"},
