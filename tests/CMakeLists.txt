@@ -34,6 +34,12 @@ endif()
 # docs/tachyon.md has the table).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
+  # Plain progress lines where stderr is a file (a job log): their form, their pace, -q, and
+  # fastrt-mpi's rank 0 where it is built.
+  add_test(NAME progress.log_lines
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/progress/progress_log.py
+                   --build ${PROJECT_BINARY_DIR})
+  set_tests_properties(progress.log_lines PROPERTIES TIMEOUT 120)
   add_test(NAME tachyon.compare_with_tachyon_nox
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tachyon_compare.py
                    --build ${PROJECT_BINARY_DIR} --out ${PROJECT_BINARY_DIR}/tachyon_compare

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/exit_codes.h"
+#include "app/option_suggestion.h"
 #include "app/option_values.h"
 #include "common/base/message_text.h"
 #include "common/scene/scene_limits.h"
@@ -71,34 +72,54 @@ std::string range_label(const SettingField<T>& f) {
     return f.choice_count > 0 ? f.range_text() : f.bounds().describe();
 }
 
+// The setting's value in a scene that sets none, for --help: "9", "0.01", "on".
+template <typename T>
+std::string default_text(const SettingField<T>& f) {
+    const T value = RenderSettings{}.*f.member;
+    if constexpr (std::is_same_v<T, bool>) {
+        return value ? "on" : "off";
+    } else if constexpr (std::is_same_v<T, float>) {
+        return format_float(value);
+    } else {
+        return std::to_string(value);
+    }
+}
+
+template <typename T>
+std::string help_with_default(const SettingField<T>& f) {
+    return std::string(f.help) + " (default " + default_text(f) + ")";
+}
+
 void remember(CliOptions& o, const char* key) {
     o.settings_given.emplace_back(key);
 }
 
 // A bool setting is "on" or "off" on the command line.
 void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<bool>& f) {
-    add_checked_option(app, f.flag, f.flag, f.help, "on|off", [&o, f](const std::string& text) {
-        o.setting_values.*f.member = read_word(text, {"on", "off"}) == 0;
-        remember(o, f.key);
-    });
+    add_checked_option(app, f.flag, f.flag, help_with_default(f), "on|off",
+                       [&o, f](const std::string& text) {
+                           o.setting_values.*f.member = read_word(text, {"on", "off"}) == 0;
+                           remember(o, f.key);
+                       });
 }
 
 // The numeric settings take the ranges the JSON loader checks (render_settings.h's field list).
 void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<int>& f) {
-    add_checked_option(
-        app, f.flag, f.flag, f.help, "INT " + range_label(f), [&o, f](const std::string& text) {
-            const auto v = static_cast<int>(read_integer_option(text, f.bounds(), INT_MAX));
-            if (!f.accepts(v)) {
-                throw std::invalid_argument("must be " + f.range_text() + ", got " +
-                                            std::to_string(v));
-            }
-            o.setting_values.*f.member = v;
-            remember(o, f.key);
-        });
+    add_checked_option(app, f.flag, f.flag, help_with_default(f), "INT " + range_label(f),
+                       [&o, f](const std::string& text) {
+                           const auto v =
+                               static_cast<int>(read_integer_option(text, f.bounds(), INT_MAX));
+                           if (!f.accepts(v)) {
+                               throw std::invalid_argument("must be " + f.range_text() + ", got " +
+                                                           std::to_string(v));
+                           }
+                           o.setting_values.*f.member = v;
+                           remember(o, f.key);
+                       });
 }
 
 void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<float>& f) {
-    add_checked_option(app, f.flag, f.flag, f.help, "NUMBER " + range_label(f),
+    add_checked_option(app, f.flag, f.flag, help_with_default(f), "NUMBER " + range_label(f),
                        [&o, f](const std::string& text) {
                            o.setting_values.*f.member =
                                static_cast<float>(read_real_option(text, f.bounds(), FLT_MAX));
@@ -107,11 +128,12 @@ void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<float>&
 }
 
 void add_setting_option(CLI::App& app, CliOptions& o, const SettingField<std::uint64_t>& f) {
-    add_checked_option(
-        app, f.flag, f.flag, f.help, "INT " + range_label(f), [&o, f](const std::string& text) {
-            o.setting_values.*f.member = read_integer_option(text, f.bounds(), UINT64_MAX);
-            remember(o, f.key);
-        });
+    add_checked_option(app, f.flag, f.flag, help_with_default(f), "INT " + range_label(f),
+                       [&o, f](const std::string& text) {
+                           o.setting_values.*f.member =
+                               read_integer_option(text, f.bounds(), UINT64_MAX);
+                           remember(o, f.key);
+                       });
 }
 
 // CLI11's messages quote option values as given. Each argument that is not already short and
@@ -144,6 +166,17 @@ std::string with_arguments_quoted(const std::string& message, int argc, char** a
     return out + one_line(plain);
 }
 
+// The progress lines' interval from the environment, where it is set.
+void read_progress_interval(CliOptions& o) {
+    const char* text = std::getenv(kProgressSecondsVariable);
+    if (text == nullptr) return;
+    try {
+        o.progress_log_seconds = read_real_option(text, Bounds::at_least(0), DBL_MAX);
+    } catch (const std::invalid_argument& e) {
+        throw CLI::ValidationError(kProgressSecondsVariable, e.what());
+    }
+}
+
 }  // namespace
 
 // The size limits are the scene loaders' (scene_limits.h): an override cannot ask for more than
@@ -168,21 +201,25 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
     add_file_option(app, "--reference", "--reference", o.reference_path,
                     "Report RMSE, relative MSE and PSNR against this image (.exr: linear; "
                     ".png: 8-bit sRGB)");
-    const Bounds side = Bounds::closed(1, static_cast<double>(kMaxImageSide));
-    add_integer_option(app, "--width", o.width, side, "Override the scene's image width");
-    add_integer_option(app, "--height", o.height, side, "Override the scene's image height");
+    const Bounds side = image_side_bounds();
+    add_integer_option(app, "--width", o.width, side,
+                       "Override the scene's image width (default: the scene's)");
+    add_integer_option(app, "--height", o.height, side,
+                       "Override the scene's image height (default: the scene's)");
     add_integer_option(app, "--threads", o.threads, Bounds::closed(1, kMaxThreadsOption),
                        "Render threads (1 = serial); default: all usable cores");
     add_integer_option(app, "--tile-rows", o.tile_rows, side,
                        "Rows per tile (default: chosen from the image and the workers)");
     add_integer_option(app, "--tile-cols", o.tile_cols, side,
                        "Columns per tile (default: full-width bands)");
-    add_checked_option(app, "--sampling", "--sampling",
-                       "naive (both adaptive parts off) or adaptive (both on)", "naive|adaptive",
-                       [&o](const std::string& text) {
-                           read_word(text, {"naive", "adaptive"});
-                           o.sampling = text;
-                       });
+    add_checked_option(
+        app, "--sampling", "--sampling",
+        "naive (both adaptive parts off) or adaptive (both on); default: the scene's "
+        "(adaptive, where it says nothing)",
+        "naive|adaptive", [&o](const std::string& text) {
+            read_word(text, {"naive", "adaptive"});
+            o.sampling = text;
+        });
     CLI::Option* hard = app.add_flag(
         "--hard-shadows", o.hard_shadows,
         "Area lights act as points at their centres: one shadow ray, no penumbra (the default "
@@ -202,14 +239,56 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
         "--resume", o.resume,
         "Render only the tiles the --checkpoint file lacks (a missing file starts afresh)");
     add_checked_option(app, "--preview-every", "--preview-every",
-                       "Rewrite <output>.preview.png with the tiles done so far every SECONDS",
+                       "Rewrite <output>.preview.png with the tiles done so far every SECONDS "
+                       "(default 0: never)",
                        "SECONDS >= 0", [&o](const std::string& text) {
                            o.preview_every_seconds =
                                read_real_option(text, Bounds::at_least(0), DBL_MAX);
                        });
     app.add_flag("-v,--verbose", o.verbose, "Print the scene plan and settings");
     app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
+    app.footer(
+        "The settings' defaults are those of a JSON scene that sets none; a scene's \"sampling\" "
+        "block comes before them and these options override both. Tachyon (.dat) and AC3D (.ac) "
+        "scenes start from Tachyon's look instead: hard shadows, and for .dat one ray per pixel "
+        "unless the camera's ANTIALIASING asks for more. Off a terminal, progress is a plain line "
+        "at least every " +
+        std::string(kProgressSecondsVariable) + " seconds (default 10) and 1% of the frame apart.");
+    app.callback([&o] { read_progress_interval(o); });
 }
+
+namespace {
+
+// Every long name of `app`'s options, and each setting's JSON key as another name of its flag
+// (a user who read the scene format types --aa-samples for --spp).
+std::vector<KnownOptionName> known_option_names(const CLI::App& app) {
+    std::vector<KnownOptionName> known;
+    for (const CLI::Option* opt : app.get_options()) {
+        for (const std::string& name : opt->get_lnames()) known.push_back({name, "--" + name});
+    }
+    for_each_setting([&](const auto& f) {
+        if (f.flag == nullptr) return;
+        std::string key = f.key;
+        std::replace(key.begin(), key.end(), '_', '-');
+        known.push_back({key, f.flag});
+    });
+    return known;
+}
+
+// "--sample: unknown option; did you mean --spp or --shadow-samples?" for the first argument
+// CLI11 did not expect that looks like an option; empty when none does (a second scene file:
+// CLI11's own message says it).
+std::string unknown_option_message(const CLI::App& app) {
+    for (const std::string& arg : app.remaining()) {
+        if (arg.size() < 2 || arg[0] != '-') continue;
+        const std::string name = arg.substr(0, arg.find('='));
+        const std::string hint = suggestion_text(suggest_options(name, known_option_names(app)));
+        return printable(name) + ": unknown option" + (hint.empty() ? "" : "; " + hint);
+    }
+    return "";
+}
+
+}  // namespace
 
 std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* program,
                                       bool speaking) {
@@ -217,6 +296,14 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, cons
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
         return speaking ? app.exit(e) : kExitOk;
+    } catch (const CLI::ExtrasError& e) {
+        if (speaking) {
+            const std::string unknown = unknown_option_message(app);
+            std::fprintf(stderr, "%s: %s\n", program,
+                         unknown.empty() ? with_arguments_quoted(e.what(), argc, argv).c_str()
+                                         : unknown.c_str());
+        }
+        return kExitBadInput;
     } catch (const CLI::ParseError& e) {
         if (speaking) {
             std::fprintf(stderr, "%s: %s\n", program,
@@ -259,9 +346,11 @@ void apply_image_size(Scene& scene, const CliOptions& o) {
     }
     const std::int64_t pixels = std::int64_t{scene.width} * scene.height;
     if (pixels > kMaxImagePixels) {
-        throw std::invalid_argument("image of " + std::to_string(scene.width) + "x" +
-                                    std::to_string(scene.height) + " pixels is too large (limit " +
-                                    std::to_string(kMaxImagePixels) + " pixels)");
+        // Named by the options given, as every other refused value is.
+        const std::string flags = o.width > 0 && o.height > 0 ? "--width, --height"
+                                  : o.width > 0               ? "--width"
+                                                              : "--height";
+        throw std::invalid_argument(flags + ": " + image_area_violation(scene.width, scene.height));
     }
 }
 

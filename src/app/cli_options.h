@@ -14,6 +14,9 @@
 
 namespace fastrt {
 
+// The environment variable that sets CliOptions::progress_log_seconds.
+inline constexpr const char* kProgressSecondsVariable = "FASTRT_PROGRESS_SECONDS";
+
 // The most --threads may ask for.
 inline constexpr int kMaxThreadsOption = 4096;
 
@@ -39,6 +42,9 @@ struct CliOptions {
     bool hard_shadows = false;         // --hard-shadows: area lights act as points
     bool soft_shadows = false;         // --soft-shadows: area lights sampled (a .dat's are not)
     double preview_every_seconds = 0;  // rewrite <output>.preview.png this often (0: never)
+    // Least seconds between plain progress lines where stderr is not a terminal; from the
+    // environment (kProgressSecondsVariable), as it is a matter of the log, not the render.
+    double progress_log_seconds = 10.0;
 
     // Sampling overrides; unset means "as the scene says". --sampling first, then each
     // setting given by its flag (render_settings.h), in the order of the field list.

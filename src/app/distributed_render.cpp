@@ -196,7 +196,8 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         frame = std::make_unique<FrameJob>(
             job.scene.width, job.scene.height, fingerprint, std::string(build_id()),
             frame_job_options(
-                opt, default_tile_shape(job.scene.width, job.scene.height, std::max(1, workers))),
+                opt, default_tile_shape(job.scene.width, job.scene.height, std::max(1, workers)),
+                kMpiProgram),
             guarded_stream ? &*guarded_stream : nullptr);
         if (workers > 0) refuse_oversized_tiles(frame->todo());
         scene_bytes = encode_scene(job.scene);

@@ -95,7 +95,8 @@ PreparedRender prepare_render(const CliOptions& opt) {
     return job;
 }
 
-FrameJobOptions frame_job_options(const CliOptions& opt, const TileShape& default_shape) {
+FrameJobOptions frame_job_options(const CliOptions& opt, const TileShape& default_shape,
+                                  const char* program) {
     FrameJobOptions f;
     if (opt.tile_rows > 0 || opt.tile_cols > 0) {
         f.tile_rows = opt.tile_rows > 0 ? opt.tile_rows : default_shape.rows;
@@ -109,6 +110,8 @@ FrameJobOptions frame_job_options(const CliOptions& opt, const TileShape& defaul
     f.preview_path = preview_png_path(opt);
     f.preview_every_seconds = opt.preview_every_seconds;
     f.progress = !opt.quiet;
+    f.progress_program = program;
+    f.progress_log_seconds = opt.progress_log_seconds;
     return f;
 }
 

@@ -41,7 +41,8 @@ PreparedRender prepare_render(const CliOptions& options);
 
 // The FrameJob options the command line asks for. `default_shape` is the tile geometry when
 // neither --tile-rows nor --tile-cols is given; --tile-rows alone means full-width bands.
-FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& default_shape);
+FrameJobOptions frame_job_options(const CliOptions& options, const TileShape& default_shape,
+                                  const char* program = "fastrt");
 
 // PNG, then the optional EXR and heat map, each complete under its temporary name in
 // `outputs`; the caller adds the stats and commits them all (docs/robustness.md, "Class 9").

@@ -105,7 +105,8 @@ void for_each_setting(Visit&& visit) {
                              1,
                              0,
                              {},
-                             "4 corner shadow rays per area light before sampling it"});
+                             "Probe each area light with --shadow-probes shadow rays first; "
+                             "sample it only where they disagree (a penumbra)"});
     visit(SettingField<bool>{&S::hard_shadows, "hard_shadows", nullptr, 0, 1});
     visit(SettingField<int>{&S::aa_samples,
                             "aa_samples",
