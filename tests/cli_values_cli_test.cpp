@@ -128,7 +128,7 @@ std::vector<BadValue> out_of_range() {
         {"shadow_probes_not_a_choice", "--shadow-probes 6",
          "fastrt: --shadow-probes: must be 4, 5 or 9, got 6"},
         {"aa_threshold_beyond_float", "--aa-threshold 1e39",
-         "fastrt: --aa-threshold: too large, got 1e39"},
+         "fastrt: --aa-threshold: too large for single precision, got 1e39"},
         {"aa_corner_weight_beyond_range", "--aa-corner-weight 64.5",
          "fastrt: --aa-corner-weight: must be in [0, 64], got 64.5"},
         {"seed_minus_zero_point", "--seed -0.0",

@@ -86,7 +86,10 @@ double read_real_option(std::string_view text, const Bounds& bounds, double max_
     // grammar accepted reaches it; an overflow gives infinity, an underflow 0 or a subnormal.
     const double value = std::strtod(whole.c_str(), nullptr);
     if (!std::isfinite(value)) throw std::invalid_argument("must be finite, got " + shown);
-    if (std::fabs(value) > max_magnitude) throw std::invalid_argument("too large, got " + shown);
+    // Worded as the JSON reader words it: only float settings have a bound this close.
+    if (std::fabs(value) > max_magnitude) {
+        throw std::invalid_argument("too large for single precision, got " + shown);
+    }
     if (!bounds.contains(value)) throw std::invalid_argument(bounds_violation(bounds, shown));
     return value;
 }

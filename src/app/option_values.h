@@ -24,7 +24,8 @@ std::uint64_t read_integer_option(std::string_view text, const Bounds& bounds, s
 
 // A real option: finite, in `bounds`, and at most `max_magnitude` in size (FLT_MAX for a float
 // field, so that it cannot become infinity). Messages: `expected a decimal number, got "nan"`,
-// `must be >= 0, got -1`, `must be finite, got 1e400`, `too large, got 1e39`.
+// `must be >= 0, got -1`, `must be finite, got 1e400`, `too large for single precision, got
+// 1e39`.
 double read_real_option(std::string_view text, const Bounds& bounds, double max_magnitude);
 
 // A file name option: refused when empty ("" would otherwise mean the default, or the current

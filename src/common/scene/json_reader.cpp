@@ -412,7 +412,10 @@ std::uint64_t JsonCursor::unsigned_integer() const {
     if (!std::isfinite(value)) fail("must be finite");
     if (value != std::floor(value)) fail("expected an integer, got " + format_number(value));
     if (value < 0) fail(bounds_violation(Bounds::at_least(0), format_number(value)));
-    if (value >= 18446744073709551616.0) fail("too large, got " + format_number(value));
+    // Worded as the command line's --seed.
+    if (value >= 18446744073709551616.0) {
+        fail("too large (at most 18446744073709551615), got " + format_number(value));
+    }
     return static_cast<std::uint64_t>(value);
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/base/message_text.h"
 #include "common/scene/coordinate_limits.h"
 #include "common/scene/json_scene_parts.h"
 #include "common/scene/radiometric_limits.h"
@@ -15,6 +16,13 @@
 
 namespace fastrt {
 namespace json_scene {
+
+std::string cannot_open_message(const std::string& file, const std::string& path,
+                                const std::string& reason) {
+    std::string text = "cannot open " + quote_text(file, kMaxQuotedPathChars);
+    if (path != file) text += " at " + quote_text(path, kMaxQuotedPathChars);
+    return text + " (" + reason + ")";
+}
 
 // ---- small value readers shared by the blocks ----
 
@@ -71,13 +79,7 @@ std::size_t read_enum(const JsonCursor& c, std::string_view what,
 // ---- image, camera, sampling ----
 
 int read_image_side(const JsonCursor& c) {
-    const std::int64_t side = c.integer(Bounds::any());
-    if (side < 1) c.fail("must be >= 1, got " + std::to_string(side));
-    if (side > kMaxImageSide) {
-        c.fail("too large, got " + std::to_string(side) + " (max " + std::to_string(kMaxImageSide) +
-               ")");
-    }
-    return static_cast<int>(side);
+    return static_cast<int>(c.integer(image_side_bounds()));
 }
 
 void read_image(const JsonCursor& c, Scene& scene) {
@@ -85,11 +87,7 @@ void read_image(const JsonCursor& c, Scene& scene) {
     if (auto w = c.find("width")) scene.width = read_image_side(*w);
     if (auto h = c.find("height")) scene.height = read_image_side(*h);
     const std::int64_t pixels = std::int64_t{scene.width} * scene.height;
-    if (pixels > kMaxImagePixels) {
-        c.fail("too large, " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
-               " = " + std::to_string(pixels) + " pixels (max " + std::to_string(kMaxImagePixels) +
-               ")");
-    }
+    if (pixels > kMaxImagePixels) c.fail(image_area_violation(scene.width, scene.height));
 }
 
 // [left, right, bottom, top] with left < right and bottom < top.

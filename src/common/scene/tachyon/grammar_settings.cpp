@@ -179,8 +179,7 @@ void read_resolution(Reader& r) {
     const std::size_t at = in.last_offset();
     const auto h = in.integer("RESOLUTION", 1, kMaxImageSide);
     if (w * h > kMaxImagePixels) {
-        in.fail(at, "RESOLUTION " + std::to_string(w) + " x " + std::to_string(h) +
-                        " is too large (at most " + std::to_string(kMaxImagePixels) + " pixels)");
+        in.fail(at, "RESOLUTION " + image_area_violation(w, h));
     }
     r.builder.scene().width = static_cast<int>(w);
     r.builder.scene().height = static_cast<int>(h);
