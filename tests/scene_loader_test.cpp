@@ -282,17 +282,20 @@ TEST(SceneLoaderErrors, UnknownMaterialWithSuggestion) {
 }
 
 TEST(SceneLoaderErrors, MissingMeshFile) {
-    expect_bad_file("missing_mesh_file.json", ": objects[2].file: cannot open \"model.obj\"");
+    // The name as written, then the path it was looked for at: beside the scene file.
+    expect_bad_file("missing_mesh_file.json", ": objects[2].file: cannot open \"model.obj\" at \"" +
+                                                  bad_path("model.obj") +
+                                                  "\" (No such file or directory)");
 }
 
 TEST(SceneLoaderErrors, ZeroPixelImage) {
-    expect_bad_file("zero_pixel_image.json", ": image.width: must be >= 1, got 0");
+    expect_bad_file("zero_pixel_image.json", ": image.width: must be in [1, 65536], got 0");
 }
 
 TEST(SceneLoaderErrors, TooLargeImage) {
     expect_bad_file("too_large_image.json",
                     ": image: too large, 30000x20000 = 600000000 pixels (max 268435456)");
-    expect_bad_file("too_wide_image.json", ": image.width: too large, got 70000 (max 65536)");
+    expect_bad_file("too_wide_image.json", ": image.width: must be in [1, 65536], got 70000");
 }
 
 TEST(SceneLoaderErrors, IndexOutOfRange) {

@@ -1,7 +1,9 @@
 // The "objects" of a JSON scene: spheres, planes, cylinders, rings, triangles and meshes
 // (inline or OBJ files), with their transforms.
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <new>
@@ -268,8 +270,9 @@ Mesh read_mesh_file(const JsonCursor& c, const LoadContext& ctx) {
     if (const auto excess = file_size_excess(path, kMaxObjMeshBytes, "an OBJ mesh")) {
         c.fail(quote_text(file, kMaxQuotedPathChars) + " " + *excess);
     }
+    errno = 0;
     std::ifstream in(path, std::ios::binary);
-    if (!in) c.fail("cannot open " + quote_text(file, kMaxQuotedPathChars));
+    if (!in) c.fail(cannot_open_message(file, path, std::strerror(errno != 0 ? errno : ENOENT)));
     if (ctx.files_read) ctx.files_read->push_back(path);
     Mesh mesh;
     try {

@@ -15,6 +15,13 @@
 
 namespace fastrt::json_scene {
 
+// Why a file a scene names could not be opened: `cannot open "model.obj" at "scenes/model.obj"
+// (No such file or directory)`, the name as the scene gives it, the path it was looked for at
+// (relative names are relative to the scene file; left out when the same) and the system's
+// reason.
+std::string cannot_open_message(const std::string& file, const std::string& path,
+                                const std::string& reason);
+
 // A colour: [r, g, b], each in [0, max] (radiometric_limits.h).
 Vec3 read_color(const JsonCursor& c, double max);
 // A colour, or one number s meaning [s, s, s].

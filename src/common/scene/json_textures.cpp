@@ -2,7 +2,9 @@
 // "textures" (how a texture maps a surface point into an image), and the names materials
 // refer to them by.
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -18,6 +20,17 @@
 
 namespace fastrt::json_scene {
 
+namespace {
+
+// A file that status() found missing (or could not look at: a folder without search rights).
+std::string missing_file(const std::string& file, const std::filesystem::path& path,
+                         const std::error_code& error) {
+    return cannot_open_message(file, path.string(),
+                               error ? error.message() : std::strerror(ENOENT));
+}
+
+}  // namespace
+
 void read_raw_file(const JsonCursor& c, const std::string& base_dir,
                    std::vector<std::string>* files_read, std::uint8_t* data, std::uint64_t size,
                    const char* per_byte) {
@@ -27,15 +40,19 @@ void read_raw_file(const JsonCursor& c, const std::string& base_dir,
     const std::string shown = quote_text(file, kMaxQuotedPathChars);
     std::error_code error;
     const std::filesystem::file_status status = std::filesystem::status(path, error);
-    if (!std::filesystem::exists(status)) c.fail("cannot open " + shown);
+    if (!std::filesystem::exists(status)) c.fail(missing_file(file, path, error));
     if (!std::filesystem::is_regular_file(status)) c.fail(shown + " is not a regular file");
     const std::uintmax_t found = std::filesystem::file_size(path, error);
     if (error || found != size) {
         c.fail(shown + " is " + std::to_string(error ? 0 : found) + " bytes, expected " +
                std::to_string(size) + " (" + per_byte + ")");
     }
+    errno = 0;
     std::ifstream in(path, std::ios::binary);
-    if (!in) c.fail("cannot open " + shown);
+    if (!in) {
+        c.fail(
+            cannot_open_message(file, path.string(), std::strerror(errno != 0 ? errno : ENOENT)));
+    }
     if (files_read) files_read->push_back(path.string());
     in.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(size));
     if (!in) c.fail("cannot read " + shown);
@@ -66,7 +83,7 @@ TextureImage read_picture_image(const JsonCursor& c, const std::string& name,
     const std::string shown = quote_text(text, kMaxQuotedPathChars);
     std::error_code error;
     const std::filesystem::file_status status = std::filesystem::status(path, error);
-    if (!std::filesystem::exists(status)) file.fail("cannot open " + shown);
+    if (!std::filesystem::exists(status)) file.fail(missing_file(text, path, error));
     if (!std::filesystem::is_regular_file(status)) file.fail(shown + " is not a regular file");
     if (files_read) files_read->push_back(path.string());
     // The format by the name in lower case, by Tachyon's rule (image_file_kind).

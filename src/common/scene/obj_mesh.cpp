@@ -7,6 +7,7 @@
 #include <sstream>
 #include <streambuf>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -215,32 +216,100 @@ Mesh mesh_with_normals(const tinyobj::attrib_t& attrib, const std::vector<DVec3>
     return mesh;
 }
 
-// tinyobjloader reads face indices with atoi, so an index too large for an int
-// (99999999999999999999) silently becomes another one (-1: the last vertex). Refuse those.
-void check_face_index_sizes(const std::string& text) {
-    std::istringstream lines(text);
-    std::string line;
-    for (std::size_t number = 1; std::getline(lines, line); ++number) {
+// Calls line(number, text) for every line, split as read_positions splits them (LF, CR, CRLF).
+template <typename Line>
+void for_each_line(const std::string& text, Line line) {
+    std::size_t begin = 0;
+    for (std::size_t number = 1; begin < text.size(); ++number) {
         poll_stop(number);
-        const std::size_t start = line.find_first_not_of(" \t");
-        if (start == std::string::npos || line[start] != 'f' || start + 1 >= line.size() ||
-            (line[start + 1] != ' ' && line[start + 1] != '\t')) {
-            continue;
-        }
-        for (std::size_t i = start + 1; i < line.size();) {
-            const std::size_t end = std::min(line.find_first_not_of("0123456789", i), line.size());
-            if (end > i) {
-                const std::string digits = line.substr(i, end - i);
-                const std::string value =
-                    digits.substr(std::min(digits.find_first_not_of('0'), digits.size()));
-                if (value.size() > 10 || (value.size() == 10 && value > "2147483647")) {
-                    throw ObjError("line " + std::to_string(number) + ": index " + digits +
-                                   " is too large");
-                }
-            }
-            i = end + 1;
+        std::size_t end = begin;
+        while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
+        line(number, std::string_view(text).substr(begin, end - begin));
+        begin = end;
+        if (begin < text.size()) {
+            const bool cr = text[begin] == '\r';
+            ++begin;
+            if (cr && begin < text.size() && text[begin] == '\n') ++begin;
         }
     }
+}
+
+// The blank-separated words of a line, up to a '#' that starts a comment.
+std::vector<std::string_view> words_of(std::string_view line) {
+    std::vector<std::string_view> words;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        if (i >= line.size() || line[i] == '#') break;
+        std::size_t end = i;
+        while (end < line.size() && line[end] != ' ' && line[end] != '\t') ++end;
+        words.push_back(line.substr(i, end - i));
+        i = end;
+    }
+    return words;
+}
+
+// Refuses an OBJ index of face corner `corner` that is not digits with an optional '-'
+// (counting from the end), is 0, or is beyond an int.
+void check_index(const std::string& at, std::string_view corner, std::string_view index) {
+    const std::string_view digits = !index.empty() && index[0] == '-' ? index.substr(1) : index;
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string_view::npos) {
+        throw ObjError(at + "face corner " + quote_text(corner, 40) +
+                       " is not v, v/vt, v//vn or v/vt/vn with integer indices");
+    }
+    const std::string_view value =
+        digits.substr(std::min(digits.find_first_not_of('0'), digits.size()));
+    if (value.empty()) {
+        throw ObjError(at + "index 0 in face corner " + quote_text(corner, 40) +
+                       ": OBJ counts from 1");
+    }
+    if (value.size() > 10 || (value.size() == 10 && value > "2147483647")) {
+        throw ObjError(at + "index " + std::string(index) + " is too large");
+    }
+}
+
+// What fastrt takes from the lines tinyobjloader reads for it: the normals (`vn x y z`) and
+// the faces' vertex and normal indices (`f v`, `v/vt`, `v//vn` or `v/vt/vn` per corner).
+// tinyobjloader reads a malformed number as 0 (a normal (0, 0, 0), an index 0) and an index
+// too large for an int as another one (-1: the last vertex), silently; refuse each at its line.
+// (Texture coordinates are not used; their `vt` lines are not checked.)
+void check_normals_and_faces(const std::string& text) {
+    for_each_line(text, [](std::size_t number, std::string_view line) {
+        const std::vector<std::string_view> words = words_of(line);
+        if (words.empty()) return;
+        const std::string at = "line " + std::to_string(number) + ": ";
+        if (words[0] == "vn") {
+            for (std::size_t axis = 1; axis <= 3; ++axis) {
+                if (axis >= words.size()) {
+                    throw ObjError(at + "normal coordinate " + std::to_string(axis) +
+                                   " is missing");
+                }
+                const std::string token(words[axis]);
+                char* parsed_end = nullptr;
+                const double value = std::strtod(token.c_str(), &parsed_end);
+                if (parsed_end != token.c_str() + token.size() || !std::isfinite(value)) {
+                    throw ObjError(at + "normal coordinate " + std::to_string(axis) + " " +
+                                   quote_text(token, 40) + " is not a finite number");
+                }
+            }
+        } else if (words[0] == "f") {
+            for (std::size_t k = 1; k < words.size(); ++k) {
+                const std::string_view corner = words[k];
+                const std::size_t slash = corner.find('/');
+                const std::size_t second =
+                    slash == std::string_view::npos ? slash : corner.find('/', slash + 1);
+                std::vector<std::string_view> indices{corner.substr(0, slash)};
+                if (slash != std::string_view::npos) {
+                    const std::string_view vt = corner.substr(slash + 1, second - slash - 1);
+                    // "v//vn" leaves the texture index out; "v/" and "v/vt/" are malformed.
+                    if (!vt.empty() || second == std::string_view::npos) indices.push_back(vt);
+                    if (second != std::string_view::npos)
+                        indices.push_back(corner.substr(second + 1));
+                }
+                for (const std::string_view index : indices) check_index(at, corner, index);
+            }
+        }
+    });
 }
 
 }  // namespace
@@ -248,7 +317,7 @@ void check_face_index_sizes(const std::string& text) {
 Mesh read_obj_mesh(std::istream& in) {
     std::string text = read_all(in);
     check_no_nul(text);
-    check_face_index_sizes(text);
+    check_normals_and_faces(text);
     std::vector<DVec3> positions = read_positions(text);
     StopPollingBuffer buffer(text);
     std::istream text_in(&buffer);
