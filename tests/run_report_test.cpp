@@ -61,10 +61,41 @@ TEST(RunReport, ReferenceErrorIsNullPsnrForIdenticalImages) {
     e.relative_mse = 0.0;
     e.psnr_db = std::numeric_limits<double>::infinity();
     const nlohmann::ordered_json j = reference_error_json(options, job, e);
-    EXPECT_EQ(keys(j),
-              (std::vector<std::string>{"reference", "space", "rmse", "relative_mse", "psnr_db"}));
+    EXPECT_EQ(keys(j), (std::vector<std::string>{"reference", "space", "rmse_units", "psnr_peak",
+                                                 "rmse", "relative_mse", "psnr_db"}));
     EXPECT_EQ(j["space"], "srgb8");
+    EXPECT_EQ(j["psnr_peak"], 255);
     EXPECT_TRUE(j["psnr_db"].is_null());
+}
+
+TEST(RunReport, ReferenceErrorNamesLinearUnitsForAnExr) {
+    PreparedRender job;
+    job.reference_srgb8 = false;
+    CliOptions options;
+    options.reference_path = "ref.exr";
+    const nlohmann::ordered_json j = reference_error_json(options, job, ImageError{0.1, 0.2, 20});
+    EXPECT_EQ(j["space"], "linear");
+    EXPECT_EQ(j["rmse_units"], "linear radiance");
+    EXPECT_EQ(j["psnr_peak"], 1);
+}
+
+// Float settings are written as the shortest decimal that reads back as the float, not as the
+// float widened to double (0.009999999776482582).
+TEST(RunReport, FloatSettingsPrintAsTheirShortestDecimal) {
+    RunReport r;
+    r.settings.aa_threshold = 0.01f;
+    r.settings.aa_noise_sigmas = 2.5f;
+    r.settings.aa_corner_weight = 0.1f;
+    const std::string text = to_json(r)["settings"].dump();
+    EXPECT_NE(text.find("\"aa_threshold\":0.01,"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"aa_noise_sigmas\":2.5,"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"aa_corner_weight\":0.1,"), std::string::npos) << text;
+    EXPECT_EQ(text.find("0000000"), std::string::npos) << text;
+    // Each reads back as the very float.
+    for (const float f : {0.01f, 0.1f, 1e-7f, 3.4028235e38f, 0.3f, 16.0f}) {
+        EXPECT_EQ(static_cast<float>(shortest_decimal(f)), f) << f;
+    }
+    EXPECT_EQ(shortest_decimal(0.01f), 0.01);
 }
 
 protocol::HelloMsg hello(const char* host, unsigned threads) {

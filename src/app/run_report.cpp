@@ -1,12 +1,25 @@
 #include "app/run_report.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <type_traits>
 
 #include "app/worker_timeline.h"
 
 namespace fastrt {
+
+double shortest_decimal(float value) {
+    // The float's shortest round-trip text read back as a double: JSON writes that double as
+    // the same short text, where the float widened would print as 0.009999999776482582.
+    char text[32];
+    const auto [end, error] = std::to_chars(text, text + sizeof text - 1, value);
+    if (error != std::errc()) return static_cast<double>(value);
+    *end = '\0';
+    return std::strtod(text, nullptr);
+}
 
 nlohmann::ordered_json to_json(const RunReport& r) {
     nlohmann::ordered_json j;
@@ -20,7 +33,14 @@ nlohmann::ordered_json to_json(const RunReport& r) {
     j["render_seconds"] = r.render_seconds;
     j["wall_seconds"] = r.wall_seconds;
     nlohmann::ordered_json settings;
-    for_each_setting([&](const auto& f) { settings[f.key] = r.settings.*f.member; });
+    for_each_setting([&](const auto& f) {
+        const auto value = r.settings.*f.member;
+        if constexpr (std::is_same_v<decltype(value), const float>) {
+            settings[f.key] = shortest_decimal(value);
+        } else {
+            settings[f.key] = value;
+        }
+    });
     j["settings"] = settings;
     j["rays"] = {{"camera", r.rays.camera},         {"corner", r.rays.corner},
                  {"refinement", r.rays.refinement}, {"shadow", r.rays.shadow},
@@ -37,6 +57,9 @@ nlohmann::ordered_json reference_error_json(const CliOptions& opt, const Prepare
     nlohmann::ordered_json j;
     j["reference"] = opt.reference_path;
     j["space"] = job.reference_srgb8 ? "srgb8" : "linear";
+    // The units differ by reference: say them, so that two reports are not compared blind.
+    j["rmse_units"] = job.reference_srgb8 ? "8-bit sRGB codes (0 to 255)" : "linear radiance";
+    j["psnr_peak"] = job.reference_srgb8 ? 255 : 1;
     j["rmse"] = e.rmse;
     j["relative_mse"] = e.relative_mse;
     if (std::isfinite(e.psnr_db)) {

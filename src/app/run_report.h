@@ -37,8 +37,13 @@ struct RunReport {
 
 nlohmann::ordered_json to_json(const RunReport& report);
 
-// {"reference", "space", "rmse", "relative_mse", "psnr_db"} for --stats; psnr_db is null when
-// the images are identical (infinite PSNR).
+// The shortest decimal that reads back as `value` (std::to_chars), as a double: how a float
+// setting is written in the report (0.01, not 0.009999999776482582).
+double shortest_decimal(float value);
+
+// {"reference", "space", "rmse_units", "psnr_peak", "rmse", "relative_mse", "psnr_db"} for
+// --stats: rmse is in 8-bit sRGB codes against a PNG (peak 255) and linear against an EXR
+// (peak 1); psnr_db is null when the images are identical (infinite PSNR).
 nlohmann::ordered_json reference_error_json(const CliOptions& options, const PreparedRender& job,
                                             const ImageError& error);
 
