@@ -3,7 +3,7 @@
 its wall time and ray counts; the paper's Table 1 with an error column.
 
     scripts/bench/error_vs_time.py [--scene FILE] [--size 400x300] [--table-size scene]
-                                   [--out build/error_vs_time]
+                                   [--out error_vs_time]
 
 1. Renders a converged reference once (naive, --reference-spp AA and light samples) and keeps
    it in the output folder with the settings it was made with (reference.json); a later run
@@ -181,7 +181,7 @@ def table1(o, size, ref, meta):
         out.append(f"| {name} | {sec:.3f} | {base_s / sec:.2f}x | {r['rays']['total']:,} | {e['rmse']:.5f} | "
                    f"{e['rmse'] / base_rmse:.2f} | {e['psnr_db']:.2f} | {paper_s:.1f} | {base_paper / paper_s:.2f}x |")
     final = next(row for row in rows if row[0] == "final, 9AA/9SS")
-    out += ["", f"Target (issue 4): final 9AA/9SS at least 10x faster than naive on 1 thread, with RMSE at "
+    out += ["", f"Goal: final 9AA/9SS at least 10x faster than naive on 1 thread, with RMSE at "
             f"most 1.1x naive's: {base_s / final[1]:.2f}x, RMSE {final[2]['error']['rmse'] / base_rmse:.2f}x."]
     return out
 
@@ -195,7 +195,11 @@ def main():
     ap.add_argument("--size", default="400x300", help="image size of the sweep")
     ap.add_argument("--table-size", default="scene",
                     help="image size of the Table 1 rows: WxH, or 'scene' for the scene's own")
-    ap.add_argument("--out", default=os.path.join(root, "build", "error_vs_time"))
+    # In the current folder, not inside the build tree, which a clean or a fresh configure
+    # may remove with the reference it took minutes to render.
+    ap.add_argument("--out", default="error_vs_time",
+                    help="output folder, made if missing (default: error_vs_time in the current "
+                         "folder)")
     ap.add_argument("--samples", default="1,4,9,16,25", help="N for N AA x N light samples")
     ap.add_argument("--reference-spp", type=int, default=64)
     ap.add_argument("--threads", type=int, default=2)
@@ -247,7 +251,7 @@ def main():
         lines.append(f"- {m}: " + (f"{t:.3f} s ({t_naive / t:.2f}x faster than naive)" if t else "not reached in the sweep"))
     t_adaptive = time_to_reach(by_mode["adaptive (both)"], naive9["rmse"])
     if t_adaptive:
-        lines += ["", f"Target (issue 4): at equal RMSE, adaptive needs at most a third of naive's time on "
+        lines += ["", f"Goal: at equal RMSE, adaptive needs at most a third of naive's time on "
                   f"{o.threads} threads: {t_adaptive / t_naive:.3f} of it ({t_naive / t_adaptive:.2f}x faster)."]
     if adapt9:
         lines += ["", f"Equal time: RMSE each mode reaches in {adapt9['seconds']:.3f} s (adaptive N=9's time):", ""]

@@ -14,7 +14,7 @@ import sys
 
 def table(label, stats):
     if "timeline" not in stats:
-        print(f"{label}: no timeline (a build before issue 19)")
+        print(f"{label}: no timeline (a build older than the timeline)")
         print()
         return
     ranks = [("rank 0" if "workers" in stats else "fastrt", stats["timeline"], 0.0)]
