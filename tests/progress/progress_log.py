@@ -65,7 +65,8 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--build", required=True)
     args = parser.parse_args()
-    fastrt = os.path.join(args.build, "fastrt")
+    build = os.path.abspath(args.build)
+    fastrt = os.path.join(build, "fastrt")
     failures = []
     folder = tempfile.mkdtemp(prefix="fastrt_progress_")
     try:
@@ -93,7 +94,7 @@ def main():
         if code != 2 or text != expected:
             failures.append(f"bad interval: exit {code}, stderr {text!r}, expected {expected!r}")
 
-        mpi = os.path.join(args.build, "fastrt-mpi")
+        mpi = os.path.join(build, "fastrt-mpi")
         mpirun = shutil.which("mpirun")
         if os.path.exists(mpi) and mpirun:
             env = {"FASTRT_PROGRESS_SECONDS": "0", "OMPI_ALLOW_RUN_AS_ROOT": "1",
