@@ -164,6 +164,8 @@ const BadFile kBadFiles[] = {
      "obj_two_vertex_face.json: objects[0].file: \"two_vertex_face.obj\": no triangles in the file"},
     {"obj_zero_index.json",
      "obj_zero_index.json: objects[0].file: \"zero_index.obj\": line 5: index 0 in face corner \"0\": OBJ counts from 1"},
+    {"obj_face_trailing_comment.json",
+     "obj_face_trailing_comment.json: objects[0].file: \"face_trailing_comment.obj\": line 4: face corner \"#\" is not v, v/vt, v//vn or v/vt/vn with integer indices"},
     {"obj_malformed_normal.json",
      "obj_malformed_normal.json: objects[0].file: \"malformed_normal.obj\": line 5: normal coordinate 2 \"zero\" is not a finite number"},
     {"obj_short_normal.json",

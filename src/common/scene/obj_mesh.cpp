@@ -234,13 +234,14 @@ void for_each_line(const std::string& text, Line line) {
     }
 }
 
-// The blank-separated words of a line, up to a '#' that starts a comment.
+// The blank-separated words of a line. A '#' is a word too: tinyobjloader takes a comment only
+// as a whole line, and after a face's corners would read it as an index.
 std::vector<std::string_view> words_of(std::string_view line) {
     std::vector<std::string_view> words;
     std::size_t i = 0;
     while (i < line.size()) {
         while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-        if (i >= line.size() || line[i] == '#') break;
+        if (i >= line.size()) break;
         std::size_t end = i;
         while (end < line.size() && line[end] != ' ' && line[end] != '\t') ++end;
         words.push_back(line.substr(i, end - i));
