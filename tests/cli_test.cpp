@@ -219,6 +219,7 @@ TEST_F(Cli, ReferenceReportsTheErrorInStatsAndOnTheLastLine) {
     EXPECT_EQ(j["error"]["rmse"].get<double>(), 0.0);
     EXPECT_TRUE(j["error"]["psnr_db"].is_null());
     EXPECT_EQ(j["error"]["space"], "linear");
+    EXPECT_EQ(j["error"]["rmse_units"], "linear radiance");
     const std::string last =
         same.output.substr(same.output.rfind('\n', same.output.size() - 2) + 1);
     EXPECT_NE(last.find("RMSE 0"), std::string::npos) << last;
@@ -231,6 +232,7 @@ TEST_F(Cli, ReferenceReportsTheErrorInStatsAndOnTheLastLine) {
     const nlohmann::json k = nlohmann::json::parse(in2);
     EXPECT_GT(k["error"]["rmse"].get<double>(), 0.0);
     EXPECT_EQ(k["error"]["space"], "srgb8");
+    EXPECT_EQ(k["error"]["rmse_units"], "8-bit sRGB codes (0 to 255)");
     // A reference of another size: one line, exit 2, before rendering.
     const CliResult other = run_fastrt("--width 41 --height 30 --reference " + path("ref.exr") +
                                        " -o " + path("c.png"));

@@ -61,11 +61,15 @@ TEST(Renderer, TwoDimensionalTilesGiveTheSameBits) {
         film.add_tile(r);
     }
     EXPECT_TRUE(bit_identical(ref.image, film.image()));
+    // The tiles' corner grids, and at most the ring around each that the curvature test reads.
     std::uint64_t corners = 0;
+    std::uint64_t rings = 0;
     for (const Tile& t : make_tiles(scene.width, scene.height, 7, 10)) {
         corners += std::uint64_t(t.width + 1) * (t.height + 1);
+        rings += 2u * std::uint64_t(t.width + 3) + 2u * std::uint64_t(t.height + 1);
     }
-    EXPECT_EQ(stats.corner, corners);
+    EXPECT_GE(stats.corner, corners);
+    EXPECT_LE(stats.corner, corners + rings);
 }
 
 TEST(Renderer, SeedChangesNoiseButNotMean) {
@@ -81,7 +85,8 @@ TEST(Renderer, SeedChangesNoiseButNotMean) {
 
 TEST(Renderer, CornerGridCostsWPlus1TimesRPlus1PerTile) {
     const Scene scene = make_soft_shadow_scene(40, 30);
-    const RenderSettings settings;  // adaptive
+    RenderSettings settings;  // adaptive, the contrast test alone (no ring of corners to read)
+    settings.aa_curvature_test = false;
     for (int rows : {30, 10, 7}) {
         const Render r = render(scene, settings, 2, rows);
         const auto tiles = make_row_tiles(40, 30, rows);

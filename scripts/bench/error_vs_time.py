@@ -3,7 +3,7 @@
 its wall time and ray counts; the paper's Table 1 with an error column.
 
     scripts/bench/error_vs_time.py [--scene FILE] [--size 400x300] [--table-size scene]
-                                   [--out build/error_vs_time]
+                                   [--out error-vs-time] [--modes LIST] [--no-table1]
 
 1. Renders a converged reference once (naive, --reference-spp AA and light samples) and keeps
    it in the output folder with the settings it was made with (reference.json); a later run
@@ -14,7 +14,10 @@ its wall time and ray counts; the paper's Table 1 with an error column.
    gnuplot), and prints equal-error and equal-time comparisons.
 4. Renders the paper's Table 1 rows (each one command) with time, rays and error against a
    reference of their own size (--table-size; default the scene's own, 800x600 for the default
-   scene), beside the paper's own times and speed-ups.
+   scene), beside the paper's own times and speed-ups (--no-table1 skips them).
+
+Everything goes into --out, by default ./error-vs-time/ in the current folder (created), never
+into a build folder.
 """
 import argparse
 import csv
@@ -31,7 +34,7 @@ REFERENCE_SEED = 7777777
 # The paper's refinement: its plain corner-contrast test and jittered samples alone, before the
 # noise-aware test and the corner blend (docs/sampling.md). default_scene.py uses it too.
 PAPERS_REFINEMENT = ["--corner-sample-factor", "1", "--aa-noise-sigmas", "0",
-                     "--aa-corner-weight", "0"]
+                     "--aa-corner-weight", "0", "--aa-curvature-test", "off"]
 
 MODES = {
     "naive": ["--sampling", "naive"],
@@ -39,6 +42,7 @@ MODES = {
     "adaptive shadows only": ["--sampling", "naive", "--adaptive-shadows", "on"],
     "adaptive (both)": ["--sampling", "adaptive"],
     "adaptive, plain test (before)": ["--sampling", "adaptive"] + PAPERS_REFINEMENT,
+    "adaptive, contrast test only": ["--sampling", "adaptive", "--aa-curvature-test", "off"],
 }
 
 
@@ -181,7 +185,7 @@ def table1(o, size, ref, meta):
         out.append(f"| {name} | {sec:.3f} | {base_s / sec:.2f}x | {r['rays']['total']:,} | {e['rmse']:.5f} | "
                    f"{e['rmse'] / base_rmse:.2f} | {e['psnr_db']:.2f} | {paper_s:.1f} | {base_paper / paper_s:.2f}x |")
     final = next(row for row in rows if row[0] == "final, 9AA/9SS")
-    out += ["", f"Target (issue 4): final 9AA/9SS at least 10x faster than naive on 1 thread, with RMSE at "
+    out += ["", f"Target: final 9AA/9SS at least 10x faster than naive on 1 thread, with RMSE at "
             f"most 1.1x naive's: {base_s / final[1]:.2f}x, RMSE {final[2]['error']['rmse'] / base_rmse:.2f}x."]
     return out
 
@@ -195,7 +199,12 @@ def main():
     ap.add_argument("--size", default="400x300", help="image size of the sweep")
     ap.add_argument("--table-size", default="scene",
                     help="image size of the Table 1 rows: WxH, or 'scene' for the scene's own")
-    ap.add_argument("--out", default=os.path.join(root, "build", "error_vs_time"))
+    ap.add_argument("--out", default="error-vs-time",
+                    help="output folder, created if missing (default: ./error-vs-time)")
+    ap.add_argument("--modes", default=";".join(MODES),
+                    help="semicolon-separated modes of the sweep, 'naive' and 'adaptive (both)' among them "
+                    "(default: all: " + "; ".join(MODES) + ")")
+    ap.add_argument("--no-table1", action="store_true", help="skip the paper's Table 1 rows")
     ap.add_argument("--samples", default="1,4,9,16,25", help="N for N AA x N light samples")
     ap.add_argument("--reference-spp", type=int, default=64)
     ap.add_argument("--threads", type=int, default=2)
@@ -204,6 +213,13 @@ def main():
     ap.add_argument("--fastrt-args", default="",
                     help="extra fastrt options for every run but the reference, e.g. '--shadow-probes 9'")
     o = ap.parse_args()
+    unknown = [m for m in o.modes.split(";") if m not in MODES]
+    if unknown:
+        ap.error(f"--modes: unknown mode {unknown[0]!r}; modes: " + ", ".join(MODES))
+    if not {"naive", "adaptive (both)"} <= set(o.modes.split(";")):
+        ap.error("--modes: the comparisons need 'naive' and 'adaptive (both)'")
+    for m in [m for m in MODES if m not in o.modes.split(";")]:
+        del MODES[m]
     EXTRA_ARGS.extend(o.fastrt_args.split())
     size = tuple(int(v) for v in o.size.lower().split("x"))
     os.makedirs(o.out, exist_ok=True)
@@ -247,16 +263,17 @@ def main():
         lines.append(f"- {m}: " + (f"{t:.3f} s ({t_naive / t:.2f}x faster than naive)" if t else "not reached in the sweep"))
     t_adaptive = time_to_reach(by_mode["adaptive (both)"], naive9["rmse"])
     if t_adaptive:
-        lines += ["", f"Target (issue 4): at equal RMSE, adaptive needs at most a third of naive's time on "
+        lines += ["", f"Target: at equal RMSE, adaptive needs at most a third of naive's time on "
                   f"{o.threads} threads: {t_adaptive / t_naive:.3f} of it ({t_naive / t_adaptive:.2f}x faster)."]
     if adapt9:
         lines += ["", f"Equal time: RMSE each mode reaches in {adapt9['seconds']:.3f} s (adaptive N=9's time):", ""]
         for m in MODES:
             e = loglog_interp(by_mode[m], "seconds", "rmse", adapt9["seconds"])
             lines.append(f"- {m}: " + (f"RMSE {e:.5f}" if e else "outside the sweep"))
-    table_size = None if o.table_size == "scene" else tuple(int(v) for v in o.table_size.lower().split("x"))
-    table_ref, table_meta = (ref, meta) if table_size == size else ensure_reference(o, table_size)
-    lines += ["", *table1(o, table_size, table_ref, table_meta)]
+    if not o.no_table1:
+        table_size = None if o.table_size == "scene" else tuple(int(v) for v in o.table_size.lower().split("x"))
+        table_ref, table_meta = (ref, meta) if table_size == size else ensure_reference(o, table_size)
+        lines += ["", *table1(o, table_size, table_ref, table_meta)]
     text = "\n".join(lines) + "\n"
     with open(os.path.join(o.out, "results.md"), "w") as f:
         f.write(text)

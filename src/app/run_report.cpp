@@ -37,6 +37,8 @@ nlohmann::ordered_json reference_error_json(const CliOptions& opt, const Prepare
     nlohmann::ordered_json j;
     j["reference"] = opt.reference_path;
     j["space"] = job.reference_srgb8 ? "srgb8" : "linear";
+    // The two spaces differ by a factor of about 255 and a curve: a bare number would mislead.
+    j["rmse_units"] = job.reference_srgb8 ? "8-bit sRGB codes (0 to 255)" : "linear radiance";
     j["rmse"] = e.rmse;
     j["relative_mse"] = e.relative_mse;
     if (std::isfinite(e.psnr_db)) {

@@ -37,8 +37,8 @@ struct RunReport {
 
 nlohmann::ordered_json to_json(const RunReport& report);
 
-// {"reference", "space", "rmse", "relative_mse", "psnr_db"} for --stats; psnr_db is null when
-// the images are identical (infinite PSNR).
+// {"reference", "space", "rmse_units", "rmse", "relative_mse", "psnr_db"} for --stats; psnr_db is
+// null when the images are identical (infinite PSNR).
 nlohmann::ordered_json reference_error_json(const CliOptions& options, const PreparedRender& job,
                                             const ImageError& error);
 

@@ -1,5 +1,6 @@
 #include "worker/tile_renderer.h"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <vector>
@@ -81,34 +82,101 @@ void TileRenderer::render_jittered(const Tile& tile, TileResult& out, const Prog
 void TileRenderer::render_adaptive(const Tile& tile, TileResult& out, const ProgressFn& progress,
                                    std::atomic<std::uint64_t>& handoff) {
     const AdaptiveSampler& sampler = context_.sampler();
-    const float threshold = context_.settings().aa_threshold;
+    const RenderSettings& settings = context_.settings();
+    const float threshold = settings.aa_threshold;
+    const float noise_sigmas = settings.aa_noise_sigmas;
     // The tile's share of the image's corner grid: (W+1)(R+1) rays. Border corners are traced
-    // again by the neighbouring tile and give the same bits (keyed by image coordinates).
+    // again by the neighbouring tile and give the same bits (keyed by image coordinates). The
+    // curvature test also reads one ring of corners beyond those, traced only for the border
+    // pixels that need them, so a pixel's test reads the same corners whatever the tile.
     const int cw = tile.width + 1;
     const int ch = tile.height + 1;
-    std::vector<AdaptiveSampler::Corner> corners(static_cast<std::size_t>(cw) * ch);
+    const int gw = cw + 2;  // the grid with its ring: tile corner (x, y) is at (x + 1, y + 1)
+    const int gh = ch + 2;
+    std::vector<AdaptiveSampler::Corner> corners(static_cast<std::size_t>(gw) * gh);
+    const auto slot = [&](int x, int y) {
+        return static_cast<std::size_t>(y + 1) * gw + static_cast<std::size_t>(x + 1);
+    };
     out.stats += for_each_row(ch, handoff, [&](int row, RayStats& stats) {
         for (int x = 0; x < cw; ++x) {
             throw_if_stop_requested();
-            corners[static_cast<std::size_t>(row) * cw + x] =
-                sampler.corner(tile.x0 + x, tile.y0 + row, stats);
+            corners[slot(x, row)] = sampler.corner(tile.x0 + x, tile.y0 + row, stats);
         }
     });
+    const auto own_corners = [&](int x, int row) {
+        const std::size_t i = slot(x, row);
+        return std::array<const AdaptiveSampler::Corner*, 4>{
+            &corners[i], &corners[i + 1], &corners[i + gw], &corners[i + gw + 1]};
+    };
+    const auto contrast_test = [&](int x, int row) {
+        const auto q = own_corners(x, row);
+        const std::array<Vec3, 4> contrast{q[0]->contrast, q[1]->contrast, q[2]->contrast,
+                                           q[3]->contrast};
+        const std::array<Vec3, 4> noise{q[0]->noise, q[1]->noise, q[2]->noise, q[3]->noise};
+        return AdaptiveSampler::needs_refinement(contrast, noise, threshold, noise_sigmas);
+    };
+    const auto corner_at = [&](int cx, int cy) -> const AdaptiveSampler::Corner& {
+        return corners[slot(cx - tile.x0, cy - tile.y0)];
+    };
+    const int width = context_.width();
+    const int height = context_.height();
+    if (settings.aa_curvature_test) {
+        // Ring corners that a border pixel passing the contrast test will read. Only the
+        // runs' addresses are taken here; nothing in the ring is read before it is traced.
+        std::vector<std::uint8_t> wanted(corners.size(), 0);
+        std::vector<std::size_t> ring;
+        const auto want_runs = [&](int x, int row) {
+            if (!contrast_test(x, row)) return;
+            const AdaptiveSampler::CornerRuns runs =
+                AdaptiveSampler::corner_runs(tile.x0 + x, tile.y0 + row, width, height, corner_at);
+            for (const AdaptiveSampler::CornerRun& run : runs) {
+                for (const AdaptiveSampler::Corner* c : run) {
+                    if (c == nullptr) continue;
+                    const std::size_t i = static_cast<std::size_t>(c - corners.data());
+                    const int gx = static_cast<int>(i % static_cast<std::size_t>(gw));
+                    const int gy = static_cast<int>(i / static_cast<std::size_t>(gw));
+                    const bool inner = gx >= 1 && gx <= cw && gy >= 1 && gy <= ch;
+                    if (!inner && !wanted[i]) {
+                        wanted[i] = 1;
+                        ring.push_back(i);
+                    }
+                }
+            }
+        };
+        for (int row = 0; row < tile.height; ++row) {
+            const bool edge_row = row == 0 || row == tile.height - 1;
+            for (int x = 0; x < tile.width; ++x) {
+                if (edge_row || x == 0 || x == tile.width - 1) want_runs(x, row);
+            }
+        }
+        constexpr int kRingChunk = 32;
+        const int chunks = static_cast<int>((ring.size() + kRingChunk - 1) / kRingChunk);
+        out.stats += for_each_row(chunks, handoff, [&](int chunk, RayStats& stats) {
+            const std::size_t end =
+                std::min(ring.size(), static_cast<std::size_t>(chunk + 1) * kRingChunk);
+            for (std::size_t k = static_cast<std::size_t>(chunk) * kRingChunk; k < end; ++k) {
+                throw_if_stop_requested();
+                const int gx = static_cast<int>(ring[k] % static_cast<std::size_t>(gw));
+                const int gy = static_cast<int>(ring[k] / static_cast<std::size_t>(gw));
+                corners[ring[k]] = sampler.corner(tile.x0 + gx - 1, tile.y0 + gy - 1, stats);
+            }
+        });
+    }
 
-    const float noise_sigmas = context_.settings().aa_noise_sigmas;
     out.stats += for_each_row(tile.height, handoff, [&](int row, RayStats& stats) {
         for (int x = 0; x < tile.width; ++x) {
             throw_if_stop_requested();
-            const std::size_t i = static_cast<std::size_t>(row) * cw + x;
-            const AdaptiveSampler::Corner* q[4] = {&corners[i], &corners[i + 1], &corners[i + cw],
-                                                   &corners[i + cw + 1]};
+            const auto q = own_corners(x, row);
             const std::size_t p = static_cast<std::size_t>(row) * tile.width + x;
-            const std::array<Vec3, 4> contrast{q[0]->contrast, q[1]->contrast, q[2]->contrast,
-                                               q[3]->contrast};
-            const std::array<Vec3, 4> noise{q[0]->noise, q[1]->noise, q[2]->noise, q[3]->noise};
             const Vec3 corner_mean =
                 0.25f * (q[0]->radiance + q[1]->radiance + q[2]->radiance + q[3]->radiance);
-            if (AdaptiveSampler::needs_refinement(contrast, noise, threshold, noise_sigmas)) {
+            const bool refine =
+                contrast_test(x, row) &&
+                (!settings.aa_curvature_test ||
+                 AdaptiveSampler::is_curved(AdaptiveSampler::corner_runs(tile.x0 + x, tile.y0 + row,
+                                                                         width, height, corner_at),
+                                            threshold, noise_sigmas));
+            if (refine) {
                 out.pixels[p] = sampler.refined(tile.x0 + x, tile.y0 + row, corner_mean, stats);
                 out.refined[p] = 1;
                 ++stats.refined_pixels;

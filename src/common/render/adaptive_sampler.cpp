@@ -161,4 +161,17 @@ bool AdaptiveSampler::needs_refinement(const std::array<Vec3, 4>& c,
     return max_component(over) > 0.0f;
 }
 
+bool AdaptiveSampler::is_curved(const CornerRuns& runs, float threshold, float noise_sigmas) {
+    for (const CornerRun& run : runs) {
+        if (run[0] == nullptr) return true;  // nothing to fit: the contrast test decides
+        const Vec3 bend = glm::abs(run[0]->contrast - 2.0f * run[1]->contrast + run[2]->contrast);
+        // Independent noise of the three corners, the centre's counted twice.
+        const Vec3 noise =
+            glm::sqrt(run[0]->noise * run[0]->noise + 4.0f * run[1]->noise * run[1]->noise +
+                      run[2]->noise * run[2]->noise);
+        if (max_component(bend - (Vec3(threshold) + noise_sigmas * noise)) > 0.0f) return true;
+    }
+    return false;
+}
+
 }  // namespace fastrt

@@ -3,6 +3,7 @@
 // The tile renderer decides which to call and where the threads go.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 #include "common/render/camera_model.h"
@@ -53,6 +54,47 @@ class AdaptiveSampler {
     static bool needs_refinement(const std::array<Vec3, 4>& corner_contrast,
                                  const std::array<Vec3, 4>& corner_noise, float threshold,
                                  float noise_sigmas);
+
+    // Three neighbouring corners along one image axis (before, centre, after): the stencil of
+    // one second difference. A pixel has 8, one per corner and axis (CornerRuns).
+    using CornerRun = std::array<const Corner*, 3>;
+    using CornerRuns = std::array<CornerRun, 8>;
+
+    // The runs of pixel (px, py) of a width x height image, from `at(cx, cy)`, which returns
+    // the corner at those image coordinates. A run is centred on its corner, or moved one
+    // corner inwards at the image border; with no three corners along an axis (an image one
+    // pixel wide or high) the run is all null. The corners read lie in columns px-1 to px+2
+    // and rows py-1 to py+2, and depend on the pixel alone, never on the tile.
+    template <typename CornerAt>
+    static CornerRuns corner_runs(int px, int py, int width, int height, const CornerAt& at) {
+        CornerRuns runs{};
+        int k = 0;
+        for (int dy = 0; dy < 2; ++dy) {
+            for (int dx = 0; dx < 2; ++dx) {
+                const int cx = px + dx;
+                const int cy = py + dy;
+                if (width >= 2) {
+                    const int m = std::clamp(cx, 1, width - 1);
+                    runs[k] = {&at(m - 1, cy), &at(m, cy), &at(m + 1, cy)};
+                }
+                if (height >= 2) {
+                    const int m = std::clamp(cy, 1, height - 1);
+                    runs[k + 1] = {&at(cx, m - 1), &at(cx, m), &at(cx, m + 1)};
+                }
+                k += 2;
+            }
+        }
+        return runs;
+    }
+
+    // True when, in some channel, some run's second difference (before - 2 centre + after, in
+    // contrast units) exceeds threshold + noise_sigmas x that difference's own noise, or some
+    // run is null. Where every run is straight, the corners fit a plane or a smooth
+    // (bilinear) gradient of their neighbours: the mean of a pixel's corners then misses its
+    // true mean by about a twelfth of the second difference, so refining it buys nothing,
+    // however large the corners' contrast. Edges, silhouettes and highlights bend the runs
+    // that cross them by about their full step, and still refine.
+    static bool is_curved(const CornerRuns& runs, float threshold, float noise_sigmas);
 
     // Lens points per corner with depth of field: the area-light rule (corners take
     // corner_sample_factor times a pixel's samples, here aa_samples) shared by the 4 pixels

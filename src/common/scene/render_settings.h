@@ -30,6 +30,10 @@ struct RenderSettings {
     // Corner differences within this many standard deviations of the corners' own sampling
     // noise do not refine a pixel; 0 = the paper's plain contrast test.
     float aa_noise_sigmas = 2.0f;
+    // A pixel whose corners lie on straight runs of their neighbouring corners (a smooth
+    // gradient, which the corner mean already averages well) is not refined; off = the
+    // paper's contrast test alone.
+    bool aa_curvature_test = true;
     // A refined pixel's value also counts its 4 corner rays, together worth this many
     // stratified samples (AdaptiveSampler::corner_share); 0 = the paper's, jittered alone.
     float aa_corner_weight = 2.0f;
@@ -158,6 +162,15 @@ void for_each_setting(Visit&& visit) {
                               {},
                               "Corner differences within this many standard deviations of the "
                               "corners' sampling noise do not refine (0: plain contrast test)"});
+    visit(SettingField<bool>{&S::aa_curvature_test,
+                             "aa_curvature_test",
+                             "--aa-curvature-test",
+                             0,
+                             1,
+                             0,
+                             {},
+                             "Refine only where the corners also curve against their neighbours, "
+                             "not on smooth gradients (off: contrast test alone)"});
     visit(SettingField<float>{&S::aa_corner_weight,
                               "aa_corner_weight",
                               "--aa-corner-weight",
