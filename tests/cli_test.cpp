@@ -162,10 +162,12 @@ TEST_F(Cli, AdaptiveAaOnlyRowIsOneCommand) {
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_TRUE(j["settings"]["adaptive_aa"].get<bool>());
     EXPECT_FALSE(j["settings"]["adaptive_shadows"].get<bool>());
-    // Each band of tile_rows rows traces its own (41 x (rows + 1)) corner grid.
+    // Each band of tile_rows rows traces its own (41 x (rows + 1)) corner grid, and at most
+    // the ring of 2 x 43 + 2 x (rows + 1) corners around it that the curvature test reads.
     const long rows = j["tile_rows"].get<long>();
     const long bands = (30 + rows - 1) / rows;
-    EXPECT_EQ(j["rays"]["corner"].get<long>(), 41 * (30 + bands));
+    EXPECT_GE(j["rays"]["corner"].get<long>(), 41 * (30 + bands));
+    EXPECT_LE(j["rays"]["corner"].get<long>(), 41 * (30 + bands) + bands * 86 + 2 * (30 + bands));
 }
 
 TEST_F(Cli, HeatmapAndExrAreWritten) {

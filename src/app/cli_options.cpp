@@ -14,6 +14,7 @@
 #include "app/exit_codes.h"
 #include "app/option_values.h"
 #include "common/base/message_text.h"
+#include "common/scene/quality_presets.h"
 #include "common/scene/scene_limits.h"
 
 namespace fastrt {
@@ -183,6 +184,14 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
                            read_word(text, {"naive", "adaptive"});
                            o.sampling = text;
                        });
+    add_checked_option(app, "--quality", "--quality",
+                       "Sample counts: draft (4 x 4), default (9 x 9) or final (16 x 16); "
+                       "--spp and --shadow-samples override it",
+                       "draft|default|final", [&o](const std::string& text) {
+                           std::vector<std::string> names;
+                           for (const QualityPreset& p : kQualityPresets) names.push_back(p.name);
+                           o.quality = static_cast<int>(read_word(text, names));
+                       });
     CLI::Option* hard = app.add_flag(
         "--hard-shadows", o.hard_shadows,
         "Area lights act as points at their centres: one shadow ray, no penumbra (the default "
@@ -230,6 +239,7 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, cons
 RenderSettings effective_settings(const RenderSettings& scene_settings, const CliOptions& o) {
     RenderSettings s = scene_settings;
     if (!o.sampling.empty()) s.adaptive_aa = s.adaptive_shadows = (o.sampling == "adaptive");
+    if (o.quality >= 0) apply_quality_preset(s, static_cast<std::size_t>(o.quality));
     if (o.hard_shadows) s.hard_shadows = true;
     if (o.soft_shadows) s.hard_shadows = false;
     for_each_setting([&](const auto& f) {

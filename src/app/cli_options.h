@@ -43,6 +43,7 @@ struct CliOptions {
     // Sampling overrides; unset means "as the scene says". --sampling first, then each
     // setting given by its flag (render_settings.h), in the order of the field list.
     std::string sampling;  // "naive" | "adaptive"
+    int quality = -1;      // --quality: an index of kQualityPresets; -1 = none given
     RenderSettings setting_values;
     std::vector<std::string> settings_given;  // the keys of the settings given on the line
 };
@@ -57,7 +58,7 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, cons
                                       bool speaking = true);
 
 // The scene's settings with the command line's overrides applied, in that order:
-// --sampling first, then the individual switches.
+// --sampling and --quality first, then the individual switches.
 RenderSettings effective_settings(const RenderSettings& scene_settings, const CliOptions& options);
 
 // Applies --width/--height to the scene (the loader's size limits apply to the result).

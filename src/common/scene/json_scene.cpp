@@ -9,6 +9,7 @@
 
 #include "common/scene/coordinate_limits.h"
 #include "common/scene/json_scene_parts.h"
+#include "common/scene/quality_presets.h"
 #include "common/scene/radiometric_limits.h"
 #include "common/scene/scene_limits.h"
 #include "common/scene/scene_loader.h"
@@ -177,13 +178,19 @@ void read_setting(const JsonCursor& c, const SettingField<std::uint64_t>& f, Ren
 }
 
 RenderSettings read_sampling(const JsonCursor& c) {
-    std::vector<std::string> keys{"mode"};
+    std::vector<std::string> keys{"mode", "quality"};
     for_each_setting([&](const auto& f) { keys.push_back(f.key); });
     c.check_keys(keys);
     RenderSettings s;
     if (auto m = c.find("mode")) {
         s.adaptive_aa = s.adaptive_shadows =
             read_enum(*m, "sampling mode", {"adaptive", "naive"}) == 0;
+    }
+    // The preset first, wherever it stands in the block: the block's own keys override it.
+    if (auto q = c.find("quality")) {
+        std::vector<std::string> names;
+        for (const QualityPreset& p : kQualityPresets) names.push_back(p.name);
+        apply_quality_preset(s, read_enum(*q, "quality preset", names));
     }
     for_each_setting([&](const auto& f) {
         if (auto v = c.find(f.key)) read_setting(*v, f, s);
