@@ -17,8 +17,9 @@ struct QualityPreset {
     int shadow_samples;
 };
 
-// Draft: a quick look (about 5 dB below the defaults on the measured scenes); default: the
-// settings' own defaults; final: 16 x 16 (about 2.5-3 dB above them, for about 1.5x the rays).
+// Draft: a quick look (3.5-5.5 dB below the defaults on the measured scenes, for 55-80% of
+// their rays); default: the settings' own defaults; final: 16 x 16 (2.5-3 dB above them, for
+// about 1.6x the rays).
 inline constexpr std::array<QualityPreset, 3> kQualityPresets{{
     {"draft", 4, 4},
     {"default", 9, 9},
