@@ -61,9 +61,10 @@ TEST(RunReport, ReferenceErrorIsNullPsnrForIdenticalImages) {
     e.relative_mse = 0.0;
     e.psnr_db = std::numeric_limits<double>::infinity();
     const nlohmann::ordered_json j = reference_error_json(options, job, e);
-    EXPECT_EQ(keys(j),
-              (std::vector<std::string>{"reference", "space", "rmse", "relative_mse", "psnr_db"}));
+    EXPECT_EQ(keys(j), (std::vector<std::string>{"reference", "space", "rmse_units", "rmse",
+                                                 "relative_mse", "psnr_db"}));
     EXPECT_EQ(j["space"], "srgb8");
+    EXPECT_EQ(j["rmse_units"], "8-bit sRGB codes (0 to 255)");
     EXPECT_TRUE(j["psnr_db"].is_null());
 }
 
