@@ -56,7 +56,14 @@ TEST(QualityPresets, ExplicitOptionsWinWhereverTheyStand) {
 }
 
 TEST(QualityPresets, UnknownPresetIsRefused) {
-    EXPECT_THROW(with_args(RenderSettings{}, {"--quality", "best"}), CLI::ParseError);
+    try {
+        with_args(RenderSettings{}, {"--quality", "best"});
+        ADD_FAILURE() << "accepted";
+    } catch (const CLI::ParseError& e) {
+        EXPECT_NE(std::string(e.what()).find("expected draft, default or final, got \"best\""),
+                  std::string::npos)
+            << e.what();
+    }
     EXPECT_THROW(parse_scene_json(R"({"sampling": {"quality": "best"}})", "s.json", ""),
                  SceneError);
     try {

@@ -62,8 +62,11 @@ std::size_t read_word(const std::string& text, const std::vector<std::string>& w
     for (std::size_t i = 0; i < words.size(); ++i) {
         if (text == words[i]) return i;
     }
-    throw std::invalid_argument("expected " + words[0] + " or " + words[1] + ", got " +
-                                quote_text(text));
+    std::string list;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        list += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
+    }
+    throw std::invalid_argument("expected " + list + ", got " + quote_text(text));
 }
 
 // "in [1, 1024]", ">= 0" or "4, 5 or 9", for --help.
