@@ -162,10 +162,12 @@ TEST_F(Cli, AdaptiveAaOnlyRowIsOneCommand) {
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_TRUE(j["settings"]["adaptive_aa"].get<bool>());
     EXPECT_FALSE(j["settings"]["adaptive_shadows"].get<bool>());
-    // Each band of tile_rows rows traces its own (41 x (rows + 1)) corner grid.
+    // Each band of tile_rows rows traces its own (41 x (rows + 1)) corner grid, and at most
+    // the ring of 2 x 43 + 2 x (rows + 1) corners around it that the curvature test reads.
     const long rows = j["tile_rows"].get<long>();
     const long bands = (30 + rows - 1) / rows;
-    EXPECT_EQ(j["rays"]["corner"].get<long>(), 41 * (30 + bands));
+    EXPECT_GE(j["rays"]["corner"].get<long>(), 41 * (30 + bands));
+    EXPECT_LE(j["rays"]["corner"].get<long>(), 41 * (30 + bands) + bands * 86 + 2 * (30 + bands));
 }
 
 TEST_F(Cli, HeatmapAndExrAreWritten) {
@@ -219,6 +221,7 @@ TEST_F(Cli, ReferenceReportsTheErrorInStatsAndOnTheLastLine) {
     EXPECT_EQ(j["error"]["rmse"].get<double>(), 0.0);
     EXPECT_TRUE(j["error"]["psnr_db"].is_null());
     EXPECT_EQ(j["error"]["space"], "linear");
+    EXPECT_EQ(j["error"]["rmse_units"], "linear radiance");
     const std::string last =
         same.output.substr(same.output.rfind('\n', same.output.size() - 2) + 1);
     EXPECT_NE(last.find("RMSE 0"), std::string::npos) << last;
@@ -231,6 +234,7 @@ TEST_F(Cli, ReferenceReportsTheErrorInStatsAndOnTheLastLine) {
     const nlohmann::json k = nlohmann::json::parse(in2);
     EXPECT_GT(k["error"]["rmse"].get<double>(), 0.0);
     EXPECT_EQ(k["error"]["space"], "srgb8");
+    EXPECT_EQ(k["error"]["rmse_units"], "8-bit sRGB codes (0 to 255)");
     // A reference of another size: one line, exit 2, before rendering.
     const CliResult other = run_fastrt("--width 41 --height 30 --reference " + path("ref.exr") +
                                        " -o " + path("c.png"));

@@ -65,6 +65,7 @@ TEST(RunReport, ReferenceErrorIsNullPsnrForIdenticalImages) {
                                                  "rmse", "relative_mse", "psnr_db"}));
     EXPECT_EQ(j["space"], "srgb8");
     EXPECT_EQ(j["psnr_peak"], 255);
+    EXPECT_EQ(j["rmse_units"], "8-bit sRGB codes (0 to 255)");
     EXPECT_TRUE(j["psnr_db"].is_null());
 }
 
