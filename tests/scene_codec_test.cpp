@@ -112,6 +112,8 @@ Scene make_rich_scene() {
     rect.edge_u = Vec3(2.0f, 0.0f, 0.1f);
     rect.edge_v = Vec3(0.0f, 0.1f, 2.0f);
     rect.color = Vec3(3.0f, 2.0f, 1.0f);
+    rect.visible = true;
+    rect.two_sided = false;
     Light sphere;
     sphere.type = LightType::Sphere;
     sphere.position = Vec3(3.0f, 5.0f, 0.5f);
@@ -260,7 +262,7 @@ TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
               4u + 4 * 12 + 6 * 4 + 1 + 1 + 4 + 4);  // an empty name
     EXPECT_FALSE(wire::shape<Material>().fixed);
     EXPECT_EQ(wire::shape<Light>().min_bytes,
-              1u + 2 * 24 + 5 * 12 + 3 * 4 + 1 + 4);  // 2 positions, ..., visible, clip_group
+              1u + 2 * 24 + 5 * 12 + 3 * 4 + 1 + 1 + 4);  // ..., visible, two_sided, clip_group
     EXPECT_TRUE(wire::shape<Light>().fixed);
     EXPECT_EQ(wire::shape<Mesh>().min_bytes, 4u * 4 + 4 + 1);
     EXPECT_EQ(wire::shape<Ring>().min_bytes, 24u + 12 + 2 * 4 + 4);  // a double centre

@@ -323,7 +323,7 @@ FieldsOf<Self, Light> visit_fields(Self& l, Visit&& v) {
       field("attenuation", l.attenuation),
       field("spot_falloff_start_deg", l.spot_falloff_start_deg),
       field("spot_falloff_end_deg", l.spot_falloff_end_deg), field("visible", l.visible),
-      field("clip_group", l.clip_group));
+      field("two_sided", l.two_sided), field("clip_group", l.clip_group));
 }
 
 template <class Self, class Visit>

@@ -19,6 +19,8 @@ constexpr float kMinPathWeight = 1.0f / 1024.0f;
 // samples themselves use axes 0-1 and 2-3).
 constexpr std::uint32_t kLightShuffleAxis = 0x10;
 constexpr std::uint32_t kAoShuffleAxis = 0x11;
+// Axes of the per-vertex shift of a fully lit area light's grid at its size cap (x, then y).
+constexpr std::uint32_t kLitGridShiftAxis = 0x12;
 // Probes of the adaptive shadow test that let through the same fraction of light within this
 // tolerance count as agreeing (one transparent sheet over the whole light gives exactly equal
 // values; the tolerance only absorbs rounding of products of the same factors).
@@ -444,6 +446,7 @@ Vec3 Integrator::direct_light(const SurfacePoint& sp, const Surface& surf, std::
     Vec3 sum(0.0f);
     for (std::uint32_t i = 0; i < scene_.lights.size(); ++i) {
         const Light& light = scene_.lights[i];
+        if (!shines_on(light, sp.position)) continue;  // behind a one-sided light: no rays
         if (is_area_light(light) && !settings_.hard_shadows) {
             sum += area_light(light, i, sp, surf, vertex, key, stats, variance);
             continue;
@@ -529,15 +532,30 @@ Vec3 Integrator::area_light(const Light& light, std::uint32_t light_index, const
         }
         if (!(most > 0.0f)) return Vec3(0.0f);
         if (most - least <= kProbeAgreement) {
-            // Fully lit: average the response over the centres of the light's strata without
-            // tracing any ray. Fixed points keep lit areas free of noise (noise would make
-            // neighbouring corners differ and trigger needless refinement); n points instead
-            // of the 4 corners keep highlights from breaking into rings (the paper's Fig. 3).
-            const int m = settings_.shadow_samples;
-            Vec3 sum(0.0f);
-            for (int k = 0; k < m; ++k) {
-                sum += response(sample_light_point(light, sp.position, stratum_centre(k, m)));
+            // Fully lit: average the response over a grid of fixed points on the light
+            // without tracing any ray (no noise, which would make neighbouring corners differ
+            // and trigger needless refinement); a grid rather than the 4 corners keeps
+            // highlights from breaking into rings (the paper's Fig. 3). Close to the light the
+            // grid is finer (lit_grid), or its points would show on the surface as spots.
+            const LitGrid grid = lit_grid(light, sp.position, settings_.shadow_samples);
+            Vec2 shift(0.5f);
+            if (grid.shifted) {
+                const std::uint64_t d =
+                    vertex_bits ^ make_dimension(0, light_index, 0, kLitGridShiftAxis);
+                shift = Vec2(random_float(settings_.seed, key, d),
+                             random_float(settings_.seed, key, d + 1));
             }
+            const auto cols = static_cast<float>(grid.cols);
+            const auto rows = static_cast<float>(grid.rows);
+            Vec3 sum(0.0f);
+            for (int j = 0; j < grid.rows; ++j) {
+                for (int i = 0; i < grid.cols; ++i) {
+                    const Vec2 u((static_cast<float>(i) + shift.x) / cols,
+                                 (static_cast<float>(j) + shift.y) / rows);
+                    sum += response(sample_light_point(light, sp.position, u));
+                }
+            }
+            const int m = grid.cols * grid.rows;
             // Under a uniform filter every point of the light passes the same fraction.
             const float passed = passed_sum / static_cast<float>(in_front);
             const float scale = passed == 1.0f ? spot : spot * passed;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <initializer_list>
 
+#include "common/render/stratified.h"
 #include "common/scene/radiometric_limits.h"
 
 namespace fastrt {
@@ -51,6 +52,11 @@ Vec3 cosine_hemisphere(Vec3 n, Vec2 u) {
 Vec3 light_center(const Light& light) {
     return light.type == LightType::Rect ? Vec3(light.corner) + 0.5f * (light.edge_u + light.edge_v)
                                          : Vec3(light.position);
+}
+
+bool shines_on(const Light& light, Vec3 p) {
+    if (light.two_sided || light.type != LightType::Rect) return true;
+    return glm::dot(p - Vec3(light.corner), glm::cross(light.edge_u, light.edge_v)) > 0.0f;
 }
 
 bool has_attenuation(const Light& light) {
@@ -123,6 +129,52 @@ int light_probes(const Light& light, Vec3 p, int count, std::array<Vec3, 9>& out
                  ? Vec3(light.corner) + 0.5f * (light.edge_u + light.edge_v)
                  : Vec3(light.position);
     return 5;
+}
+
+namespace {
+
+// The distance from p to the nearest point of the rect light's parallelogram (for a skewed
+// one, to the point of its clamped edge coordinates: never nearer than the true distance by
+// more than the skew allows, which is all the grid's size needs).
+float distance_to_rect(const Light& light, Vec3 p) {
+    const Vec3 n = glm::cross(light.edge_u, light.edge_v);
+    const float n2 = glm::dot(n, n);
+    const Vec3 w = p - Vec3(light.corner);
+    const float s = glm::clamp(glm::dot(glm::cross(w, light.edge_v), n) / n2, 0.0f, 1.0f);
+    const float t = glm::clamp(glm::dot(glm::cross(light.edge_u, w), n) / n2, 0.0f, 1.0f);
+    return glm::length(w - s * light.edge_u - t * light.edge_v);
+}
+
+// Cells along an extent of `length` no wider than `distance`, at least `base`, at most the cap.
+int cells_along(float length, float distance, int base, bool& capped) {
+    const float wanted =
+        distance > 0.0f ? std::ceil(length / distance) : static_cast<float>(kMaxLitGridSide) + 1.0f;
+    if (!(wanted <= static_cast<float>(kMaxLitGridSide))) {
+        capped = true;
+        return glm::max(base, kMaxLitGridSide);
+    }
+    return glm::max(base, static_cast<int>(wanted));
+}
+
+}  // namespace
+
+LitGrid lit_grid(const Light& light, Vec3 p, int samples) {
+    LitGrid g;
+    g.rows = stratified_rows(samples);
+    g.cols = samples / g.rows;
+    float u_length, v_length, distance;
+    if (light.type == LightType::Rect) {
+        u_length = glm::length(light.edge_u);
+        v_length = glm::length(light.edge_v);
+        distance = distance_to_rect(light, p);
+    } else {
+        // The points lie on the disk through the centre facing p, at p's distance from it.
+        u_length = v_length = 2.0f * light.radius;
+        distance = glm::length(Vec3(light.position) - p);
+    }
+    g.cols = cells_along(u_length, distance, g.cols, g.shifted);
+    g.rows = cells_along(v_length, distance, g.rows, g.shifted);
+    return g;
 }
 
 Vec3 sample_light_point(const Light& light, Vec3 p, Vec2 u) {

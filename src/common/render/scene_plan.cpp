@@ -25,9 +25,7 @@ ScenePlan make_scene_plan(const Scene& scene, const RenderSettings& settings) {
     }
     plan.hard_shadows = settings.hard_shadows;
     for (const Light& light : scene.lights) {
-        if (light.visible && light.type == LightType::Sphere && light.radius > 0.0f) {
-            ++plan.visible_lights;
-        }
+        if (light.has_visible_surface()) ++plan.visible_lights;
     }
     plan.soft_shadows = plan.area_lights > 0 && !settings.hard_shadows;
     for (const Light& light : scene.lights) {
@@ -122,7 +120,8 @@ std::string ScenePlan::describe() const {
     if (spot_lights > 0) out << "plan: spotlights: " << spot_lights << "\n";
     if (visible_lights > 0) {
         out << "plan: visible lights: " << visible_lights
-            << " ball(s) of the light's colour, seen by camera and secondary rays only\n";
+            << " ball(s) or rect(s) of the light's colour, seen by camera and secondary rays"
+               " only\n";
     }
     if (attenuated_lights > 0) {
         out << "plan: distance attenuation: " << attenuated_lights << " light(s)\n";

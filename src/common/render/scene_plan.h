@@ -50,7 +50,7 @@ struct ScenePlan {
     BackgroundMode background = BackgroundMode::Solid;
     int clip_groups = 0;     // groups some material uses: their hits are tested in every query
     int clip_planes = 0;     // the planes of those groups
-    int visible_lights = 0;  // light balls that camera and secondary rays see (Light::visible)
+    int visible_lights = 0;  // lights that camera and secondary rays see (Light::visible)
     // Tachyon's SCALARVOL boxes: tested by every ray beside the accel, marched where met.
     int scalar_volumes = 0;
     // Their boxes block shadow and AO rays: Tachyon's boxes do not cast shadows, but with its

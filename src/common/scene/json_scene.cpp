@@ -332,22 +332,27 @@ Light read_light(const JsonCursor& c) {
             light.direction = read_direction(c.require("direction"));
             break;
         case LightType::Rect: {
-            c.check_keys(
-                {"type", "corner", "edge_u", "edge_v", "color", "intensity", "attenuation"});
+            c.check_keys({"type", "corner", "edge_u", "edge_v", "color", "intensity", "attenuation",
+                          "visible", "two_sided"});
             light.corner = read_point(c.require("corner"));
             light.edge_u = read_nonzero_vec3(c.require("edge_u"));
             const JsonCursor edge_v = c.require("edge_v");
             light.edge_v = read_nonzero_vec3(edge_v);
             if (parallel(DVec3(light.edge_u), DVec3(light.edge_v)))
                 edge_v.fail("must not be parallel to edge_u");
+            if (auto v = c.find("visible")) light.visible = v->boolean();
+            if (auto t = c.find("two_sided")) light.two_sided = t->boolean();
             break;
         }
         case LightType::Sphere:
             c.check_keys({"type", "center", "radius", "color", "intensity", "attenuation", "spot",
-                          "direction", "visible"});
+                          "direction", "visible", "two_sided"});
             light.position = read_point(c.require("center"));
             light.radius = read_size(c.require("radius"));
             if (auto v = c.find("visible")) light.visible = v->boolean();
+            if (auto t = c.find("two_sided")) {
+                t->fail("only rect lights have sides; a sphere light shines all round");
+            }
             break;
     }
     if (auto col = c.find("color")) light.color = read_color_or_grey(*col, kMaxRadiance);

@@ -202,16 +202,24 @@ struct Light {
     Vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
     float spot_falloff_start_deg = 180.0f;
     float spot_falloff_end_deg = 180.0f;
-    // A sphere light of radius > 0 that camera, mirror and transmitted rays see as a ball of
-    // `color`, unlit, unfogged, casting no shadow (as tachyon-nox draws its lights); shadow
-    // and AO rays pass it. false: the light has no surface (JSON's default).
+    // A sphere light of radius > 0 or a rect light that camera, mirror and transmitted rays
+    // see as a ball or parallelogram of `color`, unlit, unfogged, casting no shadow (as
+    // tachyon-nox draws its lights); shadow and AO rays pass it. false: the light has no
+    // surface (JSON's default).
     bool visible = false;
+    // Rect only. false: the light shines, and is seen, only on its front side, the side
+    // cross(edge_u, edge_v) points to; points behind its plane get nothing from it.
+    bool two_sided = true;
     // A visible ball's clip group (Tachyon clips its light objects like any other), or
     // kNoClipGroup. It clips the ball only, never the light it gives.
     std::uint32_t clip_group = kNoClipGroup;
 
     bool is_spot() const { return spot_falloff_end_deg < 180.0f; }
     bool is_area() const { return type == LightType::Rect || type == LightType::Sphere; }
+    // Whether camera and secondary rays see the light (a sphere of radius 0 has no surface).
+    bool has_visible_surface() const {
+        return visible && (type == LightType::Rect || (type == LightType::Sphere && radius > 0.0f));
+    }
 };
 
 struct Sphere {
