@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/scene/scene_loader.h"
 #include "common/scene/tachyon/tachyon_loader.h"
 #include "scene_errors.h"
 #include "test_probe.h"
@@ -289,6 +290,19 @@ TEST(VisibleLights, RectLightJsonKeys) {
     EXPECT_FALSE(s.lights[0].two_sided);
     EXPECT_FALSE(s.lights[1].visible);   // invisible unless asked
     EXPECT_TRUE(s.lights[1].two_sided);  // both faces unless asked
+}
+
+// scenes/room.json, the room of issue 20: its lamp, 5 cm under the ceiling, is seen and faces
+// down, so the ceiling gets nothing from it.
+TEST(VisibleLights, RoomLampIsVisibleAndShinesDownOnly) {
+    const Scene s = load_scene_file(std::string(FASTRT_SOURCE_DIR) + "/scenes/room.json");
+    ASSERT_FALSE(s.lights.empty());
+    const Light& lamp = s.lights[0];
+    ASSERT_EQ(lamp.type, LightType::Rect);
+    EXPECT_TRUE(lamp.visible);
+    EXPECT_FALSE(lamp.two_sided);
+    EXPECT_LT(glm::cross(lamp.edge_u, lamp.edge_v).y, 0.0f);
+    EXPECT_EQ(s.meshes.size(), 3u);  // the mirror and the two OBJ files
 }
 
 }  // namespace
