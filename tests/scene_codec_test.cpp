@@ -92,6 +92,7 @@ Scene make_rich_scene() {
     glass.outline = 0.62f;
     glass.outline_width = 0.93f;
     glass.raster3d = true;
+    glass.emission = Vec3(0.25f, 0.5f, 2.0f);
     Material unnamed;
     unnamed.name = "";
     unnamed.diffuse = Vec3(0.9f, 0.0f, 0.4f);
@@ -259,7 +260,7 @@ TEST(SceneCodec, SchemaNamesEveryFieldAndSettingInOrder) {
 TEST(SceneCodec, MinimumSizesFollowTheFieldLists) {
     // The bounds of the decoder's count checks: the fewest bytes an element can take.
     EXPECT_EQ(wire::shape<Material>().min_bytes,
-              4u + 4 * 12 + 6 * 4 + 1 + 1 + 4 + 4);  // an empty name
+              4u + 4 * 12 + 6 * 4 + 1 + 1 + 4 + 4 + 12);  // an empty name; emission last
     EXPECT_FALSE(wire::shape<Material>().fixed);
     EXPECT_EQ(wire::shape<Light>().min_bytes,
               1u + 2 * 24 + 5 * 12 + 3 * 4 + 1 + 1 + 4);  // ..., visible, two_sided, clip_group

@@ -29,7 +29,7 @@ namespace fastrt {
 // 7: Tachyon's texture functions 1-9 (TextureMap::color), Projection::Fisheye, Light::visible,
 // Material::light_tints_highlight, Scene::scalar_volumes.
 // 8: positions in double (DVec3).
-// 9: Light::two_sided; Light::visible also for rect lights.
+// 9: Light::two_sided; Light::visible also for rect lights; Material::emission.
 constexpr std::uint32_t kSceneCodecVersion = 9;
 
 std::vector<std::uint8_t> encode_scene(const Scene& scene);

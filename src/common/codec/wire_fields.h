@@ -266,7 +266,8 @@ FieldsOf<Self, Material> visit_fields(Self& m, Visit&& v) {
       field("shininess", m.shininess), field("reflect", m.reflect), field("transmit", m.transmit),
       field("ior", m.ior), field("flat_color", m.flat_color), field("outline", m.outline),
       field("outline_width", m.outline_width), field("raster3d", m.raster3d),
-      field("texture", m.texture), field("clip_group", m.clip_group));
+      field("texture", m.texture), field("clip_group", m.clip_group),
+      field("emission", m.emission));
 }
 
 // The sides are checked before the bytes are read (at most kMaxTextureTexels texels), the

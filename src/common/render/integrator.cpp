@@ -297,7 +297,8 @@ Vec3 Integrator::trace(const Ray& ray, int depth, float path_weight, std::uint64
                        ambient_visibility(sp, vertex, key, stats, var_out ? &open_var : nullptr);
             direct_var += (ao_light * ao_light) * open_var;
         }
-        color += kd * (ambient + direct);
+        // Emission is 0 for nearly every material, and x + 0 keeps x's bits.
+        color += kd * (ambient + direct + mat.emission);
         var += (kd * kd) * direct_var;
     }
     if (depth >= plan_.max_depth || (mat.reflect <= 0.0f && transmit <= 0.0f)) {

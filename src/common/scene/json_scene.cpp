@@ -226,7 +226,7 @@ Material read_material(const JsonCursor& c, const std::string& name, const NameI
                        std::size_t clip_groups) {
     c.check_keys({"diffuse", "ambient", "specular", "light_tints_highlight", "shininess", "reflect",
                   "transmit", "ior", "flat_color", "outline", "outline_width", "raster3d",
-                  "texture", "clip_group"});
+                  "texture", "clip_group", "emission"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
@@ -243,6 +243,7 @@ Material read_material(const JsonCursor& c, const std::string& name, const NameI
     if (auto o = c.find("outline")) m.outline = read_float(*o, Bounds::closed(0, kMaxOutline));
     if (auto w = c.find("outline_width")) m.outline_width = read_float(*w, Bounds::closed(0, 1));
     if (auto r = c.find("raster3d")) m.raster3d = r->boolean();
+    if (auto e = c.find("emission")) m.emission = read_color_or_grey(*e, kMaxRadiance);
     if (auto t = c.find("texture")) m.texture = read_texture_ref(*t, textures);
     if (auto g = c.find("clip_group")) {
         if (clip_groups == 0) g->fail("names a clip group, but the scene has no \"clip_groups\"");

@@ -15,7 +15,8 @@ namespace fastrt {
 // (which multiply diffuse and ambient). Physical values are at most 1.
 inline constexpr double kMaxReflectance = 10;
 // What emits or lights: a light's colour times intensity, the ambient light, the ambient
-// occlusion colour, the background and its gradient colours, the fog colour.
+// occlusion colour, the background and its gradient colours, the fog colour, a material's
+// emission.
 inline constexpr double kMaxRadiance = 1e6;
 // Ambient occlusion's factor on direct light.
 inline constexpr double kMaxRescaleDirect = 10;
@@ -34,10 +35,10 @@ namespace radiometric_bound {
 // Worst case of one shading point's local colour: ambient (ambient light x ambient reflectance x
 // vertex colour, plus AO colour x diffuse x vertex colour) and direct light (lights x light x
 // attenuation x (diffuse x vertex colour + specular) x rescale); spot, cosine and highlight
-// factors are at most 1.
+// factors are at most 1; plus the material's emission.
 // The outline factor scales the diffuse parts (AO and direct).
 inline constexpr double kLocal =
-    (1 + kMaxOutlineGain) * kMaxRadiance * kMaxReflectance * kMaxReflectance +
+    kMaxRadiance + (1 + kMaxOutlineGain) * kMaxRadiance * kMaxReflectance * kMaxReflectance +
     static_cast<double>(kMaxLights) * kMaxRadiance * kMaxAttenuationGain *
         (kMaxOutlineGain * kMaxReflectance * kMaxReflectance + kMaxReflectance) * kMaxRescaleDirect;
 // A node passes at most reflect + transmit <= 2 of its weight to its children, so the nodes at

@@ -175,6 +175,10 @@ struct Material {
     float outline_width = 0.0f;  // in [0, 1]
     // Tachyon's TRANSMODE R3D: the opacity varies with the viewing angle (ShaderMode::raster3d).
     bool raster3d = false;
+    // Radiance the surface gives off by itself (linear RGB), added to its local colour: seen by
+    // camera, mirror and transmitted rays, weighted by its opacity like the rest of the local
+    // colour. It lights nothing else (Whitted: only lights light); 0 = none.
+    Vec3 emission{0.0f, 0.0f, 0.0f};
 };
 
 enum class LightType : std::uint8_t { Point, Directional, Rect, Sphere };
