@@ -266,7 +266,8 @@ FieldsOf<Self, Material> visit_fields(Self& m, Visit&& v) {
       field("shininess", m.shininess), field("reflect", m.reflect), field("transmit", m.transmit),
       field("ior", m.ior), field("flat_color", m.flat_color), field("outline", m.outline),
       field("outline_width", m.outline_width), field("raster3d", m.raster3d),
-      field("texture", m.texture), field("clip_group", m.clip_group));
+      field("texture", m.texture), field("clip_group", m.clip_group),
+      field("emission", m.emission));
 }
 
 // The sides are checked before the bytes are read (at most kMaxTextureTexels texels), the
@@ -323,7 +324,7 @@ FieldsOf<Self, Light> visit_fields(Self& l, Visit&& v) {
       field("attenuation", l.attenuation),
       field("spot_falloff_start_deg", l.spot_falloff_start_deg),
       field("spot_falloff_end_deg", l.spot_falloff_end_deg), field("visible", l.visible),
-      field("clip_group", l.clip_group));
+      field("two_sided", l.two_sided), field("clip_group", l.clip_group));
 }
 
 template <class Self, class Visit>

@@ -231,7 +231,7 @@ Material read_material(const JsonCursor& c, const std::string& name, const NameI
                        std::size_t clip_groups) {
     c.check_keys({"diffuse", "ambient", "specular", "light_tints_highlight", "shininess", "reflect",
                   "transmit", "ior", "flat_color", "outline", "outline_width", "raster3d",
-                  "texture", "clip_group"});
+                  "texture", "clip_group", "emission"});
     Material m;
     m.name = name;
     if (auto d = c.find("diffuse")) m.diffuse = read_color(*d, kMaxReflectance);
@@ -248,6 +248,7 @@ Material read_material(const JsonCursor& c, const std::string& name, const NameI
     if (auto o = c.find("outline")) m.outline = read_float(*o, Bounds::closed(0, kMaxOutline));
     if (auto w = c.find("outline_width")) m.outline_width = read_float(*w, Bounds::closed(0, 1));
     if (auto r = c.find("raster3d")) m.raster3d = r->boolean();
+    if (auto e = c.find("emission")) m.emission = read_color_or_grey(*e, kMaxRadiance);
     if (auto t = c.find("texture")) m.texture = read_texture_ref(*t, textures);
     if (auto g = c.find("clip_group")) {
         if (clip_groups == 0) g->fail("names a clip group, but the scene has no \"clip_groups\"");
@@ -337,22 +338,27 @@ Light read_light(const JsonCursor& c) {
             light.direction = read_direction(c.require("direction"));
             break;
         case LightType::Rect: {
-            c.check_keys(
-                {"type", "corner", "edge_u", "edge_v", "color", "intensity", "attenuation"});
+            c.check_keys({"type", "corner", "edge_u", "edge_v", "color", "intensity", "attenuation",
+                          "visible", "two_sided"});
             light.corner = read_point(c.require("corner"));
             light.edge_u = read_nonzero_vec3(c.require("edge_u"));
             const JsonCursor edge_v = c.require("edge_v");
             light.edge_v = read_nonzero_vec3(edge_v);
             if (parallel(DVec3(light.edge_u), DVec3(light.edge_v)))
                 edge_v.fail("must not be parallel to edge_u");
+            if (auto v = c.find("visible")) light.visible = v->boolean();
+            if (auto t = c.find("two_sided")) light.two_sided = t->boolean();
             break;
         }
         case LightType::Sphere:
             c.check_keys({"type", "center", "radius", "color", "intensity", "attenuation", "spot",
-                          "direction", "visible"});
+                          "direction", "visible", "two_sided"});
             light.position = read_point(c.require("center"));
             light.radius = read_size(c.require("radius"));
             if (auto v = c.find("visible")) light.visible = v->boolean();
+            if (auto t = c.find("two_sided")) {
+                t->fail("only rect lights have sides; a sphere light shines all round");
+            }
             break;
     }
     if (auto col = c.find("color")) light.color = read_color_or_grey(*col, kMaxRadiance);
