@@ -43,7 +43,7 @@ fastrt_find(glm "" "GLM" libglm-dev)
 add_compile_definitions(GLM_FORCE_EXPLICIT_CTOR)
 fastrt_find(nlohmann_json 3 "nlohmann-json" nlohmann-json3-dev)
 fastrt_find(PNG "" "libpng" libpng-dev)
-# zlib comes with libpng; fastrt deflates its PNG rows itself (common/image/png_rows.h).
+# zlib comes with libpng; fastrt deflates its PNG rows itself (common/image/png_pieces.h).
 fastrt_find(ZLIB "" "zlib" zlib1g-dev)
 fastrt_find(CLI11 "" "CLI11" libcli11-dev)
 fastrt_find(tinyobjloader "" "tinyobjloader" libtinyobjloader-dev)

@@ -93,22 +93,23 @@ TEST(TileMessage, PartsThatDoNotFitTheTileAreNotPacked) {
     EXPECT_THROW(pack_tile_message(1, r, 0.0), TileMessageError);
 }
 
-// A tile's rows as a worker sends them for rank 0's streamed PNG: any bytes will do here.
-TileResult png_rows_result() {
+// A tile's PNG pieces as a worker sends them for rank 0's streamed PNG (40 rows: pieces of
+// 16, 16 and 8 rows); any bytes will do here.
+TileResult png_pieces_result() {
     TileResult r;
-    r.tile = Tile{0, 32, 640, 3};
+    r.tile = Tile{0, 32, 640, 40};
     for (std::uint32_t y = 0; y < 3; ++y) {
-        r.png_rows.push_back(EncodedRow{5 + y, 1000 + y});
+        r.png_pieces.push_back(PngPiece{5 + y, 1000 + y});
         for (std::uint32_t i = 0; i < 5 + y; ++i) r.png_bytes.push_back(std::uint8_t(i + 7 * y));
     }
     r.stats.camera = 9;
     return r;
 }
 
-TEST(TileMessage, PngRowsRoundTripWithTheirHeader) {
-    const TileResult r = png_rows_result();
+TEST(TileMessage, PngPiecesRoundTripWithTheirHeader) {
+    const TileResult r = png_pieces_result();
     const std::vector<std::uint8_t> buf = pack_tile_message(5, r, 0.5);
-    EXPECT_EQ(buf.size(), sizeof(protocol::ResultHeader) + 3 * sizeof(EncodedRow) + 18);
+    EXPECT_EQ(buf.size(), sizeof(protocol::ResultHeader) + 3 * sizeof(PngPiece) + 18);
     EXPECT_LT(buf.size(), tile_message_bytes(r.tile));
     const TileMessage m = unpack_tile_message(buf.data(), buf.size());
     EXPECT_EQ(m.tile_id, 5);
@@ -116,20 +117,20 @@ TEST(TileMessage, PngRowsRoundTripWithTheirHeader) {
     EXPECT_EQ(m.result.tile.y0, 32);
     EXPECT_EQ(m.result.stats.camera, 9u);
     EXPECT_TRUE(m.result.pixels.empty());
-    ASSERT_EQ(m.result.png_rows.size(), 3u);
+    ASSERT_EQ(m.result.png_pieces.size(), 3u);
     for (std::size_t y = 0; y < 3; ++y) {
-        EXPECT_EQ(m.result.png_rows[y].bytes, r.png_rows[y].bytes);
-        EXPECT_EQ(m.result.png_rows[y].adler, r.png_rows[y].adler);
+        EXPECT_EQ(m.result.png_pieces[y].bytes, r.png_pieces[y].bytes);
+        EXPECT_EQ(m.result.png_pieces[y].adler, r.png_pieces[y].adler);
     }
     EXPECT_EQ(m.result.png_bytes, r.png_bytes);
 }
 
-TEST(TileMessage, PngRowsThatDoNotAddUpAreRefused) {
-    const std::vector<std::uint8_t> buf = pack_tile_message(5, png_rows_result(), 0.5);
+TEST(TileMessage, PngPiecesThatDoNotAddUpAreRefused) {
+    const std::vector<std::uint8_t> buf = pack_tile_message(5, png_pieces_result(), 0.5);
     expect_refused(std::vector<std::uint8_t>(buf.begin(), buf.end() - 1), "does not hold");
     std::vector<std::uint8_t> longer = buf;
     longer.push_back(0);
-    expect_refused(longer, "bytes after its PNG rows");
+    expect_refused(longer, "bytes after its PNG pieces");
     protocol::ResultHeader header;
     std::memcpy(&header, buf.data(), sizeof header);
     for (const Tile& bad : {Tile{0, 0, 640, -1}, Tile{0, 0, 640, 1 << 30}}) {
@@ -140,14 +141,14 @@ TEST(TileMessage, PngRowsThatDoNotAddUpAreRefused) {
     }
     // A row claiming more bytes than the message holds: no sum of sizes is trusted.
     std::vector<std::uint8_t> copy = buf;
-    const EncodedRow huge{0xffffffffu, 1};
+    const PngPiece huge{0xffffffffu, 1};
     std::memcpy(copy.data() + sizeof header, &huge, sizeof huge);
-    expect_refused(copy, "does not hold its PNG rows");
+    expect_refused(copy, "does not hold its PNG pieces");
     header.form = static_cast<protocol::ResultForm>(7);
     copy = buf;
     std::memcpy(copy.data(), &header, sizeof header);
     expect_refused(copy, "unknown form");
-    TileResult uneven = png_rows_result();
+    TileResult uneven = png_pieces_result();
     uneven.png_bytes.pop_back();
     EXPECT_THROW(pack_tile_message(1, uneven, 0.0), TileMessageError);
 }

@@ -211,11 +211,14 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         if (workers > 0) refuse_oversized_tiles(frame->todo());
         scene_bytes = encode_scene(job.scene);
         start = mpi::start_message(scene_bytes.size());
-        // The workers encode the PNG's rows when they can: rank 0 then only writes them.
+        // The workers encode the PNG's pieces when every tile is whole pieces (the default
+        // bands are): rank 0 then only writes them.
         const std::vector<Tile>& todo = frame->todo();
-        if (stream && std::all_of(todo.begin(), todo.end(),
-                                  [&](const Tile& t) { return t.width == job.scene.width; })) {
-            start.result_form = protocol::ResultForm::PngRows;
+        if (stream && std::all_of(todo.begin(), todo.end(), [&](const Tile& t) {
+                return t.width == job.scene.width &&
+                       covers_whole_png_pieces(t.y0, t.height, job.scene.height);
+            })) {
+            start.result_form = protocol::ResultForm::PngPieces;
         }
         timeline.mark("scene_encoded");
     } catch (const std::exception& e) {
@@ -314,11 +317,13 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
         mark(protocol::WorkerEvent::SceneDecoded);
         const RenderSettings settings = scene.settings;
         const int width = scene.width;
+        const int height = scene.height;
         const RenderContext context(std::move(scene), settings);
         TileRenderer renderer(context, threads);
         mark(protocol::WorkerEvent::BvhBuilt);
         std::optional<TilePngEncoder> png;
-        if (start.result_form == protocol::ResultForm::PngRows) png.emplace(width, renderer);
+        if (start.result_form == protocol::ResultForm::PngPieces)
+            png.emplace(width, height, renderer);
         protocol::WorkerStatsMsg stats = worker_stats_from(timeline);
         ending =
             run_worker_loop(renderer, png ? &*png : nullptr, stop_signal, stats, timeline.start())

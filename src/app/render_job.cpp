@@ -135,20 +135,19 @@ bool can_stream_png(const CliOptions& opt) {
 StreamedPng::StreamedPng(const std::string& path, int width, int height)
     : writer_(path, width, height),
       rows_(width, height, [this](const Vec3* row) { writer_.write_row(row); }),
-      encoded_rows_(width, height, [this](const EncodedRow& row, const std::uint8_t* bytes) {
-          writer_.write_encoded_row(row, bytes);
+      pieces_(width, height, [this](const PngPiece& row, const std::uint8_t* bytes) {
+          writer_.write_piece(row, bytes);
       }) {}
 
 void StreamedPng::add_tile(const TileResult& result) {
-    const bool encoded = !result.png_rows.empty();
-    const bool other_kind_seen =
-        encoded ? rows_.rows_done() > 0 || rows_.rows_held() > 0
-                : encoded_rows_.rows_done() > 0 || encoded_rows_.tiles_held() > 0;
+    const bool encoded = !result.png_pieces.empty();
+    const bool other_kind_seen = encoded ? rows_.rows_done() > 0 || rows_.rows_held() > 0
+                                         : pieces_.rows_done() > 0 || pieces_.tiles_held() > 0;
     if (other_kind_seen) {
         throw std::logic_error("StreamedPng: encoded and plain tiles in one frame");
     }
     if (encoded) {
-        encoded_rows_.add_tile(result);
+        pieces_.add_tile(result);
     } else {
         rows_.add_tile(result);
     }
@@ -156,9 +155,9 @@ void StreamedPng::add_tile(const TileResult& result) {
 
 void StreamedPng::finish_as_preview(const std::string& preview_path) {
     try {
-        if (encoded_rows_.rows_done() > 0 || encoded_rows_.tiles_held() > 0) {
+        if (pieces_.rows_done() > 0 || pieces_.tiles_held() > 0) {
             const std::vector<Vec3> black(static_cast<std::size_t>(writer_.width()), Vec3(0.0f));
-            encoded_rows_.flush_partial([&] { writer_.write_row(black.data()); });
+            pieces_.flush_partial([&] { writer_.write_row(black.data()); });
         } else {
             rows_.flush_partial();
         }

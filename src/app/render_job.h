@@ -63,7 +63,7 @@ class StreamedPng : public TileSink {
   public:
     StreamedPng(const std::string& path, int width, int height);
 
-    // A tile of linear pixels, or one whose rows a worker encoded (TileResult::png_rows); a
+    // A tile of linear pixels, or one whose rows a worker encoded (TileResult::png_pieces); a
     // frame's tiles come all one way or all the other (std::logic_error otherwise).
     void add_tile(const TileResult& result) override;
 
@@ -78,7 +78,7 @@ class StreamedPng : public TileSink {
   private:
     PngStreamWriter writer_;
     RowAssembler rows_;
-    EncodedRowAssembler encoded_rows_;
+    PngPieceAssembler pieces_;
 };
 
 }  // namespace fastrt

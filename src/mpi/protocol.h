@@ -13,7 +13,7 @@
 //   master -> worker  Tag::Assign   AssignMsg          a tile to render; kStopTile: the frame is
 //                                                      done; kHaltTile: the job was stopped
 //   worker -> master  Tag::Result   ResultHeader, then pixels (float RGB) and refined bytes,
-//                                   or the tile's PNG rows (StartMsg::result_form; packed and
+//                                   or the tile's PNG pieces (StartMsg::result_form; packed and
 //                                   checked by mpi/tile_message.h alone)
 //   worker -> master  Tag::Stats    WorkerStatsMsg     after the stop message, last message
 //                                   (with the worker's timeline)
@@ -58,12 +58,13 @@ struct HelloMsg {
     char host[64] = {};
 };
 
-// How a worker sends a tile's result. Rank 0 asks for PNG rows when the PNG is its only output
-// and every tile spans the image's width: the workers then encode the rows (common/image/
-// png_rows.h), and rank 0 only writes the pieces in order, which keeps its CPU out of the frame.
+// How a worker sends a tile's result. Rank 0 asks for PNG pieces when the PNG is its only
+// output and every tile is whole pieces (full width, cut at multiples of kPngPieceRows, as the
+// default bands are): the workers then encode the pieces (common/image/png_pieces.h), and
+// rank 0 only writes them in order, which keeps its CPU out of the frame.
 enum class ResultForm : std::uint32_t {
     FloatPixels = 0,  // pixels (float RGB) and refined bytes
-    PngRows = 1,      // one EncodedRow per row, then the rows' deflated bytes
+    PngPieces = 1,    // one PngPiece per kPngPieceRows rows, then their deflated bytes
 };
 
 struct StartMsg {
@@ -100,7 +101,8 @@ struct ResultHeader {
     RayStats stats;
     double render_seconds = 0.0;
     // Followed, FloatPixels: by tile.pixel_count() * 3 float32 (RGB) and tile.pixel_count()
-    // bytes (refined); PngRows: by tile.height EncodedRow and the sum of their bytes.
+    // bytes (refined); PngPieces: by one PngPiece per kPngPieceRows rows (the last may be
+    // shorter) and the sum of their bytes.
 };
 
 // A worker's timeline (app/job_timeline.h), in the order its phases end.

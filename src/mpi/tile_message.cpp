@@ -1,5 +1,7 @@
 #include "mpi/tile_message.h"
 
+#include "common/image/png_pieces.h"
+
 #include <cstring>
 #include <string>
 
@@ -18,29 +20,35 @@ std::size_t tile_message_bytes(const Tile& tile) {
 
 namespace {
 
-std::vector<std::uint8_t> pack_png_rows(const protocol::ResultHeader& header, const TileResult& r) {
+// Pieces in a tile of whole pieces (its height >= 0).
+std::size_t pieces_of(const Tile& tile) {
+    return (static_cast<std::size_t>(tile.height) + kPngPieceRows - 1) / kPngPieceRows;
+}
+
+std::vector<std::uint8_t> pack_png_pieces(const protocol::ResultHeader& header,
+                                          const TileResult& r) {
     std::size_t bytes = 0;
-    for (const EncodedRow& row : r.png_rows) bytes += row.bytes;
-    if (r.png_rows.size() != static_cast<std::size_t>(r.tile.height) ||
+    for (const PngPiece& piece : r.png_pieces) bytes += piece.bytes;
+    if (r.tile.height < 0 || r.png_pieces.size() != pieces_of(r.tile) ||
         bytes != r.png_bytes.size()) {
-        throw TileMessageError("PNG rows of " + std::to_string(r.png_rows.size()) + " rows and " +
+        throw TileMessageError(std::to_string(r.png_pieces.size()) + " PNG pieces of " +
                                std::to_string(r.png_bytes.size()) + " bytes for a tile of " +
                                std::to_string(r.tile.height) + " rows");
     }
-    const std::size_t rows_bytes = r.png_rows.size() * sizeof(EncodedRow);
+    const std::size_t rows_bytes = r.png_pieces.size() * sizeof(PngPiece);
     std::vector<std::uint8_t> buf(sizeof header + rows_bytes + bytes);
     std::memcpy(buf.data(), &header, sizeof header);
-    if (rows_bytes > 0) std::memcpy(buf.data() + sizeof header, r.png_rows.data(), rows_bytes);
+    if (rows_bytes > 0) std::memcpy(buf.data() + sizeof header, r.png_pieces.data(), rows_bytes);
     if (bytes > 0) std::memcpy(buf.data() + sizeof header + rows_bytes, r.png_bytes.data(), bytes);
     return buf;
 }
 
-// Each row's byte count is checked against what is left, so no sum can overflow.
-TileMessage unpack_png_rows(const protocol::ResultHeader& header, const std::uint8_t* data,
-                            std::size_t size) {
+// Each piece's byte count is checked against what is left, so no sum can overflow.
+TileMessage unpack_png_pieces(const protocol::ResultHeader& header, const std::uint8_t* data,
+                              std::size_t size) {
     const Tile& tile = header.tile;
     const std::size_t payload = size - sizeof header;
-    if (tile.height < 0 || static_cast<std::size_t>(tile.height) > payload / sizeof(EncodedRow)) {
+    if (tile.height < 0 || pieces_of(tile) > payload / sizeof(PngPiece)) {
         throw TileMessageError("result message of " + std::to_string(size) +
                                " bytes does not match its tile");
     }
@@ -49,20 +57,20 @@ TileMessage unpack_png_rows(const protocol::ResultHeader& header, const std::uin
     m.render_seconds = header.render_seconds;
     m.result.tile = tile;
     m.result.stats = header.stats;
-    m.result.png_rows.resize(static_cast<std::size_t>(tile.height));
-    const std::size_t rows_bytes = m.result.png_rows.size() * sizeof(EncodedRow);
-    if (rows_bytes > 0) std::memcpy(m.result.png_rows.data(), data + sizeof header, rows_bytes);
+    m.result.png_pieces.resize(pieces_of(tile));
+    const std::size_t rows_bytes = m.result.png_pieces.size() * sizeof(PngPiece);
+    if (rows_bytes > 0) std::memcpy(m.result.png_pieces.data(), data + sizeof header, rows_bytes);
     std::size_t left = payload - rows_bytes;
-    for (const EncodedRow& row : m.result.png_rows) {
-        if (row.bytes == 0 || row.bytes > left) {
+    for (const PngPiece& piece : m.result.png_pieces) {
+        if (piece.bytes == 0 || piece.bytes > left) {
             throw TileMessageError("result message of " + std::to_string(size) +
-                                   " bytes does not hold its PNG rows");
+                                   " bytes does not hold its PNG pieces");
         }
-        left -= row.bytes;
+        left -= piece.bytes;
     }
     if (left != 0) {
         throw TileMessageError("result message of " + std::to_string(size) +
-                               " bytes has bytes after its PNG rows");
+                               " bytes has bytes after its PNG pieces");
     }
     const std::uint8_t* bytes = data + sizeof header + rows_bytes;
     m.result.png_bytes.assign(bytes, bytes + (payload - rows_bytes));
@@ -78,9 +86,9 @@ std::vector<std::uint8_t> pack_tile_message(std::int32_t tile_id, const TileResu
     header.tile = r.tile;
     header.stats = r.stats;
     header.render_seconds = render_seconds;
-    if (!r.png_rows.empty()) {
-        header.form = protocol::ResultForm::PngRows;
-        return pack_png_rows(header, r);
+    if (!r.png_pieces.empty()) {
+        header.form = protocol::ResultForm::PngPieces;
+        return pack_png_pieces(header, r);
     }
     const std::size_t n = r.tile.pixel_count();
     for_each_result_part(r, [&](const auto& part) {
@@ -104,7 +112,8 @@ TileMessage unpack_tile_message(const std::uint8_t* data, std::size_t size) {
     protocol::ResultHeader header;
     if (size < sizeof header) throw TileMessageError("short result message");
     std::memcpy(&header, data, sizeof header);
-    if (header.form == protocol::ResultForm::PngRows) return unpack_png_rows(header, data, size);
+    if (header.form == protocol::ResultForm::PngPieces)
+        return unpack_png_pieces(header, data, size);
     if (header.form != protocol::ResultForm::FloatPixels) {
         throw TileMessageError("result message of an unknown form");
     }

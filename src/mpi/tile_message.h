@@ -38,17 +38,16 @@ void for_each_result_part(Result& result, Visit&& visit) {
 // Bytes per pixel over all parts.
 std::size_t result_bytes_per_pixel();
 
-// The size of the message for `tile`'s result as FloatPixels, header included. The PngRows
-// form of a tile is smaller unless the image is a few pixels wide (a row's piece is at most
-// about 3 bytes a pixel and 24 a row).
+// The size of the message for `tile`'s result as FloatPixels, header included: more than its
+// PngPieces form (at most about 3 bytes a pixel, a row's filter byte and a few bytes a piece).
 std::size_t tile_message_bytes(const Tile& tile);
 
 // A result travels as one message, and MPI counts are int.
 inline constexpr std::size_t kMaxTileMessageBytes = INT_MAX;
 
-// One buffer, one message per tile: PngRows when result.png_rows is not empty, else
+// One buffer, one message per tile: PngPieces when result.png_pieces is not empty, else
 // FloatPixels. Throws TileMessageError when a part does not hold one element per pixel (one
-// EncodedRow per row, their bytes in png_bytes) of result.tile.
+// PngPiece per kPngPieceRows rows, their bytes in png_bytes) of result.tile.
 std::vector<std::uint8_t> pack_tile_message(std::int32_t tile_id, const TileResult& result,
                                             double render_seconds);
 

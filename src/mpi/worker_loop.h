@@ -27,7 +27,7 @@ struct WorkerEnd {
 // got a stop signal) the tile in hand is dropped, the master is told and its halt awaited
 // (mpi/protocol.h); results already sent are completed either way. `stats` comes with the
 // timeline so far, whose seconds count from `start`; the loop adds its own events.
-// With `png` (StartMsg::result_form PngRows), each tile's rows are sent encoded.
+// With `png` (StartMsg::result_form PngPieces), each tile's rows are sent encoded.
 WorkerEnd run_worker_loop(TileRenderer& renderer, TilePngEncoder* png,
                           const std::function<int()>& stop_signal, protocol::WorkerStatsMsg stats,
                           std::chrono::steady_clock::time_point start);

@@ -232,10 +232,9 @@ struct PngStreamWriter::State {
     State(int width, DisplayEncoding encoding, const PngOptions& options)
         : encoder(width, encoding, options), stream(options) {}
     std::FILE* file = nullptr;
-    PngRowEncoder encoder;
-    PngRowStream stream;
-    std::vector<std::uint8_t> idat;   // stream bytes not yet in a chunk
-    std::vector<std::uint8_t> piece;  // write_row's encoded row
+    PngPieceEncoder encoder;
+    PngPieceStream stream;
+    std::vector<std::uint8_t> idat;  // stream bytes not yet in a chunk
 };
 
 namespace {
@@ -285,7 +284,7 @@ PngStreamWriter::PngStreamWriter(const std::string& path, int width, int height,
     const std::uint8_t intent = 0;  // perceptual
     write_chunk("sRGB", &intent, 1);
     const std::uint8_t* header = state_->stream.header();
-    state_->idat.assign(header, header + PngRowStream::kHeaderBytes);
+    state_->idat.assign(header, header + PngPieceStream::kHeaderBytes);
 }
 
 PngStreamWriter::~PngStreamWriter() {
@@ -323,19 +322,28 @@ void PngStreamWriter::write_row(const Vec3* pixels) {
     if (state_ == nullptr || rows_written_ >= height_) {
         throw std::logic_error(path_ + ": PngStreamWriter::write_row after the last row");
     }
-    state_->piece.clear();
-    const EncodedRow row = state_->encoder.encode(pixels, state_->piece);
-    write_encoded_row(row, state_->piece.data());
+    PngPieceEncoder& encoder = state_->encoder;
+    encoder.add_row(pixels, state_->idat);
+    ++rows_written_;
+    const int rows = encoder.rows_in_piece();
+    if (rows == kPngPieceRows || rows_written_ == height_) {
+        state_->stream.add(encoder.end_piece(state_->idat),
+                           static_cast<std::size_t>(rows) * encoder.raw_row_bytes());
+    }
+    if (state_->idat.size() >= kIdatChunkBytes) write_idat(false);
 }
 
-void PngStreamWriter::write_encoded_row(const EncodedRow& row, const std::uint8_t* bytes) {
-    if (state_ == nullptr || rows_written_ >= height_) {
-        throw std::logic_error(path_ + ": PngStreamWriter::write_encoded_row after the last row");
+void PngStreamWriter::write_piece(const PngPiece& piece, const std::uint8_t* bytes) {
+    if (state_ == nullptr || rows_written_ >= height_ || state_->encoder.rows_in_piece() != 0 ||
+        rows_written_ % kPngPieceRows != 0) {
+        throw std::logic_error(path_ + ": PngStreamWriter::write_piece at row " +
+                               std::to_string(rows_written_) + ", not at a piece's start");
     }
-    state_->stream.add(row, 1 + 3 * static_cast<std::size_t>(width_));
-    state_->idat.insert(state_->idat.end(), bytes, bytes + row.bytes);
+    const int rows = png_piece_rows(rows_written_, height_);
+    state_->stream.add(piece, static_cast<std::size_t>(rows) * state_->encoder.raw_row_bytes());
+    state_->idat.insert(state_->idat.end(), bytes, bytes + piece.bytes);
     if (state_->idat.size() >= kIdatChunkBytes) write_idat(false);
-    ++rows_written_;
+    rows_written_ += rows;
 }
 
 void PngStreamWriter::finish() {

@@ -23,7 +23,7 @@
 #include "common/base/file_io.h"
 #include "common/base/staged_outputs.h"
 #include "common/image/image.h"
-#include "common/image/png_rows.h"
+#include "common/image/png_pieces.h"
 
 namespace fastrt {
 
@@ -58,9 +58,10 @@ class PngStreamWriter {
 
     // The next row from the top: `width` linear pixels, encoded as write_png encodes them.
     void write_row(const Vec3* pixels);
-    // The next row as a piece that a PngRowEncoder with this writer's encoding and options
-    // made (on any thread or rank): `bytes` holds row.bytes bytes.
-    void write_encoded_row(const EncodedRow& row, const std::uint8_t* bytes);
+    // The next rows as a piece (common/image/png_pieces.h) that a PngPieceEncoder with this
+    // writer's encoding and options made, on any thread or rank: `bytes` holds piece.bytes
+    // bytes. Only at a piece's start (rows_written() a multiple of kPngPieceRows).
+    void write_piece(const PngPiece& piece, const std::uint8_t* bytes);
     int rows_written() const { return rows_written_; }
     int width() const { return width_; }
 

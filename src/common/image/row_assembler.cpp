@@ -1,5 +1,7 @@
 #include "common/image/row_assembler.h"
 
+#include "common/image/png_pieces.h"
+
 #include <algorithm>
 #include <iterator>
 #include <stdexcept>
@@ -65,25 +67,27 @@ void RowAssembler::flush_partial() {
     for (; next_row_ < height_; ++next_row_) emit_(black.data());
 }
 
-EncodedRowAssembler::EncodedRowAssembler(int width, int height, RowFn emit)
+PngPieceAssembler::PngPieceAssembler(int width, int height, PieceFn emit)
     : width_(width), height_(height), emit_(std::move(emit)) {
     if (width <= 0 || height <= 0) {
-        throw std::logic_error("EncodedRowAssembler: empty image " + std::to_string(width) + "x" +
+        throw std::logic_error("PngPieceAssembler: empty image " + std::to_string(width) + "x" +
                                std::to_string(height));
     }
 }
 
-void EncodedRowAssembler::add_tile(const TileResult& result) {
+void PngPieceAssembler::add_tile(const TileResult& result) {
     const Tile& t = result.tile;
     std::size_t bytes = 0;
-    for (const EncodedRow& row : result.png_rows) bytes += row.bytes;
+    for (const PngPiece& row : result.png_pieces) bytes += row.bytes;
     const auto where = [&] {
         return "tile at row " + std::to_string(t.y0) + " of " + std::to_string(t.height) + " rows";
     };
     if (t.x0 != 0 || t.width != width_ || t.y0 < 0 || t.height <= 0 || t.y0 + t.height > height_ ||
-        result.png_rows.size() != static_cast<std::size_t>(t.height) ||
+        !covers_whole_png_pieces(t.y0, t.height, height_) ||
+        result.png_pieces.size() !=
+            static_cast<std::size_t>((t.height + kPngPieceRows - 1) / kPngPieceRows) ||
         bytes != result.png_bytes.size()) {
-        throw std::logic_error("EncodedRowAssembler: " + where() + " is not an encoded band of " +
+        throw std::logic_error("PngPieceAssembler: " + where() + " is not whole PNG pieces of " +
                                "the image");
     }
     const auto next = pending_.lower_bound(t.y0);
@@ -92,7 +96,7 @@ void EncodedRowAssembler::add_tile(const TileResult& result) {
         next != pending_.begin() &&
         std::prev(next)->first + std::prev(next)->second.tile.height > t.y0;
     if (t.y0 < next_row_ || overlaps_next || overlaps_previous) {
-        throw std::logic_error("EncodedRowAssembler: " + where() + " arrived twice");
+        throw std::logic_error("PngPieceAssembler: " + where() + " arrived twice");
     }
     if (t.y0 != next_row_) {
         pending_.emplace(t.y0, result);
@@ -105,16 +109,16 @@ void EncodedRowAssembler::add_tile(const TileResult& result) {
     }
 }
 
-void EncodedRowAssembler::emit_tile(const TileResult& result) {
+void PngPieceAssembler::emit_tile(const TileResult& result) {
     const std::uint8_t* at = result.png_bytes.data();
-    for (const EncodedRow& row : result.png_rows) {
-        emit_(row, at);
-        at += row.bytes;
-        ++next_row_;
+    for (const PngPiece& piece : result.png_pieces) {
+        emit_(piece, at);
+        at += piece.bytes;
     }
+    next_row_ += result.tile.height;
 }
 
-void EncodedRowAssembler::flush_partial(const std::function<void()>& blank) {
+void PngPieceAssembler::flush_partial(const std::function<void()>& blank) {
     while (next_row_ < height_) {
         if (!pending_.empty() && pending_.begin()->first == next_row_) {
             emit_tile(pending_.begin()->second);

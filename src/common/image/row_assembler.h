@@ -54,25 +54,26 @@ class RowAssembler : public TileSink {
     std::deque<PendingRow> pending_;  // rows next_row_, next_row_ + 1, ...
 };
 
-// The same for tiles whose rows came encoded (TileResult::png_rows, common/image/png_rows.h):
-// full-width tiles, held whole from the first missing row down, and handed on row by row as
-// pieces in order. fastrt-mpi's master uses it when its workers encode the PNG's rows.
-class EncodedRowAssembler : public TileSink {
+// The same for tiles whose rows came as PNG pieces (TileResult::png_pieces, common/image/
+// png_pieces.h): full-width tiles of whole pieces, held whole from the first missing row down,
+// and handed on piece by piece in order. fastrt-mpi's master uses it when its workers encode.
+class PngPieceAssembler : public TileSink {
   public:
-    // The next row's piece, `row.bytes` bytes at `bytes`.
-    using RowFn = std::function<void(const EncodedRow& row, const std::uint8_t* bytes)>;
+    // The next piece, `piece.bytes` bytes at `bytes`.
+    using PieceFn = std::function<void(const PngPiece& piece, const std::uint8_t* bytes)>;
 
-    EncodedRowAssembler(int width, int height, RowFn emit);
+    PngPieceAssembler(int width, int height, PieceFn emit);
 
-    // Throws std::logic_error for a tile that is not full width, not encoded (its png_rows do
-    // not match its rows or bytes), outside the image, or on rows already handed on or held.
+    // Throws std::logic_error for a tile that is not full width or not whole pieces, whose
+    // png_pieces do not match its rows or bytes, outside the image, or on rows already handed
+    // on or held.
     void add_tile(const TileResult& result) override;
 
     int rows_done() const { return next_row_; }
     std::size_t tiles_held() const { return pending_.size(); }
 
-    // Hands on every row not yet handed on, the waiting tiles' and `blank()` for each row that
-    // no tile brought (an interrupted render's preview).
+    // Hands on every row not yet handed on: the waiting tiles' pieces, and `blank()` for each
+    // row that no tile brought (an interrupted render's preview).
     void flush_partial(const std::function<void()>& blank);
 
   private:
@@ -80,7 +81,7 @@ class EncodedRowAssembler : public TileSink {
 
     int width_;
     int height_;
-    RowFn emit_;
+    PieceFn emit_;
     int next_row_ = 0;
     std::map<int, TileResult> pending_;  // by first row, all below next_row_
 };

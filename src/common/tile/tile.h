@@ -47,10 +47,10 @@ std::vector<Tile> tiles_for_missing_rows(int width, int height, int rows,
 
 // What rendering a tile produces: linear RGB pixels and a refinement mask, both row-major
 // within the tile.
-// One row of a tile as a piece of the image's PNG (common/image/png_rows.h).
-struct EncodedRow {
+// Rows of a tile as one piece of the image's PNG (common/image/png_pieces.h).
+struct PngPiece {
     std::uint32_t bytes = 0;  // the piece's deflated bytes
-    std::uint32_t adler = 1;  // Adler-32 of the row's raw (filtered, undeflated) bytes
+    std::uint32_t adler = 1;  // Adler-32 of its rows' raw (filtered, undeflated) bytes
 };
 
 struct TileResult {
@@ -59,8 +59,9 @@ struct TileResult {
     std::vector<std::uint8_t> refined;  // 1 where the pixel took refinement samples
     RayStats stats;
     // In place of pixels and refined when the renderer's side encoded the tile's rows (the
-    // fastrt-mpi workers, for rank 0's streamed PNG): one per row, their bytes in png_bytes.
-    std::vector<EncodedRow> png_rows;
+    // fastrt-mpi workers, for rank 0's streamed PNG): one per piece of kPngPieceRows rows, their
+    // bytes in png_bytes.
+    std::vector<PngPiece> png_pieces;
     std::vector<std::uint8_t> png_bytes;
 };
 

@@ -1,6 +1,6 @@
-// PNG rows as independent pieces: whoever encodes which row, in whatever order, the file is
+// PNG rows in independent pieces: whoever encodes which piece, in whatever order, the file is
 // write_png's, a valid zlib stream (its Adler-32 included) that libpng decodes to the codes.
-#include "common/image/png_rows.h"
+#include "common/image/png_pieces.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -24,18 +24,22 @@
 namespace fastrt {
 namespace {
 
-class PngRowsTest : public testing::TempFolderTest {
+class PngPiecesTest : public testing::TempFolderTest {
   protected:
-    PngRowsTest() : TempFolderTest("fastrt_png_rows_") {}
+    PngPiecesTest() : TempFolderTest("fastrt_png_pieces_") {}
 };
 
-// A full-width band of `image` encoded as a worker encodes it, with its own encoder.
+// A full-width band of `image` (whole pieces) encoded as a worker encodes it, with its own
+// encoder.
 TileResult encoded_band(const Image& image, int y0, int rows, PngOptions options = {}) {
     TileResult r;
     r.tile = Tile{0, y0, image.width, rows};
-    PngRowEncoder encoder(image.width, DisplayEncoding::Srgb, options);
+    PngPieceEncoder encoder(image.width, DisplayEncoding::Srgb, options);
     for (int y = y0; y < y0 + rows; ++y) {
-        r.png_rows.push_back(encoder.encode(&image.at(0, y), r.png_bytes));
+        encoder.add_row(&image.at(0, y), r.png_bytes);
+        if (encoder.rows_in_piece() == kPngPieceRows || y + 1 == y0 + rows) {
+            r.png_pieces.push_back(encoder.end_piece(r.png_bytes));
+        }
     }
     return r;
 }
@@ -61,10 +65,14 @@ std::string idat_of(const std::string& png) {
     return idat;
 }
 
-TEST_F(PngRowsTest, RowsEncodedApartInAnyOrderGiveTheBytesOfWritePng) {
-    const Image image = testing::make_pattern(41, 37);
+TEST_F(PngPiecesTest, RowsEncodedApartInAnyOrderGiveTheBytesOfWritePng) {
+    // Bands of one and of two pieces, and a last piece of 5 rows.
+    const Image image = testing::make_pattern(41, 85);
     write_png(image, file("whole.png"));
-    std::vector<TileResult> bands = encoded_bands(image, 5);
+    std::vector<TileResult> bands = encoded_bands(image, 16);
+    std::vector<TileResult> doubles = encoded_bands(image, 32);
+    bands.insert(bands.end(), doubles.begin() + 1, doubles.begin() + 2);  // rows 32-63
+    bands.erase(bands.begin() + 2, bands.begin() + 4);                    // for rows 32-63
     std::mt19937 shuffle(7);
     std::shuffle(bands.begin(), bands.end(), shuffle);
     {
@@ -83,7 +91,7 @@ TEST_F(PngRowsTest, RowsEncodedApartInAnyOrderGiveTheBytesOfWritePng) {
 }
 
 // Decoded by zlib alone: the stream is the filtered rows, and its check value is right.
-TEST_F(PngRowsTest, TheStreamIsTheSubFilteredRowsWithTheirAdler32) {
+TEST_F(PngPiecesTest, TheStreamIsTheSubFilteredRowsWithTheirAdler32) {
     for (int level : {0, 1, 4, 9}) {
         // Rows of 75,001 bytes: each piece spans more than one IDAT chunk.
         const Image image = testing::make_pattern(25000, 3);
@@ -112,21 +120,21 @@ TEST_F(PngRowsTest, TheStreamIsTheSubFilteredRowsWithTheirAdler32) {
     }
 }
 
-TEST_F(PngRowsTest, AnInterruptedFramesPreviewIsTheSameFromEitherKindOfTile) {
-    const Image image = testing::make_pattern(16, 12);
-    std::vector<TileResult> bands = encoded_bands(image, 3);  // rows 0-2, 3-5, 6-8, 9-11
+TEST_F(PngPiecesTest, AnInterruptedFramesPreviewIsTheSameFromEitherKindOfTile) {
+    const Image image = testing::make_pattern(16, 40);
+    std::vector<TileResult> bands = encoded_bands(image, 16);  // rows 0-15, 16-31, 32-39
     {
         StreamedPng png(file("final.png"), image.width, image.height);
         png.add_tile(bands[0]);
-        png.add_tile(bands[2]);  // held: row 3 is missing
+        png.add_tile(bands[2]);  // held: row 16 is missing
         png.finish_as_preview(file("encoded.png"));
     }
     {
         StreamedPng png(file("final.png"), image.width, image.height);
         for (int band : {0, 2}) {
             TileResult r;
-            r.tile = Tile{0, 3 * band, image.width, 3};
-            for (int y = r.tile.y0; y < r.tile.y0 + 3; ++y) {
+            r.tile = Tile{0, 16 * band, image.width, band == 0 ? 16 : 8};
+            for (int y = r.tile.y0; y < r.tile.y0 + r.tile.height; ++y) {
                 r.pixels.insert(r.pixels.end(), &image.at(0, y), &image.at(0, y) + image.width);
             }
             r.refined.assign(r.pixels.size(), 0);
@@ -139,51 +147,59 @@ TEST_F(PngRowsTest, AnInterruptedFramesPreviewIsTheSameFromEitherKindOfTile) {
     EXPECT_FALSE(encoded.empty());
     EXPECT_EQ(encoded, testing::slurp(file("plain.png")));
     const Image preview = read_png(file("encoded.png"));
-    EXPECT_EQ(preview.at(5, 4), Vec3(0.0f));  // row 4 never came
-    EXPECT_EQ(to_srgb8(preview.at(5, 7).y), to_srgb8(image.at(5, 7).y));
+    EXPECT_EQ(preview.at(5, 20), Vec3(0.0f));  // row 20 never came
+    EXPECT_EQ(to_srgb8(preview.at(5, 35).y), to_srgb8(image.at(5, 35).y));
 }
 
-TEST(EncodedRowAssembler, RefusesTilesThatCannotBeRight) {
-    const Image image = testing::make_pattern(8, 8);
-    std::vector<TileResult> bands = encoded_bands(image, 4);
-    int rows_seen = 0;
-    EncodedRowAssembler rows(8, 8, [&](const EncodedRow&, const std::uint8_t*) { ++rows_seen; });
-    rows.add_tile(bands[0]);
-    EXPECT_EQ(rows_seen, 4);
-    EXPECT_THROW(rows.add_tile(bands[0]), std::logic_error);  // rows already handed on
-    TileResult part = encoded_band(image, 5, 2);
-    rows.add_tile(part);
-    EXPECT_EQ(rows.tiles_held(), 1u);
-    EXPECT_THROW(rows.add_tile(bands[1]), std::logic_error);  // overlaps the held tile
+TEST(PngPieceAssembler, RefusesTilesThatCannotBeRight) {
+    const Image image = testing::make_pattern(8, 40);
+    std::vector<TileResult> bands = encoded_bands(image, 16);
+    int pieces_seen = 0;
+    PngPieceAssembler pieces(8, 40, [&](const PngPiece&, const std::uint8_t*) { ++pieces_seen; });
+    pieces.add_tile(bands[0]);
+    EXPECT_EQ(pieces_seen, 1);
+    EXPECT_EQ(pieces.rows_done(), 16);
+    EXPECT_THROW(pieces.add_tile(bands[0]), std::logic_error);  // rows already handed on
+    pieces.add_tile(bands[2]);
+    EXPECT_EQ(pieces.tiles_held(), 1u);
+    EXPECT_THROW(pieces.add_tile(bands[2]), std::logic_error);                     // held already
+    EXPECT_THROW(pieces.add_tile(encoded_band(image, 16, 20)), std::logic_error);  // overlaps
+    EXPECT_THROW(pieces.add_tile(encoded_band(image, 17, 15)), std::logic_error);  // not a cut
     TileResult narrow = bands[1];
     narrow.tile.width = 4;
-    EXPECT_THROW(rows.add_tile(narrow), std::logic_error);
+    EXPECT_THROW(pieces.add_tile(narrow), std::logic_error);
     TileResult short_bytes = bands[1];
     short_bytes.png_bytes.pop_back();
-    EXPECT_THROW(rows.add_tile(short_bytes), std::logic_error);
-    TileResult missing_row = bands[1];
-    missing_row.png_rows.pop_back();
-    EXPECT_THROW(rows.add_tile(missing_row), std::logic_error);
-    EXPECT_EQ(rows_seen, 4);
-    EXPECT_THROW(EncodedRowAssembler(0, 3, [](const EncodedRow&, const std::uint8_t*) {}),
+    EXPECT_THROW(pieces.add_tile(short_bytes), std::logic_error);
+    TileResult missing = bands[1];
+    missing.png_pieces.pop_back();
+    EXPECT_THROW(pieces.add_tile(missing), std::logic_error);
+    EXPECT_EQ(pieces_seen, 1);
+    pieces.add_tile(bands[1]);  // rows 16-31, then the held 32-39
+    EXPECT_EQ(pieces_seen, 3);
+    EXPECT_EQ(pieces.rows_done(), 40);
+    EXPECT_THROW(PngPieceAssembler(0, 3, [](const PngPiece&, const std::uint8_t*) {}),
                  std::logic_error);
 }
 
-TEST_F(PngRowsTest, OneFrameTakesOneKindOfTile) {
-    const Image image = testing::make_pattern(8, 8);
-    StreamedPng png(file("x.png"), 8, 8);
-    png.add_tile(encoded_band(image, 0, 4));
+TEST_F(PngPiecesTest, OneFrameTakesOneKindOfTile) {
+    const Image image = testing::make_pattern(8, 32);
+    StreamedPng png(file("x.png"), 8, 32);
+    png.add_tile(encoded_band(image, 0, 16));
     TileResult plain;
-    plain.tile = Tile{0, 4, 8, 4};
-    plain.pixels.assign(32, Vec3(0.5f));
-    plain.refined.assign(32, 0);
+    plain.tile = Tile{0, 16, 8, 16};
+    plain.pixels.assign(128, Vec3(0.5f));
+    plain.refined.assign(128, 0);
     EXPECT_THROW(png.add_tile(plain), std::logic_error);
 }
 
-TEST(PngRowEncoder, RefusesALevelOutsideZlibs) {
-    EXPECT_THROW(PngRowEncoder(4, DisplayEncoding::Srgb, PngOptions{10}), std::invalid_argument);
-    EXPECT_THROW(PngRowEncoder(4, DisplayEncoding::Srgb, PngOptions{-1}), std::invalid_argument);
-    EXPECT_THROW(PngRowEncoder(0), std::invalid_argument);
+TEST(PngPieceEncoder, RefusesALevelOutsideZlibsAndAPieceOfNoRows) {
+    EXPECT_THROW(PngPieceEncoder(4, DisplayEncoding::Srgb, PngOptions{10}), std::invalid_argument);
+    EXPECT_THROW(PngPieceEncoder(4, DisplayEncoding::Srgb, PngOptions{-1}), std::invalid_argument);
+    EXPECT_THROW(PngPieceEncoder(0), std::invalid_argument);
+    PngPieceEncoder encoder(4);
+    std::vector<std::uint8_t> out;
+    EXPECT_THROW(encoder.end_piece(out), std::logic_error);
 }
 
 }  // namespace
