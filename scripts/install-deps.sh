@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config clang-format
-  libembree-dev libtbb-dev libglm-dev nlohmann-json3-dev libpng-dev libcli11-dev
+  libembree-dev libtbb-dev libglm-dev nlohmann-json3-dev libpng-dev zlib1g-dev libcli11-dev
   libtinyobjloader-dev libopenexr-dev libgtest-dev
   openmpi-bin libopenmpi-dev python3
   slurmctld slurmd slurm-client munge iproute2

@@ -8,7 +8,7 @@
 # Ranks and threads come from the allocation: --ntasks ranks (rank 0 is the master, which only
 # hands out tiles and writes the image; the other ranks are the workers), each worker renders
 # with --cpus-per-task threads. --overcommit lets the master share a node (and its cores) with
-# a worker: it uses about 1-2% of one core. For K nodes of C cores: --nodes=K --ntasks=K+1
+# a worker: it uses about 1% of one core. For K nodes of C cores: --nodes=K --ntasks=K+1
 # --cpus-per-task=C --overcommit. docs/cluster.md explains the choices and the numbers.
 #
 # Everything a user sets is in "Settings" below; each can also be given at submission with
