@@ -188,30 +188,14 @@ TEST(CurvatureTest, SilhouetteStillRefines) {
     EXPECT_GT(edges, 100u);  // the lit half of the rim
 }
 
-// Renders through tiles of rows x cols (cols 0: full width).
-Render render_tiles(const Scene& scene, const RenderSettings& settings, int rows, int cols) {
-    const RenderContext context(scene, settings);
-    TileRenderer renderer(context, 2);
-    Film film(scene.width, scene.height);
-    Render out;
-    for (const Tile& tile : make_tiles(scene.width, scene.height, rows, cols)) {
-        const TileResult r = renderer.render(tile);
-        out.stats += r.stats;
-        film.add_tile(r);
-    }
-    out.image = film.image();
-    out.refined = film.refined();
-    return out;
-}
-
 TEST(CurvatureTest, SameBitsForEveryTileShape) {
     const Scene scene = testing::make_soft_shadow_scene(37, 23);
-    const Render whole = render_tiles(scene, RenderSettings{}, scene.height, 0);
+    const Render whole = render(scene, RenderSettings{}, 2, scene.height, 0);
     EXPECT_GT(whole.stats.refined_pixels, 0u);
     for (const auto& shape :
          {std::array<int, 2>{1, 0}, std::array<int, 2>{2, 0}, std::array<int, 2>{5, 7},
           std::array<int, 2>{1, 1}, std::array<int, 2>{3, 2}}) {
-        const Render r = render_tiles(scene, RenderSettings{}, shape[0], shape[1]);
+        const Render r = render(scene, RenderSettings{}, 2, shape[0], shape[1]);
         EXPECT_TRUE(bit_identical(r.image, whole.image)) << shape[0] << " x " << shape[1];
         EXPECT_EQ(r.refined, whole.refined) << shape[0] << " x " << shape[1];
     }

@@ -17,13 +17,14 @@ struct Render {
     std::vector<std::uint8_t> refined;
 };
 
-inline Render render(const Scene& scene, const RenderSettings& settings, int threads,
-                     int tile_rows) {
+// Through tiles of tile_rows x tile_cols (tile_cols 0: full-width bands).
+inline Render render(const Scene& scene, const RenderSettings& settings, int threads, int tile_rows,
+                     int tile_cols = 0) {
     const RenderContext context(scene, settings);
     TileRenderer renderer(context, threads);
     Film film(scene.width, scene.height);
     Render out;
-    for (const Tile& tile : make_row_tiles(scene.width, scene.height, tile_rows)) {
+    for (const Tile& tile : make_tiles(scene.width, scene.height, tile_rows, tile_cols)) {
         const TileResult r = renderer.render(tile);
         out.stats += r.stats;
         film.add_tile(r);

@@ -20,6 +20,16 @@ std::size_t tile_message_bytes(const Tile& tile) {
 
 namespace {
 
+// The message's fields from its header, its parts still empty.
+TileMessage message_of(const protocol::ResultHeader& header) {
+    TileMessage m;
+    m.tile_id = header.tile_id;
+    m.render_seconds = header.render_seconds;
+    m.result.tile = header.tile;
+    m.result.stats = header.stats;
+    return m;
+}
+
 // Pieces in a tile of whole pieces (its height >= 0).
 std::size_t pieces_of(const Tile& tile) {
     return (static_cast<std::size_t>(tile.height) + kPngPieceRows - 1) / kPngPieceRows;
@@ -52,11 +62,7 @@ TileMessage unpack_png_pieces(const protocol::ResultHeader& header, const std::u
         throw TileMessageError("result message of " + std::to_string(size) +
                                " bytes does not match its tile");
     }
-    TileMessage m;
-    m.tile_id = header.tile_id;
-    m.render_seconds = header.render_seconds;
-    m.result.tile = tile;
-    m.result.stats = header.stats;
+    TileMessage m = message_of(header);
     m.result.png_pieces.resize(pieces_of(tile));
     const std::size_t rows_bytes = m.result.png_pieces.size() * sizeof(PngPiece);
     if (rows_bytes > 0) std::memcpy(m.result.png_pieces.data(), data + sizeof header, rows_bytes);
@@ -126,11 +132,7 @@ TileMessage unpack_tile_message(const std::uint8_t* data, std::size_t size) {
         throw TileMessageError("result message of " + std::to_string(size) +
                                " bytes does not match its tile");
     }
-    TileMessage m;
-    m.tile_id = header.tile_id;
-    m.render_seconds = header.render_seconds;
-    m.result.tile = tile;
-    m.result.stats = header.stats;
+    TileMessage m = message_of(header);
     const std::size_t n = tile.pixel_count();
     std::size_t at = sizeof header;
     for_each_result_part(m.result, [&](auto& part) {
