@@ -40,17 +40,21 @@ bool file_chooses_pml(const std::string& path) {
     return false;
 }
 
-// Open MPI's MPI_Init opens every network component it was built with to see which one works;
-// Debian's build tries PSM and PSM2 that way (through the cm PML), half of fastrt-mpi's
-// start-up on a machine without them (docs/results.md, "fastrt-mpi's timeline"). When Open
-// MPI's launcher says that every rank is on this node, the ranks talk through shared memory
-// whatever is found, so the ob1 PML (shared memory, TCP) is chosen up front and the probe is
-// skipped. A PML the user chose (OMPI_MCA_pml, which mpirun --mca pml sets, or a parameter
-// file) is left alone; other launchers (srun) set none of these variables.
-void prefer_ob1_on_one_node() {
+// True when Open MPI's launcher says that every rank is on this node; other launchers (srun)
+// set none of these variables.
+bool every_rank_on_this_node() {
     const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
     const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
-    if (size == nullptr || local == nullptr || std::string(size) != local) return;
+    return size != nullptr && local != nullptr && std::string(size) == local;
+}
+
+// Open MPI's MPI_Init opens every network component it was built with to see which one works;
+// Debian's build tries PSM and PSM2 that way (through the cm PML), half of fastrt-mpi's
+// start-up on a machine without them (docs/results.md, "fastrt-mpi's timeline"). On one node
+// the ranks talk through shared memory whatever is found, so the ob1 PML (shared memory, TCP)
+// is chosen up front and the probe is skipped. A PML the user chose (OMPI_MCA_pml, which
+// mpirun --mca pml sets, or a parameter file) is left alone.
+void prefer_ob1() {
     if (std::getenv("OMPI_MCA_pml") != nullptr) return;
     const char* home = std::getenv("HOME");
     if (home != nullptr && file_chooses_pml(std::string(home) + "/.openmpi/mca-params.conf")) {
@@ -60,10 +64,21 @@ void prefer_ob1_on_one_node() {
     setenv("OMPI_MCA_pml", "ob1", 0);
 }
 
+// Every rank's MPI_Init has hwloc map the machine, PCI devices included, so that a network
+// transport can pick the card nearest its cores; reading the devices' configuration space is
+// a fifth of a rank's start-up CPU here (a virtual machine). Ranks on one node use no card,
+// so hwloc skips the I/O devices; a HWLOC_COMPONENTS the user set is left alone.
+void skip_io_topology() {
+    setenv("HWLOC_COMPONENTS", "-pci,-linuxio", 0);
+}
+
 }  // namespace
 
 bool init_funneled(int& argc, char**& argv, const char* program) {
-    prefer_ob1_on_one_node();
+    if (every_rank_on_this_node()) {
+        prefer_ob1();
+        skip_io_topology();
+    }
     int provided = 0;
     if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
         std::fprintf(stderr, "%s: MPI_Init_thread failed\n", program);
