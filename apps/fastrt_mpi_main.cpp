@@ -27,6 +27,10 @@ int run(int argc, char** argv, fastrt::JobTimeline& timeline, bool& verbose) {
         return *code;
     }
     verbose = options.verbose && !options.quiet;
+    if (verbose && info.rank == 0) {
+        std::fprintf(stderr, "%s: MPI start-up: %s\n", kMpiProgram,
+                     mpi::start_up_settings().c_str());
+    }
     return run_rank(options, info, timeline);
 }
 

@@ -54,30 +54,45 @@ bool every_rank_on_this_node() {
 // the ranks talk through shared memory whatever is found, so the ob1 PML (shared memory, TCP)
 // is chosen up front and the probe is skipped. A PML the user chose (OMPI_MCA_pml, which
 // mpirun --mca pml sets, or a parameter file) is left alone.
-void prefer_ob1() {
-    if (std::getenv("OMPI_MCA_pml") != nullptr) return;
+// Returns what was done, for --verbose.
+std::string prefer_ob1() {
+    if (const char* pml = std::getenv("OMPI_MCA_pml"))
+        return "pml " + std::string(pml) + " (yours)";
     const char* home = std::getenv("HOME");
-    if (home != nullptr && file_chooses_pml(std::string(home) + "/.openmpi/mca-params.conf")) {
-        return;
+    const std::string user_file =
+        home != nullptr ? std::string(home) + "/.openmpi/mca-params.conf" : "";
+    for (const std::string& file :
+         {user_file, std::string("/etc/openmpi/openmpi-mca-params.conf")}) {
+        if (!file.empty() && file_chooses_pml(file)) return "pml as " + file + " chooses";
     }
-    if (file_chooses_pml("/etc/openmpi/openmpi-mca-params.conf")) return;
     setenv("OMPI_MCA_pml", "ob1", 0);
+    return "pml ob1";
 }
 
 // Every rank's MPI_Init has hwloc map the machine, PCI devices included, so that a network
 // transport can pick the card nearest its cores; reading the devices' configuration space is
 // a fifth of a rank's start-up CPU here (a virtual machine). Ranks on one node use no card,
 // so hwloc skips the I/O devices; a HWLOC_COMPONENTS the user set is left alone.
-void skip_io_topology() {
+std::string skip_io_topology() {
+    if (const char* mine = std::getenv("HWLOC_COMPONENTS")) {
+        return "HWLOC_COMPONENTS=" + std::string(mine) + " (yours)";
+    }
     setenv("HWLOC_COMPONENTS", "-pci,-linuxio", 0);
+    return "no hwloc I/O discovery";
+}
+
+std::string& start_up_choices() {
+    static std::string choices =
+        "Open MPI's own choices (ranks on several nodes, or not started by mpirun)";
+    return choices;
 }
 
 }  // namespace
 
 bool init_funneled(int& argc, char**& argv, const char* program) {
     if (every_rank_on_this_node()) {
-        prefer_ob1();
-        skip_io_topology();
+        const std::string pml = prefer_ob1();
+        start_up_choices() = "every rank on this node: " + pml + ", " + skip_io_topology();
     }
     int provided = 0;
     if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
@@ -149,6 +164,10 @@ void receive_scene(const protocol::StartMsg& start, std::vector<std::uint8_t>& s
     scene.resize(start.scene_bytes);
     broadcast_bytes(MPI_COMM_WORLD, protocol::kMasterRank, scene.data(), scene.size(),
                     start.chunk_bytes);
+}
+
+const std::string& start_up_settings() {
+    return start_up_choices();
 }
 
 void finalize() {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "mpi/protocol.h"
@@ -17,6 +18,10 @@ namespace fastrt::mpi {
 // line on stderr, when MPI could not start; calls MPI_Abort when the library offers no
 // MPI_THREAD_FUNNELED.
 bool init_funneled(int& argc, char**& argv, const char* program);
+
+// What init_funneled chose for MPI's start-up, for --verbose: "every rank on this node: pml
+// ob1, no hwloc I/O discovery", a setting of the user's kept, or Open MPI's own choices.
+const std::string& start_up_settings();
 
 // MPI_Finalize, at a clean end.
 void finalize();

@@ -536,7 +536,7 @@ def case_timeline(build, work):
     """--stats has every rank's timeline, its events in order; the stop messages go out before
     the image's final work; the master's streamed PNG (no other output) is fastrt's, byte for
     byte, for in-order bands and for out-of-order tiles of several columns; --verbose prints
-    one timeline line per rank and each rank's MPI_Finalize."""
+    one timeline line per rank, each rank's MPI_Finalize and the one-node start-up settings."""
     import json
     base = ["--width", "120", "--height", "90", "-q"]
     ref_png = os.path.join(work, "ref.png")
@@ -567,6 +567,14 @@ def case_timeline(build, work):
     for rank in range(3):
         check(f"rank {rank} timeline (s): mpi_init " in r.stderr, f"no rank {rank} line: {r.stderr}")
         check(f"rank {rank}: MPI_Finalize " in r.stderr, f"no rank {rank} finalize: {r.stderr}")
+    # Every rank on this node: fastrt-mpi's own start-up settings, or the user's where set.
+    check("MPI start-up: every rank on this node: pml ob1, no hwloc I/O discovery\n" in r.stderr,
+          f"no one-node start-up line: {r.stderr}")
+    r = run(mpirun(2) + ["-x", "OMPI_MCA_pml=ob1", "-x", "HWLOC_COMPONENTS=-pci", mpi, "--width",
+                         "8", "--height", "8", "-v", "-o", os.path.join(work, "v.png")])
+    check(r.returncode == 0, f"user settings: exit {r.returncode}: {r.stderr}")
+    check("pml ob1 (yours), HWLOC_COMPONENTS=-pci (yours)\n" in r.stderr,
+          f"user settings not kept: {r.stderr}")
 
 
 def case_disk_full(build, work):
