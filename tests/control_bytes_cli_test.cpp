@@ -41,9 +41,22 @@ void PrintTo(const GeneratedCase& c, std::ostream* os) {
     *os << c.name;
 }
 
-const std::string kMegabyte(1 << 20, 'k');
+// The long texts stand in the cases as markers that the test expands: every process that runs
+// any test registers every case, and megabyte copies made 0.1 s of each one's start.
+const std::string kMegabyte = "<megabyte of k>";
 // One argument may hold at most 128 KiB (MAX_ARG_STRLEN), and the shell's command line with it.
-const std::string kLongArgument(100000, 'k');
+const std::string kLongArgument = "<100000 k>";
+
+std::string expanded(std::string text) {
+    for (const auto& [marker, size] : {std::pair{kMegabyte, std::size_t{1} << 20},
+                                       std::pair{kLongArgument, std::size_t{100000}}}) {
+        for (std::size_t at = text.find(marker); at != std::string::npos;
+             at = text.find(marker, at + size)) {
+            text.replace(at, marker.size(), std::string(size, 'k'));
+        }
+    }
+    return text;
+}
 const std::string kSphere = R"({"type": "sphere", "center": [0, 0, 0], "radius": 1)";
 const std::string kTexture =
     "TEXTURE AMBIENT 0.1 DIFFUSE 0.9 SPECULAR 0 OPACITY 1 COLOR 1 0 0 TEXFUNC 0";
@@ -197,11 +210,11 @@ class GeneratedControlBytesCli : public ::testing::TestWithParam<GeneratedCase> 
 TEST_P(GeneratedControlBytesCli, OnePrintableLineShowsTheBytesEscapedAndNothingIsWritten) {
     const GeneratedCase& c = GetParam();
     for (const auto& [name, content] : c.files) {
-        std::ofstream(dir_ / "in" / name, std::ios::binary) << content;
+        std::ofstream(dir_ / "in" / expanded(name), std::ios::binary) << expanded(content);
     }
-    std::string cmd = "cd " + shell_quoted((dir_ / "in").string()) + " && " + c.env + " " +
-                      shell_quoted(FASTRT_BINARY);
-    for (const std::string& arg : c.args) cmd += " " + shell_quoted(arg);
+    std::string cmd = "cd " + shell_quoted((dir_ / "in").string()) + " && " + expanded(c.env) +
+                      " " + shell_quoted(FASTRT_BINARY);
+    for (const std::string& arg : c.args) cmd += " " + shell_quoted(expanded(arg));
     if (c.default_output) cmd += " -o out/o.png";
     cmd += " >" + shell_quoted((dir_ / "stdout").string()) + " 2>" +
            shell_quoted((dir_ / "stderr").string());
