@@ -105,8 +105,13 @@ if(TARGET fastrt-mpi)
       add_test(NAME slurm.${case}
                COMMAND ${Python3_EXECUTABLE} ${FASTRT_SLURM_TEST} --build ${PROJECT_BINARY_DIR} ${case})
       set_tests_properties(slurm.${case} PROPERTIES FIXTURES_REQUIRED fastrt_slurm TIMEOUT 300
+                                                    RESOURCE_LOCK fastrt_slurm_jobs
                                                     RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
     endforeach()
+    # slurm.timelimit spends a minute waiting for SLURM's limit with its worker frozen: it runs
+    # first (COST orders a fresh clone's tests), beside the unit tests rather than alone.
+    set_tests_properties(slurm.start PROPERTIES COST 100000)
+    set_tests_properties(slurm.timelimit PROPERTIES RUN_SERIAL FALSE COST 90000)
     # fastrt-mpi across two "hosts" made of network namespaces, over TCP.
     add_test(NAME multihost.netns
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/netns_mpi.sh ${PROJECT_BINARY_DIR})
