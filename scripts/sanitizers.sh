@@ -2,9 +2,10 @@
 # The unit tests under sanitizers (docs/robustness.md):
 #   asan  build-asan: AddressSanitizer + UndefinedBehaviorSanitizer, every GoogleTest test (the
 #         CLI tests run the sanitized fastrt too) and the fuzz regression replay;
-#   tsan  build-tsan: ThreadSanitizer, the threaded renderer and CLI tests.
+#   tsan  build-tsan: ThreadSanitizer, the threaded renderer and CLI tests (Renderer.*, Cli.*).
 #   scripts/sanitizers.sh [asan] [tsan]      (default both)
-# Only fastrt, fastrt_tests (and fastrt_fuzz_replay) are built. Any report fails the run.
+# Only fastrt and the tests run are built (fastrt_tests and fastrt_fuzz_replay for ASan,
+# fastrt_threaded_tests for TSan). Any report fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -61,7 +62,7 @@ for step in "${steps[@]}"; do
       done
       ;;
     tsan)
-      build build-tsan thread fastrt fastrt_tests
+      build build-tsan thread fastrt fastrt_threaded_tests
       # libtbb.so and libembree3.so are not instrumented, so TSan misses their synchronisation
       # and their memory reuse: it reports races inside TBB's header code (top frame TBB's:
       # race_top), on TBB's stack-reused wait nodes and tree folding, and on the body copies
@@ -76,7 +77,7 @@ for step in "${steps[@]}"; do
         'race:tbb::detail::d1::fold_tree' 'race:tbb::detail::d1::start_for' \
         'called_from_lib:libtbb.so.12' 'called_from_lib:libembree3.so.3' > build-tsan/tsan.supp
       export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$PWD/build-tsan/tsan.supp"
-      run_sharded build-tsan/tests/fastrt_tests --gtest_brief=1 --gtest_filter='Renderer*:Cli*'
+      run_sharded build-tsan/tests/fastrt_threaded_tests --gtest_brief=1
       ;;
     *) echo "sanitizers.sh: unknown step $step (asan, tsan)" >&2; exit 2 ;;
   esac

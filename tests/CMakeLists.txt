@@ -10,6 +10,16 @@ target_compile_definitions(fastrt_tests PRIVATE
 add_dependencies(fastrt_tests fastrt)
 gtest_discover_tests(fastrt_tests DISCOVERY_TIMEOUT 60)
 
+# The threaded renderer and CLI tests alone, for scripts/sanitizers.sh's ThreadSanitizer step,
+# which would otherwise compile every test file to run these two.
+add_executable(fastrt_threaded_tests EXCLUDE_FROM_ALL cli_test.cpp renderer_test.cpp)
+target_link_libraries(fastrt_threaded_tests PRIVATE fastrt_app fastrt_protocol fastrt_common
+                                                    GTest::gtest_main fastrt_warnings fastrt_opt)
+target_compile_definitions(fastrt_threaded_tests PRIVATE
+  FASTRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FASTRT_BINARY="$<TARGET_FILE:fastrt>")
+add_dependencies(fastrt_threaded_tests fastrt)
+
 # fastrt-mpi through real mpirun (skipped in builds without MPI).
 if(TARGET fastrt-mpi)
   find_package(Python3 COMPONENTS Interpreter QUIET)
