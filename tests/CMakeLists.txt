@@ -128,3 +128,14 @@ if(TARGET fastrt-mpi)
     set_tests_properties(multihost.netns PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
   endif()
 endif()
+
+# tools/ray_speed.cpp (scripts/bench/rays.py's structure-alone speeds): its ray counts.
+if(TARGET fastrt_ray_speed)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME tools.ray_speed
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/ray_speed_check.py
+                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(tools.ray_speed PROPERTIES TIMEOUT 120)
+  endif()
+endif()

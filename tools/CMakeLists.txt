@@ -10,3 +10,6 @@ add_executable(fastrt_compare image_compare.cpp)
 target_link_libraries(fastrt_compare PRIVATE fastrt_image CLI11::CLI11 fastrt_warnings fastrt_opt)
 add_executable(fastrt_png_bench png_encode_bench.cpp)
 target_link_libraries(fastrt_png_bench PRIVATE fastrt_image CLI11::CLI11 fastrt_warnings fastrt_opt)
+# The acceleration structure's speed alone, per ray kind (scripts/bench/rays.py).
+add_executable(fastrt_ray_speed ray_speed.cpp)
+target_link_libraries(fastrt_ray_speed PRIVATE fastrt_render fastrt_scene CLI11::CLI11 TBB::tbb fastrt_warnings fastrt_opt)
