@@ -28,6 +28,18 @@ if(TARGET fastrt-mpi)
   endif()
 endif()
 
+# Movies in one job (issue 21): fastrt, and fastrt-mpi where it is built (the script runs
+# both; each frame's PNG against a single-frame render).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND AND TARGET fastrt-mpi)
+  foreach(case bits stats skip_existing bad_frame cli_errors stop_resume)
+    add_test(NAME movie.${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/movie/movie_integration.py
+                     --build ${PROJECT_BINARY_DIR} ${case})
+    set_tests_properties(movie.${case} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+  endforeach()
+endif()
+
 # fastrt against tachyon-nox on every example scene of Debian's tachyon-doc that tachyon-nox
 # renders (skipped, exit 77, where tachyon-bin-nox or tachyon-doc is missing): PSNR at 256x256
 # with each file's own settings and no flags, and with both programs at 64 samples a pixel,

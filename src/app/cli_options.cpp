@@ -186,12 +186,35 @@ void read_progress_interval(CliOptions& o) {
 // The size limits are the scene loaders' (scene_limits.h): an override cannot ask for more than
 // a scene could. Every value goes through option_values.h: decimal only, finite, in range.
 void add_cli_options(CLI::App& app, CliOptions& o) {
-    add_checked_option(app, "scene", "scene",
-                       "Scene file (.json, .dat or .ac); omitted: the bundled default scene",
-                       "FILE", [&o](const std::string& text) {
-                           check_file_name_option(text);
-                           o.scene_path = text;
+    app.add_option_function<std::vector<std::string>>(
+           "scene",
+           [&o](const std::vector<std::string>& texts) {
+               for (const std::string& text : texts) {
+                   try {
+                       check_file_name_option(text);
+                   } catch (const std::invalid_argument& e) {
+                       throw CLI::ValidationError("scene", e.what());
+                   }
+               }
+               o.scene_paths = texts;
+               if (texts.size() == 1) o.scene_path = texts.front();
+           },
+           "Scene file (.json, .dat or .ac); several: a movie, one frame each; omitted: the "
+           "bundled default scene")
+        ->type_name("FILE...");
+    add_file_option(
+        app, "--frames", "--frames", o.frames_list,
+        "A movie's scenes from a text file, one path per line (relative to its folder)");
+    add_checked_option(app, "--frame-range", "--frame-range",
+                       "Render only these frames of the movie: 1-100, 1-100x5, 3,5-10", "SPEC",
+                       [&o](const std::string& text) {
+                           if (text.empty()) throw std::invalid_argument("an empty range");
+                           o.frame_range = text;
                        });
+    app.add_flag("--overwrite", o.overwrite,
+                 "A movie renders every frame, also those whose PNG exists (default: skipped)");
+    app.add_flag("--keep-going", o.keep_going,
+                 "A movie reports a bad frame and goes on; the job then exits 2");
     app.add_flag("--lenient", o.lenient,
                  "Tachyon scenes: skip unsupported keywords with a warning instead of failing");
     add_file_option(app, "-o,--output", "-o", o.output,
@@ -266,7 +289,14 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
         "unless the camera's ANTIALIASING asks for more. Off a terminal, progress is a plain line "
         "at least every " +
         std::string(kProgressSecondsVariable) + " seconds (default 10) and 1% of the frame apart.");
-    app.callback([&o] { read_progress_interval(o); });
+    app.callback([&o] {
+        read_progress_interval(o);
+        if (!o.frames_list.empty() && !o.scene_paths.empty()) {
+            throw CLI::ValidationError("--frames",
+                                       "scenes come from the list or from the command "
+                                       "line, not both");
+        }
+    });
 }
 
 namespace {

@@ -11,6 +11,7 @@
 
 #include "common/scene/render_settings.h"
 #include "common/scene/scene.h"
+#include "master/progress_bar.h"
 
 namespace fastrt {
 
@@ -21,7 +22,17 @@ inline constexpr const char* kProgressSecondsVariable = "FASTRT_PROGRESS_SECONDS
 inline constexpr int kMaxThreadsOption = 4096;
 
 struct CliOptions {
-    std::string scene_path;      // empty: the bundled default scene
+    std::string scene_path;  // this frame's scene; empty: the bundled default scene
+    // A movie (app/movie_plan.h): the scenes on the command line (one: scene_path too), or a
+    // list file of them; the frames chosen; whether existing frames are rendered again; whether
+    // a bad frame is skipped rather than ending the job.
+    std::vector<std::string> scene_paths;
+    std::string frames_list;
+    std::string frame_range;
+    bool overwrite = false;
+    bool keep_going = false;
+    // Not from the command line: set for each frame of a movie by its frame loop.
+    MovieProgress movie_progress;
     std::string output;          // PNG; empty: <scene stem>.png in the current folder
     std::string exr_path;        // linear float image, optional
     std::string stats_path;      // JSON run report, optional

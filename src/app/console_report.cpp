@@ -103,22 +103,28 @@ void print_interrupted(const char* program, const CliOptions& opt, const FrameJo
                  shown_path(frame.options().preview_path).c_str(), how.c_str());
 }
 
-int report_error(const char* program, const std::exception& e) {
+int report_error(const char* program, const std::exception& e, const std::string& context) {
+    // A movie's frame is named first, so that the line says which of many scenes failed.
+    const std::string lead = context.empty() ? "" : context + ": ";
     // A stop before the first tile: nothing was rendered, no output was created, and a
     // checkpoint being resumed was only read, so the same command with --resume continues it.
     if (const auto* stop = dynamic_cast<const StopRequested*>(&e)) {
         std::fprintf(stderr,
-                     "%s: stopped by %s before rendering; nothing written, any checkpoint is "
+                     "%s: %sstopped by %s before rendering; nothing written, any checkpoint is "
                      "unchanged\n",
-                     program, signal_name(stop->signal()));
+                     program, lead.c_str(), signal_name(stop->signal()));
         return kExitInterrupted;
     }
     // Messages quote their inputs escaped already; one_line() is the net for any that does not.
-    const std::string message = one_line(e.what());
+    const std::string message = one_line(lead + e.what());
     // Input errors already name their file and place; others get the program's name.
     if (dynamic_cast<const SceneError*>(&e) || dynamic_cast<const ImageIoError*>(&e) ||
         dynamic_cast<const CheckpointError*>(&e)) {
-        std::fprintf(stderr, "%s\n", message.c_str());
+        if (context.empty()) {
+            std::fprintf(stderr, "%s\n", message.c_str());
+        } else {
+            std::fprintf(stderr, "%s: %s\n", program, message.c_str());
+        }
         return kExitBadInput;
     }
     if (dynamic_cast<const std::invalid_argument*>(&e)) {

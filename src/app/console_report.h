@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <exception>
+#include <string>
 
 #include "app/cli_options.h"
 #include "app/render_job.h"
@@ -38,6 +39,7 @@ void print_reference_error(const char* program, const CliOptions& options,
 void print_interrupted(const char* program, const CliOptions& options, const FrameJob& frame);
 
 // Prints `what` of an exception as the one error line and returns the exit code for it.
-int report_error(const char* program, const std::exception& e);
+// `context` (a movie's "frame 2 of 3 ('f2.json')") leads the message where given.
+int report_error(const char* program, const std::exception& e, const std::string& context = {});
 
 }  // namespace fastrt

@@ -17,6 +17,7 @@
 #include "app/console_report.h"
 #include "app/job_timeline.h"
 #include "app/local_render.h"
+#include "app/movie_loop.h"
 #include "app/render_job.h"
 #include "app/run_report.h"
 #include "app/stop_signals.h"
@@ -175,9 +176,28 @@ void print_timelines(const char* program, const JobTimeline& master,
     }
 }
 
-int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
-               const std::vector<protocol::HelloMsg>& hellos, JobTimeline& timeline) {
-    const Clock::time_point t_start = timeline.start();
+// One frame on rank 0, as a movie's frame loop sees it. Input errors before the broadcast
+// are thrown (the workers wait on for the next start message); `workers_ended` turns true when
+// the frame's end has ended the workers too (a stop), so that no job end is to be sent.
+struct MasterFrameContext {
+    const mpi::RankInfo& info;
+    int threads;
+    const std::vector<protocol::HelloMsg>& hellos;
+    Clock::time_point job_start;
+    bool workers_ended = false;
+    // A movie's frames as rendered: rank 0's events and every worker's stats, per frame.
+    std::vector<int> frame_numbers;
+    std::vector<std::vector<TimelineEvent>> master_events;
+    std::vector<std::vector<protocol::WorkerStatsMsg>> worker_stats;
+};
+
+FrameOutcome master_frame(const CliOptions& opt, MasterFrameContext& ctx, JobTimeline& timeline,
+                          nlohmann::ordered_json* report) {
+    const mpi::RankInfo& info = ctx.info;
+    const int threads = ctx.threads;
+    const std::vector<protocol::HelloMsg>& hellos = ctx.hellos;
+    // A movie's frame is timed from its own start; a single scene's from the job's.
+    const Clock::time_point t_start = report != nullptr ? Clock::now() : timeline.start();
     protocol::StartMsg start;
     std::vector<std::uint8_t> scene_bytes;
     PreparedRender job;
@@ -185,11 +205,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     std::exception_ptr output_error;
     std::optional<GuardedStream> guarded_stream;
     std::unique_ptr<FrameJob> frame;
-    try {
-        refuse_mismatched_ranks(hellos, build_id());
-        const std::string warning = pinned_ranks_warning(hellos);
-        if (!warning.empty() && !opt.quiet)
-            std::fprintf(stderr, "%s: %s\n", kMpiProgram, one_line(warning).c_str());
+    {
         job = prepare_render(opt);
         timeline.mark("scene_loaded");
         const std::uint64_t fingerprint =
@@ -221,11 +237,8 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
             start.result_form = protocol::ResultForm::PngPieces;
         }
         timeline.mark("scene_encoded");
-    } catch (const std::exception& e) {
-        start.status = report_error(kMpiProgram, e);
     }
     mpi::send_start(start, scene_bytes);
-    if (start.status != protocol::kStartOk) return start.status;
     if (info.size > 1) timeline.mark("scene_broadcast");
     std::vector<std::uint8_t>().swap(scene_bytes);  // the workers have it; rank 0 needs it no more
     if (opt.verbose && !opt.quiet) print_distributed_plan(kMpiProgram, job, *frame, info.size);
@@ -247,7 +260,9 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         if (stream) stream->finish_as_preview(frame->options().preview_path);
         print_interrupted(kMpiProgram, opt, *frame);
         if (outcome.unanswered > 0) abort_unanswered(outcome.unanswered, kExitInterrupted);
-        return kExitInterrupted;  // every rank finalizes: a stop is not a crash
+        ctx.workers_ended = true;
+        return FrameOutcome{kExitInterrupted, {}, seconds_since(t_start)};  // every rank
+                                                                            // finalizes
     }
     if (outcome.workers_reported != MasterOutcome::TimePoint{}) {
         timeline.mark_at("workers_reported", outcome.workers_reported);
@@ -278,17 +293,23 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
             cluster.duplicates_wasted = outcome.duplicates_wasted;
             cluster.scene_bytes = start.scene_bytes;
             cluster.timeline = timeline.events();
-            cluster.master_start_clock_ns = start_clock_ns(t_start);
+            cluster.master_start_clock_ns = start_clock_ns(timeline.start());
             cluster.broadcast_chunks = mpi::ChunkPlan(start.scene_bytes, start.chunk_bytes).count();
             add_cluster_report(j, cluster);
-            outputs.add_file(opt.stats_path, j.dump(2) + "\n");
+            if (report != nullptr) {
+                *report = std::move(j);
+            } else {
+                outputs.add_file(opt.stats_path, j.dump(2) + "\n");
+            }
         }
         outputs.commit();
     } catch (const std::exception& e) {
-        return report_error(kMpiProgram, e);
+        return FrameOutcome{report_error(kMpiProgram, e), {}, seconds_since(t_start)};
     }
     timeline.mark("outputs_written");
     if (outcome.unanswered > 0) abort_unanswered(outcome.unanswered, kExitOk);
+    ctx.master_events.push_back(timeline.events());
+    ctx.worker_stats.push_back(outcome.workers);
     if (opt.verbose && !opt.quiet) print_timelines(kMpiProgram, timeline, outcome.workers);
     if (!opt.quiet) {
         print_distributed_summary(kMpiProgram, job, *frame, outcome.frame_seconds);
@@ -297,15 +318,96 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
                                   frame->rays().total());
         }
     }
-    return kExitOk;
+    return FrameOutcome{kExitOk, {}, seconds_since(t_start)};
 }
 
-int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
+// A movie's "job" block on fastrt-mpi: every rank's timeline, frame by frame, and the workers'
+// idle time over the job.
+nlohmann::ordered_json cluster_job_json(const MasterFrameContext& ctx, nlohmann::ordered_json job,
+                                        double wall_seconds) {
+    nlohmann::ordered_json ranks;
+    nlohmann::ordered_json& master = ranks["rank 0"] = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < ctx.master_events.size(); ++k) {
+        nlohmann::ordered_json f;
+        f["frame"] = ctx.frame_numbers[k];
+        f.update(timeline_json(ctx.master_events[k]));
+        master.push_back(f);
+    }
+    const int workers = ctx.info.size - 1;
+    for (int w = 0; w < workers; ++w) {
+        nlohmann::ordered_json& rank = ranks["rank " + std::to_string(w + 1)] =
+            nlohmann::ordered_json::array();
+        for (std::size_t k = 0; k < ctx.worker_stats.size(); ++k) {
+            nlohmann::ordered_json f;
+            f["frame"] = ctx.frame_numbers[k];
+            f.update(timeline_json(worker_timeline(ctx.worker_stats[k][std::size_t(w)])));
+            rank.push_back(f);
+        }
+    }
+    job["timeline"] = ranks;
+    const double idle = movie_worker_idle_seconds(ctx.worker_stats);
+    job["worker_idle_seconds"] = idle;
+    job["worker_idle_fraction"] =
+        workers > 0 && wall_seconds > 0.0 ? idle / (workers * wall_seconds) : 0.0;
+    return job;
+}
+
+// A job's end for the workers waiting for a frame: they exit with `code`.
+void send_job_end(int code) {
+    protocol::StartMsg end;
+    end.status = protocol::kStartJobDone;
+    end.job_exit_code = code;
+    mpi::send_start(end, {});
+}
+
+int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
+               const std::vector<protocol::HelloMsg>& hellos, JobTimeline& timeline) {
+    MasterFrameContext ctx{info, threads, hellos, timeline.start(), false, {}, {}, {}};
+    MoviePlan plan;
+    try {
+        refuse_mismatched_ranks(hellos, build_id());
+        const std::string warning = pinned_ranks_warning(hellos);
+        if (!warning.empty() && !opt.quiet)
+            std::fprintf(stderr, "%s: %s\n", kMpiProgram, one_line(warning).c_str());
+        plan = plan_movie(opt);
+    } catch (const std::exception& e) {
+        const int code = report_error(kMpiProgram, e);
+        send_job_end(code);
+        return code;
+    }
+    const MovieOutcome movie =
+        run_movie_frames(opt, plan, kMpiProgram,
+                         [&](const CliOptions& f, int number, nlohmann::ordered_json* report) {
+                             if (report == nullptr) return master_frame(f, ctx, timeline, report);
+                             // Each frame of a movie has a timeline of its own, from the job's
+                             // start.
+                             JobTimeline frame_timeline(ctx.job_start);
+                             const std::size_t before = ctx.master_events.size();
+                             FrameOutcome out = master_frame(f, ctx, frame_timeline, report);
+                             if (ctx.master_events.size() > before)
+                                 ctx.frame_numbers.push_back(number);
+                             return out;
+                         });
+    if (!ctx.workers_ended) send_job_end(movie.code);
+    if (plan.movie && movie.finished && !opt.stats_path.empty()) {
+        const double wall = seconds_since(ctx.job_start);
+        try {
+            write_movie_stats(opt.stats_path, movie.frames,
+                              cluster_job_json(ctx, movie_job_json(movie, plan, wall), wall));
+        } catch (const std::exception& e) {
+            return report_error(kMpiProgram, e);
+        }
+    }
+    return movie.code;
+}
+
+// One frame on a worker, from its start message on: the scene, the BVH, the tiles. The scene is
+// dropped before the next frame's start message is awaited: one frame is held at a time.
+WorkerEnd::Ending worker_frame(const protocol::StartMsg& start, int threads,
+                               JobTimeline& timeline) {
     auto mark = [&](protocol::WorkerEvent e) {
         timeline.mark(protocol::kWorkerEventNames[static_cast<int>(e)]);
     };
-    const protocol::StartMsg start = mpi::receive_start_message();
-    if (start.status != protocol::kStartOk) return start.status;
     mark(protocol::WorkerEvent::StartReceived);
     std::vector<std::uint8_t> bytes;
     mpi::receive_scene(start, bytes);
@@ -325,6 +427,12 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
         if (start.result_form == protocol::ResultForm::PngPieces)
             png.emplace(width, height, renderer);
         protocol::WorkerStatsMsg stats = worker_stats_from(timeline);
+        // The frame before's tile and stop moments are not this frame's.
+        for (const protocol::WorkerEvent e :
+             {protocol::WorkerEvent::FirstTileStarted, protocol::WorkerEvent::LastTileSent,
+              protocol::WorkerEvent::StopReceived}) {
+            stats.event_seconds[static_cast<int>(e)] = -1.0;
+        }
         ending =
             run_worker_loop(renderer, png ? &*png : nullptr, stop_signal, stats, timeline.start())
                 .ending;
@@ -334,6 +442,18 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
         ending =
             end_stopped_worker(stop.signal(), worker_stats_from(timeline), timeline.start()).ending;
     }
+    return ending;
+}
+
+int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
+    WorkerEnd::Ending ending = WorkerEnd::Ending::Finished;
+    for (;;) {
+        const protocol::StartMsg start = mpi::receive_start_message();
+        if (start.status == protocol::kStartJobDone) return start.job_exit_code;
+        if (start.status != protocol::kStartOk) return start.status;
+        ending = worker_frame(start, threads, timeline);
+        if (ending != WorkerEnd::Ending::Finished) break;
+    }
     if (ending == WorkerEnd::Ending::Unanswered) {
         std::fprintf(stderr,
                      "%s: rank %d: stopped by %s; rank 0 did not answer within %.0f s; ending "
@@ -342,8 +462,7 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
                      protocol::kMasterAnswerSeconds);
         mpi::abort_job(kExitInterrupted);
     }
-    if (ending == WorkerEnd::Ending::Halted) return kExitInterrupted;
-    return kExitOk;
+    return kExitInterrupted;  // halted
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "app/console_report.h"
 #include "app/job_timeline.h"
+#include "app/movie_loop.h"
 #include "app/render_job.h"
 #include "app/run_report.h"
 #include "app/stop_signals.h"
@@ -42,12 +43,13 @@ bool render_locally(FrameJob& job, TileRenderer& renderer,
     return true;
 }
 
-int run_local(const CliOptions& opt) {
+namespace {
+
+// One frame: load, render, write the images (and the report, or give it to `report`).
+FrameOutcome render_local_frame(const CliOptions& opt, int /*number*/,
+                                nlohmann::ordered_json* report) {
     const auto t_start = Clock::now();
     JobTimeline timeline(t_start);
-    // From the start: a stop requested while the scene loads ends the render before its
-    // first tile, with the same message, instead of killing the process.
-    install_stop_signal_handlers();
     PreparedRender job = prepare_render(opt);
     timeline.mark("scene_loaded");
     const int threads = threads_for_process(opt.threads, affinity_cpu_count());
@@ -78,7 +80,7 @@ int run_local(const CliOptions& opt) {
         frame.flush_for_interruption();
         if (stream) stream->finish_as_preview(frame.options().preview_path);
         print_interrupted("fastrt", opt, frame);
-        return kExitInterrupted;
+        return FrameOutcome{kExitInterrupted, {}, seconds_since(t_start)};
     }
 
     // Every output complete under its temporary name first, then all renamed: a failure on
@@ -98,7 +100,11 @@ int run_local(const CliOptions& opt) {
             stats_json(opt, job, frame, threads, load_seconds, render_seconds, wall_seconds, error);
         timeline.mark("report");
         j["timeline"] = timeline_json(timeline.events());
-        outputs.add_file(opt.stats_path, j.dump(2) + "\n");
+        if (report != nullptr) {
+            *report = std::move(j);
+        } else {
+            outputs.add_file(opt.stats_path, j.dump(2) + "\n");
+        }
     }
     outputs.commit();
     timeline.mark("outputs_written");
@@ -109,7 +115,23 @@ int run_local(const CliOptions& opt) {
             print_reference_error("fastrt", opt, job, *error, render_seconds, frame.rays().total());
         }
     }
-    return kExitOk;
+    return FrameOutcome{kExitOk, {}, seconds_since(t_start)};
+}
+
+}  // namespace
+
+int run_local(const CliOptions& opt) {
+    const auto t_start = Clock::now();
+    // From the start: a stop requested while a scene loads ends the render before its first
+    // tile, with the same message, instead of killing the process.
+    install_stop_signal_handlers();
+    const MoviePlan plan = plan_movie(opt);
+    const MovieOutcome movie = run_movie_frames(opt, plan, "fastrt", render_local_frame);
+    if (plan.movie && movie.finished && !opt.stats_path.empty()) {
+        write_movie_stats(opt.stats_path, movie.frames,
+                          movie_job_json(movie, plan, seconds_since(t_start)));
+    }
+    return movie.code;
 }
 
 }  // namespace fastrt

@@ -112,6 +112,7 @@ FrameJobOptions frame_job_options(const CliOptions& opt, const TileShape& defaul
     f.progress = !opt.quiet;
     f.progress_program = program;
     f.progress_log_seconds = opt.progress_log_seconds;
+    f.movie = opt.movie_progress;
     return f;
 }
 

@@ -1,5 +1,6 @@
 #include "app/worker_timeline.h"
 
+#include <algorithm>
 #include <string>
 
 namespace fastrt {
@@ -27,6 +28,28 @@ std::vector<TimelineEvent> worker_timeline(const protocol::WorkerStatsMsg& stats
         }
     }
     return events;
+}
+
+double movie_worker_idle_seconds(const std::vector<std::vector<protocol::WorkerStatsMsg>>& frames) {
+    constexpr int kFirst = static_cast<int>(protocol::WorkerEvent::FirstTileStarted);
+    constexpr int kLast = static_cast<int>(protocol::WorkerEvent::LastTileSent);
+    std::size_t workers = 0;
+    for (const auto& f : frames) workers = std::max(workers, f.size());
+    double idle = 0.0;
+    for (std::size_t w = 0; w < workers; ++w) {
+        double first = -1.0;
+        double last = -1.0;
+        double busy = 0.0;
+        for (const auto& f : frames) {
+            if (w >= f.size() || f[w].tiles == 0) continue;
+            const protocol::WorkerStatsMsg& s = f[w];
+            if (first < 0.0) first = s.event_seconds[kFirst];
+            last = s.event_seconds[kLast];
+            busy += s.busy_seconds;
+        }
+        if (first >= 0.0 && last > first) idle += std::max(0.0, last - first - busy);
+    }
+    return idle;
 }
 
 }  // namespace fastrt

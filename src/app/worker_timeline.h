@@ -22,4 +22,11 @@ protocol::WorkerStatsMsg worker_stats_from(const JobTimeline& timeline);
 // The events a worker reported, in WorkerEvent order, leaving out those it never reached.
 std::vector<TimelineEvent> worker_timeline(const protocol::WorkerStatsMsg& stats);
 
+// A movie's idle worker time, summed over workers: for each, the seconds from its first tile's
+// start (in the first frame it rendered a tile) to its last result's send (in the last), less
+// its busy seconds over those frames: waiting for a tile within a frame and between frames.
+// `frames[k][w]` is worker w's stats of frame k; a worker's seconds count from its own start,
+// the same in every frame.
+double movie_worker_idle_seconds(const std::vector<std::vector<protocol::WorkerStatsMsg>>& frames);
+
 }  // namespace fastrt

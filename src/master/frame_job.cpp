@@ -88,7 +88,7 @@ void FrameJob::accept(const TileResult& result, double render_seconds) {
 
 ProgressDisplay FrameJob::progress_display() const {
     return ProgressDisplay{options_.progress, options_.progress_program,
-                           options_.progress_log_seconds};
+                           options_.progress_log_seconds, options_.movie};
 }
 
 const Film& FrameJob::film() const {

@@ -27,6 +27,7 @@ struct FrameJobOptions {
     bool progress = true;                // progress on stderr (master/progress_bar.h)
     std::string progress_program = "fastrt";  // names the plain progress lines
     double progress_log_seconds = 10.0;       // their least interval (off a terminal)
+    MovieProgress movie;                      // a movie's frame: named, the movie's time left
 };
 
 class FrameJob {

@@ -64,6 +64,12 @@ double ProgressBar::seconds_left(double elapsed) {
     return fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
 }
 
+double ProgressBar::movie_seconds_left(double elapsed, double left) const {
+    const MovieProgress& m = display_.movie;
+    const double each = m.frame_cost_seconds >= 0.0 ? m.frame_cost_seconds : elapsed + left;
+    return left + m.frames_after * each;
+}
+
 void ProgressBar::draw_bar() {
     constexpr int kWidth = 30;
     const std::uint64_t done = done_.load(std::memory_order_relaxed);
@@ -75,7 +81,11 @@ void ProgressBar::draw_bar() {
     char bar[kWidth + 1];
     for (int i = 0; i < kWidth; ++i) bar[i] = i < filled ? '#' : '.';
     bar[kWidth] = '\0';
-    std::fprintf(stderr, "\r[%s] %5.1f%%", bar, 100.0 * fraction);
+    std::fprintf(stderr, "\r");
+    if (!display_.movie.frame_text.empty()) {
+        std::fprintf(stderr, "%s ", display_.movie.frame_text.c_str());
+    }
+    std::fprintf(stderr, "[%s] %5.1f%%", bar, 100.0 * fraction);
     if (total_tiles_ > 0) {
         std::fprintf(stderr, "  %llu/%llu tiles", static_cast<unsigned long long>(tiles_.load()),
                      static_cast<unsigned long long>(total_tiles_));
@@ -85,6 +95,9 @@ void ProgressBar::draw_bar() {
     }
     if (mrays > 0.0) std::fprintf(stderr, "  %.2f Mrays/s", mrays);
     std::fprintf(stderr, "  %.1fs elapsed  %.1fs left ", elapsed, left);
+    if (!display_.movie.frame_text.empty()) {
+        std::fprintf(stderr, " movie %.1fs left ", movie_seconds_left(elapsed, left));
+    }
     std::fflush(stderr);
     drawn_ = true;
 }
@@ -100,11 +113,17 @@ void ProgressBar::print_line() {
     const unsigned long long count = total_tiles_ > 0 ? tiles_.load() : done;
     const unsigned long long of = total_tiles_ > 0 ? total_tiles_ : total_;
     const char* what = total_tiles_ > 0 ? "tiles" : unit_.c_str();
-    char line[256];
+    const MovieProgress& movie = display_.movie;
+    const std::string frame = movie.frame_text.empty() ? "" : movie.frame_text + ", ";
+    char tail[64] = "";
+    if (!movie.frame_text.empty()) {
+        std::snprintf(tail, sizeof tail, ", movie %.1f s left", movie_seconds_left(elapsed, left));
+    }
+    char line[512];
     std::snprintf(line, sizeof line,
-                  "%s: %.1f%% done, %llu/%llu %s, %.2f Mrays/s, %.1f s elapsed, %.1f s left\n",
-                  display_.program.c_str(), 100.0 * fraction, count, of, what, mrays, elapsed,
-                  left);
+                  "%s: %s%.1f%% done, %llu/%llu %s, %.2f Mrays/s, %.1f s elapsed, %.1f s left%s\n",
+                  display_.program.c_str(), frame.c_str(), 100.0 * fraction, count, of, what, mrays,
+                  elapsed, left, tail);
     std::fputs(line, stderr);
     std::fflush(stderr);
     drawn_ = true;

@@ -18,10 +18,18 @@
 
 namespace fastrt {
 
+// A frame of a movie: the progress names it and adds the movie's time left.
+struct MovieProgress {
+    std::string frame_text;          // "frame 3/40 (2 done, 0 skipped)"; empty: not a movie
+    int frames_after = 0;            // frames still to render after this one
+    double frame_cost_seconds = -1;  // the rendered frames' mean wall seconds; < 0: none yet
+};
+
 struct ProgressDisplay {
     bool enabled = true;             // false: nothing at all (-q)
     std::string program = "fastrt";  // names the plain lines
     double log_every_seconds = 10.0;
+    MovieProgress movie;
 };
 
 class ProgressBar {
@@ -45,6 +53,9 @@ class ProgressBar {
     void draw_bar();
     void print_line();
     double seconds_left(double elapsed);
+    // This frame's time left plus the frames after it, each at the measured cost of those
+    // rendered so far (this frame's own estimate before any is done).
+    double movie_seconds_left(double elapsed, double left) const;
 
     using Clock = std::chrono::steady_clock;
     const std::uint64_t total_;

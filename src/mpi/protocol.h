@@ -4,11 +4,14 @@
 // Start-up (collectives, in this order, on MPI_COMM_WORLD):
 //   1. MPI_Gather of HelloMsg from every rank to rank 0.
 //   2. MPI_Ibcast of StartMsg from rank 0, on every rank (MPI matches no MPI_Ibcast with an
-//      MPI_Bcast), completed by a sleeping test loop. status != kStartOk: every rank exits
-//      with `status` (rank 0 has printed the one-line reason).
+//      MPI_Bcast), completed by a sleeping test loop. status kStartJobDone: no frame follows,
+//      every rank exits with `job_exit_code` (rank 0 has printed any one-line reason); any
+//      other status != kStartOk: every rank exits with `status`.
 //   3. MPI_Bcast of StartMsg::scene_bytes bytes, in chunks of at most StartMsg::chunk_bytes
 //      (MPI counts are int; mpi/chunk_plan.h): the validated scene (scene_codec.h), with the
 //      effective settings and image size already applied.
+// A movie (app/movie_loop.h) repeats steps 2 and 3 and the work below once per frame; the job
+// ends with a StartMsg of status kStartJobDone (a single scene too), or with the stop below.
 // Work (point to point; worker w is rank w + 1):
 //   master -> worker  Tag::Assign   AssignMsg          a tile to render; kStopTile: the frame is
 //                                                      done; kHaltTile: the job was stopped
@@ -36,7 +39,7 @@
 
 namespace fastrt::protocol {
 
-inline constexpr std::uint32_t kVersion = 3;
+inline constexpr std::uint32_t kVersion = 4;
 
 enum class Tag : int { Assign = 101, Result = 102, Stats = 103, Interrupt = 104 };
 
@@ -48,6 +51,7 @@ constexpr int tag(Tag t) {
 inline constexpr int kMasterRank = 0;
 
 inline constexpr std::int32_t kStartOk = 0;
+inline constexpr std::int32_t kStartJobDone = -1;  // no more frames: exit with job_exit_code
 
 struct HelloMsg {
     std::uint32_t version = kVersion;
@@ -72,7 +76,7 @@ struct StartMsg {
     std::uint32_t chunk_bytes = 0;   // the most bytes of the scene one MPI_Bcast carries
     std::uint64_t scene_bytes = 0;
     ResultForm result_form = ResultForm::FloatPixels;
-    std::uint32_t reserved = 0;
+    std::int32_t job_exit_code = 0;  // with status kStartJobDone
 };
 
 inline constexpr std::int32_t kStopTile = -1;  // no more work: send Stats and finish
