@@ -7,6 +7,7 @@ Each frame's PNG is compared byte for byte with a single-frame fastrt render of 
 import argparse
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -336,6 +337,26 @@ def case_stop_resume(build, work):
     check(sorted(os.listdir(os.path.join(work, "m"))) ==
           ["frame-001.png", "frame-002.png", "frame-003.png"],
           f"leftovers: {os.listdir(os.path.join(work, 'm'))}")
+
+
+def case_progress(build, work):
+    """The plain progress lines of a movie name the frame and the frames done, and end with
+    the movie's time left."""
+    scenes = make_frames(work, 3)
+    env = dict(ENV, FASTRT_PROGRESS_SECONDS="0")
+    for name, cmd in commands(build)[:2]:
+        os.makedirs(os.path.join(work, name))
+        r = subprocess.run(cmd + scenes + SIZE + ["--tile-rows", "8", "-o", pattern(work, name)],
+                           env=env, capture_output=True, text=True, timeout=120)
+        check(r.returncode == 0, f"{name}: {r.stderr}")
+        program = "fastrt" if name == "fastrt" else "fastrt-mpi"
+        lines = [l for l in own_lines(r.stderr) if "% done" in l]
+        for k in (1, 2, 3):
+            mine = [l for l in lines if l.startswith(f"{program}: frame {k}, {k - 1}/3 frames done, ")]
+            check(mine, f"{name}: no progress line for frame {k}: {r.stderr!r}")
+            for l in mine:
+                check(re.search(r", [0-9.]+ s left, movie [0-9.]+ s left$", l), f"{name}: {l!r}")
+        check(len(lines) == sum(1 for l in lines if ", movie " in l), f"{name}: {lines}")
 
 
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
