@@ -382,6 +382,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
                              // Each frame of a movie has a timeline of its own, from the job's
                              // start.
                              JobTimeline frame_timeline(ctx.job_start);
+            frame_timeline.mark("frame_started");
                              const std::size_t before = ctx.master_events.size();
                              FrameOutcome out = master_frame(f, ctx, frame_timeline, report);
                              if (ctx.master_events.size() > before)
