@@ -8,10 +8,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/console_report.h"
@@ -176,6 +179,25 @@ void print_timelines(const char* program, const JobTimeline& master,
     }
 }
 
+// A movie's next frame, loaded, checked and encoded on a thread of rank 0 that never calls MPI,
+// while the workers render the frame before (at most two frames held on rank 0: the one
+// rendering, whose scene is down to its size and settings, and this one).
+struct LoadedFrame {
+    PreparedRender job;
+    std::vector<std::uint8_t> scene_bytes;
+    Clock::time_point started, loaded, encoded;
+};
+
+LoadedFrame load_frame(const CliOptions& opt) {
+    LoadedFrame f;
+    f.started = Clock::now();
+    f.job = prepare_render(opt);
+    f.loaded = Clock::now();
+    f.scene_bytes = encode_scene(f.job.scene);
+    f.encoded = Clock::now();
+    return f;
+}
+
 // One frame on rank 0, as a movie's frame loop sees it. Input errors before the broadcast
 // are thrown (the workers wait on for the next start message); `workers_ended` turns true when
 // the frame's end has ended the workers too (a stop), so that no job end is to be sent.
@@ -189,10 +211,12 @@ struct MasterFrameContext {
     std::vector<int> frame_numbers;
     std::vector<std::vector<TimelineEvent>> master_events;
     std::vector<std::vector<protocol::WorkerStatsMsg>> worker_stats;
+    // Starts loading the movie's next frame once this one is broadcast; empty: none.
+    std::function<void()> load_next;
 };
 
 FrameOutcome master_frame(const CliOptions& opt, MasterFrameContext& ctx, JobTimeline& timeline,
-                          nlohmann::ordered_json* report) {
+                          nlohmann::ordered_json* report, LoadedFrame* loaded = nullptr) {
     const mpi::RankInfo& info = ctx.info;
     const int threads = ctx.threads;
     const std::vector<protocol::HelloMsg>& hellos = ctx.hellos;
@@ -206,8 +230,14 @@ FrameOutcome master_frame(const CliOptions& opt, MasterFrameContext& ctx, JobTim
     std::optional<GuardedStream> guarded_stream;
     std::unique_ptr<FrameJob> frame;
     {
-        job = prepare_render(opt);
-        timeline.mark("scene_loaded");
+        if (loaded != nullptr) {
+            job = std::move(loaded->job);
+            timeline.mark_at("scene_loaded", loaded->loaded);
+            timeline.mark_at("scene_encoded", loaded->encoded);
+        } else {
+            job = prepare_render(opt);
+            timeline.mark("scene_loaded");
+        }
         const std::uint64_t fingerprint =
             render_fingerprint(job.scene, job.scene.settings, build_id());
         const int workers = info.size - 1;
@@ -225,7 +255,7 @@ FrameOutcome master_frame(const CliOptions& opt, MasterFrameContext& ctx, JobTim
                 kMpiProgram),
             guarded_stream ? &*guarded_stream : nullptr);
         if (workers > 0) refuse_oversized_tiles(frame->todo());
-        scene_bytes = encode_scene(job.scene);
+        scene_bytes = loaded != nullptr ? std::move(loaded->scene_bytes) : encode_scene(job.scene);
         start = mpi::start_message(scene_bytes.size());
         // The workers encode the PNG's pieces when every tile is whole pieces (the default
         // bands are): rank 0 then only writes them.
@@ -236,10 +266,11 @@ FrameOutcome master_frame(const CliOptions& opt, MasterFrameContext& ctx, JobTim
             })) {
             start.result_form = protocol::ResultForm::PngPieces;
         }
-        timeline.mark("scene_encoded");
+        timeline.mark(loaded != nullptr ? "frame_opened" : "scene_encoded");
     }
     mpi::send_start(start, scene_bytes);
     if (info.size > 1) timeline.mark("scene_broadcast");
+    if (ctx.load_next) ctx.load_next();
     std::vector<std::uint8_t>().swap(scene_bytes);  // the workers have it; rank 0 needs it no more
     if (opt.verbose && !opt.quiet) print_distributed_plan(kMpiProgram, job, *frame, info.size);
     const double setup_seconds = seconds_since(t_start);
@@ -362,7 +393,7 @@ void send_job_end(int code) {
 
 int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
                const std::vector<protocol::HelloMsg>& hellos, JobTimeline& timeline) {
-    MasterFrameContext ctx{info, threads, hellos, timeline.start(), false, {}, {}, {}};
+    MasterFrameContext ctx{info, threads, hellos, timeline.start(), false, {}, {}, {}, {}};
     MoviePlan plan;
     try {
         refuse_mismatched_ranks(hellos, build_id());
@@ -375,20 +406,50 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         send_job_end(code);
         return code;
     }
-    const MovieOutcome movie =
-        run_movie_frames(opt, plan, kMpiProgram,
-                         [&](const CliOptions& f, int number, nlohmann::ordered_json* report) {
-                             if (report == nullptr) return master_frame(f, ctx, timeline, report);
-                             // Each frame of a movie has a timeline of its own, from the job's
-                             // start.
-                             JobTimeline frame_timeline(ctx.job_start);
+    // With workers, a movie's next frame is loaded while they render the one before: asked for
+    // by the frame loop, started once the frame before is broadcast, taken up in its turn (its
+    // errors too, which the loop reports then, naming that frame).
+    std::optional<std::pair<CliOptions, int>> next_asked;
+    std::future<LoadedFrame> next_loading;
+    int next_loading_number = 0;
+    if (info.size > 1 && plan.movie) {
+        ctx.load_next = [&] {
+            if (!next_asked || next_loading.valid()) return;
+            next_loading_number = next_asked->second;
+            next_loading = std::async(std::launch::async, load_frame, next_asked->first);
+            next_asked.reset();
+        };
+    }
+    auto render = [&](const CliOptions& f, int number, nlohmann::ordered_json* report) {
+        if (report == nullptr) return master_frame(f, ctx, timeline, report);
+        // Each frame of a movie has a timeline of its own, from the job's start.
+        JobTimeline frame_timeline(ctx.job_start);
+        std::optional<LoadedFrame> loaded;
+        if (next_loading.valid() && next_loading_number == number) {
+            std::future<LoadedFrame> taken = std::move(next_loading);
+            loaded = taken.get();  // its input error is this frame's
+            frame_timeline.mark_at("frame_started", loaded->started);
+        } else {
             frame_timeline.mark("frame_started");
-                             const std::size_t before = ctx.master_events.size();
-                             FrameOutcome out = master_frame(f, ctx, frame_timeline, report);
-                             if (ctx.master_events.size() > before)
-                                 ctx.frame_numbers.push_back(number);
-                             return out;
-                         });
+        }
+        const std::size_t before = ctx.master_events.size();
+        FrameOutcome out =
+            master_frame(f, ctx, frame_timeline, report, loaded ? &*loaded : nullptr);
+        if (ctx.master_events.size() > before) ctx.frame_numbers.push_back(number);
+        return out;
+    };
+    const MovieOutcome movie =
+        run_movie_frames(opt, plan, kMpiProgram, render, [&](const CliOptions& next, int number) {
+            if (ctx.load_next) next_asked.emplace(next, number);
+        });
+    // A frame loaded ahead for a job that ended first: waited for (its load stops at a stop
+    // signal), its outcome dropped.
+    if (next_loading.valid()) {
+        try {
+            next_loading.get();
+        } catch (...) {  // NOLINT(bugprone-empty-catch): a frame not rendered has no error
+        }
+    }
     if (!ctx.workers_ended) send_job_end(movie.code);
     if (plan.movie && movie.finished && !opt.stats_path.empty()) {
         const double wall = seconds_since(ctx.job_start);

@@ -23,7 +23,7 @@ nlohmann::ordered_json frame_entry(const MovieFrame& frame, const CliOptions& f,
 }  // namespace
 
 MovieOutcome run_movie_frames(const CliOptions& opt, const MoviePlan& plan, const char* program,
-                              const RenderFrame& render) {
+                              const RenderFrame& render, const NextFrame& next_frame) {
     MovieOutcome movie;
     double rendered_seconds = 0.0;
     const int total = static_cast<int>(plan.frames.size());
@@ -48,6 +48,15 @@ MovieOutcome run_movie_frames(const CliOptions& opt, const MoviePlan& plan, cons
             f.movie_progress.frames_after = total - i - 1;
             f.movie_progress.frame_cost_seconds =
                 movie.rendered > 0 ? rendered_seconds / movie.rendered : -1.0;
+        }
+        if (next_frame && plan.movie) {
+            for (int j = i + 1; j < total; ++j) {
+                const MovieFrame& next = plan.frames[static_cast<std::size_t>(j)];
+                const CliOptions n = frame_options(opt, next);
+                if (!opt.overwrite && frame_is_finished(n)) continue;
+                next_frame(n, next.number);
+                break;
+            }
         }
         nlohmann::ordered_json report;
         FrameOutcome outcome;

@@ -35,8 +35,13 @@ struct MovieOutcome {
     bool finished = false;  // every frame was rendered, skipped or (--keep-going) passed over
 };
 
+// Called before each frame is rendered with the options and number of the frame the loop will
+// render after it (one not already finished), where there is one: the program may load it
+// ahead, as long as an error in it is reported only when its turn comes.
+using NextFrame = std::function<void(const CliOptions& next, int number)>;
+
 MovieOutcome run_movie_frames(const CliOptions& options, const MoviePlan& plan, const char* program,
-                              const RenderFrame& render);
+                              const RenderFrame& render, const NextFrame& next_frame = {});
 
 // A movie's --stats file: {"frames": [...], "job": {...}}, written whole or not at all.
 void write_movie_stats(const std::string& path, const nlohmann::ordered_json& frames,

@@ -176,9 +176,12 @@ def case_stats(build, work):
             for f in job["timeline"][f"rank {r}"]:
                 for key in ("scene_received", "bvh_built"):
                     check(key in f, f"{name}: rank {r} frame {f['frame']} lacks {key}: {f}")
-        # Each frame's events on rank 0 come after the frame before's.
-        check(master[1]["scene_loaded"] >= master[0]["last_tile_received"],
-              f"{name}: frame 3 loaded before frame 1 ended: {master}")
+        # Frame 3 is loaded once frame 1 is broadcast (while its tiles render: frame 2 was
+        # skipped) and broadcast once frame 1's last tile is in.
+        check(master[1]["frame_started"] >= master[0]["scene_broadcast"],
+              f"{name}: frame 3 loaded before frame 1 was broadcast: {master}")
+        check(master[1]["scene_broadcast"] >= master[0]["last_tile_received"],
+              f"{name}: frame 3 broadcast before frame 1 ended: {master}")
         idle, fraction = job["worker_idle_seconds"], job["worker_idle_fraction"]
         check(idle >= 0 and 0 <= fraction <= 1, f"{name}: idle {idle}, fraction {fraction}")
         check(abs(fraction - idle / ((ranks - 1) * job["wall_seconds"])) < 1e-9,
