@@ -1,5 +1,6 @@
 // A movie's command line: --frame-range, output patterns, --frames lists, the movie plan,
 // and the idle time of its workers.
+#include <algorithm>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/cli_options.h"
 #include "app/frame_list.h"
 #include "app/frame_range.h"
 #include "app/movie_plan.h"
@@ -223,6 +225,34 @@ TEST(MoviePlan, SeveralFramesNeedPatterns) {
     o.output = "bad%s.png";
     EXPECT_NE(refusal([&] { plan_movie(o); }).find("-o: \"bad%s.png\": '%' must begin"),
               std::string::npos);
+}
+
+// The command line's movie options as parsed (CLI11 takes a reversed vector).
+CliOptions parsed(std::vector<std::string> args) {
+    CLI::App app;
+    CliOptions o;
+    add_cli_options(app, o);
+    std::reverse(args.begin(), args.end());
+    app.parse(args);
+    return o;
+}
+
+TEST(MovieCli, ScenesListRangeFlags) {
+    const CliOptions several = parsed(
+        {"a.json", "b.dat", "-o", "f%d.png", "--frame-range", "2", "--overwrite", "--keep-going"});
+    EXPECT_EQ(several.scene_paths, (std::vector<std::string>{"a.json", "b.dat"}));
+    EXPECT_EQ(several.scene_path, "");
+    EXPECT_EQ(several.frame_range, "2");
+    EXPECT_TRUE(several.overwrite);
+    EXPECT_TRUE(several.keep_going);
+    const CliOptions one = parsed({"a.json"});
+    EXPECT_EQ(one.scene_path, "a.json");
+    EXPECT_FALSE(one.overwrite || one.keep_going);
+    EXPECT_EQ(parsed({"--frames", "m.txt"}).frames_list, "m.txt");
+    EXPECT_THROW(parsed({"a.json", "--frames", "m.txt"}), CLI::ValidationError);
+    EXPECT_THROW(parsed({"--frame-range", ""}), CLI::ValidationError);
+    EXPECT_THROW(parsed({"--frames", ""}), CLI::ValidationError);
+    EXPECT_THROW(parsed({"a.json", ""}), CLI::ValidationError);
 }
 
 protocol::WorkerStatsMsg worker_frame(double first, double last, double busy) {
