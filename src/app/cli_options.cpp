@@ -201,7 +201,7 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
            },
            "Scene file (.json, .dat or .ac); several: a movie, one frame each; omitted: the "
            "bundled default scene")
-        ->type_name("FILE...");
+        ->type_name("FILE");
     add_file_option(
         app, "--frames", "--frames", o.frames_list,
         "A movie's scenes from a text file, one path per line (relative to its folder)");
@@ -218,7 +218,8 @@ void add_cli_options(CLI::App& app, CliOptions& o) {
     app.add_flag("--lenient", o.lenient,
                  "Tachyon scenes: skip unsupported keywords with a warning instead of failing");
     add_file_option(app, "-o,--output", "-o", o.output,
-                    "Output PNG (8-bit sRGB); default <scene>.png");
+                    "Output PNG (8-bit sRGB); default <scene>.png; for a movie a pattern with the "
+                    "frame number, frame-%04d.png (also --exr, --heatmap, --checkpoint)");
     add_file_option(app, "--exr", "--exr", o.exr_path,
                     "Also write the linear float image as OpenEXR");
     add_file_option(app, "--stats", "--stats", o.stats_path,
