@@ -180,8 +180,8 @@ void print_timelines(const char* program, const JobTimeline& master,
 }
 
 // A movie's next frame, loaded, checked and encoded on a thread of rank 0 that never calls MPI,
-// while the workers render the frame before (at most two frames held on rank 0: the one
-// rendering, whose scene is down to its size and settings, and this one).
+// while the workers render the frame before. Rank 0 then holds two frames: the one rendering
+// (its scene, its film or streamed rows, its checkpoint) and this one (its scene and bytes).
 struct LoadedFrame {
     PreparedRender job;
     std::vector<std::uint8_t> scene_bytes;
@@ -291,9 +291,9 @@ FrameOutcome master_frame(const CliOptions& opt, MasterFrameContext& ctx, JobTim
         if (stream) stream->finish_as_preview(frame->options().preview_path);
         print_interrupted(kMpiProgram, opt, *frame);
         if (outcome.unanswered > 0) abort_unanswered(outcome.unanswered, kExitInterrupted);
+        // Every rank finalizes: a stop is not a crash.
         ctx.workers_ended = true;
-        return FrameOutcome{kExitInterrupted, {}, seconds_since(t_start)};  // every rank
-                                                                            // finalizes
+        return FrameOutcome{kExitInterrupted, {}, seconds_since(t_start)};
     }
     if (outcome.workers_reported != MasterOutcome::TimePoint{}) {
         timeline.mark_at("workers_reported", outcome.workers_reported);
