@@ -32,7 +32,8 @@ endif()
 # both; each frame's PNG against a single-frame render).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND AND TARGET fastrt-mpi)
-  foreach(case bits stats skip_existing bad_frame cli_errors stop_resume progress)
+  foreach(case bits stats skip_existing bad_frame cli_errors stop_resume stop_resume_local
+               progress)
     add_test(NAME movie.${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/movie/movie_integration.py
                      --build ${PROJECT_BINARY_DIR} ${case})

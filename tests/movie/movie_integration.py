@@ -293,6 +293,17 @@ def case_cli_errors(build, work):
 def case_stop_resume(build, work):
     """SIGUSR1 after frame 1 of 3: frame 1 written, frame 2 checkpointed, exit 3; the same
     command with --resume and another rank count completes the movie, every frame's bits."""
+    stop_then_resume(build, work, mpirun(3) + [os.path.join(build, "fastrt-mpi")],
+                     mpirun(2) + [os.path.join(build, "fastrt-mpi")])
+
+
+def case_stop_resume_local(build, work):
+    """The same with fastrt."""
+    fastrt = os.path.join(build, "fastrt")
+    stop_then_resume(build, work, [fastrt], [fastrt])
+
+
+def stop_then_resume(build, work, first, second):
     scenes = make_frames(work, 3)
     slow = ["--width", "320", "--height", "240", "--spp", "16", "--shadow-samples", "16",
             "--tile-rows", "4", "--threads", "1"]
@@ -303,11 +314,9 @@ def case_stop_resume(build, work):
         check(r.returncode == 0, f"fastrt {scene}: {r.stderr}")
         refs[k] = read(out)
     os.makedirs(os.path.join(work, "m"))
-    mpi = os.path.join(build, "fastrt-mpi")
     ck = os.path.join(work, "m", "frame-%03d.ckpt")
-    movie = [mpi] + scenes + slow + ["-q", "-o", pattern(work, "m"), "--checkpoint", ck,
-                                     "--resume"]
-    proc = subprocess.Popen(mpirun(3) + movie, env=ENV, stdout=subprocess.PIPE,
+    movie = scenes + slow + ["-q", "-o", pattern(work, "m"), "--checkpoint", ck, "--resume"]
+    proc = subprocess.Popen(first + movie, env=ENV, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
     ck2 = os.path.join(work, "m", "frame-002.ckpt")
     t0 = time.time()
@@ -330,13 +339,16 @@ def case_stop_resume(build, work):
     check(not os.path.exists(frame_png(work, "m", 2)), "frame 2 written by a stopped job")
     check(not os.path.exists(frame_png(work, "m", 3)), "frame 3 written by a stopped job")
     stats_path = os.path.join(work, "resume.json")
-    r = run(mpirun(2) + movie + ["--stats", stats_path])
+    r = run(second + movie + ["--stats", stats_path])
     check(r.returncode == 0, f"resume: exit {r.returncode}: {r.stderr}")
     check_frames(work, "m", refs, [1, 2, 3])
     with open(stats_path) as f:
         frames = json.load(f)["frames"]
     check([f["skipped"] for f in frames] == [True, False, False], f"resume: {frames}")
-    check(frames[1]["tiles_resumed"] > 0, "frame 2 took nothing from its checkpoint")
+    # fastrt-mpi counts the tiles taken from the checkpoint; fastrt lists those it rendered
+    # (60 bands of 4 rows make the frame).
+    resumed = frames[1].get("tiles_resumed", 60 - len(frames[1]["tile_seconds"]))
+    check(resumed > 0, "frame 2 took nothing from its checkpoint")
     check(sorted(os.listdir(os.path.join(work, "m"))) ==
           ["frame-001.png", "frame-002.png", "frame-003.png"],
           f"leftovers: {os.listdir(os.path.join(work, 'm'))}")
