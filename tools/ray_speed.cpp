@@ -55,24 +55,30 @@ bool toward_light(const Light& light, Vec3 p, Vec3& dir, float& distance) {
     return true;
 }
 
-// Runs `trace(i)` (which returns the rays it traced) over [0, n) on the pool; the seconds.
-template <typename Trace>
-double timed(std::size_t n, std::uint64_t& rays, const Trace& trace) {
-    const auto t0 = Clock::now();
-    rays = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n, 64), std::uint64_t{0},
-        [&](const tbb::blocked_range<std::size_t>& r, std::uint64_t sum) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i) sum += trace(i);
-            return sum;
-        },
-        [](std::uint64_t a, std::uint64_t b) { return a + b; });
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 struct KindSpeed {
     std::uint64_t rays = 0;
     double best_seconds = std::numeric_limits<double>::infinity();
 };
+
+// Runs `trace(i)` (which returns the rays it traced) over [0, n) on the pool, `repeats` times;
+// the rays of one pass and the best pass's seconds.
+template <typename Trace>
+KindSpeed best_of(int repeats, std::size_t n, const Trace& trace) {
+    KindSpeed k;
+    for (int rep = 0; rep < repeats; ++rep) {
+        const auto t0 = Clock::now();
+        k.rays = tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(0, n, 64), std::uint64_t{0},
+            [&](const tbb::blocked_range<std::size_t>& r, std::uint64_t sum) {
+                for (std::size_t i = r.begin(); i != r.end(); ++i) sum += trace(i);
+                return sum;
+            },
+            [](std::uint64_t a, std::uint64_t b) { return a + b; });
+        k.best_seconds =
+            std::min(k.best_seconds, std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    return k;
+}
 
 }  // namespace
 
@@ -104,48 +110,36 @@ int main(int argc, char** argv) {
 
         std::vector<SurfacePoint> hits(pixels);
         std::vector<char> hit_any(pixels, 0);
-        KindSpeed camera_rays, shadow_rays, reflection_rays;
-        for (int rep = 0; rep < repeats; ++rep) {
-            std::uint64_t rays = 0;
-            const double t = timed(pixels, rays, [&](std::size_t i) -> std::uint64_t {
-                const float x = float(i % std::size_t(scene.width)) + 0.5f;
-                const float y = float(i / std::size_t(scene.width)) + 0.5f;
-                const Ray ray = camera.generate(x, y);
-                Hit hit;
-                hit_any[i] = accel.intersect(ray, std::numeric_limits<float>::infinity(), hit);
-                if (hit_any[i]) {
-                    const Vec3 n = glm::dot(hit.geometric_normal, ray.dir) < 0.0f
-                                       ? hit.geometric_normal
-                                       : -hit.geometric_normal;
-                    hits[i] = SurfacePoint{hit.position, n, ray.dir};
-                }
-                return 1;
-            });
-            camera_rays.rays = rays;
-            camera_rays.best_seconds = std::min(camera_rays.best_seconds, t);
-        }
-        for (int rep = 0; rep < repeats; ++rep) {
-            std::uint64_t rays = 0;
-            const double t = timed(pixels, rays, [&](std::size_t i) -> std::uint64_t {
-                if (!hit_any[i]) return 0;
-                const SurfacePoint& s = hits[i];
-                const Vec3 origin = offset_ray_origin(s.position, s.normal);
-                std::uint64_t traced = 0;
-                for (const Light& light : scene.lights) {
-                    Vec3 dir;
-                    float distance = 0.0f;
-                    if (!toward_light(light, origin, dir, distance)) continue;
-                    (void)accel.occluded(Ray{origin, dir}, distance);
-                    ++traced;
-                }
-                return traced;
-            });
-            shadow_rays.rays = rays;
-            shadow_rays.best_seconds = std::min(shadow_rays.best_seconds, t);
-        }
-        for (int rep = 0; rep < repeats; ++rep) {
-            std::uint64_t rays = 0;
-            const double t = timed(pixels, rays, [&](std::size_t i) -> std::uint64_t {
+        const KindSpeed camera_rays = best_of(repeats, pixels, [&](std::size_t i) -> std::uint64_t {
+            const float x = float(i % std::size_t(scene.width)) + 0.5f;
+            const float y = float(i / std::size_t(scene.width)) + 0.5f;
+            const Ray ray = camera.generate(x, y);
+            Hit hit;
+            hit_any[i] = accel.intersect(ray, std::numeric_limits<float>::infinity(), hit);
+            if (hit_any[i]) {
+                const Vec3 n = glm::dot(hit.geometric_normal, ray.dir) < 0.0f
+                                   ? hit.geometric_normal
+                                   : -hit.geometric_normal;
+                hits[i] = SurfacePoint{hit.position, n, ray.dir};
+            }
+            return 1;
+        });
+        const KindSpeed shadow_rays = best_of(repeats, pixels, [&](std::size_t i) -> std::uint64_t {
+            if (!hit_any[i]) return 0;
+            const SurfacePoint& s = hits[i];
+            const Vec3 origin = offset_ray_origin(s.position, s.normal);
+            std::uint64_t traced = 0;
+            for (const Light& light : scene.lights) {
+                Vec3 dir;
+                float distance = 0.0f;
+                if (!toward_light(light, origin, dir, distance)) continue;
+                (void)accel.occluded(Ray{origin, dir}, distance);
+                ++traced;
+            }
+            return traced;
+        });
+        const KindSpeed reflection_rays =
+            best_of(repeats, pixels, [&](std::size_t i) -> std::uint64_t {
                 if (!hit_any[i]) return 0;
                 const SurfacePoint& s = hits[i];
                 const Vec3 dir =
@@ -155,9 +149,6 @@ int main(int argc, char** argv) {
                                       std::numeric_limits<float>::infinity(), hit);
                 return 1;
             });
-            reflection_rays.rays = rays;
-            reflection_rays.best_seconds = std::min(reflection_rays.best_seconds, t);
-        }
 
         auto speed = [&](const KindSpeed& k) {
             return k.best_seconds > 0 ? double(k.rays) / k.best_seconds / threads * 1e-6 : 0.0;
