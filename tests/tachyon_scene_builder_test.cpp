@@ -152,24 +152,29 @@ TEST(TachyonSceneBuilder, PolycylinderIsSpheresAndCylindersBetweenDistinctPoints
     Scene scene;
     SceneBuilder builder(scene);
     builder.polycylinder({DVec3(0, 0, 0), DVec3(0, 1, 0), DVec3(0, 1, 0), DVec3(1, 1, 0)}, 0.5f, 0);
-    builder.finish();
     EXPECT_EQ(scene.spheres.size(), 4u);
     ASSERT_EQ(scene.cylinders.size(), 2u);
     EXPECT_EQ(scene.cylinders[1].base, DVec3(0, 1, 0));
     EXPECT_EQ(scene.cylinders[1].axis, Vec3(1, 0, 0));
 }
 
-// Spheres are collected in blocks (so that a VMD file's text and one array of its spheres are
-// never held together) and arrive in scene.spheres in the order they came, at finish().
-TEST(TachyonSceneBuilder, SpheresKeepTheirOrderAcrossBlocks) {
+// The spheres go straight into scene.spheres, which a text's size has made room for: no copy
+// while the text is read (each copy touches the array's pages again), and past that room (a
+// POLYCYLINDER's points) the array grows, in order.
+TEST(TachyonSceneBuilder, SpheresFillTheRoomForTheTextThenGrowInOrder) {
     Scene scene;
     SceneBuilder builder(scene);
-    const int n = 100000;  // three blocks and a part
-    for (int i = 0; i < n; ++i) builder.sphere(DVec3(i, 0.5 * i, -i), 1.0f, 0);
-    EXPECT_TRUE(scene.spheres.empty());
-    builder.finish();
+    const int room = 1000;
+    builder.reserve_for_text(28 * room);
+    ASSERT_GE(scene.spheres.capacity(), static_cast<std::size_t>(room));
+    builder.sphere(DVec3(0, 0, 0), 1.0f, 0);
+    const Sphere* first = scene.spheres.data();
+    for (int i = 1; i < room; ++i) builder.sphere(DVec3(i, 0.5 * i, -i), 1.0f, 0);
+    EXPECT_EQ(scene.spheres.data(), first);  // never moved within the room made
+    const int n = 5 * room;
+    for (int i = room; i < n; ++i) builder.sphere(DVec3(i, 0.5 * i, -i), 1.0f, 0);
     ASSERT_EQ(scene.spheres.size(), static_cast<std::size_t>(n));
-    for (int i = 0; i < n; i += 977) EXPECT_EQ(scene.spheres[i].center, DVec3(i, 0.5 * i, -i));
+    for (int i = 0; i < n; i += 97) EXPECT_EQ(scene.spheres[i].center, DVec3(i, 0.5 * i, -i));
     EXPECT_EQ(scene.spheres.back().center, DVec3(n - 1, 0.5 * (n - 1), -(n - 1)));
 }
 

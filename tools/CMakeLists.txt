@@ -1,5 +1,5 @@
 # The scheduling simulator (docs/scheduling.md), image montage and comparison, PNG encoding
-# settings (docs/results.md).
+# settings and scene loading (docs/results.md).
 # In the build folder's top, where the README, scripts and tests look for them.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 add_executable(fastrt_schedule_sim schedule_sim.cpp)
@@ -10,3 +10,5 @@ add_executable(fastrt_compare image_compare.cpp)
 target_link_libraries(fastrt_compare PRIVATE fastrt_image CLI11::CLI11 fastrt_warnings fastrt_opt)
 add_executable(fastrt_png_bench png_encode_bench.cpp)
 target_link_libraries(fastrt_png_bench PRIVATE fastrt_image CLI11::CLI11 fastrt_warnings fastrt_opt)
+add_executable(fastrt_load_bench scene_load_bench.cpp)
+target_link_libraries(fastrt_load_bench PRIVATE fastrt_render CLI11::CLI11 fastrt_warnings fastrt_opt)

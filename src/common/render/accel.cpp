@@ -18,6 +18,10 @@
 namespace fastrt {
 namespace {
 
+// Transparent huge pages for Embree's build arrays and BVH (madvise): on a virtual machine a
+// page fault costs microseconds, and a 1M-sphere BVH and its build arrays are 20000 pages.
+const char* const kEmbreeConfig = "verbose=0,hugepages=1";
+
 void throw_on_embree_error(RTCDevice device, const char* what) {
     const RTCError err = rtcGetDeviceError(device);
     if (err != RTC_ERROR_NONE) {
@@ -365,7 +369,7 @@ Accel::Accel(const Scene& scene) : scene_(scene), clips_(scene_clips(scene)) {
         return;
     }
 
-    device_ = rtcNewDevice("verbose=0");
+    device_ = rtcNewDevice(kEmbreeConfig);
     if (device_ == nullptr) throw std::runtime_error("Embree: cannot create a device");
     rtc_scene_ = rtcNewScene(device_);
     // Robust traversal: no cracks between triangles that share an edge.
@@ -393,6 +397,7 @@ Accel::Accel(const Scene& scene) : scene_(scene), clips_(scene_clips(scene)) {
     }
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
+        if (mesh.triangles.empty()) continue;  // nothing to hit, and no index array to share
         RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
         // Embree may read 16 bytes at the last vertex: allocate through Embree, which pads.
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
@@ -403,14 +408,11 @@ Accel::Accel(const Scene& scene) : scene_(scene), clips_(scene_clips(scene)) {
             v[3 * i + 1] = mesh.positions[i].y;
             v[3 * i + 2] = mesh.positions[i].z;
         }
-        auto* idx = static_cast<unsigned*>(
-            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                    3 * sizeof(unsigned), mesh.triangles.size()));
-        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-            idx[3 * i + 0] = mesh.triangles[i].x;
-            idx[3 * i + 1] = mesh.triangles[i].y;
-            idx[3 * i + 2] = mesh.triangles[i].z;
-        }
+        // The scene's own index array, shared: a copy would be 12 bytes a triangle more, kept
+        // for the whole render (the scene outlives the Accel and never changes).
+        static_assert(sizeof(UVec3) == 3 * sizeof(unsigned), "UINT3 indices");
+        rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                   mesh.triangles.data(), 0, sizeof(UVec3), mesh.triangles.size());
         if (const ClipGroup* group = clip_group_of(scene, mesh.material)) {
             rtcSetGeometryUserData(geom, const_cast<ClipGroup*>(group));
             rtcSetGeometryIntersectFilterFunction(geom, clip_filter);

@@ -18,4 +18,16 @@ inline bool keyword_is(std::string_view token, std::string_view upper) {
     return true;
 }
 
+// The same for a keyword given as a C string (the grammar's literals), read without a strlen:
+// millions of tokens are matched in a big file.
+inline bool keyword_is(std::string_view token, const char* upper) {
+    std::size_t i = 0;
+    for (; i < token.size(); ++i) {
+        char c = token[i];
+        if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+        if (upper[i] == '\0' || c != upper[i]) return false;
+    }
+    return upper[i] == '\0';
+}
+
 }  // namespace fastrt

@@ -95,7 +95,6 @@ Scene scene_from_model(const Model& model) {
         materials.push_back(builder.material(texture_of(m), false, m.name));
     }
     for (const Object& o : model.objects) add_object(builder, o, materials);
-    builder.finish();
     return scene;
 }
 

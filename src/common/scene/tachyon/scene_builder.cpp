@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <utility>
+
+#include "common/base/huge_pages.h"
 
 namespace fastrt::tachyon {
 
@@ -126,13 +129,12 @@ std::uint32_t SceneBuilder::material(const Texture& t, bool vertex_coloured,
     m.raster3d = t.raster3d;
     m.texture = t.map;
     m.clip_group = clip_group_;
-    const MaterialKey key = key_of(m);
-    const auto it = materials_.find(key);
-    if (it != materials_.end()) return it->second;
+    // One hash a texture: VMD writes a texture inline on every atom, nearly all alike.
     const auto index = static_cast<std::uint32_t>(scene_.materials.size());
+    const auto [it, added] = materials_.try_emplace(key_of(m), index);
+    if (!added) return it->second;
     m.name = name.empty() ? "tachyon" + std::to_string(index) : std::string(name);
     scene_.materials.push_back(std::move(m));
-    materials_.emplace(key, index);
     return index;
 }
 
@@ -164,11 +166,20 @@ void SceneBuilder::begin_clip_group(std::vector<ClipPlane> planes) {
 }
 
 void SceneBuilder::sphere(DVec3 center, float radius, std::uint32_t material) {
-    constexpr std::size_t kSphereBlock = std::size_t{1} << 15;  // 1 MiB of spheres
-    if (sphere_blocks_.empty() || sphere_blocks_.back().size() == kSphereBlock) {
-        sphere_blocks_.emplace_back().reserve(kSphereBlock);
+    scene_.spheres.push_back({center, radius, material});
+}
+
+void SceneBuilder::reserve_for_text(std::size_t bytes) {
+    // The shortest sphere: "SPHERE CENTER 0 0 0 RAD 1 T" and a separator after each token.
+    constexpr std::size_t kMinSphereBytes = 28;
+    const std::size_t most = bytes / kMinSphereBytes + 1;
+    if (most <= scene_.spheres.capacity()) return;
+    try {
+        scene_.spheres.reserve(most);
+    } catch (const std::exception&) {
+        return;  // no such address space here: the array grows as it fills
     }
-    sphere_blocks_.back().push_back({center, radius, material});
+    advise_huge_pages(scene_.spheres.data(), most * sizeof(Sphere));
 }
 
 void SceneBuilder::plane(DVec3 point, Vec3 normal, std::uint32_t material) {
@@ -298,17 +309,6 @@ void SceneBuilder::finish_vertex_array(const VertexArray& vertices) {
             if (is_zero(mesh.normals[k])) mesh.normals[k] = Vec3(0.0f, 0.0f, 1.0f);
         }
     }
-}
-
-void SceneBuilder::finish() {
-    std::size_t count = 0;
-    for (const auto& block : sphere_blocks_) count += block.size();
-    scene_.spheres.reserve(scene_.spheres.size() + count);
-    for (auto& block : sphere_blocks_) {
-        scene_.spheres.insert(scene_.spheres.end(), block.begin(), block.end());
-        std::vector<Sphere>().swap(block);
-    }
-    sphere_blocks_.clear();
 }
 
 void SceneBuilder::light(const LightKeywords& keywords) {

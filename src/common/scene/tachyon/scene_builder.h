@@ -150,11 +150,11 @@ class SceneBuilder {
     // The mesh that collects the triangles of this material and kind.
     std::size_t mesh_index(std::uint32_t material, bool normals, bool colours);
 
-    // Moves the spheres, collected in blocks, into scene.spheres (in the order they came).
-    // Called once, after the last object; the loader frees the file's text first, so that the
-    // text and the one array of spheres are never held together: a VMD file is mostly spheres,
-    // and an array that doubles while the text is held peaks at text + 1.5 arrays.
-    void finish();
+    // Room in scene.spheres for as many spheres as a text of `bytes` can hold (it grows past
+    // that only for POLYCYLINDER points): a VMD file is mostly spheres, and an array that
+    // doubles, or blocks copied into one array, touch twice its pages. Only the pages filled
+    // become resident; huge pages are asked for (huge_pages.h).
+    void reserve_for_text(std::size_t bytes);
 
   private:
     // A Material by value (names are not part of the key).
@@ -170,7 +170,6 @@ class SceneBuilder {
     void add_indexed_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c);
 
     Scene& scene_;
-    std::vector<std::vector<Sphere>> sphere_blocks_;  // each of kSphereBlock, the last filling
     std::unordered_map<MaterialKey, std::uint32_t, MaterialKeyHash> materials_;
     std::unordered_map<std::uint64_t, std::size_t> meshes_;
     std::unordered_map<std::string, std::uint32_t> texture_maps_;  // by their bytes

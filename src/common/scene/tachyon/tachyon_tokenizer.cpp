@@ -12,8 +12,26 @@ namespace fastrt {
 
 namespace {
 
-bool is_space(char c) {
+constexpr bool is_space(char c) {
     return c == ' ' || (c >= '\t' && c <= '\r');
+}
+
+// What a byte is to the tokenizer, looked up once per byte: tokens are most of a file's bytes.
+enum ByteClass : unsigned char { kTokenByte = 0, kSpaceByte = 1, kCommentByte = 2 };
+
+struct ByteClasses {
+    unsigned char of[256] = {};
+    constexpr ByteClasses() {
+        for (int c = 0; c < 256; ++c) {
+            of[c] = is_space(static_cast<char>(c)) ? kSpaceByte : kTokenByte;
+        }
+        of[static_cast<unsigned char>('#')] = kCommentByte;
+    }
+};
+constexpr ByteClasses kByteClasses;
+
+inline unsigned char class_of(char c) {
+    return kByteClasses.of[static_cast<unsigned char>(c)];
 }
 
 }  // namespace
@@ -60,6 +78,22 @@ void TachyonTokenizer::skip_space_and_comments() {
 TachyonToken TachyonTokenizer::next() {
     // One block can hold millions of numbers (a VERTEXARRAY): poll for a stop between tokens.
     if ((++tokens_ & kTokensPerStopPoll) == 0) throw_if_stop_requested();
+    // The common case first: spaces, then a whole token, all in the window.
+    const char* const begin = text_.data();
+    const char* const end = begin + text_.size();
+    const char* p = begin + pos_;
+    while (p != end && class_of(*p) == kSpaceByte) ++p;
+    if (p != end && class_of(*p) == kTokenByte) {
+        const char* q = p + 1;
+        while (q != end && class_of(*q) != kSpaceByte) ++q;
+        if (q != end) {
+            pos_ = static_cast<std::size_t>(q - begin);
+            const auto start = static_cast<std::size_t>(p - begin);
+            return {std::string_view(p, static_cast<std::size_t>(q - p)), base_ + start};
+        }
+    }
+    // A comment, or the window's end within the spaces or the token.
+    pos_ = static_cast<std::size_t>(p - begin);
     skip_space_and_comments();
     const std::size_t start = pos_;
     do {

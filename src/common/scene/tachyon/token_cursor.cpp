@@ -132,7 +132,10 @@ TachyonToken TokenCursor::need(std::string_view what, std::string_view more) {
 }
 
 std::size_t TokenCursor::expect(const char* keyword, const char* in) {
-    const TachyonToken t = need(keyword, std::string(" in ") + in);
+    // next(), not need(): the message is made only when it is needed, not for every keyword.
+    const TachyonToken t = next();
+    if (t.end())
+        fail(t.offset, std::string("unexpected end of file, expected ") + keyword + " in " + in);
     if (!keyword_is(t.text, keyword)) {
         fail(t.offset,
              std::string("expected ") + keyword + " in " + in + ", got '" + shown(t.text) + "'");
@@ -141,7 +144,10 @@ std::size_t TokenCursor::expect(const char* keyword, const char* in) {
 }
 
 TachyonToken TokenCursor::number_token(const char* after, const char*& first, const char*& last) {
-    const TachyonToken t = need("a number after ", after);
+    // next(), not need(): the message is made only when it is needed.
+    const TachyonToken t = next();
+    if (t.end())
+        fail(t.offset, std::string("unexpected end of file, expected a number after ") + after);
     last_offset_ = t.offset;
     last = t.text.data() + t.text.size();
     first = skip_plus(t.text.data(), last);
@@ -152,6 +158,11 @@ float TokenCursor::number(const char* after) {
     const char* first = nullptr;
     const char* last = nullptr;
     const TachyonToken t = number_token(after, first, last);
+    return float_value(t, first, last, after);
+}
+
+float TokenCursor::float_value(const TachyonToken& t, const char* first, const char* last,
+                               const char* after) const {
     float v = 0.0f;
     auto [ptr, ec] = std::from_chars(first, last, v);
     if (ec == std::errc::result_out_of_range) {
@@ -182,15 +193,16 @@ void TokenCursor::warn_clamped(std::size_t offset, const char* after, const Boun
 }
 
 float TokenCursor::ranged_number(const char* after) {
-    const TachyonToken t = peek();
-    if (!t.end()) {
-        if (const std::optional<float> inf = infinite_value(t.text)) {
-            next();
-            last_offset_ = t.offset;
-            return *inf;
-        }
-    }
-    return number(after);
+    const char* first = nullptr;
+    const char* last = nullptr;
+    const TachyonToken t = number_token(after, first, last);
+    // Each token is read and parsed once: a float strictly inside a float's finite range has a
+    // decimal value within it too, so infinite_value would say nothing of it.
+    float v = 0.0f;
+    const auto [ptr, ec] = std::from_chars(first, last, v);
+    if (ec == std::errc() && ptr == last && std::fabs(v) < FLT_MAX) return v;
+    if (const std::optional<float> inf = infinite_value(t.text)) return *inf;
+    return float_value(t, first, last, after);
 }
 
 float TokenCursor::number(const char* after, const Bounds& bounds) {
@@ -215,7 +227,9 @@ long long TokenCursor::clamped_integer(const char* after, long long lo, long lon
 }
 
 long long TokenCursor::integer(const char* after, long long lo, long long hi) {
-    const TachyonToken t = need("an integer after ", after);
+    const TachyonToken t = next();
+    if (t.end())
+        fail(t.offset, std::string("unexpected end of file, expected an integer after ") + after);
     last_offset_ = t.offset;
     const char* last = t.text.data() + t.text.size();
     const char* first = skip_plus(t.text.data(), last);

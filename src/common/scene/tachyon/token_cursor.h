@@ -118,6 +118,9 @@ class TokenCursor {
     // number(), except that "inf" and a number beyond a float's range give an infinity (as
     // Tachyon's scanf reads them), for the callers that clamp.
     float ranged_number(const char* after);
+    // The float of a number token read by number_token: number()'s checks and messages.
+    float float_value(const TachyonToken& t, const char* first, const char* last,
+                      const char* after) const;
     void warn_clamped(std::size_t offset, const char* after, const Bounds& bounds,
                       const std::string& got, const std::string& used);
     // Three numbers and where each began; last_offset() is the first's.
