@@ -23,6 +23,24 @@ namespace fastrt::tachyon {
 inline constexpr std::size_t kMaxIncludeExpansions = 4096;
 inline constexpr std::uint64_t kMaxIncludedBytes = std::uint64_t{256} << 20;
 
+// Inline TEXTURE bodies read so far, by their text, with their Materials: VMD writes a texture
+// inline on every atom, alike for all atoms of one colour, so most bodies are a few texts over
+// and over. A body of a known text is its Material again without being read: its values, its
+// warnings (all said once, and said) and its Material would all be those of the first.
+struct InlineTextures {
+    struct Known {
+        std::string text;  // from after TEXTURE to the end of its last token (TEXFUNC 0)
+        std::uint32_t material = 0;
+        std::uint32_t clip_group = 0;  // the material's clip group
+    };
+    static constexpr std::size_t kMaxKnown = 8;
+    std::vector<Known> known;  // the most recently met first
+    std::size_t hits = 0;
+    std::size_t misses = 0;
+    // Once a file's textures are mostly new, comparing is time lost: stop.
+    bool worth_trying() const { return misses < 64 || 4 * hits >= misses; }
+};
+
 // Everything one load reads into, across INCLUDEd files.
 struct Reader {
     Reader(Scene& scene, const SceneLoadOptions& options) : builder(scene), diagnostics(options) {}
@@ -51,6 +69,7 @@ struct Reader {
     std::size_t clip_group_offset = 0;
     // A SCALARVOL's texture is being read: its OPACITY is a density scale, any value.
     bool volume_texture = false;
+    InlineTextures inline_textures;
 };
 
 // Reads the whole scene: BEGIN_SCENE RESOLUTION w h, blocks, END_SCENE.

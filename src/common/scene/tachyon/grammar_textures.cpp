@@ -1,6 +1,7 @@
 // TEXTURE bodies, texture references, TEXDEF and TEXALIAS.
 #include <algorithm>
 #include <string>
+#include <utility>
 
 #include "common/scene/radiometric_limits.h"
 #include "common/scene/tachyon/grammar.h"
@@ -161,10 +162,44 @@ Texture read_texture_body(Reader& r, bool vcst) {
     return tex;
 }
 
+namespace {
+
+// An inline TEXTURE body (after the keyword) as its Material: a text met before is not read
+// again (InlineTextures, grammar.h).
+std::uint32_t read_inline_material(Reader& r) {
+    TokenCursor& in = *r.in;
+    InlineTextures& memo = r.inline_textures;
+    const std::uint32_t group = r.builder.clip_group();
+    const bool try_memo = in.range_checks() && !r.volume_texture && memo.worth_trying();
+    if (try_memo) {
+        for (std::size_t i = 0; i < memo.known.size(); ++i) {
+            const InlineTextures::Known& k = memo.known[i];
+            if (k.clip_group != group || !in.skip_if_next(k.text)) continue;
+            ++memo.hits;
+            if (i > 0) std::swap(memo.known[i], memo.known[i - 1]);
+            return memo.known[i > 0 ? i - 1 : 0].material;
+        }
+        ++memo.misses;
+    }
+    const std::size_t start = in.offset();
+    const Texture tex = read_texture_body(r, false);
+    const std::uint32_t material = r.builder.material(tex, false, {});
+    // TEXFUNC 0 only: the others make texture maps and may read image files.
+    if (try_memo && tex.map == kNoTexture) {
+        if (memo.known.size() == InlineTextures::kMaxKnown) memo.known.pop_back();
+        memo.known.insert(memo.known.begin(), {std::string(in.text_since(start)), material, group});
+    }
+    return material;
+}
+
+}  // namespace
+
 // A named texture names the Material (the first name wins when several textures have the same
 // value).
 std::uint32_t read_material(Reader& r) {
-    const TextureRef ref = read_texture_ref(r);
+    const TachyonToken t = r.in->need("TEXTURE or a texture name");
+    if (keyword_is(t.text, "TEXTURE")) return read_inline_material(r);
+    const TextureRef ref = find_texture(r, t);
     return r.builder.material(ref.texture, false, ref.name);
 }
 

@@ -117,6 +117,8 @@ class SceneBuilder {
     // begin_clip_group are clipped by its planes (each normal non-zero), until end_clip_group.
     void begin_clip_group(std::vector<ClipPlane> planes);
     void end_clip_group() { clip_group_ = kNoClipGroup; }
+    // The clip group of the materials made now.
+    std::uint32_t clip_group() const { return clip_group_; }
 
     // Geometry; directions need not be unit but must be non-zero, radii > 0.
     void sphere(DVec3 center, float radius, std::uint32_t material);

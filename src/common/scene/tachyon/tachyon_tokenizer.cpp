@@ -104,6 +104,17 @@ TachyonToken TachyonTokenizer::next() {
     return {text_.substr(start, pos_ - start), base_ + start};
 }
 
+bool TachyonTokenizer::skip_if_next(std::string_view bytes) {
+    // The byte after `bytes` must be there to say that the last token ends with them.
+    while (text_.size() - pos_ <= bytes.size()) {
+        if (!fill()) return false;  // at the end: parsed as tokens instead
+    }
+    if (text_.compare(pos_, bytes.size(), bytes) != 0) return false;
+    if (class_of(text_[pos_ + bytes.size()]) != kSpaceByte) return false;
+    pos_ += bytes.size();
+    return true;
+}
+
 TachyonToken TachyonTokenizer::peek() {
     const std::size_t saved = pos_;
     TachyonToken t = next();

@@ -35,6 +35,15 @@ class TachyonTokenizer {
     // calls it between blocks, where it holds none.
     void compact(std::size_t keep);
 
+    // The text from file offset `from` (read within the current block: compact() has not
+    // dropped it) to the read position.
+    std::string_view text_since(std::size_t from) const {
+        return text_.substr(from - base_, pos_ - (from - base_));
+    }
+    // When the text at the read position is `bytes` followed by a space (or the input's end),
+    // reads past `bytes` and returns true; false, reading nothing, otherwise.
+    bool skip_if_next(std::string_view bytes);
+
     // "source:line:col" (1-based; columns count bytes) of the byte at `offset`.
     std::string where(std::size_t offset) const;
     const std::string& source() const { return *source_; }

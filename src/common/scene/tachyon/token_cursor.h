@@ -46,6 +46,11 @@ class TokenCursor {
     // After the last token a file's reader needs: a NUL in the rest is an error too.
     void finish();
     std::size_t offset() const { return tokens_.offset(); }
+    // TachyonTokenizer::text_since and skip_if_next: a block's text seen before is not read
+    // again (grammar_textures.cpp).
+    std::string_view text_since(std::size_t from) const { return tokens_.text_since(from); }
+    bool skip_if_next(std::string_view bytes) { return tokens_.skip_if_next(bytes); }
+    bool range_checks() const { return range_checks_; }
     // Bytes not yet read: a bound on how many values can still follow.
     std::size_t remaining() const {
         const std::size_t size = tokens_.size();
