@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     std::vector<double> load, accel;
+    std::size_t embree_bytes = 0, embree_peak = 0;
     std::size_t primitives = 0;
     for (int i = 0; i < repeats; ++i) {
         const double t0 = cpu_seconds();
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
             const Accel a(scene);
             accel.push_back(
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+            embree_bytes = a.embree_bytes();
+            embree_peak = a.embree_peak_bytes();
         }
     }
     rusage ru{};
@@ -66,7 +69,11 @@ int main(int argc, char** argv) {
     const double mb = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
     const double l = median(load);
     std::printf("load_cpu_s %.4f MB %.1f MB_per_s %.1f primitives %zu", l, mb, mb / l, primitives);
-    if (!accel.empty()) std::printf(" accel_wall_s %.4f", median(accel));
+    if (!accel.empty()) {
+        const double n = static_cast<double>(std::max<std::size_t>(primitives, 1));
+        std::printf(" accel_wall_s %.4f embree_bytes_per_primitive %.1f (peak %.1f)", median(accel),
+                    static_cast<double>(embree_bytes) / n, static_cast<double>(embree_peak) / n);
+    }
     std::printf(" peak_MiB %.1f\n", static_cast<double>(ru.ru_maxrss) / 1024.0);
     return 0;
 }

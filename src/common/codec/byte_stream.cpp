@@ -7,12 +7,18 @@ namespace fastrt {
 
 // ---- ByteWriter ----
 
+// Little-endian bytes made first and appended at once: a 1M-sphere scene is 12M of these
+// (its fingerprint and its broadcast), and a push_back per byte was most of their cost.
 void ByteWriter::u32(std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    std::uint8_t b[4];
+    for (int i = 0; i < 4; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
+    bytes_.insert(bytes_.end(), b, b + 4);
 }
 
 void ByteWriter::u64(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    std::uint8_t b[8];
+    for (int i = 0; i < 8; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
+    bytes_.insert(bytes_.end(), b, b + 8);
 }
 
 void ByteWriter::f32(float v) {

@@ -22,6 +22,22 @@ namespace {
 // page fault costs microseconds, and a 1M-sphere BVH and its build arrays are 20000 pages.
 const char* const kEmbreeConfig = "verbose=0,hugepages=1";
 
+// Embree's SAH build (HIGH) of a VMD-sized scene takes longer than its render and holds 32
+// bytes a primitive of build records on top of the BVH; its Morton build (LOW) takes about half
+// the time and 45 bytes a sphere less at 1M spheres, for a somewhat slower tree (docs/results.md,
+// "VMD-sized scenes"). Only hits at exactly equal distances could tell the trees apart.
+constexpr std::size_t kLowQualityPrimitives = 500000;
+
+std::size_t embree_primitives(const Scene& scene) {
+    std::size_t n = scene.spheres.size() + scene.cylinders.size() + scene.rings.size();
+    for (const Mesh& m : scene.meshes) n += m.triangles.size();
+    return n;
+}
+
+RTCBuildQuality build_quality_for(std::size_t primitives) {
+    return primitives > kLowQualityPrimitives ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH;
+}
+
 void throw_on_embree_error(RTCDevice device, const char* what) {
     const RTCError err = rtcGetDeviceError(device);
     if (err != RTC_ERROR_NONE) {
@@ -371,10 +387,11 @@ Accel::Accel(const Scene& scene) : scene_(scene), clips_(scene_clips(scene)) {
 
     device_ = rtcNewDevice(kEmbreeConfig);
     if (device_ == nullptr) throw std::runtime_error("Embree: cannot create a device");
+    rtcSetDeviceMemoryMonitorFunction(device_, monitor_memory, memory_.get());
     rtc_scene_ = rtcNewScene(device_);
     // Robust traversal: no cracks between triangles that share an edge.
     rtcSetSceneFlags(rtc_scene_, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneBuildQuality(rtc_scene_, build_quality_for(embree_primitives(scene)));
 
     // User geometry: Embree's own spheres (and its curves) intersect in single precision,
     // which turns a ground sphere of radius 1e6 into shadow acne (sphere_intersection.h).
@@ -451,6 +468,15 @@ void Accel::add_user_geometry(GeometryKind kind, std::size_t count, void* data,
     rtcReleaseGeometry(geom);
     if (geometries_.size() <= id) geometries_.resize(id + 1);
     geometries_[id] = GeometryRef{kind, 0};
+}
+
+bool Accel::monitor_memory(void* user, ssize_t bytes, bool) {
+    auto* m = static_cast<EmbreeMemory*>(user);
+    const std::int64_t now = m->now.fetch_add(bytes, std::memory_order_relaxed) + bytes;
+    std::int64_t peak = m->peak.load(std::memory_order_relaxed);
+    while (now > peak && !m->peak.compare_exchange_weak(peak, now, std::memory_order_relaxed)) {
+    }
+    return true;  // never refuses an allocation
 }
 
 Accel::~Accel() {

@@ -3,7 +3,11 @@
 // box). Thread-safe after construction.
 #pragma once
 
+#include <sys/types.h>
+
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -29,6 +33,10 @@ class Accel {
     bool occluded(const Ray& ray, float t_max) const;
 
     bool has_embree_scene() const { return rtc_scene_ != nullptr; }
+    // What Embree holds once the scene is built (the BVH and its copies of vertices), and the
+    // most it held while building: its own allocations, as its memory monitor reports them.
+    std::size_t embree_bytes() const { return memory_->now.load(); }
+    std::size_t embree_peak_bytes() const { return memory_->peak.load(); }
 
   private:
     enum class GeometryKind : std::uint8_t { Spheres, Cylinders, Rings, Mesh };
@@ -43,7 +51,14 @@ class Accel {
                            RTCOccludedFunctionN occluded_fn);
     void fill_embree_hit(const RTCRayHit& rh, const Ray& ray, Hit& hit) const;
 
+    struct EmbreeMemory {
+        std::atomic<std::int64_t> now{0};
+        std::atomic<std::int64_t> peak{0};
+    };
+    static bool monitor_memory(void* user, ssize_t bytes, bool post);
+
     const Scene& scene_;
+    std::unique_ptr<EmbreeMemory> memory_ = std::make_unique<EmbreeMemory>();
     bool clips_ = false;  // some material has a clip group
     RTCDevice device_ = nullptr;
     RTCScene rtc_scene_ = nullptr;
