@@ -13,7 +13,9 @@ files of the form VMD's exporter writes, for each --atoms count:
 * molecule-N.dat: the same N atoms as licorice, a sphere per atom and an FCylinder per bond
   (about 0.9 N bonds, each with its inline Texture), and a coloured molecular surface as VMD
   writes it: one VertexArray with Coords, Normals and Colors and a TriMesh (about N / 2
-  triangles), as in ../shared/vmd-real/cubeVis_vmdscene.dat.
+  triangles), as in ../shared/vmd-real/cubeVis_vmdscene.dat;
+* bonds-N.dat and surface-N.dat (only when --kinds names them): about N FCylinders alone, or
+  about N triangles of that surface alone, for the bytes a primitive of each kind takes.
 
 For each file and build it runs `fastrt FILE --threads T --spp 1 --sampling naive` (1024x1024)
 --repeats times, interleaved with --base when given, and prints medians: parse s (the
@@ -21,10 +23,10 @@ timeline's scene_loaded), build s (scene_loaded to bvh_built: scene set-up and t
 render s, wall s (the whole process), peak MiB (GNU time's maximum resident set), MB/s of
 text parsed, and bytes per primitive: the peak less the peak of the same build on a
 one-sphere scene, over the primitives (spheres + cylinders + triangles). With --peers also
-`fastrt-mpi -np 2` (rank 0 reads and broadcasts, one worker renders; its peak is the larger
-rank's, from GNU time over mpirun: the sum of the ranks, so both are printed as seen) with the
-time until the worker starts its first tile, and tachyon-nox (its own parse and render,
-wall and peak only). Files are kept between runs (generated once); --keep=no deletes each
+`fastrt-mpi -np 2` (rank 0 reads and broadcasts, one worker renders; the peak is GNU time's
+over mpirun, the largest of its child processes: one rank's) with the time until the worker
+starts its first tile on rank 0's clock, and tachyon-nox (its own parse and render, wall and
+peak only). Files are kept between runs (generated once); --keep=no deletes each
 file after its rows (for 10M on a small disk).
 """
 import argparse
@@ -136,11 +138,42 @@ def write_surface(f, count, half):
     return len(tris)
 
 
+def write_one_kind(path, count, kind):
+    """Only bonds (about `count` FCylinders) or only a surface (about `count` triangles): the
+    bytes a primitive of one kind takes. Returns (spheres, cylinders, triangles)."""
+    atoms, side, half = atoms_of(count + count // side_guess(count) + 1)
+    with open(path, "w") as f:
+        f.write(header(half))
+        if kind == "surface":
+            triangles = write_surface(f, 2 * count, half)
+            f.write("END_SCENE\n")
+            return 0, 0, triangles
+        cylinders = 0
+        for n in range(len(atoms) - 1):
+            if cylinders == count:
+                break
+            if (n + 1) % side == 0:
+                continue
+            (x, y, z, c, _), (x2, y2, z2, _, _) = atoms[n], atoms[n + 1]
+            f.write(f"FCylinder\n  Base {x:g} {y:g} {z:g}\n  Apex {x2:g} {y2:g} {z2:g}\n"
+                    "  Rad 0.3\n" + TEXTURE.format(*c))
+            cylinders += 1
+        f.write("END_SCENE\n")
+    return 0, cylinders, 0
+
+
+def side_guess(count):
+    return max(2, round(count ** (1.0 / 3.0)))
+
+
 def scene_file(out, kind, count):
     path = os.path.join(out, f"{kind}-{count}.dat")
     counts = path + ".counts"
     if not (os.path.exists(path) and os.path.exists(counts)):
-        c = write_spheres(path, count, licorice=(kind == "molecule"))
+        if kind in ("surface", "bonds"):
+            c = write_one_kind(path, count, kind)
+        else:
+            c = write_spheres(path, count, licorice=(kind == "molecule"))
         with open(counts, "w") as f:
             json.dump(c, f)
     with open(counts) as f:

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "common/base/hash.h"
+#include "common/base/huge_pages.h"
 #include "common/codec/field_codec.h"
 
 namespace fastrt {
@@ -28,8 +29,28 @@ constexpr char kMagic[4] = {'F', 'R', 'T', 'S'};
 
 }  // namespace
 
+namespace {
+
+// At least the bytes of the scene's large arrays (each field is written at its size, without
+// padding): reserved at once, so that a VMD-sized scene's bytes are written once, not copied
+// as the vector doubles (and its pages touched twice over).
+std::size_t array_bytes(const Scene& scene) {
+    std::size_t n = scene.spheres.size() * sizeof(Sphere) +
+                    scene.cylinders.size() * sizeof(Cylinder) + scene.rings.size() * sizeof(Ring);
+    for (const Mesh& m : scene.meshes) {
+        n += m.positions.size() * sizeof(DVec3) + m.triangles.size() * sizeof(UVec3) +
+             (m.normals.size() + m.colors.size()) * sizeof(Vec3);
+    }
+    return n;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> encode_scene(const Scene& scene) {
     ByteWriter w;
+    const std::size_t reserved = array_bytes(scene) + (std::size_t{64} << 10);
+    w.reserve(reserved);
+    advise_huge_pages(w.bytes().data(), reserved);
     w.raw(kMagic, sizeof kMagic);
     w.u32(kSceneCodecVersion);
     w.u64(wire::schema_id<Scene>());
