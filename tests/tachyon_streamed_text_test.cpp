@@ -126,6 +126,49 @@ TEST(StreamedText, AnErrorFarIntoABigFileNamesItsLine) {
     }
 }
 
+// A VERTEXARRAY is one block, and its text is far larger than the window keeps: the window
+// drops what the arrays have read (grammar_objects.cpp), every value is the one written, and an
+// index out of range at the end still names its line and column.
+TEST(StreamedText, AVertexArrayLargerThanTheWindowKeepsItsValuesAndPlaces) {
+    const int n = 150000;  // about 6 MB of text, more than the 4 MiB the window keeps
+    std::string text =
+        "BEGIN_SCENE RESOLUTION 4 4\nVERTEXARRAY NUMVERTS " + std::to_string(n) + "\nCOORDS\n";
+    for (int i = 0; i < n; ++i) text += std::to_string(i) + ".25 " + std::to_string(i % 7) + " 1\n";
+    text += "NORMALS\n";
+    for (int i = 0; i < n; ++i) text += "0 0 1\n";
+    text += "TRIMESH " + std::to_string(n - 2) + "\n";
+    for (int i = 0; i + 2 < n; ++i) {
+        text +=
+            std::to_string(i) + " " + std::to_string(i + 1) + " " + std::to_string(i + 2) + "\n";
+    }
+    const std::string good = text + "END_VERTEXARRAY\nEND_SCENE\n";
+    const TempFile file(good);
+    const Scene streamed = load_scene_file(file.path);
+    ASSERT_EQ(streamed.meshes.size(), 1u);
+    const Mesh& mesh = streamed.meshes[0];
+    ASSERT_EQ(mesh.positions.size(), static_cast<std::size_t>(n));
+    ASSERT_EQ(mesh.triangles.size(), static_cast<std::size_t>(n - 2));
+    for (int i = 0; i < n; i += 1009) {
+        EXPECT_EQ(mesh.positions[i], DVec3(i + 0.25, i % 7, 1)) << i;
+        if (i + 2 < n) {
+            EXPECT_EQ(mesh.triangles[i], UVec3(i, i + 1, i + 2)) << i;
+        }
+    }
+    EXPECT_EQ(mesh.positions[n - 1], DVec3(n - 1 + 0.25, (n - 1) % 7, 1));
+
+    // 3 lines of heads, n coordinates, NORMALS, n normals, TRIMESH, n - 2 triangles, TRIMESH 1.
+    const long long line = 3 + n + 1 + n + 1 + (n - 2) + 1 + 1;
+    const TempFile bad(text + "TRIMESH 1\n0 1 " + std::to_string(n) + "\nEND_VERTEXARRAY\n");
+    try {
+        load_scene_file(bad.path);
+        FAIL() << "loaded";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find(":" + std::to_string(line) + ":5: TRIMESH index"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(StreamedText, AFileThatGrowsWhileReadIsRefused) {
     const TempFile file("BEGIN_SCENE RESOLUTION 4 4\nEND_SCENE\n");
     tachyon::StreamedText streamed(file.path, "f.dat: ", 1 << 20, "a Tachyon file");

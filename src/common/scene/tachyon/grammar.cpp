@@ -83,7 +83,7 @@ bool read_blocks(Reader& r, bool top) {
     while (true) {
         throw_if_stop_requested();
         // Between blocks no token is held: a streamed file's window drops what is read.
-        in.compact(std::size_t{4} << 20);
+        in.compact(kWindowKeep);
         const TachyonToken t = in.next();
         if (t.end()) return false;
         if (keyword_is(t.text, "END_SCENE")) {

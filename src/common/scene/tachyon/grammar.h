@@ -41,6 +41,13 @@ struct InlineTextures {
     bool worth_trying() const { return misses < 64 || 4 * hits >= misses; }
 };
 
+// What a streamed file's window keeps behind the read position when it drops what is read
+// (TokenCursor::compact): between blocks, and within a block's long arrays of numbers (a
+// VERTEXARRAY of a molecular surface is one block of 100 MB).
+inline constexpr std::size_t kWindowKeep = std::size_t{4} << 20;
+// Elements of an array read between two such drops.
+inline constexpr long long kElementsPerCompact = 1 << 16;
+
 // Everything one load reads into, across INCLUDEd files.
 struct Reader {
     Reader(Scene& scene, const SceneLoadOptions& options) : builder(scene), diagnostics(options) {}

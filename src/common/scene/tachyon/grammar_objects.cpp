@@ -119,6 +119,8 @@ std::vector<V> read_array(TokenCursor& in, long long count, const char* after) {
     out.reserve(static_cast<std::size_t>(
         std::min<long long>(count, static_cast<long long>(in.remaining() / 6 + 1))));
     for (long long i = 0; i < count; ++i) {
+        // No token is held here: the window need not hold the whole array's text.
+        if (i % kElementsPerCompact == kElementsPerCompact - 1) in.compact(kWindowKeep);
         if constexpr (std::is_same_v<V, DVec3>) {
             out.push_back(in.point(after));
         } else {
@@ -134,7 +136,11 @@ std::vector<std::uint32_t> read_indices(TokenCursor& in, bool strip, std::size_t
     const long long n = in.integer(what, 0, 1LL << 31);
     const long long count = strip ? n : 3 * n;
     std::vector<std::uint32_t> indices;
+    // At most one index per two bytes of what the file still holds.
+    indices.reserve(static_cast<std::size_t>(
+        std::min<long long>(count, static_cast<long long>(in.remaining() / 2 + 1))));
     for (long long k = 0; k < count; ++k) {
+        if (k % kElementsPerCompact == kElementsPerCompact - 1) in.compact(kWindowKeep);
         const long long i = in.integer(what, 0, 1LL << 31);
         if (i >= static_cast<long long>(vertex_count)) {
             in.fail(in.last_offset(), std::string(what) + " index " + std::to_string(i) +
