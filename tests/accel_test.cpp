@@ -96,6 +96,34 @@ TEST(Accel, TriangleHitInsideAndMissOutside) {
     EXPECT_FALSE(accel.intersect(Ray{Vec3(-5, 0, 3), Vec3(1, 0, 0)}, kInf, hit));
 }
 
+// The index buffer is the scene's own array (shared, not copied): a mesh with no triangles has
+// none to share and is left out, the others still hit.
+TEST(Accel, AnEmptyMeshBesideAFullOneIsLeftOut) {
+    Scene s = scene_with_mesh(triangle_at_z3());
+    s.meshes.insert(s.meshes.begin(), Mesh{});
+    const Accel accel(s);
+    Hit hit;
+    ASSERT_TRUE(accel.intersect(Ray{Vec3(0), Vec3(0, 0, 1)}, kInf, hit));
+    EXPECT_NEAR(hit.t, 3.0f, 1e-5f);
+}
+
+// Embree's memory monitor: what the built BVH holds, the most it held while building, and
+// nothing for a scene without Embree geometry.
+TEST(Accel, ReportsEmbreeBytes) {
+    Scene s;
+    s.materials.resize(1);
+    for (int i = 0; i < 1000; ++i) s.spheres.push_back(Sphere{DVec3(i, 0, 5), 0.4f, 0});
+    const Accel accel(s);
+    EXPECT_GT(accel.embree_bytes(), 1000u * 8u);  // at least a reference a sphere
+    EXPECT_GE(accel.embree_peak_bytes(), accel.embree_bytes());
+    Scene planes_only;
+    planes_only.materials.resize(1);
+    planes_only.planes.push_back(Plane{});
+    const Accel none(planes_only);
+    EXPECT_FALSE(none.has_embree_scene());
+    EXPECT_EQ(none.embree_bytes(), 0u);
+}
+
 TEST(Accel, SmoothNormalsAreInterpolated) {
     Mesh m = triangle_at_z3();
     const Vec3 tilted = glm::normalize(Vec3(1, 0, -1));
