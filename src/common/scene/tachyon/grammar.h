@@ -25,8 +25,8 @@ inline constexpr std::uint64_t kMaxIncludedBytes = std::uint64_t{256} << 20;
 
 // Inline TEXTURE bodies read so far, by their text, with their Materials: VMD writes a texture
 // inline on every atom, alike for all atoms of one colour, so most bodies are a few texts over
-// and over. A body of a known text is its Material again without being read: its values, its
-// warnings (all said once, and said) and its Material would all be those of the first.
+// and over. A body of a known text is its Material again without being read: its values and
+// its Material would be the first's, and its warnings are each said once, at the first.
 struct InlineTextures {
     struct Known {
         std::string text;  // from after TEXTURE to the end of its last token (TEXFUNC 0)
