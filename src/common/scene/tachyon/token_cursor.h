@@ -46,6 +46,11 @@ class TokenCursor {
     // After the last token a file's reader needs: a NUL in the rest is an error too.
     void finish();
     std::size_t offset() const { return tokens_.offset(); }
+    // TachyonTokenizer::text_since and skip_if_next: a block's text seen before is not read
+    // again (grammar_textures.cpp).
+    std::string_view text_since(std::size_t from) const { return tokens_.text_since(from); }
+    bool skip_if_next(std::string_view bytes) { return tokens_.skip_if_next(bytes); }
+    bool range_checks() const { return range_checks_; }
     // Bytes not yet read: a bound on how many values can still follow.
     std::size_t remaining() const {
         const std::size_t size = tokens_.size();
@@ -118,6 +123,9 @@ class TokenCursor {
     // number(), except that "inf" and a number beyond a float's range give an infinity (as
     // Tachyon's scanf reads them), for the callers that clamp.
     float ranged_number(const char* after);
+    // The float of a number token read by number_token: number()'s checks and messages.
+    float float_value(const TachyonToken& t, const char* first, const char* last,
+                      const char* after) const;
     void warn_clamped(std::size_t offset, const char* after, const Bounds& bounds,
                       const std::string& got, const std::string& used);
     // Three numbers and where each began; last_offset() is the first's.
