@@ -22,11 +22,13 @@ namespace {
 // page fault costs microseconds, and a 1M-sphere BVH and its build arrays are 20000 pages.
 const char* const kEmbreeConfig = "verbose=0,hugepages=1";
 
-// Embree's SAH build (HIGH) of a VMD-sized scene takes longer than its render and holds 32
-// bytes a primitive of build records on top of the BVH; its Morton build (LOW) takes about half
-// the time and 45 bytes a sphere less at 1M spheres, for a somewhat slower tree (docs/results.md,
-// "VMD-sized scenes"). Only hits at exactly equal distances could tell the trees apart.
-constexpr std::size_t kLowQualityPrimitives = 500000;
+// Embree's Morton build (LOW) takes about half the SAH build's (HIGH) time and 45 bytes a
+// sphere less at its peak, for a slower tree: a 1M-atom molecule (spheres, licorice cylinders,
+// a surface) rendered 57% slower with it, more than the build saved (docs/results.md,
+// "VMD-sized scenes"). So it is kept for scenes where memory is what limits a rank: 10M
+// spheres peak at 99 bytes a sphere with it, 144 with HIGH. Only hits at exactly equal
+// distances can tell the trees' images apart.
+constexpr std::size_t kLowQualityPrimitives = 5000000;
 
 std::size_t embree_primitives(const Scene& scene) {
     std::size_t n = scene.spheres.size() + scene.cylinders.size() + scene.rings.size();
