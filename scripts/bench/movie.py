@@ -1,0 +1,214 @@
+#!/usr/bin/env python3
+"""A movie in one job against one job per frame, measured side by side (issue 21).
+
+    scripts/bench/movie.py FRAMES_DIR [--repeats 3] [--np 3] [--plain] [--threads 2]
+                           [--count N] [--out DIR] [-- OPTION...]
+
+FRAMES_DIR holds a frames.list and its scenes (scripts/bench/make_movie_frames.py writes one).
+Each repeat runs, in turn (interleaved, so both see the same machine load):
+
+  (a) one job:        mpirun -np NP --oversubscribe fastrt-mpi -q --frames LIST
+                          -o a/frame-%05d.png --stats job.json OPTION...
+  (b) separate jobs:  for every frame, mpirun -np NP --oversubscribe fastrt-mpi -q SCENE
+                          -o b/frame-NNNNN.png OPTION...
+
+With --plain, both use `fastrt --threads THREADS` instead of mpirun and fastrt-mpi. Every run
+starts with empty output folders (so nothing is skipped as already rendered). Prints the median
+wall seconds of (a) and (b) (whole commands, start-up included) and their ratio (issue 21's
+goal: (a) at most 0.75x (b)), checks that every frame's PNG is byte-identical between (a) and
+(b), and from the last job's --stats the medians over frames of the load, encode, broadcast
+and BVH build times and the workers' idle fraction (goal: under 5%).
+
+A build whose fastrt-mpi takes no --frames (before issue 21 item 1) runs (b) only. The build
+folder is $FASTRT_BUILD_DIR (default: build), e.g. FASTRT_BUILD_DIR=/work/wt-frames/build.
+--count N renders only the first N frames of the list (a shorter check).
+"""
+import argparse
+import filecmp
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1"}
+
+
+def read_list(path):
+    """The scenes of a frames list, in order: one a line, '#' comments, relative to its folder."""
+    folder = os.path.dirname(os.path.abspath(path))
+    scenes = []
+    with open(path) as f:
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if line:
+                scenes.append(os.path.join(folder, line))
+    return scenes
+
+
+def timed(cmd, env):
+    start = time.perf_counter()
+    done = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          text=True)
+    seconds = time.perf_counter() - start
+    if done.returncode != 0:
+        sys.exit(f"movie.py: exit {done.returncode} from {' '.join(cmd)}\n{done.stderr}")
+    return seconds
+
+
+def takes_frames(binary):
+    """Whether this build's binary takes several scenes (--frames)."""
+    done = subprocess.run([binary, "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True)
+    return "--frames" in done.stdout
+
+
+def fresh(path):
+    shutil.rmtree(path, ignore_errors=True)
+    os.makedirs(path)
+
+
+def median_or_none(values):
+    values = [v for v in values if v is not None]
+    return statistics.median(values) if values else None
+
+
+def phase(timeline, end, start):
+    """Seconds between two timeline events, or None where either is missing."""
+    if not isinstance(timeline, dict) or end not in timeline or start not in timeline:
+        return None
+    return timeline[end] - timeline[start]
+
+
+def frame_phases(frame):
+    """One frame's load, encode, broadcast and BVH build seconds from its --stats entry.
+
+    The single-frame report's keys: load_seconds, rank 0's timeline (scene_loaded,
+    scene_encoded, scene_broadcast) and workers[].timeline (scene_decoded, bvh_built); a
+    worker's build is the slowest worker's."""
+    tl = frame.get("timeline", {})
+    builds = [phase(w.get("timeline"), "bvh_built", "scene_decoded")
+              for w in frame.get("workers", [])]
+    if not frame.get("workers"):  # fastrt: one rank, the build is on rank 0's timeline
+        builds = [phase(tl, "bvh_built", "scene_loaded")]
+    builds = [b for b in builds if b is not None]
+    return {
+        "load": frame.get("load_seconds"),
+        "encode": phase(tl, "scene_encoded", "scene_loaded"),
+        "broadcast": phase(tl, "scene_broadcast", "scene_encoded"),
+        "bvh_build": max(builds) if builds else None,
+    }
+
+
+def job_summary(stats):
+    """The medians over rendered frames, and the job's idle figures, from a --stats file."""
+    frames = [f for f in stats.get("frames", []) if not f.get("skipped")]
+    per = [frame_phases(f) for f in frames]
+    out = {key: median_or_none([p[key] for p in per])
+           for key in ("load", "encode", "broadcast", "bvh_build")}
+    job = stats.get("job", {})
+    out["frames"] = len(frames)
+    out["wall"] = job.get("wall_seconds")
+    out["idle_seconds"] = job.get("worker_idle_seconds")
+    out["idle_fraction"] = job.get("worker_idle_fraction")
+    return out
+
+
+def fmt(value, form="%.3f"):
+    return "-" if value is None else form % value
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("frames_dir")
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--np", type=int, default=3, help="mpirun's rank count")
+    ap.add_argument("--plain", action="store_true", help="fastrt instead of mpirun fastrt-mpi")
+    ap.add_argument("--threads", type=int, default=2, help="fastrt's threads with --plain")
+    ap.add_argument("--count", type=int, default=0, help="only the first N frames")
+    ap.add_argument("--out", default="", help="work folder (default: a temporary one)")
+    ap.add_argument("options", nargs="*", help="more options for every run (after --)")
+    o = ap.parse_args()
+    build = os.environ.get("FASTRT_BUILD_DIR", "build")
+    binary = os.path.join(build, "fastrt" if o.plain else "fastrt-mpi")
+    if not os.access(binary, os.X_OK):
+        sys.exit(f"movie.py: {binary} not found; build it first (or set FASTRT_BUILD_DIR)")
+    list_path = os.path.join(o.frames_dir, "frames.list")
+    scenes = read_list(list_path)
+    if o.count > 0:
+        scenes = scenes[:o.count]
+    if not scenes:
+        sys.exit(f"movie.py: {list_path}: no frames")
+    work = o.out or tempfile.mkdtemp(prefix="fastrt-movie-")
+    os.makedirs(work, exist_ok=True)
+    job_list = os.path.join(work, "frames.list")
+    with open(job_list, "w") as f:  # absolute paths, so that --count can cut it
+        f.write("".join(s + "\n" for s in scenes))
+
+    env = dict(os.environ, **MPI_ENV)
+    if o.plain:
+        launch = [binary, "--threads", str(o.threads)]
+        label = f"fastrt --threads {o.threads}"
+    else:
+        # The README's command line: no binding, so a rank's threads may use every core.
+        launch = ["mpirun", "--bind-to", "none", "-np", str(o.np), "--oversubscribe", binary]
+        label = f"mpirun -np {o.np} --oversubscribe fastrt-mpi"
+    one_job = takes_frames(binary)
+    a_dir, b_dir = os.path.join(work, "a"), os.path.join(work, "b")
+    job_stats = os.path.join(work, "job.json")
+    names = [f"frame-{i:05d}.png" for i in range(1, len(scenes) + 1)]
+
+    load_before = open("/proc/loadavg").read().split()[:3]
+    a_times, b_times = [], []
+    for _ in range(o.repeats):
+        if one_job:
+            fresh(a_dir)
+            a_times.append(timed(launch + ["-q", "--frames", job_list, "-o",
+                                           os.path.join(a_dir, "frame-%05d.png"), "--stats",
+                                           job_stats] + o.options, env))
+        fresh(b_dir)
+        start = time.perf_counter()
+        for scene, name in zip(scenes, names):
+            timed(launch + ["-q", scene, "-o", os.path.join(b_dir, name)] + o.options, env)
+        b_times.append(time.perf_counter() - start)
+    load_after = open("/proc/loadavg").read().split()[:3]
+
+    print(f"{len(scenes)} frames from {list_path}, {label} {' '.join(o.options)}".rstrip())
+    print(f"median of {o.repeats} interleaved repeats, wall seconds of the whole commands; "
+          f"load average before {' '.join(load_before)}, after {' '.join(load_after)}")
+    print()
+    print("| run | median s | per frame s | ratio to separate runs |")
+    print("|---|---:|---:|---:|")
+    b = statistics.median(b_times)
+    print(f"| (b) {len(scenes)} separate runs | {b:.2f} | {b / len(scenes):.3f} | 1.000 |")
+    if not one_job:
+        print()
+        print(f"{binary} takes no --frames: (a), one job for the movie, not run")
+        return 0
+    a = statistics.median(a_times)
+    print(f"| (a) one job | {a:.2f} | {a / len(scenes):.3f} | {a / b:.3f} |")
+    differ = [n for n in names
+              if not filecmp.cmp(os.path.join(a_dir, n), os.path.join(b_dir, n), shallow=False)]
+    print()
+    if differ:
+        print(f"PNGs differ between (a) and (b): {len(differ)} of {len(names)}, first {differ[0]}")
+    else:
+        print(f"PNGs byte-identical between (a) and (b): all {len(names)}")
+    with open(job_stats) as f:
+        s = job_summary(json.load(f))
+    print()
+    print(f"from the last job's --stats ({s['frames']} frames rendered), medians over frames:")
+    print("| load s | encode s | broadcast s | BVH build s | job wall s | workers idle s "
+          "| workers idle fraction |")
+    print("|---:|---:|---:|---:|---:|---:|---:|")
+    print(f"| {fmt(s['load'])} | {fmt(s['encode'])} | {fmt(s['broadcast'])} "
+          f"| {fmt(s['bvh_build'])} | {fmt(s['wall'], '%.2f')} | {fmt(s['idle_seconds'], '%.2f')} "
+          f"| {fmt(s['idle_fraction'], '%.4f')} |")
+    return 1 if differ else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
