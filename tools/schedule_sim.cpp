@@ -1,6 +1,7 @@
 // fastrt_schedule_sim: a discrete-event simulation of one frame rendered across MPI ranks,
 // driving the real TileScheduler, to choose tile sizes and predict parallel efficiency. It
 // also simulates Tachyon's static scheme (rank r renders rows y % P == r) for comparison.
+// With --movie-frames it simulates a movie of several frames instead (movie_schedule.h).
 // The model and its assumptions are in docs/scheduling.md.
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "master/tile_scheduler.h"
+#include "movie_schedule.h"
 
 namespace fastrt {
 namespace {
@@ -38,6 +40,11 @@ struct SimOptions {
     double request_at = 0;
     bool no_duplicates = false;
     bool sweep = false;
+    // Movie mode (0 frames: off): rank 0's load, the encoded scene's size, a worker's build.
+    int movie_frames = 0;
+    double load_seconds = 2;
+    double scene_mb = 20;
+    double build_seconds = 0.5;
 };
 
 // Result bytes per pixel: RGB float (12) + the refinement byte.
@@ -347,6 +354,55 @@ void print_sweep(SimOptions o, const RowCosts& rows) {
     }
 }
 
+// The movie model at o.ranks: the frame's tiles in the default geometry (or --tile-rows and
+// --tile-cols), costed as the single-frame simulation costs them.
+MovieModel movie_model(const SimOptions& o, const RowCosts& rows) {
+    MovieModel m;
+    m.frames = o.movie_frames;
+    m.workers = o.ranks - 1;
+    m.load_seconds = o.load_seconds;
+    m.scene_bytes = o.scene_mb * 1e6;
+    m.latency_seconds = o.latency_us * 1e-6;
+    m.bytes_per_second = o.bandwidth_gbs * 1e9;
+    m.build_seconds = o.build_seconds;
+    TileShape shape = default_tile_shape(o.width, o.height, m.workers);
+    if (o.tile_rows != "default") shape = TileShape{resolve_tile_rows(o), o.tile_cols};
+    for (const Tile& t : make_tiles(o.width, o.height, shape.rows, shape.cols)) {
+        m.tile_seconds.push_back(tile_cost(t, rows, o.width, o.corner_fraction));
+    }
+    return m;
+}
+
+void print_movie_json(const SimOptions& o, const MovieModel& m) {
+    const MovieResult s = simulate_movie(m, MoviePolicy::Sequential);
+    const MovieResult p = simulate_movie(m, MoviePolicy::Pipelined);
+    std::printf(
+        "{\"ranks\": %d, \"workers\": %d, \"frames\": %d, \"tiles_per_frame\": %zu, "
+        "\"load_seconds\": %g, \"scene_mb\": %g, \"build_seconds\": %g, "
+        "\"broadcast_seconds\": %.6g,\n \"sequential_job_s\": %.6g, "
+        "\"sequential_idle_fraction\": %.4f, \"pipelined_job_s\": %.6g, "
+        "\"pipelined_idle_fraction\": %.4f, \"speedup\": %.4f}\n",
+        o.ranks, m.workers, m.frames, m.tile_seconds.size(), m.load_seconds, o.scene_mb,
+        m.build_seconds, broadcast_arrival(m, m.workers), s.job_seconds, s.worker_idle_fraction,
+        p.job_seconds, p.worker_idle_fraction, s.job_seconds / p.job_seconds);
+}
+
+void print_movie_sweep(SimOptions o, const RowCosts& rows) {
+    std::printf(
+        "| ranks | render s/frame (ideal) | broadcast s | sequential job s | idle | "
+        "pipelined job s | idle | speed-up |\n|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (int ranks : {16, 64, 256, 1024}) {
+        o.ranks = ranks;
+        const MovieModel m = movie_model(o, rows);
+        const MovieResult s = simulate_movie(m, MoviePolicy::Sequential);
+        const MovieResult p = simulate_movie(m, MoviePolicy::Pipelined);
+        std::printf("| %d | %.3f | %.3f | %.1f | %.3f | %.1f | %.3f | %.2f |\n", ranks,
+                    rows.total() / m.workers, broadcast_arrival(m, m.workers), s.job_seconds,
+                    s.worker_idle_fraction, p.job_seconds, p.worker_idle_fraction,
+                    s.job_seconds / p.job_seconds);
+    }
+}
+
 int run(int argc, char** argv) {
     SimOptions o;
     CLI::App app{"Simulates one frame's tile scheduling across MPI ranks (docs/scheduling.md)"};
@@ -381,6 +437,16 @@ int run(int argc, char** argv) {
         ->check(CLI::Range(0.0, 0.999));
     app.add_flag("--no-duplicates", o.no_duplicates, "Do not duplicate straggling tiles");
     app.add_flag("--sweep", o.sweep, "Print a Markdown table of efficiency: ranks x tile rows");
+    app.add_option("--movie-frames", o.movie_frames,
+                   "Simulate a movie of this many frames, sequential against pipelined (0: off)")
+        ->check(CLI::Range(0, 1000000));
+    app.add_option("--load-seconds", o.load_seconds, "Movie: rank 0's load and encoding per frame")
+        ->check(CLI::Range(0.0, 1e6));
+    app.add_option("--scene-mb", o.scene_mb, "Movie: the encoded scene broadcast per frame (MB)")
+        ->check(CLI::Range(0.0, 1e6));
+    app.add_option("--build-seconds", o.build_seconds,
+                   "Movie: a worker's decoding and BVH build per frame")
+        ->check(CLI::Range(0.0, 1e6));
     CLI11_PARSE(app, argc, argv);
 
     std::vector<double> row_seconds;
@@ -407,7 +473,11 @@ int run(int argc, char** argv) {
     }
     const RowCosts rows = make_row_costs(std::move(row_seconds));
 
-    if (o.sweep) {
+    if (o.movie_frames > 0 && o.sweep) {
+        print_movie_sweep(o, rows);
+    } else if (o.movie_frames > 0) {
+        print_movie_json(o, movie_model(o, rows));
+    } else if (o.sweep) {
         print_sweep(o, rows);
     } else {
         const SimResult d = simulate_dynamic(o, rows, resolve_tile_rows(o));
