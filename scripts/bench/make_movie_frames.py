@@ -102,6 +102,7 @@ def build_molecule(atoms, licorice, rng):
 
 
 def write_frame(path, frame, o, pos, elem, lic, radius):
+    textures = [texture(color) for (color, _) in ELEMENTS]
     angle = math.radians(TURN_DEGREES * (frame - 1))
     ca, sa = math.cos(angle), math.sin(angle)
     scale = 1.0 / radius  # VMD's exports are in a unit-sized view: the molecule fits in [-1, 1]
@@ -114,23 +115,23 @@ def write_frame(path, frame, o, pos, elem, lic, radius):
     for i, (x, y, z) in enumerate(placed):
         if not lic[i]:
             continue
-        color = ELEMENTS[elem[i]][0]
+        tex = textures[elem[i]]
         r = LICORICE_RADIUS * scale
-        out.append(f"Sphere \n  Center {x:.5f} {y:.5f} {z:.5f} \n  Rad {r:g} \n{texture(color)}")
+        out.append(f"Sphere \n  Center {x:.5f} {y:.5f} {z:.5f} \n  Rad {r:g} \n{tex}")
         if i % CHAIN != 0 and i > 0:
             (px, py, pz) = placed[i - 1]
             mx, my, mz = (px + x) / 2, (py + y) / 2, (pz + z) / 2
             out.append(f"FCylinder\n  Base {mx:.5f} {my:.5f} {mz:.5f}\n"
-                       f"  Apex {x:.5f} {y:.5f} {z:.5f}\n  Rad {r:g}\n{texture(color)}")
-            pcolor = ELEMENTS[elem[i - 1]][0]
+                       f"  Apex {x:.5f} {y:.5f} {z:.5f}\n  Rad {r:g}\n{tex}")
             out.append(f"FCylinder\n  Base {px:.5f} {py:.5f} {pz:.5f}\n"
-                       f"  Apex {mx:.5f} {my:.5f} {mz:.5f}\n  Rad {r:g}\n{texture(pcolor)}")
+                       f"  Apex {mx:.5f} {my:.5f} {mz:.5f}\n  Rad {r:g}\n"
+                       f"{textures[elem[i - 1]]}")
     for i, (x, y, z) in enumerate(placed):
         if lic[i]:
             continue
-        (color, vdw) = ELEMENTS[elem[i]]
+        vdw = ELEMENTS[elem[i]][1]
         out.append(f"Sphere \n  Center {x:.5f} {y:.5f} {z:.5f} \n  Rad {VDW_SCALE * vdw * scale:g} \n"
-                   f"{texture(color)}")
+                   f"{textures[elem[i]]}")
     out.append("End_Scene \n")
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
