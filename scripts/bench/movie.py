@@ -130,8 +130,10 @@ def main():
     ap.add_argument("--threads", type=int, default=2, help="fastrt's threads with --plain")
     ap.add_argument("--count", type=int, default=0, help="only the first N frames")
     ap.add_argument("--out", default="", help="work folder (default: a temporary one)")
-    ap.add_argument("options", nargs="*", help="more options for every run (after --)")
-    o = ap.parse_args()
+    argv = sys.argv[1:]
+    extra = argv[argv.index("--") + 1:] if "--" in argv else []
+    o = ap.parse_args(argv[:argv.index("--")] if "--" in argv else argv)
+    o.options = extra
     build = os.environ.get("FASTRT_BUILD_DIR", "build")
     binary = os.path.join(build, "fastrt" if o.plain else "fastrt-mpi")
     if not os.access(binary, os.X_OK):
