@@ -84,31 +84,39 @@ def phase(timeline, end, start):
 
 
 def frame_phases(frame):
-    """One frame's load, encode, broadcast and BVH build seconds from its --stats entry.
+    """One frame's load, encode, broadcast and BVH build seconds from a single-frame report.
 
-    The single-frame report's keys: load_seconds, rank 0's timeline (scene_loaded,
-    scene_encoded, scene_broadcast) and workers[].timeline (scene_decoded, bvh_built); a
-    worker's build is the slowest worker's."""
+    From rank 0's timeline (the load is the phase that ends at scene_loaded, after the hello
+    gather in fastrt-mpi, from the start in fastrt) and workers[].timeline (a frame's build is
+    its slowest worker's); None where the report lacks the events."""
     tl = frame.get("timeline", {})
-    builds = [phase(w.get("timeline"), "bvh_built", "scene_decoded")
-              for w in frame.get("workers", [])]
-    if not frame.get("workers"):  # fastrt: one rank, the build is on rank 0's timeline
+    workers = frame.get("workers", [])
+    if workers:
+        load = phase(tl, "scene_loaded", "hellos")
+        builds = [phase(w.get("timeline"), "bvh_built", "scene_decoded") for w in workers]
+    else:  # fastrt: one rank, the build is on rank 0's timeline
+        load = tl.get("scene_loaded")
         builds = [phase(tl, "bvh_built", "scene_loaded")]
     builds = [b for b in builds if b is not None]
     return {
-        "load": frame.get("load_seconds"),
+        "load": load,
         "encode": phase(tl, "scene_encoded", "scene_loaded"),
         "broadcast": phase(tl, "scene_broadcast", "scene_encoded"),
         "bvh_build": max(builds) if builds else None,
+        "mpi_init": tl.get("hellos"),
+        "render": frame.get("render_seconds"),
     }
 
 
+def medians(reports):
+    per = [frame_phases(r) for r in reports]
+    return {key: median_or_none([p[key] for p in per]) for key in per[0]} if per else {}
+
+
 def job_summary(stats):
-    """The medians over rendered frames, and the job's idle figures, from a --stats file."""
+    """The medians over rendered frames, and the job's idle figures, from a movie's --stats."""
     frames = [f for f in stats.get("frames", []) if not f.get("skipped")]
-    per = [frame_phases(f) for f in frames]
-    out = {key: median_or_none([p[key] for p in per])
-           for key in ("load", "encode", "broadcast", "bvh_build")}
+    out = medians(frames)
     job = stats.get("job", {})
     out["frames"] = len(frames)
     out["wall"] = job.get("wall_seconds")
@@ -119,6 +127,15 @@ def job_summary(stats):
 
 def fmt(value, form="%.3f"):
     return "-" if value is None else form % value
+
+
+def phases_table(label, m):
+    print()
+    print(f"{label}, medians over frames, seconds:")
+    print("| MPI start-up | load | encode | broadcast | BVH build | render |")
+    print("|---:|---:|---:|---:|---:|---:|")
+    print(f"| {fmt(m.get('mpi_init'))} | {fmt(m.get('load'))} | {fmt(m.get('encode'))} "
+          f"| {fmt(m.get('broadcast'))} | {fmt(m.get('bvh_build'))} | {fmt(m.get('render'))} |")
 
 
 def main():
@@ -174,7 +191,8 @@ def main():
         fresh(b_dir)
         start = time.perf_counter()
         for scene, name in zip(scenes, names):
-            timed(launch + ["-q", scene, "-o", os.path.join(b_dir, name)] + o.options, env)
+            timed(launch + ["-q", scene, "-o", os.path.join(b_dir, name), "--stats",
+                            os.path.join(b_dir, name + ".json")] + o.options, env)
         b_times.append(time.perf_counter() - start)
     load_after = open("/proc/loadavg").read().split()[:3]
 
@@ -186,6 +204,11 @@ def main():
     print("|---|---:|---:|---:|")
     b = statistics.median(b_times)
     print(f"| (b) {len(scenes)} separate runs | {b:.2f} | {b / len(scenes):.3f} | 1.000 |")
+    b_reports = []
+    for name in names:
+        with open(os.path.join(b_dir, name + ".json")) as f:
+            b_reports.append(json.load(f))
+    phases_table("(b), each run's own --stats (last repeat)", medians(b_reports))
     if not one_job:
         print()
         print(f"{binary} takes no --frames: (a), one job for the movie, not run")
@@ -201,13 +224,10 @@ def main():
         print(f"PNGs byte-identical between (a) and (b): all {len(names)}")
     with open(job_stats) as f:
         s = job_summary(json.load(f))
+    phases_table(f"(a), the last job's --stats ({s['frames']} frames rendered)", s)
     print()
-    print(f"from the last job's --stats ({s['frames']} frames rendered), medians over frames:")
-    print("| load s | encode s | broadcast s | BVH build s | job wall s | workers idle s "
-          "| workers idle fraction |")
-    print("|---:|---:|---:|---:|---:|---:|---:|")
-    print(f"| {fmt(s['load'])} | {fmt(s['encode'])} | {fmt(s['broadcast'])} "
-          f"| {fmt(s['bvh_build'])} | {fmt(s['wall'], '%.2f')} | {fmt(s['idle_seconds'], '%.2f')} "
+    print("| job wall s | workers idle s | workers idle fraction |\n|---:|---:|---:|")
+    print(f"| {fmt(s['wall'], '%.2f')} | {fmt(s['idle_seconds'], '%.2f')} "
           f"| {fmt(s['idle_fraction'], '%.4f')} |")
     return 1 if differ else 0
 
