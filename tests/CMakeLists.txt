@@ -101,7 +101,8 @@ if(TARGET fastrt-mpi)
                                                 SKIP_RETURN_CODE 77)
     set_tests_properties(slurm.stop PROPERTIES FIXTURES_CLEANUP fastrt_slurm TIMEOUT 120 RUN_SERIAL TRUE
                                                SKIP_RETURN_CODE 77)
-    foreach(case bits timelimit requeue requeue_cap scancel unanswered shared array array_resume messages)
+    foreach(case bits timelimit requeue requeue_cap scancel unanswered shared array array_resume messages
+                 movie movie_requeue)
       add_test(NAME slurm.${case}
                COMMAND ${Python3_EXECUTABLE} ${FASTRT_SLURM_TEST} --build ${PROJECT_BINARY_DIR} ${case})
       set_tests_properties(slurm.${case} PROPERTIES FIXTURES_REQUIRED fastrt_slurm TIMEOUT 300

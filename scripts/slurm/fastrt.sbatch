@@ -79,64 +79,32 @@ MODULES=${MODULES:-}
 
 set -uo pipefail
 prog=fastrt.sbatch
+where=
+unit=job
 log() { echo "$prog: $*" >&2; }
 
-# ------------------------------------------------ the same in fastrt-frames.sbatch
-# Seconds of a SLURM duration ([D-]HH:MM:SS, MM:SS, SS); nothing for UNLIMITED and the like.
-slurm_seconds() {
-  local t=$1 d=0 h=0 m=0 s=0 parts
-  case $t in '' | *[!0-9:-]*) return 1 ;; esac
-  if [[ $t == *-* ]]; then d=${t%%-*}; t=${t#*-}; fi
-  IFS=: read -r -a parts <<<"$t"
-  case ${#parts[@]} in
-    3) h=${parts[0]} m=${parts[1]} s=${parts[2]} ;;
-    2) m=${parts[0]} s=${parts[1]} ;;
-    1) s=${parts[0]} ;;
-    *) return 1 ;;
-  esac
-  echo $((10#$d * 86400 + 10#$h * 3600 + 10#$m * 60 + 10#$s))
+# The functions the fastrt job scripts share (fastrt-slurm-lib.sh). SLURM runs a copy of this
+# script from its spool folder, so the file is looked for beside the submitted script
+# (scontrol's Command=), beside this file, then in the submit folder's scripts/slurm/.
+find_lib() {
+  local cmd='' d
+  [ -n "${SLURM_JOB_ID:-}" ] &&
+    cmd=$(scontrol show job -o "$SLURM_JOB_ID" 2>/dev/null | grep -o 'Command=[^ ]*' | cut -d= -f2-)
+  for d in "${FASTRT_SLURM_LIB_DIR:-}" "${cmd:+$(dirname "$cmd")}" "$(dirname "$0")" \
+    "${SLURM_SUBMIT_DIR:-$PWD}/scripts/slurm"; do
+    [ -n "$d" ] && [ -r "$d/fastrt-slurm-lib.sh" ] && { echo "$d/fastrt-slurm-lib.sh"; return 0; }
+  done
+  return 1
 }
-# "elapsed limit left" of this job in seconds (nothing outside a job or without a limit).
-job_seconds() {
-  local e l r
-  [ -n "${SLURM_JOB_ID:-}" ] || return 1
-  read -r e l r < <(squeue -h -j "$SLURM_JOB_ID" -o '%M %l %L' 2>/dev/null) || return 1
-  e=$(slurm_seconds "$e") && l=$(slurm_seconds "$l") && r=$(slurm_seconds "$r") || return 1
-  echo "$e $l $r"
-}
-size_of() { stat -c %s "$1" 2>/dev/null || echo 0; }
-# A word for a command line: as it is when the shell would keep it, else in single quotes.
-shell_word() {
-  if [[ $1 =~ ^[A-Za-z0-9_,=/.:+%@-]+$ ]]; then
-    printf '%s' "$1"
-  elif [[ $1 != *"'"* ]]; then
-    printf "'%s'" "$1"
-  else
-    printf '%q' "$1"
-  fi
-}
-# srun's note "tasks 0-1: Exited with exit code 3" repeats the stop fastrt-mpi has reported; the
-# filter drops only that line. It ignores the stop signals, so that scancel, which signals every
-# process of the job, cannot cut the ranks' last lines off.
-stderr_filter() {
-  (trap '' TERM INT USR1 && exec grep --line-buffered -vE \
-    '^srun: error: [^ ]+: tasks? [0-9,-]+: Exited with exit code 3$') >&2
-}
-# ----------------------------------------------------------------------------
+lib=$(find_lib) || { log "cannot find fastrt-slurm-lib.sh (set FASTRT_SLURM_LIB_DIR=/folder/with/it)"; exit 2; }
+# shellcheck source=fastrt-slurm-lib.sh
+. "$lib"
 
 if [ -n "$MODULES" ]; then
   # shellcheck disable=SC2086  # a list of modules
   module load $MODULES || { log "module load $MODULES failed"; exit 2; }
 fi
-if [ -z "$FASTRT_BIN" ]; then
-  if command -v fastrt-mpi >/dev/null 2>&1; then
-    FASTRT_BIN=$(dirname "$(command -v fastrt-mpi)")
-  else
-    FASTRT_BIN=${SLURM_SUBMIT_DIR:-$PWD}/build
-  fi
-fi
-bin=$FASTRT_BIN/fastrt-mpi
-[ -x "$bin" ] || { log "no fastrt-mpi in $FASTRT_BIN (set FASTRT_BIN=/folder/with/fastrt-mpi)"; exit 2; }
+set_bin
 if [ -n "$SCENE" ] && [ ! -r "$SCENE" ]; then
   log "cannot read the scene $SCENE"
   exit 2
@@ -187,27 +155,7 @@ args+=("${extra[@]}")
 
 ntasks=${SLURM_NTASKS:-1}
 cpus=${SLURM_CPUS_PER_TASK:-1}
-read -r -a launcher_opts <<<"$LAUNCHER_OPTS"
-case $LAUNCHER in
-  srun)
-    # SLURM 22.05's srun no longer takes --cpus-per-task from the job: pass it on. --quiet:
-    # srun's own notes about a step that ends on a signal are not errors of the render.
-    launch=(srun --quiet --mpi="$SRUN_MPI" --ntasks="$ntasks" --cpus-per-task="$cpus" --kill-on-bad-exit=1)
-    ;;
-  mpirun)
-    # Open MPI's mpirun reads the allocation itself (and starts its daemons through SLURM).
-    # --bind-to none: with 2 ranks or fewer per node it would pin each rank to ONE core.
-    # Threads per rank still come from SLURM_CPUS_PER_TASK, which mpirun passes on.
-    launch=(mpirun -np "$ntasks" --bind-to none)
-    if [ "$(id -u)" -eq 0 ] && [ -z "${OMPI_ALLOW_RUN_AS_ROOT:-}" ]; then
-      log "mpirun refuses to run as root: submit as another user, or set" \
-        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 (or use LAUNCHER=srun)"
-      exit 2
-    fi
-    ;;
-  *) log "LAUNCHER must be srun or mpirun, not $LAUNCHER"; exit 2 ;;
-esac
-launch+=("${launcher_opts[@]}")
+set_launch
 
 # The exact command that resumes this render (resubmitted, it finds the same checkpoint).
 resubmit_command() {
@@ -226,33 +174,7 @@ resubmit_command() {
     "--export=$(shell_word "$exp") $(shell_word "$script")"
 }
 
-# Forward the time-limit warning (USR1) and scancel's TERM to the launcher, which passes it to
-# every rank; remember which one came. While the script waits for the limit, TERM is the limit.
-got_signal=
-signals=0
-holding=
-# shellcheck disable=SC2317  # called by the traps
-on_signal() {
-  if [ -n "$holding" ]; then
-    log "the time limit came at $(date +%T); SLURM records the job as TIMEOUT"
-    exit 3
-  fi
-  got_signal=$1
-  signals=$((signals + 1))
-  log "got SIG$1 at $(date +%T.%3N); asking the ranks to checkpoint and stop"
-  [ -n "${step:-}" ] && kill -s "$1" "$step" 2>/dev/null
-  # A SIGUSR1 with 10 minutes or less left is taken for the time-limit warning.
-  if [ "$1" = USR1 ] && times=$(job_seconds); then
-    read -r elapsed limit left <<<"$times"
-    if [ "$left" -le 600 ] && [ $((2 * elapsed)) -lt "$limit" ]; then
-      log "warning: the time-limit warning came ${elapsed} s into a ${limit} s limit: more than" \
-        "half the job went to its lead (--signal=B:USR1@N); choose N well under half the limit"
-    fi
-  fi
-}
-trap 'on_signal USR1' USR1
-trap 'on_signal TERM' TERM
-trap 'on_signal INT' INT
+trap_stop_signals
 
 if [ "$ntasks" -gt 1 ]; then
   layout="1 master + $((ntasks - 1)) worker rank(s) x $cpus thread(s)"
@@ -264,19 +186,7 @@ log "job $job_name ($job_id, restart $restart) on ${SLURM_JOB_NODELIST:-$(hostna
 log "${launch[*]} $bin ${args[*]}"
 checkpoint_before=$(size_of "$CHECKPOINT")
 t0=$(date +%s.%N)
-exec 8> >(stderr_filter)
-filter=$!
-"${launch[@]}" "$bin" "${args[@]}" 2>&8 8>&- &
-step=$!
-# wait returns early whenever a trapped signal arrives: wait again until the step has ended.
-while :; do
-  seen=$signals
-  wait "$step"
-  rc=$?
-  [ "$seen" = "$signals" ] && break
-done
-exec 8>&-
-wait "$filter" 2>/dev/null  # the ranks' last lines come before the script's own
+run_step
 t1=$(date +%s.%N)
 seconds=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
 
@@ -294,32 +204,9 @@ case $rc in
     ;;
   3)
     log "stopped after $seconds s (SIG${got_signal:-?}); checkpoint $CHECKPOINT kept"
-    if [ "$got_signal" = USR1 ] && [ "$REQUEUE_ON_TIMEOUT" = 1 ] && [ -n "${SLURM_JOB_ID:-}" ]; then
-      if [ "$restart" -ge "$MAX_REQUEUES" ]; then
-        log "not requeued: restart $restart of MAX_REQUEUES=$MAX_REQUEUES"
-      elif [ "$(size_of "$CHECKPOINT")" -le "$checkpoint_before" ]; then
-        log "not requeued: this run added no tile to the checkpoint (a longer --time, or a" \
-          "smaller N in --signal=B:USR1@N, gives a run time to render)"
-      elif scontrol requeue "$SLURM_JOB_ID"; then
-        log "requeued (restart $((restart + 1)) of at most $MAX_REQUEUES); it resumes from the checkpoint"
-        exit 3
-      else
-        log "scontrol requeue failed"
-      fi
-    fi
-    log "to finish, resubmit (it resumes): $(resubmit_command)"
-    if [ "$got_signal" = USR1 ] && [ "$TIMEOUT_STATE" = 1 ] && times=$(job_seconds); then
-      read -r _ _ left <<<"$times"
-      # Only a warning near the limit is the limit's: a USR1 sent by hand ends at once.
-      if [ "$left" -le 600 ]; then
-        log "waiting ${left} s for the time limit, so that SLURM records TIMEOUT (TIMEOUT_STATE=0: end at once)"
-        holding=1
-        while :; do
-          sleep 5 &
-          wait $!
-        done
-      fi
-    fi
+    progressed=no
+    [ "$(size_of "$CHECKPOINT")" -gt "$checkpoint_before" ] && progressed=yes
+    after_stop "$progressed"
     ;;
   *) log "fastrt-mpi failed with exit code $rc after $seconds s" ;;
 esac

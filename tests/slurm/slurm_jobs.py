@@ -19,6 +19,10 @@ Run by ctest, one case per test:  slurm_jobs.py --build DIR CASE
                  overwrite the first's frames
   array_resume   a frame stopped by scancel resumes with the command its log prints
   messages       the scripts' refusals that need no cluster (mpirun as root, task 0, ...)
+  movie          fastrt-movie.sbatch renders a 3-frame movie in one job: every frame fastrt's
+                 bits; run again, it skips them; other settings are refused
+  movie_requeue  the time-limit warning in the middle of a movie with REQUEUE_ON_TIMEOUT=1:
+                 the job requeues itself, skips the finished frames, resumes the current one
 Exit code 77 (a ctest skip) when SLURM or munge is not installed or the daemons cannot start,
 unless FASTRT_REQUIRE_SLURM=1 (then it is a failure).
 """
@@ -39,6 +43,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 CLUSTER_SH = os.path.join(ROOT, "scripts", "slurm", "local-cluster.sh")
 SBATCH = os.path.join(ROOT, "scripts", "slurm", "fastrt.sbatch")
 FRAMES = os.path.join(ROOT, "scripts", "slurm", "fastrt-frames.sbatch")
+MOVIE = os.path.join(ROOT, "scripts", "slurm", "fastrt-movie.sbatch")
 # Renders that last a few seconds (so that a test can interrupt them midway) and small ones.
 SLOW = "--width 400 --height 300 --sampling naive --spp 16 --shadow-samples 16 --tile-rows 4 -q"
 SMALL = "--width 160 --height 120"
@@ -639,6 +644,106 @@ def case_array_resume(c, work):
           "the checkpoint or the preview was left once the frame was done")
 
 
+def movie_scenes(c, work, count, extra):
+    """`count` copies of the default scene, each turned a little (a camera move), and a list."""
+    with open(os.path.join(ROOT, "scenes", "default.json")) as f:
+        scene = json.load(f)
+    names = []
+    for i in range(count):
+        frame = json.loads(json.dumps(scene))
+        frame["camera"]["position"][0] += 0.2 * i
+        name = f"f{i + 1}.json"
+        with open(os.path.join(work, name), "w") as f:
+            json.dump(frame, f)
+        names.append(name)
+    lst = os.path.join(work, "shot.list")
+    with open(lst, "w") as f:
+        f.write("# a movie\n" + "".join(n + "\n" for n in names))
+    refs = [reference(c, work, os.path.join(work, n) + " " + extra, f"ref{i + 1}")
+            for i, n in enumerate(names)]
+    return lst, names, refs
+
+
+def movie_supported(c):
+    r = c.run([os.path.join(c.build, "fastrt-mpi"), "--help"])
+    if "--frames" not in r.stdout + r.stderr:
+        raise Skip("this build's fastrt-mpi takes no --frames (issue 21 item 1)")
+
+
+def case_movie(c, work):
+    """fastrt-movie.sbatch: a 3-frame movie in one job (2 ranks); every frame has fastrt's bits
+    (EXR); the same job again skips every frame and renders nothing; other settings into the
+    same OUTPUT and NAME are refused (exit 2) and change no byte."""
+    movie_supported(c)
+    extra = SMALL + " --spp 4 --shadow-samples 4"
+    lst, names, refs = movie_scenes(c, work, 3, extra)
+    out = os.path.join(work, "out")
+    t0 = time.time()
+    jid = c.sbatch(MOVIE, work, ["--cpus-per-task=1"],
+                   base_export(c, out, LIST=lst, EXR=1, FASTRT_OPTS=extra))
+    info = c.wait_gone(jid, 120)
+    took = time.time() - t0
+    logtext = read(os.path.join(work, f"fastrt-movie-{jid}.out"))
+    check(info.get("ExitCode") == "0:0", f"exit {info.get('ExitCode')}:\n{logtext}")
+    for i in range(1, 4):
+        exr = os.path.join(out, f"shot-{i:05d}.exr")
+        check(os.path.exists(exr) and os.path.exists(os.path.join(out, f"shot-{i:05d}.png")),
+              f"frame {i} missing:\n{logtext}")
+        check(same_file(exr, refs[i - 1]), f"frame {i} differs from fastrt's")
+        check(not os.path.exists(os.path.join(out, f"shot-{i:05d}.ckpt")), "checkpoint kept")
+    with open(os.path.join(out, "shot.stats.json")) as f:
+        stats = json.load(f)
+    check(len(stats["frames"]) == 3, f"stats frames: {len(stats['frames'])}")
+    before = {n: read_bytes(os.path.join(out, n)) for n in os.listdir(out) if "stats" not in n}
+    jid2 = c.sbatch(MOVIE, work, ["--cpus-per-task=1"],
+                    base_export(c, out, LIST=lst, EXR=1, FASTRT_OPTS=extra))
+    info2 = c.wait_gone(jid2, 120)
+    check(info2.get("ExitCode") == "0:0", f"again: exit {info2.get('ExitCode')}")
+    with open(os.path.join(out, "shot.stats.json")) as f:
+        again = json.load(f)
+    check(all(fr.get("skipped") for fr in again["frames"]), "a finished frame was rendered again")
+    jid3 = c.sbatch(MOVIE, work, ["--cpus-per-task=1"],
+                    base_export(c, out, LIST=lst, EXR=1, FASTRT_OPTS=extra + " --spp 2"))
+    info3 = c.wait_gone(jid3, 60)
+    log3 = read(os.path.join(work, f"fastrt-movie-{jid3}.out"))
+    check(info3.get("ExitCode") == "2:0" and "other frames or settings" in log3,
+          f"other settings: exit {info3.get('ExitCode')}:\n{log3}")
+    after = {n: read_bytes(os.path.join(out, n)) for n in os.listdir(out) if "stats" not in n}
+    check(after == before, "a refused or skipping job changed the frames")
+    log(f"MEASURE movie: 3 frames in {took:.2f} s from submission")
+
+
+def case_movie_requeue(c, work):
+    """The time-limit warning (scancel --signal=USR1 --batch) in frame 2 of a 3-frame movie
+    with REQUEUE_ON_TIMEOUT=1: the ranks checkpoint and stop, the job requeues itself, and the
+    requeued run skips frame 1, resumes frame 2 from its checkpoint and renders frame 3; every
+    frame has fastrt's bits."""
+    movie_supported(c)
+    lst, names, refs = movie_scenes(c, work, 3, SLOW)
+    out = os.path.join(work, "out")
+    jid = c.sbatch(MOVIE, work, ["-J", "mrq", "--cpus-per-task=2"],
+                   base_export(c, out, LIST=lst, EXR=1, FASTRT_OPTS=SLOW,
+                               REQUEUE_ON_TIMEOUT=1))
+    ck = wait_for_tiles(c, jid, os.path.join(out, "shot-00002.ckpt"), 60_000, timeout=120)
+    check(os.path.exists(os.path.join(out, "shot-00001.png")), "frame 1 not written first")
+    r = c.run(["scancel", "--signal=USR1", "--batch", jid])
+    check(r.returncode == 0, f"scancel --signal: {r.stderr}")
+    info = c.wait_gone(jid, 180)
+    logtext = read(os.path.join(work, f"mrq-{jid}.out"))
+    check(info.get("JobState") == "COMPLETED", f"{info.get('JobState')}:\n{logtext}")
+    check(info.get("Restarts") == "1", f"Restarts={info.get('Restarts')}:\n{logtext}")
+    check("requeued (restart 1 of at most 5)" in logtext, f"no requeue in:\n{logtext}")
+    for i in range(1, 4):
+        check(same_file(os.path.join(out, f"shot-{i:05d}.exr"), refs[i - 1]),
+              f"frame {i} differs from fastrt's after the requeue")
+    with open(os.path.join(out, "shot.stats.json")) as f:
+        frames = json.load(f)["frames"]
+    check(frames[0].get("skipped") and not frames[1].get("skipped")
+          and frames[1].get("tiles_resumed", 0) > 0,
+          f"the requeued run did not skip frame 1 and resume frame 2: {frames[:2]}")
+    check(not os.path.exists(ck), "frame 2's checkpoint was left")
+
+
 def read_bytes(path):
     with open(path, "rb") as f:
         return f.read()
@@ -646,7 +751,8 @@ def read_bytes(path):
 
 def case_messages(c, work):
     """The scripts' refusals that need no cluster, run as plain scripts: mpirun as root
-    without Open MPI's two variables, a list task outside an array, a missing fastrt-mpi."""
+    without Open MPI's two variables, a list task outside an array, a missing fastrt-mpi, a
+    movie without frames, with both LIST and SCENES, with a glob that matches nothing."""
     out = os.path.join(work, "out")
     lst = os.path.join(work, "l.txt")
     with open(lst, "w") as f:
@@ -658,6 +764,11 @@ def case_messages(c, work):
         (FRAMES, dict(base_export(c, out, LIST=lst)), "not an array task"),
         (FRAMES, dict(base_export(c, out, LIST=lst), SLURM_ARRAY_TASK_ID="0"), "numbered from 1"),
         (SBATCH, dict(base_export(c, out), FASTRT_BIN=work), "set FASTRT_BIN="),
+        (MOVIE, dict(base_export(c, out)), "set LIST=/path/frames.list or SCENES="),
+        (MOVIE, dict(base_export(c, out, LIST=lst, SCENES="*.dat")), "set LIST or SCENES, not both"),
+        (MOVIE, dict(base_export(c, out, SCENES=os.path.join(work, "none-*.dat"))),
+         "matches no file"),
+        (MOVIE, dict(base_export(c, out, LIST=lst, KEEP_GOING="yes")), "KEEP_GOING must be 0 or 1"),
     ]
     for script, more, words in runs:
         if words is None:
