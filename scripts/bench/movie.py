@@ -91,8 +91,16 @@ def frame_phases(frame):
     its slowest worker's); None where the report lacks the events."""
     tl = frame.get("timeline", {})
     workers = frame.get("workers", [])
-    if workers:
+    if workers and "hellos" in tl:
         load = phase(tl, "scene_loaded", "hellos")
+        builds = [phase(w.get("timeline"), "bvh_built", "scene_decoded") for w in workers]
+    elif workers:
+        # A movie's frame: its timeline starts at scene_loaded; load_seconds is the frame's
+        # start to its first tile (load, encode, broadcast), so the load is what precedes
+        # scene_loaded in it.
+        set_up = phase(tl, "first_tile_sent", "scene_loaded")
+        load = None if set_up is None or "load_seconds" not in frame else (
+            frame["load_seconds"] - set_up)
         builds = [phase(w.get("timeline"), "bvh_built", "scene_decoded") for w in workers]
     else:  # fastrt: one rank, the build is on rank 0's timeline
         load = tl.get("scene_loaded")
@@ -204,6 +212,12 @@ def main():
     print("|---|---:|---:|---:|")
     b = statistics.median(b_times)
     print(f"| (b) {len(scenes)} separate runs | {b:.2f} | {b / len(scenes):.3f} | 1.000 |")
+    if one_job:
+        a = statistics.median(a_times)
+        print(f"| (a) one job | {a:.2f} | {a / len(scenes):.3f} | {a / b:.3f} |")
+    print()
+    print("all runs, s: (b) " + " ".join(f"{t:.2f}" for t in b_times)
+          + ("; (a) " + " ".join(f"{t:.2f}" for t in a_times) if one_job else ""))
     b_reports = []
     for name in names:
         with open(os.path.join(b_dir, name + ".json")) as f:
@@ -213,8 +227,6 @@ def main():
         print()
         print(f"{binary} takes no --frames: (a), one job for the movie, not run")
         return 0
-    a = statistics.median(a_times)
-    print(f"| (a) one job | {a:.2f} | {a / len(scenes):.3f} | {a / b:.3f} |")
     differ = [n for n in names
               if not filecmp.cmp(os.path.join(a_dir, n), os.path.join(b_dir, n), shallow=False)]
     print()
