@@ -659,9 +659,12 @@ def movie_scenes(c, work, count, extra):
     lst = os.path.join(work, "shot.list")
     with open(lst, "w") as f:
         f.write("# a movie\n" + "".join(n + "\n" for n in names))
-    refs = [reference(c, work, os.path.join(work, n) + " " + extra, f"ref{i + 1}")
+    return lst, names
+
+
+def movie_references(c, work, names, extra):
+    return [reference(c, work, os.path.join(work, n) + " " + extra, f"ref{i + 1}")
             for i, n in enumerate(names)]
-    return lst, names, refs
 
 
 def movie_supported(c):
@@ -676,11 +679,12 @@ def case_movie(c, work):
     same OUTPUT and NAME are refused (exit 2) and change no byte."""
     movie_supported(c)
     extra = SMALL + " --spp 4 --shadow-samples 4"
-    lst, names, refs = movie_scenes(c, work, 3, extra)
+    lst, names = movie_scenes(c, work, 3, extra)
     out = os.path.join(work, "out")
     t0 = time.time()
     jid = c.sbatch(MOVIE, work, ["--cpus-per-task=1"],
                    base_export(c, out, LIST=lst, EXR=1, FASTRT_OPTS=extra))
+    refs = movie_references(c, work, names, extra)
     info = c.wait_gone(jid, 120)
     took = time.time() - t0
     logtext = read(os.path.join(work, f"fastrt-movie-{jid}.out"))
@@ -694,7 +698,10 @@ def case_movie(c, work):
     with open(os.path.join(out, "shot.stats.json")) as f:
         stats = json.load(f)
     check(len(stats["frames"]) == 3, f"stats frames: {len(stats['frames'])}")
-    before = {n: read_bytes(os.path.join(out, n)) for n in os.listdir(out) if "stats" not in n}
+    def frames_bytes():  # the frames and the record of what made them
+        return {n: read_bytes(os.path.join(out, n)) for n in os.listdir(out)
+                if n.endswith((".png", ".exr", ".ckpt", ".settings"))}
+    before = frames_bytes()
     jid2 = c.sbatch(MOVIE, work, ["--cpus-per-task=1"],
                     base_export(c, out, LIST=lst, EXR=1, FASTRT_OPTS=extra))
     info2 = c.wait_gone(jid2, 120)
@@ -708,8 +715,7 @@ def case_movie(c, work):
     log3 = read(os.path.join(work, f"fastrt-movie-{jid3}.out"))
     check(info3.get("ExitCode") == "2:0" and "other frames or settings" in log3,
           f"other settings: exit {info3.get('ExitCode')}:\n{log3}")
-    after = {n: read_bytes(os.path.join(out, n)) for n in os.listdir(out) if "stats" not in n}
-    check(after == before, "a refused or skipping job changed the frames")
+    check(frames_bytes() == before, "a refused or skipping job changed the frames")
     log(f"MEASURE movie: 3 frames in {took:.2f} s from submission")
 
 
@@ -719,15 +725,18 @@ def case_movie_requeue(c, work):
     requeued run skips frame 1, resumes frame 2 from its checkpoint and renders frame 3; every
     frame has fastrt's bits."""
     movie_supported(c)
-    lst, names, refs = movie_scenes(c, work, 3, SLOW)
+    # Frames of a second or two each, so that frame 2 can be stopped midway.
+    slow = "--width 320 --height 240 --sampling naive --spp 8 --shadow-samples 8 --tile-rows 4 -q"
+    lst, names = movie_scenes(c, work, 3, slow)
     out = os.path.join(work, "out")
     jid = c.sbatch(MOVIE, work, ["-J", "mrq", "--cpus-per-task=2"],
-                   base_export(c, out, LIST=lst, EXR=1, FASTRT_OPTS=SLOW,
+                   base_export(c, out, LIST=lst, EXR=1, FASTRT_OPTS=slow,
                                REQUEUE_ON_TIMEOUT=1))
     ck = wait_for_tiles(c, jid, os.path.join(out, "shot-00002.ckpt"), 60_000, timeout=120)
     check(os.path.exists(os.path.join(out, "shot-00001.png")), "frame 1 not written first")
     r = c.run(["scancel", "--signal=USR1", "--batch", jid])
     check(r.returncode == 0, f"scancel --signal: {r.stderr}")
+    refs = movie_references(c, work, names, slow)
     info = c.wait_gone(jid, 180)
     logtext = read(os.path.join(work, f"mrq-{jid}.out"))
     check(info.get("JobState") == "COMPLETED", f"{info.get('JobState')}:\n{logtext}")
@@ -742,6 +751,8 @@ def case_movie_requeue(c, work):
           and frames[1].get("tiles_resumed", 0) > 0,
           f"the requeued run did not skip frame 1 and resume frame 2: {frames[:2]}")
     check(not os.path.exists(ck), "frame 2's checkpoint was left")
+    log(f"MEASURE movie_requeue: resumed {frames[1]['tiles_resumed']} of {frames[1]['tiles']} "
+        "tiles of frame 2")
 
 
 def read_bytes(path):
