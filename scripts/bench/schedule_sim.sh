@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Prints the scheduling simulator's sweep (a Markdown table: parallel efficiency by ranks and
 # tile rows, plus Tachyon's static scheme) to stdout. Builds nothing: run scripts/build.sh
-# first. Extra arguments go to fastrt_schedule_sim (e.g. --slow-worker-factor 4).
+# first. Extra arguments go to fastrt_schedule_sim (e.g. --slow-worker-factor 4; --movie-frames 40
+# prints the movie mode's table instead: sequential against pipelined frames).
 # The build folder is $FASTRT_BUILD_DIR (default: build). See docs/scheduling.md.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
