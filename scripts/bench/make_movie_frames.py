@@ -8,10 +8,10 @@ between frames, plus a frames.list naming them in order.
 The files take the form VMD's Tachyon exporter writes (see ../shared/vmd-real/): VMD's header
 comments, Shader_Mode with Trans_VMD and Fog_VMD, a perspective camera, two Directional_Lights,
 a Background, then one `Sphere` with an inline `Texture` per atom, and for the licorice part
-(--licorice, the fraction of chains drawn that way) an `FCylinder` per bond, with the same
-radius as its atoms' spheres, coloured by the nearer atom (VMD splits a bond at its middle; one
-cylinder per bond keeps the file smaller and the geometry alike). The rest is drawn VDW-style
-(larger spheres, no bonds).
+(--licorice, the fraction of chains drawn that way) two `FCylinder`s per bond, split at its
+middle as VMD splits it, each half the colour of its own atom and of the spheres' radius. The
+rest is drawn VDW-style (larger spheres, no bonds). At the defaults a frame has 200,000
+spheres and about 100,000 cylinders.
 
 The molecule is chains of 50 atoms, each a random walk of 1.5 A steps from a seed point in a
 ball. Between frames every atom takes a small seeded random step (0.05 A, pulled back towards
@@ -19,7 +19,7 @@ its frame-1 place so the molecule does not diffuse away) and the whole molecule 
 0.5 degrees about the vertical axis, as a slowly rotating trajectory movie would. Everything is
 deterministic for a given --seed: the same command writes the same bytes.
 
-OUT_DIR must not be inside the repository (the files are about 45 MB a frame at 200k atoms).
+OUT_DIR must not be inside the repository (the files are about 56 MB a frame at 200k atoms).
 """
 import argparse
 import math
