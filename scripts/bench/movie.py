@@ -121,11 +121,50 @@ def medians(reports):
     return {key: median_or_none([p[key] for p in per]) for key in per[0]} if per else {}
 
 
+def timeline_medians(timeline):
+    """Per-frame phases from a movie's job.timeline (per rank, one dict of events per frame):
+    rank 0's load from frame_started (a frame loaded ahead starts while the workers render the
+    one before) to scene_loaded, encode to scene_encoded, broadcast from frame_opened (or
+    scene_encoded) to scene_broadcast, a frame's build its slowest worker's; None where the
+    timeline lacks frame_started (a build before the loading ahead)."""
+    master = timeline.get("rank 0", [])
+    if not master or "frame_started" not in master[0]:
+        return None
+    builds = {}
+    for rank, frames in timeline.items():
+        if rank == "rank 0":
+            continue
+        for f in frames:
+            b = phase(f, "bvh_built", "scene_decoded")
+            if b is not None:
+                builds[f.get("frame")] = max(b, builds.get(f.get("frame"), 0.0))
+    # Rank 0's wait between frames: frame k-1's last tile in to frame k's first tile out.
+    pairs = [(master[k - 1], master[k]) for k in range(1, len(master))
+             if "last_tile_received" in master[k - 1] and "first_tile_sent" in master[k]]
+    between = [cur["first_tile_sent"] - prev["last_tile_received"] for prev, cur in pairs]
+    # Frames loaded and encoded before the frame before them was complete.
+    ahead = sum(1 for prev, cur in pairs
+                if cur.get("scene_encoded", float("inf")) <= prev["last_tile_received"])
+    return {
+        "load": median_or_none([phase(f, "scene_loaded", "frame_started") for f in master]),
+        "encode": median_or_none([phase(f, "scene_encoded", "scene_loaded") for f in master]),
+        "broadcast": median_or_none([
+            phase(f, "scene_broadcast", "frame_opened" if "frame_opened" in f else "scene_encoded")
+            for f in master]),
+        "bvh_build": median_or_none(list(builds.values())),
+        "between": median_or_none(between),
+        "ahead": ahead,
+    }
+
+
 def job_summary(stats):
     """The medians over rendered frames, and the job's idle figures, from a movie's --stats."""
     frames = [f for f in stats.get("frames", []) if not f.get("skipped")]
     out = medians(frames)
     job = stats.get("job", {})
+    from_timeline = timeline_medians(job.get("timeline", {}))
+    if from_timeline:
+        out.update(from_timeline)
     out["frames"] = len(frames)
     out["wall"] = job.get("wall_seconds")
     out["idle_seconds"] = job.get("worker_idle_seconds")
@@ -238,9 +277,11 @@ def main():
         s = job_summary(json.load(f))
     phases_table(f"(a), the last job's --stats ({s['frames']} frames rendered)", s)
     print()
-    print("| job wall s | workers idle s | workers idle fraction |\n|---:|---:|---:|")
+    print("| job wall s | workers idle s | workers idle fraction | rank 0 between frames s "
+          "| frames loaded ahead |\n|---:|---:|---:|---:|---:|")
+    ahead = "-" if s.get("ahead") is None else f"{s['ahead']} of {s['frames'] - 1}"
     print(f"| {fmt(s['wall'], '%.2f')} | {fmt(s['idle_seconds'], '%.2f')} "
-          f"| {fmt(s['idle_fraction'], '%.4f')} |")
+          f"| {fmt(s['idle_fraction'], '%.4f')} | {fmt(s.get('between'))} | {ahead} |")
     return 1 if differ else 0
 
 
