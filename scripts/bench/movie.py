@@ -177,9 +177,11 @@ def fmt(value, form="%.3f"):
 
 
 def phases_table(label, m):
+    """The per-frame medians; "frame" is rank 0's first tile out to its last tile in (the
+    report's render_seconds), which holds the workers' BVH build."""
     print()
     print(f"{label}, medians over frames, seconds:")
-    print("| MPI start-up | load | encode | broadcast | BVH build | render |")
+    print("| MPI start-up | load | encode | broadcast | BVH build | frame |")
     print("|---:|---:|---:|---:|---:|---:|")
     print(f"| {fmt(m.get('mpi_init'))} | {fmt(m.get('load'))} | {fmt(m.get('encode'))} "
           f"| {fmt(m.get('broadcast'))} | {fmt(m.get('bvh_build'))} | {fmt(m.get('render'))} |")
