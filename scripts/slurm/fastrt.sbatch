@@ -85,11 +85,12 @@ log() { echo "$prog: $*" >&2; }
 
 # The functions the fastrt job scripts share (fastrt-slurm-lib.sh). SLURM runs a copy of this
 # script from its spool folder, so the file is looked for beside the submitted script
-# (scontrol's Command=), beside this file, then in the submit folder's scripts/slurm/.
+# (scontrol's Command=; the first line: an array's last task has the array's own id, whose
+# record lists every task), beside this file, then in the submit folder's scripts/slurm/.
 find_lib() {
   local cmd='' d
   [ -n "${SLURM_JOB_ID:-}" ] &&
-    cmd=$(scontrol show job -o "$SLURM_JOB_ID" 2>/dev/null | grep -o 'Command=[^ ]*' | cut -d= -f2-)
+    cmd=$(scontrol show job -o "$SLURM_JOB_ID" 2>/dev/null | grep -o -m 1 'Command=[^ ]*' | cut -d= -f2-)
   for d in "${FASTRT_SLURM_LIB_DIR:-}" "${cmd:+$(dirname "$cmd")}" "$(dirname "$0")" \
     "${SLURM_SUBMIT_DIR:-$PWD}/scripts/slurm"; do
     [ -n "$d" ] && [ -r "$d/fastrt-slurm-lib.sh" ] && { echo "$d/fastrt-slurm-lib.sh"; return 0; }
@@ -160,7 +161,7 @@ set_launch
 # The exact command that resumes this render (resubmitted, it finds the same checkpoint).
 resubmit_command() {
   local script exp
-  script=$(scontrol show job -o "$job_id" 2>/dev/null | grep -o 'Command=[^ ]*' | cut -d= -f2-)
+  script=$(scontrol show job -o "$job_id" 2>/dev/null | grep -o -m 1 'Command=[^ ]*' | cut -d= -f2-)
   [ -n "$script" ] && [ "$script" != "(null)" ] || script=scripts/slurm/fastrt.sbatch
   exp="ALL,OUTPUT=$OUTPUT,FASTRT_BIN=$FASTRT_BIN"
   [ -n "$SCENE" ] && exp+=",SCENE=$(readlink -f "$SCENE")"
