@@ -10,6 +10,16 @@ target_compile_definitions(fastrt_tests PRIVATE
 add_dependencies(fastrt_tests fastrt)
 gtest_discover_tests(fastrt_tests DISCOVERY_TIMEOUT 60)
 
+# The threaded renderer and CLI tests alone, for scripts/sanitizers.sh's ThreadSanitizer step,
+# which would otherwise compile every test file to run these two.
+add_executable(fastrt_threaded_tests EXCLUDE_FROM_ALL cli_test.cpp renderer_test.cpp)
+target_link_libraries(fastrt_threaded_tests PRIVATE fastrt_app fastrt_protocol fastrt_common
+                                                    GTest::gtest_main fastrt_warnings fastrt_opt)
+target_compile_definitions(fastrt_threaded_tests PRIVATE
+  FASTRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FASTRT_BINARY="$<TARGET_FILE:fastrt>")
+add_dependencies(fastrt_threaded_tests fastrt)
+
 # fastrt-mpi through real mpirun (skipped in builds without MPI).
 if(TARGET fastrt-mpi)
   find_package(Python3 COMPONENTS Interpreter QUIET)
@@ -26,6 +36,19 @@ if(TARGET fastrt-mpi)
       set_tests_properties(mpi.${case} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
     endforeach()
   endif()
+endif()
+
+# Movies in one job (issue 21): fastrt, and fastrt-mpi where it is built (the script runs
+# both; each frame's PNG against a single-frame render).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND AND TARGET fastrt-mpi)
+  foreach(case bits stats skip_existing bad_frame cli_errors stop_resume stop_resume_local
+               progress)
+    add_test(NAME movie.${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/movie/movie_integration.py
+                     --build ${PROJECT_BINARY_DIR} ${case})
+    set_tests_properties(movie.${case} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+  endforeach()
 endif()
 
 # fastrt against tachyon-nox on every example scene of Debian's tachyon-doc that tachyon-nox
@@ -106,11 +129,27 @@ if(TARGET fastrt-mpi)
       add_test(NAME slurm.${case}
                COMMAND ${Python3_EXECUTABLE} ${FASTRT_SLURM_TEST} --build ${PROJECT_BINARY_DIR} ${case})
       set_tests_properties(slurm.${case} PROPERTIES FIXTURES_REQUIRED fastrt_slurm TIMEOUT 300
+                                                    RESOURCE_LOCK fastrt_slurm_jobs
                                                     RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
     endforeach()
+    # slurm.timelimit spends a minute waiting for SLURM's limit with its worker frozen: it runs
+    # first (COST orders a fresh clone's tests), beside the unit tests rather than alone.
+    set_tests_properties(slurm.start PROPERTIES COST 100000)
+    set_tests_properties(slurm.timelimit PROPERTIES RUN_SERIAL FALSE COST 90000)
     # fastrt-mpi across two "hosts" made of network namespaces, over TCP.
     add_test(NAME multihost.netns
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/netns_mpi.sh ${PROJECT_BINARY_DIR})
     set_tests_properties(multihost.netns PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+  endif()
+endif()
+
+# tools/ray_speed.cpp (scripts/bench/rays.py's structure-alone speeds): its ray counts.
+if(TARGET fastrt_ray_speed)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME tools.ray_speed
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/ray_speed_check.py
+                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(tools.ray_speed PROPERTIES TIMEOUT 120)
   endif()
 endif()

@@ -8,15 +8,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/console_report.h"
 #include "app/job_timeline.h"
 #include "app/local_render.h"
+#include "app/movie_loop.h"
 #include "app/render_job.h"
 #include "app/run_report.h"
 #include "app/stop_signals.h"
@@ -175,9 +179,49 @@ void print_timelines(const char* program, const JobTimeline& master,
     }
 }
 
-int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
-               const std::vector<protocol::HelloMsg>& hellos, JobTimeline& timeline) {
-    const Clock::time_point t_start = timeline.start();
+// A movie's next frame, loaded, checked and encoded on a thread of rank 0 that never calls MPI,
+// while the workers render the frame before. Rank 0 then holds two frames: the one rendering
+// (its scene, its film or streamed rows, its checkpoint) and this one (its scene and bytes).
+struct LoadedFrame {
+    PreparedRender job;
+    std::vector<std::uint8_t> scene_bytes;
+    Clock::time_point started, loaded, encoded;
+};
+
+LoadedFrame load_frame(const CliOptions& opt) {
+    LoadedFrame f;
+    f.started = Clock::now();
+    f.job = prepare_render(opt);
+    f.loaded = Clock::now();
+    f.scene_bytes = encode_scene(f.job.scene);
+    f.encoded = Clock::now();
+    return f;
+}
+
+// One frame on rank 0, as a movie's frame loop sees it. Input errors before the broadcast
+// are thrown (the workers wait on for the next start message); `workers_ended` turns true when
+// the frame's end has ended the workers too (a stop), so that no job end is to be sent.
+struct MasterFrameContext {
+    const mpi::RankInfo& info;
+    int threads;
+    const std::vector<protocol::HelloMsg>& hellos;
+    Clock::time_point job_start;
+    bool workers_ended = false;
+    // A movie's frames as rendered: rank 0's events and every worker's stats, per frame.
+    std::vector<int> frame_numbers;
+    std::vector<std::vector<TimelineEvent>> master_events;
+    std::vector<std::vector<protocol::WorkerStatsMsg>> worker_stats;
+    // Starts loading the movie's next frame once this one is broadcast; empty: none.
+    std::function<void()> load_next;
+};
+
+FrameOutcome master_frame(const CliOptions& opt, MasterFrameContext& ctx, JobTimeline& timeline,
+                          nlohmann::ordered_json* report, LoadedFrame* loaded = nullptr) {
+    const mpi::RankInfo& info = ctx.info;
+    const int threads = ctx.threads;
+    const std::vector<protocol::HelloMsg>& hellos = ctx.hellos;
+    // A movie's frame is timed from its own start; a single scene's from the job's.
+    const Clock::time_point t_start = report != nullptr ? Clock::now() : timeline.start();
     protocol::StartMsg start;
     std::vector<std::uint8_t> scene_bytes;
     PreparedRender job;
@@ -185,13 +229,15 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
     std::exception_ptr output_error;
     std::optional<GuardedStream> guarded_stream;
     std::unique_ptr<FrameJob> frame;
-    try {
-        refuse_mismatched_ranks(hellos, build_id());
-        const std::string warning = pinned_ranks_warning(hellos);
-        if (!warning.empty() && !opt.quiet)
-            std::fprintf(stderr, "%s: %s\n", kMpiProgram, one_line(warning).c_str());
-        job = prepare_render(opt);
-        timeline.mark("scene_loaded");
+    {
+        if (loaded != nullptr) {
+            job = std::move(loaded->job);
+            timeline.mark_at("scene_loaded", loaded->loaded);
+            timeline.mark_at("scene_encoded", loaded->encoded);
+        } else {
+            job = prepare_render(opt);
+            timeline.mark("scene_loaded");
+        }
         const std::uint64_t fingerprint =
             render_fingerprint(job.scene, job.scene.settings, build_id());
         const int workers = info.size - 1;
@@ -209,7 +255,7 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
                 kMpiProgram),
             guarded_stream ? &*guarded_stream : nullptr);
         if (workers > 0) refuse_oversized_tiles(frame->todo());
-        scene_bytes = encode_scene(job.scene);
+        scene_bytes = loaded != nullptr ? std::move(loaded->scene_bytes) : encode_scene(job.scene);
         start = mpi::start_message(scene_bytes.size());
         // The workers encode the PNG's pieces when every tile is whole pieces (the default
         // bands are): rank 0 then only writes them.
@@ -220,13 +266,11 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
             })) {
             start.result_form = protocol::ResultForm::PngPieces;
         }
-        timeline.mark("scene_encoded");
-    } catch (const std::exception& e) {
-        start.status = report_error(kMpiProgram, e);
+        timeline.mark(loaded != nullptr ? "frame_opened" : "scene_encoded");
     }
     mpi::send_start(start, scene_bytes);
-    if (start.status != protocol::kStartOk) return start.status;
     if (info.size > 1) timeline.mark("scene_broadcast");
+    if (ctx.load_next) ctx.load_next();
     std::vector<std::uint8_t>().swap(scene_bytes);  // the workers have it; rank 0 needs it no more
     if (opt.verbose && !opt.quiet) print_distributed_plan(kMpiProgram, job, *frame, info.size);
     const double setup_seconds = seconds_since(t_start);
@@ -247,7 +291,9 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
         if (stream) stream->finish_as_preview(frame->options().preview_path);
         print_interrupted(kMpiProgram, opt, *frame);
         if (outcome.unanswered > 0) abort_unanswered(outcome.unanswered, kExitInterrupted);
-        return kExitInterrupted;  // every rank finalizes: a stop is not a crash
+        // Every rank finalizes: a stop is not a crash.
+        ctx.workers_ended = true;
+        return FrameOutcome{kExitInterrupted, {}, seconds_since(t_start)};
     }
     if (outcome.workers_reported != MasterOutcome::TimePoint{}) {
         timeline.mark_at("workers_reported", outcome.workers_reported);
@@ -278,17 +324,23 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
             cluster.duplicates_wasted = outcome.duplicates_wasted;
             cluster.scene_bytes = start.scene_bytes;
             cluster.timeline = timeline.events();
-            cluster.master_start_clock_ns = start_clock_ns(t_start);
+            cluster.master_start_clock_ns = start_clock_ns(timeline.start());
             cluster.broadcast_chunks = mpi::ChunkPlan(start.scene_bytes, start.chunk_bytes).count();
             add_cluster_report(j, cluster);
-            outputs.add_file(opt.stats_path, j.dump(2) + "\n");
+            if (report != nullptr) {
+                *report = std::move(j);
+            } else {
+                outputs.add_file(opt.stats_path, j.dump(2) + "\n");
+            }
         }
         outputs.commit();
     } catch (const std::exception& e) {
-        return report_error(kMpiProgram, e);
+        return FrameOutcome{report_error(kMpiProgram, e), {}, seconds_since(t_start)};
     }
     timeline.mark("outputs_written");
     if (outcome.unanswered > 0) abort_unanswered(outcome.unanswered, kExitOk);
+    ctx.master_events.push_back(timeline.events());
+    ctx.worker_stats.push_back(outcome.workers);
     if (opt.verbose && !opt.quiet) print_timelines(kMpiProgram, timeline, outcome.workers);
     if (!opt.quiet) {
         print_distributed_summary(kMpiProgram, job, *frame, outcome.frame_seconds);
@@ -297,15 +349,127 @@ int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
                                   frame->rays().total());
         }
     }
-    return kExitOk;
+    return FrameOutcome{kExitOk, {}, seconds_since(t_start)};
 }
 
-int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
+// A movie's "job" block on fastrt-mpi: every rank's timeline, frame by frame, and the workers'
+// idle time over the job.
+nlohmann::ordered_json cluster_job_json(const MasterFrameContext& ctx, nlohmann::ordered_json job,
+                                        double wall_seconds) {
+    nlohmann::ordered_json ranks;
+    nlohmann::ordered_json& master = ranks["rank 0"] = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < ctx.master_events.size(); ++k) {
+        nlohmann::ordered_json f;
+        f["frame"] = ctx.frame_numbers[k];
+        f.update(timeline_json(ctx.master_events[k]));
+        master.push_back(f);
+    }
+    const int workers = ctx.info.size - 1;
+    for (int w = 0; w < workers; ++w) {
+        nlohmann::ordered_json& rank = ranks["rank " + std::to_string(w + 1)] =
+            nlohmann::ordered_json::array();
+        for (std::size_t k = 0; k < ctx.worker_stats.size(); ++k) {
+            nlohmann::ordered_json f;
+            f["frame"] = ctx.frame_numbers[k];
+            f.update(timeline_json(worker_timeline(ctx.worker_stats[k][std::size_t(w)])));
+            rank.push_back(f);
+        }
+    }
+    job["timeline"] = ranks;
+    const double idle = movie_worker_idle_seconds(ctx.worker_stats);
+    job["worker_idle_seconds"] = idle;
+    job["worker_idle_fraction"] =
+        workers > 0 && wall_seconds > 0.0 ? idle / (workers * wall_seconds) : 0.0;
+    return job;
+}
+
+// A job's end for the workers waiting for a frame: they exit with `code`.
+void send_job_end(int code) {
+    protocol::StartMsg end;
+    end.status = protocol::kStartJobDone;
+    end.job_exit_code = code;
+    mpi::send_start(end, {});
+}
+
+int run_master(const CliOptions& opt, const mpi::RankInfo& info, int threads,
+               const std::vector<protocol::HelloMsg>& hellos, JobTimeline& timeline) {
+    MasterFrameContext ctx{info, threads, hellos, timeline.start(), false, {}, {}, {}, {}};
+    MoviePlan plan;
+    try {
+        refuse_mismatched_ranks(hellos, build_id());
+        const std::string warning = pinned_ranks_warning(hellos);
+        if (!warning.empty() && !opt.quiet)
+            std::fprintf(stderr, "%s: %s\n", kMpiProgram, one_line(warning).c_str());
+        plan = plan_movie(opt);
+    } catch (const std::exception& e) {
+        const int code = report_error(kMpiProgram, e);
+        send_job_end(code);
+        return code;
+    }
+    // With workers, a movie's next frame is loaded while they render the one before: asked for
+    // by the frame loop, started once the frame before is broadcast, taken up in its turn (its
+    // errors too, which the loop reports then, naming that frame).
+    std::optional<std::pair<CliOptions, int>> next_asked;
+    std::future<LoadedFrame> next_loading;
+    int next_loading_number = 0;
+    if (info.size > 1 && plan.movie) {
+        ctx.load_next = [&] {
+            if (!next_asked || next_loading.valid()) return;
+            next_loading_number = next_asked->second;
+            next_loading = std::async(std::launch::async, load_frame, next_asked->first);
+            next_asked.reset();
+        };
+    }
+    auto render = [&](const CliOptions& f, int number, nlohmann::ordered_json* report) {
+        if (report == nullptr) return master_frame(f, ctx, timeline, report);
+        // Each frame of a movie has a timeline of its own, from the job's start.
+        JobTimeline frame_timeline(ctx.job_start);
+        std::optional<LoadedFrame> loaded;
+        if (next_loading.valid() && next_loading_number == number) {
+            std::future<LoadedFrame> taken = std::move(next_loading);
+            loaded = taken.get();  // its input error is this frame's
+            frame_timeline.mark_at("frame_started", loaded->started);
+        } else {
+            frame_timeline.mark("frame_started");
+        }
+        const std::size_t before = ctx.master_events.size();
+        FrameOutcome out =
+            master_frame(f, ctx, frame_timeline, report, loaded ? &*loaded : nullptr);
+        if (ctx.master_events.size() > before) ctx.frame_numbers.push_back(number);
+        return out;
+    };
+    const MovieOutcome movie =
+        run_movie_frames(opt, plan, kMpiProgram, render, [&](const CliOptions& next, int number) {
+            if (ctx.load_next) next_asked.emplace(next, number);
+        });
+    // A frame loaded ahead for a job that ended first: waited for (its load stops at a stop
+    // signal), its outcome dropped.
+    if (next_loading.valid()) {
+        try {
+            next_loading.get();
+        } catch (...) {  // NOLINT(bugprone-empty-catch): a frame not rendered has no error
+        }
+    }
+    if (!ctx.workers_ended) send_job_end(movie.code);
+    if (plan.movie && movie.finished && !opt.stats_path.empty()) {
+        const double wall = seconds_since(ctx.job_start);
+        try {
+            write_movie_stats(opt.stats_path, movie.frames,
+                              cluster_job_json(ctx, movie_job_json(movie, plan, wall), wall));
+        } catch (const std::exception& e) {
+            return report_error(kMpiProgram, e);
+        }
+    }
+    return movie.code;
+}
+
+// One frame on a worker, from its start message on: the scene, the BVH, the tiles. The scene is
+// dropped before the next frame's start message is awaited: one frame is held at a time.
+WorkerEnd::Ending worker_frame(const protocol::StartMsg& start, int threads,
+                               JobTimeline& timeline) {
     auto mark = [&](protocol::WorkerEvent e) {
         timeline.mark(protocol::kWorkerEventNames[static_cast<int>(e)]);
     };
-    const protocol::StartMsg start = mpi::receive_start_message();
-    if (start.status != protocol::kStartOk) return start.status;
     mark(protocol::WorkerEvent::StartReceived);
     std::vector<std::uint8_t> bytes;
     mpi::receive_scene(start, bytes);
@@ -325,6 +489,12 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
         if (start.result_form == protocol::ResultForm::PngPieces)
             png.emplace(width, height, renderer);
         protocol::WorkerStatsMsg stats = worker_stats_from(timeline);
+        // The frame before's tile and stop moments are not this frame's.
+        for (const protocol::WorkerEvent e :
+             {protocol::WorkerEvent::FirstTileStarted, protocol::WorkerEvent::LastTileSent,
+              protocol::WorkerEvent::StopReceived}) {
+            stats.event_seconds[static_cast<int>(e)] = -1.0;
+        }
         ending =
             run_worker_loop(renderer, png ? &*png : nullptr, stop_signal, stats, timeline.start())
                 .ending;
@@ -334,6 +504,18 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
         ending =
             end_stopped_worker(stop.signal(), worker_stats_from(timeline), timeline.start()).ending;
     }
+    return ending;
+}
+
+int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
+    WorkerEnd::Ending ending = WorkerEnd::Ending::Finished;
+    for (;;) {
+        const protocol::StartMsg start = mpi::receive_start_message();
+        if (start.status == protocol::kStartJobDone) return start.job_exit_code;
+        if (start.status != protocol::kStartOk) return start.status;
+        ending = worker_frame(start, threads, timeline);
+        if (ending != WorkerEnd::Ending::Finished) break;
+    }
     if (ending == WorkerEnd::Ending::Unanswered) {
         std::fprintf(stderr,
                      "%s: rank %d: stopped by %s; rank 0 did not answer within %.0f s; ending "
@@ -342,8 +524,7 @@ int run_worker(const mpi::RankInfo& info, int threads, JobTimeline& timeline) {
                      protocol::kMasterAnswerSeconds);
         mpi::abort_job(kExitInterrupted);
     }
-    if (ending == WorkerEnd::Ending::Halted) return kExitInterrupted;
-    return kExitOk;
+    return kExitInterrupted;  // halted
 }
 
 }  // namespace

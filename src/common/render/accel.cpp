@@ -18,6 +18,26 @@
 namespace fastrt {
 namespace {
 
+// Transparent huge pages for Embree's build arrays and BVH (madvise): on a virtual machine a
+// page fault costs microseconds, and a 1M-sphere BVH and its build arrays are 20000 pages.
+const char* const kEmbreeConfig = "verbose=0,hugepages=1";
+
+// Embree's SAH build (HIGH) of a VMD-sized scene takes longer than its render and holds 32
+// bytes a primitive of build records on top of the BVH; its Morton build (LOW) takes about half
+// the time and 45 bytes a sphere less at 1M spheres, for a somewhat slower tree (docs/results.md,
+// "VMD-sized scenes"). Only hits at exactly equal distances could tell the trees apart.
+constexpr std::size_t kLowQualityPrimitives = 500000;
+
+std::size_t embree_primitives(const Scene& scene) {
+    std::size_t n = scene.spheres.size() + scene.cylinders.size() + scene.rings.size();
+    for (const Mesh& m : scene.meshes) n += m.triangles.size();
+    return n;
+}
+
+RTCBuildQuality build_quality_for(std::size_t primitives) {
+    return primitives > kLowQualityPrimitives ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH;
+}
+
 void throw_on_embree_error(RTCDevice device, const char* what) {
     const RTCError err = rtcGetDeviceError(device);
     if (err != RTC_ERROR_NONE) {
@@ -365,12 +385,13 @@ Accel::Accel(const Scene& scene) : scene_(scene), clips_(scene_clips(scene)) {
         return;
     }
 
-    device_ = rtcNewDevice("verbose=0");
+    device_ = rtcNewDevice(kEmbreeConfig);
     if (device_ == nullptr) throw std::runtime_error("Embree: cannot create a device");
+    rtcSetDeviceMemoryMonitorFunction(device_, monitor_memory, memory_.get());
     rtc_scene_ = rtcNewScene(device_);
     // Robust traversal: no cracks between triangles that share an edge.
     rtcSetSceneFlags(rtc_scene_, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneBuildQuality(rtc_scene_, build_quality_for(embree_primitives(scene)));
 
     // User geometry: Embree's own spheres (and its curves) intersect in single precision,
     // which turns a ground sphere of radius 1e6 into shadow acne (sphere_intersection.h).
@@ -393,6 +414,7 @@ Accel::Accel(const Scene& scene) : scene_(scene), clips_(scene_clips(scene)) {
     }
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
+        if (mesh.triangles.empty()) continue;  // nothing to hit, and no index array to share
         RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
         // Embree may read 16 bytes at the last vertex: allocate through Embree, which pads.
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
@@ -403,14 +425,11 @@ Accel::Accel(const Scene& scene) : scene_(scene), clips_(scene_clips(scene)) {
             v[3 * i + 1] = mesh.positions[i].y;
             v[3 * i + 2] = mesh.positions[i].z;
         }
-        auto* idx = static_cast<unsigned*>(
-            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                    3 * sizeof(unsigned), mesh.triangles.size()));
-        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-            idx[3 * i + 0] = mesh.triangles[i].x;
-            idx[3 * i + 1] = mesh.triangles[i].y;
-            idx[3 * i + 2] = mesh.triangles[i].z;
-        }
+        // The scene's own index array, shared: a copy would be 12 bytes a triangle more, kept
+        // for the whole render (the scene outlives the Accel and never changes).
+        static_assert(sizeof(UVec3) == 3 * sizeof(unsigned), "UINT3 indices");
+        rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                   mesh.triangles.data(), 0, sizeof(UVec3), mesh.triangles.size());
         if (const ClipGroup* group = clip_group_of(scene, mesh.material)) {
             rtcSetGeometryUserData(geom, const_cast<ClipGroup*>(group));
             rtcSetGeometryIntersectFilterFunction(geom, clip_filter);
@@ -449,6 +468,15 @@ void Accel::add_user_geometry(GeometryKind kind, std::size_t count, void* data,
     rtcReleaseGeometry(geom);
     if (geometries_.size() <= id) geometries_.resize(id + 1);
     geometries_[id] = GeometryRef{kind, 0};
+}
+
+bool Accel::monitor_memory(void* user, ssize_t bytes, bool) {
+    auto* m = static_cast<EmbreeMemory*>(user);
+    const std::int64_t now = m->now.fetch_add(bytes, std::memory_order_relaxed) + bytes;
+    std::int64_t peak = m->peak.load(std::memory_order_relaxed);
+    while (now > peak && !m->peak.compare_exchange_weak(peak, now, std::memory_order_relaxed)) {
+    }
+    return true;  // never refuses an allocation
 }
 
 Accel::~Accel() {

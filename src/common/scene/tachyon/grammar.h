@@ -23,6 +23,31 @@ namespace fastrt::tachyon {
 inline constexpr std::size_t kMaxIncludeExpansions = 4096;
 inline constexpr std::uint64_t kMaxIncludedBytes = std::uint64_t{256} << 20;
 
+// Inline TEXTURE bodies read so far, by their text, with their Materials: VMD writes a texture
+// inline on every atom, alike for all atoms of one colour, so most bodies are a few texts over
+// and over. A body of a known text is its Material again without being read: its values and
+// its Material would be the first's, and its warnings are each said once, at the first.
+struct InlineTextures {
+    struct Known {
+        std::string text;  // from after TEXTURE to the end of its last token (TEXFUNC 0)
+        std::uint32_t material = 0;
+        std::uint32_t clip_group = 0;  // the material's clip group
+    };
+    static constexpr std::size_t kMaxKnown = 8;
+    std::vector<Known> known;  // the most recently met first
+    std::size_t hits = 0;
+    std::size_t misses = 0;
+    // Once a file's textures are mostly new, comparing is time lost: stop.
+    bool worth_trying() const { return misses < 64 || 4 * hits >= misses; }
+};
+
+// What a streamed file's window keeps behind the read position when it drops what is read
+// (TokenCursor::compact): between blocks, and within a block's long arrays of numbers (a
+// VERTEXARRAY of a molecular surface is one block of 100 MB).
+inline constexpr std::size_t kWindowKeep = std::size_t{4} << 20;
+// Elements of an array read between two such drops.
+inline constexpr long long kElementsPerCompact = 1 << 16;
+
 // Everything one load reads into, across INCLUDEd files.
 struct Reader {
     Reader(Scene& scene, const SceneLoadOptions& options) : builder(scene), diagnostics(options) {}
@@ -51,6 +76,7 @@ struct Reader {
     std::size_t clip_group_offset = 0;
     // A SCALARVOL's texture is being read: its OPACITY is a density scale, any value.
     bool volume_texture = false;
+    InlineTextures inline_textures;
 };
 
 // Reads the whole scene: BEGIN_SCENE RESOLUTION w h, blocks, END_SCENE.
