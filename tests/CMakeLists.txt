@@ -2,7 +2,7 @@ include(GoogleTest)
 
 file(GLOB FASTRT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(fastrt_tests ${FASTRT_TEST_SOURCES})
-target_link_libraries(fastrt_tests PRIVATE fastrt_app fastrt_protocol fastrt_common GTest::gtest_main nlohmann_json::nlohmann_json
+target_link_libraries(fastrt_tests PRIVATE fastrt_app fastrt_protocol fastrt_common fastrt_movie_schedule GTest::gtest_main nlohmann_json::nlohmann_json
                                            fastrt_warnings fastrt_opt)
 target_compile_definitions(fastrt_tests PRIVATE
   FASTRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -124,7 +124,8 @@ if(TARGET fastrt-mpi)
                                                 SKIP_RETURN_CODE 77)
     set_tests_properties(slurm.stop PROPERTIES FIXTURES_CLEANUP fastrt_slurm TIMEOUT 120 RUN_SERIAL TRUE
                                                SKIP_RETURN_CODE 77)
-    foreach(case bits timelimit requeue requeue_cap scancel unanswered shared array array_resume messages)
+    foreach(case bits timelimit requeue requeue_cap scancel unanswered shared array array_resume messages
+                 movie movie_requeue)
       add_test(NAME slurm.${case}
                COMMAND ${Python3_EXECUTABLE} ${FASTRT_SLURM_TEST} --build ${PROJECT_BINARY_DIR} ${case})
       set_tests_properties(slurm.${case} PROPERTIES FIXTURES_REQUIRED fastrt_slurm TIMEOUT 300
