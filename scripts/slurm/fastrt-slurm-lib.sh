@@ -106,11 +106,11 @@ after_stop() {
     elif [ "$progressed" != yes ]; then
       log "${where}not requeued: this run added no tile to the checkpoint (a longer" \
         "--time, or a smaller N in --signal=B:USR1@N, gives a run time to render)"
-    elif scontrol requeue "$SLURM_JOB_ID"; then
-      log "${where}requeued (restart $((restart + 1)) of at most $MAX_REQUEUES); it resumes" \
-        "from the checkpoint"
-      exit 3
     else
+      # Said first: slurmctld may end this script as soon as the requeue is taken.
+      log "${where}requeuing (restart $((restart + 1)) of at most $MAX_REQUEUES); it resumes" \
+        "from the checkpoint"
+      scontrol requeue "$SLURM_JOB_ID" && exit 3
       log "${where}scontrol requeue failed"
     fi
   fi

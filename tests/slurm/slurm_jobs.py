@@ -194,8 +194,12 @@ def wait_for_tiles(c, jid, pattern, min_bytes, timeout=90):
 def check_clean_stop(logtext, what, script="fastrt.sbatch"):
     """The log of a stop holds fastrt's own lines only (no Open MPI abort banner, no task
     that SLURM killed, no PMIx error, no srun report), ending with the script's."""
+    # SLURM's own record of a requeue: slurmstepd writes it when slurmctld ends the step of
+    # a job that requeued itself before the script has exited, a race the script cannot win.
+    requeue_record = re.compile(r"^slurmstepd\S*: error: \*\*\* JOB \d+ ON \S+ CANCELLED AT "
+                                r"\S+ DUE TO JOB REQUEUE \*\*\*$")
     foreign = [l for l in logtext.splitlines()
-               if not l.startswith((f"{script}: ", "fastrt-mpi: "))]
+               if not l.startswith((f"{script}: ", "fastrt-mpi: ")) and not requeue_record.match(l)]
     check(not foreign, f"{what}: the log of a stop has lines not fastrt's: {foreign}\n{logtext}")
     check(re.search(rf"^{re.escape(script)}: .*checkpoint .* kept", logtext, re.M),
           f"{what}: the script's own 'checkpoint kept' line is missing:\n{logtext}")
@@ -347,9 +351,11 @@ def case_timelimit(c, work):
     start = info.get("StartTime", "")
     h, m, sec = start.split("T")[1].split(":")
     elapsed = sig - (int(h) * 3600 + int(m) * 60 + int(sec))
-    early = 2 * elapsed < 59  # squeue's whole seconds against the log's milliseconds
-    check(("more than half the job" in logtext) == early,
-          f"the warning {elapsed} s into a 60 s limit: half-limit note wrong:\n{logtext}")
+    # The script counts whole seconds from squeue, read a moment after the signal; within a
+    # second or so of half the limit either answer is right.
+    if not 28.5 <= elapsed <= 30.5:
+        check(("more than half the job" in logtext) == (elapsed < 30),
+              f"the warning {elapsed} s into a 60 s limit: half-limit note wrong:\n{logtext}")
     log(f"MEASURE timelimit: job {jid} started {start}, time limit 60 s, --signal=B:USR1@20: "
         f"signal {logtext.split('got SIGUSR1 at ')[1].split(';')[0]}, ranks ended "
         f"{(end - sig) if sig and end else float('nan'):.3f} s after the signal")
@@ -400,9 +406,9 @@ def case_requeue(c, work):
     logtext = read(os.path.join(work, f"rq-{jid}.out"))
     check(info.get("JobState") == "COMPLETED", f"{info.get('JobState')}:\n{logtext}")
     check(info.get("Restarts") == "1", f"Restarts={info.get('Restarts')}, expected 1:\n{logtext}")
-    check("requeued (restart 1 of at most 5)" in logtext and "restart 1)" in logtext,
+    check("requeuing (restart 1 of at most 5)" in logtext and "restart 1)" in logtext,
           f"no requeue in:\n{logtext}")
-    check_clean_stop(logtext.split("requeued (restart")[0], "requeue")
+    check_clean_stop(logtext.split("requeuing (restart")[0], "requeue")
     check(same_file(exr, ref), "the requeued job's image differs from an uninterrupted render")
     with open(os.path.join(out, "rq-default.stats.json")) as f:
         stats = json.load(f)
@@ -741,7 +747,7 @@ def case_movie_requeue(c, work):
     logtext = read(os.path.join(work, f"mrq-{jid}.out"))
     check(info.get("JobState") == "COMPLETED", f"{info.get('JobState')}:\n{logtext}")
     check(info.get("Restarts") == "1", f"Restarts={info.get('Restarts')}:\n{logtext}")
-    check("requeued (restart 1 of at most 5)" in logtext, f"no requeue in:\n{logtext}")
+    check("requeuing (restart 1 of at most 5)" in logtext, f"no requeue in:\n{logtext}")
     for i in range(1, 4):
         check(same_file(os.path.join(out, f"shot-{i:05d}.exr"), refs[i - 1]),
               f"frame {i} differs from fastrt's after the requeue")
