@@ -71,11 +71,14 @@ for step in "${steps[@]}"; do
       # are not checked here: the render code writes only disjoint pixels of its own row, and
       # bit-identical images for 1, 2 and 3 threads (Renderer and Cli tests) are its check.
       # What TSan still checks: everything outside TBB task bodies (the progress bar's drawing,
-      # the stats merge, the film, FrameJob, the callers' hand-offs).
+      # the stats merge, the film, FrameJob, the callers' hand-offs). Embree calls Accel's
+      # memory monitor from threads it starts after the counters are made: that hand-off is
+      # inside libembree3 too (monitor_memory).
       printf '%s\n' 'race_top:tbb::detail::' 'race_top:oneapi/tbb/' \
         'race:tbb::detail::d1::node::node' 'race:tbb::detail::d1::wait_node' \
         'race:tbb::detail::d1::fold_tree' 'race:tbb::detail::d1::start_for' \
-        'called_from_lib:libtbb.so.12' 'called_from_lib:libembree3.so.3' > build-tsan/tsan.supp
+        'called_from_lib:libtbb.so.12' 'called_from_lib:libembree3.so.3' \
+        'race:fastrt::Accel::monitor_memory' > build-tsan/tsan.supp
       export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$PWD/build-tsan/tsan.supp"
       run_sharded build-tsan/tests/fastrt_threaded_tests --gtest_brief=1
       ;;
